@@ -1,0 +1,2 @@
+//! kinodyn's generator.
+#![warn(missing_docs)]

@@ -1,0 +1,1 @@
+//! `#[derive_robot]`: parse the attribute, call kinodyn-codegen, map errors to spans.

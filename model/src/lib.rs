@@ -1,0 +1,68 @@
+//! URDF text → a validated kinematic tree.
+//!
+//! The first stage of the kinodyn pipeline:
+//!
+//! ```text
+//! URDF text ──urdf::parse──▶ Document ──tree::build──▶ Model
+//! ```
+//!
+//! [`urdf`] reads the XML into plain element records (with line numbers) and
+//! checks every number; [`tree`] checks the topology, orders the joints
+//! depth-first, merges fixed joints and resolves `<mimic>`. Nothing here
+//! panics on user input: every defect is an [`Error`] naming the file, the
+//! element and what is wrong.
+//!
+//! ```
+//! let urdf = r#"<robot name="pendulum">
+//!   <link name="base"/>
+//!   <link name="arm"><inertial><mass value="1"/><origin xyz="0 0 -0.5"/>
+//!     <inertia ixx="0.1" iyy="0.1" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
+//!   <joint name="hinge" type="continuous"><parent link="base"/><child link="arm"/>
+//!     <axis xyz="1 0 0"/></joint>
+//! </robot>"#;
+//! let model = kinodyn_model::Model::from_urdf_str(urdf, "pendulum.urdf")?;
+//! assert_eq!(model.dof(), 1);
+//! assert_eq!(model.dof_names(), ["hinge"]);
+//! # Ok::<(), kinodyn_model::Error>(())
+//! ```
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod model;
+pub mod pose;
+pub mod tree;
+pub mod urdf;
+
+pub use error::{Error, ErrorKind};
+pub use model::{Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source};
+pub use pose::{Mat3, Pose, Vec3};
+
+impl Model {
+    /// Parses and validates URDF text; `path` is only used in messages and headers.
+    pub fn from_urdf_str(text: &str, path: &str) -> Result<Model, Error> {
+        let document = urdf::parse(text, path)?;
+        tree::build(&document, path, fnv1a64(text.as_bytes()))
+    }
+
+    /// Reads, parses and validates a URDF file. Meshes it references are never opened.
+    pub fn from_urdf_file(path: impl AsRef<std::path::Path>) -> Result<Model, Error> {
+        let path = path.as_ref();
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            Error::file(
+                shown.clone(),
+                ErrorKind::Io {
+                    message: e.to_string(),
+                },
+            )
+        })?;
+        Model::from_urdf_str(&text, &shown)
+    }
+}
+
+/// FNV-1a, 64 bit: the content hash written into generated headers.
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}

@@ -1,0 +1,259 @@
+//! The validated kinematic tree: what every later stage reads.
+//!
+//! A [`Model`] is a fixed-base tree of *moving* joints (revolute, continuous,
+//! prismatic). Fixed joints are already merged: the child link's inertia is
+//! lumped into the nearest moving ancestor body and its frame is kept in
+//! [`Model::frames`], so any link can be an end effector.
+//!
+//! Conventions (see DESIGN.md): SI units; body `i` is the child link of
+//! moving joint `i` and its frame is that joint's frame; joints are numbered
+//! depth-first from the root, children in document order, so
+//! `joints[i].parent < i`.
+
+use crate::error::{Error, ErrorKind};
+use crate::pose::{Mat3, Pose, Vec3};
+
+/// The kind of a moving joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// Rotation about `axis`, with position limits.
+    Revolute,
+    /// Rotation about `axis` without position limits (one angle, not a cos/sin pair).
+    Continuous,
+    /// Translation along `axis`.
+    Prismatic,
+}
+
+impl JointKind {
+    /// The URDF spelling of this kind.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Continuous => "continuous",
+            JointKind::Prismatic => "prismatic",
+        }
+    }
+
+    /// True for revolute and continuous joints.
+    pub fn is_rotational(self) -> bool {
+        !matches!(self, JointKind::Prismatic)
+    }
+}
+
+/// Joint limits as written in `<limit>` (SI units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Lower position limit (rad or m).
+    pub lower: f64,
+    /// Upper position limit (rad or m).
+    pub upper: f64,
+    /// Maximum effort (N m or N); `0` when not given.
+    pub effort: f64,
+    /// Maximum velocity (rad/s or m/s); `0` when not given.
+    pub velocity: f64,
+}
+
+/// Mass properties of a rigid body, expressed in the body's frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia {
+    /// Mass in kg (`>= 0`).
+    pub mass: f64,
+    /// Centre of mass in the body frame (m). Zero when the mass is zero.
+    pub com: Vec3,
+    /// Rotational inertia about the centre of mass, in body-frame axes (kg m²),
+    /// symmetric positive semi-definite.
+    pub inertia: Mat3,
+}
+
+impl Inertia {
+    /// A body without mass.
+    pub const ZERO: Inertia = Inertia {
+        mass: 0.0,
+        com: [0.0; 3],
+        inertia: [[0.0; 3]; 3],
+    };
+}
+
+/// A moving joint and the body it carries.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// The joint's name in the URDF.
+    pub name: String,
+    /// Revolute, continuous or prismatic.
+    pub kind: JointKind,
+    /// Index of the parent body (= parent moving joint), `None` for the fixed base.
+    pub parent: Option<usize>,
+    /// Pose of the joint frame at zero joint value in the parent body frame
+    /// (any fixed joints between the two are folded in).
+    pub placement: Pose,
+    /// Unit joint axis in the joint frame.
+    pub axis: Vec3,
+    /// Position limits; `None` when the URDF has no `<limit>` (continuous joints).
+    pub limits: Option<Limits>,
+    /// The degree of freedom that drives this joint.
+    pub dof: usize,
+    /// Joint value = `multiplier * q[dof] + offset`; `(1, 0)` unless the joint is a `<mimic>`.
+    pub multiplier: f64,
+    /// See [`Joint::multiplier`].
+    pub offset: f64,
+    /// The joint named in `<mimic joint="...">`, when this joint follows another.
+    pub mimic: Option<String>,
+    /// The URDF child link of the joint.
+    pub child_link: String,
+    /// Lumped mass properties of the child link and every link fixed to it.
+    pub body: Inertia,
+}
+
+impl Joint {
+    /// True when the joint follows another through `<mimic>` and has no DoF of its own.
+    pub fn is_mimic(&self) -> bool {
+        self.mimic.is_some()
+    }
+}
+
+/// A degree of freedom: the generalised coordinate `q[i]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Dof {
+    /// Name of the joint that owns this coordinate.
+    pub name: String,
+    /// Index of that joint in [`Model::joints`].
+    pub joint: usize,
+}
+
+/// A named frame (one per URDF link), rigidly attached to a body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The link name.
+    pub name: String,
+    /// The body the frame is fixed to; `None` for the fixed base.
+    pub body: Option<usize>,
+    /// Pose of the frame in that body's frame.
+    pub placement: Pose,
+}
+
+/// Where a model came from: shown in error messages and generated headers.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Source {
+    /// The path as the user gave it, or `<string>` for text parsed directly.
+    pub path: String,
+    /// FNV-1a 64-bit hash of the URDF bytes.
+    pub hash: u64,
+}
+
+/// A validated fixed-base kinematic tree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// The `<robot name="...">` attribute.
+    pub name: String,
+    /// Where the URDF came from.
+    pub source: Source,
+    /// Name of the root link (the world / base frame).
+    pub root_link: String,
+    /// Moving joints, depth-first from the root; `joints[i].parent < Some(i)`.
+    pub joints: Vec<Joint>,
+    /// Generalised coordinates in order (mimic joints have none).
+    pub dofs: Vec<Dof>,
+    /// Every link as a frame, in depth-first order (the root link first).
+    pub frames: Vec<Frame>,
+    /// Names of the fixed joints that were merged, depth-first.
+    pub fixed_joints: Vec<String>,
+    /// Mass properties lumped on the fixed base (no effect on the dynamics).
+    pub base_inertia: Inertia,
+    /// Gravity in the root frame (m/s²); `(0, 0, -9.81)` unless changed.
+    pub gravity: Vec3,
+}
+
+/// The default gravity vector, in the root frame.
+pub const STANDARD_GRAVITY: Vec3 = [0.0, 0.0, -9.81];
+
+impl Model {
+    /// Number of degrees of freedom (generalised coordinates).
+    pub fn dof(&self) -> usize {
+        self.dofs.len()
+    }
+
+    /// The DoF names in model order: the order of every vector and matrix index.
+    pub fn dof_names(&self) -> Vec<&str> {
+        self.dofs.iter().map(|d| d.name.as_str()).collect()
+    }
+
+    /// Index in [`Model::frames`] of the link called `name`.
+    ///
+    /// The error lists the closest link names.
+    pub fn frame_index(&self, name: &str) -> Result<usize, Error> {
+        self.frames
+            .iter()
+            .position(|f| f.name == name)
+            .ok_or_else(|| {
+                self.error(ErrorKind::UnknownFrame {
+                    name: name.to_string(),
+                    suggestions: closest(name, self.frames.iter().map(|f| f.name.as_str())),
+                })
+            })
+    }
+
+    /// The frame of the link called `name`.
+    pub fn frame(&self, name: &str) -> Result<&Frame, Error> {
+        Ok(&self.frames[self.frame_index(name)?])
+    }
+
+    /// Index of the DoF called `name` (the name of its joint).
+    pub fn dof_index(&self, name: &str) -> Result<usize, Error> {
+        self.dofs.iter().position(|d| d.name == name).ok_or_else(|| {
+            self.error(ErrorKind::UnknownJoint {
+                name: name.to_string(),
+                suggestions: closest(name, self.dofs.iter().map(|d| d.name.as_str())),
+            })
+        })
+    }
+
+    /// Position limits of each DoF (`None` for continuous joints).
+    pub fn dof_limits(&self) -> Vec<Option<Limits>> {
+        self.dofs.iter().map(|d| self.joints[d.joint].limits).collect()
+    }
+
+    /// The moving bodies from `body` up to the root, `body` first.
+    pub fn ancestors(&self, body: Option<usize>) -> impl Iterator<Item = usize> + '_ {
+        std::iter::successors(body, move |&b| self.joints[b].parent)
+    }
+
+    /// An error about this model as a whole (names its file).
+    pub fn error(&self, kind: ErrorKind) -> Error {
+        Error::file(self.source.path.clone(), kind)
+    }
+}
+
+/// Up to three names closest to `wanted` (by edit distance, substrings first).
+pub fn closest<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let wanted_lower = wanted.to_lowercase();
+    let mut scored: Vec<(usize, &str)> = names
+        .map(|n| {
+            let lower = n.to_lowercase();
+            let d = edit_distance(&wanted_lower, &lower);
+            let bonus = if lower.contains(&wanted_lower) || wanted_lower.contains(&lower) {
+                0
+            } else {
+                1
+            };
+            (bonus * 1000 + d, n)
+        })
+        .filter(|&(score, n)| score < 1000 || score - 1000 <= (wanted.len().max(n.len()) / 2).max(2))
+        .collect();
+    scored.sort();
+    scored.into_iter().take(3).map(|(_, n)| n.to_string()).collect()
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let here = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(here + 1);
+            prev = here;
+        }
+    }
+    row[b.len()]
+}

@@ -1,0 +1,6 @@
+//! kinodyn runtime: what a crate with a generated robot depends on.
+#![warn(missing_docs)]
+
+pub use kinodyn_model as model;
+pub use kinodyn_model::Model;
+pub use nalgebra;

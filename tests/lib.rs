@@ -1,0 +1,1 @@
+//! Shared helpers for kinodyn's cross-crate tests.
