@@ -11,7 +11,7 @@
 //! `joints[i].parent < i`.
 
 use crate::error::{Error, ErrorKind};
-use crate::pose::{Mat3, Pose, Vec3};
+use crate::pose::{Mat3, Pose, Vec3, add, mat_add, parallel_axis, rotate_tensor, scale, sub};
 
 /// The kind of a moving joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -72,6 +72,46 @@ impl Inertia {
         com: [0.0; 3],
         inertia: [[0.0; 3]; 3],
     };
+
+    /// The same body expressed in another frame, `pose` being the current
+    /// frame's pose in the new one: `com' = pose · com`, `I' = R I Rᵀ`.
+    pub fn transformed(&self, pose: &Pose) -> Inertia {
+        Inertia {
+            mass: self.mass,
+            com: if self.mass == 0.0 {
+                [0.0; 3]
+            } else {
+                pose.transform_point(self.com)
+            },
+            inertia: rotate_tensor(&pose.rotation, &self.inertia),
+        }
+    }
+
+    /// Two bodies (expressed in the same frame) rigidly joined into one: the
+    /// masses add, the centre of mass is the mass-weighted mean, and each
+    /// rotational inertia is shifted to the common centre of mass
+    /// (parallel-axis theorem) before they add.
+    pub fn combine(&self, other: &Inertia) -> Inertia {
+        let mass = self.mass + other.mass;
+        let com = if mass > 0.0 {
+            scale(
+                1.0 / mass,
+                add(scale(self.mass, self.com), scale(other.mass, other.com)),
+            )
+        } else {
+            [0.0; 3]
+        };
+        let own = mat_add(&self.inertia, &parallel_axis(self.mass, sub(self.com, com)));
+        let theirs = mat_add(
+            &other.inertia,
+            &parallel_axis(other.mass, sub(other.com, com)),
+        );
+        Inertia {
+            mass,
+            com,
+            inertia: mat_add(&own, &theirs),
+        }
+    }
 }
 
 /// A moving joint and the body it carries.
@@ -199,17 +239,23 @@ impl Model {
 
     /// Index of the DoF called `name` (the name of its joint).
     pub fn dof_index(&self, name: &str) -> Result<usize, Error> {
-        self.dofs.iter().position(|d| d.name == name).ok_or_else(|| {
-            self.error(ErrorKind::UnknownJoint {
-                name: name.to_string(),
-                suggestions: closest(name, self.dofs.iter().map(|d| d.name.as_str())),
+        self.dofs
+            .iter()
+            .position(|d| d.name == name)
+            .ok_or_else(|| {
+                self.error(ErrorKind::UnknownJoint {
+                    name: name.to_string(),
+                    suggestions: closest(name, self.dofs.iter().map(|d| d.name.as_str())),
+                })
             })
-        })
     }
 
     /// Position limits of each DoF (`None` for continuous joints).
     pub fn dof_limits(&self) -> Vec<Option<Limits>> {
-        self.dofs.iter().map(|d| self.joints[d.joint].limits).collect()
+        self.dofs
+            .iter()
+            .map(|d| self.joints[d.joint].limits)
+            .collect()
     }
 
     /// The moving bodies from `body` up to the root, `body` first.
@@ -237,10 +283,16 @@ pub fn closest<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<St
             };
             (bonus * 1000 + d, n)
         })
-        .filter(|&(score, n)| score < 1000 || score - 1000 <= (wanted.len().max(n.len()) / 2).max(2))
+        .filter(|&(score, n)| {
+            score < 1000 || score - 1000 <= (wanted.len().max(n.len()) / 2).max(2)
+        })
         .collect();
     scored.sort();
-    scored.into_iter().take(3).map(|(_, n)| n.to_string()).collect()
+    scored
+        .into_iter()
+        .take(3)
+        .map(|(_, n)| n.to_string())
+        .collect()
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {

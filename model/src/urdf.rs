@@ -1,10 +1,552 @@
-//! XML → plain URDF element records (placeholder until the parser lands).
+//! URDF XML → plain element records, every number checked.
+//!
+//! This is only the reading half: [`parse`] turns the text into a
+//! [`Document`] of `<link>` and `<joint>` records with their line numbers,
+//! and rejects what is wrong *locally* (malformed XML, a missing attribute or
+//! element, a number that does not parse, NaN or infinity). Whether the
+//! records form a valid tree is [`crate::tree`]'s business.
+//!
+//! Only what the kinematics and dynamics need is read: `<link name>` with its
+//! `<inertial>`, and `<joint>` with `<origin>`, `<parent>`, `<child>`,
+//! `<axis>`, `<limit>` and `<mimic>`. Everything else (`<visual>`,
+//! `<collision>`, meshes, `<material>`, `<gazebo>`, `<transmission>`,
+//! `<dynamics>`, `<safety_controller>`, elements in other namespaces such as
+//! `xacro:`, comments) is skipped without being looked at; no file named in
+//! the document is ever opened.
+//!
+//! Numbers are read strictly: a list is split at runs of XML whitespace
+//! (spaces, tabs, newlines), must have exactly the expected count, and every
+//! token must be a valid `f64`; `rpy="1 x 0 0"` is an error, not `[1, 0, 0]`.
+
+use roxmltree::Node;
+
 use crate::error::{Error, ErrorKind};
+use crate::pose::Vec3;
 
-/// The parsed document.
-pub struct Document;
+/// The records of one URDF document, in document order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Document {
+    /// The `<robot name="...">` attribute.
+    pub name: String,
+    /// Line of the `<robot>` element.
+    pub line: u32,
+    /// The `<link>` elements, in document order.
+    pub links: Vec<Link>,
+    /// The `<joint>` elements, in document order.
+    pub joints: Vec<Joint>,
+}
 
-/// Parses URDF text.
-pub fn parse(_text: &str, path: &str) -> Result<Document, Error> {
-    Err(Error::file(path, ErrorKind::Xml { message: "parser not written yet".into() }))
+/// A `<link>` element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// Its `name`.
+    pub name: String,
+    /// Line of the `<link>` element.
+    pub line: u32,
+    /// Its `<inertial>`, when present.
+    pub inertial: Option<Inertial>,
+}
+
+/// An `<inertial>` element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inertial {
+    /// `<origin>`: the centre of mass (`xyz`) and the inertia axes (`rpy`) in the link frame.
+    pub origin: Origin,
+    /// `<mass value>` in kg, as written (not yet checked for sign).
+    pub mass: f64,
+    /// `<inertia>`: `[ixx, ixy, ixz, iyy, iyz, izz]`, about the centre of mass,
+    /// in the axes of `origin`.
+    pub inertia: [f64; 6],
+    /// Line of the `<inertial>` element.
+    pub line: u32,
+    /// Line of the `<mass>` element.
+    pub mass_line: u32,
+    /// Line of the `<inertia>` element.
+    pub inertia_line: u32,
+}
+
+/// An `<origin xyz=".." rpy="..">`; both default to zeros.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Origin {
+    /// Translation (m).
+    pub xyz: Vec3,
+    /// Roll, pitch, yaw (rad), applied as `Rz(yaw) Ry(pitch) Rx(roll)`.
+    pub rpy: Vec3,
+}
+
+/// A `<joint>` element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// Its `name`.
+    pub name: String,
+    /// Its `type` as written (checked by [`crate::tree`]).
+    pub kind: String,
+    /// `<parent link>`.
+    pub parent: String,
+    /// `<child link>`.
+    pub child: String,
+    /// `<origin>`: the child link frame in the parent link frame.
+    pub origin: Origin,
+    /// `<axis xyz>` as written (not normalised); `1 0 0` when absent, as in the URDF spec.
+    pub axis: Vec3,
+    /// `<limit>`, when present.
+    pub limit: Option<Limit>,
+    /// `<mimic>`, when present.
+    pub mimic: Option<Mimic>,
+    /// Line of the `<joint>` element.
+    pub line: u32,
+    /// Line of the `<parent>` element.
+    pub parent_line: u32,
+    /// Line of the `<child>` element.
+    pub child_line: u32,
+    /// Line of the `<axis>` element (of the `<joint>` when absent).
+    pub axis_line: u32,
+}
+
+/// A `<limit>` element; absent attributes are `0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limit {
+    /// `lower`.
+    pub lower: f64,
+    /// `upper`.
+    pub upper: f64,
+    /// `effort`.
+    pub effort: f64,
+    /// `velocity`.
+    pub velocity: f64,
+    /// Line of the `<limit>` element.
+    pub line: u32,
+}
+
+/// A `<mimic joint=".." multiplier=".." offset="..">` element.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mimic {
+    /// The joint followed.
+    pub joint: String,
+    /// `multiplier`, default `1`.
+    pub multiplier: f64,
+    /// `offset`, default `0`.
+    pub offset: f64,
+    /// Line of the `<mimic>` element.
+    pub line: u32,
+}
+
+/// Reads URDF text into element records; `path` is only used in errors.
+pub fn parse(text: &str, path: &str) -> Result<Document, Error> {
+    let xml = roxmltree::Document::parse(text).map_err(|e| xml_error(path, &e))?;
+    let reader = Reader {
+        path,
+        lines: LineIndex::new(text),
+    };
+    let root = xml.root_element();
+    let ns = root.tag_name().namespace();
+    let line = reader.line(root);
+    if root.tag_name().name() != "robot" {
+        return Err(reader.error(
+            line,
+            None,
+            ErrorKind::NotARobot {
+                found: root.tag_name().name().to_string(),
+            },
+        ));
+    }
+    let robot = Element::Robot;
+    let name = reader.required(root, "name", &robot)?.to_string();
+    let mut document = Document {
+        name,
+        line,
+        links: Vec::new(),
+        joints: Vec::new(),
+    };
+    for node in root
+        .children()
+        .filter(|n| n.is_element() && n.tag_name().namespace() == ns)
+    {
+        match node.tag_name().name() {
+            "link" => document.links.push(reader.link(node)?),
+            "joint" => document.joints.push(reader.joint(node)?),
+            _ => {}
+        }
+    }
+    Ok(document)
+}
+
+/// The element an error is about, as shown in messages.
+enum Element<'a> {
+    Robot,
+    Link(Option<&'a str>),
+    Joint(Option<&'a str>),
+}
+
+impl Element<'_> {
+    fn label(&self) -> String {
+        match self {
+            Element::Robot => "<robot>".to_string(),
+            Element::Link(Some(name)) => format!("link \"{name}\""),
+            Element::Link(None) => "<link>".to_string(),
+            Element::Joint(Some(name)) => format!("joint \"{name}\""),
+            Element::Joint(None) => "<joint>".to_string(),
+        }
+    }
+}
+
+struct Reader<'p> {
+    path: &'p str,
+    lines: LineIndex,
+}
+
+impl Reader<'_> {
+    fn line(&self, node: Node) -> u32 {
+        self.lines.line(node.range().start)
+    }
+
+    fn error(&self, line: u32, element: Option<&Element>, kind: ErrorKind) -> Error {
+        Error {
+            file: self.path.to_string(),
+            line: Some(line),
+            element: element.map(Element::label),
+            kind,
+        }
+    }
+
+    fn link(&self, node: Node) -> Result<Link, Error> {
+        let line = self.line(node);
+        let name = self.required(node, "name", &Element::Link(None))?;
+        let element = Element::Link(Some(name));
+        let inertial = match child(node, "inertial") {
+            Some(inertial) => Some(self.inertial(inertial, &element)?),
+            None => None,
+        };
+        Ok(Link {
+            name: name.to_string(),
+            line,
+            inertial,
+        })
+    }
+
+    fn inertial(&self, node: Node, element: &Element) -> Result<Inertial, Error> {
+        let line = self.line(node);
+        let origin = self.origin(node, element)?;
+        let mass_node = self.required_child(node, "mass", element)?;
+        let mass = self.number(mass_node, "value", None, element)?;
+        let inertia_node = self.required_child(node, "inertia", element)?;
+        let mut inertia = [0.0; 6];
+        for (value, attribute) in inertia
+            .iter_mut()
+            .zip(["ixx", "ixy", "ixz", "iyy", "iyz", "izz"])
+        {
+            *value = self.number(inertia_node, attribute, None, element)?;
+        }
+        Ok(Inertial {
+            origin,
+            mass,
+            inertia,
+            line,
+            mass_line: self.line(mass_node),
+            inertia_line: self.line(inertia_node),
+        })
+    }
+
+    fn joint(&self, node: Node) -> Result<Joint, Error> {
+        let line = self.line(node);
+        let name = self.required(node, "name", &Element::Joint(None))?;
+        let element = Element::Joint(Some(name));
+        let kind = self.required(node, "type", &element)?;
+        let parent_node = self.required_child(node, "parent", &element)?;
+        let parent = self.required(parent_node, "link", &element)?;
+        let child_node = self.required_child(node, "child", &element)?;
+        let child_link = self.required(child_node, "link", &element)?;
+        let origin = self.origin(node, &element)?;
+        let (axis, axis_line) = match child(node, "axis") {
+            Some(axis) => (
+                self.vector(axis, "xyz", Some([1.0, 0.0, 0.0]), &element)?,
+                self.line(axis),
+            ),
+            None => ([1.0, 0.0, 0.0], line),
+        };
+        let limit = match child(node, "limit") {
+            Some(limit) => Some(Limit {
+                lower: self.number(limit, "lower", Some(0.0), &element)?,
+                upper: self.number(limit, "upper", Some(0.0), &element)?,
+                effort: self.number(limit, "effort", Some(0.0), &element)?,
+                velocity: self.number(limit, "velocity", Some(0.0), &element)?,
+                line: self.line(limit),
+            }),
+            None => None,
+        };
+        let mimic = match child(node, "mimic") {
+            Some(mimic) => Some(Mimic {
+                joint: self.required(mimic, "joint", &element)?.to_string(),
+                multiplier: self.number(mimic, "multiplier", Some(1.0), &element)?,
+                offset: self.number(mimic, "offset", Some(0.0), &element)?,
+                line: self.line(mimic),
+            }),
+            None => None,
+        };
+        Ok(Joint {
+            name: name.to_string(),
+            kind: kind.to_string(),
+            parent: parent.to_string(),
+            child: child_link.to_string(),
+            origin,
+            axis,
+            limit,
+            mimic,
+            line,
+            parent_line: self.line(parent_node),
+            child_line: self.line(child_node),
+            axis_line,
+        })
+    }
+
+    /// The `<origin>` child of `node`, identity when absent.
+    fn origin(&self, node: Node, element: &Element) -> Result<Origin, Error> {
+        match child(node, "origin") {
+            Some(origin) => Ok(Origin {
+                xyz: self.vector(origin, "xyz", Some([0.0; 3]), element)?,
+                rpy: self.vector(origin, "rpy", Some([0.0; 3]), element)?,
+            }),
+            None => Ok(Origin::default()),
+        }
+    }
+
+    fn required<'a>(
+        &self,
+        node: Node<'a, '_>,
+        attribute: &str,
+        element: &Element,
+    ) -> Result<&'a str, Error> {
+        node.attribute(attribute).ok_or_else(|| {
+            self.error(
+                self.line(node),
+                Some(element),
+                ErrorKind::MissingAttribute {
+                    attribute: attribute.to_string(),
+                },
+            )
+        })
+    }
+
+    fn required_child<'a, 'i>(
+        &self,
+        node: Node<'a, 'i>,
+        tag: &str,
+        element: &Element,
+    ) -> Result<Node<'a, 'i>, Error> {
+        child(node, tag).ok_or_else(|| {
+            self.error(
+                self.line(node),
+                Some(element),
+                ErrorKind::MissingElement {
+                    element: tag.to_string(),
+                },
+            )
+        })
+    }
+
+    /// One number; `default` when the attribute is absent (`None`: required).
+    fn number(
+        &self,
+        node: Node,
+        attribute: &str,
+        default: Option<f64>,
+        element: &Element,
+    ) -> Result<f64, Error> {
+        let default = default.map(|d| [d]);
+        let [x] = self.numbers::<1>(node, attribute, default, element)?;
+        Ok(x)
+    }
+
+    /// Three numbers; `default` when the attribute is absent.
+    fn vector(
+        &self,
+        node: Node,
+        attribute: &str,
+        default: Option<Vec3>,
+        element: &Element,
+    ) -> Result<Vec3, Error> {
+        self.numbers::<3>(node, attribute, default, element)
+    }
+
+    fn numbers<const N: usize>(
+        &self,
+        node: Node,
+        attribute: &str,
+        default: Option<[f64; N]>,
+        element: &Element,
+    ) -> Result<[f64; N], Error> {
+        let Some(text) = node.attribute(attribute) else {
+            return match default {
+                Some(d) => Ok(d),
+                None => Err(self.error(
+                    self.line(node),
+                    Some(element),
+                    ErrorKind::MissingAttribute {
+                        attribute: attribute.to_string(),
+                    },
+                )),
+            };
+        };
+        parse_numbers::<N>(text).map_err(|defect| {
+            let value = shown(text);
+            let kind = match defect {
+                Defect::Bad => ErrorKind::BadNumber {
+                    attribute: attribute.to_string(),
+                    value,
+                    expected: N,
+                },
+                Defect::NonFinite => ErrorKind::NonFinite {
+                    attribute: attribute.to_string(),
+                    value,
+                },
+            };
+            self.error(self.line(node), Some(element), kind)
+        })
+    }
+}
+
+/// The first child element of `node` called `tag` (same namespace as `node`).
+fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
+    let ns = node.tag_name().namespace();
+    node.children()
+        .find(|n| n.is_element() && n.tag_name().name() == tag && n.tag_name().namespace() == ns)
+}
+
+/// Why a number list was rejected.
+#[derive(Debug, PartialEq)]
+enum Defect {
+    /// A token is not a number, or the count is wrong.
+    Bad,
+    /// Every token is a number but one is NaN or infinite.
+    NonFinite,
+}
+
+/// Exactly `N` finite numbers separated by runs of XML whitespace.
+fn parse_numbers<const N: usize>(text: &str) -> Result<[f64; N], Defect> {
+    let mut out = [0.0; N];
+    let mut count = 0;
+    let mut non_finite = false;
+    for token in text
+        .split([' ', '\t', '\n', '\r'])
+        .filter(|t| !t.is_empty())
+    {
+        let x: f64 = token.parse().map_err(|_| Defect::Bad)?;
+        if let Some(slot) = out.get_mut(count) {
+            *slot = x;
+        }
+        non_finite |= !x.is_finite();
+        count += 1;
+    }
+    if count != N {
+        Err(Defect::Bad)
+    } else if non_finite {
+        Err(Defect::NonFinite)
+    } else {
+        Ok(out)
+    }
+}
+
+/// An attribute value as shown in a one-line message: control characters
+/// become spaces, and a very long value is cut.
+fn shown(text: &str) -> String {
+    const MAX: usize = 80;
+    let mut s: String = text
+        .chars()
+        .take(MAX)
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect();
+    if text.chars().nth(MAX).is_some() {
+        s.push('…');
+    }
+    s
+}
+
+fn xml_error(path: &str, e: &roxmltree::Error) -> Error {
+    use roxmltree::Error as X;
+    let positioned = !matches!(
+        e,
+        X::NoRootNode
+            | X::UnclosedRootNode
+            | X::DtdDetected
+            | X::NodesLimitReached
+            | X::AttributesLimitReached
+            | X::NamespacesLimitReached
+            | X::UnexpectedEndOfStream
+    );
+    Error {
+        file: path.to_string(),
+        line: positioned.then(|| e.pos().row),
+        element: None,
+        kind: ErrorKind::Xml {
+            message: e.to_string(),
+        },
+    }
+}
+
+/// Byte offset → 1-based line, in `O(log n)` (roxmltree's `text_pos_at`
+/// rescans the text from the start, quadratic over a large document).
+struct LineIndex {
+    newlines: Vec<usize>,
+}
+
+impl LineIndex {
+    fn new(text: &str) -> LineIndex {
+        LineIndex {
+            newlines: text
+                .bytes()
+                .enumerate()
+                .filter(|&(_, b)| b == b'\n')
+                .map(|(i, _)| i)
+                .collect(),
+        }
+    }
+
+    fn line(&self, offset: usize) -> u32 {
+        let before = self.newlines.partition_point(|&n| n < offset);
+        u32::try_from(before + 1).unwrap_or(u32::MAX)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    #[allow(clippy::approx_constant)] // 1.57079632679 as real URDFs write it
+    fn number_lists_are_strict() {
+        assert_eq!(parse_numbers::<3>("1 2 3"), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(parse_numbers::<3>("  1\t\t2 \n\r 3  "), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(parse_numbers::<1>("4e-15"), Ok([4e-15]));
+        assert_eq!(parse_numbers::<1>("1.57079632679"), Ok([1.57079632679]));
+        assert_eq!(parse_numbers::<1>("-.5"), Ok([-0.5]));
+        assert_eq!(parse_numbers::<3>("1 x 0 0"), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1 2"), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1 2 3 4"), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1,2,3"), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>(""), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<1>("0x10"), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("0 nan 0"), Err(Defect::NonFinite));
+        assert_eq!(parse_numbers::<1>("inf"), Err(Defect::NonFinite));
+        assert_eq!(parse_numbers::<1>("1e999"), Err(Defect::NonFinite));
+        assert_eq!(parse_numbers::<3>("nan nan"), Err(Defect::Bad));
+    }
+
+    #[test]
+    fn lines_are_one_based() {
+        let index = LineIndex::new("a\nb\n\nc");
+        assert_eq!(index.line(0), 1);
+        assert_eq!(index.line(1), 1);
+        assert_eq!(index.line(2), 2);
+        assert_eq!(index.line(5), 4);
+        assert_eq!(index.line(999), 4);
+    }
+
+    #[test]
+    fn long_values_are_cut() {
+        let long = "1 ".repeat(100);
+        let s = shown(&long);
+        assert!(s.ends_with('…'));
+        assert_eq!(s.chars().count(), 81);
+        assert_eq!(shown("1\n2"), "1 2");
+    }
 }
