@@ -1,0 +1,173 @@
+//! The generator's view of a [`Model`]: body frames turned so that every
+//! joint moves about or along its local z axis.
+//!
+//! URDF joint axes are arbitrary unit vectors. A constant rotation `A` with
+//! `A·e_z = axis` turns body `i`'s frame into one where the joint is a plain
+//! `Rz(q)` (or a translation along z); `A` is folded into the neighbouring
+//! constant placements, so the joint itself costs four multiplications per
+//! rotated vector. For axis-aligned joints `A` is a signed permutation and
+//! costs nothing at all.
+//!
+//! Everything here is a number: this stage bakes the URDF's values into the
+//! forms the symbolic algorithms consume.
+
+use kinodyn_model::pose::{Mat3, Vec3, mat_mul, mat_vec, scale, transpose};
+use kinodyn_model::{JointKind, Model};
+
+/// One moving body, in its canonical frame.
+#[derive(Clone, Debug)]
+pub struct Body {
+    /// Name of the joint that moves it.
+    pub joint: String,
+    /// Parent body; `None` for the fixed base.
+    pub parent: Option<usize>,
+    /// Revolute, continuous or prismatic.
+    pub kind: JointKind,
+    /// Rotation parent ← body at zero joint value (parent's canonical frame).
+    pub rotation: Mat3,
+    /// Origin of the body at zero joint value, in the parent's canonical frame.
+    pub translation: Vec3,
+    /// The DoF driving the joint.
+    pub dof: usize,
+    /// Joint value = `multiplier · q[dof] + offset`.
+    pub multiplier: f64,
+    /// See [`Body::multiplier`].
+    pub offset: f64,
+    /// Mass (kg).
+    pub mass: f64,
+    /// First moment of mass `m·c` (kg m) in the body frame.
+    pub first_moment: Vec3,
+    /// Rotational inertia about the body-frame origin (kg m²).
+    pub inertia: Mat3,
+    /// Child bodies, in model order.
+    pub children: Vec<usize>,
+}
+
+/// A link frame fixed to a body, in that body's canonical frame.
+#[derive(Clone, Debug)]
+pub struct FramePlacement {
+    /// The body; `None` for the fixed base.
+    pub body: Option<usize>,
+    /// Rotation body ← frame.
+    pub rotation: Mat3,
+    /// Frame origin in the body frame.
+    pub translation: Vec3,
+}
+
+/// The whole tree in canonical frames.
+#[derive(Clone, Debug)]
+pub struct Canonical {
+    /// Bodies in model order (`parent < index`).
+    pub bodies: Vec<Body>,
+    /// Number of DoFs.
+    pub dof: usize,
+    /// Gravity in the root frame.
+    pub gravity: Vec3,
+    axis_frames: Vec<Mat3>,
+}
+
+impl Canonical {
+    /// Bakes `model` into canonical body frames.
+    pub fn new(model: &Model) -> Canonical {
+        let axis_frames: Vec<Mat3> = model.joints.iter().map(|j| axis_frame(j.axis)).collect();
+        let mut bodies: Vec<Body> = model
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| {
+                let a = axis_frames[i];
+                let parent_a = j.parent.map_or(IDENTITY, |p| axis_frames[p]);
+                let parent_at = transpose(&parent_a);
+                let at = transpose(&a);
+                let m = j.body.mass;
+                let c = mat_vec(&at, j.body.com);
+                let ic = mat_mul(&mat_mul(&at, &j.body.inertia), &a);
+                let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+                let mut io = ic;
+                for (r, row) in io.iter_mut().enumerate() {
+                    for (k, x) in row.iter_mut().enumerate() {
+                        let delta = if r == k { cc } else { 0.0 };
+                        *x += m * (delta - c[r] * c[k]);
+                    }
+                }
+                for r in 0..3 {
+                    for k in r + 1..3 {
+                        let mean = 0.5 * (io[r][k] + io[k][r]);
+                        io[r][k] = mean;
+                        io[k][r] = mean;
+                    }
+                }
+                Body {
+                    joint: j.name.clone(),
+                    parent: j.parent,
+                    kind: j.kind,
+                    rotation: snap(mat_mul(&mat_mul(&parent_at, &j.placement.rotation), &a)),
+                    translation: mat_vec(&parent_at, j.placement.translation),
+                    dof: j.dof,
+                    multiplier: j.multiplier,
+                    offset: j.offset,
+                    mass: m,
+                    first_moment: scale(m, c),
+                    inertia: io,
+                    children: Vec::new(),
+                }
+            })
+            .collect();
+        for i in 0..bodies.len() {
+            if let Some(p) = bodies[i].parent {
+                bodies[p].children.push(i);
+            }
+        }
+        Canonical {
+            bodies,
+            dof: model.dof(),
+            gravity: model.gravity,
+            axis_frames,
+        }
+    }
+
+    /// Where the link frame `frame` of `model` sits, in canonical coordinates.
+    pub fn frame(&self, model: &Model, frame: usize) -> FramePlacement {
+        let f = &model.frames[frame];
+        let at = transpose(&f.body.map_or(IDENTITY, |b| self.axis_frames[b]));
+        FramePlacement {
+            body: f.body,
+            rotation: snap(mat_mul(&at, &f.placement.rotation)),
+            translation: mat_vec(&at, f.placement.translation),
+        }
+    }
+}
+
+const IDENTITY: Mat3 = kinodyn_model::pose::IDENTITY3;
+
+/// A rotation `A` with `A·e_z = axis`: a signed permutation when the axis is
+/// (within rounding) a coordinate axis, otherwise the frame completed from the
+/// least-aligned coordinate axis.
+pub fn axis_frame(axis: Vec3) -> Mat3 {
+    let z = axis;
+    let k = (0..3)
+        .min_by(|&a, &b| z[a].abs().total_cmp(&z[b].abs()))
+        .unwrap_or(0);
+    let mut e = [0.0; 3];
+    e[k] = 1.0;
+    let x = normalize(cross(e, z));
+    let y = cross(z, x);
+    snap([[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]])
+}
+
+fn cross(a: Vec3, b: Vec3) -> Vec3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn normalize(a: Vec3) -> Vec3 {
+    scale(1.0 / kinodyn_model::pose::norm(a), a)
+}
+
+/// Rotation entries within a few ulps of 0 or ±1 set exactly.
+fn snap(m: Mat3) -> Mat3 {
+    m.map(|row| row.map(crate::simplify::snap_unit))
+}

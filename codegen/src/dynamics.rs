@@ -1,0 +1,387 @@
+//! Symbolic dynamics on the graph, in body (canonical) frames: Newton–Euler
+//! inverse dynamics, the composite-rigid-body mass matrix, and the
+//! Christoffel-consistent Coriolis matrix from a symmetric bilinear
+//! Newton–Euler pass.
+//!
+//! Every body quantity is expressed in the body's own frame, where the joint
+//! axis is `e_z`; a body's mass properties are its mass `m`, first moment
+//! `h = m·c` and inertia `I` about the body origin.
+//!
+//! **Coriolis matrix.** The velocity-quadratic part of Newton–Euler is a
+//! quadratic form `N(q̇) = C(q, q̇)·q̇`; its polarisation `Γ(u, w)` is the
+//! symmetric bilinear form of the Christoffel symbols of the first kind,
+//! `Γᵢ(u, w) = Σⱼₖ Γᵢⱼₖ uⱼ wₖ`. Column `k` of the Christoffel-consistent `C`
+//! (the one with `Ḣ − 2C` skew-symmetric) is therefore `Γ(q̇, e_k)`: a
+//! Newton–Euler pass in which every product of two velocity-linear
+//! quantities `x ⊗ y` is replaced by `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`.
+
+use crate::canonical::{Body, Canonical};
+use crate::expr::{Graph, Id};
+use crate::kinematics::{JointValues, local_transform};
+use crate::vec3::{M3, V3};
+use kinodyn_model::JointKind;
+
+/// A body's constant mass properties as graph constants.
+struct MassProperties {
+    mass: Id,
+    first_moment: V3,
+    inertia: M3,
+}
+
+impl MassProperties {
+    fn new(g: &mut Graph, body: &Body) -> MassProperties {
+        MassProperties {
+            mass: g.constant(body.mass),
+            first_moment: g.v_const(body.first_moment),
+            inertia: body.inertia.map(|row| row.map(|x| g.constant(x))),
+        }
+    }
+}
+
+/// `e_z · x` as a vector `[0, 0, x]`.
+fn along_z(g: &mut Graph, x: Id) -> V3 {
+    let z = g.constant(0.0);
+    [z, z, x]
+}
+
+/// `v × (x·e_z) = [v₁x, −v₀x, 0]`.
+fn cross_z(g: &mut Graph, v: V3, x: Id) -> V3 {
+    let z = along_z(g, x);
+    g.cross(v, z)
+}
+
+/// The local transforms of every body (parent ← body) at the joint values.
+fn transforms(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<(M3, V3)> {
+    canon
+        .bodies
+        .iter()
+        .zip(&jv.pos)
+        .map(|(b, &theta)| local_transform(g, b, theta))
+        .collect()
+}
+
+/// Backward pass: per-body spatial forces `(f, n)` (body frame, about the body
+/// origin) accumulated towards the root, projected on each joint axis and
+/// summed per DoF.
+fn project_forces(
+    g: &mut Graph,
+    canon: &Canonical,
+    local: &[(M3, V3)],
+    mut forces: Vec<(V3, V3)>,
+) -> Vec<Id> {
+    let zero = g.constant(0.0);
+    let mut tau = vec![zero; canon.dof];
+    for i in (0..canon.bodies.len()).rev() {
+        let body = &canon.bodies[i];
+        let (f, n) = forces[i];
+        let along = match body.kind {
+            JointKind::Prismatic => f[2],
+            _ => n[2],
+        };
+        tau[body.dof] = g.linear(0.0, &[(tau[body.dof], 1.0), (along, body.multiplier)]);
+        if let Some(p) = body.parent {
+            let (r, t) = local[i];
+            let fp = g.m_v(&r, f);
+            let np = g.m_v(&r, n);
+            let moment = g.cross(t, fp);
+            let np = g.v_add(np, moment);
+            let (pf, pn) = forces[p];
+            forces[p] = (g.v_add(pf, fp), g.v_add(pn, np));
+        }
+    }
+    tau
+}
+
+/// Inverse dynamics `τ = H(q)q̈ + C(q, q̇)q̇ + g(q)` by Newton–Euler; with
+/// `with_gravity` false the gravity term is left out.
+pub fn inverse_dynamics(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    with_gravity: bool,
+) -> Vec<Id> {
+    let local = transforms(g, canon, jv);
+    let n = canon.bodies.len();
+    // (ω, α, a) per body, body frame; the base accelerates at −g.
+    let mut motion: Vec<(V3, V3, V3)> = Vec::with_capacity(n);
+    let zero = g.v_zero();
+    let base_acc = if with_gravity {
+        g.v_const(canon.gravity.map(|x| -x))
+    } else {
+        zero
+    };
+    let mut forces = Vec::with_capacity(n);
+    for (i, body) in canon.bodies.iter().enumerate() {
+        let (r, t) = local[i];
+        let (w_p, al_p, a_p) = body.parent.map_or((zero, zero, base_acc), |p| motion[p]);
+        let at_origin = {
+            let x = g.cross(al_p, t);
+            let wt = g.cross(w_p, t);
+            let y = g.cross(w_p, wt);
+            let s = g.v_add(a_p, x);
+            g.v_add(s, y)
+        };
+        let rw = g.mt_v(&r, w_p);
+        let ral = g.mt_v(&r, al_p);
+        let mut a = g.mt_v(&r, at_origin);
+        let (w, al) = match body.kind {
+            JointKind::Prismatic => {
+                let cor = cross_z(g, rw, jv.vel[i]);
+                let cor = g.v_scale(2.0, cor);
+                let lin = along_z(g, jv.acc[i]);
+                a = g.v_add(a, cor);
+                a = g.v_add(a, lin);
+                (rw, ral)
+            }
+            _ => {
+                let spin = along_z(g, jv.vel[i]);
+                let w = g.v_add(rw, spin);
+                let acc = along_z(g, jv.acc[i]);
+                let cor = cross_z(g, rw, jv.vel[i]);
+                let al = g.v_add(ral, acc);
+                (w, g.v_add(al, cor))
+            }
+        };
+        motion.push((w, al, a));
+        let mp = MassProperties::new(g, body);
+        forces.push(body_force(g, &mp, w, w, al, a));
+    }
+    project_forces(g, canon, &local, forces)
+}
+
+/// Newton–Euler force of one body, about its origin, with the
+/// velocity-product terms symmetrised between `wu` and `ww` (equal for plain
+/// inverse dynamics): `f = m·a + α×h + ½(ωᵘ×(ωʷ×h) + ωʷ×(ωᵘ×h))`,
+/// `n = I·α + ½(ωᵘ×(I·ωʷ) + ωʷ×(I·ωᵘ)) + h×a`.
+fn body_force(g: &mut Graph, mp: &MassProperties, wu: V3, ww: V3, al: V3, a: V3) -> (V3, V3) {
+    let h = mp.first_moment;
+    let ma = g.v_mul(mp.mass, a);
+    let alh = g.cross(al, h);
+    let centripetal = symmetric(g, wu, ww, |g, x, y| {
+        let yh = g.cross(y, h);
+        g.cross(x, yh)
+    });
+    let f0 = g.v_add(ma, alh);
+    let f = g.v_add(f0, centripetal);
+    let ial = g.m_v(&mp.inertia, al);
+    let gyro = symmetric(g, wu, ww, |g, x, y| {
+        let iy = g.m_v(&mp.inertia, y);
+        g.cross(x, iy)
+    });
+    let ha = g.cross(h, a);
+    let n0 = g.v_add(ial, gyro);
+    let n = g.v_add(n0, ha);
+    (f, n)
+}
+
+/// `½(op(u, w) + op(w, u))`, or `op(u, u)` when `u` and `w` are the same.
+fn symmetric(g: &mut Graph, u: V3, w: V3, op: impl Fn(&mut Graph, V3, V3) -> V3) -> V3 {
+    if u == w {
+        return op(g, u, u);
+    }
+    let a = op(g, u, w);
+    let b = op(g, w, u);
+    let s = g.v_add(a, b);
+    g.v_scale(0.5, s)
+}
+
+/// The Christoffel-consistent Coriolis matrix, as columns:
+/// `C[:, k] = Γ(q̇, e_k)` (see the module documentation).
+pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
+    let local = transforms(g, canon, jv);
+    let n = canon.bodies.len();
+    // Angular velocity of every body for u = q̇, body frame.
+    let zero = g.v_zero();
+    let mut wu: Vec<V3> = Vec::with_capacity(n);
+    for (i, body) in canon.bodies.iter().enumerate() {
+        let (r, _) = local[i];
+        let w_p = body.parent.map_or(zero, |p| wu[p]);
+        let rw = g.mt_v(&r, w_p);
+        wu.push(match body.kind {
+            JointKind::Prismatic => rw,
+            _ => {
+                let spin = along_z(g, jv.vel[i]);
+                g.v_add(rw, spin)
+            }
+        });
+    }
+    let mass: Vec<MassProperties> = canon
+        .bodies
+        .iter()
+        .map(|b| MassProperties::new(g, b))
+        .collect();
+    (0..canon.dof)
+        .map(|k| {
+            // Joint rates of w = e_k: the multipliers of the joints driven by DoF k.
+            let rate: Vec<Id> = canon
+                .bodies
+                .iter()
+                .map(|b| g.constant(if b.dof == k { b.multiplier } else { 0.0 }))
+                .collect();
+            let mut ww: Vec<V3> = Vec::with_capacity(n);
+            let mut quad: Vec<(V3, V3)> = Vec::with_capacity(n); // (α, a)
+            let mut forces = Vec::with_capacity(n);
+            for (i, body) in canon.bodies.iter().enumerate() {
+                let (r, t) = local[i];
+                let (wu_p, ww_p, al_p, a_p) = match body.parent {
+                    None => (zero, zero, zero, zero),
+                    Some(p) => (wu[p], ww[p], quad[p].0, quad[p].1),
+                };
+                let at_origin = {
+                    let x = g.cross(al_p, t);
+                    let y = symmetric(g, wu_p, ww_p, |g, x, y| {
+                        let yt = g.cross(y, t);
+                        g.cross(x, yt)
+                    });
+                    let s = g.v_add(a_p, x);
+                    g.v_add(s, y)
+                };
+                let ru = g.mt_v(&r, wu_p);
+                let rw = g.mt_v(&r, ww_p);
+                let ral = g.mt_v(&r, al_p);
+                let mut a = g.mt_v(&r, at_origin);
+                let (w_w, al) = match body.kind {
+                    JointKind::Prismatic => {
+                        let x = cross_z(g, ru, rate[i]);
+                        let y = cross_z(g, rw, jv.vel[i]);
+                        let cor = g.v_add(x, y);
+                        a = g.v_add(a, cor);
+                        (rw, ral)
+                    }
+                    _ => {
+                        let spin = along_z(g, rate[i]);
+                        let w_w = g.v_add(rw, spin);
+                        let x = cross_z(g, ru, rate[i]);
+                        let y = cross_z(g, rw, jv.vel[i]);
+                        let s = g.v_add(x, y);
+                        let cor = g.v_scale(0.5, s);
+                        (w_w, g.v_add(ral, cor))
+                    }
+                };
+                ww.push(w_w);
+                quad.push((al, a));
+                forces.push(body_force(g, &mass[i], wu[i], w_w, al, a));
+            }
+            project_forces(g, canon, &local, forces)
+        })
+        .collect()
+}
+
+/// The joint-space mass matrix by the composite-rigid-body algorithm
+/// (full symmetric, row-major by DoF).
+pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
+    let local = transforms(g, canon, jv);
+    let n = canon.bodies.len();
+    // Composite (m, h, I) of each subtree in its root body's frame.
+    let mut composite: Vec<(Id, V3, M3)> = canon
+        .bodies
+        .iter()
+        .map(|b| {
+            let mp = MassProperties::new(g, b);
+            (mp.mass, mp.first_moment, mp.inertia)
+        })
+        .collect();
+    for i in (0..n).rev() {
+        if let Some(p) = canon.bodies[i].parent {
+            let moved = shift_inertia(g, composite[i], local[i]);
+            let (pm, ph, pi) = composite[p];
+            let m = g.add(pm, moved.0);
+            let h = g.v_add(ph, moved.1);
+            let inertia = symmetric_matrix(|r, c| g.add(pi[r][c], moved.2[r][c]));
+            composite[p] = (m, h, inertia);
+        }
+    }
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    let mut h = vec![vec![zero; canon.dof]; canon.dof];
+    for i in 0..n {
+        let body = &canon.bodies[i];
+        let (m, hc, ic) = composite[i];
+        // Spatial momentum of the composite body for a unit joint rate.
+        let (mut f, mut nm) = match body.kind {
+            JointKind::Prismatic => {
+                let f = along_z(g, m);
+                let ez = along_z(g, one);
+                (f, g.cross(hc, ez))
+            }
+            _ => {
+                let ez = along_z(g, one);
+                (g.cross(ez, hc), Graph::column(&ic, 2))
+            }
+        };
+        let mut j = Some(i);
+        while let Some(k) = j {
+            let other = &canon.bodies[k];
+            let along = match other.kind {
+                JointKind::Prismatic => f[2],
+                _ => nm[2],
+            };
+            let weighted = g.scale(body.multiplier * other.multiplier, along);
+            let (a, b) = (body.dof, other.dof);
+            h[a][b] = g.add(h[a][b], weighted);
+            if k != i {
+                h[b][a] = g.add(h[b][a], weighted);
+            }
+            if let Some(p) = other.parent {
+                let (r, t) = local[k];
+                let fp = g.m_v(&r, f);
+                let np = g.m_v(&r, nm);
+                let moment = g.cross(t, fp);
+                nm = g.v_add(np, moment);
+                f = fp;
+                j = Some(p);
+            } else {
+                j = None;
+            }
+        }
+    }
+    h
+}
+
+/// Mass properties `(m, h, I)` of a body moved into its parent's frame by
+/// `(R, t)`: `h' = R·h + m·t`, `I' = R·I·Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
+fn shift_inertia(g: &mut Graph, (m, h, i): (Id, V3, M3), (r, t): (M3, V3)) -> (Id, V3, M3) {
+    let rh = g.m_v(&r, h);
+    let mt = g.v_mul(m, t);
+    let h_new = g.v_add(rh, mt);
+    let ri = g.m_m(&r, &i);
+    let tt = g.v_dot(t, t);
+    let trh = g.v_dot(t, rh);
+    let inertia = symmetric_matrix(|a, b| {
+        let rot_ab = g.dot(&ri[a], &r[b]);
+        let diag = if a == b {
+            let mtt = g.mul(m, tt);
+            g.linear(0.0, &[(mtt, 1.0), (trh, 2.0)])
+        } else {
+            g.constant(0.0)
+        };
+        let ta_tb = g.mul(t[a], t[b]);
+        let m_ta_tb = g.mul(m, ta_tb);
+        let x = g.mul(t[a], rh[b]);
+        let y = g.mul(rh[a], t[b]);
+        g.linear(
+            0.0,
+            &[
+                (rot_ab, 1.0),
+                (diag, 1.0),
+                (m_ta_tb, -1.0),
+                (x, -1.0),
+                (y, -1.0),
+            ],
+        )
+    });
+    (m, h_new, inertia)
+}
+
+/// A symmetric matrix built from its upper triangle (`entry(r, c)` for `r ≤ c`).
+fn symmetric_matrix(mut entry: impl FnMut(usize, usize) -> Id) -> M3 {
+    let mut m = [[None; 3]; 3];
+    for r in 0..3 {
+        for c in r..3 {
+            let x = entry(r, c);
+            m[r][c] = Some(x);
+            m[c][r] = Some(x);
+        }
+    }
+    m.map(|row| row.map(|x| x.expect("filled")))
+}
