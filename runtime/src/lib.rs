@@ -1,9 +1,11 @@
 //! kinodyn runtime: what a crate with a generated robot depends on.
 #![warn(missing_docs)]
 
+pub mod reference;
 pub mod rng;
 
 pub use kinodyn_model as model;
 pub use kinodyn_model::Model;
 pub use nalgebra;
+pub use reference::Reference;
 pub use rng::Rng;

@@ -1,0 +1,173 @@
+//! Forward dynamics q̈ = H⁻¹ (τ − C q̇ − g) by the articulated body algorithm
+//! (Featherstone §7.3), or by a Cholesky solve for models with mimic joints.
+//!
+//! ABA, all quantities in body frames:
+//!
+//! * **Pass 1** (root to leaves): kinematics, velocity `vᵢ`, velocity-product
+//!   acceleration `cᵢ = vᵢ × Sᵢ q̇[dᵢ]`, and the body alone as its
+//!   articulated inertia `IAᵢ = Iᵢ` with bias force `pAᵢ = vᵢ ×* Iᵢ vᵢ`.
+//! * **Pass 2** (leaves to root): `Uᵢ = IAᵢ Sᵢ`, `Dᵢ = Sᵢᵀ Uᵢ`,
+//!   `uᵢ = τ[dᵢ] − Sᵢᵀ pAᵢ`; the parent receives the inertia the body
+//!   presents through a free joint, `Ia = IAᵢ − Uᵢ Uᵢᵀ / Dᵢ`, and bias
+//!   `pa = pAᵢ + Ia cᵢ + Uᵢ uᵢ / Dᵢ`, both moved to its frame.
+//! * **Pass 3** (root to leaves): from the base acceleration `a₀ = −g`,
+//!   `a' = ⁱX_parent a_parent + cᵢ`, `q̈[dᵢ] = (uᵢ − Uᵢᵀ a') / Dᵢ`,
+//!   `aᵢ = a' + Sᵢ q̈[dᵢ]`.
+//!
+//! ABA gives each joint its own acceleration; a mimic joint shares its DoF's,
+//! a constraint ABA cannot express. Then H (CRBA) and C q̇ + g (RNEA) are
+//! computed and `H q̈ = τ − C q̇ − g` is solved by an in-place Cholesky
+//! factorisation. A singular H gives non-finite values, never a panic.
+
+use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
+
+use super::kinematics::{kinematics_step, velocity_step};
+use super::spatial::{Force, Motion};
+use super::{Data, Reference, SpatialModel, check_len};
+
+/// Pass 1 for body `i`.
+fn velocity_pass_step(model: &SpatialModel, data: &mut Data, i: usize, q: &[f64], qd: &[f64]) {
+    kinematics_step(model, data, i, q);
+    velocity_step(model, data, i, qd);
+    let body = &model.bodies[i];
+    data.velocity_product[i] = data.v[i].cross(&(body.subspace * qd[body.dof]));
+    data.articulated[i] = body.inertia.matrix();
+    data.articulated_bias[i] = data.v[i].cross_force(&body.inertia.apply(&data.v[i]));
+}
+
+/// Pass 2 for body `i`.
+fn articulated_inertia_step(model: &SpatialModel, data: &mut Data, i: usize, tau: &[f64]) {
+    let body = &model.bodies[i];
+    let s = body.subspace.to_vector();
+    let inertia = data.articulated[i];
+    let u_vec = inertia * s;
+    let d = s.dot(&u_vec);
+    let u = tau[body.dof] - body.subspace.dot(&data.articulated_bias[i]);
+    data.aba_u[i] = u_vec;
+    data.aba_d[i] = d;
+    data.aba_tau[i] = u;
+    if let Some(p) = body.parent {
+        let passed: Matrix6<f64> = inertia - u_vec * u_vec.transpose() / d;
+        let bias = data.articulated_bias[i].to_vector()
+            + passed * data.velocity_product[i].to_vector()
+            + u_vec * (u / d);
+        let x = &data.parent_from_body[i];
+        let xf = x.force_matrix();
+        data.articulated[p] += xf * passed * xf.transpose();
+        let carried = x.act_force(&Force::from_vector(&bias));
+        data.articulated_bias[p] += carried;
+    }
+}
+
+/// Pass 3 for body `i`.
+fn acceleration_step(model: &SpatialModel, data: &mut Data, i: usize, qdd: &mut DVector<f64>) {
+    let body = &model.bodies[i];
+    let base = Motion::new(-model.gravity, Vector3::zeros());
+    let parent_acceleration = body.parent.map_or(base, |p| data.a[p]);
+    let a =
+        data.parent_from_body[i].inv_act_motion(&parent_acceleration) + data.velocity_product[i];
+    let acceleration = (data.aba_tau[i] - data.aba_u[i].dot(&a.to_vector())) / data.aba_d[i];
+    qdd[body.dof] = acceleration;
+    data.a[i] = a + body.subspace * acceleration;
+}
+
+/// Solves `a x = b` for symmetric positive definite `a` by Cholesky, with
+/// `factor` as workspace and `x` as output (no allocation). Leaves NaN in
+/// `x` when `a` is not positive definite.
+fn cholesky_solve(
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+    factor: &mut DMatrix<f64>,
+    x: &mut DVector<f64>,
+) {
+    let n = a.nrows();
+    factor.copy_from(a);
+    // Lower-triangular L with a = L Lᵀ, in place.
+    for j in 0..n {
+        let mut d = factor[(j, j)];
+        for k in 0..j {
+            d -= factor[(j, k)] * factor[(j, k)];
+        }
+        if d.is_nan() || d <= 0.0 {
+            x.fill(f64::NAN);
+            return;
+        }
+        let l = d.sqrt();
+        factor[(j, j)] = l;
+        for i in j + 1..n {
+            let mut s = factor[(i, j)];
+            for k in 0..j {
+                s -= factor[(i, k)] * factor[(j, k)];
+            }
+            factor[(i, j)] = s / l;
+        }
+    }
+    // L y = b, then Lᵀ x = y.
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= factor[(i, k)] * x[k];
+        }
+        x[i] = s / factor[(i, i)];
+    }
+    for i in (0..n).rev() {
+        let mut s = x[i];
+        for k in i + 1..n {
+            s -= factor[(k, i)] * x[k];
+        }
+        x[i] = s / factor[(i, i)];
+    }
+}
+
+impl Reference {
+    /// Forward dynamics (see [`Reference::forward_dynamics`]), left in
+    /// [`super::Data::qdd`]. With mimic joints it also overwrites
+    /// `mass_matrix` and `nonlinear_effects`.
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn compute_forward_dynamics(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> &DVector<f64> {
+        let n = self.spatial.dof;
+        check_len("q", q, n);
+        check_len("qd", qd, n);
+        check_len("tau", tau, n);
+        if self.spatial.has_mimic {
+            self.compute_mass_matrix(q);
+            self.compute_nonlinear_effects(q, qd);
+            let data = &mut self.data;
+            for (r, (t, b)) in data
+                .tau
+                .iter_mut()
+                .zip(tau.iter().zip(data.nonlinear_effects.iter()))
+            {
+                *r = t - b;
+            }
+            cholesky_solve(
+                &data.mass_matrix,
+                &data.tau,
+                &mut data.cholesky,
+                &mut data.qdd,
+            );
+            return &self.data.qdd;
+        }
+        let Reference { spatial, data, .. } = self;
+        let nb = spatial.bodies.len();
+        for i in 0..nb {
+            velocity_pass_step(spatial, data, i, q, qd);
+        }
+        for i in (0..nb).rev() {
+            articulated_inertia_step(spatial, data, i, tau);
+        }
+        let mut qdd = std::mem::take(&mut data.qdd);
+        for i in 0..nb {
+            acceleration_step(spatial, data, i, &mut qdd);
+        }
+        data.qdd = qdd;
+        &data.qdd
+    }
+}

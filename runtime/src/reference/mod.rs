@@ -1,0 +1,464 @@
+//! The generic numeric reference: rigid-body kinematics and dynamics of any
+//! [`Model`], computed numerically with spatial (6D) algebra.
+//!
+//! This is the yardstick generated code is checked against, so it is written
+//! to be read: textbook algorithms (Featherstone, *Rigid Body Dynamics
+//! Algorithms*, 2008) in the Model/Data style of Pinocchio, each a forward
+//! pass and/or a backward pass over the tree made of small named steps. It
+//! shares no code or formulas with the generator.
+//!
+//! | quantity | method | algorithm | file |
+//! |---|---|---|---|
+//! | pose of a frame | [`Reference::frame_pose`] | forward kinematics | `kinematics.rs` |
+//! | Jacobian J | [`Reference::jacobian`] | world-frame joint axes | `kinematics.rs` |
+//! | drift J̇q̇ | [`Reference::jdot_qd`] | velocity/acceleration pass at q̈ = 0 | `kinematics.rs` |
+//! | τ = H q̈ + C q̇ + g | [`Reference::inverse_dynamics`] | recursive Newton–Euler (RNEA) | `rnea.rs` |
+//! | g, C q̇ + g | [`Reference::gravity`], [`Reference::nonlinear_effects`] | RNEA | `rnea.rs` |
+//! | H | [`Reference::mass_matrix`] | composite rigid body (CRBA) | `crba.rs` |
+//! | C | [`Reference::coriolis`] | Christoffel-consistent recursion | `coriolis.rs` |
+//! | q̈ | [`Reference::forward_dynamics`] | articulated body (ABA); Cholesky of H with mimic joints | `aba.rs` |
+//!
+//! # Frames and conventions
+//!
+//! * The **world** frame is the model's root link. Body `i` (the child of
+//!   moving joint `i`) has the joint's frame; body-frame quantities are in it.
+//! * Spatial vectors are stored as [`Motion`] / [`Force`] with separate
+//!   `linear` and `angular` parts; as 6-vectors the order is linear first.
+//! * [`Data::v`], [`Data::a`], [`Data::f`] are expressed in each body's own
+//!   frame; the Coriolis recursion works in the world frame (`Data::world_*`).
+//! * Results follow DESIGN.md and Pinocchio: the Jacobian and J̇q̇ give the
+//!   linear velocity/acceleration of the frame *origin* and the angular
+//!   velocity/acceleration, both in world axes (Pinocchio's
+//!   `LOCAL_WORLD_ALIGNED`); J̇q̇ is the *classical* acceleration (p̈, ω̇) at
+//!   q̈ = 0; gravity is `Model::gravity` in the world frame, applied as a
+//!   fictitious upward acceleration of the base (a₀ = −g).
+//!
+//! # Joints and mimic joints
+//!
+//! Joint `i` moves by the joint value θᵢ = mᵢ q\[dᵢ\] + oᵢ (multiplier mᵢ,
+//! offset oᵢ, DoF dᵢ; `(1, 0)` and its own DoF for an ordinary joint). Its
+//! motion subspace in the body frame is constant: `(0, a)` for a rotation
+//! about the unit axis `a`, `(a, 0)` for a translation. Every algorithm uses
+//! the *scaled* subspace `Sᵢ = mᵢ (·)` so that the joint velocity is
+//! `Sᵢ q̇[dᵢ]`, and accumulates into DoF `dᵢ`: generalised forces add
+//! `Sᵢᵀ f`, Jacobian columns add up, and H and C entries collect products of
+//! both joints' subspaces. This is exactly the model where one coordinate
+//! drives several joints; ABA cannot handle that coupling, so forward
+//! dynamics of a model with mimic joints solves `H q̈ = τ − C q̇ − g` by
+//! Cholesky instead.
+//!
+//! # Allocation
+//!
+//! [`Reference::new`] allocates a [`Data`] workspace once. The `compute_*`
+//! methods leave their result in a `Data` field and return a reference to it
+//! without allocating; the plain methods (`mass_matrix`, `jacobian`, ...)
+//! return an owned copy for convenience.
+//!
+//! ```
+//! use kinodyn::model::{Dof, Frame, Inertia, Joint, JointKind, Model, Pose, Source};
+//! use kinodyn::Reference;
+//!
+//! // A point mass of 2 kg at 0.5 m on a hinge about x.
+//! let joint = Joint {
+//!     name: "hinge".into(), kind: JointKind::Continuous, parent: None,
+//!     placement: Pose::IDENTITY, axis: [1.0, 0.0, 0.0], limits: None,
+//!     dof: 0, multiplier: 1.0, offset: 0.0, mimic: None, child_link: "arm".into(),
+//!     body: Inertia { mass: 2.0, com: [0.0, 0.0, -0.5], inertia: [[0.0; 3]; 3] },
+//! };
+//! let model = Model {
+//!     name: "pendulum".into(), source: Source { path: "<string>".into(), hash: 0 },
+//!     root_link: "base".into(), joints: vec![joint],
+//!     dofs: vec![Dof { name: "hinge".into(), joint: 0 }],
+//!     frames: vec![
+//!         Frame { name: "base".into(), body: None, placement: Pose::IDENTITY },
+//!         Frame { name: "arm".into(), body: Some(0), placement: Pose::IDENTITY },
+//!     ],
+//!     fixed_joints: vec![], base_inertia: Inertia::ZERO, gravity: [0.0, 0.0, -9.81],
+//! };
+//! let mut reference = Reference::new(&model);
+//! let q = [0.3];
+//! // H = m l², g = m g l sin q
+//! assert!((reference.mass_matrix(&q)[(0, 0)] - 0.5).abs() < 1e-12);
+//! assert!((reference.gravity(&q)[0] - 2.0 * 9.81 * 0.5 * 0.3f64.sin()).abs() < 1e-12);
+//! ```
+
+mod aba;
+mod coriolis;
+mod crba;
+mod kinematics;
+mod rnea;
+pub mod spatial;
+
+use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3, Vector6};
+
+use crate::model::{JointKind, Model};
+pub use spatial::{Force, Motion, SpatialInertia, Transform};
+
+/// How a joint moves its body relative to its placement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointMotion {
+    /// Rotation by the joint value about this unit axis (joint frame).
+    Rotation(Vector3<f64>),
+    /// Translation by the joint value along this unit axis (joint frame).
+    Translation(Vector3<f64>),
+}
+
+/// One moving joint and its body, converted to spatial quantities once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// Parent body, `None` for the fixed base.
+    pub parent: Option<usize>,
+    /// The DoF that drives the joint.
+    pub dof: usize,
+    /// Joint value = `multiplier * q[dof] + offset`.
+    pub multiplier: f64,
+    /// See [`Body::multiplier`].
+    pub offset: f64,
+    /// Joint frame at zero joint value, in the parent body frame (`parent ← joint`).
+    pub placement: Transform,
+    /// Rotation or translation, and about/along which axis.
+    pub motion: JointMotion,
+    /// Motion subspace in the body frame, already scaled by the multiplier:
+    /// the body's velocity relative to its parent is `subspace * qd[dof]`.
+    pub subspace: Motion,
+    /// Spatial inertia of the body in its own frame.
+    pub inertia: SpatialInertia,
+}
+
+impl Body {
+    /// The joint's transform `parent ← body` for generalised coordinates `q`.
+    pub fn parent_from_body(&self, q: &[f64]) -> Transform {
+        let value = self.multiplier * q[self.dof] + self.offset;
+        let joint = match self.motion {
+            JointMotion::Rotation(axis) => Transform::rotation_about(&axis, value),
+            JointMotion::Translation(axis) => Transform::translation_by(axis * value),
+        };
+        self.placement.compose(&joint)
+    }
+}
+
+/// A frame (link) attached to a body, in spatial form.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameAttachment {
+    /// The body carrying the frame, `None` for the fixed base.
+    pub body: Option<usize>,
+    /// The frame in the body frame (`body ← frame`).
+    pub placement: Transform,
+}
+
+/// The model in spatial form: what the algorithms read (Pinocchio's `Model`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpatialModel {
+    /// Bodies in model order (`bodies[i].parent < Some(i)`).
+    pub bodies: Vec<Body>,
+    /// Every frame of [`Model::frames`], same indices.
+    pub frames: Vec<FrameAttachment>,
+    /// Number of DoFs.
+    pub dof: usize,
+    /// Gravity in the world frame.
+    pub gravity: Vector3<f64>,
+    /// True when some DoF drives more than one joint (a `<mimic>`).
+    pub has_mimic: bool,
+}
+
+impl SpatialModel {
+    /// Converts a model.
+    pub fn new(model: &Model) -> SpatialModel {
+        let bodies = model
+            .joints
+            .iter()
+            .map(|joint| {
+                let axis = Vector3::from(joint.axis);
+                let (motion, unit_subspace) = match joint.kind {
+                    JointKind::Revolute | JointKind::Continuous => (
+                        JointMotion::Rotation(axis),
+                        Motion::new(Vector3::zeros(), axis),
+                    ),
+                    JointKind::Prismatic => (
+                        JointMotion::Translation(axis),
+                        Motion::new(axis, Vector3::zeros()),
+                    ),
+                };
+                Body {
+                    parent: joint.parent,
+                    dof: joint.dof,
+                    multiplier: joint.multiplier,
+                    offset: joint.offset,
+                    placement: Transform::from_pose(&joint.placement),
+                    motion,
+                    subspace: unit_subspace * joint.multiplier,
+                    inertia: SpatialInertia::from_model(&joint.body),
+                }
+            })
+            .collect();
+        let frames = model
+            .frames
+            .iter()
+            .map(|f| FrameAttachment {
+                body: f.body,
+                placement: Transform::from_pose(&f.placement),
+            })
+            .collect();
+        let mut drivers = vec![0usize; model.dof()];
+        for joint in &model.joints {
+            if let Some(count) = drivers.get_mut(joint.dof) {
+                *count += 1;
+            }
+        }
+        SpatialModel {
+            bodies,
+            frames,
+            dof: model.dof(),
+            gravity: Vector3::from(model.gravity),
+            has_mimic: drivers.iter().any(|&c| c > 1) || model.joints.iter().any(|j| j.is_mimic()),
+        }
+    }
+
+    /// The moving bodies from `body` up to the root, `body` first.
+    pub fn ancestors(&self, body: Option<usize>) -> impl Iterator<Item = usize> + '_ {
+        std::iter::successors(body, move |&b| self.bodies[b].parent)
+    }
+}
+
+/// The workspace: every intermediate and result, allocated once (Pinocchio's `Data`).
+///
+/// Each algorithm overwrites the fields it uses; a field holds what the most
+/// recent algorithm that writes it computed. Per-body vectors are indexed by
+/// body (= joint) number.
+#[derive(Clone, Debug)]
+pub struct Data {
+    /// Joint transforms `parent ← body` (Pinocchio `liMi`).
+    pub parent_from_body: Vec<Transform>,
+    /// Body poses `world ← body` (Pinocchio `oMi`); written by the kinematics,
+    /// the Jacobian, J̇q̇ and the Coriolis matrix.
+    pub world_from_body: Vec<Transform>,
+    /// Body velocities in the body frame.
+    pub v: Vec<Motion>,
+    /// Body accelerations in the body frame (RNEA and ABA include the
+    /// fictitious base acceleration −g; J̇q̇ does not).
+    pub a: Vec<Motion>,
+    /// RNEA: force exerted on body `i` through joint `i`, body frame.
+    pub f: Vec<Force>,
+    /// CRBA: composite inertia of the subtree of each body, body frame.
+    pub composite: Vec<SpatialInertia>,
+    /// ABA: articulated-body inertia, body frame.
+    pub articulated: Vec<Matrix6<f64>>,
+    /// ABA: articulated bias force, body frame.
+    pub articulated_bias: Vec<Force>,
+    /// ABA: `U = IA S`.
+    pub aba_u: Vec<Vector6<f64>>,
+    /// ABA: `D = Sᵀ U`.
+    pub aba_d: Vec<f64>,
+    /// ABA: `u = τ − Sᵀ pA`.
+    pub aba_tau: Vec<f64>,
+    /// ABA and J̇q̇: velocity-product acceleration `v × S q̇`, body frame.
+    pub velocity_product: Vec<Motion>,
+    /// Coriolis: body velocities in the world frame.
+    pub world_v: Vec<Motion>,
+    /// Coriolis: joint subspaces `S` in the world frame (Jacobian columns).
+    pub world_subspace: Vec<Motion>,
+    /// Coriolis: their time derivatives `v × S`, world frame.
+    pub world_subspace_dot: Vec<Motion>,
+    /// Coriolis: composite inertias, world frame.
+    pub world_composite: Vec<SpatialInertia>,
+    /// Coriolis: composite body Coriolis matrices `B`, world frame.
+    pub world_coriolis: Vec<Matrix6<f64>>,
+    /// Inverse dynamics result τ.
+    pub tau: DVector<f64>,
+    /// Gravity torques g.
+    pub gravity: DVector<f64>,
+    /// Nonlinear effects C q̇ + g.
+    pub nonlinear_effects: DVector<f64>,
+    /// Mass matrix H (full, symmetric).
+    pub mass_matrix: DMatrix<f64>,
+    /// Coriolis matrix C.
+    pub coriolis: DMatrix<f64>,
+    /// Forward dynamics result q̈.
+    pub qdd: DVector<f64>,
+    /// Frame Jacobian, 6 x n (linear rows first, world axes).
+    pub jacobian: Matrix6xX<f64>,
+    /// Frame drift J̇q̇ (classical acceleration at q̈ = 0, world axes).
+    pub jdot_qd: Vector6<f64>,
+    /// Cholesky factor workspace (forward dynamics with mimic joints).
+    pub cholesky: DMatrix<f64>,
+}
+
+impl Data {
+    /// A workspace for `model`.
+    pub fn new(model: &SpatialModel) -> Data {
+        let nb = model.bodies.len();
+        let n = model.dof;
+        Data {
+            parent_from_body: vec![Transform::identity(); nb],
+            world_from_body: vec![Transform::identity(); nb],
+            v: vec![Motion::zero(); nb],
+            a: vec![Motion::zero(); nb],
+            f: vec![Force::zero(); nb],
+            composite: vec![SpatialInertia::zero(); nb],
+            articulated: vec![Matrix6::zeros(); nb],
+            articulated_bias: vec![Force::zero(); nb],
+            aba_u: vec![Vector6::zeros(); nb],
+            aba_d: vec![0.0; nb],
+            aba_tau: vec![0.0; nb],
+            velocity_product: vec![Motion::zero(); nb],
+            world_v: vec![Motion::zero(); nb],
+            world_subspace: vec![Motion::zero(); nb],
+            world_subspace_dot: vec![Motion::zero(); nb],
+            world_composite: vec![SpatialInertia::zero(); nb],
+            world_coriolis: vec![Matrix6::zeros(); nb],
+            tau: DVector::zeros(n),
+            gravity: DVector::zeros(n),
+            nonlinear_effects: DVector::zeros(n),
+            mass_matrix: DMatrix::zeros(n, n),
+            coriolis: DMatrix::zeros(n, n),
+            qdd: DVector::zeros(n),
+            jacobian: Matrix6xX::zeros(n),
+            jdot_qd: Vector6::zeros(),
+            cholesky: DMatrix::zeros(n, n),
+        }
+    }
+}
+
+/// The generic numeric reference for one model: the model, its spatial form
+/// and a workspace.
+///
+/// Methods take `&mut self` because they compute in the workspace. Vector
+/// arguments are in model DoF order ([`Model::dof_names`]); frames are
+/// indices into [`Model::frames`] (see [`Model::frame_index`]).
+#[derive(Clone, Debug)]
+pub struct Reference {
+    model: Model,
+    spatial: SpatialModel,
+    data: Data,
+}
+
+impl Reference {
+    /// Prepares the reference for `model` (converts it to spatial form and
+    /// allocates the workspace).
+    pub fn new(model: &Model) -> Reference {
+        let spatial = SpatialModel::new(model);
+        let data = Data::new(&spatial);
+        Reference {
+            model: model.clone(),
+            spatial,
+            data,
+        }
+    }
+
+    /// The model, with the gravity currently in use.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The model in spatial form.
+    pub fn spatial(&self) -> &SpatialModel {
+        &self.spatial
+    }
+
+    /// The workspace, holding the results of the latest computations.
+    pub fn data(&self) -> &Data {
+        &self.data
+    }
+
+    /// Number of degrees of freedom.
+    pub fn dof(&self) -> usize {
+        self.spatial.dof
+    }
+
+    /// Changes the gravity vector (world frame) used by every later call.
+    pub fn set_gravity(&mut self, g: [f64; 3]) {
+        self.model.gravity = g;
+        self.spatial.gravity = Vector3::from(g);
+    }
+
+    /// Inverse dynamics τ(q, q̇, q̈) by RNEA, with the model's gravity.
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
+        self.compute_inverse_dynamics(q, qd, qdd).clone()
+    }
+
+    /// The joint-space mass matrix H(q) by CRBA (full, symmetric).
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs.
+    pub fn mass_matrix(&mut self, q: &[f64]) -> DMatrix<f64> {
+        self.compute_mass_matrix(q).clone()
+    }
+
+    /// The Christoffel-consistent Coriolis matrix C(q, q̇) (Ḣ − 2C skew-symmetric).
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn coriolis(&mut self, q: &[f64], qd: &[f64]) -> DMatrix<f64> {
+        self.compute_coriolis(q, qd).clone()
+    }
+
+    /// Gravity torques g(q).
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs.
+    pub fn gravity(&mut self, q: &[f64]) -> DVector<f64> {
+        self.compute_gravity(q).clone()
+    }
+
+    /// Nonlinear effects C(q, q̇) q̇ + g(q), by RNEA at q̈ = 0.
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn nonlinear_effects(&mut self, q: &[f64], qd: &[f64]) -> DVector<f64> {
+        self.compute_nonlinear_effects(q, qd).clone()
+    }
+
+    /// Forward dynamics q̈(q, q̇, τ): ABA, or Cholesky of H for models with mimic joints.
+    ///
+    /// When H is singular (e.g. massless bodies at the end of a chain) the
+    /// result is not finite.
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn forward_dynamics(&mut self, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
+        self.compute_forward_dynamics(q, qd, tau).clone()
+    }
+
+    /// Pose `world ← frame` of a frame as an isometry.
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs or `frame` is not a frame index.
+    pub fn frame_pose(&mut self, q: &[f64], frame: usize) -> nalgebra::Isometry3<f64> {
+        let x = self.frame_transform(q, frame);
+        let rotation = nalgebra::Rotation3::from_matrix_unchecked(x.rotation);
+        nalgebra::Isometry3::from_parts(
+            x.translation.into(),
+            nalgebra::UnitQuaternion::from_rotation_matrix(&rotation),
+        )
+    }
+
+    /// The frame Jacobian, 6 x n: linear velocity of the frame origin, then
+    /// angular velocity, both in world axes (Pinocchio `LOCAL_WORLD_ALIGNED`).
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs or `frame` is not a frame index.
+    pub fn jacobian(&mut self, q: &[f64], frame: usize) -> Matrix6xX<f64> {
+        self.compute_jacobian(q, frame).clone()
+    }
+
+    /// The drift J̇ q̇: classical acceleration `[p̈; ω̇]` of the frame at q̈ = 0,
+    /// world axes (Pinocchio `getFrameClassicalAcceleration`, `LOCAL_WORLD_ALIGNED`).
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs or `frame` is not a frame index.
+    pub fn jdot_qd(&mut self, q: &[f64], qd: &[f64], frame: usize) -> Vector6<f64> {
+        *self.compute_jdot_qd(q, qd, frame)
+    }
+}
+
+/// Panics with a clear message unless `values` has one entry per DoF.
+fn check_len(what: &str, values: &[f64], dof: usize) {
+    assert!(
+        values.len() == dof,
+        "kinodyn::Reference: {what} has {} entries, the model has {dof} DoFs",
+        values.len()
+    );
+}

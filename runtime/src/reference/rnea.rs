@@ -1,0 +1,133 @@
+//! Recursive Newton–Euler inverse dynamics (Featherstone §5.3), and the
+//! gravity and nonlinear-effect vectors it gives with parts switched off.
+//!
+//! All spatial quantities are in each body's own frame.
+//!
+//! * **Forward pass** (root to leaves): joint transform, body velocity
+//!   `vᵢ = ⁱX_parent v_parent + Sᵢ q̇[dᵢ]`, body acceleration
+//!   `aᵢ = ⁱX_parent a_parent + Sᵢ q̈[dᵢ] + vᵢ × Sᵢ q̇[dᵢ]` starting from the
+//!   base acceleration `a₀ = −g` (gravity as an upward acceleration of the
+//!   world), and the net force needed, `fᵢ = Iᵢ aᵢ + vᵢ ×* Iᵢ vᵢ`.
+//! * **Backward pass** (leaves to root): the joint torque is the projection
+//!   `τ[dᵢ] += Sᵢᵀ fᵢ`, and the parent carries the child's force,
+//!   `f_parent += ᵖX*ᵢ fᵢ`.
+//!
+//! Setting q̇ = q̈ = 0 leaves g(q); q̈ = 0 leaves C q̇ + g.
+
+use nalgebra::DVector;
+
+use super::kinematics::{kinematics_step, velocity_step};
+use super::spatial::Motion;
+use super::{Data, Reference, SpatialModel, check_len};
+
+/// Which inputs are present; a missing one is zero.
+struct Inputs<'a> {
+    q: &'a [f64],
+    qd: Option<&'a [f64]>,
+    qdd: Option<&'a [f64]>,
+}
+
+/// Forward step of body `i`: kinematics, velocity, acceleration and net force.
+fn forward_step(model: &SpatialModel, data: &mut Data, i: usize, inputs: &Inputs) {
+    kinematics_step(model, data, i, inputs.q);
+    let body = &model.bodies[i];
+    let inherited = match body.parent {
+        Some(p) => data.parent_from_body[i].inv_act_motion(&data.a[p]),
+        None => data.parent_from_body[i]
+            .inv_act_motion(&Motion::new(-model.gravity, Default::default())),
+    };
+    let mut a = inherited;
+    if let Some(qdd) = inputs.qdd {
+        a += body.subspace * qdd[body.dof];
+    }
+    if let Some(qd) = inputs.qd {
+        velocity_step(model, data, i, qd);
+        a += data.v[i].cross(&(body.subspace * qd[body.dof]));
+    } else {
+        data.v[i] = Motion::zero();
+    }
+    data.a[i] = a;
+    let momentum = body.inertia.apply(&data.v[i]);
+    data.f[i] = body.inertia.apply(&data.a[i]) + data.v[i].cross_force(&momentum);
+}
+
+/// Backward step of body `i`: project its force on the joint, pass it to the parent.
+fn backward_step(model: &SpatialModel, data: &mut Data, i: usize, tau: &mut DVector<f64>) {
+    let body = &model.bodies[i];
+    tau[body.dof] += body.subspace.dot(&data.f[i]);
+    if let Some(p) = body.parent {
+        let carried = data.parent_from_body[i].act_force(&data.f[i]);
+        data.f[p] += carried;
+    }
+}
+
+impl Reference {
+    /// Runs both passes and leaves the generalised forces in `data.tau`.
+    fn newton_euler(&mut self, inputs: Inputs) {
+        let Reference { spatial, data, .. } = self;
+        for i in 0..spatial.bodies.len() {
+            forward_step(spatial, data, i, &inputs);
+        }
+        let mut tau = std::mem::take(&mut data.tau);
+        tau.fill(0.0);
+        for i in (0..spatial.bodies.len()).rev() {
+            backward_step(spatial, data, i, &mut tau);
+        }
+        data.tau = tau;
+    }
+
+    /// Inverse dynamics τ = H q̈ + C q̇ + g by RNEA, left in [`super::Data::tau`].
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn compute_inverse_dynamics(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> &DVector<f64> {
+        let n = self.spatial.dof;
+        check_len("q", q, n);
+        check_len("qd", qd, n);
+        check_len("qdd", qdd, n);
+        self.newton_euler(Inputs {
+            q,
+            qd: Some(qd),
+            qdd: Some(qdd),
+        });
+        &self.data.tau
+    }
+
+    /// Gravity torques g(q), left in [`super::Data::gravity`] (also overwrites `tau`).
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs.
+    pub fn compute_gravity(&mut self, q: &[f64]) -> &DVector<f64> {
+        check_len("q", q, self.spatial.dof);
+        self.newton_euler(Inputs {
+            q,
+            qd: None,
+            qdd: None,
+        });
+        self.data.gravity.copy_from(&self.data.tau);
+        &self.data.gravity
+    }
+
+    /// Nonlinear effects C q̇ + g, left in [`super::Data::nonlinear_effects`]
+    /// (also overwrites `tau`).
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn compute_nonlinear_effects(&mut self, q: &[f64], qd: &[f64]) -> &DVector<f64> {
+        let n = self.spatial.dof;
+        check_len("q", q, n);
+        check_len("qd", qd, n);
+        self.newton_euler(Inputs {
+            q,
+            qd: Some(qd),
+            qdd: None,
+        });
+        self.data.nonlinear_effects.copy_from(&self.data.tau);
+        &self.data.nonlinear_effects
+    }
+}
