@@ -1,0 +1,131 @@
+//! The generic numeric reference against Pinocchio, on every fixture in
+//! `tests/fixtures/pinocchio/`: pose, Jacobian, J̇q̇, H, C, g, τ and forward
+//! dynamics, sample by sample, to 1e-9 (absolute, relative above 1).
+
+use kinodyn::Reference;
+use kinodyn_tests::fixtures::{self, vector_to_fixture, vector_to_model};
+
+const TOLERANCE: f64 = 1e-9;
+
+/// Quantities compared, in report order.
+const QUANTITIES: [&str; 9] = [
+    "ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "aba_qdd",
+];
+
+/// `max |a − b| / max(1, |b|)`.
+fn error(ours: &[f64], truth: &[f64]) -> f64 {
+    assert_eq!(ours.len(), truth.len());
+    ours.iter()
+        .zip(truth)
+        .map(|(a, b)| (a - b).abs() / b.abs().max(1.0))
+        .fold(0.0, f64::max)
+}
+
+/// A model-order n x n matrix (column-major, nalgebra) as fixture-order row-major.
+fn matrix_to_fixture(order: &[usize], m: &kinodyn::nalgebra::DMatrix<f64>) -> Vec<f64> {
+    order
+        .iter()
+        .flat_map(|&r| order.iter().map(move |&c| m[(r, c)]))
+        .collect()
+}
+
+#[test]
+fn reference_matches_pinocchio() {
+    let all = fixtures::load_all();
+    assert!(
+        !all.is_empty(),
+        "no fixtures in {}",
+        fixtures::dir().display()
+    );
+    let mut worst = [0.0f64; QUANTITIES.len()];
+    let mut failures = Vec::new();
+    for (name, fixture) in &all {
+        let model = fixture.model().unwrap_or_else(|e| panic!("{name}: {e}"));
+        let order = fixture
+            .dof_order(&model)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(order.len(), model.dof(), "{name}: DoF count");
+        let ee = model
+            .frame_index(&fixture.ee_frame)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mut reference = Reference::new(&model);
+        let mut fixture_worst = [0.0f64; QUANTITIES.len()];
+        for (s, sample) in fixture.samples.iter().enumerate() {
+            let q = vector_to_model(&order, &sample.q);
+            let qd = vector_to_model(&order, &sample.qd);
+            let qdd = vector_to_model(&order, &sample.qdd);
+            let pose = reference.frame_transform(&q, ee);
+            let rotation: Vec<f64> = (0..3)
+                .flat_map(|r| (0..3).map(move |c| (r, c)))
+                .map(|(r, c)| pose.rotation[(r, c)])
+                .collect();
+            let jacobian = reference.jacobian(&q, ee);
+            let jacobian: Vec<f64> = (0..6)
+                .flat_map(|r| order.iter().map(move |&c| (r, c)))
+                .map(|(r, c)| jacobian[(r, c)])
+                .collect();
+            let tau_model = vector_to_model(&order, &sample.tau);
+            let ours: [Vec<f64>; 9] = [
+                pose.translation.as_slice().to_vec(),
+                rotation,
+                jacobian,
+                reference.jdot_qd(&q, &qd, ee).as_slice().to_vec(),
+                matrix_to_fixture(&order, &reference.mass_matrix(&q)),
+                matrix_to_fixture(&order, &reference.coriolis(&q, &qd)),
+                vector_to_fixture(&order, reference.gravity(&q).as_slice()),
+                vector_to_fixture(&order, reference.inverse_dynamics(&q, &qd, &qdd).as_slice()),
+                vector_to_fixture(
+                    &order,
+                    reference.forward_dynamics(&q, &qd, &tau_model).as_slice(),
+                ),
+            ];
+            let truth: [&[f64]; 9] = [
+                &sample.ee_pos,
+                &sample.ee_rot,
+                &sample.jacobian,
+                &sample.jdot_qd,
+                &sample.h,
+                &sample.c,
+                &sample.g,
+                &sample.tau,
+                &sample.aba_qdd,
+            ];
+            for (k, quantity) in QUANTITIES.iter().enumerate() {
+                let e = error(&ours[k], truth[k]);
+                fixture_worst[k] = fixture_worst[k].max(e);
+                if e > TOLERANCE {
+                    failures.push(format!(
+                        "{name} sample {s}: {quantity} error {e:.3e}\n  ours  {:?}\n  truth {:?}",
+                        ours[k], truth[k]
+                    ));
+                }
+            }
+        }
+        let line: Vec<String> = QUANTITIES
+            .iter()
+            .zip(fixture_worst)
+            .map(|(q, e)| format!("{q} {e:.1e}"))
+            .collect();
+        eprintln!(
+            "{name} ({} samples, {} DoF): {}",
+            fixture.samples.len(),
+            model.dof(),
+            line.join(", ")
+        );
+        for (w, e) in worst.iter_mut().zip(fixture_worst) {
+            *w = w.max(e);
+        }
+    }
+    let line: Vec<String> = QUANTITIES
+        .iter()
+        .zip(worst)
+        .map(|(q, e)| format!("{q} {e:.1e}"))
+        .collect();
+    eprintln!("worst over all fixtures: {}", line.join(", "));
+    assert!(
+        failures.is_empty(),
+        "{} disagreements with Pinocchio:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
