@@ -1,0 +1,107 @@
+#!/usr/bin/env python3
+"""Regenerate fixtures with make_fixture.py and compare them with the stored ones.
+
+    python3 tools/pinocchio/check_against_ref.py tests/fixtures/pinocchio/*.json
+
+For each fixture the same URDF text (the embedded `urdf.content`, so the check does
+not even need the package), ee frame, locked joints, mimic mode, seed and sample
+count are fed back through make_fixture, and every field is compared: metadata must
+be identical, sample numbers must agree to 1e-12 (and are reported as bit-identical
+when they are). checks_max_abs_error is only reported (finite-difference errors
+depend on the step and were not part of the reference's stated format).
+Exit status 1 when any fixture does not reproduce.
+"""
+
+import json
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import make_fixture  # noqa: E402
+
+TOL = 1e-12
+
+
+def regenerate(ref):
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "robot.urdf")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(ref["urdf"]["content"])
+        mimic = ref["conventions"]["aba_qdd"] == make_fixture.ABA_MIMIC_CONVENTION
+        note = ref["note"]
+        if mimic and "Built with Pinocchio mimic=True" in note:
+            note = note.split("Built with Pinocchio mimic=True")[0].strip()
+        fx = make_fixture.make_fixture(
+            path, ref["ee_frame"], ref["locked_joints"], len(ref["samples"]),
+            ref["generator"]["seed"], ref["robot"], mimic=mimic, note=note)
+    fx.pop("_unrecorded_checks")
+    # provenance is not re-derivable from a temp file: take it from the reference
+    for k in ("package", "package_version", "package_root", "path"):
+        fx["urdf"][k] = ref["urdf"][k]
+    return json.loads(make_fixture.dumps(fx))
+
+
+def compare(ref, new):
+    problems = []
+    for k in ref:
+        if k not in new:
+            problems.append("missing field %s" % k)
+    for k in new:
+        if k not in ref:
+            problems.append("extra field %s" % k)
+    for k in ref:
+        if k in ("samples", "checks_max_abs_error", "generator"):
+            continue
+        if ref[k] != new.get(k):
+            problems.append("field %s differs" % k)
+    g_ref, g_new = dict(ref["generator"]), dict(new["generator"])
+    if g_ref != g_new:
+        problems.append("generator differs: %r vs %r" % (g_ref, g_new))
+    worst, n_exact, n_total = 0.0, 0, 0
+    if len(ref["samples"]) != len(new["samples"]):
+        problems.append("sample count differs")
+    for a, b in zip(ref["samples"], new["samples"]):
+        if list(a) != list(b):
+            problems.append("sample fields differ: %r vs %r" % (list(a), list(b)))
+            break
+        for k in a:
+            x, y = np.array(a[k], dtype=float), np.array(b[k], dtype=float)
+            if x.shape != y.shape:
+                problems.append("sample field %s has length %s vs %s" % (k, x.shape, y.shape))
+                continue
+            worst = max(worst, float(np.max(np.abs(x - y))) if x.size else 0.0)
+            n_exact += int(np.sum(x == y))
+            n_total += x.size
+    if worst > TOL:
+        problems.append("sample numbers differ by up to %.3e" % worst)
+    return problems, worst, n_exact, n_total
+
+
+def main(paths):
+    bad = 0
+    for p in paths:
+        with open(p, encoding="utf-8") as f:
+            ref = json.load(f)
+        new = regenerate(ref)
+        problems, worst, n_exact, n_total = compare(ref, new)
+        status = "OK" if not problems else "MISMATCH"
+        print("%s %s: max |diff| %.3e, %d/%d numbers bit-identical" % (
+            status, os.path.basename(p), worst, n_exact, n_total))
+        ck_ref, ck_new = ref["checks_max_abs_error"], new["checks_max_abs_error"]
+        for k in sorted(set(ck_ref) | set(ck_new)):
+            print("    check %-40s ref %-12s new %s" % (
+                k, "%.3e" % ck_ref[k] if k in ck_ref else "-",
+                "%.3e" % ck_new[k] if k in ck_new else "-"))
+        if json.dumps(ref, indent=1) == json.dumps(new, indent=1):
+            print("    byte-identical JSON")
+        for pr in problems:
+            print("    " + pr)
+        bad += bool(problems)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,654 @@
+#!/usr/bin/env python3
+"""Make a Pinocchio reference fixture (JSON) for one robot / end-effector frame.
+
+    python3 tools/pinocchio/make_fixture.py --urdf PATH --ee FRAME \
+        [--lock JOINT=VALUE ...] [--mimic] [--samples 20] [--seed N] [--name NAME] \
+        [--note TEXT] -o OUT.json
+
+PATH may be a file, or ``erd:robots/...`` for a file inside the installed
+example-robot-data package. The output has exactly the layout of the fixtures in
+tests/fixtures/pinocchio/ (see README.md next to this script). Every sample is
+cross-checked (rnea vs H qdd + C qd + g, aba vs qdd, Jacobian and Jdot qd vs finite
+differences, C vs Christoffel symbols of a finite-differenced H, Hdot - 2C skew, an
+independent numpy Newton-Euler re-derivation from the URDF text, and, where used,
+locked URDF vs buildReducedModel and mimic model vs projected full model); the
+script exits non-zero and writes nothing when any check is out of tolerance.
+"""
+
+import argparse
+import collections
+import importlib.metadata
+import json
+import math
+import os
+import secrets
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pinocchio as pin
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numpy_ne  # noqa: E402
+
+LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+GRAVITY = [0.0, 0.0, -9.81]
+
+CONVENTIONS = {
+    "q": "joint angles (rad) / displacements (m), one per DoF, in joint_names order; for continuous joints q_pinocchio holds (cos q, sin q)",
+    "ee_pos": "position of ee_frame origin in the world (URDF root link) frame",
+    "ee_rot": "rotation world_R_ee, row-major 3x3 (columns = ee axes in world coords)",
+    "jacobian": "6 x nv row-major, pinocchio LOCAL_WORLD_ALIGNED: rows 0-2 = linear velocity of the ee_frame origin in world coordinates, rows 3-5 = angular velocity in world coordinates",
+    "jdot_qd": "d/dt(J) qd for the jacobian above = classical acceleration [p_ddot; omega_dot] of the ee frame at qdd = 0 (pin.getFrameClassicalAcceleration, LOCAL_WORLD_ALIGNED)",
+    "H": "joint-space mass matrix from crba (upper triangle symmetrised), row-major nv x nv",
+    "C": "pin.computeCoriolisMatrix(q, qd), row-major; C qd = nonLinearEffects - g; matches the Christoffel-symbol C (see checks)",
+    "g": "pin.computeGeneralizedGravity(q) with the gravity vector above",
+    "tau": "pin.rnea(q, qd, qdd) = H qdd + C qd + g (no damping/friction/armature)",
+    "aba_qdd": "pin.aba(q, qd, tau) (should reproduce qdd)",
+}
+ABA_MIMIC_CONVENTION = (
+    "pin.aba does not support mimic joints (Pinocchio 4.1), so this is "
+    "numpy.linalg.solve(H, tau - pin.nonLinearEffects(q, qd)) (should reproduce qdd)"
+)
+SAMPLING = (
+    "q ~ U(lower, upper) per joint (U(-pi, pi) for continuous or degenerate limits), "
+    "qd, qdd ~ U(-2, 2); numpy default_rng(seed)"
+)
+LOCKED_NOTE = (
+    'content with the locked joints ({names}) changed to type="fixed" (their '
+    "<mimic>/<limit>/<axis>/<dynamics> removed){origin}; Pinocchio parses it to the same "
+    "model as buildReducedModel (checked). Use this text to reproduce the samples with a "
+    "URDF-only tool."
+)
+# joint children dropped when a joint is locked (turned into a fixed joint)
+DROP_ON_LOCK = ("mimic", "limit", "axis", "dynamics", "safety_controller", "calibration")
+
+# Tolerances: |error| <= TOL * max(1, |scale|) where scale is the size of the quantity.
+TOL_EXACT = 1e-9
+TOL_FD = 1e-5
+FD_STEP = 1e-5  # H, J along qd
+FD_STEP_JACOBIAN = 1e-6
+
+
+UNRECORDED = ("numpy_newton_euler_vs_pinocchio",)
+
+
+class CheckFailed(Exception):
+    pass
+
+
+# ---------------------------------------------------------------------------- URDF text
+
+
+def resolve_urdf(path):
+    """Return (filesystem path, provenance dict without content)."""
+    prov = {"package": None, "package_version": None, "package_root": None, "path": path}
+    if path.startswith("erd:"):
+        rel = path[4:]
+        root = "cmeel.prefix/share/example-robot-data"
+        dist = importlib.metadata.distribution("example-robot-data")
+        full = str(dist.locate_file(os.path.join(root, rel)))
+        prov.update(package="example-robot-data", package_version=dist.version,
+                    package_root=root, path=rel)
+        return full, prov
+    norm = os.path.abspath(path).replace(os.sep, "/")
+    known = [("cmeel.prefix/share/example-robot-data", "example-robot-data"),
+             ("pybullet_data", "pybullet")]
+    for root, pkg in known:
+        marker = "/" + root + "/"
+        if marker in norm:
+            rel = norm.split(marker, 1)[1]
+            try:
+                version = importlib.metadata.version(pkg)
+            except importlib.metadata.PackageNotFoundError:
+                version = None
+            prov.update(package=pkg, package_version=version, package_root=root, path=rel)
+            break
+    return path, prov
+
+
+def _floats(text, default):
+    if text is None:
+        return list(default)
+    return [float(t) for t in text.split()]
+
+
+def lock_urdf(content, locks):
+    """URDF text with the locked joints turned into fixed joints.
+
+    The joint motion at the locked value is folded into <origin> (only when the value
+    is non-zero, so a joint locked at 0 keeps its origin text untouched).
+    """
+    root = ET.fromstring(content)
+    joints = {j.get("name"): j for j in root.findall("joint")}
+    moved = []
+    for name, value in locks.items():
+        j = joints[name]
+        jtype = j.get("type")
+        axis_el = j.find("axis")
+        axis = np.array(_floats(axis_el.get("xyz") if axis_el is not None else None, [1, 0, 0]))
+        axis = axis / np.linalg.norm(axis)
+        if value != 0.0:
+            o = j.find("origin")
+            if o is None:
+                o = ET.SubElement(j, "origin")
+            xyz = np.array(_floats(o.get("xyz"), [0, 0, 0]))
+            rot = numpy_ne.rpy_to_matrix(_floats(o.get("rpy"), [0, 0, 0]))
+            if jtype in ("revolute", "continuous"):
+                rot = rot @ numpy_ne.axis_angle(axis, value)
+            elif jtype == "prismatic":
+                xyz = xyz + rot @ axis * value
+            rpy = pin.rpy.matrixToRpy(rot)
+            o.set("rpy", " ".join(repr(float(v)) for v in rpy))
+            o.set("xyz", " ".join(repr(float(v)) for v in xyz))
+            moved.append(name)
+        j.set("type", "fixed")
+        for tag in DROP_ON_LOCK:
+            for el in j.findall(tag):
+                j.remove(el)
+    return ET.tostring(root, encoding="unicode"), moved
+
+
+def corner_cases(content):
+    root = ET.fromstring(content)
+    joints = root.findall("joint")
+    types = collections.Counter(j.get("type") for j in joints)
+
+    def nonzero_rpy(el):
+        o = el.find("origin")
+        return o is not None and any(v != 0.0 for v in _floats(o.get("rpy"), [0, 0, 0]))
+
+    axes_not_z, without_axis = {}, []
+    for j in joints:
+        if j.get("type") == "fixed":
+            continue
+        a = j.find("axis")
+        if a is None or a.get("xyz") is None:
+            without_axis.append(j.get("name"))
+        elif _floats(a.get("xyz"), [1, 0, 0]) != [0.0, 0.0, 1.0]:
+            axes_not_z[j.get("name")] = a.get("xyz")
+    links = root.findall("link")
+    return {
+        "joint_types": dict(types),
+        "mimic_joints": ["%s (type=%s)" % (j.get("name"), j.get("type"))
+                         for j in joints if j.find("mimic") is not None],
+        "axes_not_z": axes_not_z,
+        "joint_origin_rpy_nonzero": [j.get("name") for j in joints if nonzero_rpy(j)],
+        "inertial_origin_rpy_nonzero": [l.get("name") for l in links
+                                        if l.find("inertial") is not None
+                                        and nonzero_rpy(l.find("inertial"))],
+        "links_without_inertial": [l.get("name") for l in links if l.find("inertial") is None],
+        "mesh_references": len(root.findall(".//mesh")),
+        "joints_with_dynamics_tag": [j.get("name") for j in joints if j.find("dynamics") is not None],
+        "joints_without_axis": without_axis,
+    }
+
+
+def tree_summary(content):
+    """Facts for humans (printed, not stored): branching links, massless links, root mass."""
+    root = ET.fromstring(content)
+    moving = collections.Counter()
+    kids = collections.defaultdict(list)
+    parent_of = {}
+    types = {}
+    for j in root.findall("joint"):
+        p, c = j.find("parent").get("link"), j.find("child").get("link")
+        kids[p].append(c)
+        parent_of[c] = p
+        types[c] = j.get("type")
+    links = {l.get("name"): l for l in root.findall("link")}
+    rootname = [n for n in links if n not in parent_of][0]
+
+    def n_moving(link):
+        return sum((types[c] != "fixed") + n_moving(c) for c in kids[link])
+
+    branching = [l for l in links if sum(1 for c in kids[l] if n_moving(c) + (types[c] != "fixed") > 0) > 1]
+    massless = []
+    for n, l in links.items():
+        inertial = l.find("inertial")
+        m = inertial.find("mass") if inertial is not None else None
+        if m is None or float(m.get("value")) == 0.0:
+            massless.append(n)
+    return {"root": rootname, "branching_links_with_dofs_below": branching,
+            "massless_links": massless}
+
+
+# ---------------------------------------------------------------------------- model
+
+
+def build(content, mimic):
+    # No geometry is loaded, so mesh filenames never matter.
+    return pin.buildModelFromXML(content, mimic=mimic)
+
+
+def dof_joints(model):
+    """Joint ids carrying DoFs (mimic joints have nv == 0), in model (idx_v) order."""
+    ids = [i for i in range(1, model.njoints) if model.joints[i].nv > 0]
+    for i in ids:
+        if model.joints[i].nv != 1:
+            raise SystemExit("error: joint %s has nv=%d: only 1-DoF joints are supported "
+                             "(fixed base)" % (model.names[i], model.joints[i].nv))
+    return sorted(ids, key=lambda i: model.joints[i].idx_v)
+
+
+def q_to_pin(model, ids, q):
+    """Pinocchio configuration for angles/displacements q (one per DoF, idx_v order).
+
+    pin.integrate from the neutral configuration: identity for revolute/prismatic,
+    (cos q, sin q) for continuous joints (this is how the reference fixtures were made,
+    bit for bit).
+    """
+    assert [model.joints[i].idx_v for i in ids] == list(range(model.nv))
+    return pin.integrate(model, pin.neutral(model), np.asarray(q, dtype=float))
+
+
+def ee_frame_id(model, name):
+    if not model.existFrame(name, pin.FrameType.BODY):
+        raise SystemExit("error: no link (BODY frame) named %r in the model" % name)
+    return model.getFrameId(name, pin.FrameType.BODY)
+
+
+def quantities(model, data, fid, qp, qd, qdd, mimic):
+    """Everything stored per sample (numpy arrays), plus extras used by the checks."""
+    out = {}
+    pin.framesForwardKinematics(model, data, qp)
+    out["ee_pos"] = data.oMf[fid].translation.copy()
+    out["ee_rot"] = data.oMf[fid].rotation.copy()
+    out["jacobian"] = pin.computeFrameJacobian(model, data, qp, fid, LWA).copy()
+    pin.computeJointJacobians(model, data, qp)
+    pin.updateFramePlacements(model, data)
+    out["_jacobian_get"] = pin.getFrameJacobian(model, data, fid, LWA).copy()
+    pin.forwardKinematics(model, data, qp, qd, np.zeros(model.nv))
+    out["jdot_qd"] = pin.getFrameClassicalAcceleration(model, data, fid, LWA).vector.copy()
+    M = pin.crba(model, data, qp).copy()
+    out["H"] = np.triu(M) + np.triu(M, 1).T
+    out["C"] = pin.computeCoriolisMatrix(model, data, qp, qd).copy()
+    out["g"] = pin.computeGeneralizedGravity(model, data, qp).copy()
+    out["tau"] = pin.rnea(model, data, qp, qd, qdd).copy()
+    out["_nle"] = pin.nonLinearEffects(model, data, qp, qd).copy()
+    if mimic:
+        out["aba_qdd"] = np.linalg.solve(out["H"], out["tau"] - out["_nle"])
+    else:
+        out["aba_qdd"] = pin.aba(model, data, qp, qd, out["tau"]).copy()
+    return out
+
+
+def pose(model, data, fid, qp):
+    pin.framesForwardKinematics(model, data, qp)
+    return data.oMf[fid].translation.copy(), data.oMf[fid].rotation.copy()
+
+
+def mass_matrix(model, data, qp):
+    M = pin.crba(model, data, qp).copy()
+    return np.triu(M) + np.triu(M, 1).T
+
+
+# ---------------------------------------------------------------------------- checks
+
+
+class Checks:
+    def __init__(self):
+        self.err = collections.OrderedDict()
+        self.failures = []
+
+    def add(self, key, err, scale, tol):
+        err = float(err)
+        self.err[key] = max(self.err.get(key, 0.0), err)
+        limit = tol * max(1.0, float(scale))
+        if not err <= limit:  # also catches NaN
+            self.failures.append("%s: error %.3e > %.1e" % (key, err, limit))
+
+
+def amax(x):
+    x = np.asarray(x)
+    return float(np.max(np.abs(x))) if x.size else 0.0
+
+
+def sample_checks(ck, model, data, fid, qp, qd, qdd, out):
+    nv = model.nv
+    H, C, g, tau = out["H"], out["C"], out["g"], out["tau"]
+    ck.add("rnea_vs_HqddCqdg", amax(tau - (H @ qdd + C @ qd + g)), amax(tau), TOL_EXACT)
+    ck.add("aba_vs_qdd", amax(out["aba_qdd"] - qdd), amax(qdd), TOL_EXACT)
+    ck.add("nle_minus_g_vs_Cqd", amax(out["_nle"] - g - C @ qd), amax(out["_nle"]), TOL_EXACT)
+
+    h = FD_STEP
+    hj = FD_STEP_JACOBIAN
+    J = out["jacobian"]
+    Jfd = np.zeros((6, nv))
+    dH = np.zeros((nv, nv, nv))  # dH[k] = dH/dq_k
+    for k in range(nv):
+        e = np.zeros(nv)
+        e[k] = hj
+        pp, Rp = pose(model, data, fid, pin.integrate(model, qp, e))
+        pm, Rm = pose(model, data, fid, pin.integrate(model, qp, -e))
+        Jfd[:3, k] = (pp - pm) / (2 * hj)
+        Jfd[3:, k] = pin.log3(Rp @ Rm.T) / (2 * hj)  # world-frame angular velocity
+        e[k] = h
+        qpp, qpm = pin.integrate(model, qp, e), pin.integrate(model, qp, -e)
+        dH[k] = (mass_matrix(model, data, qpp) - mass_matrix(model, data, qpm)) / (2 * h)
+    ck.add("jacobian_fd", amax(J - Jfd), amax(J), TOL_FD)
+
+    qpp, qpm = pin.integrate(model, qp, h * qd), pin.integrate(model, qp, -h * qd)
+    Jp = pin.computeFrameJacobian(model, data, qpp, fid, LWA)
+    Jm = pin.computeFrameJacobian(model, data, qpm, fid, LWA)
+    ck.add("jdot_qd_fd", amax(out["jdot_qd"] - ((Jp - Jm) / (2 * h)) @ qd), amax(out["jdot_qd"]), TOL_FD)
+
+    # Christoffel symbols of the first kind: C_ij = sum_k 1/2 (dH_ij/dq_k + dH_ik/dq_j - dH_jk/dq_i) qd_k
+    # C_ij = sum_k Gamma_ijk qd_k, Gamma_ijk = 1/2 (dH_ij/dq_k + dH_ik/dq_j - dH_jk/dq_i)
+    # (plain loops: this summation order reproduces the reference fixtures' numbers)
+    Cch = np.zeros((nv, nv))
+    for i in range(nv):
+        for j in range(nv):
+            for k in range(nv):
+                Cch[i, j] += 0.5 * (dH[k, i, j] + dH[j, i, k] - dH[i, j, k]) * qd[k]
+    dHk = np.einsum("kij,k->ij", dH, qd)  # sum_k dH_ij/dq_k qd_k  (= Hdot)
+    ck.add("coriolis_vs_christoffel_fd", amax(C - Cch), amax(C), TOL_FD)
+    S = dHk - 2 * C
+    ck.add("Hdot_minus_2C_skew_fd", amax(S + S.T), amax(dHk), TOL_FD)
+    ck.add("jacobian_getFrameJacobian_vs_compute", amax(J - out["_jacobian_get"]), amax(J), TOL_EXACT)
+
+
+def numpy_check(ck, tree, joint_names, ee, q, qd, qdd, out):
+    """Independent numpy Newton-Euler from the URDF text vs Pinocchio."""
+    n = len(joint_names)
+    z = np.zeros(n)
+    p, R = tree.fk(joint_names, q, ee)
+    J = tree.jacobian(joint_names, q, ee)
+    g = tree.rnea(joint_names, q, z, z, GRAVITY)
+    tau = tree.rnea(joint_names, q, qd, qdd, GRAVITY)
+    cqd = tree.rnea(joint_names, q, qd, z, [0, 0, 0])
+    H = np.column_stack([tree.rnea(joint_names, q, z, np.eye(n)[k], [0, 0, 0]) for k in range(n)])
+    err = max(amax(p - out["ee_pos"]), amax(R - out["ee_rot"]), amax(J - out["jacobian"]),
+              amax(g - out["g"]), amax(tau - out["tau"]), amax(cqd - out["C"] @ qd),
+              amax(H - out["H"]))
+    ck.add("numpy_newton_euler_vs_pinocchio", err, amax(out["tau"]), TOL_EXACT)
+
+
+def compare_outputs(a, b):
+    # aba_qdd is left out: each model's aba is already held against qdd
+    keys = ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau"]
+    return max(amax(a[k] - b[k]) for k in keys)
+
+
+# ---------------------------------------------------------------------------- main
+
+
+def parse_lock(items):
+    locks = collections.OrderedDict()
+    for it in items or []:
+        if "=" not in it:
+            raise SystemExit("error: --lock expects JOINT=VALUE, got %r" % it)
+        name, val = it.split("=", 1)
+        try:
+            locks[name] = float(val)
+        except ValueError:
+            raise SystemExit("error: --lock %s: %r is not a number" % (name, val))
+    return locks
+
+
+def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", log=print):
+    fs_path, prov = resolve_urdf(urdf)
+    with open(fs_path, encoding="utf-8") as f:
+        content = f.read()
+    xml_root = ET.fromstring(content)
+    urdf_joints = {j.get("name"): j for j in xml_root.findall("joint")}
+    if name is None:
+        name = os.path.splitext(os.path.basename(fs_path))[0]
+    for jn in locks:
+        if jn not in urdf_joints:
+            raise SystemExit("error: --lock %s: no such joint in the URDF" % jn)
+        if urdf_joints[jn].get("type") not in ("revolute", "continuous", "prismatic"):
+            raise SystemExit("error: --lock %s: joint type %s cannot be locked"
+                             % (jn, urdf_joints[jn].get("type")))
+
+    # mimic joints: with --mimic they follow their source; without, they would be
+    # separate DoFs in Pinocchio but not in a <mimic>-aware tool: refuse that.
+    mimics = {n: j.find("mimic") for n, j in urdf_joints.items()
+              if j.find("mimic") is not None and j.get("type") != "fixed"}
+    for n, m in mimics.items():
+        src = m.get("joint")
+        if n in locks:
+            if mimic and src not in locks:
+                raise SystemExit("error: --lock %s: it mimics %s; lock %s instead (or both)"
+                                 % (n, src, src))
+            continue
+        if not mimic:
+            raise SystemExit("error: joint %s has <mimic joint=%s>: pass --mimic (Pinocchio "
+                             "mimic model) or --lock it" % (n, src))
+        if src in locks:
+            raise SystemExit("error: --lock %s: %s mimics it, lock %s too" % (src, n, n))
+    if mimic and locks and any(n in mimics for n in locks):
+        # a locked mimic joint must sit where its source puts it
+        for n in locks:
+            if n in mimics:
+                m = mimics[n]
+                want = (float(m.get("multiplier", "1")) * locks[m.get("joint")]
+                        + float(m.get("offset", "0")))
+                if abs(want - locks[n]) > 1e-15:
+                    raise SystemExit("error: --lock %s=%r, but its <mimic> gives %r"
+                                     % (n, locks[n], want))
+
+    content_locked, content_locked_note = None, None
+    model_content = content
+    if locks:
+        content_locked, moved = lock_urdf(content, locks)
+        origin = ""
+        if moved:
+            origin = ("; for %s the joint motion at the locked value is folded into <origin>"
+                      % ", ".join(moved))
+        content_locked_note = LOCKED_NOTE.format(names=", ".join(locks), origin=origin)
+        model_content = content_locked
+
+    # With --lock the samples come from pin.buildReducedModel of the full model (as in
+    # the reference fixtures); the model parsed from content_locked is the cross-check.
+    model = build(model_content, mimic)
+    locked_model = None
+    if locks:
+        full = build(content, mimic)
+        qref = pin.neutral(full)
+        lock_ids = []
+        for jn, v in locks.items():
+            jid = full.getJointId(jn)
+            jm = full.joints[jid]
+            if jm.nv == 0:
+                continue  # mimic joint: follows its (locked) source
+            lock_ids.append(jid)
+            if jm.nq == 2:
+                qref[jm.idx_q], qref[jm.idx_q + 1] = math.cos(v), math.sin(v)
+            else:
+                qref[jm.idx_q] = v
+        locked_model = model
+        model = pin.buildReducedModel(full, lock_ids, qref)
+    data = model.createData()
+    model.gravity.linear = np.array(GRAVITY)
+    fid = ee_frame_id(model, ee)
+    ids = dof_joints(model)
+    joint_names = [model.names[i] for i in ids]
+    nv = model.nv
+    assert nv == len(ids)
+    if locked_model is not None:
+        locked_model.gravity.linear = np.array(GRAVITY)
+        ldata = locked_model.createData()
+        lfid = ee_frame_id(locked_model, ee)
+        lids = dof_joints(locked_model)
+        if [locked_model.names[i] for i in lids] != joint_names:
+            raise SystemExit("error: reduced model and locked URDF order joints differently")
+
+    mimic_full = None
+    if mimic and mimics:
+        # the same URDF without <mimic> semantics: every joint a DoF; reduced = G^T full G
+        full_content = content_locked if locks else content
+        mimic_full = build(full_content, False)
+        mimic_full.gravity.linear = np.array(GRAVITY)
+        mfdata = mimic_full.createData()
+        mffid = mimic_full.getFrameId(ee, pin.FrameType.BODY)
+        mf_ids = dof_joints(mimic_full)
+        G = np.zeros((mimic_full.nv, nv))
+        offs = np.zeros(mimic_full.nv)
+        for r, i in enumerate(mf_ids):
+            jn = mimic_full.names[i]
+            if jn in joint_names:
+                G[r, joint_names.index(jn)] = 1.0
+            else:
+                m = mimics[jn]
+                G[r, joint_names.index(m.get("joint"))] = float(m.get("multiplier", "1"))
+                offs[r] = float(m.get("offset", "0"))
+
+    kinds, joints_meta, lo, hi, degenerate = [], [], [], [], []
+    for i in ids:
+        jm = model.joints[i]
+        jn = model.names[i]
+        el = urdf_joints[jn]
+        kind = el.get("type")
+        lower = upper = None
+        if kind != "continuous":
+            lim = el.find("limit")
+            if lim is not None and lim.get("lower") is not None:
+                lower = float(lim.get("lower"))
+            if lim is not None and lim.get("upper") is not None:
+                upper = float(lim.get("upper"))
+            if lower is None:
+                lower = 0.0  # URDF default
+            if upper is None:
+                upper = 0.0
+            if lower > upper:
+                raise SystemExit("error: joint %s: lower limit %r > upper %r" % (jn, lower, upper))
+        if kind == "continuous" or lower == upper:
+            if kind != "continuous":
+                degenerate.append(jn)
+            lo.append(-math.pi)
+            hi.append(math.pi)
+        else:
+            lo.append(lower)
+            hi.append(upper)
+        kinds.append(kind)
+        parent = model.names[model.parents[i]]
+        joints_meta.append(collections.OrderedDict([
+            ("name", jn), ("pinocchio_type", jm.shortname()), ("kind", kind),
+            ("idx_q", jm.idx_q), ("idx_v", jm.idx_v), ("nq", jm.nq), ("nv", jm.nv),
+            ("parent", parent), ("lower", lower), ("upper", upper)]))
+
+    tree = numpy_ne.UrdfTree(model_content, mimic)
+    ck = Checks()
+    rng = np.random.default_rng(seed)
+    lo, hi = np.array(lo), np.array(hi)
+    samples = []
+    for _ in range(n_samples):
+        q = rng.uniform(lo, hi)
+        qd = rng.uniform(-2.0, 2.0, nv)
+        qdd = rng.uniform(-2.0, 2.0, nv)
+        qp = q_to_pin(model, ids, q)
+        out = quantities(model, data, fid, qp, qd, qdd, mimic)
+        sample_checks(ck, model, data, fid, qp, qd, qdd, out)
+        numpy_check(ck, tree, joint_names, ee, q, qd, qdd, out)
+        if locked_model is not None:
+            rout = quantities(locked_model, ldata, lfid, q_to_pin(locked_model, lids, q), qd, qdd,
+                              mimic)
+            ck.add("locked_urdf_vs_reduced_model", compare_outputs(out, rout),
+                   amax(out["tau"]), TOL_EXACT)
+        if mimic_full is not None:
+            qf = G @ q + offs
+            fout = quantities(mimic_full, mfdata, mffid, q_to_pin(mimic_full, mf_ids, qf),
+                              G @ qd, G @ qdd, False)
+            err = max(amax(out["H"] - G.T @ fout["H"] @ G), amax(out["C"] - G.T @ fout["C"] @ G),
+                      amax(out["g"] - G.T @ fout["g"]), amax(out["tau"] - G.T @ fout["tau"]),
+                      amax(out["jacobian"] - fout["jacobian"] @ G),
+                      amax(out["jdot_qd"] - fout["jdot_qd"]),
+                      amax(out["ee_pos"] - fout["ee_pos"]), amax(out["ee_rot"] - fout["ee_rot"]))
+            ck.add("mimic_vs_full_model_projection", err, amax(out["tau"]), TOL_EXACT)
+        s = collections.OrderedDict()
+        s["q"] = q.tolist()
+        s["q_pinocchio"] = qp.tolist()
+        s["qd"] = qd.tolist()
+        s["qdd"] = qdd.tolist()
+        for k in ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "aba_qdd"]:
+            s[k] = np.asarray(out[k]).reshape(-1).tolist()  # row-major
+        samples.append(s)
+
+    if ck.failures:
+        raise CheckFailed("cross-checks failed for %s:\n  " % name + "\n  ".join(ck.failures))
+
+    conventions = dict(CONVENTIONS)
+    if mimic:
+        conventions["aba_qdd"] = ABA_MIMIC_CONVENTION
+    if mimic and mimics:
+        txt = "; ".join("%s = %s * %s + %s" % (n, m.get("multiplier", "1"), m.get("joint"),
+                                                m.get("offset", "0"))
+                        for n, m in mimics.items() if n not in locks)
+        auto = ("Built with Pinocchio mimic=True: mimic joints have no DoF and are not in "
+                "joint_names/joints (%s; URDF convention value = multiplier * q_source + "
+                "offset, checked against the full model projected through the mimic map and "
+                "against the numpy Newton-Euler)." % txt)
+        note = (note + " " + auto).strip()
+
+    urdf_block = collections.OrderedDict(prov)
+    urdf_block["content"] = content
+    urdf_block["content_locked"] = content_locked
+    urdf_block["content_locked_note"] = content_locked_note
+
+    fixture = collections.OrderedDict()
+    fixture["robot"] = name
+    fixture["urdf"] = urdf_block
+    fixture["ee_frame"] = ee
+    fixture["joint_names"] = joint_names
+    fixture["joints"] = joints_meta
+    fixture["locked_joints"] = dict(locks)
+    fixture["nq"] = model.nq
+    fixture["nv"] = nv
+    fixture["gravity"] = list(GRAVITY)
+    fixture["note"] = note
+    fixture["urdf_corner_cases"] = corner_cases(content)
+    fixture["degenerate_limit_joints_sampled_in_pm_pi"] = degenerate
+    fixture["conventions"] = conventions
+    fixture["generator"] = collections.OrderedDict([
+        ("pinocchio", pin.__version__), ("numpy", np.__version__), ("seed", seed),
+        ("sampling", SAMPLING)])
+    # The numpy Newton-Euler check is enforced but, as in the reference fixtures, not
+    # recorded (it is reported on stderr); everything else is recorded.
+    fixture["checks_max_abs_error"] = {k: v for k, v in ck.err.items() if k not in UNRECORDED}
+    fixture["_unrecorded_checks"] = {k: v for k, v in ck.err.items() if k in UNRECORDED}
+    fixture["samples"] = samples
+    return fixture
+
+
+def dumps(fixture):
+    return json.dumps(fixture, indent=1)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--urdf", required=True, help="URDF file, or erd:robots/... (example-robot-data)")
+    ap.add_argument("--ee", required=True, help="end-effector link name")
+    ap.add_argument("--lock", action="append", metavar="JOINT=VALUE",
+                    help="turn a joint into a fixed joint at VALUE (repeatable)")
+    ap.add_argument("--mimic", action="store_true",
+                    help="build with Pinocchio mimic=True (mimic joints have no DoF)")
+    ap.add_argument("--samples", type=int, default=20)
+    ap.add_argument("--seed", type=int, default=None, help="default: a random 32-bit seed (recorded)")
+    ap.add_argument("--name", default=None, help="robot name stored in the fixture (default: file stem)")
+    ap.add_argument("--note", default="", help="free text stored in 'note'")
+    ap.add_argument("-o", "--output", required=True)
+    args = ap.parse_args(argv)
+    seed = args.seed if args.seed is not None else secrets.randbits(32)
+    try:
+        fx = make_fixture(args.urdf, args.ee, parse_lock(args.lock), args.samples, seed,
+                          args.name, mimic=args.mimic, note=args.note)
+    except CheckFailed as e:
+        print("error: " + str(e), file=sys.stderr)
+        return 1
+    unrecorded = fx.pop("_unrecorded_checks")
+    text = dumps(fx)
+    with open(args.output, "w", encoding="utf-8") as f:
+        f.write(text)
+    summary = tree_summary(fx["urdf"]["content_locked"] or fx["urdf"]["content"])
+    print("wrote %s: %s, nv=%d, ee=%s, seed=%d, %d bytes" % (
+        args.output, fx["robot"], fx["nv"], fx["ee_frame"], seed, len(text)), file=sys.stderr)
+    print("  joint order: %s" % ", ".join(fx["joint_names"]), file=sys.stderr)
+    print("  tree: %s" % json.dumps(summary), file=sys.stderr)
+    for k, v in list(fx["checks_max_abs_error"].items()) + list(unrecorded.items()):
+        print("  check %-40s %.3e" % (k, v), file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
