@@ -66,6 +66,9 @@ pub mod fixtures {
         pub joint_names: Vec<String>,
         /// Gravity in the root frame.
         pub gravity: [f64; 3],
+        /// Joints of `urdf.content` held fixed at these values in the fixture's model.
+        #[serde(default)]
+        pub locked_joints: std::collections::BTreeMap<String, f64>,
         /// The samples.
         pub samples: Vec<Sample>,
     }
@@ -84,6 +87,15 @@ pub mod fixtures {
         /// (the error is the parser's message).
         pub fn model(&self) -> Result<Model, String> {
             let mut model = Model::from_urdf_str(self.urdf_text(), &self.urdf.path)
+                .map_err(|e| e.to_string())?;
+            model.gravity = self.gravity;
+            Ok(model)
+        }
+
+        /// The model of the full `urdf.content` (locked joints free again),
+        /// with the fixture's gravity.
+        pub fn unlocked_model(&self) -> Result<Model, String> {
+            let mut model = Model::from_urdf_str(&self.urdf.content, &self.urdf.path)
                 .map_err(|e| e.to_string())?;
             model.gravity = self.gravity;
             Ok(model)

@@ -129,3 +129,106 @@ fn reference_matches_pinocchio() {
         failures.join("\n")
     );
 }
+
+/// The fixtures with locked joints, on the model of the full URDF with those
+/// joints at their locked values and at rest: the fixture's DoFs must see
+/// the same pose, Jacobian columns, J̇q̇, H and C blocks, g and τ. This runs
+/// the parser's `<mimic>` handling (Panda's fingers) against Pinocchio.
+#[test]
+fn unlocked_models_match_pinocchio_on_the_locked_dofs() {
+    let mut compared = 0;
+    for (name, fixture) in fixtures::load_all() {
+        if fixture.locked_joints.is_empty() {
+            continue;
+        }
+        let model = fixture
+            .unlocked_model()
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let n = model.dof();
+        let order = fixture
+            .dof_order(&model)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mut locked = vec![0.0; n];
+        for (joint_name, &value) in &fixture.locked_joints {
+            let joint = model.joints.iter().find(|j| &j.name == joint_name);
+            let joint = joint.unwrap_or_else(|| panic!("{name}: no joint {joint_name}"));
+            if joint.is_mimic() {
+                let leader = locked[joint.dof];
+                assert!(
+                    (joint.multiplier * leader + joint.offset - value).abs() < 1e-15,
+                    "{name}: locked mimic joint {joint_name} is inconsistent with its leader"
+                );
+            } else {
+                locked[joint.dof] = value;
+            }
+        }
+        let ee = model.frame_index(&fixture.ee_frame).unwrap();
+        let mut reference = Reference::new(&model);
+        let m = order.len();
+        for (s, sample) in fixture.samples.iter().enumerate() {
+            let embed = |v: &[f64], base: &[f64]| {
+                let mut out = base.to_vec();
+                for (k, &i) in order.iter().enumerate() {
+                    out[i] = v[k];
+                }
+                out
+            };
+            let zero = vec![0.0; n];
+            let (q, qd, qdd) = (
+                embed(&sample.q, &locked),
+                embed(&sample.qd, &zero),
+                embed(&sample.qdd, &zero),
+            );
+            let pose = reference.frame_transform(&q, ee);
+            let jacobian = reference.jacobian(&q, ee);
+            let h = reference.mass_matrix(&q);
+            let c = reference.coriolis(&q, &qd);
+            let checks: [(&str, Vec<f64>, &[f64]); 8] = [
+                (
+                    "ee_pos",
+                    pose.translation.as_slice().to_vec(),
+                    &sample.ee_pos,
+                ),
+                (
+                    "ee_rot",
+                    (0..9).map(|k| pose.rotation[(k / 3, k % 3)]).collect(),
+                    &sample.ee_rot,
+                ),
+                (
+                    "jacobian",
+                    (0..6 * m)
+                        .map(|k| jacobian[(k / m, order[k % m])])
+                        .collect(),
+                    &sample.jacobian,
+                ),
+                (
+                    "jdot_qd",
+                    reference.jdot_qd(&q, &qd, ee).as_slice().to_vec(),
+                    &sample.jdot_qd,
+                ),
+                ("H", matrix_to_fixture(&order, &h), &sample.h),
+                ("C", matrix_to_fixture(&order, &c), &sample.c),
+                (
+                    "g",
+                    vector_to_fixture(&order, reference.gravity(&q).as_slice()),
+                    &sample.g,
+                ),
+                (
+                    "tau",
+                    vector_to_fixture(&order, reference.inverse_dynamics(&q, &qd, &qdd).as_slice()),
+                    &sample.tau,
+                ),
+            ];
+            for (quantity, ours, truth) in checks {
+                let e = error(&ours, truth);
+                assert!(
+                    e <= TOLERANCE,
+                    "{name} (unlocked) sample {s}: {quantity} error {e:.3e}"
+                );
+            }
+        }
+        eprintln!("{name}: unlocked model ({n} DoF) agrees on the {m} fixture DoFs");
+        compared += 1;
+    }
+    eprintln!("{compared} fixtures with locked joints compared unlocked");
+}

@@ -122,7 +122,7 @@ fn cholesky_solve(
 impl Reference {
     /// Forward dynamics (see [`Reference::forward_dynamics`]), left in
     /// [`super::Data::qdd`]. With mimic joints it also overwrites
-    /// `mass_matrix` and `nonlinear_effects`.
+    /// `mass_matrix`, `nonlinear_effects`, `tau` (with τ − C q̇ − g) and `cholesky`.
     ///
     /// # Panics
     /// If a slice's length is not the number of DoFs.

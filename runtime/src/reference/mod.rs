@@ -229,8 +229,8 @@ impl SpatialModel {
 pub struct Data {
     /// Joint transforms `parent ← body` (Pinocchio `liMi`).
     pub parent_from_body: Vec<Transform>,
-    /// Body poses `world ← body` (Pinocchio `oMi`); written by the kinematics,
-    /// the Jacobian, J̇q̇ and the Coriolis matrix.
+    /// Body poses `world ← body` (Pinocchio `oMi`); every algorithm's forward
+    /// pass writes them.
     pub world_from_body: Vec<Transform>,
     /// Body velocities in the body frame.
     pub v: Vec<Motion>,

@@ -14,7 +14,7 @@
 //!
 //! Setting q̇ = q̈ = 0 leaves g(q); q̈ = 0 leaves C q̇ + g.
 
-use nalgebra::DVector;
+use nalgebra::{DVector, Vector3};
 
 use super::kinematics::{kinematics_step, velocity_step};
 use super::spatial::Motion;
@@ -33,8 +33,9 @@ fn forward_step(model: &SpatialModel, data: &mut Data, i: usize, inputs: &Inputs
     let body = &model.bodies[i];
     let inherited = match body.parent {
         Some(p) => data.parent_from_body[i].inv_act_motion(&data.a[p]),
-        None => data.parent_from_body[i]
-            .inv_act_motion(&Motion::new(-model.gravity, Default::default())),
+        None => {
+            data.parent_from_body[i].inv_act_motion(&Motion::new(-model.gravity, Vector3::zeros()))
+        }
     };
     let mut a = inherited;
     if let Some(qdd) = inputs.qdd {
