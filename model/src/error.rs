@@ -91,7 +91,13 @@ pub enum ErrorKind {
         links: Vec<String>,
     },
     /// No link is without a parent (every link has one, or the robot is empty).
+    ///
+    /// [`crate::tree::build`] reports the first case as the [`ErrorKind::Cycle`]
+    /// that causes it (more precise: it names the links) and the second as
+    /// [`ErrorKind::NoLinks`]; this variant is kept for other producers.
     NoRoot,
+    /// The `<robot>` has no `<link>` at all.
+    NoLinks,
     /// More than one link has no parent.
     SeveralRoots {
         /// The parentless links.
@@ -226,6 +232,7 @@ impl fmt::Display for ErrorKind {
                 write!(f, "the joints form a cycle: {}", links.join(" -> "))
             }
             ErrorKind::NoRoot => write!(f, "no root link: every link has a parent joint"),
+            ErrorKind::NoLinks => write!(f, "the robot has no links"),
             ErrorKind::SeveralRoots { roots } => write!(
                 f,
                 "the links form several trees, with roots {}; a robot needs exactly one",

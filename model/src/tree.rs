@@ -181,7 +181,7 @@ pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
         .filter(|&l| parent_joint[l].is_none())
         .collect();
     if doc.links.is_empty() {
-        return Err(at(doc.line, robot_label(), ErrorKind::NoRoot));
+        return Err(at(doc.line, robot_label(), ErrorKind::NoLinks));
     }
     // Every link reachable from a root, or one is on (or hangs below) a cycle.
     let mut reached = vec![false; doc.links.len()];
@@ -348,6 +348,8 @@ fn checked_inertia(inertial: &urdf::Inertial) -> Result<Inertia, (u32, ErrorKind
     let tensor = tensor(&inertial.inertia);
     let principal = symmetric_eigenvalues(&tensor);
     let [a, b, c] = principal;
+    // Shown rounded to 12 significant digits: `-1`, not `-0.9999999999999998`.
+    let principal = principal.map(|x| format!("{x:.11e}").parse().unwrap_or(x));
     let largest = a.abs().max(c.abs());
     // Written so that NaN principal moments fail both checks.
     let positive = a >= -PSD_TOLERANCE * largest;

@@ -478,7 +478,19 @@ fn xml_error(path: &str, e: &roxmltree::Error) -> Error {
         line: positioned.then(|| e.pos().row),
         element: None,
         kind: ErrorKind::Xml {
-            message: e.to_string(),
+            // roxmltree quotes the offending character, which may be a newline.
+            message: e
+                .to_string()
+                .chars()
+                .flat_map(|c| {
+                    let escaped: Vec<char> = if c.is_control() {
+                        c.escape_default().collect()
+                    } else {
+                        vec![c]
+                    };
+                    escaped
+                })
+                .collect(),
         },
     }
 }

@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<!-- a robot without any link -->
+<robot name="empty">
+
+</robot>

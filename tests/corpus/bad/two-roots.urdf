@@ -1,0 +1,18 @@
+<?xml version="1.0"?>
+<!-- two separate trees -->
+<robot name="bad">
+  <link name="base"></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="table"></link>
+  <link name="vise"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/>
+    <child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="clamp" type="fixed">
+    <parent link="table"/>
+    <child link="vise"/>
+    
+  </joint>
+</robot>

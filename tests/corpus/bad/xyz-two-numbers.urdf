@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<!-- xyz with two numbers -->
+<robot name="bad">
+  <link name="base"></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="shoulder" type="revolute">
+    <parent link="base"/>
+    <child link="arm"/>
+    <origin xyz="0 0.3"/>
+  </joint>
+</robot>
