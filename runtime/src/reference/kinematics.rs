@@ -15,8 +15,8 @@
 
 use nalgebra::{Matrix6xX, Vector3, Vector6};
 
+use super::spatial::Motion;
 use super::{Data, Reference, SpatialModel, Transform, check_len};
-use crate::reference::spatial::Motion;
 
 /// Forward-kinematics step of body `i`: `parent ← i` and `world ← i`.
 pub(super) fn kinematics_step(model: &SpatialModel, data: &mut Data, i: usize, q: &[f64]) {

@@ -335,6 +335,12 @@ pub struct Reference {
 impl Reference {
     /// Prepares the reference for `model` (converts it to spatial form and
     /// allocates the workspace).
+    ///
+    /// The model must satisfy [`Model`]'s documented invariants (as every
+    /// model from [`Model::from_urdf_str`] does): `parent < i`, `dof` indices
+    /// within [`Model::dof`], frame bodies within the joints. Its numbers may
+    /// be anything: zero masses or inertias give non-finite results where a
+    /// quantity is undefined (forward dynamics), never a panic.
     pub fn new(model: &Model) -> Reference {
         let spatial = SpatialModel::new(model);
         let data = Data::new(&spatial);

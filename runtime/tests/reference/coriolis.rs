@@ -47,11 +47,12 @@ fn hdot_minus_two_c_is_skew_symmetric() {
         let h = 1e-6;
         let hdot =
             (r.mass_matrix(&step(&q, &qd, h)) - r.mass_matrix(&step(&q, &qd, -h))) / (2.0 * h);
-        let n_matrix = hdot - r.coriolis(&q, &qd) * 2.0;
-        let zero = DMatrix::zeros(n_matrix.nrows(), n_matrix.ncols());
+        // Ḣ − 2C skew-symmetric ⟺ Ḣ = C + Cᵀ (Ḣ is symmetric); compared
+        // this way the error is relative to the size of Ḣ.
+        let c = r.coriolis(&q, &qd);
         assert_close(
-            &(&n_matrix + n_matrix.transpose()),
-            &zero,
+            &(&c + c.transpose()),
+            &hdot,
             1e-7,
             &format!("seed {seed}: Ḣ − 2C skew"),
         );
