@@ -3,6 +3,7 @@
 
 pub mod reference;
 pub mod rng;
+pub mod synthetic;
 
 pub use kinodyn_model as model;
 pub use kinodyn_model::Model;
