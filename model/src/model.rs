@@ -128,7 +128,9 @@ pub struct Joint {
     pub placement: Pose,
     /// Unit joint axis in the joint frame.
     pub axis: Vec3,
-    /// Position limits; `None` when the URDF has no `<limit>` (continuous joints).
+    /// Position limits; `None` when the URDF has no `<limit>`, and always for
+    /// continuous joints (whose `<limit>`, often `lower="0" upper="0"`, only
+    /// carries effort and velocity).
     pub limits: Option<Limits>,
     /// The degree of freedom that drives this joint.
     pub dof: usize,

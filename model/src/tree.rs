@@ -11,9 +11,18 @@
 //!    principal moments satisfy the triangle inequality
 //!    (`a + b >= c · (1 − TRIANGLE_TOLERANCE)`);
 //! 4. topology: joints name existing links, no link has two parent joints,
-//!    no cycle, exactly one root;
-//! 5. `<mimic>`: the followed joint exists, is not fixed, and following
-//!    does not loop.
+//!    no cycle, exactly one root. A robot without links is
+//!    [`ErrorKind::NoLinks`]; when every link has a parent the links must
+//!    form a cycle, and that [`ErrorKind::Cycle`] is reported (it names them);
+//! 5. `<mimic>` (on moving joints; on a fixed joint it is ignored): the
+//!    followed joint exists, is not fixed, and following does not loop.
+//!    A mimic joint gets the DoF of the non-mimic joint at the end of its
+//!    chain, with `multiplier` and `offset` composed along the chain.
+//!
+//! Every error names the element (`joint "elbow"`, `link "base"`,
+//! `<robot>`) and the line of the innermost element at fault (the `<axis>`,
+//! `<limit>`, `<mass>`, `<inertia>`, `<mimic>`, `<parent>` or `<child>`
+//! when there is one).
 //!
 //! It then walks the tree depth-first from the root, the children of a link
 //! in the document order of their `<joint>` elements, numbering the moving
@@ -34,9 +43,9 @@ use crate::urdf::{self, Document};
 pub const PSD_TOLERANCE: f64 = 1e-12;
 
 /// The triangle inequality of principal moments `a + b >= c` may be missed
-/// by this fraction of `c`: values printed with 7 significant digits of a
-/// body that is exactly a flat plate still pass, a swapped or mistyped moment
-/// does not.
+/// by this fraction of `c`: the moments of an exactly flat plate, rounded to
+/// 8 significant digits (7 in nearly all cases), still pass; a swapped or
+/// mistyped moment does not.
 pub const TRIANGLE_TOLERANCE: f64 = 1e-6;
 
 /// How a URDF joint type is modelled.
