@@ -50,6 +50,13 @@ ABA_MIMIC_CONVENTION = (
     "pin.aba does not support mimic joints (Pinocchio 4.1), so this is "
     "numpy.linalg.solve(H, tau - pin.nonLinearEffects(q, qd)) (should reproduce qdd)"
 )
+MIMIC_C_CONVENTION = (
+    "G^T C_full G: pin.computeCoriolisMatrix of the same URDF built with mimic=False, at "
+    "q_full = G q + offset, qd_full = G qd, projected through the mimic map G (constant); "
+    "C qd = nonLinearEffects - g of the mimic model; matches the Christoffel-symbol C (see "
+    "checks). Pinocchio 4.1's computeCoriolisMatrix on the mimic=True model is wrong "
+    "(C qd != nonLinearEffects - g) and is not used"
+)
 SAMPLING = (
     "q ~ U(lower, upper) per joint (U(-pi, pi) for continuous or degenerate limits), "
     "qd, qdd ~ U(-2, 2); numpy default_rng(seed)"
@@ -70,7 +77,7 @@ FD_STEP = 1e-5  # H, J along qd
 FD_STEP_JACOBIAN = 1e-6
 
 
-UNRECORDED = ("numpy_newton_euler_vs_pinocchio",)
+UNRECORDED = ("numpy_newton_euler_vs_pinocchio", "_pinocchio_mimic_coriolis_vs_projection")
 
 
 class CheckFailed(Exception):
@@ -139,14 +146,58 @@ def lock_urdf(content, locks):
             elif jtype == "prismatic":
                 xyz = xyz + rot @ axis * value
             rpy = pin.rpy.matrixToRpy(rot)
-            o.set("rpy", " ".join(repr(float(v)) for v in rpy))
-            o.set("xyz", " ".join(repr(float(v)) for v in xyz))
+            o.set("rpy", " ".join(repr(float(v) + 0.0) for v in rpy))  # + 0.0: no "-0.0"
+            o.set("xyz", " ".join(repr(float(v) + 0.0) for v in xyz))
             moved.append(name)
         j.set("type", "fixed")
         for tag in DROP_ON_LOCK:
             for el in j.findall(tag):
                 j.remove(el)
     return ET.tostring(root, encoding="unicode"), moved
+
+
+def invalid_inertias(content):
+    """Links whose inertia tensor no rigid body can have: not positive semi-definite, or
+    principal moments violating the triangle inequality (I3 <= I1 + I2)."""
+    root = ET.fromstring(content)
+    bad = []
+    for link in root.findall("link"):
+        inertial = link.find("inertial")
+        el = inertial.find("inertia") if inertial is not None else None
+        if el is None:
+            continue
+        g = lambda k: float(el.get(k, "0"))  # noqa: E731
+        M = np.array([[g("ixx"), g("ixy"), g("ixz")], [g("ixy"), g("iyy"), g("iyz")],
+                      [g("ixz"), g("iyz"), g("izz")]])
+        ev = np.sort(np.linalg.eigvalsh(M))
+        scale = max(abs(ev[2]), 1e-300)
+        if ev[0] < -1e-12 * scale or ev[2] > (ev[0] + ev[1]) * (1 + 1e-12):
+            bad.append((link.get("name"), ev.tolist(), {k: el.get(k) for k in ("ixy", "ixz", "iyz")}))
+    return bad
+
+
+def fix_inertias(content):
+    """Zero the products of inertia of every invalid inertia tensor, editing only those
+    attributes in the text (everything else stays byte-identical)."""
+    import re
+
+    bad = invalid_inertias(content)
+    out = content
+    for name, _, _ in bad:
+        m = re.search(r'<link\s+name\s*=\s*"%s"' % re.escape(name), out)
+        end = out.index("</link>", m.start())
+        block = out[m.start():end]
+        i = re.search(r"<inertia\b[^>]*>", block)
+        tag = i.group(0)
+        for k in ("ixy", "ixz", "iyz"):
+            tag = re.sub(r'\b%s\s*=\s*"[^"]*"' % k, '%s="0"' % k, tag)
+        block = block[:i.start()] + tag + block[i.end():]
+        out = out[:m.start()] + block + out[end:]
+    still = invalid_inertias(out)
+    if still:
+        raise SystemExit("error: --fix-inertia: still invalid after zeroing products of "
+                         "inertia: %s" % ", ".join(b[0] for b in still))
+    return out, bad
 
 
 def corner_cases(content):
@@ -386,10 +437,27 @@ def parse_lock(items):
     return locks
 
 
-def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", log=print):
+def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", provenance=None,
+                 fix_inertia=False):
     fs_path, prov = resolve_urdf(urdf)
+    for k, v in (provenance or {}).items():
+        if v is not None:
+            prov[k] = v
     with open(fs_path, encoding="utf-8") as f:
         content = f.read()
+    if fix_inertia:
+        import hashlib
+
+        upstream_sha = hashlib.sha256(content.encode("utf-8")).hexdigest()
+        content, fixed = fix_inertias(content)
+        if fixed:
+            desc = "; ".join("%s (principal moments %s; had %s)" % (
+                n, "[%s]" % ", ".join("%.4g" % v for v in ev),
+                ", ".join("%s=%s" % kv for kv in prod.items())) for n, ev, prod in fixed)
+            note = (note + " urdf.content is the upstream file (sha256 %s) with the products "
+                    "of inertia (ixy, ixz, iyz) set to 0 for the links whose inertia tensor no "
+                    "rigid body can have (not positive semi-definite, or violating the triangle "
+                    "inequality): %s. Nothing else changed." % (upstream_sha, desc)).strip()
     xml_root = ET.fromstring(content)
     urdf_joints = {j.get("name"): j for j in xml_root.findall("joint")}
     if name is None:
@@ -405,6 +473,11 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", l
     # separate DoFs in Pinocchio but not in a <mimic>-aware tool: refuse that.
     mimics = {n: j.find("mimic") for n, j in urdf_joints.items()
               if j.find("mimic") is not None and j.get("type") != "fixed"}
+    if mimic and mimics and all(n in locks for n in mimics):
+        # every mimic joint is locked: nothing is left for mimic=True to do (and Pinocchio's
+        # buildReducedModel refuses to lock the source of a mimic joint)
+        print("note: all mimic joints are locked; building without mimic", file=sys.stderr)
+        mimic = False
     for n, m in mimics.items():
         src = m.get("joint")
         if n in locks:
@@ -457,8 +530,24 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", l
                 qref[jm.idx_q], qref[jm.idx_q + 1] = math.cos(v), math.sin(v)
             else:
                 qref[jm.idx_q] = v
-        locked_model = model
-        model = pin.buildReducedModel(full, lock_ids, qref)
+        try:
+            reduced = pin.buildReducedModel(full, lock_ids, qref)
+        except ValueError as e:
+            if not mimic:
+                raise
+            # Pinocchio 4.1 cannot lock the source of a mimic joint ("Mimic joint index is
+            # lower than its directing joint"): use the model parsed from content_locked,
+            # which the numpy Newton-Euler and the mimic projection still check.
+            print("note: buildReducedModel failed (%s); samples from content_locked" % e,
+                  file=sys.stderr)
+            content_locked_note = content_locked_note.replace(
+                "Pinocchio parses it to the same model as buildReducedModel (checked)",
+                "the samples are computed from this text (Pinocchio %s's buildReducedModel "
+                "cannot lock the source of a mimic joint)" % pin.__version__)
+            reduced = None
+        if reduced is not None:
+            locked_model = model
+            model = reduced
     data = model.createData()
     model.gravity.linear = np.array(GRAVITY)
     fid = ee_frame_id(model, ee)
@@ -539,23 +628,34 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", l
         qdd = rng.uniform(-2.0, 2.0, nv)
         qp = q_to_pin(model, ids, q)
         out = quantities(model, data, fid, qp, qd, qdd, mimic)
+        if mimic_full is not None:
+            qf = G @ q + offs
+            fout = quantities(mimic_full, mfdata, mffid, q_to_pin(mimic_full, mf_ids, qf),
+                              G @ qd, G @ qdd, False)
+            # Pinocchio 4.1's computeCoriolisMatrix is wrong on a mimic model (C qd differs
+            # from nonLinearEffects - g; the source joint's row and column are off), while
+            # crba, rnea, gravity, nle, Jacobians and accelerations agree with the projection.
+            # So C is the full model's C projected through the mimic map (Gdot = 0).
+            C_proj = G.T @ fout["C"] @ G
+            ck.add("_pinocchio_mimic_coriolis_vs_projection", amax(out["C"] - C_proj),
+                   amax(C_proj), math.inf)
+            out["C"] = C_proj
+            err = max(amax(out["H"] - G.T @ fout["H"] @ G),
+                      amax(out["g"] - G.T @ fout["g"]), amax(out["tau"] - G.T @ fout["tau"]),
+                      amax(out["_nle"] - G.T @ fout["_nle"]),
+                      amax(out["jacobian"] - fout["jacobian"] @ G),
+                      amax(out["jdot_qd"] - fout["jdot_qd"]),
+                      amax(out["ee_pos"] - fout["ee_pos"]), amax(out["ee_rot"] - fout["ee_rot"]))
+            ck.add("mimic_vs_full_model_projection", err, amax(out["tau"]), TOL_EXACT)
         sample_checks(ck, model, data, fid, qp, qd, qdd, out)
         numpy_check(ck, tree, joint_names, ee, q, qd, qdd, out)
         if locked_model is not None:
             rout = quantities(locked_model, ldata, lfid, q_to_pin(locked_model, lids, q), qd, qdd,
                               mimic)
+            if mimic_full is not None:
+                rout["C"] = out["C"]  # see above: not Pinocchio's mimic C
             ck.add("locked_urdf_vs_reduced_model", compare_outputs(out, rout),
                    amax(out["tau"]), TOL_EXACT)
-        if mimic_full is not None:
-            qf = G @ q + offs
-            fout = quantities(mimic_full, mfdata, mffid, q_to_pin(mimic_full, mf_ids, qf),
-                              G @ qd, G @ qdd, False)
-            err = max(amax(out["H"] - G.T @ fout["H"] @ G), amax(out["C"] - G.T @ fout["C"] @ G),
-                      amax(out["g"] - G.T @ fout["g"]), amax(out["tau"] - G.T @ fout["tau"]),
-                      amax(out["jacobian"] - fout["jacobian"] @ G),
-                      amax(out["jdot_qd"] - fout["jdot_qd"]),
-                      amax(out["ee_pos"] - fout["ee_pos"]), amax(out["ee_rot"] - fout["ee_rot"]))
-            ck.add("mimic_vs_full_model_projection", err, amax(out["tau"]), TOL_EXACT)
         s = collections.OrderedDict()
         s["q"] = q.tolist()
         s["q_pinocchio"] = qp.tolist()
@@ -571,6 +671,8 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", l
     conventions = dict(CONVENTIONS)
     if mimic:
         conventions["aba_qdd"] = ABA_MIMIC_CONVENTION
+    if mimic_full is not None:
+        conventions["C"] = MIMIC_C_CONVENTION
     if mimic and mimics:
         txt = "; ".join("%s = %s * %s + %s" % (n, m.get("multiplier", "1"), m.get("joint"),
                                                 m.get("offset", "0"))
@@ -578,7 +680,10 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", l
         auto = ("Built with Pinocchio mimic=True: mimic joints have no DoF and are not in "
                 "joint_names/joints (%s; URDF convention value = multiplier * q_source + "
                 "offset, checked against the full model projected through the mimic map and "
-                "against the numpy Newton-Euler)." % txt)
+                "against the numpy Newton-Euler). C is the projected full-model C, not "
+                "computeCoriolisMatrix of the mimic model, which is wrong in Pinocchio %s "
+                "(off by up to %.2e here; see conventions.C); aba_qdd see conventions.aba_qdd."
+                % (txt, pin.__version__, ck.err["_pinocchio_mimic_coriolis_vs_projection"]))
         note = (note + " " + auto).strip()
 
     urdf_block = collections.OrderedDict(prov)
@@ -623,16 +728,30 @@ def main(argv=None):
                     help="turn a joint into a fixed joint at VALUE (repeatable)")
     ap.add_argument("--mimic", action="store_true",
                     help="build with Pinocchio mimic=True (mimic joints have no DoF)")
+    ap.add_argument("--fix-inertia", action="store_true",
+                    help="zero the products of inertia of physically invalid inertia tensors "
+                    "(recorded in note; content is then the patched text)")
     ap.add_argument("--samples", type=int, default=20)
     ap.add_argument("--seed", type=int, default=None, help="default: a random 32-bit seed (recorded)")
     ap.add_argument("--name", default=None, help="robot name stored in the fixture (default: file stem)")
     ap.add_argument("--note", default="", help="free text stored in 'note'")
+    ap.add_argument("--package", help="provenance: package the URDF came from (auto for "
+                    "example-robot-data and pybullet_data paths)")
+    ap.add_argument("--package-version")
+    ap.add_argument("--package-root", help="provenance: folder inside the package that "
+                    "urdf.path is relative to")
+    ap.add_argument("--package-path", help="provenance: urdf.path (default: derived or as given)")
     ap.add_argument("-o", "--output", required=True)
     args = ap.parse_args(argv)
     seed = args.seed if args.seed is not None else secrets.randbits(32)
     try:
         fx = make_fixture(args.urdf, args.ee, parse_lock(args.lock), args.samples, seed,
-                          args.name, mimic=args.mimic, note=args.note)
+                          args.name, mimic=args.mimic, note=args.note,
+                          fix_inertia=args.fix_inertia,
+                          provenance={"package": args.package,
+                                      "package_version": args.package_version,
+                                      "package_root": args.package_root,
+                                      "path": args.package_path})
     except CheckFailed as e:
         print("error: " + str(e), file=sys.stderr)
         return 1
