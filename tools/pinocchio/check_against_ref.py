@@ -34,9 +34,12 @@ def regenerate(ref):
         note = ref["note"]
         if mimic and "Built with Pinocchio mimic=True" in note:
             note = note.split("Built with Pinocchio mimic=True")[0].strip()
+        locked = ref["urdf"]["content_locked"]
+        keep_prolog = bool(locked) and not locked.lstrip().startswith("<robot")
         fx = make_fixture.make_fixture(
             path, ref["ee_frame"], ref["locked_joints"], len(ref["samples"]),
-            ref["generator"]["seed"], ref["robot"], mimic=mimic, note=note)
+            ref["generator"]["seed"], ref["robot"], mimic=mimic, note=note,
+            keep_prolog=keep_prolog)
     fx.pop("_unrecorded_checks")
     # provenance is not re-derivable from a temp file: take it from the reference
     for k in ("package", "package_version", "package_root", "path"):

@@ -120,7 +120,15 @@ def _floats(text, default):
     return [float(t) for t in text.split()]
 
 
-def lock_urdf(content, locks):
+def xml_prolog(content):
+    """The text before the root element: XML declaration, comments (license headers)."""
+    import re
+
+    m = re.match(r"(?:\s+|<\?.*?\?>|<!--.*?-->)*", content, re.S)
+    return content[:m.end()]
+
+
+def lock_urdf(content, locks, keep_prolog=False):
     """URDF text with the locked joints turned into fixed joints.
 
     The joint motion at the locked value is folded into <origin> (only when the value
@@ -153,7 +161,10 @@ def lock_urdf(content, locks):
         for tag in DROP_ON_LOCK:
             for el in j.findall(tag):
                 j.remove(el)
-    return ET.tostring(root, encoding="unicode"), moved
+    text = ET.tostring(root, encoding="unicode")
+    if keep_prolog:
+        text = xml_prolog(content) + text
+    return text, moved
 
 
 def invalid_inertias(content):
@@ -438,7 +449,7 @@ def parse_lock(items):
 
 
 def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", provenance=None,
-                 fix_inertia=False):
+                 fix_inertia=False, keep_prolog=False):
     fs_path, prov = resolve_urdf(urdf)
     for k, v in (provenance or {}).items():
         if v is not None:
@@ -504,7 +515,7 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
     content_locked, content_locked_note = None, None
     model_content = content
     if locks:
-        content_locked, moved = lock_urdf(content, locks)
+        content_locked, moved = lock_urdf(content, locks, keep_prolog)
         origin = ""
         if moved:
             origin = ("; for %s the joint motion at the locked value is folded into <origin>"
@@ -731,6 +742,9 @@ def main(argv=None):
     ap.add_argument("--fix-inertia", action="store_true",
                     help="zero the products of inertia of physically invalid inertia tensors "
                     "(recorded in note; content is then the patched text)")
+    ap.add_argument("--keep-prolog", action="store_true",
+                    help="with --lock: keep the text before <robot> (XML declaration, license "
+                    "comments) in content_locked (the reference fixtures drop it)")
     ap.add_argument("--samples", type=int, default=20)
     ap.add_argument("--seed", type=int, default=None, help="default: a random 32-bit seed (recorded)")
     ap.add_argument("--name", default=None, help="robot name stored in the fixture (default: file stem)")
@@ -747,7 +761,7 @@ def main(argv=None):
     try:
         fx = make_fixture(args.urdf, args.ee, parse_lock(args.lock), args.samples, seed,
                           args.name, mimic=args.mimic, note=args.note,
-                          fix_inertia=args.fix_inertia,
+                          fix_inertia=args.fix_inertia, keep_prolog=args.keep_prolog,
                           provenance={"package": args.package,
                                       "package_version": args.package_version,
                                       "package_root": args.package_root,

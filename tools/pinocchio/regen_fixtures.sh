@@ -41,7 +41,7 @@ fi
 if want ur10; then
   $MK --urdf erd:robots/ur_description/urdf/ur10_robot.urdf --ee tool0 \
     --seed 1793381639 --name ur10 \
-    --note "Universal Robots UR10 (same structure as ur5.json, other lengths and masses). Root link 'world' without inertia; axes along y; pi/2 written as 1.570796325; massless ee_link/base/tool0 frames." \
+    --note "Universal Robots UR10 (same structure as ur5.json, other lengths and masses). Root link 'world' without inertia; axes along y; pi/2 and pi written as 1.57079632679 and 3.14159265359; ee_link, base, tool0 have <inertial> with mass 0 (massless links on fixed joints)." \
     -o "$OUT/ur10.json"
   urdf_copy ur10
 fi
@@ -54,7 +54,7 @@ if want kuka_iiwa; then
     --package pybullet --package-version 3.2.7 --package-root pybullet_data \
     --package-path kuka_iiwa/model.urdf \
     --seed 2053145988 --name kuka_iiwa \
-    --note "KUKA LBR iiwa 14 R820 as shipped in pybullet_data (xacro output of rtkg/lbr_iiwa, BSD-2, by R. Krug & T. Stoyanov). Not in example-robot-data 6.0.0. Root link lbr_iiwa_link_0 has an explicit <mass value=\"0.0\"/> with a non-zero inertia tensor and COM; origins flip by pi (rpy '1.57079632679   0 3.14159265359', several spaces); relative mesh paths. EE = lbr_iiwa_link_7 (the flange link itself, with mass)." \
+    --note "KUKA LBR iiwa 14 R820 as shipped in pybullet_data (xacro output of rtkg/lbr_iiwa, BSD-2, by R. Krug & T. Stoyanov). Not in example-robot-data 6.0.0. Root link lbr_iiwa_link_0 has an explicit <mass value=\"0.0\"/> with a non-zero inertia tensor and COM (its comment says the mass was increased from 5 kg; pybullet reads mass 0 as a static base); origins flip by pi (rpy '1.57079632679   0 3.14159265359', several spaces); relative mesh paths. EE = lbr_iiwa_link_7 (the flange link itself, with mass)." \
     -o "$OUT/kuka_iiwa.json"
   rm -rf "$TMP"
   urdf_copy kuka_iiwa
@@ -77,7 +77,7 @@ if want panda_mimic; then
 fi
 
 if want z1; then
-  $MK --urdf erd:robots/z1_description/urdf/z1.urdf --ee gripperMover --lock jointGripper=-0.6 \
+  $MK --urdf erd:robots/z1_description/urdf/z1.urdf --ee gripperMover --lock jointGripper=-0.6 --keep-prolog \
     --seed 1830729410 --name z1 \
     --note "Unitree Z1 arm with its gripper jaw locked at -0.6 rad: content_locked has jointGripper as a fixed joint whose <origin> now carries the rotation about its y axis (rpy 0 -0.6 0). Axes along z, y, y, y, z, x (no rpy anywhere in the arm); joint limits with one side at 0; root link 'world' without inertia. EE = gripperMover, the jaw link, behind two fixed joints." \
     -o "$OUT/z1.json"
@@ -88,7 +88,7 @@ if want baxter_left_arm; then
   $MK --urdf erd:robots/baxter_description/urdf/baxter.urdf --ee l_gripper_r_finger_tip --mimic \
     --lock head_pan=0.3 --lock right_s0=-0.5 --lock right_s1=-0.4 --lock right_e0=0.8 \
     --lock right_e1=1.2 --lock right_w0=-0.7 --lock right_w1=0.6 --lock right_w2=0.2 \
-    --seed 3046447391 --name baxter_left_arm \
+    --keep-prolog --seed 3046447391 --name baxter_left_arm \
     --note "Rethink Baxter, torso fixed: head and right arm locked at non-zero angles (folded into the <origin> of content_locked), left arm free, both electric grippers free. Each gripper: prismatic l_finger_joint (axis 0 1 0, 0..0.0208 m) and r_finger_joint, a <mimic> with multiplier -1.0 (limits -0.0208..0), so 9 DoF: left_s0..w2, l_gripper_l_finger_joint, r_gripper_l_finger_joint. A tree (torso -> left arm, right arm; each gripper base -> 2 fingers) with many fixed sensor/visual frames; gripper links have <inertial> origins with non-zero rpy; root 'base' has no inertial. EE l_gripper_r_finger_tip: moved by the mimic joint." \
     -o "$OUT/baxter_left_arm.json"
   urdf_copy baxter_left_arm
@@ -106,7 +106,7 @@ if want tiago_pro; then
   for j in gripper_right_fingertip_left_joint gripper_right_fingertip_right_joint; do LOCKS="$LOCKS --lock $j=-0.2"; done
   # shellcheck disable=SC2086
   $MK --urdf erd:robots/tiago_pro_description/robots/tiago_pro.urdf --ee gripper_left_fingertip_left_link \
-    --mimic $LOCKS --samples 10 --seed 2715090612 --name tiago_pro \
+    --mimic $LOCKS --keep-prolog --samples 10 --seed 2715090612 --name tiago_pro \
     --note "PAL TIAGo Pro, base fixed to the world. Free: the prismatic torso_lift_joint (axis z, 0..0.35 m) carrying the left 7-DoF arm (arm_left_6_joint has axis 0 0 -1; limits up to 3pi/2) and the left gripper: gripper_left_finger_joint plus 5 <mimic> revolute joints (multipliers 1 and -1; the fingertip mimics hang below another mimic joint's link: chained mimics), so 9 DoF and a tree below gripper_left_base_link. Locked at non-zero values (folded into content_locked's <origin>s): right arm and right gripper (mimic joints locked at multiplier * value), head, and the four <continuous> wheels (on fixed suspension links). EE gripper_left_fingertip_left_link, moved by two chained mimic joints. Many massless sensor frames. Only 10 samples: the 106 kB URDF is embedded twice." \
     -o "$OUT/tiago_pro.json"
   urdf_copy tiago_pro
