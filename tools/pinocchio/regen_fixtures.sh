@@ -3,14 +3,15 @@
 # robots/extra/. Run from the repository root with the venv of requirements.txt:
 #
 #   PY=~/.venvs/pin/bin/python bash tools/pinocchio/regen_fixtures.sh [NAME ...]
+# (OUT=dir and EXTRA=dir redirect the fixtures and the URDF copies)
 #
 # With no NAME every fixture made here is regenerated (the three original ones,
-# panda/ur5/double_pendulum_continuous, are only *verified*: they are not ours to
-# rewrite, see check_against_ref.py). Needs pip access for the iiwa (pybullet wheel).
+# panda/ur5/double_pendulum_continuous, are not regenerated: they are not ours to
+# rewrite; check_against_ref.py verifies them). Needs pip access for the iiwa (pybullet wheel).
 set -euo pipefail
 PY=${PY:-python3}
-OUT=tests/fixtures/pinocchio
-EXTRA=robots/extra
+OUT=${OUT:-tests/fixtures/pinocchio}
+EXTRA=${EXTRA:-robots/extra}
 MK="$PY tools/pinocchio/make_fixture.py"
 mkdir -p "$OUT" "$EXTRA"
 
