@@ -90,12 +90,10 @@ impl Canonical {
                         *x += m * (delta - c[r] * c[k]);
                     }
                 }
-                for r in 0..3 {
-                    for k in r + 1..3 {
-                        let mean = 0.5 * (io[r][k] + io[k][r]);
-                        io[r][k] = mean;
-                        io[k][r] = mean;
-                    }
+                for (r, k) in [(0, 1), (0, 2), (1, 2)] {
+                    let mean = 0.5 * (io[r][k] + io[k][r]);
+                    io[r][k] = mean;
+                    io[k][r] = mean;
                 }
                 Body {
                     joint: j.name.clone(),

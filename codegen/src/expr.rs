@@ -69,15 +69,17 @@ pub enum Node {
     /// A function input.
     Var(Var),
     /// `constant + Σ coefficient·term`: terms sorted by id, distinct, no zero
-    /// coefficient, no term a constant or a sum.
+    /// coefficient, no term a constant, a term that is itself a sum only with
+    /// a coefficient other than ±1 (`c·(a + b)` is kept as one product).
     Sum {
         /// The constant term.
         constant: Num,
         /// `(term, coefficient)` pairs.
         terms: Box<[(Id, Num)]>,
     },
-    /// `Π factor^exponent`: factors sorted by id, distinct, no zero exponent,
-    /// no factor a constant, a product or a scaled term.
+    /// `Π factor^exponent`: factors sorted by id, distinct, positive exponents,
+    /// no factor a constant, a product or a scaled term; or a reciprocal
+    /// `[(x, -1)]`, which other products use as an atom.
     Prod(Box<[(Id, i32)]>),
     /// `sin(x)`.
     Sin(Id),

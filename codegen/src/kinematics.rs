@@ -72,10 +72,8 @@ pub fn body_poses(
     let n = canon.bodies.len();
     let mut wanted = needed.to_vec();
     for i in (0..n).rev() {
-        if wanted[i] {
-            if let Some(p) = canon.bodies[i].parent {
-                wanted[p] = true;
-            }
+        if let (true, Some(p)) = (wanted[i], canon.bodies[i].parent) {
+            wanted[p] = true;
         }
     }
     let mut poses: Vec<Option<(M3, V3)>> = vec![None; n];

@@ -5,9 +5,15 @@ pub mod expr;
 pub mod simplify;
 
 pub use expr::{Graph, Id, Node, Var};
+pub mod builder;
 pub mod canonical;
 pub mod dynamics;
+pub mod emit;
 pub mod functions;
 pub mod kinematics;
+pub mod robot;
 pub mod solve;
+pub mod stats;
 pub mod vec3;
+
+pub use builder::Builder;

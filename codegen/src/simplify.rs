@@ -73,26 +73,16 @@ impl Graph {
     }
 
     /// `constant + Σ coefficient·term`, flattened and canonical.
+    ///
+    /// A sum whose first term would have a negative coefficient is stored
+    /// negated, behind a negation node: `b − a` and `a − b` share one sum.
     pub fn linear(&mut self, constant: f64, terms: &[(Id, f64)]) -> Id {
-        let mut flat: Vec<(Id, f64, f64)> = Vec::with_capacity(terms.len() + 4);
+        let mut flat: Vec<(Id, f64)> = Vec::with_capacity(terms.len() + 4);
         let mut c0 = Acc::new(constant);
         for &(id, c) in terms {
-            if c == 0.0 {
-                continue;
-            }
-            match self.node(id) {
-                Node::Const(k) => c0.add(c * k.get()),
-                Node::Sum { constant, terms } => {
-                    c0.add(c * constant.get());
-                    for &(t, k) in terms.iter() {
-                        let v = c * k.get();
-                        flat.push((t, v, v.abs()));
-                    }
-                }
-                _ => flat.push((id, c, c.abs())),
-            }
+            self.flatten(id, c, &mut c0, &mut flat);
         }
-        flat.sort_by_key(|&(id, _, _)| id);
+        flat.sort_by_key(|&(id, _)| id);
         let mut merged: Vec<(Id, f64)> = Vec::with_capacity(flat.len());
         let mut i = 0;
         while i < flat.len() {
@@ -112,10 +102,46 @@ impl Graph {
         match merged.as_slice() {
             [] => self.constant(constant),
             [(id, c)] if *c == 1.0 && constant == 0.0 => *id,
-            _ => self.intern(Node::Sum {
-                constant: Num::new(constant),
-                terms: merged.into_iter().map(|(t, c)| (t, Num::new(c))).collect(),
-            }),
+            [(_, c)] if constant == 0.0 && *c != -1.0 && c.abs() != 1.0 => {
+                self.intern_sum(0.0, merged)
+            }
+            _ if merged[0].1 < 0.0 && !(merged.len() == 1 && constant == 0.0) => {
+                let negated = merged.into_iter().map(|(t, c)| (t, -c)).collect();
+                let positive = self.intern_sum(-constant, negated);
+                self.intern_sum(0.0, vec![(positive, -1.0)])
+            }
+            _ => self.intern_sum(constant, merged),
+        }
+    }
+
+    fn intern_sum(&mut self, constant: f64, terms: Vec<(Id, f64)>) -> Id {
+        if let ([(id, 1.0)], 0.0) = (terms.as_slice(), constant) {
+            return *id;
+        }
+        self.intern(Node::Sum {
+            constant: Num::new(constant),
+            terms: terms.into_iter().map(|(t, c)| (t, Num::new(c))).collect(),
+        })
+    }
+
+    /// Pushes `c·id` onto a flat term list, opening sums that cost nothing to
+    /// open: at coefficient ±1, or a single scaled term. `c·(a + b)` with
+    /// another `c` stays one product.
+    fn flatten(&self, id: Id, c: f64, c0: &mut Acc, flat: &mut Vec<(Id, f64)>) {
+        if c == 0.0 {
+            return;
+        }
+        match self.node(id) {
+            Node::Const(k) => c0.add(c * k.get()),
+            Node::Sum { constant, terms }
+                if c.abs() == 1.0 || (terms.len() == 1 && constant.get() == 0.0) =>
+            {
+                c0.add(c * constant.get());
+                for &(t, k) in terms.iter() {
+                    self.flatten(t, c * k.get(), c0, flat);
+                }
+            }
+            _ => flat.push((id, c)),
         }
     }
 
@@ -137,20 +163,40 @@ impl Graph {
         items.iter().fold(one, |acc, &x| self.mul(acc, x))
     }
 
-    /// `a / b` (no check for zero: the caller guarantees `b ≠ 0`).
+    /// `a / b` (no check for zero: a zero `b` gives an infinity or NaN at run time).
     pub fn div(&mut self, a: Id, b: Id) -> Id {
-        let inv = self.powi(b, -1);
+        let inv = self.recip(b);
         self.mul(a, inv)
     }
 
     /// `aᵉ` for an integer `e`.
     pub fn powi(&mut self, a: Id, e: i32) -> Id {
+        if e < 0 {
+            let p = self.powi(a, -e);
+            return self.recip(p);
+        }
         if e == 0 {
             return self.constant(1.0);
         }
         let (c, f) = self.monomial(a);
         let factors: Vec<(Id, i32)> = f.iter().map(|&(x, k)| (x, k * e)).collect();
         self.build_monomial(c.powi(e), factors)
+    }
+
+    /// `1 / a`. A reciprocal is its own node, one division, shared by every
+    /// product that uses it: `x / d` and `y / d` cost one division and two
+    /// multiplications.
+    pub fn recip(&mut self, a: Id) -> Id {
+        if let Some(x) = self.as_const(a) {
+            return self.constant(1.0 / x);
+        }
+        let (c, f) = self.monomial(a);
+        if let [(x, -1)] = f.as_slice() {
+            return self.scale(1.0 / c, *x);
+        }
+        let core = self.build_monomial(1.0, f);
+        let r = self.intern(Node::Prod(Box::new([(core, -1)])));
+        self.scale(1.0 / c, r)
     }
 
     /// `sin(a)`.
@@ -186,7 +232,7 @@ impl Graph {
                 let (_, f) = self.monomial(t);
                 (c.get(), f)
             }
-            Node::Prod(f) => (1.0, f.to_vec()),
+            Node::Prod(f) if f[0].1 > 0 => (1.0, f.to_vec()),
             _ => (1.0, vec![(id, 1)]),
         }
     }

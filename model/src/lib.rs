@@ -29,7 +29,6 @@
 // `Error` is large (file, line, element, kind) and returned by value: errors
 // are produced once per failed parse or lookup, never in a hot loop, and its
 // public shape is what every other crate matches on, so it is not boxed.
-#![allow(clippy::result_large_err)]
 
 pub mod error;
 pub mod model;

@@ -1,8 +1,10 @@
 //! kinodyn runtime: what a crate with a generated robot depends on.
 #![warn(missing_docs)]
 
+pub mod math;
 pub mod reference;
 pub mod rng;
+pub mod robot;
 pub mod synthetic;
 
 pub use kinodyn_model as model;
@@ -10,3 +12,4 @@ pub use kinodyn_model::Model;
 pub use nalgebra;
 pub use reference::Reference;
 pub use rng::Rng;
+pub use robot::{Dynamics, Kinematics, Robot};

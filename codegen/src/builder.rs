@@ -1,0 +1,150 @@
+//! Generation from a build script.
+//!
+//! ```no_run
+//! // build.rs
+//! kinodyn_codegen::Builder::new("urdf/ur5.urdf")
+//!     .name("Ur5")
+//!     .end_effector("tool0")
+//!     .write(std::env::var("OUT_DIR").unwrap())
+//!     .unwrap();
+//! // src/lib.rs: include!(concat!(env!("OUT_DIR"), "/ur5.rs"));
+//! ```
+//!
+//! The file holds `pub struct Ur5;` and exactly the impls
+//! `#[derive_robot]` emits for the same options.
+
+use std::path::{Path, PathBuf};
+
+use kinodyn_model::{Error, ErrorKind, Model};
+
+use crate::functions::Kind;
+use crate::robot::{RobotSpec, UrdfEmbed, generate};
+
+/// Options for one robot generated from a build script.
+#[derive(Clone, Debug)]
+pub struct Builder {
+    urdf: PathBuf,
+    spec: RobotSpec,
+    file_name: Option<String>,
+}
+
+impl Builder {
+    /// A builder for the URDF at `urdf` (relative paths are resolved against
+    /// `CARGO_MANIFEST_DIR`, the crate being built).
+    pub fn new(urdf: impl AsRef<Path>) -> Builder {
+        let urdf = urdf.as_ref().to_path_buf();
+        let stem = urdf
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "robot".into());
+        Builder {
+            urdf,
+            spec: RobotSpec::new(&type_name(&stem), ""),
+            file_name: None,
+        }
+    }
+
+    /// The struct's name (default: the URDF file stem in CamelCase).
+    pub fn name(mut self, name: &str) -> Builder {
+        self.spec.name = name.to_string();
+        self
+    }
+
+    /// The end-effector link (required).
+    pub fn end_effector(mut self, link: &str) -> Builder {
+        self.spec.ee = link.to_string();
+        self
+    }
+
+    /// Gravity in the root frame (default `(0, 0, −9.81)`).
+    pub fn gravity(mut self, g: [f64; 3]) -> Builder {
+        self.spec.gravity = Some(g);
+        self
+    }
+
+    /// Only these functions (default: all).
+    pub fn functions(mut self, kinds: &[Kind]) -> Builder {
+        self.spec.functions = kinds.to_vec();
+        self
+    }
+
+    /// The output file name in the directory (default: the name in snake case + `.rs`).
+    pub fn file_name(mut self, name: &str) -> Builder {
+        self.file_name = Some(name.to_string());
+        self
+    }
+
+    /// The spec this builder will generate.
+    pub fn spec(&self) -> &RobotSpec {
+        &self.spec
+    }
+
+    /// The URDF path, resolved.
+    pub fn resolved_urdf(&self) -> PathBuf {
+        match std::env::var_os("CARGO_MANIFEST_DIR") {
+            Some(dir) if self.urdf.is_relative() => Path::new(&dir).join(&self.urdf),
+            _ => self.urdf.clone(),
+        }
+    }
+
+    /// Generates the source text (without writing it).
+    pub fn source(&self) -> Result<String, Error> {
+        let path = self.resolved_urdf();
+        let model = Model::from_urdf_file(&path)?;
+        let absolute = std::fs::canonicalize(&path).unwrap_or(path);
+        let embed = UrdfEmbed::IncludeStr(absolute.display().to_string());
+        Ok(generate(&model, &self.spec, &embed)?.to_file(&self.spec.name))
+    }
+
+    /// Generates into `dir` and tells cargo to rerun when the URDF changes;
+    /// returns the written file's path.
+    pub fn write(&self, dir: impl AsRef<Path>) -> Result<PathBuf, Error> {
+        let text = self.source()?;
+        let name = self
+            .file_name
+            .clone()
+            .unwrap_or_else(|| format!("{}.rs", snake_case(&self.spec.name)));
+        let out = dir.as_ref().join(name);
+        std::fs::write(&out, text).map_err(|e| {
+            Error::file(
+                out.display().to_string(),
+                ErrorKind::Io {
+                    message: e.to_string(),
+                },
+            )
+        })?;
+        println!("cargo::rerun-if-changed={}", self.resolved_urdf().display());
+        Ok(out)
+    }
+}
+
+/// `ur5_robot` → `Ur5Robot`.
+fn type_name(stem: &str) -> String {
+    let mut out = String::new();
+    for part in stem
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|p| !p.is_empty())
+    {
+        let mut chars = part.chars();
+        if let Some(first) = chars.next() {
+            out.extend(first.to_uppercase());
+            out.extend(chars);
+        }
+    }
+    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
+        out.insert(0, 'R');
+    }
+    out
+}
+
+/// `Ur5Robot` → `ur5_robot`.
+fn snake_case(name: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_uppercase() && i > 0 {
+            out.push('_');
+        }
+        out.extend(c.to_lowercase());
+    }
+    out
+}

@@ -1,0 +1,357 @@
+//! Graph → Rust tokens: one `let` per live node, in graph order.
+//!
+//! Each generated function takes plain arrays (`&[f64; N]`), binds its
+//! inputs by destructuring, evaluates `sin`/`cos` once per joint angle
+//! (`s_q0`, `c_q0`), names temporaries `t0…tN` in evaluation order, and
+//! returns arrays by value. No allocation, no branch, no panic: the body is
+//! straight-line arithmetic.
+
+use std::collections::HashMap;
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::expr::{Graph, Id, Node, Var};
+use crate::functions::{Arg, Function, Shape};
+use crate::stats::OpCount;
+
+/// How a live node is referred to in the emitted body.
+#[derive(Clone)]
+enum Ref {
+    Name(Ident),
+    /// `-name`: negations are written where they are used, never bound.
+    Neg(Ident),
+    Literal(f64),
+}
+
+/// Tokens of one generated function (an associated `pub fn`).
+pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
+    let roots = f.roots();
+    let live = graph.reachable(&roots);
+    let mut refs: HashMap<Id, Ref> = HashMap::new();
+    let mut body = Vec::new();
+    let mut used_vars = std::collections::BTreeSet::new();
+    let mut temp = 0usize;
+    let mut trig_done = std::collections::HashSet::new();
+    for (i, node) in graph.nodes().iter().enumerate() {
+        if !live[i] {
+            continue;
+        }
+        let id = Id(i as u32);
+        match node {
+            Node::Const(c) => {
+                refs.insert(id, Ref::Literal(c.get()));
+            }
+            Node::Var(v) => {
+                used_vars.insert(*v);
+                refs.insert(id, Ref::Name(var_ident(*v)));
+            }
+            Node::Sin(x) | Node::Cos(x) => {
+                if !trig_done.insert(*x) {
+                    continue;
+                }
+                let base = match graph.node(*x) {
+                    Node::Var(v) => var_ident(*v).to_string(),
+                    _ => match &refs[x] {
+                        Ref::Name(name) => name.to_string(),
+                        Ref::Neg(name) => format!("neg_{name}"),
+                        Ref::Literal(_) => unreachable!("trig of a constant is folded"),
+                    },
+                };
+                let s = format_ident!("s_{}", base);
+                let c = format_ident!("c_{}", base);
+                let arg = reference(&refs[x]);
+                let sin_id = find(graph, &live, Node::Sin(*x));
+                let cos_id = find(graph, &live, Node::Cos(*x));
+                // `kinodyn::math::sin_cos` inlines; an unused half is dead code.
+                let (s_pat, c_pat) = match (sin_id, cos_id) {
+                    (Some(si), Some(ci)) => {
+                        refs.insert(si, Ref::Name(s.clone()));
+                        refs.insert(ci, Ref::Name(c.clone()));
+                        (quote! { #s }, quote! { #c })
+                    }
+                    (Some(si), None) => {
+                        refs.insert(si, Ref::Name(s.clone()));
+                        (quote! { #s }, quote! { _ })
+                    }
+                    (None, Some(ci)) => {
+                        refs.insert(ci, Ref::Name(c.clone()));
+                        (quote! { _ }, quote! { #c })
+                    }
+                    (None, None) => unreachable!("a live trig node"),
+                };
+                body.push(quote! { let (#s_pat, #c_pat) = ::kinodyn::math::sin_cos(#arg); });
+            }
+            Node::Sum { constant, terms }
+                if constant.get() == 0.0 && terms.len() == 1 && terms[0].1.get() == -1.0 =>
+            {
+                let r = match &refs[&terms[0].0] {
+                    Ref::Name(x) => Ref::Neg(x.clone()),
+                    Ref::Neg(x) => Ref::Name(x.clone()),
+                    Ref::Literal(x) => Ref::Literal(-x),
+                };
+                refs.insert(id, r);
+            }
+            _ => {
+                let name = format_ident!("t{}", temp);
+                temp += 1;
+                let value = expression(node, &refs);
+                body.push(quote! { let #name = #value; });
+                refs.insert(id, Ref::Name(name));
+            }
+        }
+    }
+
+    let fn_name = format_ident!("{}", f.name);
+    let n_lit = Literal::usize_unsuffixed(n);
+    let params: Vec<TokenStream> = f
+        .args
+        .iter()
+        .map(|&a| {
+            let used = used_vars.iter().any(|&v| arg_of(v) == a);
+            let name = if used {
+                format_ident!("{}", a.name())
+            } else {
+                format_ident!("_{}", a.name())
+            };
+            quote! { #name: &[f64; #n_lit] }
+        })
+        .collect();
+    let bindings: Vec<TokenStream> = f
+        .args
+        .iter()
+        .filter(|&&a| used_vars.iter().any(|&v| arg_of(v) == a))
+        .map(|&a| {
+            let names = (0..n).map(|i| {
+                let v = var_of(a, i);
+                if used_vars.contains(&v) {
+                    let id = var_ident(v);
+                    quote! { #id }
+                } else {
+                    quote! { _ }
+                }
+            });
+            let arg = format_ident!("{}", a.name());
+            quote! { let [#(#names),*] = *#arg; }
+        })
+        .collect();
+    let mut outputs = Vec::new();
+    let mut types = Vec::new();
+    let mut start = 0;
+    for o in &f.outputs {
+        let scalars: Vec<TokenStream> = roots[start..start + o.roots.len()]
+            .iter()
+            .map(|r| reference(&refs[r]))
+            .collect();
+        start += o.roots.len();
+        match o.shape {
+            Shape::Vector(len) => {
+                let len = Literal::usize_unsuffixed(len);
+                outputs.push(quote! { [#(#scalars),*] });
+                types.push(quote! { [f64; #len] });
+            }
+            Shape::Matrix(rows, cols) => {
+                let (rows, cols) = (
+                    Literal::usize_unsuffixed(rows),
+                    Literal::usize_unsuffixed(cols),
+                );
+                let width = o.shape.len() / f_rows(&o.shape).max(1);
+                let row_tokens = scalars
+                    .chunks(width.max(1))
+                    .map(|row| quote! { [#(#row),*] });
+                outputs.push(quote! { [#(#row_tokens),*] });
+                types.push(quote! { [[f64; #cols]; #rows] });
+            }
+        }
+    }
+    let (ret_type, ret) = if outputs.len() == 1 {
+        (types.remove(0), outputs.remove(0))
+    } else {
+        (quote! { (#(#types),*) }, quote! { (#(#outputs),*) })
+    };
+    let doc = format!(" {}", f.doc);
+    let count = format!(" Cost: {}.", OpCount::of(graph, &roots));
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #count]
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines)]
+        #[must_use]
+        pub fn #fn_name(#(#params),*) -> #ret_type {
+            #(#bindings)*
+            #(#body)*
+            #ret
+        }
+    }
+}
+
+fn find(graph: &Graph, live: &[bool], node: Node) -> Option<Id> {
+    // Trig nodes are few; a scan over the live set is cheap and keeps the graph API small.
+    graph
+        .nodes()
+        .iter()
+        .enumerate()
+        .find(|(i, n)| live[*i] && **n == node)
+        .map(|(i, _)| Id(i as u32))
+}
+
+fn arg_of(v: Var) -> Arg {
+    match v {
+        Var::Q(_) => Arg::Q,
+        Var::Qd(_) => Arg::Qd,
+        Var::Qdd(_) => Arg::Qdd,
+        Var::Input(_) => Arg::Tau,
+    }
+}
+
+fn var_of(a: Arg, i: usize) -> Var {
+    let i = i as u16;
+    match a {
+        Arg::Q => Var::Q(i),
+        Arg::Qd => Var::Qd(i),
+        Arg::Qdd => Var::Qdd(i),
+        Arg::Tau => Var::Input(i),
+    }
+}
+
+fn var_ident(v: Var) -> Ident {
+    match v {
+        Var::Q(i) => format_ident!("q{}", i),
+        Var::Qd(i) => format_ident!("qd{}", i),
+        Var::Qdd(i) => format_ident!("qdd{}", i),
+        Var::Input(i) => format_ident!("tau{}", i),
+    }
+}
+
+/// A float literal that round-trips (`{:?}` prints the shortest exact form).
+pub fn literal(x: f64) -> TokenStream {
+    if x.is_infinite() {
+        return if x > 0.0 {
+            quote! { f64::INFINITY }
+        } else {
+            quote! { f64::NEG_INFINITY }
+        };
+    }
+    if x.is_nan() {
+        return quote! { f64::NAN };
+    }
+    let text = format!("{:?}", x.abs());
+    let lit: Literal = text
+        .parse()
+        .unwrap_or_else(|_| Literal::f64_unsuffixed(x.abs()));
+    if x < 0.0 {
+        quote! { -#lit }
+    } else {
+        quote! { #lit }
+    }
+}
+
+fn reference(r: &Ref) -> TokenStream {
+    match r {
+        Ref::Name(n) => quote! { #n },
+        Ref::Neg(n) => quote! { (-#n) },
+        Ref::Literal(x) => literal(*x),
+    }
+}
+
+fn name_of(refs: &HashMap<Id, Ref>, id: Id) -> TokenStream {
+    reference(&refs[&id])
+}
+
+/// The right-hand side of one `let`.
+fn expression(node: &Node, refs: &HashMap<Id, Ref>) -> TokenStream {
+    match node {
+        Node::Sum { constant, terms } if terms.len() == 1 && constant.get() == 0.0 => {
+            let (t, c) = terms[0];
+            let x = name_of(refs, t);
+            let c = c.get();
+            if c == -1.0 {
+                quote! { -#x }
+            } else {
+                let lit = literal(c);
+                quote! { #lit * #x }
+            }
+        }
+        Node::Sum { constant, terms } => {
+            let first = terms[0].1.get().abs();
+            let common =
+                terms.len() > 1 && first != 1.0 && terms.iter().all(|t| t.1.get().abs() == first);
+            let mut out = TokenStream::new();
+            for (k, &(t, c)) in terms.iter().enumerate() {
+                let c = c.get();
+                let x = name_of(refs, t);
+                let magnitude = c.abs();
+                let term = if common || magnitude == 1.0 {
+                    x
+                } else {
+                    let lit = literal(magnitude);
+                    quote! { #lit * #x }
+                };
+                out.extend(match (k, c < 0.0) {
+                    (0, false) => term,
+                    (0, true) => quote! { -#term },
+                    (_, false) => quote! { + #term },
+                    (_, true) => quote! { - #term },
+                });
+            }
+            if common {
+                let lit = literal(first);
+                out = quote! { #lit * (#out) };
+            }
+            let c0 = constant.get();
+            if c0 > 0.0 {
+                let lit = literal(c0);
+                out.extend(quote! { + #lit });
+            } else if c0 < 0.0 {
+                let lit = literal(-c0);
+                out.extend(quote! { - #lit });
+            }
+            out
+        }
+        Node::Prod(factors) if factors[0].1 < 0 => {
+            let x = name_of(refs, factors[0].0);
+            quote! { 1.0 / #x }
+        }
+        Node::Prod(factors) => {
+            let mut items = Vec::new();
+            for &(f, e) in factors.iter() {
+                for _ in 0..e {
+                    items.push(name_of(refs, f));
+                }
+            }
+            let mut out = TokenStream::new();
+            for (k, item) in items.into_iter().enumerate() {
+                if k > 0 {
+                    out.extend(quote! { * });
+                }
+                out.extend(item);
+            }
+            out
+        }
+        Node::Sqrt(x) => {
+            let x = name_of(refs, *x);
+            quote! { #x.sqrt() }
+        }
+        Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => {
+            unreachable!("handled by the caller")
+        }
+    }
+}
+
+/// Formats tokens of a whole file with prettyplease.
+pub fn format_file(tokens: TokenStream) -> Result<String, syn::Error> {
+    let file: syn::File = syn::parse2(tokens)?;
+    Ok(prettyplease::unparse(&file))
+}
+
+/// An identifier from a name known to be valid.
+pub fn ident(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
+}
+
+fn f_rows(shape: &Shape) -> usize {
+    match *shape {
+        Shape::Vector(_) => 1,
+        Shape::Matrix(rows, _) => rows,
+    }
+}

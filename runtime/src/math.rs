@@ -1,0 +1,122 @@
+//! Scalar math for generated code: an accurate, branch-light `sin_cos`.
+//!
+//! `f64::sin_cos` calls the platform's libm, which is accurate but costs
+//! about 7 ns per call and does not inline; a 7-joint arm spends most of its
+//! forward kinematics there. [`sin_cos`] is the fdlibm algorithm with the
+//! branches taken out: Cody–Waite reduction by π/2 in three parts (exact for
+//! `|x| < 2¹⁹·π/2 ≈ 8.2e5`), the fdlibm minimax kernels on `[−π/4, π/4]`, and
+//! the quadrant chosen by selects and sign flips. Beyond `8.2e5` rad it falls
+//! back to `f64::sin_cos`. NaN and infinite inputs give NaN.
+//!
+//! ```
+//! let (s, c) = kinodyn::math::sin_cos(0.5);
+//! assert!((s - 0.5f64.sin()).abs() < 1e-16 && (c - 0.5f64.cos()).abs() < 1e-16);
+//! ```
+
+/// `(sin x, cos x)`, within 1 ulp of the correctly rounded values on the
+/// reduced range (see the module documentation).
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
+    // π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.
+    const PIO2_1: f64 = 1.570_796_326_734_125_6;
+    const PIO2_2: f64 = 6.077_100_506_303_966e-11;
+    const PIO2_3: f64 = 2.022_266_248_711_166_5e-21;
+    // 1.5·2⁵²: adding and subtracting it rounds to the nearest integer.
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    const LIMIT: f64 = 8.2e5;
+    if x.abs() > LIMIT {
+        return x.sin_cos();
+    }
+    let shifted = x * TWO_OVER_PI + ROUND;
+    let quadrant = shifted.to_bits();
+    let k = shifted - ROUND;
+    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
+    let (s, c) = kernel(r);
+    let (a, b) = if quadrant & 1 == 0 { (s, c) } else { (c, s) };
+    let sin = f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62));
+    let cos = f64::from_bits(b.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
+    (sin, cos)
+}
+
+/// fdlibm's `__kernel_sin` and `__kernel_cos` for `|r| ≤ π/4`.
+#[inline(always)]
+fn kernel(r: f64) -> (f64, f64) {
+    const S1: f64 = -0.166_666_666_666_666_32;
+    const S2: f64 = 0.008_333_333_333_322_49;
+    const S3: f64 = -0.000_198_412_698_298_579_5;
+    const S4: f64 = 2.755_731_370_707_006_8e-6;
+    const S5: f64 = -2.505_076_025_340_686_3e-8;
+    const S6: f64 = 1.589_690_995_211_55e-10;
+    const C1: f64 = 0.041_666_666_666_666_6;
+    const C2: f64 = -0.001_388_888_888_887_411;
+    const C3: f64 = 2.480_158_728_947_673e-5;
+    const C4: f64 = -2.755_731_435_139_066_3e-7;
+    const C5: f64 = 2.087_572_321_298_175e-9;
+    const C6: f64 = -1.135_964_755_778_819_5e-11;
+    let z = r * r;
+    let w = z * z;
+    // Estrin-style split of the polynomials shortens the dependency chain.
+    let ps = S2 + z * S3 + w * (S4 + z * S5 + w * S6);
+    let sin = r + (z * r) * (S1 + z * ps);
+    let pc = z * (C1 + z * C2 + w * (C3 + z * C4 + w * (C5 + z * C6)));
+    let hz = 0.5 * z;
+    let one_minus = 1.0 - hz;
+    let cos = one_minus + (((1.0 - one_minus) - hz) + z * pc);
+    (sin, cos)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sin_cos;
+
+    fn ulps(a: f64, b: f64) -> u64 {
+        if a == b {
+            return 0;
+        }
+        let key = |x: f64| {
+            let i = x.to_bits() as i64;
+            if i < 0 { i64::MIN - i } else { i }
+        };
+        key(a).abs_diff(key(b))
+    }
+
+    #[test]
+    fn agrees_with_libm_within_one_ulp_on_joint_ranges() {
+        let mut rng = crate::Rng::new(11);
+        let mut worst = 0;
+        for _ in 0..200_000 {
+            let x = rng.uniform(-10.0, 10.0);
+            let (s, c) = sin_cos(x);
+            worst = worst.max(ulps(s, x.sin())).max(ulps(c, x.cos()));
+        }
+        assert!(worst <= 1, "worst difference {worst} ulp");
+    }
+
+    #[test]
+    fn accurate_for_large_arguments() {
+        let mut rng = crate::Rng::new(12);
+        for _ in 0..100_000 {
+            let x = rng.uniform(-1e4, 1e4);
+            let (s, c) = sin_cos(x);
+            assert!(
+                (s - x.sin()).abs() <= 2.3e-16 && (c - x.cos()).abs() <= 2.3e-16,
+                "{x}"
+            );
+        }
+        for x in [1e6, -3e7, 1e300] {
+            assert_eq!(sin_cos(x), x.sin_cos());
+        }
+    }
+
+    #[test]
+    fn special_values() {
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        let (s, c) = sin_cos(f64::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(f64::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(std::f64::consts::FRAC_PI_2);
+        assert!((s - 1.0).abs() < 1e-16 && c.abs() < 1e-16);
+    }
+}
