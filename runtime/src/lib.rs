@@ -1,12 +1,14 @@
 //! kinodyn runtime: what a crate with a generated robot depends on.
 #![warn(missing_docs)]
 
+pub mod check;
 pub mod math;
 pub mod reference;
 pub mod rng;
 pub mod robot;
 pub mod synthetic;
 
+pub use check::{Report, Samples, Tolerance, check};
 pub use kinodyn_model as model;
 pub use kinodyn_model::Model;
 pub use nalgebra;
