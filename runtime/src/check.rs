@@ -248,6 +248,9 @@ fn arguments<'a, const N: usize>(name: &str, s: &'a Samples<N>, k: usize) -> Vec
     }
 }
 
+/// A by-name evaluator of generated functions, as [`Robot::evaluate`].
+pub type Evaluator<'a, const N: usize> = &'a dyn Fn(&str, &[&[f64; N]]) -> Option<Vec<Vec<f64>>>;
+
 /// Checks every generated function of `R` against the reference built from
 /// `R::model()`.
 pub fn check<R: Robot<N>, const N: usize>(samples: &Samples<N>, tolerance: Tolerance) -> Report {
@@ -267,7 +270,7 @@ pub fn check_with<const N: usize>(
     model: crate::Model,
     end_effector: &str,
     functions: &[&str],
-    evaluate: &dyn Fn(&str, &[&[f64; N]]) -> Option<Vec<Vec<f64>>>,
+    evaluate: Evaluator<'_, N>,
     samples: &Samples<N>,
     tolerance: Tolerance,
 ) -> Report {
