@@ -33,11 +33,11 @@ pub struct Body {
     pub multiplier: f64,
     /// See [`Body::multiplier`].
     pub offset: f64,
-    /// Mass (kg).
+    /// Mass (kg) — after [`group_parameters`], the body's *grouped* mass.
     pub mass: f64,
-    /// First moment of mass `m·c` (kg m) in the body frame.
+    /// First moment of mass `m·c` (kg m) in the body frame (grouped).
     pub first_moment: Vec3,
-    /// Rotational inertia about the body-frame origin (kg m²).
+    /// Rotational inertia about the body-frame origin (kg m², grouped).
     pub inertia: Mat3,
     /// Child bodies, in model order.
     pub children: Vec<usize>,
@@ -116,6 +116,7 @@ impl Canonical {
                 bodies[p].children.push(i);
             }
         }
+        group_parameters(&mut bodies);
         Canonical {
             bodies,
             dof: model.dof(),
@@ -137,6 +138,79 @@ impl Canonical {
 }
 
 const IDENTITY: Mat3 = kinodyn_model::pose::IDENTITY3;
+
+/// Moves, leaf to root, the part of each body's inertial parameters that
+/// its joint cannot feel into the parent body (the *grouping* of inertial
+/// parameters into base parameters, Khalil & Kleinfinger 1987, in general
+/// frames). Joint torques, `H`, `C` and `g` are unchanged — only the
+/// individual body forces are — and each body keeps fewer non-zero
+/// parameters, so Newton–Euler and CRBA cost fewer operations.
+///
+/// * About a rotation about `z`, a point mass at the origin, a first moment
+///   along `z` and an inertia `λ(𝟙 − e_z e_zᵀ)` move exactly as if fixed to
+///   the parent (their kinetic energy does not depend on the joint rate):
+///   they go to the parent, with `λ = I_yy` so that `I_yy` becomes zero.
+/// * Along a translation, the whole rotational inertia about the origin moves
+///   with the parent's orientation: it goes to the parent.
+///
+/// What reaches the fixed base has no effect and is dropped.
+pub fn group_parameters(bodies: &mut [Body]) {
+    for i in (0..bodies.len()).rev() {
+        let b = &mut bodies[i];
+        let moved = match b.kind {
+            JointKind::Revolute | JointKind::Continuous => {
+                let lambda = b.inertia[1][1];
+                let hz = b.first_moment[2];
+                let moved = (
+                    b.mass,
+                    [0.0, 0.0, hz],
+                    [[lambda, 0.0, 0.0], [0.0, lambda, 0.0], [0.0, 0.0, 0.0]],
+                );
+                b.mass = 0.0;
+                b.first_moment[2] = 0.0;
+                b.inertia[0][0] -= lambda;
+                b.inertia[1][1] = 0.0;
+                moved
+            }
+            JointKind::Prismatic => {
+                let moved = (0.0, [0.0; 3], b.inertia);
+                b.inertia = [[0.0; 3]; 3];
+                moved
+            }
+        };
+        let (rotation, translation, parent) = (b.rotation, b.translation, b.parent);
+        if let Some(p) = parent {
+            let (m, h, inertia) = shift(moved, &rotation, translation);
+            let parent = &mut bodies[p];
+            parent.mass += m;
+            for k in 0..3 {
+                parent.first_moment[k] += h[k];
+                for l in 0..3 {
+                    parent.inertia[k][l] += inertia[k][l];
+                }
+            }
+        }
+    }
+}
+
+/// Mass properties `(m, h, I)` about a frame's origin, re-expressed about
+/// the origin of a frame in which the first has rotation `r` and origin `t`:
+/// `h' = R h + m t`, `I' = R I Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
+fn shift((m, h, i): (f64, Vec3, Mat3), r: &Mat3, t: Vec3) -> (f64, Vec3, Mat3) {
+    let rh = mat_vec(r, h);
+    let rot = mat_mul(&mat_mul(r, &i), &transpose(r));
+    let tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+    let trh = t[0] * rh[0] + t[1] * rh[1] + t[2] * rh[2];
+    let mut out = rot;
+    for a in 0..3 {
+        for b in 0..3 {
+            let delta = if a == b { 1.0 } else { 0.0 };
+            out[a][b] +=
+                m * (tt * delta - t[a] * t[b]) + 2.0 * trh * delta - t[a] * rh[b] - rh[a] * t[b];
+        }
+    }
+    (m, [0, 1, 2].map(|k| rh[k] + m * t[k]), out)
+}
 
 /// A rotation `A` with `A·e_z = axis`: a signed permutation when the axis is
 /// (within rounding) a coordinate axis, otherwise the frame completed from the

@@ -26,6 +26,7 @@ struct MassProperties {
     mass: Id,
     first_moment: V3,
     inertia: M3,
+    inertia_values: [[f64; 3]; 3],
 }
 
 impl MassProperties {
@@ -34,6 +35,7 @@ impl MassProperties {
             mass: g.constant(body.mass),
             first_moment: g.v_const(body.first_moment),
             inertia: body.inertia.map(|row| row.map(|x| g.constant(x))),
+            inertia_values: body.inertia,
         }
     }
 }
@@ -102,9 +104,10 @@ pub fn inverse_dynamics(
 ) -> Vec<Id> {
     let local = transforms(g, canon, jv);
     let n = canon.bodies.len();
-    // (ω, α, a) per body, body frame; the base accelerates at −g.
-    let mut motion: Vec<(V3, V3, V3)> = Vec::with_capacity(n);
+    // (ω, α, a, U) per body, body frame; the base accelerates at −g.
+    let mut motion: Vec<(V3, V3, V3, M3)> = Vec::with_capacity(n);
     let zero = g.v_zero();
+    let zero_m = [zero; 3];
     let base_acc = if with_gravity {
         g.v_const(canon.gravity.map(|x| -x))
     } else {
@@ -113,14 +116,11 @@ pub fn inverse_dynamics(
     let mut forces = Vec::with_capacity(n);
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, t) = local[i];
-        let (w_p, al_p, a_p) = body.parent.map_or((zero, zero, base_acc), |p| motion[p]);
-        let at_origin = {
-            let x = g.cross(al_p, t);
-            let wt = g.cross(w_p, t);
-            let y = g.cross(w_p, wt);
-            let s = g.v_add(a_p, x);
-            g.v_add(s, y)
-        };
+        let (w_p, al_p, a_p, u_p) = body
+            .parent
+            .map_or((zero, zero, base_acc, zero_m), |p| motion[p]);
+        let ut = g.m_v(&u_p, t);
+        let at_origin = g.v_add(a_p, ut);
         let rw = g.mt_v(&r, w_p);
         let ral = g.mt_v(&r, al_p);
         let mut a = g.mt_v(&r, at_origin);
@@ -142,47 +142,101 @@ pub fn inverse_dynamics(
                 (w, g.v_add(al, cor))
             }
         };
-        motion.push((w, al, a));
+        let (u, p) = spin_matrix(g, al, w, w);
+        motion.push((w, al, a, u));
         let mp = MassProperties::new(g, body);
-        forces.push(body_force(g, &mp, w, w, al, a));
+        forces.push(body_force(g, &mp, w, w, al, a, (&u, &p)));
     }
     project_forces(g, canon, &local, forces)
 }
 
+/// `U = [α]× + ½([ωᵘ]×[ωʷ]× + [ωʷ]×[ωᵘ]×)`, so that
+/// `U·v = α × v + ½(ωᵘ × (ωʷ × v) + ωʷ × (ωᵘ × v))`: the acceleration field
+/// of the body, formed once from six products and shared by the body's force
+/// and its children's origin accelerations. Its symmetric part is
+/// `½(ωᵘωʷᵀ + ωʷωᵘᵀ) − (ωᵘ·ωʷ)𝟙`.
+fn spin_matrix(g: &mut Graph, al: V3, wu: V3, ww: V3) -> (M3, M3) {
+    let mut p = [[g.constant(0.0); 3]; 3];
+    for a in 0..3 {
+        for b in a..3 {
+            let x = if wu == ww {
+                g.mul(wu[a], wu[b])
+            } else {
+                let x = g.mul(wu[a], ww[b]);
+                let y = g.mul(ww[a], wu[b]);
+                g.linear(0.0, &[(x, 0.5), (y, 0.5)])
+            };
+            p[a][b] = x;
+            p[b][a] = x;
+        }
+    }
+    let diag = |g: &mut Graph, a: usize| {
+        let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+        g.linear(0.0, &[(p[b][b], -1.0), (p[c][c], -1.0)])
+    };
+    let u = [
+        [diag(g, 0), g.sub(p[0][1], al[2]), g.add(p[0][2], al[1])],
+        [g.add(p[0][1], al[2]), diag(g, 1), g.sub(p[1][2], al[0])],
+        [g.sub(p[0][2], al[1]), g.add(p[1][2], al[0]), diag(g, 2)],
+    ];
+    (u, p)
+}
+
+/// `½(ωᵘ × I ωʷ + ωʷ × I ωᵘ)` from the symmetric products `p_bd` of
+/// [`spin_matrix`]: component `a` is `Σ_{b,d} (Σ_c ε_abc I_cd) p_bd`, a
+/// combination of six products with constant coefficients.
+fn gyroscopic_from_products(g: &mut Graph, inertia: &[[f64; 3]; 3], p: &M3) -> V3 {
+    let eps = |a: usize, b: usize, c: usize| -> f64 {
+        match (a, b, c) {
+            (0, 1, 2) | (1, 2, 0) | (2, 0, 1) => 1.0,
+            (0, 2, 1) | (2, 1, 0) | (1, 0, 2) => -1.0,
+            _ => 0.0,
+        }
+    };
+    [0, 1, 2].map(|a| {
+        let mut terms = Vec::new();
+        for b in 0..3 {
+            for d in b..3 {
+                let k =
+                    |b: usize, d: usize| (0..3).map(|c| eps(a, b, c) * inertia[c][d]).sum::<f64>();
+                let coefficient = if b == d { k(b, d) } else { k(b, d) + k(d, b) };
+                terms.push((p[b][d], coefficient));
+            }
+        }
+        g.linear(0.0, &terms)
+    })
+}
+
 /// Newton–Euler force of one body, about its origin, with the
 /// velocity-product terms symmetrised between `wu` and `ww` (equal for plain
-/// inverse dynamics): `f = m·a + α×h + ½(ωᵘ×(ωʷ×h) + ωʷ×(ωᵘ×h))`,
+/// inverse dynamics): `f = m·a + U·h` (see [`spin_matrix`]),
 /// `n = I·α + ½(ωᵘ×(I·ωʷ) + ωʷ×(I·ωᵘ)) + h×a`.
-fn body_force(g: &mut Graph, mp: &MassProperties, wu: V3, ww: V3, al: V3, a: V3) -> (V3, V3) {
+fn body_force(
+    g: &mut Graph,
+    mp: &MassProperties,
+    wu: V3,
+    ww: V3,
+    al: V3,
+    a: V3,
+    (u, p): (&M3, &M3),
+) -> (V3, V3) {
     let h = mp.first_moment;
     let ma = g.v_mul(mp.mass, a);
-    let alh = g.cross(al, h);
-    let centripetal = symmetric(g, wu, ww, |g, x, y| {
-        let yh = g.cross(y, h);
-        g.cross(x, yh)
-    });
-    let f0 = g.v_add(ma, alh);
-    let f = g.v_add(f0, centripetal);
+    let uh = g.m_v(u, h);
+    let f = g.v_add(ma, uh);
     let ial = g.m_v(&mp.inertia, al);
-    let gyro = symmetric(g, wu, ww, |g, x, y| {
-        let iy = g.m_v(&mp.inertia, y);
-        g.cross(x, iy)
-    });
+    // With one velocity field, I·ω and a cross product are cheaper than the
+    // six-product form; with two (the Coriolis pass), the products are.
+    let gyro = if wu == ww {
+        let iw = g.m_v(&mp.inertia, wu);
+        g.cross(wu, iw)
+    } else {
+        gyroscopic_from_products(g, &mp.inertia_values, p)
+    };
     let ha = g.cross(h, a);
     let n0 = g.v_add(ial, gyro);
     let n = g.v_add(n0, ha);
     (f, n)
-}
-
-/// `½(op(u, w) + op(w, u))`, or `op(u, u)` when `u` and `w` are the same.
-fn symmetric(g: &mut Graph, u: V3, w: V3, op: impl Fn(&mut Graph, V3, V3) -> V3) -> V3 {
-    if u == w {
-        return op(g, u, u);
-    }
-    let a = op(g, u, w);
-    let b = op(g, w, u);
-    let s = g.v_add(a, b);
-    g.v_scale(0.5, s)
 }
 
 /// The Christoffel-consistent Coriolis matrix, as columns:
@@ -219,23 +273,17 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                 .map(|b| g.constant(if b.dof == k { b.multiplier } else { 0.0 }))
                 .collect();
             let mut ww: Vec<V3> = Vec::with_capacity(n);
-            let mut quad: Vec<(V3, V3)> = Vec::with_capacity(n); // (α, a)
+            let mut quad: Vec<(V3, V3, M3)> = Vec::with_capacity(n); // (α, a, U)
             let mut forces = Vec::with_capacity(n);
+            let zero_m = [zero; 3];
             for (i, body) in canon.bodies.iter().enumerate() {
                 let (r, t) = local[i];
-                let (wu_p, ww_p, al_p, a_p) = match body.parent {
-                    None => (zero, zero, zero, zero),
-                    Some(p) => (wu[p], ww[p], quad[p].0, quad[p].1),
+                let (wu_p, ww_p, a_p, u_p, al_p) = match body.parent {
+                    None => (zero, zero, zero, zero_m, zero),
+                    Some(p) => (wu[p], ww[p], quad[p].1, quad[p].2, quad[p].0),
                 };
-                let at_origin = {
-                    let x = g.cross(al_p, t);
-                    let y = symmetric(g, wu_p, ww_p, |g, x, y| {
-                        let yt = g.cross(y, t);
-                        g.cross(x, yt)
-                    });
-                    let s = g.v_add(a_p, x);
-                    g.v_add(s, y)
-                };
+                let ut = g.m_v(&u_p, t);
+                let at_origin = g.v_add(a_p, ut);
                 let ru = g.mt_v(&r, wu_p);
                 let rw = g.mt_v(&r, ww_p);
                 let ral = g.mt_v(&r, al_p);
@@ -258,9 +306,10 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                         (w_w, g.v_add(ral, cor))
                     }
                 };
+                let (u, p) = spin_matrix(g, al, wu[i], w_w);
                 ww.push(w_w);
-                quad.push((al, a));
-                forces.push(body_force(g, &mass[i], wu[i], w_w, al, a));
+                quad.push((al, a, u));
+                forces.push(body_force(g, &mass[i], wu[i], w_w, al, a, (&u, &p)));
             }
             project_forces(g, canon, &local, forces)
         })
