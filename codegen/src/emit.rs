@@ -249,7 +249,7 @@ pub fn literal(x: f64) -> TokenStream {
 fn reference(r: &Ref) -> TokenStream {
     match r {
         Ref::Name(n) => quote! { #n },
-        Ref::Neg(n) => quote! { (-#n) },
+        Ref::Neg(n) => quote! { -#n },
         Ref::Literal(x) => literal(*x),
     }
 }

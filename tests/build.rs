@@ -1,0 +1,76 @@
+//! Generates, at build time, every robot the compiled checks cover: the
+//! bundled robots, the Pinocchio fixture arms and the synthetic trees.
+//! `generated.rs` includes `OUT_DIR/robots.rs`: one module and one test per robot.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// `(URDF relative to the workspace root, end-effector link)`.
+const NAMED: &[(&str, &str)] = &[
+    ("robots/panda.urdf", "panda_hand_tcp"),
+    ("robots/panda_fingers.urdf", "panda_rightfinger"),
+    ("robots/ur5.urdf", "tool0"),
+    ("robots/double_pendulum_continuous.urdf", "link2"),
+    ("robots/extra/allegro_right_hand.urdf", "link_15.0_tip"),
+    (
+        "robots/extra/baxter_left_arm.urdf",
+        "l_gripper_r_finger_tip",
+    ),
+    ("robots/extra/kinova_j2s6s200.urdf", "j2s6s200_end_effector"),
+    ("robots/extra/kuka_iiwa.urdf", "lbr_iiwa_link_7"),
+    ("robots/extra/panda_mimic.urdf", "panda_rightfinger"),
+    (
+        "robots/extra/tiago_pro.urdf",
+        "gripper_left_fingertip_left_link",
+    ),
+    ("robots/extra/ur10.urdf", "tool0"),
+    ("robots/extra/xarm7.urdf", "link_eef"),
+    ("robots/extra/z1.urdf", "gripperMover"),
+];
+
+fn main() {
+    let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut robots: Vec<(String, String)> = NAMED
+        .iter()
+        .map(|(p, ee)| (p.to_string(), ee.to_string()))
+        .collect();
+    let synthetic = root.join("tests/fixtures/synthetic");
+    println!("cargo::rerun-if-changed={}", synthetic.display());
+    let mut files: Vec<_> = std::fs::read_dir(&synthetic)
+        .expect("tests/fixtures/synthetic exists")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "urdf"))
+        .collect();
+    files.sort();
+    for f in files {
+        let rel = f.strip_prefix(&root).unwrap_or(&f).display().to_string();
+        robots.push((rel, "ee".to_string()));
+    }
+    let mut index = String::new();
+    for (rel, ee) in &robots {
+        let path = root.join(rel);
+        let stem = path
+            .file_stem()
+            .unwrap()
+            .to_string_lossy()
+            .replace(['.', '-'], "_");
+        let module = format!("r_{}", stem.to_lowercase());
+        let model = kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let dof = model.dof();
+        let file = kinodyn_codegen::Builder::new(&path)
+            .name("Robot")
+            .end_effector(ee)
+            .file_name(&format!("{module}.rs"))
+            .write(&out)
+            .unwrap_or_else(|e| panic!("{e}"));
+        writeln!(
+            index,
+            "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
+             #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {dof}>({rel:?}); }}",
+            file.display().to_string()
+        )
+        .unwrap();
+    }
+    std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
+}
