@@ -90,7 +90,7 @@ fn report<R: Robot<N>, const N: usize>(
 
 macro_rules! timings {
     ($robot:ty, $n:literal) => {{
-        let list: Vec<(&str, &dyn Fn(&Samples<$n>, usize))> = vec![
+        let list: Vec<Timed<'_, $n>> = vec![
             ("fk", &|s, k| {
                 black_box(<$robot>::fk(black_box(&s.q[k])));
             }),
