@@ -25,10 +25,10 @@ fn time_ns(mut f: impl FnMut()) -> f64 {
     runs[runs.len() / 2]
 }
 
-fn report<R: Robot<N>, const N: usize>(
-    label: &str,
-    generated: &[(&str, &dyn Fn(&Samples<N>, usize))],
-) {
+/// A generated function to time: its name and a call on sample `k`.
+type Timed<'a, const N: usize> = (&'a str, &'a dyn Fn(&Samples<N>, usize));
+
+fn report<R: Robot<N>, const N: usize>(label: &str, generated: &[Timed<'_, N>]) {
     let samples = Samples::<N>::random::<R>(1000, 2026);
     let report = check::<R, N>(&samples, Tolerance::default());
     println!(
