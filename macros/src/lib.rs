@@ -1,1 +1,91 @@
-//! `#[derive_robot]`: parse the attribute, call kinodyn-codegen, map errors to spans.
+//! `#[derive_robot]`: the attribute that turns a URDF into a robot type.
+//!
+//! Users depend on the `kinodyn` crate, which re-exports it as
+//! `kinodyn::derive_robot`; see [`derive_robot`] for the options.
+//!
+//! The crate is a shell: the work is in plain modules that tests call
+//! without a compiler — [`attr`](crate) parses the attribute into typed
+//! values that keep their spans, `valid` checks them (collecting every
+//! error), `urdf` finds and loads the file, and `expand` calls
+//! `kinodyn_codegen::robot::generate`.
+
+mod attr;
+mod ctxt;
+mod expand;
+mod symbol;
+mod urdf;
+mod valid;
+
+#[cfg(test)]
+mod tests;
+
+/// Generates a robot's kinematics and dynamics from its URDF, at compile
+/// time, as associated functions and trait impls of a unit struct.
+///
+/// ```ignore
+/// #[kinodyn::derive_robot("urdf/panda.urdf", ee = "panda_hand_tcp")]
+/// pub struct Panda;
+///
+/// let q = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8];
+/// let h: [[f64; 7]; 7] = Panda::mass_matrix(&q);
+/// let (p, r) = Panda::fk(&q);
+/// ```
+///
+/// (A compiled version of this example is the `kinodyn-tests` UI test
+/// `tests/ui/pass/readme-newcomer.rs`.)
+///
+/// # Arguments
+///
+/// ```text
+/// #[derive_robot("path/to/robot.urdf", ee = "link", gravity = [x, y, z], functions = [name, …])]
+/// ```
+///
+/// - **the URDF path** (first, a string literal, required). A relative path
+///   is resolved like `include_str!`: against the directory of the source
+///   file that contains the attribute. Only when the compiler knows no file
+///   on disk for the attribute (it was produced by another macro) is it
+///   resolved against `CARGO_MANIFEST_DIR` instead. The file is embedded
+///   with `include_str!("<absolute path>")`, so cargo rebuilds the crate
+///   when the URDF changes.
+/// - **`ee = "link"`** (required): the end-effector link, the frame of `fk`,
+///   `jacobian`, `fk_jacobian` and `jdot_qd`. Any link, also one behind fixed
+///   joints (`"tool0"`, `"panda_hand_tcp"`).
+/// - **`gravity = [x, y, z]`**: gravity in the root frame, m/s² (default
+///   `[0, 0, -9.81]`). Integer and negative literals are fine.
+/// - **`functions = [..]`**: which functions to emit (default: all of
+///   them; fewer compile faster). Names: `fk`, `jacobian`, `fk_jacobian`,
+///   `jdot_qd`, `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
+///   `nonlinear_effects`, `forward_dynamics`, and the groups `kinematics`
+///   (the first four) and `dynamics` (the other six).
+///
+/// # What it emits
+///
+/// The struct unchanged, then:
+///
+/// - `impl Name`: constants `DOF`, `JOINT_NAMES`, `LOWER_LIMITS`,
+///   `UPPER_LIMITS`, `END_EFFECTOR`, `GRAVITY`, `URDF`, `URDF_PATH`, and one
+///   plain-array function per generated function, e.g.
+///   `Name::mass_matrix(&[f64; N]) -> [[f64; N]; N]`;
+/// - `impl kinodyn::Robot<N> for Name` (what the check harness uses), and
+///   `kinodyn::Kinematics<N>` / `kinodyn::Dynamics<N>` (nalgebra types) when
+///   all of the group's functions were generated.
+///
+/// This is exactly what `kinodyn_codegen::Builder` writes from a build
+/// script for the same options.
+///
+/// # Errors
+///
+/// Every defect of the attribute is reported in the same compile, each on
+/// the span of what caused it: a URDF that is not found (with the path it
+/// resolved to) or does not load (the model's message, naming file, line
+/// and element), an unknown end-effector link (with the closest names), an
+/// unknown, duplicate or missing option, a bad value, or an item that is not
+/// a unit struct. The struct itself is still emitted, so the rest of the
+/// crate does not add errors about a missing type.
+#[proc_macro_attribute]
+pub fn derive_robot(
+    attr: proc_macro::TokenStream,
+    item: proc_macro::TokenStream,
+) -> proc_macro::TokenStream {
+    expand::derive_robot(attr.into(), item.into()).into()
+}

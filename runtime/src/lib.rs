@@ -9,6 +9,7 @@ pub mod robot;
 pub mod synthetic;
 
 pub use check::{Report, Samples, Tolerance, check};
+pub use kinodyn_macros::derive_robot;
 pub use kinodyn_model as model;
 pub use kinodyn_model::Model;
 pub use nalgebra;

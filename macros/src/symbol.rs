@@ -1,0 +1,62 @@
+//! The attribute's keywords, one constant each (as serde_derive's `symbol.rs`).
+//!
+//! To add an option: a constant here, an entry in [`OPTIONS`], a branch in
+//! `attr::parse_option` (syntax) and one in `valid` (meaning). The
+//! unknown-option message lists [`OPTIONS`], so it stays right by itself.
+
+use std::fmt;
+
+use proc_macro2::Ident;
+
+/// One keyword of the attribute.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Symbol(pub &'static str);
+
+/// `ee = "link"`: the end-effector link (required).
+pub const EE: Symbol = Symbol("ee");
+/// `gravity = [x, y, z]`: gravity in the root frame, m/s².
+pub const GRAVITY: Symbol = Symbol("gravity");
+/// `functions = [fk, dynamics, …]`: what to emit (default: everything).
+pub const FUNCTIONS: Symbol = Symbol("functions");
+
+/// Every option, in the order the documentation and messages list them.
+pub const OPTIONS: &[Symbol] = &[EE, GRAVITY, FUNCTIONS];
+
+/// `functions = [kinematics]`: fk, jacobian, fk_jacobian, jdot_qd.
+pub const KINEMATICS: Symbol = Symbol("kinematics");
+/// `functions = [dynamics]`: the six joint-space dynamics functions.
+pub const DYNAMICS: Symbol = Symbol("dynamics");
+
+impl Symbol {
+    /// The option `ident` names, if it is one.
+    pub fn option(ident: &Ident) -> Option<Symbol> {
+        OPTIONS.iter().copied().find(|s| ident == s)
+    }
+}
+
+impl PartialEq<Symbol> for Ident {
+    fn eq(&self, word: &Symbol) -> bool {
+        self == word.0
+    }
+}
+
+impl PartialEq<Symbol> for &Ident {
+    fn eq(&self, word: &Symbol) -> bool {
+        *self == word.0
+    }
+}
+
+impl fmt::Display for Symbol {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.0)
+    }
+}
+
+/// `` `ee`, `gravity`, `functions` ``: names quoted for a message.
+pub fn quoted<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
+    names
+        .into_iter()
+        .map(|n| format!("`{n}`"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}

@@ -1,0 +1,1 @@
+//! Expansion tests, without a compiler in the loop.

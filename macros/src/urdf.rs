@@ -1,0 +1,151 @@
+//! Finding and loading the URDF, with errors on the literals' spans.
+//!
+//! A relative path is resolved like `include_str!`: against the directory of
+//! the source file that holds the attribute
+//! (`proc_macro::Span::call_site().local_file()`). When the compiler knows no
+//! file on disk for it (code produced by another macro, a doctest, or the
+//! expansion called outside the compiler as in this crate's tests), against
+//! `CARGO_MANIFEST_DIR`, the directory of the crate's `Cargo.toml`.
+
+use std::path::{Component, Path, PathBuf};
+
+use kinodyn_model::{ErrorKind, Model};
+use syn::LitStr;
+
+use crate::ctxt::Ctxt;
+
+/// A loaded URDF.
+pub struct Urdf {
+    /// The validated model (its `source.path` is [`Urdf::absolute`]).
+    pub model: Model,
+    /// The file's canonical absolute path, embedded with `include_str!`.
+    pub absolute: String,
+    /// The path as written in the attribute, for messages.
+    pub written: String,
+}
+
+/// What relative paths are resolved against.
+struct Base {
+    dir: PathBuf,
+    /// How `dir` was found, for the not-found message.
+    what: &'static str,
+}
+
+fn base() -> Base {
+    let cwd = std::env::current_dir().unwrap_or_default();
+    if proc_macro::is_available()
+        && let Some(file) = proc_macro::Span::call_site().local_file()
+        && let Some(dir) = file.parent()
+    {
+        // rustc may name the file relative to its working directory.
+        return Base {
+            dir: cwd.join(dir),
+            what: "the directory of the source file holding the attribute",
+        };
+    }
+    match std::env::var_os("CARGO_MANIFEST_DIR") {
+        Some(dir) => Base {
+            dir: cwd.join(dir),
+            what: "the crate's directory (CARGO_MANIFEST_DIR), as no source file is known for the attribute",
+        },
+        None => Base {
+            dir: cwd,
+            what: "the compiler's working directory",
+        },
+    }
+}
+
+/// Reads and validates the URDF the literal names; reports a defect on the
+/// literal's span.
+pub fn load(lit: &LitStr, cx: &Ctxt) -> Option<Urdf> {
+    let written = lit.value();
+    let base = base();
+    let path = base.dir.join(&written);
+    let shown = lexically_normal(&path).display().to_string();
+    let text = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) => {
+            let relative = if Path::new(&written).is_relative() {
+                format!(" (a relative path is taken from {})", base.what)
+            } else {
+                String::new()
+            };
+            let message = if e.kind() == std::io::ErrorKind::NotFound {
+                format!("URDF not found: \"{written}\" resolves to {shown}{relative}")
+            } else {
+                format!("cannot read the URDF {shown}: {e}{relative}")
+            };
+            cx.error(lit.span(), message);
+            return None;
+        }
+    };
+    let absolute = std::fs::canonicalize(&path)
+        .map(|p| p.display().to_string())
+        .unwrap_or(shown);
+    match Model::from_urdf_str(&text, &absolute) {
+        Ok(model) => Some(Urdf {
+            model,
+            absolute,
+            written,
+        }),
+        Err(mut e) => {
+            // The file as the user wrote it: the error points at that literal.
+            e.file = written;
+            cx.error(lit.span(), e);
+            None
+        }
+    }
+}
+
+/// Checks that the end-effector link exists; reports on the literal's span.
+pub fn check_ee(urdf: &Urdf, ee: &LitStr, cx: &Ctxt) -> bool {
+    let Err(e) = urdf.model.frame_index(&ee.value()) else {
+        return true;
+    };
+    let message = match &e.kind {
+        ErrorKind::UnknownFrame { name, suggestions } if !suggestions.is_empty() => format!(
+            "no link named \"{name}\" in {}; did you mean {}?",
+            urdf.written,
+            quoted(suggestions)
+        ),
+        ErrorKind::UnknownFrame { name, .. } => {
+            const SHOWN: usize = 12;
+            let links: Vec<String> = urdf.model.frames.iter().map(|f| f.name.clone()).collect();
+            let more = if links.len() > SHOWN { ", …" } else { "" };
+            format!(
+                "no link named \"{name}\" in {}; its links are {}{more}",
+                urdf.written,
+                quoted(&links[..links.len().min(SHOWN)])
+            )
+        }
+        _ => format!("{}: {}", urdf.written, e.kind),
+    };
+    cx.error(ee.span(), message);
+    false
+}
+
+fn quoted(names: &[String]) -> String {
+    names
+        .iter()
+        .map(|n| format!("\"{n}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// `a/b/../c` → `a/c`, without touching the file system (for messages about
+/// files that do not exist).
+fn lexically_normal(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                if !out.pop() {
+                    out.push("..");
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
