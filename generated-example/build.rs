@@ -5,6 +5,19 @@ fn main() {
         ("../robots/panda.urdf", "Panda", "panda_hand_tcp"),
         ("../robots/ur5.urdf", "Ur5", "tool0"),
     ];
+    // The demo's arm: the Panda with a pose task, one constraint function
+    // (the elbow's height) and every control law.
+    let control = kinodyn_codegen::Builder::new("../robots/panda.urdf")
+        .name("PandaControl")
+        .end_effector("panda_hand_tcp")
+        .task(kinodyn_codegen::task::TaskKind::Pose)
+        .constraint("elbow_height", r#"pos("panda_link4").z"#)
+        .control(&kinodyn_codegen::control::Law::ALL)
+        .write(&out);
+    if let Err(e) = control {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
     for (urdf, name, ee) in robots {
         if let Err(e) = kinodyn_codegen::Builder::new(urdf)
             .name(name)

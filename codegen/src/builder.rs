@@ -17,8 +17,11 @@ use std::path::{Path, PathBuf};
 
 use kinodyn_model::{Error, ErrorKind, Model};
 
+use crate::constraint::Constraint;
+use crate::control::{ControlSpec, Law};
 use crate::functions::Kind;
 use crate::robot::{RobotSpec, UrdfEmbed, generate};
+use crate::task::TaskKind;
 
 /// Options for one robot generated from a build script.
 #[derive(Clone, Debug)]
@@ -26,6 +29,9 @@ pub struct Builder {
     urdf: PathBuf,
     spec: RobotSpec,
     file_name: Option<String>,
+    task: Option<TaskKind>,
+    constraints: Vec<(String, String)>,
+    laws: Vec<Law>,
 }
 
 impl Builder {
@@ -41,6 +47,9 @@ impl Builder {
             urdf,
             spec: RobotSpec::new(&type_name(&stem), ""),
             file_name: None,
+            task: None,
+            constraints: Vec::new(),
+            laws: Vec::new(),
         }
     }
 
@@ -68,6 +77,25 @@ impl Builder {
         self
     }
 
+    /// The end-effector task of the control laws (default: pose).
+    pub fn task(mut self, task: TaskKind) -> Builder {
+        self.task = Some(task);
+        self
+    }
+
+    /// Declares a constraint function `name = expr` (see
+    /// [`crate::constraint`] for the language), in priority order.
+    pub fn constraint(mut self, name: &str, expr: &str) -> Builder {
+        self.constraints.push((name.to_string(), expr.to_string()));
+        self
+    }
+
+    /// Control laws to generate.
+    pub fn control(mut self, laws: &[Law]) -> Builder {
+        self.laws.extend_from_slice(laws);
+        self
+    }
+
     /// The output file name in the directory (default: the name in snake case + `.rs`).
     pub fn file_name(mut self, name: &str) -> Builder {
         self.file_name = Some(name.to_string());
@@ -91,9 +119,23 @@ impl Builder {
     pub fn source(&self) -> Result<String, Error> {
         let path = self.resolved_urdf();
         let model = Model::from_urdf_file(&path)?;
+        let mut spec = self.spec.clone();
+        if self.task.is_some() || !self.constraints.is_empty() || !self.laws.is_empty() {
+            let mut constraints = Vec::new();
+            for (name, text) in &self.constraints {
+                let c = Constraint::parse_str(name, text, &model)
+                    .map_err(|e| model.error(ErrorKind::Spec { message: e.message }))?;
+                constraints.push(c);
+            }
+            spec.control = Some(ControlSpec {
+                task: self.task.unwrap_or(TaskKind::Pose),
+                constraints,
+                laws: self.laws.clone(),
+            });
+        }
         let absolute = std::fs::canonicalize(&path).unwrap_or(path);
         let embed = UrdfEmbed::IncludeStr(absolute.display().to_string());
-        Ok(generate(&model, &self.spec, &embed)?.to_file(&self.spec.name))
+        Ok(generate(&model, &spec, &embed)?.to_file(&spec.name))
     }
 
     /// Generates into `dir` and tells cargo to rerun when the URDF changes;

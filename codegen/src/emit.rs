@@ -12,7 +12,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::expr::{Graph, Id, Node, Var};
-use crate::functions::{Arg, Function, Shape};
+use crate::functions::{Arg, Function, Ret, Shape};
 use crate::stats::OpCount;
 
 /// How a live node is referred to in the emitted body.
@@ -28,6 +28,8 @@ enum Ref {
 pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
     let roots = f.roots();
     let live = graph.reachable(&roots);
+    let names = InputNames::new(&f.args, n);
+    let var_ident = |v: Var| names.ident(v);
     let mut refs: HashMap<Id, Ref> = HashMap::new();
     let mut body = Vec::new();
     let mut used_vars = std::collections::BTreeSet::new();
@@ -104,37 +106,45 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
 
     let fn_name = format_ident!("{}", f.name);
     let n_lit = Literal::usize_unsuffixed(n);
-    let params: Vec<TokenStream> = f
-        .args
-        .iter()
-        .map(|&a| {
-            let used = used_vars.iter().any(|&v| arg_of(v) == a);
-            let name = if used {
-                format_ident!("{}", a.name())
-            } else {
-                format_ident!("_{}", a.name())
-            };
-            quote! { #name: &[f64; #n_lit] }
-        })
-        .collect();
-    let bindings: Vec<TokenStream> = f
-        .args
-        .iter()
-        .filter(|&&a| used_vars.iter().any(|&v| arg_of(v) == a))
-        .map(|&a| {
-            let names = (0..n).map(|i| {
-                let v = var_of(a, i);
-                if used_vars.contains(&v) {
-                    let id = var_ident(v);
-                    quote! { #id }
-                } else {
-                    quote! { _ }
+    let mut params = Vec::new();
+    let mut bindings = Vec::new();
+    for a in &f.args {
+        let used = used_vars.iter().any(|&v| a.binds(v, n));
+        let name = if used {
+            format_ident!("{}", a.name())
+        } else {
+            format_ident!("_{}", a.name())
+        };
+        match a {
+            Arg::Struct { ty, fields, .. } => {
+                let ty: TokenStream = ty.parse().expect("a Rust type path");
+                params.push(quote! { #name: &#ty });
+                for (slot, access) in fields {
+                    let v = Var::Input(*slot);
+                    if used_vars.contains(&v) {
+                        let id = var_ident(v);
+                        let access: TokenStream = access.parse().expect("a field access");
+                        bindings.push(quote! { let #id = #name.#access; });
+                    }
                 }
-            });
-            let arg = format_ident!("{}", a.name());
-            quote! { let [#(#names),*] = *#arg; }
-        })
-        .collect();
+            }
+            _ => {
+                params.push(quote! { #name: &[f64; #n_lit] });
+                if used {
+                    let elements = (0..n).map(|i| {
+                        let v = array_var(a, i);
+                        if used_vars.contains(&v) {
+                            let id = var_ident(v);
+                            quote! { #id }
+                        } else {
+                            quote! { _ }
+                        }
+                    });
+                    bindings.push(quote! { let [#(#elements),*] = *#name; });
+                }
+            }
+        }
+    }
     let mut outputs = Vec::new();
     let mut types = Vec::new();
     let mut start = 0;
@@ -164,10 +174,29 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
             }
         }
     }
-    let (ret_type, ret) = if outputs.len() == 1 {
-        (types.remove(0), outputs.remove(0))
-    } else {
-        (quote! { (#(#types),*) }, quote! { (#(#outputs),*) })
+    let (ret_type, ret) = match f.ret {
+        Ret::Command => {
+            let value = &outputs[0];
+            let report = &f.outputs[1].roots;
+            let c: Vec<TokenStream> = report.iter().map(|r| reference(&refs[r])).collect();
+            let (w, damping, pivot, constraint) = (&c[0], &c[1], &c[2], &c[3]);
+            (
+                quote! { ::kinodyn::control::Command<#n_lit> },
+                quote! {
+                    ::kinodyn::control::Command {
+                        value: #value,
+                        conditioning: ::kinodyn::control::Conditioning {
+                            manipulability: #w,
+                            damping: #damping,
+                            pivot_ratio: #pivot,
+                            constraint_conditioning: #constraint,
+                        },
+                    }
+                },
+            )
+        }
+        Ret::Arrays if outputs.len() == 1 => (types.remove(0), outputs.remove(0)),
+        Ret::Arrays => (quote! { (#(#types),*) }, quote! { (#(#outputs),*) }),
     };
     let doc = format!(" {}", f.doc);
     let count = format!(" Cost: {}.", OpCount::of(graph, &roots));
@@ -195,31 +224,64 @@ fn find(graph: &Graph, live: &[bool], node: Node) -> Option<Id> {
         .map(|(i, _)| Id(i as u32))
 }
 
-fn arg_of(v: Var) -> Arg {
-    match v {
-        Var::Q(_) => Arg::Q,
-        Var::Qd(_) => Arg::Qd,
-        Var::Qdd(_) => Arg::Qdd,
-        Var::Input(_) => Arg::Tau,
-    }
-}
-
-fn var_of(a: Arg, i: usize) -> Var {
+/// The variable bound to element `i` of an array argument.
+fn array_var(a: &Arg, i: usize) -> Var {
     let i = i as u16;
     match a {
         Arg::Q => Var::Q(i),
         Arg::Qd => Var::Qd(i),
         Arg::Qdd => Var::Qdd(i),
-        Arg::Tau => Var::Input(i),
+        Arg::Inputs { first, .. } => Var::Input(first + i),
+        Arg::Struct { .. } => unreachable!("struct arguments bind fields"),
     }
 }
 
-fn var_ident(v: Var) -> Ident {
-    match v {
-        Var::Q(i) => format_ident!("q{}", i),
-        Var::Qd(i) => format_ident!("qd{}", i),
-        Var::Qdd(i) => format_ident!("qdd{}", i),
-        Var::Input(i) => format_ident!("tau{}", i),
+/// Names of a function's input variables: `q0`, `qd3`, `tau1`,
+/// `target_position_0` (a struct field, its access path flattened).
+struct InputNames {
+    inputs: HashMap<u16, String>,
+}
+
+impl InputNames {
+    fn new(args: &[Arg], n: usize) -> InputNames {
+        let mut inputs = HashMap::new();
+        for a in args {
+            match a {
+                Arg::Inputs { name, first } => {
+                    for i in 0..n as u16 {
+                        inputs.insert(first + i, format!("{name}{i}"));
+                    }
+                }
+                Arg::Struct { name, fields, .. } => {
+                    for (slot, access) in fields {
+                        let flat: String = access
+                            .chars()
+                            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+                            .collect();
+                        let flat = flat
+                            .split('_')
+                            .filter(|p| !p.is_empty())
+                            .collect::<Vec<_>>()
+                            .join("_");
+                        inputs.insert(*slot, format!("{name}_{flat}"));
+                    }
+                }
+                _ => {}
+            }
+        }
+        InputNames { inputs }
+    }
+
+    fn ident(&self, v: Var) -> Ident {
+        match v {
+            Var::Q(i) => format_ident!("q{}", i),
+            Var::Qd(i) => format_ident!("qd{}", i),
+            Var::Qdd(i) => format_ident!("qdd{}", i),
+            Var::Input(i) => match self.inputs.get(&i) {
+                Some(name) => format_ident!("{}", name),
+                None => format_ident!("input{}", i),
+            },
+        }
     }
 }
 
@@ -331,6 +393,14 @@ fn expression(node: &Node, refs: &HashMap<Id, Ref>) -> TokenStream {
         Node::Sqrt(x) => {
             let x = name_of(refs, *x);
             quote! { #x.sqrt() }
+        }
+        Node::Max(a, b) => {
+            let (a, b) = (name_of(refs, *a), name_of(refs, *b));
+            quote! { f64::max(#a, #b) }
+        }
+        Node::Min(a, b) => {
+            let (a, b) = (name_of(refs, *a), name_of(refs, *b));
+            quote! { f64::min(#a, #b) }
         }
         Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => {
             unreachable!("handled by the caller")

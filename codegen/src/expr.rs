@@ -87,6 +87,10 @@ pub enum Node {
     Cos(Id),
     /// `sqrt(x)`.
     Sqrt(Id),
+    /// `max(a, b)` (a `maxsd`, no branch).
+    Max(Id, Id),
+    /// `min(a, b)`.
+    Min(Id, Id),
 }
 
 impl Node {
@@ -97,6 +101,7 @@ impl Node {
             Node::Sum { terms, .. } => terms.iter().map(|&(t, _)| t).collect(),
             Node::Prod(factors) => factors.iter().map(|&(f, _)| f).collect(),
             Node::Sin(x) | Node::Cos(x) | Node::Sqrt(x) => vec![*x],
+            Node::Max(a, b) | Node::Min(a, b) => vec![*a, *b],
         }
     }
 }
@@ -197,6 +202,8 @@ impl Graph {
                 Node::Sin(x) => value[x.index()].sin(),
                 Node::Cos(x) => value[x.index()].cos(),
                 Node::Sqrt(x) => value[x.index()].sqrt(),
+                Node::Max(a, b) => value[a.index()].max(value[b.index()]),
+                Node::Min(a, b) => value[a.index()].min(value[b.index()]),
             };
         }
         roots.iter().map(|r| value[r.index()]).collect()

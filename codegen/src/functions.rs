@@ -9,29 +9,93 @@ use crate::expr::{Graph, Id, Var};
 use crate::kinematics::{self, JointValues};
 use kinodyn_model::{Error, Model};
 
-/// Which arguments a generated function takes, in order.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// One argument of a generated function.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Arg {
-    /// Joint positions `q`.
+    /// Joint positions `q: &[f64; N]`.
     Q,
-    /// Joint velocities `qd`.
+    /// Joint velocities `qd: &[f64; N]`.
     Qd,
-    /// Joint accelerations `qdd`.
+    /// Joint accelerations `qdd: &[f64; N]`.
     Qdd,
-    /// Joint torques `tau`.
-    Tau,
+    /// An array `name: &[f64; N]` bound to `Var::Input(first..first + N)` (e.g. `tau`).
+    Inputs {
+        /// The parameter name.
+        name: &'static str,
+        /// The input slot of element 0.
+        first: u16,
+    },
+    /// A struct passed by reference whose scalar fields are inputs.
+    Struct {
+        /// The parameter name.
+        name: &'static str,
+        /// Its Rust type, e.g. `::kinodyn::control::Target<1>`.
+        ty: String,
+        /// `(input slot, field access such as "position[0]")`, in evaluation order.
+        fields: Vec<(u16, String)>,
+    },
 }
 
 impl Arg {
     /// The argument's name in emitted code.
-    pub fn name(self) -> &'static str {
+    pub fn name(&self) -> &'static str {
         match self {
             Arg::Q => "q",
             Arg::Qd => "qd",
             Arg::Qdd => "qdd",
-            Arg::Tau => "tau",
+            Arg::Inputs { name, .. } | Arg::Struct { name, .. } => name,
         }
     }
+
+    /// The `tau` argument of forward dynamics.
+    pub const TAU: Arg = Arg::Inputs {
+        name: "tau",
+        first: 0,
+    };
+
+    /// True when the argument is a plain `&[f64; N]` array.
+    pub fn is_array(&self) -> bool {
+        !matches!(self, Arg::Struct { .. })
+    }
+
+    /// True when this argument supplies input variable `v` (for `n` DoFs).
+    pub fn binds(&self, v: Var, n: usize) -> bool {
+        match (self, v) {
+            (Arg::Q, Var::Q(_)) | (Arg::Qd, Var::Qd(_)) | (Arg::Qdd, Var::Qdd(_)) => true,
+            (Arg::Inputs { first, .. }, Var::Input(i)) => i >= *first && usize::from(i - first) < n,
+            (Arg::Struct { fields, .. }, Var::Input(i)) => {
+                fields.iter().any(|(slot, _)| *slot == i)
+            }
+            _ => false,
+        }
+    }
+
+    /// The value bound to input variable `v` from this argument's values, if it binds `v`.
+    fn bind(&self, v: Var, values: &[f64]) -> Option<f64> {
+        match (self, v) {
+            (Arg::Q, Var::Q(i)) | (Arg::Qd, Var::Qd(i)) | (Arg::Qdd, Var::Qdd(i)) => {
+                values.get(i as usize).copied()
+            }
+            (Arg::Inputs { first, .. }, Var::Input(i)) if i >= *first => {
+                values.get((i - first) as usize).copied()
+            }
+            (Arg::Struct { fields, .. }, Var::Input(i)) => fields
+                .iter()
+                .position(|(slot, _)| *slot == i)
+                .and_then(|k| values.get(k).copied()),
+            _ => None,
+        }
+    }
+}
+
+/// How a generated function returns its outputs.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Ret {
+    /// One array, or a tuple of arrays.
+    Arrays,
+    /// `::kinodyn::control::Command { value, conditioning }` from two outputs:
+    /// the command (N) and the conditioning report (4).
+    Command,
 }
 
 /// The shape of one returned value.
@@ -80,6 +144,8 @@ pub struct Function {
     pub args: Vec<Arg>,
     /// Returned values (a tuple when more than one).
     pub outputs: Vec<Output>,
+    /// How they are returned.
+    pub ret: Ret,
 }
 
 impl Function {
@@ -168,6 +234,16 @@ pub struct Functions {
 impl Functions {
     /// Builds the functions `kinds` of `model` for the end-effector link `ee`.
     pub fn build(model: &Model, ee: &str, kinds: &[Kind]) -> Result<Functions, Error> {
+        Functions::build_with(model, ee, kinds, None)
+    }
+
+    /// As [`Functions::build`], plus the task functions and control laws of `control`.
+    pub fn build_with(
+        model: &Model,
+        ee: &str,
+        kinds: &[Kind],
+        control: Option<&crate::control::ControlSpec>,
+    ) -> Result<Functions, Error> {
         let frame = model.frame_index(ee)?;
         let canon = Canonical::new(model);
         let n = model.dof();
@@ -299,15 +375,19 @@ impl Functions {
                     let tau: Vec<Id> = (0..n).map(|i| g.var(Var::Input(i as u16))).collect();
                     let rhs: Vec<Id> = (0..n).map(|i| g.sub(tau[i], nle[i])).collect();
                     let qdd = crate::solve::cholesky_solve(&mut g, &h, &rhs);
-                    ("Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` by an unrolled Cholesky solve (NaN if `H` is not positive definite).".into(), vec![Arg::Q, Arg::Qd, Arg::Tau], vec![vector("qdd", qdd)])
+                    ("Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` by an unrolled Cholesky solve (NaN if `H` is not positive definite).".into(), vec![Arg::Q, Arg::Qd, Arg::TAU], vec![vector("qdd", qdd)])
                 }
             };
             functions.push(Function {
+                ret: Ret::Arrays,
                 name: kind.name(),
                 doc,
                 args,
                 outputs,
             });
+        }
+        if let Some(spec) = control {
+            functions.extend(crate::control::build(&mut g, model, &canon, frame, spec));
         }
         Ok(Functions {
             graph: g,
@@ -322,20 +402,16 @@ impl Functions {
     }
 
     /// Evaluates a function with the graph interpreter: `args` in the
-    /// function's argument order; returns each output's scalars, row-major.
+    /// function's argument order (a struct argument as its fields, flat, in
+    /// [`Arg::Struct`] order); returns each output's scalars, row-major.
     pub fn eval(&self, function: &Function, args: &[&[f64]]) -> Vec<Vec<f64>> {
         let lookup = |v: Var| -> f64 {
-            let (arg, i) = match v {
-                Var::Q(i) => (Arg::Q, i),
-                Var::Qd(i) => (Arg::Qd, i),
-                Var::Qdd(i) => (Arg::Qdd, i),
-                Var::Input(i) => (Arg::Tau, i),
-            };
             function
                 .args
                 .iter()
-                .position(|&a| a == arg)
-                .map_or(f64::NAN, |k| args[k][i as usize])
+                .zip(args)
+                .find_map(|(a, values)| a.bind(v, values))
+                .unwrap_or(f64::NAN)
         };
         let values = self.graph.eval(&function.roots(), &lookup);
         let mut rest = values.as_slice();

@@ -17,3 +17,7 @@ pub mod stats;
 pub mod vec3;
 
 pub use builder::Builder;
+pub mod constraint;
+pub mod control;
+pub mod derive;
+pub mod task;

@@ -9,7 +9,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use crate::emit;
-use crate::functions::{Functions, Kind};
+use crate::functions::{Arg, Functions, Kind};
 use crate::stats::OpCount;
 use kinodyn_model::{Error, Model};
 
@@ -27,6 +27,8 @@ pub struct RobotSpec {
     pub gravity: Option<[f64; 3]>,
     /// The functions to emit.
     pub functions: Vec<Kind>,
+    /// Task, constraint functions and control laws, if any.
+    pub control: Option<crate::control::ControlSpec>,
 }
 
 impl RobotSpec {
@@ -37,6 +39,7 @@ impl RobotSpec {
             ee: ee.to_string(),
             gravity: None,
             functions: Kind::ALL.to_vec(),
+            control: None,
         }
     }
 }
@@ -70,7 +73,21 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     if let Some(g) = spec.gravity {
         model.gravity = g;
     }
-    let functions = Functions::build(&model, &spec.ee, &spec.functions)?;
+    if let Some(control) = &spec.control {
+        let (n, m, r) = (model.dof(), control.task.rows(), control.constraints.len());
+        if m + r > n {
+            return Err(model.error(kinodyn_model::ErrorKind::Spec {
+                message: format!(
+                    "{r} constraint function(s) on a {} task need {} degrees of freedom, the robot has {n}: at most {} constraint(s) (r ≤ n − m)",
+                    control.task.name(),
+                    m + r,
+                    n.saturating_sub(m)
+                ),
+            }));
+        }
+    }
+    let functions =
+        Functions::build_with(&model, &spec.ee, &spec.functions, spec.control.as_ref())?;
     let n = model.dof();
     let name = format_ident!("{}", spec.name);
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
@@ -172,35 +189,39 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let has = |k: Kind| functions.get(k.name()).is_some();
     let names: Vec<&str> = functions.functions.iter().map(|f| f.name).collect();
-    let arms = functions.functions.iter().map(|f| {
-        let fname = format_ident!("{}", f.name);
-        let args: Vec<proc_macro2::Ident> = f
-            .args
-            .iter()
-            .map(|a| format_ident!("{}", a.name()))
-            .collect();
-        let outs: Vec<proc_macro2::Ident> = (0..f.outputs.len())
-            .map(|i| format_ident!("o{}", i))
-            .collect();
-        let flat = f.outputs.iter().zip(&outs).map(|(o, v)| match o.shape {
-            crate::functions::Shape::Vector(_) => quote! { #v.to_vec() },
-            crate::functions::Shape::Matrix(..) => {
-                quote! { ::kinodyn::robot::convert::flatten(&#v) }
+    let arms = functions
+        .functions
+        .iter()
+        .filter(|f| f.args.iter().all(Arg::is_array))
+        .map(|f| {
+            let fname = format_ident!("{}", f.name);
+            let args: Vec<proc_macro2::Ident> = f
+                .args
+                .iter()
+                .map(|a| format_ident!("{}", a.name()))
+                .collect();
+            let outs: Vec<proc_macro2::Ident> = (0..f.outputs.len())
+                .map(|i| format_ident!("o{}", i))
+                .collect();
+            let flat = f.outputs.iter().zip(&outs).map(|(o, v)| match o.shape {
+                crate::functions::Shape::Vector(_) => quote! { #v.to_vec() },
+                crate::functions::Shape::Matrix(..) => {
+                    quote! { ::kinodyn::robot::convert::flatten(&#v) }
+                }
+            });
+            let fname_str = f.name;
+            let pattern = if outs.len() == 1 {
+                quote! { #(#outs)* }
+            } else {
+                quote! { (#(#outs),*) }
+            };
+            quote! {
+                (#fname_str, [#(#args),*]) => {
+                    let #pattern = Self::#fname(#(#args),*);
+                    Some(vec![#(#flat),*])
+                }
             }
         });
-        let fname_str = f.name;
-        let pattern = if outs.len() == 1 {
-            quote! { #(#outs)* }
-        } else {
-            quote! { (#(#outs),*) }
-        };
-        quote! {
-            (#fname_str, [#(#args),*]) => {
-                let #pattern = Self::#fname(#(#args),*);
-                Some(vec![#(#flat),*])
-            }
-        }
-    });
     let robot = quote! {
         impl ::kinodyn::Robot<#n_lit> for #name {
             const JOINT_NAMES: [&'static str; #n_lit] = #name::JOINT_NAMES;

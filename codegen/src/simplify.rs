@@ -223,6 +223,30 @@ impl Graph {
         }
     }
 
+    /// `max(a, b)`; NaN-ignoring like `f64::max`.
+    pub fn max(&mut self, a: Id, b: Id) -> Id {
+        match (self.as_const(a), self.as_const(b)) {
+            (Some(x), Some(y)) => self.constant(x.max(y)),
+            _ if a == b => a,
+            _ => {
+                let (a, b) = (a.min(b), a.max(b));
+                self.intern(Node::Max(a, b))
+            }
+        }
+    }
+
+    /// `min(a, b)`; NaN-ignoring like `f64::min`.
+    pub fn min(&mut self, a: Id, b: Id) -> Id {
+        match (self.as_const(a), self.as_const(b)) {
+            (Some(x), Some(y)) => self.constant(x.min(y)),
+            _ if a == b => a,
+            _ => {
+                let (a, b) = (a.min(b), a.max(b));
+                self.intern(Node::Min(a, b))
+            }
+        }
+    }
+
     /// Splits `id` into `coefficient · Π factorᵉ`.
     fn monomial(&self, id: Id) -> (f64, Vec<(Id, i32)>) {
         match self.node(id) {

@@ -52,6 +52,7 @@ impl OpCount {
                     trig_args.insert(*x);
                 }
                 Node::Sqrt(_) => count.sqrt += 1,
+                Node::Max(..) | Node::Min(..) => count.add += 1,
             }
         }
         count.sin_cos = trig_args.len();

@@ -10,6 +10,12 @@ pub mod ur5 {
     include!(concat!(env!("OUT_DIR"), "/ur5.rs"));
 }
 
+/// The Panda with a pose task, the constraint function
+/// `elbow_height = pos("panda_link4").z` and every control law.
+pub mod panda_control {
+    include!(concat!(env!("OUT_DIR"), "/panda_control.rs"));
+}
+
 /// The same robots through `#[kinodyn::derive_robot]` (paths relative to this file).
 pub mod macro_robots {
     /// The Franka Panda (fingers locked), end effector `panda_hand_tcp`,

@@ -156,6 +156,12 @@ pub enum ErrorKind {
         /// The closest existing DoF names, best first.
         suggestions: Vec<String>,
     },
+    /// Generation options that do not fit the model (e.g. more constraints
+    /// than redundant degrees of freedom).
+    Spec {
+        /// What is wrong.
+        message: String,
+    },
     /// The model is too large for the requested operation.
     TooLarge {
         /// What limit was exceeded.
@@ -176,16 +182,27 @@ impl Error {
 }
 
 impl fmt::Display for Error {
+    /// One line: names and values taken from the document may hold newlines
+    /// or other control characters (`name="a&#10;b"`); they are shown
+    /// escaped (`a\nb`), so the message is always a single line.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.file)?;
+        let mut text = self.file.clone();
         if let Some(line) = self.line {
-            write!(f, ":{line}")?;
+            text.push_str(&format!(":{line}"));
         }
-        write!(f, ": ")?;
+        text.push_str(": ");
         if let Some(element) = &self.element {
-            write!(f, "{element}: ")?;
+            text.push_str(&format!("{element}: "));
         }
-        write!(f, "{}", self.kind)
+        text.push_str(&self.kind.to_string());
+        for c in text.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_default())?;
+            } else {
+                write!(f, "{c}")?;
+            }
+        }
+        Ok(())
     }
 }
 
@@ -267,6 +284,7 @@ impl fmt::Display for ErrorKind {
                 write!(f, "no moving joint named \"{name}\"")?;
                 did_you_mean(f, suggestions)
             }
+            ErrorKind::Spec { message } => f.write_str(message),
             ErrorKind::TooLarge { what } => write!(f, "model too large: {what}"),
         }
     }

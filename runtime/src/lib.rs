@@ -2,11 +2,14 @@
 #![warn(missing_docs)]
 
 pub mod check;
+pub mod control;
 pub mod math;
 pub mod reference;
 pub mod rng;
 pub mod robot;
+pub mod sim;
 pub mod synthetic;
+pub mod trajectory;
 
 pub use check::{Report, Samples, Tolerance, check};
 pub use kinodyn_macros::derive_robot;

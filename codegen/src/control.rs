@@ -1,0 +1,659 @@
+//! The paper's control laws, unrolled on the graph on top of the generated
+//! quantities (Sciavicco & Siciliano, task space augmentation; DESIGN.md
+//! equations 3–24).
+//!
+//! | law | function | equation |
+//! |---|---|---|
+//! | CLIK, Jacobian transpose | `clik_transpose` | (15)/(16): `q̇ = Jᵀ K e` |
+//! | CLIK, damped pseudoinverse | `clik` | (16) with `J⁺`: `q̇ = J⁺_λ (ẋ_d + K e)` |
+//! | task priority | `task_priority` | (17): task exact, each constraint in the null space of the levels above |
+//! | second-order CLIK | `clik2` | `q̈_d = J⁺_λ (ẍ_d + K_D(ẋ_d − J q̇) + K_P e − J̇ q̇) − (I − J⁺J) k_n q̇` |
+//! | computed torque | `computed_torque` | (18): `τ = H u + C q̇ + g`, `u = q̈_d + K_v(q̇_d − q̇) + K_p(q_d − q)` |
+//! | task-space decoupling | `decoupling` | (19)–(23) on the augmented task; (24) `J^#` by priority when it loses rank |
+//! | operational space (Khatib) | `operational_space` | (9)–(10): `τ = J_eᵀ Λ (v − J̇_e q̇) + C q̇ + g + (I − J_eᵀ J̄_eᵀ) τ₀` |
+//!
+//! `J = [J_e; J_c]` is the augmented Jacobian of [`crate::task`]. The error
+//! `e` stacks the position error `p_d − p`, for pose tasks the orientation
+//! error `e_o = ½ Σₖ (rₖ × r_d,ₖ)` over the columns of the rotations
+//! (`sin θ · axis` of the rotation from the current to the desired
+//! orientation; branch-free, it drives any error below π to zero), and the
+//! constraint errors `x_c,d − x_c`.
+//!
+//! **Damping.** `J⁺_λ = Jᵀ(J Jᵀ + λ² I)⁻¹` with `λ² = λ_max² · max(0, 1 −
+//! (w/w₀)²)`, `w = √det(J Jᵀ)` the manipulability (Nakamura): exact
+//! pseudoinverse away from singularities, damped as `w` falls below `w₀`.
+//! Every law reports its conditioning (manipulability, damping, pivot ratio of
+//! `J Jᵀ`, and the conditioning of the constraint levels).
+
+use crate::canonical::Canonical;
+use crate::constraint::Constraint;
+use crate::dynamics;
+use crate::expr::{Graph, Id, Var};
+use crate::functions::{Arg, Function, Output, Ret, Shape};
+use crate::kinematics::JointValues;
+use crate::solve::{self, Ldlt};
+use crate::task::{self, Augmented, TaskKind};
+use kinodyn_model::Model;
+
+/// A control law to generate.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Law {
+    /// CLIK with the Jacobian transpose.
+    ClikTranspose,
+    /// CLIK with the damped pseudoinverse.
+    Clik,
+    /// Task-priority CLIK.
+    TaskPriority,
+    /// Second-order CLIK (joint accelerations for the joint-space controllers).
+    Clik2,
+    /// Computed torque.
+    ComputedTorque,
+    /// Task-space nonlinear decoupling on the augmented task.
+    Decoupling,
+    /// Khatib's operational-space control with null-space torques.
+    OperationalSpace,
+}
+
+impl Law {
+    /// Every law, in emission order.
+    pub const ALL: [Law; 7] = [
+        Law::ClikTranspose,
+        Law::Clik,
+        Law::TaskPriority,
+        Law::Clik2,
+        Law::ComputedTorque,
+        Law::Decoupling,
+        Law::OperationalSpace,
+    ];
+
+    /// The generated function's name (and the option keyword).
+    pub fn name(self) -> &'static str {
+        match self {
+            Law::ClikTranspose => "clik_transpose",
+            Law::Clik => "clik",
+            Law::TaskPriority => "task_priority",
+            Law::Clik2 => "clik2",
+            Law::ComputedTorque => "computed_torque",
+            Law::Decoupling => "decoupling",
+            Law::OperationalSpace => "operational_space",
+        }
+    }
+
+    /// The law called `name`.
+    pub fn from_name(name: &str) -> Option<Law> {
+        Law::ALL.into_iter().find(|l| l.name() == name)
+    }
+}
+
+/// The task-space part of a robot spec: task, constraints, laws.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControlSpec {
+    /// Position or pose of the end effector.
+    pub task: TaskKind,
+    /// Declared constraint functions, in priority order.
+    pub constraints: Vec<Constraint>,
+    /// The laws to generate.
+    pub laws: Vec<Law>,
+}
+
+/// Allocates input slots for a struct argument.
+struct Layout {
+    name: &'static str,
+    ty: String,
+    next: u16,
+    fields: Vec<(u16, String)>,
+}
+
+impl Layout {
+    fn new(name: &'static str, ty: String, base: u16) -> Layout {
+        Layout {
+            name,
+            ty,
+            next: base,
+            fields: Vec::new(),
+        }
+    }
+
+    fn scalar(&mut self, g: &mut Graph, access: String) -> Id {
+        let slot = self.next;
+        self.next += 1;
+        self.fields.push((slot, access));
+        g.var(Var::Input(slot))
+    }
+
+    fn array(&mut self, g: &mut Graph, field: &str, len: usize) -> Vec<Id> {
+        (0..len)
+            .map(|i| self.scalar(g, format!("{field}[{i}]")))
+            .collect()
+    }
+
+    fn arg(self) -> Arg {
+        Arg::Struct {
+            name: self.name,
+            ty: self.ty,
+            fields: self.fields,
+        }
+    }
+}
+
+/// Target and gains of a task-space law, as graph inputs.
+struct TaskInputs {
+    position: Vec<Id>,
+    rotation: Vec<Vec<Id>>,
+    constraints: Vec<Id>,
+    /// Desired task velocity, one entry per augmented row.
+    velocity: Vec<Id>,
+    /// Desired task acceleration, one entry per augmented row.
+    acceleration: Vec<Id>,
+    kp: Vec<Id>,
+    kd: Vec<Id>,
+    null_space: Id,
+    damping: Id,
+    threshold: Id,
+}
+
+fn task_inputs(g: &mut Graph, kind: TaskKind, r: usize, base: u16) -> (TaskInputs, Arg, Arg) {
+    let mut t = Layout::new("target", format!("::kinodyn::control::Target<{r}>"), base);
+    let position = t.array(g, "position", 3);
+    let rotation: Vec<Vec<Id>> = (0..3)
+        .map(|i| t.array(g, &format!("rotation[{i}]"), 3))
+        .collect();
+    let constraints = t.array(g, "constraints", r);
+    let m = kind.rows();
+    let v6 = t.array(g, "velocity", 6);
+    let vc = t.array(g, "constraint_velocity", r);
+    let a6 = t.array(g, "acceleration", 6);
+    let ac = t.array(g, "constraint_acceleration", r);
+    let mut k = Layout::new("gains", format!("::kinodyn::control::Gains<{r}>"), t.next);
+    let kp6 = k.array(g, "kp", 6);
+    let kd6 = k.array(g, "kd", 6);
+    let kpc = k.array(g, "kp_constraints", r);
+    let kdc = k.array(g, "kd_constraints", r);
+    let null_space = k.scalar(g, "null_space".into());
+    let damping = k.scalar(g, "damping".into());
+    let threshold = k.scalar(g, "threshold".into());
+    let cat = |a: &[Id], b: &[Id]| [&a[..m], b].concat();
+    let inputs = TaskInputs {
+        position,
+        rotation,
+        constraints,
+        velocity: cat(&v6, &vc),
+        acceleration: cat(&a6, &ac),
+        kp: cat(&kp6, &kpc),
+        kd: cat(&kd6, &kdc),
+        null_space,
+        damping,
+        threshold,
+    };
+    (inputs, t.arg(), k.arg())
+}
+
+/// The task error `e = [p_d − p; e_o; x_c,d − x_c]`.
+fn task_error(g: &mut Graph, kind: TaskKind, aug: &Augmented, t: &TaskInputs) -> Vec<Id> {
+    let mut e: Vec<Id> = (0..3)
+        .map(|i| g.sub(t.position[i], aug.position[i]))
+        .collect();
+    if kind == TaskKind::Pose {
+        // e_o = ½ Σ_k r_k × r_d,k (columns of the current and desired rotations).
+        let mut eo = [g.constant(0.0); 3];
+        for k in 0..3 {
+            let r = [aug.rotation[0][k], aug.rotation[1][k], aug.rotation[2][k]];
+            let rd = [t.rotation[0][k], t.rotation[1][k], t.rotation[2][k]];
+            let c = g.cross(r, rd);
+            for i in 0..3 {
+                eo[i] = g.add(eo[i], c[i]);
+            }
+        }
+        e.extend(eo.map(|x| g.scale(0.5, x)));
+    }
+    for (c, &x) in t.constraints.iter().zip(&aug.constraints) {
+        e.push(g.sub(*c, x));
+    }
+    e
+}
+
+/// A damped least-squares inverse `J⁺_λ = Jᵀ (J Jᵀ + λ² I)⁻¹` and its conditioning.
+struct Dls {
+    jac: Vec<Vec<Id>>,
+    damped: Ldlt,
+    manipulability: Id,
+    lambda2: Id,
+    pivot_ratio: Id,
+}
+
+impl Dls {
+    fn new(g: &mut Graph, jac: Vec<Vec<Id>>, damping: Id, threshold: Id) -> Dls {
+        let a = solve::mul_transposed(g, &jac, &jac);
+        let plain = Ldlt::new(g, &a);
+        let det = plain.determinant(g);
+        let zero = g.constant(0.0);
+        let det = g.max(det, zero);
+        let w = g.sqrt(det);
+        let pivot_ratio = plain.pivot_ratio(g);
+        // λ² = λ_max² · max(0, 1 − (w/w₀)²)
+        let ratio = g.div(w, threshold);
+        let ratio2 = g.mul(ratio, ratio);
+        let ramp = g.linear(1.0, &[(ratio2, -1.0)]);
+        let ramp = g.max(ramp, zero);
+        let lmax2 = g.mul(damping, damping);
+        let lambda2 = g.mul(lmax2, ramp);
+        let mut damped_a = a.clone();
+        for (i, row) in damped_a.iter_mut().enumerate() {
+            row[i] = g.add(row[i], lambda2);
+        }
+        let damped = Ldlt::new(g, &damped_a);
+        Dls {
+            jac,
+            damped,
+            manipulability: w,
+            lambda2,
+            pivot_ratio,
+        }
+    }
+
+    /// `J⁺_λ b`.
+    fn apply(&self, g: &mut Graph, b: &[Id]) -> Vec<Id> {
+        let y = self.damped.solve(g, b);
+        solve::mat_t_vec(g, &self.jac, &y)
+    }
+}
+
+/// Resolves prioritised levels `(J_k, v_k)`: `x₁ = J₁⁺ v₁`,
+/// `x_k = x_{k−1} + (J_k N_{k−1})⁺ (v_k − J_k x_{k−1})`, `N_k = N_{k−1} − (J_k N_{k−1})⁺ (J_k N_{k−1})`.
+/// Returns the solution, the primary level's DLS, the smallest manipulability
+/// of the lower levels (`+∞` when there are none) and the final null-space projector.
+fn prioritized(
+    g: &mut Graph,
+    n: usize,
+    levels: &[(Vec<Vec<Id>>, Vec<Id>)],
+    damping: Id,
+    threshold: Id,
+    want_projector: bool,
+) -> (Vec<Id>, Dls, Id, Option<Vec<Vec<Id>>>) {
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    let mut x = vec![zero; n];
+    let mut projector: Option<Vec<Vec<Id>>> = None;
+    let mut primary: Option<Dls> = None;
+    let mut worst = g.constant(f64::INFINITY);
+    for (k, (jk, vk)) in levels.iter().enumerate() {
+        let projected: Vec<Vec<Id>> = match &projector {
+            None => jk.clone(),
+            Some(p) => jk.iter().map(|row| solve::mat_t_vec(g, p, row)).collect(),
+        };
+        let dls = Dls::new(g, projected.clone(), damping, threshold);
+        let jx = solve::mat_vec(g, jk, &x);
+        let residual: Vec<Id> = vk.iter().zip(&jx).map(|(&v, &j)| g.sub(v, j)).collect();
+        let step = dls.apply(g, &residual);
+        x = x.iter().zip(&step).map(|(&a, &b)| g.add(a, b)).collect();
+        let last = k + 1 == levels.len();
+        if !last || want_projector {
+            // N ← N − Ĵ⁺ Ĵ, column by column.
+            let current = projector.take().unwrap_or_else(|| {
+                (0..n)
+                    .map(|i| (0..n).map(|j| if i == j { one } else { zero }).collect())
+                    .collect()
+            });
+            let mut next = current.clone();
+            for j in 0..n {
+                let col: Vec<Id> = projected.iter().map(|row| row[j]).collect();
+                let pinv_col = dls.apply(g, &col);
+                for i in 0..n {
+                    next[i][j] = g.sub(next[i][j], pinv_col[i]);
+                }
+            }
+            projector = Some(next);
+        }
+        if k == 0 {
+            primary = Some(dls);
+        } else {
+            worst = g.min(worst, dls.manipulability);
+        }
+    }
+    let primary = primary.expect("at least one level");
+    (x, primary, worst, projector)
+}
+
+fn report(dls: &Dls, constraint: Id) -> Vec<Id> {
+    vec![dls.manipulability, dls.lambda2, dls.pivot_ratio, constraint]
+}
+
+fn command(
+    name: &'static str,
+    doc: String,
+    args: Vec<Arg>,
+    value: Vec<Id>,
+    report: Vec<Id>,
+) -> Function {
+    let n = value.len();
+    Function {
+        name,
+        doc,
+        args,
+        outputs: vec![
+            Output {
+                name: "value",
+                shape: Shape::Vector(n),
+                roots: value,
+            },
+            Output {
+                name: "conditioning",
+                shape: Shape::Vector(4),
+                roots: report,
+            },
+        ],
+        ret: Ret::Command,
+    }
+}
+
+/// Builds the task functions (`task`, `task_jacobian`, `task_jdot_qd`) and the laws.
+pub fn build(
+    g: &mut Graph,
+    model: &Model,
+    canon: &Canonical,
+    ee: usize,
+    spec: &ControlSpec,
+) -> Vec<Function> {
+    let n = model.dof();
+    let kind = spec.task;
+    let r = spec.constraints.len();
+    let m = kind.rows();
+    let aug = task::augmented(g, model, canon, ee, kind, &spec.constraints);
+    let names: Vec<&str> = spec.constraints.iter().map(|c| c.name.as_str()).collect();
+    let mut out = vec![
+        Function {
+            name: "task",
+            doc: format!(
+                "The augmented task `x = [x_e; x_c]`: end-effector position, rotation (root ← ee) and the constraint values {names:?}."
+            ),
+            args: vec![Arg::Q],
+            outputs: vec![
+                Output {
+                    name: "position",
+                    shape: Shape::Vector(3),
+                    roots: aug.position.to_vec(),
+                },
+                Output {
+                    name: "rotation",
+                    shape: Shape::Matrix(3, 3),
+                    roots: aug.rotation.iter().flatten().copied().collect(),
+                },
+                Output {
+                    name: "constraints",
+                    shape: Shape::Vector(r),
+                    roots: aug.constraints.clone(),
+                },
+            ],
+            ret: Ret::Arrays,
+        },
+        Function {
+            name: "task_jacobian",
+            doc: format!(
+                "The augmented Jacobian `J = [J_e; J_c]` ({} x {n}): the {} task rows then one row per constraint, `J_c = ∂f_c/∂q`.",
+                m + r,
+                kind.name()
+            ),
+            args: vec![Arg::Q],
+            outputs: vec![Output {
+                name: "jacobian",
+                shape: Shape::Matrix(m + r, n),
+                roots: aug.jacobian.iter().flatten().copied().collect(),
+            }],
+            ret: Ret::Arrays,
+        },
+        Function {
+            name: "task_jdot_qd",
+            doc: "The augmented drift `J̇ q̇` (task rows, then constraint rows `q̇ᵀ ∇²f_c q̇`).".into(),
+            args: vec![Arg::Q, Arg::Qd],
+            outputs: vec![Output {
+                name: "jdot_qd",
+                shape: Shape::Vector(m + r),
+                roots: aug.jdot_qd.clone(),
+            }],
+            ret: Ret::Arrays,
+        },
+    ];
+    let base = 1000;
+    let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
+    let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
+    let levels_of = |rows: &[Vec<Id>], target: &[Id]| -> Vec<(Vec<Vec<Id>>, Vec<Id>)> {
+        let mut levels = vec![(rows[..m].to_vec(), target[..m].to_vec())];
+        for c in 0..r {
+            levels.push((vec![rows[m + c].clone()], vec![target[m + c]]));
+        }
+        levels
+    };
+    let mut laws = spec.laws.clone();
+    laws.sort();
+    laws.dedup();
+    for law in laws {
+        let (t, target_arg, gains_arg) = task_inputs(g, kind, r, base);
+        let e = task_error(g, kind, &aug, &t);
+        let ke: Vec<Id> = e.iter().zip(&t.kp).map(|(&e, &k)| g.mul(e, k)).collect();
+        let nan_free_zero = g.constant(0.0);
+        let f = match law {
+            Law::ClikTranspose => {
+                let value = solve::mat_t_vec(g, &aug.jacobian, &ke);
+                let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
+                command(
+                    law.name(),
+                    "CLIK with the Jacobian transpose (eq. 15/16): `q̇ = Jᵀ K e`; returns joint velocities.".into(),
+                    vec![Arg::Q, target_arg, gains_arg],
+                    value,
+                    report(&dls, nan_free_zero),
+                )
+            }
+            Law::Clik => {
+                let rhs: Vec<Id> = t
+                    .velocity
+                    .iter()
+                    .zip(&ke)
+                    .map(|(&v, &k)| g.add(v, k))
+                    .collect();
+                let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
+                let value = dls.apply(g, &rhs);
+                command(
+                    law.name(),
+                    "CLIK with the damped pseudoinverse (eq. 16): `q̇ = J⁺_λ (ẋ_d + K e)`; returns joint velocities.".into(),
+                    vec![Arg::Q, target_arg, gains_arg],
+                    value,
+                    report(&dls, nan_free_zero),
+                )
+            }
+            Law::TaskPriority => {
+                let rhs: Vec<Id> = t
+                    .velocity
+                    .iter()
+                    .zip(&ke)
+                    .map(|(&v, &k)| g.add(v, k))
+                    .collect();
+                let levels = levels_of(&aug.jacobian, &rhs);
+                let (value, primary, worst, _) =
+                    prioritized(g, n, &levels, t.damping, t.threshold, false);
+                command(
+                    law.name(),
+                    "Task-priority CLIK (eq. 17): the end-effector task exactly (undamped away from singularities), each constraint in declaration order in the null space of the levels above; returns joint velocities. `constraint_conditioning` is the smallest norm of a projected constraint row: near zero the constraint conflicts with the task.".into(),
+                    vec![Arg::Q, target_arg, gains_arg],
+                    value,
+                    report(&primary, worst),
+                )
+            }
+            Law::Clik2 => {
+                let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
+                // ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇ + k_n J q̇
+                let rhs: Vec<Id> = (0..m + r)
+                    .map(|i| {
+                        let verr = g.sub(t.velocity[i], jqd[i]);
+                        let d = g.mul(t.kd[i], verr);
+                        let kn = g.mul(t.null_space, jqd[i]);
+                        g.linear(
+                            0.0,
+                            &[
+                                (t.acceleration[i], 1.0),
+                                (d, 1.0),
+                                (ke[i], 1.0),
+                                (aug.jdot_qd[i], -1.0),
+                                (kn, 1.0),
+                            ],
+                        )
+                    })
+                    .collect();
+                let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
+                let x = dls.apply(g, &rhs);
+                let value: Vec<Id> = (0..n)
+                    .map(|i| {
+                        let damp = g.mul(t.null_space, qd[i]);
+                        g.sub(x[i], damp)
+                    })
+                    .collect();
+                command(
+                    law.name(),
+                    "Second-order CLIK: `q̈_d = J⁺_λ (ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇) − (I − J⁺J) k_n q̇`; returns joint accelerations (integrate them for `q̇_d`, `q_d`).".into(),
+                    vec![Arg::Q, Arg::Qd, target_arg, gains_arg],
+                    value,
+                    report(&dls, nan_free_zero),
+                )
+            }
+            Law::ComputedTorque => {
+                let mut jt = Layout::new(
+                    "reference",
+                    format!("::kinodyn::control::JointTarget<{n}>"),
+                    base,
+                );
+                let qr = jt.array(g, "q", n);
+                let qdr = jt.array(g, "qd", n);
+                let qddr = jt.array(g, "qdd", n);
+                let mut jg = Layout::new(
+                    "gains",
+                    format!("::kinodyn::control::JointGains<{n}>"),
+                    jt.next,
+                );
+                let kp = jg.array(g, "kp", n);
+                let kd = jg.array(g, "kd", n);
+                let u: Vec<Id> = (0..n)
+                    .map(|i| {
+                        let ep = g.sub(qr[i], q[i]);
+                        let ev = g.sub(qdr[i], qd[i]);
+                        let p = g.mul(kp[i], ep);
+                        let d = g.mul(kd[i], ev);
+                        g.linear(0.0, &[(qddr[i], 1.0), (p, 1.0), (d, 1.0)])
+                    })
+                    .collect();
+                let jv = JointValues::new(g, canon, &q, &qd, &u);
+                let tau = dynamics::inverse_dynamics(g, canon, &jv, true);
+                Function {
+                    name: law.name(),
+                    doc: "Computed torque (eq. 18): `τ = H u + C q̇ + g` with `u = q̈_d + K_v (q̇_d − q̇) + K_p (q_d − q)`, evaluated as one Newton–Euler pass at `q̈ = u`; returns joint torques.".into(),
+                    args: vec![Arg::Q, Arg::Qd, jt.arg(), jg.arg()],
+                    outputs: vec![Output { name: "tau", shape: Shape::Vector(n), roots: tau }],
+                    ret: Ret::Arrays,
+                }
+            }
+            Law::Decoupling => {
+                let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
+                let accel: Vec<Id> = (0..m + r)
+                    .map(|i| {
+                        let verr = g.sub(t.velocity[i], jqd[i]);
+                        let d = g.mul(t.kd[i], verr);
+                        g.linear(
+                            0.0,
+                            &[
+                                (t.acceleration[i], 1.0),
+                                (d, 1.0),
+                                (ke[i], 1.0),
+                                (aug.jdot_qd[i], -1.0),
+                            ],
+                        )
+                    })
+                    .collect();
+                let levels = levels_of(&aug.jacobian, &accel);
+                let (y, primary, worst, projector) =
+                    prioritized(g, n, &levels, t.damping, t.threshold, true);
+                let projector = projector.expect("asked for");
+                // Null-space damping of any redundancy left: y ← y − N k_n q̇.
+                let damp: Vec<Id> = qd.iter().map(|&v| g.mul(t.null_space, v)).collect();
+                let nd = solve::mat_vec(g, &projector, &damp);
+                let y: Vec<Id> = y.iter().zip(&nd).map(|(&a, &b)| g.sub(a, b)).collect();
+                let jv = JointValues::new(g, canon, &q, &qd, &y);
+                let tau = dynamics::inverse_dynamics(g, canon, &jv, true);
+                command(
+                    law.name(),
+                    "Task-space nonlinear decoupling on the augmented task (eq. 19–23): `τ = H y + C q̇ + g`, `y = J^# (v − J̇ q̇)`, `v = ẍ_d + K_D (ẋ_d − J q̇) + K_P e`; `J^#` resolves the task and then each constraint by priority (eq. 24), which is `J⁻¹` when the augmented Jacobian is square and full rank; returns joint torques.".into(),
+                    vec![Arg::Q, Arg::Qd, target_arg, gains_arg],
+                    tau,
+                    report(&primary, worst),
+                )
+            }
+            Law::OperationalSpace => {
+                let je: Vec<Vec<Id>> = aug.jacobian[..m].to_vec();
+                let jqd = solve::mat_vec(g, &je, &qd);
+                let v: Vec<Id> = (0..m)
+                    .map(|i| {
+                        let verr = g.sub(t.velocity[i], jqd[i]);
+                        let d = g.mul(t.kd[i], verr);
+                        g.linear(
+                            0.0,
+                            &[
+                                (t.acceleration[i], 1.0),
+                                (d, 1.0),
+                                (ke[i], 1.0),
+                                (aug.jdot_qd[i], -1.0),
+                            ],
+                        )
+                    })
+                    .collect();
+                let zeros = vec![g.constant(0.0); n];
+                let jv_static = JointValues::new(g, canon, &q, &zeros, &zeros);
+                let h = dynamics::mass_matrix(g, canon, &jv_static);
+                let jv_vel = JointValues::new(g, canon, &q, &qd, &zeros);
+                let nle = dynamics::inverse_dynamics(g, canon, &jv_vel, true);
+                let hf = Ldlt::new(g, &h);
+                // A = J H⁻¹ Jᵀ (+ λ² I); Λ = A⁻¹.
+                let hinv_jt: Vec<Vec<Id>> = je.iter().map(|row| hf.solve(g, row)).collect(); // rows = columns of H⁻¹Jᵀ
+                let a = solve::mul_transposed(g, &je, &hinv_jt);
+                let kin = Dls::new(g, je.clone(), t.damping, t.threshold);
+                let mut damped = a.clone();
+                for (i, row) in damped.iter_mut().enumerate() {
+                    row[i] = g.add(row[i], kin.lambda2);
+                }
+                let af = Ldlt::new(g, &damped);
+                let force = af.solve(g, &v);
+                let jt_force = solve::mat_t_vec(g, &je, &force);
+                // τ₀ = tau0 − k_n q̇; Nᵀ τ₀ = τ₀ − Jᵀ Λ J H⁻¹ τ₀.
+                let tau0_in: Vec<Id> = (0..n).map(|i| g.var(Var::Input(i as u16))).collect();
+                let tau0: Vec<Id> = (0..n)
+                    .map(|i| {
+                        let d = g.mul(t.null_space, qd[i]);
+                        g.sub(tau0_in[i], d)
+                    })
+                    .collect();
+                let hinv_tau0 = hf.solve(g, &tau0);
+                let j_hinv_tau0 = solve::mat_vec(g, &je, &hinv_tau0);
+                let lam = af.solve(g, &j_hinv_tau0);
+                let back = solve::mat_t_vec(g, &je, &lam);
+                let tau: Vec<Id> = (0..n)
+                    .map(|i| {
+                        g.linear(
+                            0.0,
+                            &[
+                                (jt_force[i], 1.0),
+                                (nle[i], 1.0),
+                                (tau0[i], 1.0),
+                                (back[i], -1.0),
+                            ],
+                        )
+                    })
+                    .collect();
+                command(
+                    law.name(),
+                    "Operational-space control (Khatib, eq. 9–10) of the end-effector task: `τ = J_eᵀ Λ (v − J̇_e q̇) + C q̇ + g + (I − J_eᵀ J̄_eᵀ) τ₀`, `Λ = (J_e H⁻¹ J_eᵀ + λ² I)⁻¹`, `J̄_e = H⁻¹ J_eᵀ Λ`, `τ₀ = tau0 − k_n q̇`; returns joint torques.".into(),
+                    vec![Arg::Q, Arg::Qd, target_arg, gains_arg, Arg::Inputs { name: "tau0", first: 0 }],
+                    tau,
+                    report(&kin, nan_free_zero),
+                )
+            }
+        };
+        out.push(f);
+    }
+    out
+}
