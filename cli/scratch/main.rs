@@ -1,0 +1,122 @@
+//! A kinodyn scratch program, written and compiled by `kinodyn eval --engine
+//! generated` and `kinodyn check`. `src/robot.rs` is the `kinodyn gen` output
+//! of one robot (type `ScratchRobot`, every function).
+//!
+//! ```text
+//! scratch eval     stdin:  {"functions": ["fk", ...],
+//!                           "samples": [{"q": [..], "qd": [..], "qdd": [..], "tau": [..] or null}]}
+//!                  stdout: {"samples": [{"fk": [[output 0], [output 1]], ...}]}
+//!                  every number is the f64's bits (f64::to_bits), so values cross exactly
+//! scratch check SAMPLES SEED TOLERANCE
+//!                  prints kinodyn::check's report; exit 0 within tolerance, 1 not
+//! ```
+//!
+//! Bad usage or input: a message on stderr, exit status 3.
+
+mod robot;
+
+use std::io::{Read, Write};
+
+use kinodyn::Robot;
+use serde_json::{Map, Value};
+
+type R = robot::ScratchRobot;
+const N: usize = robot::ScratchRobot::DOF;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let outcome = match args.as_slice() {
+        ["eval"] => eval(),
+        ["check", samples, seed, tolerance] => check(samples, seed, tolerance),
+        _ => Err("usage: scratch eval | scratch check SAMPLES SEED TOLERANCE".to_string()),
+    };
+    match outcome {
+        Ok(code) => std::process::exit(code),
+        Err(message) => {
+            eprintln!("scratch program: {message}");
+            std::process::exit(3);
+        }
+    }
+}
+
+/// An optional `[f64; N]` given as bits.
+fn vector(v: Option<&Value>, what: &str) -> Result<Option<[f64; N]>, String> {
+    match v {
+        None | Some(Value::Null) => Ok(None),
+        Some(Value::Array(items)) if items.len() == N => {
+            let mut out = [0.0; N];
+            for (o, x) in out.iter_mut().zip(items) {
+                *o = f64::from_bits(x.as_u64().ok_or_else(|| format!("{what}: not f64 bits"))?);
+            }
+            Ok(Some(out))
+        }
+        Some(_) => Err(format!("{what}: expected {N} numbers")),
+    }
+}
+
+fn required(v: Option<&Value>, what: &str) -> Result<[f64; N], String> {
+    vector(v, what)?.ok_or_else(|| format!("{what} is missing"))
+}
+
+fn eval() -> Result<i32, String> {
+    let mut text = String::new();
+    std::io::stdin()
+        .read_to_string(&mut text)
+        .map_err(|e| format!("cannot read stdin: {e}"))?;
+    let input: Value = serde_json::from_str(&text).map_err(|e| format!("bad input: {e}"))?;
+    let functions: Vec<&str> = input["functions"]
+        .as_array()
+        .ok_or("\"functions\" is missing")?
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    let samples = input["samples"].as_array().ok_or("\"samples\" is missing")?;
+    let mut rows = Vec::with_capacity(samples.len());
+    for s in samples {
+        let q = required(s.get("q"), "q")?;
+        let qd = required(s.get("qd"), "qd")?;
+        let qdd = required(s.get("qdd"), "qdd")?;
+        let tau = vector(s.get("tau"), "tau")?;
+        let mut row = Map::new();
+        for &f in &functions {
+            let args: Vec<&[f64; N]> = match f {
+                "fk" | "jacobian" | "fk_jacobian" | "mass_matrix" | "gravity" => vec![&q],
+                "jdot_qd" | "coriolis" | "nonlinear_effects" => vec![&q, &qd],
+                "inverse_dynamics" => vec![&q, &qd, &qdd],
+                "forward_dynamics" => match &tau {
+                    Some(tau) => vec![&q, &qd, tau],
+                    None => continue,
+                },
+                other => return Err(format!("unknown function {other}")),
+            };
+            if let Some(outputs) = <R as Robot<N>>::evaluate(f, &args) {
+                let outputs = outputs
+                    .iter()
+                    .map(|o| Value::Array(o.iter().map(|x| Value::from(x.to_bits())).collect()))
+                    .collect();
+                row.insert(f.to_string(), Value::Array(outputs));
+            }
+        }
+        rows.push(Value::Object(row));
+    }
+    let mut top = Map::new();
+    top.insert("samples".to_string(), Value::Array(rows));
+    let mut stdout = std::io::stdout().lock();
+    serde_json::to_writer(&mut stdout, &Value::Object(top))
+        .map_err(|e| format!("cannot write stdout: {e}"))?;
+    stdout
+        .flush()
+        .map_err(|e| format!("cannot write stdout: {e}"))?;
+    Ok(0)
+}
+
+fn check(samples: &str, seed: &str, tolerance: &str) -> Result<i32, String> {
+    let samples: usize = samples.parse().map_err(|e| format!("SAMPLES: {e}"))?;
+    let seed: u64 = seed.parse().map_err(|e| format!("SEED: {e}"))?;
+    let tolerance: f64 = tolerance.parse().map_err(|e| format!("TOLERANCE: {e}"))?;
+    let samples = kinodyn::Samples::<N>::random::<R>(samples, seed);
+    let report = kinodyn::check::<R, N>(&samples, kinodyn::Tolerance(tolerance));
+    print!("{report}");
+    Ok(if report.passed() { 0 } else { 1 })
+}

@@ -1,0 +1,234 @@
+//! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]`.
+//!
+//! Both engines compute, per sample and in model order, the pose, Jacobian,
+//! J̇q̇, H, C, g, τ and (when τ is given) forward dynamics; the result is
+//! reordered into the input's joint order and printed as JSON, one sample
+//! per line. Floats are printed shortest-round-trip (they parse back to the
+//! same bits); a non-finite value (forward dynamics of a singular H) is `null`.
+
+use std::io::Write;
+use std::path::Path;
+
+use clap::ValueEnum;
+use kinodyn::Reference;
+use kinodyn::nalgebra::{Dim, Matrix, RawStorage};
+use serde::Serialize;
+
+use crate::error::{CliError, Result};
+use crate::input::{self, EvalInput, Sample};
+use crate::robot;
+use crate::scratch;
+
+/// Which implementation computes the quantities.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Engine {
+    /// The generic numeric reference (runtime crate).
+    Reference,
+    /// The generated code, compiled in a cached scratch crate.
+    Generated,
+}
+
+/// One sample's outputs, flattened row-major.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Outputs {
+    /// End-effector position.
+    pub ee_pos: Vec<f64>,
+    /// Rotation root ← ee, row-major.
+    pub ee_rot: Vec<f64>,
+    /// 6 x n Jacobian.
+    pub jacobian: Vec<f64>,
+    /// Classical acceleration at q̈ = 0.
+    pub jdot_qd: Vec<f64>,
+    /// Mass matrix.
+    #[serde(rename = "H")]
+    pub h: Vec<f64>,
+    /// Coriolis matrix.
+    #[serde(rename = "C")]
+    pub c: Vec<f64>,
+    /// Gravity torques.
+    pub g: Vec<f64>,
+    /// Inverse dynamics.
+    pub tau: Vec<f64>,
+    /// Forward dynamics of the input τ.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fd_qdd: Option<Vec<f64>>,
+}
+
+impl Outputs {
+    /// The same outputs with joint axes reordered: `order[k]` is the model
+    /// index of output joint `k`.
+    fn reordered(&self, order: &[usize]) -> Outputs {
+        let n = order.len();
+        let vector = |v: &[f64]| order.iter().map(|&m| v[m]).collect::<Vec<f64>>();
+        let square = |m: &[f64]| {
+            order
+                .iter()
+                .flat_map(|&r| order.iter().map(move |&c| m[r * n + c]))
+                .collect::<Vec<f64>>()
+        };
+        Outputs {
+            ee_pos: self.ee_pos.clone(),
+            ee_rot: self.ee_rot.clone(),
+            jacobian: (0..6)
+                .flat_map(|r| order.iter().map(move |&c| self.jacobian[r * n + c]))
+                .collect(),
+            jdot_qd: self.jdot_qd.clone(),
+            h: square(&self.h),
+            c: square(&self.c),
+            g: vector(&self.g),
+            tau: vector(&self.tau),
+            fd_qdd: self.fd_qdd.as_deref().map(vector),
+        }
+    }
+}
+
+/// Options of the command.
+pub struct Options<'a> {
+    /// The URDF.
+    pub urdf: &'a Path,
+    /// The end-effector link.
+    pub ee: &'a str,
+    /// The input file (`-` for stdin).
+    pub input: &'a Path,
+    /// Which engine.
+    pub engine: Engine,
+    /// Show cargo's output on failures, and the scratch crate used.
+    pub verbose: bool,
+}
+
+/// Runs the command.
+pub fn run(opts: &Options) -> Result<()> {
+    let loaded = robot::load(opts.urdf)?;
+    let mut model = loaded.model;
+    let frame = robot::end_effector(&model, opts.ee)?;
+    let (text, source) = read_input(opts.input)?;
+    let input = input::parse(&text, &source, &model)?;
+    if let Some(g) = input.gravity {
+        model.gravity = g;
+    }
+    let outputs = match opts.engine {
+        Engine::Reference => reference(&model, frame, &input.samples),
+        Engine::Generated => {
+            let program = scratch::Program::build(&model, &loaded.text, opts.ee, opts.verbose)?;
+            generated(&program, &input.samples)?
+        }
+    };
+    print(&input, &outputs)
+}
+
+/// The input text and its name in messages.
+fn read_input(path: &Path) -> Result<(String, String)> {
+    if path == Path::new("-") {
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+            .map_err(|e| CliError::new(format!("<stdin>: cannot read the input: {e}")))?;
+        return Ok((text, "<stdin>".to_string()));
+    }
+    let source = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((text, source)),
+        Err(e) => Err(CliError::new(format!(
+            "{source}: cannot read the input file: {e}"
+        ))),
+    }
+}
+
+/// Row-major entries of a (column-major) nalgebra matrix.
+fn row_major<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Vec<f64> {
+    (0..m.nrows())
+        .flat_map(|r| (0..m.ncols()).map(move |c| m[(r, c)]))
+        .collect()
+}
+
+/// The reference engine.
+pub fn reference(model: &kinodyn::Model, frame: usize, samples: &[Sample]) -> Vec<Outputs> {
+    let mut r = Reference::new(model);
+    samples
+        .iter()
+        .map(|s| {
+            let pose = r.frame_transform(&s.q, frame);
+            Outputs {
+                ee_pos: pose.translation.iter().copied().collect(),
+                ee_rot: row_major(&pose.rotation),
+                jacobian: row_major(r.compute_jacobian(&s.q, frame)),
+                jdot_qd: r
+                    .compute_jdot_qd(&s.q, &s.qd, frame)
+                    .iter()
+                    .copied()
+                    .collect(),
+                h: row_major(r.compute_mass_matrix(&s.q)),
+                c: row_major(r.compute_coriolis(&s.q, &s.qd)),
+                g: r.compute_gravity(&s.q).iter().copied().collect(),
+                tau: r
+                    .compute_inverse_dynamics(&s.q, &s.qd, &s.qdd)
+                    .iter()
+                    .copied()
+                    .collect(),
+                fd_qdd: s.tau.as_ref().map(|tau| {
+                    r.compute_forward_dynamics(&s.q, &s.qd, tau)
+                        .iter()
+                        .copied()
+                        .collect()
+                }),
+            }
+        })
+        .collect()
+}
+
+/// The generated engine: the compiled scratch program.
+pub fn generated(program: &scratch::Program, samples: &[Sample]) -> Result<Vec<Outputs>> {
+    let results = program.evaluate(samples)?;
+    let take = |r: &scratch::Results, name: &str, k: usize| -> Result<Vec<f64>> {
+        r.get(name)
+            .and_then(|outs| outs.get(k))
+            .cloned()
+            .ok_or_else(|| {
+                CliError::new(format!(
+                    "the generated program returned no output {k} of `{name}`"
+                ))
+            })
+    };
+    samples
+        .iter()
+        .zip(&results)
+        .map(|(s, r)| {
+            Ok(Outputs {
+                ee_pos: take(r, "fk", 0)?,
+                ee_rot: take(r, "fk", 1)?,
+                jacobian: take(r, "jacobian", 0)?,
+                jdot_qd: take(r, "jdot_qd", 0)?,
+                h: take(r, "mass_matrix", 0)?,
+                c: take(r, "coriolis", 0)?,
+                g: take(r, "gravity", 0)?,
+                tau: take(r, "inverse_dynamics", 0)?,
+                fd_qdd: match s.tau {
+                    Some(_) => Some(take(r, "forward_dynamics", 0)?),
+                    None => None,
+                },
+            })
+        })
+        .collect()
+}
+
+/// Prints `{"joint_names": [...], "samples": [...]}`, one sample per line.
+fn print(input: &EvalInput, outputs: &[Outputs]) -> Result<()> {
+    let mut out = String::new();
+    out.push_str("{\"joint_names\": ");
+    out.push_str(&json(&input.joint_names)?);
+    out.push_str(", \"samples\": [");
+    for (k, o) in outputs.iter().enumerate() {
+        out.push_str(if k == 0 { "\n  " } else { ",\n  " });
+        out.push_str(&json(&o.reordered(&input.order))?);
+    }
+    out.push_str(if outputs.is_empty() { "]}\n" } else { "\n]}\n" });
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(out.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(|e| CliError::new(format!("cannot write the output: {e}")))
+}
+
+fn json<T: Serialize>(value: &T) -> Result<String> {
+    serde_json::to_string(value)
+        .map_err(|e| CliError::new(format!("cannot serialise the output: {e}")))
+}

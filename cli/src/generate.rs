@@ -1,0 +1,56 @@
+//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [-o FILE.rs]`.
+
+use std::io::Write;
+use std::path::Path;
+
+use kinodyn_codegen::functions::Kind;
+use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
+
+use crate::error::{CliError, Result};
+use crate::robot;
+
+/// Options of the command.
+pub struct Options<'a> {
+    /// The URDF.
+    pub urdf: &'a Path,
+    /// The end-effector link.
+    pub ee: &'a str,
+    /// The type name (default: the robot's name in UpperCamelCase).
+    pub name: Option<&'a str>,
+    /// Gravity baked into the dynamics (default: the model's, 0, 0, −9.81).
+    pub gravity: Option<[f64; 3]>,
+    /// The functions (default: all).
+    pub functions: Option<&'a [Kind]>,
+    /// Output file; stdout when `None` or `-`.
+    pub output: Option<&'a Path>,
+}
+
+/// Runs the command.
+pub fn run(opts: &Options) -> Result<()> {
+    let loaded = robot::load(opts.urdf)?;
+    robot::end_effector(&loaded.model, opts.ee)?;
+    let name = match opts.name {
+        Some(n) => n.to_string(),
+        None => robot::type_name(&loaded.model.name),
+    };
+    let mut spec = RobotSpec::new(&name, opts.ee);
+    spec.gravity = opts.gravity;
+    if let Some(kinds) = opts.functions {
+        spec.functions = kinds.to_vec();
+    }
+    let code = generate(&loaded.model, &spec, &UrdfEmbed::Inline(loaded.text))?;
+    let text = code.to_file(&name);
+    match opts.output {
+        None => write_stdout(&text),
+        Some(p) if p == Path::new("-") => write_stdout(&text),
+        Some(p) => std::fs::write(p, text)
+            .map_err(|e| CliError::new(format!("{}: cannot write the file: {e}", p.display()))),
+    }
+}
+
+fn write_stdout(text: &str) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| CliError::new(format!("cannot write the output: {e}")))
+}

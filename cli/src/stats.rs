@@ -1,0 +1,164 @@
+//! `kinodyn stats URDF --ee LINK [--json]`: operation counts of each
+//! generated function, emitted lines and generation time.
+
+use std::path::Path;
+use std::time::Instant;
+
+use kinodyn_codegen::functions::Kind;
+use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
+use kinodyn_codegen::stats::OpCount;
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::robot;
+
+/// Options of the command.
+pub struct Options<'a> {
+    /// The URDF.
+    pub urdf: &'a Path,
+    /// The end-effector link.
+    pub ee: &'a str,
+    /// Gravity baked into the dynamics (default: the model's).
+    pub gravity: Option<[f64; 3]>,
+    /// The functions (default: all).
+    pub functions: Option<&'a [Kind]>,
+    /// JSON instead of a table.
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct Stats<'a> {
+    robot: &'a str,
+    dof: usize,
+    ee: &'a str,
+    /// Model → simplified graph → tokens, seconds.
+    generation_seconds: f64,
+    /// Tokens → formatted file (prettyplease), seconds.
+    format_seconds: f64,
+    /// Lines of the whole emitted file.
+    lines: usize,
+    functions: Vec<FunctionStats>,
+}
+
+#[derive(Serialize)]
+struct FunctionStats {
+    name: &'static str,
+    add: usize,
+    mul: usize,
+    div: usize,
+    sqrt: usize,
+    sin_cos: usize,
+    total: usize,
+    /// Lines of the function in the emitted file (doc comment included).
+    lines: usize,
+}
+
+/// Runs the command.
+pub fn run(opts: &Options) -> Result<()> {
+    let loaded = robot::load(opts.urdf)?;
+    let model = &loaded.model;
+    robot::end_effector(model, opts.ee)?;
+    let name = robot::type_name(&model.name);
+    let mut spec = RobotSpec::new(&name, opts.ee);
+    spec.gravity = opts.gravity;
+    if let Some(kinds) = opts.functions {
+        spec.functions = kinds.to_vec();
+    }
+    let start = Instant::now();
+    let code = generate(model, &spec, &UrdfEmbed::Inline(loaded.text.clone()))?;
+    let generation = start.elapsed().as_secs_f64();
+    let start = Instant::now();
+    let file = code.to_file(&name);
+    let format = start.elapsed().as_secs_f64();
+    let graph = &code.functions.graph;
+    let functions: Vec<FunctionStats> = code
+        .functions
+        .functions
+        .iter()
+        .map(|f| {
+            let c = OpCount::of(graph, &f.roots());
+            FunctionStats {
+                name: f.name,
+                add: c.add,
+                mul: c.mul,
+                div: c.div,
+                sqrt: c.sqrt,
+                sin_cos: c.sin_cos,
+                total: c.total(),
+                lines: function_lines(&file, f.name),
+            }
+        })
+        .collect();
+    let stats = Stats {
+        robot: &model.name,
+        dof: model.dof(),
+        ee: opts.ee,
+        generation_seconds: generation,
+        format_seconds: format,
+        lines: file.lines().count(),
+        functions,
+    };
+    if opts.json {
+        return crate::print_json(&stats);
+    }
+    println!(
+        "{}: robot \"{}\", {} DoF, end effector \"{}\"",
+        opts.urdf.display(),
+        stats.robot,
+        stats.dof,
+        stats.ee
+    );
+    println!(
+        "generation {:.3} s, formatting {:.3} s, {} lines emitted",
+        stats.generation_seconds, stats.format_seconds, stats.lines
+    );
+    println!(
+        "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7}",
+        "function", "add", "mul", "div", "sqrt", "sin_cos", "total", "lines"
+    );
+    for f in &stats.functions {
+        println!(
+            "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7}",
+            f.name, f.add, f.mul, f.div, f.sqrt, f.sin_cos, f.total, f.lines
+        );
+    }
+    Ok(())
+}
+
+/// Lines of the inherent function `name` in the formatted file: from its
+/// doc comment and attributes to its closing brace (0 when not found).
+fn function_lines(file: &str, name: &str) -> usize {
+    let lines: Vec<&str> = file.lines().collect();
+    let signature = format!("    pub fn {name}(");
+    let Some(start) = lines.iter().position(|l| l.starts_with(&signature)) else {
+        return 0;
+    };
+    // Doc comments, attributes and attribute continuation lines above it.
+    let mut first = start;
+    while first > 0 {
+        let l = lines[first - 1];
+        if l.starts_with("    ///")
+            || l.starts_with("    #[")
+            || l.starts_with("    )]")
+            || l.starts_with("        ")
+        {
+            first -= 1;
+        } else {
+            break;
+        }
+    }
+    match lines[start..].iter().position(|l| *l == "    }") {
+        Some(end) => start + end + 1 - first,
+        None => 0,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn counts_doc_attributes_and_body() {
+        let file = "impl X {\n    pub const A: usize = 1;\n    /// Doc.\n    #[allow(\n        clippy::x\n    )]\n    pub fn f(q: &[f64; 1]) -> f64 {\n        q[0]\n    }\n    /// G.\n    pub fn g() {}\n}\n";
+        assert_eq!(super::function_lines(file, "f"), 7);
+        assert_eq!(super::function_lines(file, "h"), 0);
+    }
+}
