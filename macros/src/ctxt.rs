@@ -44,9 +44,18 @@ impl Ctxt {
     }
 
     /// All the errors as one (its `into_compile_error` emits one
-    /// `compile_error!` per message), or `Ok` when there were none.
+    /// `compile_error!` per message), in source order when the compiler
+    /// tells positions, or `Ok` when there were none.
     pub fn check(self) -> Result<(), syn::Error> {
-        let mut errors = self.errors.into_inner().into_iter();
+        let mut errors = self.errors.into_inner();
+        if proc_macro::is_available() {
+            // Stable sort: errors at one position keep the order they were found in.
+            errors.sort_by_key(|e| {
+                let span = e.span().unwrap();
+                (span.line(), span.column())
+            });
+        }
+        let mut errors = errors.into_iter();
         let Some(mut combined) = errors.next() else {
             return Ok(());
         };

@@ -1,1 +1,229 @@
-//! Expansion tests, without a compiler in the loop.
+//! Expansion tests, without a compiler in the loop: the expansion is called
+//! on token streams (paths resolve against `CARGO_MANIFEST_DIR`, this crate's
+//! directory, as no source file is known outside the compiler).
+//!
+//! The messages as a user sees them, on their spans, are the UI tests in
+//! `tests/ui/` of the `kinodyn-tests` package.
+
+use std::path::Path;
+
+use kinodyn_codegen::Builder;
+use kinodyn_codegen::emit::format_file;
+use kinodyn_codegen::functions::Kind;
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use crate::expand::derive_robot;
+
+/// The items of a file except structs, formatted (twice, so that doc
+/// attributes and `///` comments, trailing commas and the like come out in
+/// one form whatever their origin).
+fn impls(file: syn::File) -> String {
+    let items = file
+        .items
+        .into_iter()
+        .filter(|i| !matches!(i, syn::Item::Struct(_)));
+    let once = format_file(quote!(#(#items)*)).expect("items format");
+    let tokens: TokenStream = once.parse().expect("formatted items lex");
+    format_file(tokens).expect("items format")
+}
+
+fn canonical(relative: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
+    std::fs::canonicalize(path)
+        .expect("bundled robot")
+        .display()
+        .to_string()
+}
+
+/// The first differing line of two texts, with its number.
+fn first_difference(a: &str, b: &str) -> String {
+    let mut lines = a.lines().zip(b.lines()).enumerate();
+    match lines.find(|(_, (x, y))| x != y) {
+        Some((i, (x, y))) => format!("line {}:\n  macro:   {x}\n  builder: {y}", i + 1),
+        None => format!(
+            "one is a prefix of the other ({} vs {} lines)",
+            a.lines().count(),
+            b.lines().count()
+        ),
+    }
+}
+
+/// The messages of the `compile_error!`s in an expansion.
+fn errors(attr: TokenStream, item: TokenStream) -> Vec<String> {
+    let file: syn::File = syn::parse2(derive_robot(attr, item)).expect("expansion parses");
+    file.items
+        .iter()
+        .filter_map(|i| match i {
+            syn::Item::Macro(m) if m.mac.path.segments.last()?.ident == "compile_error" => Some(
+                syn::parse2::<syn::LitStr>(m.mac.tokens.clone())
+                    .ok()?
+                    .value(),
+            ),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn macro_and_builder_emit_the_same_code_for_panda() {
+    let expanded = derive_robot(
+        quote!("../robots/panda.urdf", ee = "panda_hand_tcp"),
+        quote!(
+            pub struct Panda;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    let built = Builder::new(canonical("../robots/panda.urdf"))
+        .name("Panda")
+        .end_effector("panda_hand_tcp")
+        .source()
+        .expect("Panda generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    assert!(expanded.contains("impl ::kinodyn::Dynamics<7> for Panda"));
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+}
+
+#[test]
+fn macro_and_builder_agree_on_gravity_and_functions() {
+    let expanded = derive_robot(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            gravity = [0, -9.81, 0.5],
+            functions = [kinematics, gravity]
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    let built = Builder::new(canonical("../robots/ur5.urdf"))
+        .name("Ur5")
+        .end_effector("tool0")
+        .gravity([0.0, -9.81, 0.5])
+        .functions(&[
+            Kind::Fk,
+            Kind::Jacobian,
+            Kind::FkJacobian,
+            Kind::JdotQd,
+            Kind::Gravity,
+        ])
+        .source()
+        .expect("UR5 generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    assert!(expanded.contains("impl ::kinodyn::Kinematics<6> for Ur5"));
+    assert!(!expanded.contains("Dynamics"));
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+}
+
+#[test]
+fn the_item_comes_through_unchanged() {
+    let item = quote!(
+        /// Docs.
+        #[derive(Debug)]
+        pub(crate) struct Pendulum;
+    );
+    let out = derive_robot(
+        quote!("../robots/double_pendulum_continuous.urdf", ee = "link2"),
+        item.clone(),
+    );
+    assert!(out.to_string().starts_with(&item.to_string()));
+    let out = derive_robot(quote!("nowhere.urdf", ee = "x"), item.clone());
+    assert!(out.to_string().ends_with(&item.to_string()));
+}
+
+#[test]
+fn every_error_of_an_attribute_is_reported() {
+    let messages = errors(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool",
+            gravity = [0, -9.81],
+            colour = "red",
+            functions = [fk, mass_matrx],
+            ee = "tool0"
+        ),
+        quote!(
+            struct Ur5(u8);
+        ),
+    );
+    let expected = [
+        "unknown option `colour`",
+        "`gravity` takes 3 numbers",
+        "unknown function `mass_matrx`; did you mean `mass_matrix`?",
+        "duplicate option `ee`",
+        "remove the fields",
+        "no link named \"tool\" in ../robots/ur5.urdf; did you mean \"tool0\"",
+    ];
+    assert_eq!(messages.len(), expected.len(), "{messages:#?}");
+    for (message, start) in messages.iter().zip(expected) {
+        assert!(message.starts_with(start), "{message:?} vs {start:?}");
+    }
+}
+
+#[test]
+fn syntax_errors_do_not_hide_the_next_option() {
+    let messages = errors(
+        quote!("../robots/ur5.urdf", ee = tool0, gravity = [0, 0, "g"], functions fk),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(messages.len(), 3, "{messages:#?}");
+    assert_eq!(
+        messages[0],
+        "the end-effector link's name is a string literal: `ee = \"tool0\"`"
+    );
+    assert!(messages[1].contains("gravity components are numbers"));
+    assert!(messages[2].starts_with("expected `=` after `functions`"));
+}
+
+#[test]
+fn a_missing_path_and_ee_are_reported() {
+    let messages = errors(
+        quote!(functions = [fk]),
+        quote!(
+            struct R;
+        ),
+    );
+    assert_eq!(messages.len(), 2, "{messages:#?}");
+    assert!(messages[0].starts_with("the first argument is the URDF path"));
+    assert!(messages[1].starts_with("missing `ee = \"<link>\"`"));
+    let messages = errors(
+        quote!(),
+        quote!(
+            struct R;
+        ),
+    );
+    assert!(
+        messages[0].starts_with("missing arguments"),
+        "{messages:#?}"
+    );
+}
+
+#[test]
+fn trailing_commas_negative_and_integer_gravity_parse() {
+    let messages = errors(
+        quote!(
+            "../robots/double_pendulum_continuous.urdf",
+            ee = "link2",
+            gravity = [-1, 2.5, -9.81,],
+            functions = [dynamics,],
+        ),
+        quote!(
+            struct R;
+        ),
+    );
+    assert!(messages.is_empty(), "{messages:#?}");
+}

@@ -170,27 +170,31 @@ fn unknown_function(ident: &Ident) -> String {
     )
 }
 
-const UNIT_STRUCT: &str = "`#[derive_robot]` goes on a unit struct, like `pub struct Panda;`: \
-     the robot is a type whose associated functions (`Panda::fk(&q)`) hold all of it";
+/// `#[derive_robot]` needs a unit struct, for messages.
+fn unit_struct(name: &str) -> String {
+    format!(
+        "`#[derive_robot]` goes on a unit struct, `struct {name};`: the robot holds no data, \
+         its functions are associated functions (`{name}::fk(&q)`)"
+    )
+}
 
 /// Checks that the item is a unit struct; returns its name.
 pub fn item(item: &TokenStream, cx: &Ctxt) -> Option<Ident> {
     let parsed = match syn::parse2::<Item>(item.clone()) {
         Ok(parsed) => parsed,
         Err(_) => {
-            cx.error(Span::call_site(), UNIT_STRUCT);
+            cx.error(Span::call_site(), unit_struct("Robot"));
             return None;
         }
     };
     match &parsed {
         Item::Struct(s) => {
+            let name = s.ident.to_string();
             let mut ok = true;
             if !s.generics.params.is_empty() || s.generics.where_clause.is_some() {
                 cx.error_spanned_by(
                     &s.generics,
-                    format!(
-                        "a robot struct cannot be generic: remove the parameters ({UNIT_STRUCT})"
-                    ),
+                    format!("remove the generic parameters: {}", unit_struct(&name)),
                 );
                 ok = false;
             }
@@ -199,16 +203,14 @@ pub fn item(item: &TokenStream, cx: &Ctxt) -> Option<Ident> {
                 Fields::Named(fields) => {
                     cx.error_spanned_by(
                         fields,
-                        format!("remove the fields: {UNIT_STRUCT}, and holds no data"),
+                        format!("remove the fields: {}", unit_struct(&name)),
                     );
                     ok = false;
                 }
                 Fields::Unnamed(fields) => {
                     cx.error_spanned_by(
                         fields,
-                        format!(
-                            "remove the fields (and keep the `;`): {UNIT_STRUCT}, and holds no data"
-                        ),
+                        format!("remove the fields: {}", unit_struct(&name)),
                     );
                     ok = false;
                 }
@@ -219,7 +221,7 @@ pub fn item(item: &TokenStream, cx: &Ctxt) -> Option<Ident> {
             let (keyword, ident) = (&e.enum_token, &e.ident);
             cx.error_spanned_by(
                 quote!(#keyword #ident),
-                format!("{UNIT_STRUCT}; an enum cannot carry it"),
+                format!("not on an enum: {}", unit_struct(&ident.to_string())),
             );
             None
         }
@@ -227,13 +229,13 @@ pub fn item(item: &TokenStream, cx: &Ctxt) -> Option<Ident> {
             let (keyword, ident) = (&f.sig.fn_token, &f.sig.ident);
             cx.error_spanned_by(
                 quote!(#keyword #ident),
-                format!("{UNIT_STRUCT}; a function cannot carry it"),
+                format!("not on a function: {}", unit_struct("Robot")),
             );
             None
         }
         _ => {
             let first = item.clone().into_iter().next();
-            cx.error_spanned_by(first, format!("{UNIT_STRUCT}; this item cannot carry it"));
+            cx.error_spanned_by(first, format!("not on this item: {}", unit_struct("Robot")));
             None
         }
     }

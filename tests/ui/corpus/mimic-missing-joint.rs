@@ -1,0 +1,4 @@
+#[kinodyn::derive_robot("../../corpus/bad/mimic-missing-joint.urdf", ee = "arm")]
+struct Robot;
+
+fn main() {}

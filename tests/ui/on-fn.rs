@@ -1,0 +1,6 @@
+#[kinodyn::derive_robot("../../robots/ur5.urdf", ee = "tool0")]
+fn ur5() {}
+
+fn main() {
+    ur5();
+}
