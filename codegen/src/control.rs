@@ -150,6 +150,8 @@ struct TaskInputs {
     null_space: Id,
     damping: Id,
     threshold: Id,
+    constraint_damping: Id,
+    constraint_threshold: Id,
 }
 
 fn task_inputs(g: &mut Graph, kind: TaskKind, r: usize, base: u16) -> (TaskInputs, Arg, Arg) {
@@ -172,6 +174,8 @@ fn task_inputs(g: &mut Graph, kind: TaskKind, r: usize, base: u16) -> (TaskInput
     let null_space = k.scalar(g, "null_space".into());
     let damping = k.scalar(g, "damping".into());
     let threshold = k.scalar(g, "threshold".into());
+    let constraint_damping = k.scalar(g, "constraint_damping".into());
+    let constraint_threshold = k.scalar(g, "constraint_threshold".into());
     let cat = |a: &[Id], b: &[Id]| [&a[..m], b].concat();
     let inputs = TaskInputs {
         position,
@@ -184,6 +188,8 @@ fn task_inputs(g: &mut Graph, kind: TaskKind, r: usize, base: u16) -> (TaskInput
         null_space,
         damping,
         threshold,
+        constraint_damping,
+        constraint_threshold,
     };
     (inputs, t.arg(), k.arg())
 }
@@ -266,8 +272,7 @@ fn prioritized(
     g: &mut Graph,
     n: usize,
     levels: &[(Vec<Vec<Id>>, Vec<Id>)],
-    damping: Id,
-    threshold: Id,
+    t: &TaskInputs,
     want_projector: bool,
 ) -> (Vec<Id>, Dls, Id, Option<Vec<Vec<Id>>>) {
     let zero = g.constant(0.0);
@@ -280,6 +285,11 @@ fn prioritized(
         let projected: Vec<Vec<Id>> = match &projector {
             None => jk.clone(),
             Some(p) => jk.iter().map(|row| solve::mat_t_vec(g, p, row)).collect(),
+        };
+        let (damping, threshold) = if k == 0 {
+            (t.damping, t.threshold)
+        } else {
+            (t.constraint_damping, t.constraint_threshold)
         };
         let dls = Dls::new(g, projected.clone(), damping, threshold);
         let jx = solve::mat_vec(g, jk, &x);
@@ -468,8 +478,7 @@ pub fn build(
                     .map(|(&v, &k)| g.add(v, k))
                     .collect();
                 let levels = levels_of(&aug.jacobian, &rhs);
-                let (value, primary, worst, _) =
-                    prioritized(g, n, &levels, t.damping, t.threshold, false);
+                let (value, primary, worst, _) = prioritized(g, n, &levels, &t, false);
                 command(
                     law.name(),
                     "Task-priority CLIK (eq. 17): the end-effector task exactly (undamped away from singularities), each constraint in declaration order in the null space of the levels above; returns joint velocities. `constraint_conditioning` is the smallest norm of a projected constraint row: near zero the constraint conflicts with the task.".into(),
@@ -567,8 +576,7 @@ pub fn build(
                     })
                     .collect();
                 let levels = levels_of(&aug.jacobian, &accel);
-                let (y, primary, worst, projector) =
-                    prioritized(g, n, &levels, t.damping, t.threshold, true);
+                let (y, primary, worst, projector) = prioritized(g, n, &levels, &t, true);
                 let projector = projector.expect("asked for");
                 // Null-space damping of any redundancy left: y ← y − N k_n q̇.
                 let damp: Vec<Id> = qd.iter().map(|&v| g.mul(t.null_space, v)).collect();

@@ -60,10 +60,15 @@ pub struct Gains<const R: usize> {
     pub kd_constraints: [f64; R],
     /// Null-space damping `k_n` (second-order and torque laws).
     pub null_space: f64,
-    /// Largest damping `λ_max` of the damped least-squares inverses.
+    /// Largest damping `λ_max` of the damped least-squares inverse of the
+    /// (primary) task Jacobian.
     pub damping: f64,
-    /// Manipulability `w₀` below which damping rises (`0` disables damping).
+    /// Manipulability `w₀` below which that damping rises (`0` disables it).
     pub threshold: f64,
+    /// Largest damping of the constraint levels of prioritised laws.
+    pub constraint_damping: f64,
+    /// Norm of a projected constraint row below which its damping rises.
+    pub constraint_threshold: f64,
 }
 
 impl<const R: usize> Gains<R> {
@@ -77,6 +82,8 @@ impl<const R: usize> Gains<R> {
             null_space: 0.0,
             damping: 0.0,
             threshold: 0.0,
+            constraint_damping: 0.0,
+            constraint_threshold: 0.0,
         }
     }
 
@@ -84,6 +91,14 @@ impl<const R: usize> Gains<R> {
     pub fn damped(mut self, damping: f64, threshold: f64) -> Gains<R> {
         self.damping = damping;
         self.threshold = threshold;
+        self
+    }
+
+    /// With damped constraint levels: `λ_max` and the threshold on the
+    /// projected row norm.
+    pub fn damped_constraints(mut self, damping: f64, threshold: f64) -> Gains<R> {
+        self.constraint_damping = damping;
+        self.constraint_threshold = threshold;
         self
     }
 

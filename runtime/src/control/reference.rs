@@ -148,11 +148,10 @@ fn levels(s: &TaskState) -> Vec<std::ops::Range<usize>> {
 /// Recursive priority resolution of `J x = v` level by level; returns the
 /// solution, the primary conditioning (with the smallest lower-level
 /// manipulability) and the final null-space projector.
-pub fn prioritized(
+pub fn prioritized<const R: usize>(
     s: &TaskState,
     v: &DVector<f64>,
-    damping: f64,
-    threshold: f64,
+    g: &Gains<R>,
 ) -> (DVector<f64>, Conditioning, DMatrix<f64>) {
     let n = s.jacobian.ncols();
     let mut x = DVector::zeros(n);
@@ -162,6 +161,11 @@ pub fn prioritized(
     for (k, range) in levels(s).into_iter().enumerate() {
         let jk = s.jacobian.rows(range.start, range.len()).into_owned();
         let projected = &jk * &projector;
+        let (damping, threshold) = if k == 0 {
+            (g.damping, g.threshold)
+        } else {
+            (g.constraint_damping, g.constraint_threshold)
+        };
         let inv = DampedInverse::new(projected.clone(), damping, threshold);
         let residual = v.rows(range.start, range.len()) - &jk * &x;
         x += inv.apply(&residual);
@@ -189,7 +193,7 @@ pub fn task_priority<const R: usize>(
     let k = rows(s.task_rows, &g.kp, &g.kp_constraints);
     let v =
         rows(s.task_rows, &t.velocity, &t.constraint_velocity) + task_error(s, t).component_mul(&k);
-    let (x, c, _) = prioritized(s, &v, g.damping, g.threshold);
+    let (x, c, _) = prioritized(s, &v, g);
     (x, c)
 }
 
@@ -242,7 +246,7 @@ pub fn decoupling_acceleration<const R: usize>(
         + (rows(m, &t.velocity, &t.constraint_velocity) - &jqd).component_mul(&kd)
         + task_error(s, t).component_mul(&kp)
         - &s.jdot_qd;
-    let (y, c, projector) = prioritized(s, &v, g.damping, g.threshold);
+    let (y, c, projector) = prioritized(s, &v, g);
     (y - projector * qd * g.null_space, c)
 }
 
