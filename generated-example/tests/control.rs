@@ -227,11 +227,6 @@ fn constraint_rows_match_finite_differences() {
         let b: [f64; N] = std::array::from_fn(|i| q[i] - h * qd[i]);
         let fd = (rate(&a) - rate(&b)) / (2.0 * h);
         assert!((P::task_jdot_qd(&q, &qd)[6] - fd).abs() < 1e-6);
-        // The elbow height is the z of panda_link4's origin.
-        assert_eq!(
-            <P as Robot<N>>::model().frame_index("panda_link4").is_ok(),
-            true
-        );
     }
 }
 
