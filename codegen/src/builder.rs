@@ -118,6 +118,9 @@ impl Builder {
     /// Generates the source text (without writing it).
     pub fn source(&self) -> Result<String, Error> {
         let path = self.resolved_urdf();
+        // Canonical, as `#[derive_robot]` reads it: `URDF_PATH` and the
+        // `include_str!` path then match the macro's for the same file.
+        let path = std::fs::canonicalize(&path).unwrap_or(path);
         let model = Model::from_urdf_file(&path)?;
         let mut spec = self.spec.clone();
         if self.task.is_some() || !self.constraints.is_empty() || !self.laws.is_empty() {
@@ -133,8 +136,7 @@ impl Builder {
                 laws: self.laws.clone(),
             });
         }
-        let absolute = std::fs::canonicalize(&path).unwrap_or(path);
-        let embed = UrdfEmbed::IncludeStr(absolute.display().to_string());
+        let embed = UrdfEmbed::IncludeStr(path.display().to_string());
         Ok(generate(&model, &spec, &embed)?.to_file(&spec.name))
     }
 

@@ -43,6 +43,7 @@ fn both_routes_agree() {
     assert_eq!(Panda::mass_matrix(&q), PandaMacro::mass_matrix(&q));
     assert_eq!(Panda::fk(&q), PandaMacro::fk(&q));
     assert_eq!(Panda::JOINT_NAMES, PandaMacro::JOINT_NAMES);
+    assert_eq!(Panda::URDF_PATH, PandaMacro::URDF_PATH);
     let q = [0.3, -0.4, 0.2, -1.9, 0.1, 1.5];
     assert_eq!(Ur5::jacobian(&q), Ur5Macro::jacobian(&q));
 }

@@ -4,10 +4,11 @@
 //! `kinodyn::derive_robot`; see [`derive_robot`] for the options.
 //!
 //! The crate is a shell: the work is in plain modules that tests call
-//! without a compiler — [`attr`](crate) parses the attribute into typed
-//! values that keep their spans, `valid` checks them (collecting every
-//! error), `urdf` finds and loads the file, and `expand` calls
-//! `kinodyn_codegen::robot::generate`.
+//! without a compiler, one stage each — `attr` parses the attribute into
+//! typed values that keep their spans (keywords in `symbol`), `valid`
+//! checks them and the item, `urdf` finds and loads the file, `expand`
+//! calls `kinodyn_codegen::robot::generate`; every error goes to a `ctxt`
+//! and all of them are reported together.
 
 mod attr;
 mod ctxt;

@@ -1,11 +1,10 @@
 //! Expansion tests, without a compiler in the loop: the expansion is called
-//! on token streams (paths resolve against `CARGO_MANIFEST_DIR`, this crate's
-//! directory, as no source file is known outside the compiler).
+//! on token streams. Paths resolve against `CARGO_MANIFEST_DIR`, this crate's
+//! directory, as no source file is known outside the compiler; the
+//! `Builder` resolves them against the same directory.
 //!
 //! The messages as a user sees them, on their spans, are the UI tests in
 //! `tests/ui/` of the `kinodyn-tests` package.
-
-use std::path::Path;
 
 use kinodyn_codegen::Builder;
 use kinodyn_codegen::emit::format_file;
@@ -26,14 +25,6 @@ fn impls(file: syn::File) -> String {
     let once = format_file(quote!(#(#items)*)).expect("items format");
     let tokens: TokenStream = once.parse().expect("formatted items lex");
     format_file(tokens).expect("items format")
-}
-
-fn canonical(relative: &str) -> String {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(relative);
-    std::fs::canonicalize(path)
-        .expect("bundled robot")
-        .display()
-        .to_string()
 }
 
 /// The first differing line of two texts, with its number.
@@ -74,7 +65,7 @@ fn macro_and_builder_emit_the_same_code_for_panda() {
         ),
     );
     let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
-    let built = Builder::new(canonical("../robots/panda.urdf"))
+    let built = Builder::new("../robots/panda.urdf")
         .name("Panda")
         .end_effector("panda_hand_tcp")
         .source()
@@ -103,7 +94,7 @@ fn macro_and_builder_agree_on_gravity_and_functions() {
         ),
     );
     let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
-    let built = Builder::new(canonical("../robots/ur5.urdf"))
+    let built = Builder::new("../robots/ur5.urdf")
         .name("Ur5")
         .end_effector("tool0")
         .gravity([0.0, -9.81, 0.5])
