@@ -6,12 +6,12 @@ fn main() {
         ("../robots/ur5.urdf", "Ur5", "tool0"),
     ];
     // The demo's arm: the Panda with a pose task, one constraint function
-    // (the elbow's height) and every control law.
+    // (the elbow's sideways position) and every control law.
     let control = kinodyn_codegen::Builder::new("../robots/panda.urdf")
         .name("PandaControl")
         .end_effector("panda_hand_tcp")
         .task(kinodyn_codegen::task::TaskKind::Pose)
-        .constraint("elbow_height", r#"pos("panda_link4").z"#)
+        .constraint("elbow_side", r#"pos("panda_link4").y"#)
         .control(&kinodyn_codegen::control::Law::ALL)
         .write(&out);
     if let Err(e) = control {

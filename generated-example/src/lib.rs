@@ -11,7 +11,7 @@ pub mod ur5 {
 }
 
 /// The Panda with a pose task, the constraint function
-/// `elbow_height = pos("panda_link4").z` and every control law.
+/// `elbow_side = pos("panda_link4").y` and every control law.
 pub mod panda_control {
     include!(concat!(env!("OUT_DIR"), "/panda_control.rs"));
 }
@@ -28,4 +28,41 @@ pub mod macro_robots {
     #[kinodyn::derive_robot("../../robots/ur5.urdf", ee = "tool0")]
     #[derive(Clone, Copy, Debug, Default)]
     pub struct Ur5Macro;
+}
+
+/// The augmented task of [`panda_control::PandaControl`] evaluated on the
+/// reference: end-effector pose, Jacobian and drift from
+/// [`kinodyn::Reference`], the constraint row from the generated `task*`
+/// functions (checked against finite differences in `tests/control.rs`).
+pub fn reference_task(
+    reference: &mut kinodyn::Reference,
+    ee: usize,
+    q: &[f64; 7],
+    qd: &[f64; 7],
+) -> kinodyn::control::reference::TaskState {
+    use kinodyn::nalgebra::{DMatrix, DVector};
+    use panda_control::PandaControl as P;
+    let x = reference.frame_transform(q, ee);
+    let mut jacobian = DMatrix::zeros(7, 7);
+    jacobian
+        .rows_mut(0, 6)
+        .copy_from(reference.compute_jacobian(q, ee));
+    let mut jdot_qd = DVector::zeros(7);
+    jdot_qd
+        .rows_mut(0, 6)
+        .copy_from(reference.compute_jdot_qd(q, qd, ee));
+    let (_, _, c) = P::task(q);
+    let jc = P::task_jacobian(q);
+    for j in 0..7 {
+        jacobian[(6, j)] = jc[6][j];
+    }
+    jdot_qd[6] = P::task_jdot_qd(q, qd)[6];
+    kinodyn::control::reference::TaskState {
+        position: x.translation,
+        rotation: x.rotation,
+        constraints: c.to_vec(),
+        jacobian,
+        jdot_qd,
+        task_rows: 6,
+    }
 }

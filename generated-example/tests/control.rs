@@ -5,7 +5,7 @@
 use generated_example::panda_control::PandaControl as P;
 use kinodyn::control::reference::{self as law, DynamicsState, TaskState};
 use kinodyn::control::{Gains, JointGains, JointTarget, Target};
-use kinodyn::nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use kinodyn::nalgebra::{DVector, Matrix3, Vector3};
 use kinodyn::{Reference, Rng, Robot};
 
 const N: usize = 7;
@@ -26,37 +26,8 @@ impl Fixture {
         }
     }
 
-    /// The augmented task from the reference (end effector) and the
-    /// generated constraint rows.
     fn task(&mut self, q: &[f64; N], qd: &[f64; N]) -> TaskState {
-        let x = self.reference.frame_transform(q, self.ee);
-        let je = self.reference.compute_jacobian(q, self.ee).clone();
-        let ae = *self.reference.compute_jdot_qd(q, qd, self.ee);
-        let (_, _, c) = P::task(q);
-        let jg = P::task_jacobian(q);
-        let ag = P::task_jdot_qd(q, qd);
-        let mut jacobian = DMatrix::zeros(7, N);
-        for r in 0..6 {
-            for j in 0..N {
-                jacobian[(r, j)] = je[(r, j)];
-            }
-        }
-        for j in 0..N {
-            jacobian[(6, j)] = jg[6][j];
-        }
-        let mut jdot = DVector::zeros(7);
-        for r in 0..6 {
-            jdot[r] = ae[r];
-        }
-        jdot[6] = ag[6];
-        TaskState {
-            position: x.translation,
-            rotation: x.rotation,
-            constraints: c.to_vec(),
-            jacobian,
-            jdot_qd: jdot,
-            task_rows: 6,
-        }
+        generated_example::reference_task(&mut self.reference, self.ee, q, qd)
     }
 
     fn dynamics(&mut self, q: &[f64; N], qd: &[f64; N]) -> DynamicsState {
@@ -283,7 +254,7 @@ fn priority_keeps_the_task_exact_while_the_constraint_gives_way() {
         let q = random_q(&mut rng);
         let s = fx.task(&q, &[0.0; N]);
         let mut t = random_target(&mut rng);
-        // An elbow height far from anything reachable: the constraint is active and conflicts.
+        // An elbow position far from anything reachable: the constraint is active and conflicts.
         t.constraints = [3.0];
         let g = Gains::uniform(5.0, 0.0).damped_constraints(0.05, 0.05);
         let qd = P::task_priority(&q, &t, &g).value;
