@@ -1,0 +1,162 @@
+//! kinodyn generated code vs the kinodyn reference vs the `k` crate, one binary.
+//!
+//! Every timing cycles through the same 64 configurations (see
+//! `kinodyn_peer_bench::inputs`), so branch predictors and caches see what
+//! they would in a control loop fed with changing states, not one repeated
+//! input. Benchmark ids are `<robot>/<function>/<engine>`.
+//!
+//! `k` is checked against kinodyn before it is timed (FK position and
+//! rotation, Jacobian; the run aborts if they disagree beyond 1e-9).
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use generated_example::{panda::Panda, ur5::Ur5};
+use kinodyn::{Reference, Robot};
+use kinodyn_peer_bench::{KArm, ROBOTS, SAMPLES, check_k, inputs, urdf_path};
+
+/// Times `f` on sample `i`, `i` cycling through the input set.
+macro_rules! cycled {
+    ($g:expr, $id:expr, |$i:ident| $body:expr) => {{
+        let mut $i = 0usize;
+        $g.bench_function($id, |b| {
+            b.iter(|| {
+                $i = ($i + 1) % SAMPLES;
+                $body
+            })
+        });
+    }};
+}
+
+macro_rules! robot_benches {
+    ($c:expr, $robot:ty, $n:literal, $label:literal) => {{
+        let (_, urdf, ee) = ROBOTS.iter().find(|r| r.0 == $label).unwrap();
+        let s = inputs::<$robot, $n>();
+        let (q, qd, qdd, tau) = (&s.q, &s.qd, &s.qdd, &s.tau);
+        let model = <$robot as Robot<$n>>::model();
+        let frame = model.frame_index(ee).unwrap();
+        let mut r = Reference::new(&model);
+        let arm = KArm::<$n>::new(&urdf_path(urdf), ee, &<$robot>::JOINT_NAMES);
+        let (report, worst) = check_k::<$robot, $n>(&arm, &s);
+        println!("{}: {report}", $label);
+        println!(
+            "{}: k conventions: FK = world transform of the end node of a k::SerialChain \
+             (the fixed joint of `{ee}`), root frame = URDF root link, same as kinodyn; \
+             k::jacobian = [linear velocity of that node's origin; angular velocity], \
+             world axes = kinodyn's (Pinocchio LOCAL_WORLD_ALIGNED)",
+            $label
+        );
+        assert!(worst <= 1e-9, "k disagrees with kinodyn: {report}");
+
+        let mut g = $c.benchmark_group($label);
+        cycled!(g, "fk/generated", |i| <$robot>::fk(black_box(&q[i])));
+        cycled!(g, "fk/reference", |i| r
+            .frame_transform(black_box(&q[i]), frame));
+        cycled!(g, "fk/k", |i| arm.fk(black_box(&q[i])));
+
+        cycled!(g, "jacobian/generated", |i| <$robot>::jacobian(black_box(
+            &q[i]
+        )));
+        cycled!(g, "jacobian/reference", |i| r
+            .compute_jacobian(black_box(&q[i]), frame)[(0, 0)]);
+        cycled!(g, "jacobian/k", |i| arm.jacobian(black_box(&q[i])));
+
+        cycled!(g, "fk_jacobian/generated", |i| <$robot>::fk_jacobian(
+            black_box(&q[i])
+        ));
+        cycled!(g, "fk_jacobian/reference", |i| {
+            // The Jacobian pass computes every body pose; the frame pose is one
+            // composition on top (what `frame_transform` would recompute).
+            let j00 = r.compute_jacobian(black_box(&q[i]), frame)[(0, 0)];
+            let att = &r.spatial().frames[frame];
+            let x = match att.body {
+                Some(b) => r.data().world_from_body[b].compose(&att.placement),
+                None => att.placement,
+            };
+            (j00, x)
+        });
+
+        cycled!(g, "jdot_qd/generated", |i| <$robot>::jdot_qd(
+            black_box(&q[i]),
+            black_box(&qd[i])
+        ));
+        cycled!(g, "jdot_qd/reference", |i| *r.compute_jdot_qd(
+            black_box(&q[i]),
+            black_box(&qd[i]),
+            frame
+        ));
+
+        cycled!(g, "mass_matrix/generated", |i| <$robot>::mass_matrix(
+            black_box(&q[i])
+        ));
+        cycled!(g, "mass_matrix/reference", |i| r
+            .compute_mass_matrix(black_box(&q[i]))[(0, 0)]);
+
+        cycled!(g, "coriolis/generated", |i| <$robot>::coriolis(
+            black_box(&q[i]),
+            black_box(&qd[i])
+        ));
+        cycled!(g, "coriolis/reference", |i| r
+            .compute_coriolis(black_box(&q[i]), black_box(&qd[i]))[(0, 0)]);
+
+        cycled!(g, "gravity/generated", |i| <$robot>::gravity(black_box(
+            &q[i]
+        )));
+        cycled!(g, "gravity/reference", |i| r
+            .compute_gravity(black_box(&q[i]))[0]);
+
+        cycled!(g, "inverse_dynamics/generated", |i| {
+            <$robot>::inverse_dynamics(black_box(&q[i]), black_box(&qd[i]), black_box(&qdd[i]))
+        });
+        cycled!(g, "inverse_dynamics/reference", |i| r
+            .compute_inverse_dynamics(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&qdd[i])
+            )[0]);
+
+        cycled!(g, "nonlinear_effects/generated", |i| {
+            <$robot>::nonlinear_effects(black_box(&q[i]), black_box(&qd[i]))
+        });
+        cycled!(g, "nonlinear_effects/reference", |i| r
+            .compute_nonlinear_effects(black_box(&q[i]), black_box(&qd[i]))
+            [0]);
+
+        cycled!(g, "forward_dynamics/generated", |i| {
+            <$robot>::forward_dynamics(black_box(&q[i]), black_box(&qd[i]), black_box(&tau[i]))
+        });
+        cycled!(g, "forward_dynamics/reference", |i| r
+            .compute_forward_dynamics(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&tau[i])
+            )[0]);
+        g.finish();
+    }};
+}
+
+fn benches(c: &mut Criterion) {
+    robot_benches!(c, Panda, 7, "panda");
+    robot_benches!(c, Ur5, 6, "ur5");
+}
+
+fn config() -> Criterion {
+    let secs = |var: &str, default: u64| {
+        std::env::var(var)
+            .ok()
+            .and_then(|v| v.parse::<u64>().ok())
+            .map_or(Duration::from_millis(default), Duration::from_millis)
+    };
+    // PEER_BENCH_WARMUP_MS / PEER_BENCH_MEASURE_MS shorten or lengthen a run.
+    Criterion::default()
+        .warm_up_time(secs("PEER_BENCH_WARMUP_MS", 300))
+        .measurement_time(secs("PEER_BENCH_MEASURE_MS", 1500))
+        .sample_size(100)
+}
+
+criterion_group! {
+    name = peers;
+    config = config();
+    targets = benches
+}
+criterion_main!(peers);

@@ -1,0 +1,249 @@
+//! Shared pieces of the peer benchmark: the fixed input set, the `k` crate
+//! wrapped at the boundary, the JSON files the C++ harnesses read and are
+//! checked against, and the agreement checks.
+//!
+//! Every engine (kinodyn generated, kinodyn reference, `k`, Pinocchio, CasADi)
+//! is timed on the same [`SAMPLES`] configurations, cycled.
+
+use std::path::Path;
+
+use kinodyn::{Robot, Samples};
+
+/// Number of configurations cycled by every timing loop.
+pub const SAMPLES: usize = 64;
+/// Seed of the input set (`kinodyn::Samples::random`: q uniform within the
+/// joint limits, q̇, q̈ uniform in [−2, 2], τ uniform in [−10, 10]).
+pub const SEED: u64 = 20_240_607;
+
+/// The robots of the table: name, URDF path relative to the repository root, end effector.
+pub const ROBOTS: [(&str, &str, &str); 2] = [
+    ("panda", "robots/panda.urdf", "panda_hand_tcp"),
+    ("ur5", "robots/ur5.urdf", "tool0"),
+];
+
+/// The repository root (this crate lives in `tools/peer-bench/rust`).
+pub fn repo_root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../.."))
+}
+
+/// The input set of robot `R`.
+pub fn inputs<R: Robot<N>, const N: usize>() -> Samples<N> {
+    Samples::random::<R>(SAMPLES, SEED)
+}
+
+/// A `k` serial chain from the root to the end-effector link, with the joint
+/// order mapped onto kinodyn's.
+pub struct KArm<const N: usize> {
+    /// The chain root → end effector (fixed joints included, as `k` keeps them).
+    pub chain: k::SerialChain<f64>,
+    /// `k_order[i]` = kinodyn index of k's i-th movable joint.
+    pub k_order: [usize; N],
+    /// True when the two orders agree (then q is passed through unchanged).
+    pub same_order: bool,
+}
+
+impl<const N: usize> KArm<N> {
+    /// Loads `urdf` with `k` (through urdf-rs 0.9) and builds the chain to `ee`.
+    pub fn new(urdf: &Path, ee: &str, joint_names: &[&str; N]) -> KArm<N> {
+        let tree = k::Chain::<f64>::from_urdf_file(urdf)
+            .unwrap_or_else(|e| panic!("k cannot load {}: {e}", urdf.display()));
+        let end = tree
+            .find_link(ee)
+            .unwrap_or_else(|| panic!("k: no link {ee}"))
+            .clone();
+        let chain = k::SerialChain::from_end(&end);
+        let names: Vec<String> = chain.iter_joints().map(|j| j.name.clone()).collect();
+        assert_eq!(
+            names.len(),
+            N,
+            "k's chain to {ee} has {} movable joints: {names:?}",
+            names.len()
+        );
+        let k_order = std::array::from_fn(|i| {
+            joint_names
+                .iter()
+                .position(|n| *n == names[i])
+                .unwrap_or_else(|| panic!("k joint {} is not a kinodyn joint", names[i]))
+        });
+        let same_order = (0..N).all(|i| k_order[i] == i);
+        KArm {
+            chain,
+            k_order,
+            same_order,
+        }
+    }
+
+    /// Sets the joint positions (kinodyn order; no limit check, as kinodyn does none).
+    #[inline]
+    pub fn set(&self, q: &[f64; N]) {
+        if self.same_order {
+            self.chain.set_joint_positions_unchecked(q);
+        } else {
+            let buf: [f64; N] = std::array::from_fn(|i| q[self.k_order[i]]);
+            self.chain.set_joint_positions_unchecked(&buf);
+        }
+    }
+
+    /// FK as timed: set positions, update transforms, end-link world transform.
+    #[inline]
+    pub fn fk(&self, q: &[f64; N]) -> k::Isometry3<f64> {
+        self.set(q);
+        self.chain.update_transforms();
+        self.chain
+            .iter()
+            .last()
+            .and_then(|node| node.world_transform())
+            .expect("k updated every transform")
+    }
+
+    /// Jacobian as timed: set positions, `k::jacobian` (which updates the transforms itself).
+    #[inline]
+    pub fn jacobian(&self, q: &[f64; N]) -> k::nalgebra::DMatrix<f64> {
+        self.set(q);
+        k::jacobian(&self.chain)
+    }
+
+    /// [`KArm::fk`] as plain arrays (position, row-major rotation rows).
+    pub fn fk_arrays(&self, q: &[f64; N]) -> ([f64; 3], [[f64; 3]; 3]) {
+        let x = self.fk(q);
+        let r = x.rotation.to_rotation_matrix();
+        let m = r.matrix();
+        let p = x.translation.vector;
+        (
+            [p[0], p[1], p[2]],
+            std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)])),
+        )
+    }
+
+    /// [`KArm::jacobian`] as 6 rows in kinodyn's column order.
+    pub fn jacobian_arrays(&self, q: &[f64; N]) -> [[f64; N]; 6] {
+        let j = self.jacobian(q);
+        let mut out = [[0.0; N]; 6];
+        for (c, &kin) in self.k_order.iter().enumerate() {
+            for r in 0..6 {
+                out[r][kin] = j[(r, c)];
+            }
+        }
+        out
+    }
+}
+
+/// Worst `|a − b| / max(1, |b|)` over two equally long slices.
+pub fn worst(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / y.abs().max(1.0))
+        .fold(0.0, f64::max)
+}
+
+/// One generated function evaluated through [`Robot::evaluate`] (exact arrays).
+pub fn eval<R: Robot<N>, const N: usize>(name: &str, args: &[&[f64; N]]) -> Vec<Vec<f64>> {
+    R::evaluate(name, args).unwrap_or_else(|| panic!("no generated function {name}"))
+}
+
+/// Checks `k` against kinodyn's generated FK and Jacobian on the input set;
+/// returns a human-readable report and the worst error.
+pub fn check_k<R: Robot<N>, const N: usize>(arm: &KArm<N>, samples: &Samples<N>) -> (String, f64) {
+    let (mut pos, mut rot, mut jac) = (0.0f64, 0.0f64, 0.0f64);
+    for q in &samples.q {
+        let out = eval::<R, N>("fk_jacobian", &[q]);
+        let (kp, kr) = arm.fk_arrays(q);
+        pos = pos.max(worst(&kp, &out[0]));
+        rot = rot.max(worst(&kr.concat(), &out[1]));
+        jac = jac.max(worst(&arm.jacobian_arrays(q).concat(), &out[2]));
+    }
+    let order = if arm.same_order {
+        "same joint order".to_string()
+    } else {
+        format!(
+            "joint order differs (k -> kinodyn {:?}), mapped",
+            arm.k_order
+        )
+    };
+    let s = format!(
+        "k vs kinodyn generated ({} samples, {order}): fk position {pos:.1e}, fk rotation {rot:.1e}, \
+         jacobian {jac:.1e} (worst |a-b|/max(1,|b|))",
+        samples.len()
+    );
+    (s, pos.max(rot).max(jac))
+}
+
+/// Reads `robots/...` relative to the repository root.
+pub fn urdf_path(relative: &str) -> std::path::PathBuf {
+    repo_root().join(relative)
+}
+
+fn json_array(v: &[f64]) -> serde_json::Value {
+    serde_json::Value::Array(v.iter().map(|x| serde_json::json!(x)).collect())
+}
+
+/// The input file of a robot: `kinodyn eval --input` format
+/// (`{"joint_names", "gravity", "samples": [{"q","qd","qdd","tau"}]}`).
+pub fn input_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serde_json::Value {
+    let list: Vec<serde_json::Value> = (0..samples.len())
+        .map(|i| {
+            serde_json::json!({
+                "q": json_array(&samples.q[i]),
+                "qd": json_array(&samples.qd[i]),
+                "qdd": json_array(&samples.qdd[i]),
+                "tau": json_array(&samples.tau[i]),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "joint_names": R::JOINT_NAMES.to_vec(),
+        "gravity": R::GRAVITY.to_vec(),
+        "samples": list,
+    })
+}
+
+/// The same inputs as plain text for the C++/C harnesses:
+/// `n_samples n_joints`, the joint names, then per sample q, q̇, q̈, τ
+/// (one line each, `%.17g`, so every number round-trips).
+pub fn input_text<R: Robot<N>, const N: usize>(samples: &Samples<N>, ee: &str) -> String {
+    let mut s = format!("{} {N} {ee}\n{}\n", samples.len(), R::JOINT_NAMES.join(" "));
+    for i in 0..samples.len() {
+        for v in [
+            &samples.q[i],
+            &samples.qd[i],
+            &samples.qdd[i],
+            &samples.tau[i],
+        ] {
+            let line: Vec<String> = v.iter().map(|x| format!("{x:e}")).collect();
+            s.push_str(&line.join(" "));
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// kinodyn's generated results on the input set, in `kinodyn eval` output
+/// format plus `"nle"` (nonlinear effects).
+pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serde_json::Value {
+    let list: Vec<serde_json::Value> = (0..samples.len())
+        .map(|i| {
+            let (q, qd, qdd, tau) = (
+                &samples.q[i],
+                &samples.qd[i],
+                &samples.qdd[i],
+                &samples.tau[i],
+            );
+            let fk = eval::<R, N>("fk", &[q]);
+            let one = |name: &str, args: &[&[f64; N]]| json_array(&eval::<R, N>(name, args)[0]);
+            serde_json::json!({
+                "ee_pos": json_array(&fk[0]),
+                "ee_rot": json_array(&fk[1]),
+                "jacobian": one("jacobian", &[q]),
+                "jdot_qd": one("jdot_qd", &[q, qd]),
+                "H": one("mass_matrix", &[q]),
+                "C": one("coriolis", &[q, qd]),
+                "g": one("gravity", &[q]),
+                "tau": one("inverse_dynamics", &[q, qd, qdd]),
+                "nle": one("nonlinear_effects", &[q, qd]),
+                "fd_qdd": one("forward_dynamics", &[q, qd, tau]),
+            })
+        })
+        .collect();
+    serde_json::json!({ "joint_names": R::JOINT_NAMES.to_vec(), "samples": list })
+}

@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Collect the timings of one or more rounds and print the peer table.
+
+    table.py OUT_DIR [--markdown FILE]
+
+OUT_DIR holds env.json, counts_<robot>.json (operation counts of the generated
+functions) and round-*/ folders, each with criterion/ (the Rust bench:
+kinodyn generated, kinodyn reference, k), pinocchio_<robot>_timings.json and
+optionally pinocchio-lib_<robot>_timings.json and casadi_<robot>_timings.json.
+Per engine and function, the value shown is the lowest of the rounds' medians
+(each round's number is a median ns per call); the spread over rounds is
+printed below the table. Ratios are peer / kinodyn generated (higher = kinodyn
+faster). Standard library only.
+"""
+import argparse
+import glob
+import json
+import os
+import sys
+
+ROBOTS = ["panda", "ur5"]
+FUNCTIONS = [
+    "fk",
+    "jacobian",
+    "fk_jacobian",
+    "jdot_qd",
+    "mass_matrix",
+    "coriolis",
+    "gravity",
+    "inverse_dynamics",
+    "nonlinear_effects",
+    "forward_dynamics",
+]
+# engine key -> column title
+ENGINES = [
+    ("generated", "kinodyn generated"),
+    ("pinocchio", "Pinocchio C++"),
+    ("casadi", "CasADi C"),
+    ("k", "k"),
+    ("reference", "kinodyn reference"),
+    ("pinocchio-lib", "Pinocchio (wheel .so)"),
+]
+RATIO_ENGINES = ["pinocchio", "casadi", "k", "reference"]
+
+
+def criterion_round(path):
+    """{(robot, function, engine): median ns} from a criterion folder."""
+    out = {}
+    for bench in glob.glob(os.path.join(path, "**", "new", "benchmark.json"), recursive=True):
+        with open(bench) as f:
+            b = json.load(f)
+        with open(os.path.join(os.path.dirname(bench), "estimates.json")) as f:
+            e = json.load(f)
+        robot = b["group_id"]
+        function, _, engine = b["function_id"].partition("/")
+        out[(robot, function, engine)] = e["median"]["point_estimate"]
+    return out
+
+
+def harness_round(path):
+    out = {}
+    for engine in ["pinocchio", "pinocchio-lib", "casadi"]:
+        for robot in ROBOTS:
+            p = os.path.join(path, f"{engine}_{robot}_timings.json")
+            if os.path.exists(p):
+                with open(p) as f:
+                    for function, t in json.load(f).items():
+                        out[(robot, function, engine)] = t["median_ns"]
+    return out
+
+
+def fmt_ns(x):
+    if x is None:
+        return "—"
+    if x < 10:
+        return f"{x:.2f}"
+    if x < 100:
+        return f"{x:.1f}"
+    return f"{x:.0f}"
+
+
+def fmt_ratio(x):
+    if x is None:
+        return "—"
+    if x < 10:
+        return f"{x:.1f}x"
+    return f"{x:.0f}x"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out")
+    ap.add_argument("--markdown", help="also write the table to this file")
+    args = ap.parse_args()
+
+    rounds = sorted(glob.glob(os.path.join(args.out, "round-*")))
+    if not rounds:
+        sys.exit(f"error: no round-*/ in {args.out}")
+    per_round = []
+    for r in rounds:
+        t = criterion_round(os.path.join(r, "criterion"))
+        t.update(harness_round(r))
+        per_round.append(t)
+    keys = set().union(*per_round)
+    best = {k: min(t[k] for t in per_round if k in t) for k in keys}
+    spread = {
+        k: max(t[k] for t in per_round if k in t) / best[k]
+        for k in keys
+        if sum(k in t for t in per_round) > 1
+    }
+    env = {}
+    if os.path.exists(os.path.join(args.out, "env.json")):
+        with open(os.path.join(args.out, "env.json")) as f:
+            env = json.load(f)
+
+    present = [(e, title) for e, title in ENGINES if any(k[2] == e for k in keys)]
+    ratio_engines = [e for e in RATIO_ENGINES if any(k[2] == e for k in keys)]
+    titles = dict(ENGINES)
+    lines = []
+    for robot in ROBOTS:
+        counts = {}
+        cp = os.path.join(args.out, f"counts_{robot}.json")
+        if os.path.exists(cp):
+            with open(cp) as f:
+                counts = json.load(f)
+        lines.append(f"**{robot}** — median ns per call (lower is better); "
+                     "ratio = peer time / kinodyn generated time")
+        lines.append("")
+        head = ["function"] + [t for _, t in present] + [f"vs {titles[e]}" for e in ratio_engines]
+        if counts:
+            head.append("generated ops (add/mul/div/sqrt/sin_cos)")
+        lines.append("| " + " | ".join(head) + " |")
+        lines.append("|" + "|".join(["---"] + ["---:"] * (len(head) - 1)) + "|")
+        for fn in FUNCTIONS:
+            row = [f"`{fn}`"]
+            for e, _ in present:
+                row.append(fmt_ns(best.get((robot, fn, e))))
+            g = best.get((robot, fn, "generated"))
+            for e in ratio_engines:
+                p = best.get((robot, fn, e))
+                row.append(fmt_ratio(p / g) if (p is not None and g) else "—")
+            if counts:
+                c = counts.get(fn)
+                row.append("/".join(str(c[x]) for x in ["add", "mul", "div", "sqrt", "sin_cos"]) if c else "—")
+            lines.append("| " + " | ".join(row) + " |")
+        lines.append("")
+    table = "\n".join(lines)
+
+    notes = []
+    if env:
+        notes.append(f"CPU: {env.get('cpu', '?')} ({env.get('cores', '?')} cores); "
+                     f"{env.get('date', '?')}; rounds: {len(rounds)}; "
+                     f"load average during the rounds: {env.get('load', '?')}")
+        notes.append(f"Compilers: {env.get('rustc', '?')}, RUSTFLAGS=\"{env.get('rustflags', '')}\"; "
+                     f"{env.get('gxx', '?')} and {env.get('gcc', '?')}, -O3 -march=native")
+        notes.append(f"Versions: {env.get('versions', '?')}")
+    if spread:
+        worst = max(spread.items(), key=lambda kv: kv[1])
+        typical = sorted(spread.values())[len(spread) // 2]
+        notes.append(f"Noise: over {len(rounds)} rounds the slowest round's median was typically "
+                     f"{(typical - 1) * 100:.0f}% above the best one, at worst "
+                     f"{(worst[1] - 1) * 100:.0f}% ({'/'.join(worst[0])})")
+    text = table + "\n" + "\n".join(f"- {n}" for n in notes) + "\n"
+    print(text)
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write(text)
+
+
+if __name__ == "__main__":
+    main()
