@@ -229,18 +229,18 @@ fn run(cli: Cli) -> Result<ExitCode> {
 /// clap's errors as one line (`--help` and `--version` print normally).
 fn usage_error(e: &clap::Error) -> ExitCode {
     use clap::error::ErrorKind;
-    if matches!(
-        e.kind(),
-        ErrorKind::DisplayHelp
-            | ErrorKind::DisplayVersion
-            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
-    ) {
-        let _ = e.print();
-        return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-            ExitCode::from(EXIT_ERROR)
-        } else {
-            ExitCode::SUCCESS
-        };
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            eprintln!(
+                "error: a command is required: info, eval, gen, check or stats (see 'kinodyn --help')"
+            );
+            return ExitCode::from(EXIT_ERROR);
+        }
+        _ => {}
     }
     eprintln!("{}", one_line(&e.render().to_string()));
     ExitCode::from(EXIT_ERROR)

@@ -680,6 +680,7 @@ fn bad_command_lines_are_one_error_line() {
         "--samples must be at least 1",
     );
     assert_error_contains(&["frobnicate"], "", "unrecognized subcommand 'frobnicate'");
+    assert_error_contains(&[], "", "a command is required");
     let help = kinodyn(&["--help"]);
     assert!(help.status.success());
     assert!(stdout(&help).contains("eval"));
