@@ -24,7 +24,8 @@ mod tests;
 /// time, as associated functions and trait impls of a unit struct.
 ///
 /// ```ignore
-/// #[kinodyn::derive_robot("urdf/panda.urdf", ee = "panda_hand_tcp")]
+/// // src/lib.rs; the URDF is `urdf/panda.urdf` beside `src/`
+/// #[kinodyn::derive_robot("../urdf/panda.urdf", ee = "panda_hand_tcp")]
 /// pub struct Panda;
 ///
 /// let q = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8];
@@ -43,9 +44,9 @@ mod tests;
 ///
 /// - **the URDF path** (first, a string literal, required). A relative path
 ///   is resolved like `include_str!`: against the directory of the source
-///   file that contains the attribute. Only when the compiler knows no file
-///   on disk for the attribute (it was produced by another macro) is it
-///   resolved against `CARGO_MANIFEST_DIR` instead. The file is embedded
+///   file that contains the attribute. Only when the compiler knows no
+///   source file on disk for the attribute is it resolved against
+///   `CARGO_MANIFEST_DIR` instead. The file is embedded
 ///   with `include_str!("<absolute path>")`, so cargo rebuilds the crate
 ///   when the URDF changes.
 /// - **`ee = "link"`** (required): the end-effector link, the frame of `fk`,
@@ -72,7 +73,8 @@ mod tests;
 ///   all of the group's functions were generated.
 ///
 /// This is exactly what `kinodyn_codegen::Builder` writes from a build
-/// script for the same options.
+/// script for the same options. The generated code names the runtime as
+/// `::kinodyn`, so the crate must depend on it under that name.
 ///
 /// # Errors
 ///

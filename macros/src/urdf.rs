@@ -3,9 +3,9 @@
 //! A relative path is resolved like `include_str!`: against the directory of
 //! the source file that holds the attribute
 //! (`proc_macro::Span::call_site().local_file()`). When the compiler knows no
-//! file on disk for it (code produced by another macro, a doctest, or the
-//! expansion called outside the compiler as in this crate's tests), against
-//! `CARGO_MANIFEST_DIR`, the directory of the crate's `Cargo.toml`.
+//! source file on disk for it (or the expansion runs outside the compiler,
+//! as in this crate's tests), against `CARGO_MANIFEST_DIR`, the directory of
+//! the crate's `Cargo.toml`.
 
 use std::path::{Component, Path, PathBuf};
 
