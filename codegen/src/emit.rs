@@ -34,11 +34,75 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
     let mut body = Vec::new();
     let mut used_vars = std::collections::BTreeSet::new();
     let mut temp = 0usize;
-    let mut trig_done = std::collections::HashSet::new();
+
+    // sin/cos are hoisted: the arguments' dependencies first, then every
+    // (sin, cos) pair, two angles per call (`sin_cos_2` evaluates them in
+    // one pair of SIMD lanes), then the rest in graph order. If an argument
+    // itself needs a sin or cos (nested trig), they stay where they are.
+    let mut trig_args: Vec<Id> = Vec::new();
     for (i, node) in graph.nodes().iter().enumerate() {
-        if !live[i] {
-            continue;
+        if let (true, Node::Sin(x) | Node::Cos(x)) = (live[i], node) {
+            if !trig_args.contains(x) {
+                trig_args.push(*x);
+            }
         }
+    }
+    let deps = graph.reachable(&trig_args);
+    let is_trig = |i: usize| matches!(graph.nodes()[i], Node::Sin(_) | Node::Cos(_));
+    let hoist = !(0..deps.len()).any(|i| deps[i] && is_trig(i));
+    let mut order: Vec<Option<usize>> = Vec::new();
+    if hoist {
+        order.extend((0..live.len()).filter(|&i| live[i] && deps[i]).map(Some));
+        order.push(None);
+        order.extend(
+            (0..live.len())
+                .filter(|&i| live[i] && !deps[i] && !is_trig(i))
+                .map(Some),
+        );
+    } else {
+        order.extend((0..live.len()).filter(|&i| live[i]).map(Some));
+    }
+    let mut trig_done = std::collections::HashSet::new();
+    let emit_trig = |args: &[Id], refs: &mut HashMap<Id, Ref>, body: &mut Vec<TokenStream>| {
+        let mut patterns = Vec::new();
+        let mut values = Vec::new();
+        for &x in args {
+            let base = match graph.node(x) {
+                Node::Var(v) => var_ident(*v).to_string(),
+                _ => match &refs[&x] {
+                    Ref::Name(name) => name.to_string(),
+                    Ref::Neg(name) => format!("neg_{name}"),
+                    Ref::Literal(_) => unreachable!("trig of a constant is folded"),
+                },
+            };
+            let s = format_ident!("s_{}", base);
+            let c = format_ident!("c_{}", base);
+            // An unused half is dead code after inlining: bind it to `_`.
+            for (node, name) in [(Node::Sin(x), s), (Node::Cos(x), c)] {
+                match find(graph, &live, node) {
+                    Some(id) => {
+                        refs.insert(id, Ref::Name(name.clone()));
+                        patterns.push(quote! { #name });
+                    }
+                    None => patterns.push(quote! { _ }),
+                }
+            }
+            values.push(reference(&refs[&x]));
+        }
+        body.push(match values.as_slice() {
+            [a, b] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos_2(#a, #b); },
+            [a] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos(#a); },
+            _ => unreachable!("one or two angles per call"),
+        });
+    };
+    for slot in order {
+        let Some(i) = slot else {
+            for pair in trig_args.chunks(2) {
+                emit_trig(pair, &mut refs, &mut body);
+            }
+            continue;
+        };
+        let node = &graph.nodes()[i];
         let id = Id(i as u32);
         match node {
             Node::Const(c) => {
@@ -49,40 +113,9 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
                 refs.insert(id, Ref::Name(var_ident(*v)));
             }
             Node::Sin(x) | Node::Cos(x) => {
-                if !trig_done.insert(*x) {
-                    continue;
+                if trig_done.insert(*x) {
+                    emit_trig(&[*x], &mut refs, &mut body);
                 }
-                let base = match graph.node(*x) {
-                    Node::Var(v) => var_ident(*v).to_string(),
-                    _ => match &refs[x] {
-                        Ref::Name(name) => name.to_string(),
-                        Ref::Neg(name) => format!("neg_{name}"),
-                        Ref::Literal(_) => unreachable!("trig of a constant is folded"),
-                    },
-                };
-                let s = format_ident!("s_{}", base);
-                let c = format_ident!("c_{}", base);
-                let arg = reference(&refs[x]);
-                let sin_id = find(graph, &live, Node::Sin(*x));
-                let cos_id = find(graph, &live, Node::Cos(*x));
-                // `kinodyn::math::sin_cos` inlines; an unused half is dead code.
-                let (s_pat, c_pat) = match (sin_id, cos_id) {
-                    (Some(si), Some(ci)) => {
-                        refs.insert(si, Ref::Name(s.clone()));
-                        refs.insert(ci, Ref::Name(c.clone()));
-                        (quote! { #s }, quote! { #c })
-                    }
-                    (Some(si), None) => {
-                        refs.insert(si, Ref::Name(s.clone()));
-                        (quote! { #s }, quote! { _ })
-                    }
-                    (None, Some(ci)) => {
-                        refs.insert(ci, Ref::Name(c.clone()));
-                        (quote! { _ }, quote! { #c })
-                    }
-                    (None, None) => unreachable!("a live trig node"),
-                };
-                body.push(quote! { let (#s_pat, #c_pat) = ::kinodyn::math::sin_cos(#arg); });
             }
             Node::Sum { constant, terms }
                 if constant.get() == 0.0 && terms.len() == 1 && terms[0].1.get() == -1.0 =>
@@ -166,9 +199,14 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
                     Literal::usize_unsuffixed(cols),
                 );
                 let width = o.shape.len() / f_rows(&o.shape).max(1);
-                let row_tokens = scalars
-                    .chunks(width.max(1))
-                    .map(|row| quote! { [#(#row),*] });
+                let row_tokens: Vec<TokenStream> = if width == 0 {
+                    (0..f_rows(&o.shape)).map(|_| quote! { [] }).collect()
+                } else {
+                    scalars
+                        .chunks(width)
+                        .map(|row| quote! { [#(#row),*] })
+                        .collect()
+                };
                 outputs.push(quote! { [#(#row_tokens),*] });
                 types.push(quote! { [[f64; #cols]; #rows] });
             }

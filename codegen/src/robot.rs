@@ -69,6 +69,11 @@ pub struct RobotCode {
 
 /// Runs the pipeline: model → graph → simplified graph → tokens.
 pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<RobotCode, Error> {
+    if syn::parse_str::<syn::Ident>(&spec.name).is_err() {
+        return Err(model.error(kinodyn_model::ErrorKind::Spec {
+            message: format!("`{}` is not a valid Rust type name", spec.name),
+        }));
+    }
     let mut model = model.clone();
     if let Some(g) = spec.gravity {
         model.gravity = g;

@@ -11,6 +11,16 @@ fn trig(c: &mut Criterion) {
     c.bench_function("sin_cos_x7/kinodyn", |b| {
         b.iter(|| black_box(&q).map(kinodyn::math::sin_cos))
     });
+    c.bench_function("sin_cos_x7/kinodyn_pairs", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            let a = kinodyn::math::sin_cos_2(q[0], q[1]);
+            let b2 = kinodyn::math::sin_cos_2(q[2], q[3]);
+            let c2 = kinodyn::math::sin_cos_2(q[4], q[5]);
+            let d = kinodyn::math::sin_cos(q[6]);
+            (a, b2, c2, d)
+        })
+    });
 }
 
 criterion_group!(benches, trig);

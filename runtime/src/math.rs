@@ -13,18 +13,31 @@
 //! assert!((s - 0.5f64.sin()).abs() < 1e-16 && (c - 0.5f64.cos()).abs() < 1e-16);
 //! ```
 
+const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
+// π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.
+const PIO2_1: f64 = 1.570_796_326_734_125_6;
+const PIO2_2: f64 = 6.077_100_506_303_966e-11;
+const PIO2_3: f64 = 2.022_266_248_711_166_5e-21;
+// 1.5·2⁵²: adding and subtracting it rounds to the nearest integer.
+const ROUND: f64 = 6_755_399_441_055_744.0;
+// fdlibm's minimax coefficients on [−π/4, π/4].
+const S1: f64 = -0.166_666_666_666_666_32;
+const S2: f64 = 0.008_333_333_333_322_49;
+const S3: f64 = -0.000_198_412_698_298_579_5;
+const S4: f64 = 2.755_731_370_707_006_8e-6;
+const S5: f64 = -2.505_076_025_340_686_3e-8;
+const S6: f64 = 1.589_690_995_211_55e-10;
+const C1: f64 = 0.041_666_666_666_666_6;
+const C2: f64 = -0.001_388_888_888_887_411;
+const C3: f64 = 2.480_158_728_947_673e-5;
+const C4: f64 = -2.755_731_435_139_066_3e-7;
+const C5: f64 = 2.087_572_321_298_175e-9;
+const C6: f64 = -1.135_964_755_778_819_5e-11;
+
 /// `(sin x, cos x)`, within 1 ulp of the correctly rounded values on the
 /// reduced range (see the module documentation).
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
-    // π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.
-    const PIO2_1: f64 = 1.570_796_326_734_125_6;
-    const PIO2_2: f64 = 6.077_100_506_303_966e-11;
-    const PIO2_3: f64 = 2.022_266_248_711_166_5e-21;
-    // 1.5·2⁵²: adding and subtracting it rounds to the nearest integer.
-    const ROUND: f64 = 6_755_399_441_055_744.0;
-    const LIMIT: f64 = 8.2e5;
     if x.abs() > LIMIT {
         return x.sin_cos();
     }
@@ -39,21 +52,122 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     (sin, cos)
 }
 
+/// `(sin a, cos a, sin b, cos b)`: two [`sin_cos`] evaluated together in one
+/// pair of SIMD lanes (SSE2, part of every x86-64 CPU), bit-identical to two
+/// scalar calls. Generated code pairs its joint angles this way.
+#[inline]
+pub fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if a.abs() <= LIMIT && b.abs() <= LIMIT {
+            // SAFETY: SSE2 is part of the x86-64 baseline; the function only
+            // computes on registers.
+            return unsafe { sse2::sin_cos_2(a, b) };
+        }
+    }
+    let ((sa, ca), (sb, cb)) = (sin_cos(a), sin_cos(b));
+    (sa, ca, sb, cb)
+}
+
+/// Beyond this the three-part reduction loses accuracy; `f64::sin_cos` takes over.
+const LIMIT: f64 = 8.2e5;
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use std::arch::x86_64::*;
+
+    /// Lane-wise the exact arithmetic of [`super::sin_cos`] (same constants, same order).
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    pub(super) fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
+        let x = _mm_set_pd(b, a);
+        let splat = |v: f64| _mm_set1_pd(v);
+        let shifted = _mm_add_pd(
+            _mm_mul_pd(x, splat(super::TWO_OVER_PI)),
+            splat(super::ROUND),
+        );
+        let quadrant = _mm_castpd_si128(shifted);
+        let k = _mm_sub_pd(shifted, splat(super::ROUND));
+        let r = _mm_sub_pd(
+            _mm_sub_pd(
+                _mm_sub_pd(x, _mm_mul_pd(k, splat(super::PIO2_1))),
+                _mm_mul_pd(k, splat(super::PIO2_2)),
+            ),
+            _mm_mul_pd(k, splat(super::PIO2_3)),
+        );
+        // Kernels, as in `super::kernel`.
+        let z = _mm_mul_pd(r, r);
+        let w = _mm_mul_pd(z, z);
+        let ps = _mm_add_pd(
+            _mm_add_pd(splat(super::S2), _mm_mul_pd(z, splat(super::S3))),
+            _mm_mul_pd(
+                w,
+                _mm_add_pd(
+                    _mm_add_pd(splat(super::S4), _mm_mul_pd(z, splat(super::S5))),
+                    _mm_mul_pd(w, splat(super::S6)),
+                ),
+            ),
+        );
+        let sin = _mm_add_pd(
+            r,
+            _mm_mul_pd(
+                _mm_mul_pd(z, r),
+                _mm_add_pd(splat(super::S1), _mm_mul_pd(z, ps)),
+            ),
+        );
+        let inner = _mm_add_pd(
+            _mm_add_pd(splat(super::C1), _mm_mul_pd(z, splat(super::C2))),
+            _mm_mul_pd(
+                w,
+                _mm_add_pd(
+                    _mm_add_pd(splat(super::C3), _mm_mul_pd(z, splat(super::C4))),
+                    _mm_mul_pd(
+                        w,
+                        _mm_add_pd(splat(super::C5), _mm_mul_pd(z, splat(super::C6))),
+                    ),
+                ),
+            ),
+        );
+        let pc = _mm_mul_pd(z, inner);
+        let hz = _mm_mul_pd(splat(0.5), z);
+        let one = splat(1.0);
+        let one_minus = _mm_sub_pd(one, hz);
+        let cos = _mm_add_pd(
+            one_minus,
+            _mm_add_pd(
+                _mm_sub_pd(_mm_sub_pd(one, one_minus), hz),
+                _mm_mul_pd(z, pc),
+            ),
+        );
+        // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
+        let odd = _mm_castsi128_pd(_mm_sub_epi64(
+            _mm_setzero_si128(),
+            _mm_and_si128(quadrant, _mm_set1_epi64x(1)),
+        ));
+        let s_out = _mm_or_pd(_mm_andnot_pd(odd, sin), _mm_and_pd(odd, cos));
+        let c_out = _mm_or_pd(_mm_andnot_pd(odd, cos), _mm_and_pd(odd, sin));
+        let two = _mm_set1_epi64x(2);
+        let s_sign = _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(quadrant, two), 62));
+        let c_sign = _mm_castsi128_pd(_mm_slli_epi64(
+            _mm_and_si128(_mm_add_epi64(quadrant, _mm_set1_epi64x(1)), two),
+            62,
+        ));
+        let s_out = _mm_xor_pd(s_out, s_sign);
+        let c_out = _mm_xor_pd(c_out, c_sign);
+        let mut s = [0.0; 2];
+        let mut c = [0.0; 2];
+        // SAFETY: two-element arrays hold exactly one __m128d each.
+        unsafe {
+            _mm_storeu_pd(s.as_mut_ptr(), s_out);
+            _mm_storeu_pd(c.as_mut_ptr(), c_out);
+        }
+        (s[0], c[0], s[1], c[1])
+    }
+}
+
 /// fdlibm's `__kernel_sin` and `__kernel_cos` for `|r| ≤ π/4`.
 #[inline(always)]
 fn kernel(r: f64) -> (f64, f64) {
-    const S1: f64 = -0.166_666_666_666_666_32;
-    const S2: f64 = 0.008_333_333_333_322_49;
-    const S3: f64 = -0.000_198_412_698_298_579_5;
-    const S4: f64 = 2.755_731_370_707_006_8e-6;
-    const S5: f64 = -2.505_076_025_340_686_3e-8;
-    const S6: f64 = 1.589_690_995_211_55e-10;
-    const C1: f64 = 0.041_666_666_666_666_6;
-    const C2: f64 = -0.001_388_888_888_887_411;
-    const C3: f64 = 2.480_158_728_947_673e-5;
-    const C4: f64 = -2.755_731_435_139_066_3e-7;
-    const C5: f64 = 2.087_572_321_298_175e-9;
-    const C6: f64 = -1.135_964_755_778_819_5e-11;
     let z = r * r;
     let w = z * z;
     // Estrin-style split of the polynomials shortens the dependency chain.
@@ -106,6 +220,36 @@ mod tests {
         }
         for x in [1e6, -3e7, 1e300] {
             assert_eq!(sin_cos(x), x.sin_cos());
+        }
+    }
+
+    #[test]
+    fn pairs_are_bit_identical_to_single_calls() {
+        let mut rng = crate::Rng::new(13);
+        let specials = [
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            1e6,
+            -8.2e5,
+            8.2e5,
+            1e-300,
+        ];
+        for k in 0..100_000 {
+            let (a, b) = if k < specials.len() * specials.len() {
+                (specials[k % specials.len()], specials[k / specials.len()])
+            } else {
+                (rng.uniform(-20.0, 20.0), rng.uniform(-1e4, 1e4))
+            };
+            let (sa, ca, sb, cb) = super::sin_cos_2(a, b);
+            let ((ea, fa), (eb, fb)) = (sin_cos(a), sin_cos(b));
+            for (x, y) in [(sa, ea), (ca, fa), (sb, eb), (cb, fb)] {
+                assert!(
+                    x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()),
+                    "{a} {b}"
+                );
+            }
         }
     }
 
