@@ -41,10 +41,10 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
     // itself needs a sin or cos (nested trig), they stay where they are.
     let mut trig_args: Vec<Id> = Vec::new();
     for (i, node) in graph.nodes().iter().enumerate() {
-        if let (true, Node::Sin(x) | Node::Cos(x)) = (live[i], node) {
-            if !trig_args.contains(x) {
-                trig_args.push(*x);
-            }
+        if let (true, Node::Sin(x) | Node::Cos(x)) = (live[i], node)
+            && !trig_args.contains(x)
+        {
+            trig_args.push(*x);
         }
     }
     let deps = graph.reachable(&trig_args);
