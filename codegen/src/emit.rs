@@ -24,21 +24,14 @@ enum Ref {
     Literal(f64),
 }
 
-/// Tokens of one generated function (an associated `pub fn`).
-pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
-    let roots = f.roots();
-    let live = graph.reachable(&roots);
-    let names = InputNames::new(&f.args, n);
-    let var_ident = |v: Var| names.ident(v);
-    let mut refs: HashMap<Id, Ref> = HashMap::new();
-    let mut body = Vec::new();
-    let mut used_vars = std::collections::BTreeSet::new();
-    let mut temp = 0usize;
-
-    // sin/cos are hoisted: the arguments' dependencies first, then every
-    // (sin, cos) pair, two angles per call (`sin_cos_2` evaluates them in
-    // one pair of SIMD lanes), then the rest in graph order. If an argument
-    // itself needs a sin or cos (nested trig), they stay where they are.
+/// The order in which a function's live nodes are evaluated (`None` marks
+/// where the hoisted `sin_cos` calls go) and the trig arguments, in order.
+///
+/// sin/cos are hoisted: the arguments' dependencies first, then every
+/// (sin, cos) pair, two angles per call (`sin_cos_2` evaluates them in one
+/// pair of SIMD lanes), then the rest in graph order. If an argument itself
+/// needs a sin or cos (nested trig), everything stays in graph order.
+pub(crate) fn emission_order(graph: &Graph, live: &[bool]) -> (Vec<Option<usize>>, Vec<Id>) {
     let mut trig_args: Vec<Id> = Vec::new();
     for (i, node) in graph.nodes().iter().enumerate() {
         if let (true, Node::Sin(x) | Node::Cos(x)) = (live[i], node)
@@ -61,7 +54,24 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
         );
     } else {
         order.extend((0..live.len()).filter(|&i| live[i]).map(Some));
+        trig_args.clear();
     }
+    (order, trig_args)
+}
+
+/// Tokens of one generated function (an associated `pub fn`).
+pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
+    let roots = f.roots();
+    let live = graph.reachable(&roots);
+    let names = InputNames::new(&f.args, n);
+    let var_ident = |v: Var| names.ident(v);
+    let mut refs: HashMap<Id, Ref> = HashMap::new();
+    let mut body = Vec::new();
+    let mut used_vars = std::collections::BTreeSet::new();
+    let mut temp = 0usize;
+
+    let (order, trig_args) = emission_order(graph, &live);
+    let plan = crate::reuse::plan(graph, &order.iter().flatten().copied().collect::<Vec<_>>());
     let mut trig_done = std::collections::HashSet::new();
     let emit_trig = |args: &[Id], refs: &mut HashMap<Id, Ref>, body: &mut Vec<TokenStream>| {
         let mut patterns = Vec::new();
@@ -130,7 +140,11 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
             _ => {
                 let name = format_ident!("t{}", temp);
                 temp += 1;
-                let value = expression(node, &refs);
+                let value = match (plan.sums.get(&id), plan.prods.get(&id)) {
+                    (Some(p), _) => planned_sum(p, &refs),
+                    (_, Some(p)) => planned_product(p, &refs),
+                    _ => expression(node, &refs),
+                };
                 body.push(quote! { let #name = #value; });
                 refs.insert(id, Ref::Name(name));
             }
@@ -356,6 +370,50 @@ fn reference(r: &Ref) -> TokenStream {
 
 fn name_of(refs: &HashMap<Id, Ref>, id: Id) -> TokenStream {
     reference(&refs[&id])
+}
+
+/// `±base + rest` of a sum planned on an earlier one.
+fn planned_sum(p: &crate::reuse::SumPlan, refs: &HashMap<Id, Ref>) -> TokenStream {
+    let base = name_of(refs, p.base);
+    let mut out = if p.sign < 0.0 {
+        quote! { -#base }
+    } else {
+        base
+    };
+    for &(t, c) in &p.rest {
+        let x = name_of(refs, t);
+        let term = if c.abs() == 1.0 {
+            x
+        } else {
+            let lit = literal(c.abs());
+            quote! { #lit * #x }
+        };
+        out.extend(if c < 0.0 {
+            quote! { - #term }
+        } else {
+            quote! { + #term }
+        });
+    }
+    if p.constant > 0.0 {
+        let lit = literal(p.constant);
+        out.extend(quote! { + #lit });
+    } else if p.constant < 0.0 {
+        let lit = literal(-p.constant);
+        out.extend(quote! { - #lit });
+    }
+    out
+}
+
+/// `base · rest` of a product planned on an earlier one.
+fn planned_product(p: &crate::reuse::ProdPlan, refs: &HashMap<Id, Ref>) -> TokenStream {
+    let mut out = name_of(refs, p.base);
+    for &(f, e) in &p.rest {
+        for _ in 0..e {
+            let x = name_of(refs, f);
+            out.extend(quote! { * #x });
+        }
+    }
+    out
 }
 
 /// The right-hand side of one `let`.

@@ -20,4 +20,5 @@ pub use builder::Builder;
 pub mod constraint;
 pub mod control;
 pub mod derive;
+pub mod reuse;
 pub mod task;

@@ -31,10 +31,21 @@ impl OpCount {
     /// The counts of evaluating every node reachable from `roots`.
     pub fn of(graph: &Graph, roots: &[Id]) -> OpCount {
         let live = graph.reachable(roots);
+        let (order, _) = crate::emit::emission_order(graph, &live);
+        let order: Vec<usize> = order.into_iter().flatten().collect();
+        let plan = crate::reuse::plan(graph, &order);
         let mut count = OpCount::default();
         let mut trig_args = BTreeSet::new();
-        for (i, node) in graph.nodes().iter().enumerate() {
-            if !live[i] {
+        for &i in &order {
+            let node = &graph.nodes()[i];
+            let id = Id(i as u32);
+            if let Some(p) = plan.sums.get(&id) {
+                count.add += p.rest.len() + usize::from(p.constant != 0.0);
+                count.mul += p.rest.iter().filter(|(_, c)| c.abs() != 1.0).count();
+                continue;
+            }
+            if let Some(p) = plan.prods.get(&id) {
+                count.mul += p.rest.iter().map(|f| f.1 as usize).sum::<usize>();
                 continue;
             }
             match node {
@@ -48,11 +59,14 @@ impl OpCount {
                     let degree: i32 = factors.iter().map(|f| f.1).sum();
                     count.mul += (degree - 1) as usize;
                 }
-                Node::Sin(x) | Node::Cos(x) => {
-                    trig_args.insert(*x);
-                }
+                Node::Sin(_) | Node::Cos(_) => {}
                 Node::Sqrt(_) => count.sqrt += 1,
                 Node::Max(..) | Node::Min(..) => count.add += 1,
+            }
+        }
+        for (i, node) in graph.nodes().iter().enumerate() {
+            if let (true, Node::Sin(x) | Node::Cos(x)) = (live[i], node) {
+                trig_args.insert(*x);
             }
         }
         count.sin_cos = trig_args.len();
