@@ -67,17 +67,17 @@ pub fn plan(graph: &Graph, order: &[usize]) -> Plan {
                             continue;
                         }
                         seen.push(b);
-                        if let Some((saving, p)) = match_sum(graph, terms, constant.get(), b) {
-                            if best.as_ref().is_none_or(|(s, _)| saving > *s) {
-                                best = Some((saving, p));
-                            }
+                        if let Some((saving, p)) = match_sum(graph, terms, constant.get(), b)
+                            && best.as_ref().is_none_or(|(s, _)| saving > *s)
+                        {
+                            best = Some((saving, p));
                         }
                     }
                 }
-                if let Some((saving, p)) = best {
-                    if saving > 0 {
-                        plan.sums.insert(id, p);
-                    }
+                if let Some((saving, p)) = best
+                    && saving > 0
+                {
+                    plan.sums.insert(id, p);
                 }
                 for (t, _) in terms.iter() {
                     sums_with.entry(*t).or_default().push(id);
@@ -92,17 +92,17 @@ pub fn plan(graph: &Graph, order: &[usize]) -> Plan {
                             continue;
                         }
                         seen.push(b);
-                        if let Some((saving, p)) = match_prod(graph, factors, b) {
-                            if best.as_ref().is_none_or(|(s, _)| saving > *s) {
-                                best = Some((saving, p));
-                            }
+                        if let Some((saving, p)) = match_prod(graph, factors, b)
+                            && best.as_ref().is_none_or(|(s, _)| saving > *s)
+                        {
+                            best = Some((saving, p));
                         }
                     }
                 }
-                if let Some((saving, p)) = best {
-                    if saving > 0 {
-                        plan.prods.insert(id, p);
-                    }
+                if let Some((saving, p)) = best
+                    && saving > 0
+                {
+                    plan.prods.insert(id, p);
                 }
                 for (f, _) in factors.iter() {
                     prods_with.entry(*f).or_default().push(id);
