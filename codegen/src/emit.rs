@@ -252,9 +252,11 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
     };
     let doc = format!(" {}", f.doc);
     let count = format!(" Cost: {}.", OpCount::of(graph, &roots));
+    let conventions = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`.";
     quote! {
         #[doc = #doc]
         #[doc = ""]
+        #[doc = #conventions]
         #[doc = #count]
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines)]
         #[must_use]

@@ -129,9 +129,10 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             pub const UPPER_LIMITS: [f64; #n_lit] = [#(#upper),*];
             /// The end-effector link.
             pub const END_EFFECTOR: &'static str = #ee;
-            /// Gravity in the root frame, baked into `gravity`, `inverse_dynamics`, … .
+            /// Gravity in the root frame (m/s²), baked into the dynamics functions.
             pub const GRAVITY: [f64; 3] = [#gx, #gy, #gz];
-            /// The URDF the code was generated from.
+            /// The URDF text the code was generated from (what `Robot::model()` parses).
+            #[doc(hidden)]
             pub const URDF: &'static str = #urdf_text;
             /// Where the URDF was read from.
             pub const URDF_PATH: &'static str = #source_path;
