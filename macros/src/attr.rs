@@ -3,31 +3,38 @@
 //! ```text
 //! attr     := path ( ',' option )* ','?
 //! path     := string literal
-//! option   := 'ee'        '=' string
-//!           | 'gravity'   '=' '[' number ( ',' number )* ','? ']'
-//!           | 'functions' '=' '[' ident  ( ',' ident  )* ','? ']'
+//! option   := 'ee'         '=' string
+//!           | 'gravity'    '=' '[' number ( ',' number )* ','? ']'
+//!           | 'functions'  '=' '[' ident  ( ',' ident  )* ','? ']'
+//!           | 'task'       '=' ident                          (pose | position)
+//!           | 'constraint' '(' ident '=' expr ','? ')'        (repeatable)
+//!           | 'control'    '=' ( '[' ident ( ',' ident )* ','? ']' | 'all' )
 //! number   := '-'? ( integer literal | float literal )
+//! expr     := a Rust expression (syn), the constraint language of
+//!             kinodyn_codegen::constraint
 //! ```
 //!
-//! Every option starts with its keyword and then has its own syntax, so
-//! options of another shape slot in beside these: `constraint(name = <expr>)`
-//! (repeatable), `control = [clik, …]`, `task = pose`.
+//! Every option starts with its keyword and then has its own syntax.
 //!
 //! Only the syntax is checked here. What the values mean (three gravity
-//! components, known function names, duplicates, a missing `ee`) is
-//! checked by [`crate::valid`], so a gravity of two numbers and an unknown
-//! function name come out of this stage as parsed values. A syntax error
-//! inside one option is reported and parsing resumes at the next top-level
-//! comma, so every bad option of the attribute is reported in one compile.
+//! components, known function and law names, the task's name, duplicates, a
+//! missing `ee`) is checked by [`crate::valid`], and what a constraint
+//! expression names (links, joints) once the URDF is loaded; so a gravity of
+//! two numbers and an unknown law come out of this stage as parsed values.
+//! A syntax error inside one option is reported and parsing resumes at the
+//! next top-level comma, so every bad option of the attribute is reported in
+//! one compile.
 
 use proc_macro2::{Span, TokenStream, TokenTree};
 use quote::{ToTokens, quote};
 use syn::ext::IdentExt;
 use syn::parse::{ParseStream, Parser};
-use syn::{Ident, LitFloat, LitInt, LitStr, Token, bracketed, token};
+use syn::{Expr, Ident, LitFloat, LitInt, LitStr, Token, bracketed, parenthesized, token};
 
 use crate::ctxt::Ctxt;
-use crate::symbol::{self, EE, FUNCTIONS, GRAVITY, OPTIONS, Symbol};
+use crate::symbol::{
+    self, ALL, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, OPTIONS, Symbol, TASK,
+};
 
 /// The attribute as written.
 #[derive(Default)]
@@ -56,6 +63,30 @@ pub enum Value {
     Gravity(List<Number>),
     /// `functions = [fk, dynamics, …]`, names unchecked.
     Functions(List<Ident>),
+    /// `task = pose`, the name unchecked.
+    Task(Ident),
+    /// `constraint(name = expr)`, the expression unresolved.
+    Constraint(Declared),
+    /// `control = [clik, …]` or `control = all`, names unchecked.
+    Control(Laws),
+}
+
+/// One `constraint(name = expr)` as written.
+pub struct Declared {
+    /// The whole option, keyword and parentheses, for spans.
+    pub tokens: TokenStream,
+    /// The constraint's name.
+    pub name: Ident,
+    /// Its expression, in the constraint language.
+    pub expr: Expr,
+}
+
+/// The value of `control`.
+pub enum Laws {
+    /// `control = all`.
+    All,
+    /// `control = [clik, …]`.
+    List(List<Ident>),
 }
 
 /// A bracketed list.
@@ -146,6 +177,9 @@ fn parse_option(input: ParseStream, cx: &Ctxt) -> Option<Opt> {
         EE => option_value(input, &key, symbol, parse_ee).map(Value::Ee),
         GRAVITY => option_value(input, &key, symbol, parse_gravity).map(Value::Gravity),
         FUNCTIONS => option_value(input, &key, symbol, parse_functions).map(Value::Functions),
+        TASK => option_value(input, &key, symbol, parse_task).map(Value::Task),
+        CONSTRAINT => parse_constraint(input, &key).map(Value::Constraint),
+        CONTROL => option_value(input, &key, symbol, parse_control).map(Value::Control),
         _ => unreachable!("every entry of OPTIONS has a branch"),
     };
     let value = value.map_err(|e| {
@@ -192,6 +226,9 @@ fn example(symbol: Symbol) -> &'static str {
         EE => "`ee = \"tool0\"`",
         GRAVITY => "`gravity = [0, 0, -9.81]`",
         FUNCTIONS => "`functions = [fk, jacobian, dynamics]`",
+        TASK => "`task = pose` or `task = position`",
+        CONSTRAINT => "`constraint(elbow_height = pos(\"link4\").z)`",
+        CONTROL => "`control = [clik, task_priority]` or `control = all`",
         _ => "",
     }
 }
@@ -283,6 +320,147 @@ fn parse_functions(input: ParseStream, symbol: Symbol) -> syn::Result<List<Ident
             )))
         }
     })
+}
+
+fn parse_task(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
+    if input.peek(Ident::peek_any) {
+        return input.call(Ident::parse_any);
+    }
+    if input.peek(LitStr) {
+        let lit: LitStr = input.parse()?;
+        return Err(syn::Error::new(
+            lit.span(),
+            format!(
+                "the task is a word, not a string literal: `task = {}`",
+                lit.value()
+            ),
+        ));
+    }
+    let value = take_to_comma(input);
+    Err(syn::Error::new_spanned(
+        value,
+        format!("expected the task: {}", example(symbol)),
+    ))
+}
+
+fn parse_control(input: ParseStream, symbol: Symbol) -> syn::Result<Laws> {
+    if input.peek(Ident::peek_any) {
+        let ident = input.call(Ident::parse_any)?;
+        if ident == ALL {
+            return Ok(Laws::All);
+        }
+        return Err(syn::Error::new(
+            ident.span(),
+            format!(
+                "the laws are a list in brackets, `control = [{ident}]`, or `control = all` for every law"
+            ),
+        ));
+    }
+    parse_list(input, symbol, |content| {
+        if content.peek(Ident::peek_any) {
+            content.call(Ident::parse_any)
+        } else {
+            Err(content.error(format!(
+                "expected the name of a control law: {}",
+                crate::valid::law_names()
+            )))
+        }
+    })
+    .map(Laws::List)
+}
+
+/// `( name = expr )`, after the keyword.
+fn parse_constraint(input: ParseStream, key: &Ident) -> syn::Result<Declared> {
+    let example = example(CONSTRAINT);
+    if !input.peek(token::Paren) {
+        if input.is_empty() || input.peek(Token![,]) {
+            return Err(syn::Error::new(
+                key.span(),
+                format!("`constraint` needs a name and an expression in parentheses: {example}"),
+            ));
+        }
+        return Err(input.error(format!(
+            "expected `(` after `constraint`: {example} (one constraint per option; repeat it for more)"
+        )));
+    }
+    let group: TokenTree = input.fork().parse()?;
+    let content;
+    let paren = parenthesized!(content in input);
+    let result = constraint_body(&content, paren.span.join(), example);
+    // A buffer dropped with tokens left makes syn fail the whole parse.
+    while !content.is_empty() {
+        let _ = content.parse::<TokenTree>();
+    }
+    let (name, expr) = result?;
+    Ok(Declared {
+        tokens: quote!(#key #group),
+        name,
+        expr,
+    })
+}
+
+fn constraint_body(
+    content: ParseStream,
+    parens: Span,
+    example: &str,
+) -> syn::Result<(Ident, Expr)> {
+    if content.is_empty() {
+        return Err(syn::Error::new(
+            parens,
+            format!("the constraint is empty: give its name and expression, {example}"),
+        ));
+    }
+    let name: Ident = if content.peek(Ident) {
+        content.parse()?
+    } else if content.peek(Ident::peek_any) {
+        let word = content.call(Ident::parse_any)?;
+        return Err(syn::Error::new(
+            word.span(),
+            format!("`{word}` is a Rust keyword; a constraint's name is an identifier: {example}"),
+        ));
+    } else if content.peek(LitStr) {
+        let lit: LitStr = content.parse()?;
+        return Err(syn::Error::new(
+            lit.span(),
+            format!(
+                "a constraint's name is an identifier, not a string literal: `constraint({} = …)`",
+                lit.value()
+            ),
+        ));
+    } else {
+        return Err(content.error(format!(
+            "expected the constraint's name, an identifier: {example}"
+        )));
+    };
+    if !content.peek(Token![=]) {
+        return Err(content.error(format!(
+            "expected `=` after the constraint's name: `constraint({name} = <expression>)`"
+        )));
+    }
+    let eq: Token![=] = content.parse()?;
+    if content.is_empty() || content.peek(Token![,]) {
+        return Err(syn::Error::new(
+            eq.span,
+            format!("constraint `{name}` needs an expression: {example}"),
+        ));
+    }
+    let expr: Expr = content
+        .parse()
+        .map_err(|e| syn::Error::new(e.span(), format!("constraint `{name}`: {e}")))?;
+    if content.peek(Token![,]) {
+        let _ = content.parse::<Token![,]>();
+        if !content.is_empty() {
+            return Err(content.error(
+                "one constraint per `constraint(…)`: repeat the option for the next one, \
+                 `constraint(a = …), constraint(b = …)`",
+            ));
+        }
+    } else if !content.is_empty() {
+        return Err(content.error(format!(
+            "expected the end of constraint `{name}`'s expression"
+        )));
+    }
+    Ok((name, expr))
 }
 
 /// `[item, item, …]`; on a defect, the rest of the brackets is skipped.

@@ -25,12 +25,17 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     if let (Some(urdf), Some(ee)) = (&urdf, &options.ee) {
         urdf::check_ee(urdf, ee, &cx);
     }
+    let control = match (&urdf, &options.control) {
+        (Some(urdf), Some(control)) => valid::control(control, &urdf.model, &cx),
+        _ => None,
+    };
     let (Some(name), Some(urdf), Some(ee), true) = (name, urdf, &options.ee, cx.is_ok()) else {
         return fallback(cx, item);
     };
     let mut spec = RobotSpec::new(&name.to_string(), &ee.value());
     spec.gravity = options.gravity;
     spec.functions = options.functions;
+    spec.control = control;
     match generate(&urdf.model, &spec, &UrdfEmbed::IncludeStr(urdf.absolute)) {
         Ok(code) => {
             let (inherent, traits) = (code.inherent, code.traits);

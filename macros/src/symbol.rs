@@ -1,6 +1,7 @@
 //! The attribute's keywords, one constant each (as serde_derive's `symbol.rs`).
 //!
-//! To add an option: a constant here, an entry in [`OPTIONS`], a branch in
+//! To add an option: a constant here, an entry in [`OPTIONS`] (and in
+//! [`REPEATABLE`] if it may be given more than once), a branch in
 //! `attr::parse_option` (syntax) and one in `valid` (meaning). The
 //! unknown-option message lists [`OPTIONS`], so it stays right by itself.
 
@@ -19,18 +20,40 @@ pub const GRAVITY: Symbol = Symbol("gravity");
 /// `functions = [fk, dynamics, …]`: what to emit (default: everything).
 pub const FUNCTIONS: Symbol = Symbol("functions");
 
+/// `task = pose | position`: the end-effector part of the augmented task.
+pub const TASK: Symbol = Symbol("task");
+/// `constraint(name = <expr>)`: one declared constraint function (repeatable).
+pub const CONSTRAINT: Symbol = Symbol("constraint");
+/// `control = [clik, …]` or `control = all`: the control laws to emit.
+pub const CONTROL: Symbol = Symbol("control");
+
 /// Every option, in the order the documentation and messages list them.
-pub const OPTIONS: &[Symbol] = &[EE, GRAVITY, FUNCTIONS];
+pub const OPTIONS: &[Symbol] = &[EE, GRAVITY, FUNCTIONS, TASK, CONSTRAINT, CONTROL];
+
+/// The options that may be given more than once (exempt from the
+/// duplicate check).
+pub const REPEATABLE: &[Symbol] = &[CONSTRAINT];
+
+/// The options of the task-space part (task, constraints, laws): any of
+/// them makes the generator emit the task functions.
+pub const CONTROL_OPTIONS: &[Symbol] = &[TASK, CONSTRAINT, CONTROL];
 
 /// `functions = [kinematics]`: fk, jacobian, fk_jacobian, jdot_qd.
 pub const KINEMATICS: Symbol = Symbol("kinematics");
 /// `functions = [dynamics]`: the six joint-space dynamics functions.
 pub const DYNAMICS: Symbol = Symbol("dynamics");
+/// `control = all`: every law.
+pub const ALL: Symbol = Symbol("all");
 
 impl Symbol {
     /// The option `ident` names, if it is one.
     pub fn option(ident: &Ident) -> Option<Symbol> {
         OPTIONS.iter().copied().find(|s| ident == s)
+    }
+
+    /// True when the option may be given more than once.
+    pub fn repeatable(self) -> bool {
+        REPEATABLE.contains(&self)
     }
 }
 

@@ -218,3 +218,217 @@ fn trailing_commas_negative_and_integer_gravity_parse() {
     );
     assert!(messages.is_empty(), "{messages:#?}");
 }
+
+#[test]
+fn macro_and_builder_agree_on_task_constraints_and_laws() {
+    use kinodyn_codegen::control::Law;
+    use kinodyn_codegen::task::TaskKind;
+    let expanded = derive_robot(
+        quote!(
+            "../robots/panda.urdf",
+            ee = "panda_hand_tcp",
+            task = pose,
+            constraint(elbow_side = pos("panda_link4").y),
+            control = [clik, task_priority, computed_torque],
+        ),
+        quote!(
+            pub struct Panda;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    // The constraint's text is spaced differently from the macro's tokens on
+    // purpose: the text is not part of the emitted code. (Panda: n = 7, a
+    // pose task leaves room for one constraint.)
+    let built = Builder::new("../robots/panda.urdf")
+        .name("Panda")
+        .end_effector("panda_hand_tcp")
+        .task(TaskKind::Pose)
+        .constraint("elbow_side", r#"pos( "panda_link4" ).y"#)
+        .control(&[Law::Clik, Law::TaskPriority, Law::ComputedTorque])
+        .source()
+        .expect("Panda generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    for f in [
+        "fn task(",
+        "fn task_jacobian(",
+        "fn task_jdot_qd(",
+        "fn clik(",
+        "fn task_priority(",
+        "fn computed_torque(",
+    ] {
+        assert!(expanded.contains(f), "{f} missing");
+    }
+    assert!(expanded.contains("[\"elbow_side\"]"));
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+}
+
+#[test]
+fn constraints_without_control_emit_the_task_functions_only() {
+    let expanded = derive_robot(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            functions = [fk],
+            task = position,
+            constraint(height = pos("forearm_link").z),
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expanded = impls(syn::parse2(expanded).expect("expansion parses"));
+    assert!(expanded.contains("fn task_jacobian("));
+    assert!(
+        expanded.contains("[[f64; 6]; 4]"),
+        "3 task rows + 1 constraint row"
+    );
+    assert!(!expanded.contains("fn clik("));
+}
+
+#[test]
+fn control_all_is_every_law_and_repeats_are_dropped() {
+    use kinodyn_codegen::control::Law;
+    let laws = |attr: TokenStream| {
+        let cx = crate::ctxt::Ctxt::new();
+        let options = crate::valid::options(crate::attr::parse(attr, &cx), &cx);
+        assert!(cx.check().is_ok());
+        options.control.expect("control options").laws
+    };
+    assert_eq!(
+        laws(quote!("r.urdf", ee = "e", control = all)),
+        Law::ALL.to_vec()
+    );
+    assert_eq!(
+        laws(quote!(
+            "r.urdf",
+            ee = "e",
+            control = [computed_torque, clik, clik,]
+        )),
+        [Law::ComputedTorque, Law::Clik]
+    );
+}
+
+#[test]
+fn every_control_error_of_an_attribute_is_reported() {
+    let messages = errors(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            task = orientation,
+            constraint(a = pos("forearm").z),
+            constraint(b = joint("elbow")),
+            constraint(c = q[0] % 2.0),
+            constraint(a = q[1]),
+            constraint(d = q[2]),
+            control = [clik, clk, all],
+            task = position,
+            control = all,
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    // In the order found (the compiler sorts them by position): the
+    // options, then what needs the model. The task is bad, so it is a pose
+    // task, which leaves the UR5 (n = 6) no room for constraints.
+    let expected = [
+        "unknown task `orientation`",
+        "duplicate constraint name `a`",
+        "unknown control law `clk`; did you mean `clik` or `clik2`?",
+        "`all` is not a law",
+        "duplicate option `task`",
+        "duplicate option `control`",
+        "too many constraints: 4 declared, but a pose task (m = 6)",
+        "constraint `a`: no link named \"forearm\"; did you mean \"forearm_link\"",
+        "constraint `b`: no moving joint named \"elbow\"; did you mean \"elbow_joint\"",
+        "constraint `c`: only + - * / are allowed",
+    ];
+    assert_eq!(messages.len(), expected.len(), "{messages:#?}");
+    for (message, start) in messages.iter().zip(expected) {
+        assert!(message.starts_with(start), "{message:?} vs {start:?}");
+    }
+}
+
+#[test]
+fn constraints_that_do_not_fit_are_reported_on_the_first_extra_one() {
+    // UR5: n = 6; a pose task leaves no room, a position task room for 3.
+    let messages = errors(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            constraint(a = q[0]),
+            constraint(b = q[1]),
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(messages.len(), 1, "{messages:#?}");
+    assert!(
+        messages[0].starts_with(
+            "too many constraints: 2 declared, but a pose task (m = 6) on a robot with n = 6 \
+             degrees of freedom leaves room for n − m = 0 (r ≤ n − m); `a` is the first"
+        ),
+        "{messages:#?}"
+    );
+    assert!(messages[0].ends_with("with `task = position` (m = 3) all 2 fit"));
+    // The double pendulum (n = 2) has no room for a position task at all.
+    let messages = errors(
+        quote!(
+            "../robots/double_pendulum_continuous.urdf",
+            ee = "link2",
+            task = position,
+            control = [clik],
+        ),
+        quote!(
+            struct R;
+        ),
+    );
+    assert_eq!(
+        messages,
+        [
+            "a position task has m = 3 rows, more than the robot's n = 2 degrees of freedom (m + r ≤ n)"
+        ]
+    );
+}
+
+#[test]
+fn control_syntax_errors_do_not_hide_the_next_option() {
+    let messages = errors(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            task = "pose",
+            constraint = q[0],
+            constraint(type = q[0]),
+            constraint(a = pos("x").),
+            constraint(b = q[0], c = q[1]),
+            constraint(d q[0]),
+            control = clik,
+            control = [clik 2],
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expected = [
+        "the task is a word, not a string literal: `task = pose`",
+        "expected `(` after `constraint`",
+        "`type` is a Rust keyword",
+        "constraint `a`: unexpected end of input",
+        "one constraint per `constraint(…)`",
+        "expected `=` after the constraint's name: `constraint(d = <expression>)`",
+        "the laws are a list in brackets, `control = [clik]`",
+        "expected `,` between the entries",
+        "duplicate option `control`",
+    ];
+    assert_eq!(messages.len(), expected.len(), "{messages:#?}");
+    for (message, start) in messages.iter().zip(expected) {
+        assert!(message.starts_with(start), "{message:?} vs {start:?}");
+    }
+}

@@ -1,14 +1,21 @@
 //! Validate: what the parsed values mean, and whether the item can carry a
-//! robot. Every defect goes to the [`Ctxt`]; nothing stops at the first.
+//! robot; once the URDF is loaded, what the constraint expressions name and
+//! whether they fit the robot ([`control`]). Every defect goes to the
+//! [`Ctxt`]; nothing stops at the first.
 
+use kinodyn_codegen::constraint::Constraint;
+use kinodyn_codegen::control::{ControlSpec, Law};
 use kinodyn_codegen::functions::Kind;
+use kinodyn_codegen::task::TaskKind;
+use kinodyn_model::Model;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
+use syn::ext::IdentExt;
 use syn::{Fields, Item, LitStr};
 
-use crate::attr::{Attr, List, Number, Value};
+use crate::attr::{Attr, Declared, Laws, List, Number, Value};
 use crate::ctxt::Ctxt;
-use crate::symbol::{self, DYNAMICS, EE, KINEMATICS, Symbol};
+use crate::symbol::{self, CONTROL_OPTIONS, DYNAMICS, EE, KINEMATICS, Symbol};
 
 /// The options, checked; defaults filled in.
 pub struct Options {
@@ -20,7 +27,26 @@ pub struct Options {
     pub gravity: Option<[f64; 3]>,
     /// The functions to emit, in [`Kind`] order, without repeats.
     pub functions: Vec<Kind>,
+    /// The task-space part, when any of `task`, `constraint`, `control` is given.
+    pub control: Option<Control>,
 }
+
+/// `task`, `constraint(…)` and `control`, checked as far as possible
+/// without the model.
+pub struct Control {
+    /// The task and the span of its value; `None`: not given (pose) or bad
+    /// (reported).
+    pub task: Option<(TaskKind, Span)>,
+    /// The constraints in declaration (priority) order, names unique.
+    pub constraints: Vec<Declared>,
+    /// The laws, in the order written.
+    pub laws: Vec<Law>,
+    /// The keyword of the first of these options, for errors about all of them.
+    pub first: Span,
+}
+
+/// Every task kind, in the order messages list them.
+const TASKS: [TaskKind; 2] = [TaskKind::Position, TaskKind::Pose];
 
 /// `functions = [kinematics]`: the functions of `kinodyn::Kinematics`.
 pub const KINEMATICS_GROUP: [Kind; 4] = [Kind::Fk, Kind::Jacobian, Kind::FkJacobian, Kind::JdotQd];
@@ -42,6 +68,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         ee: None,
         gravity: None,
         functions: Kind::ALL.to_vec(),
+        control: None,
     };
     if let Some(urdf) = &options.urdf
         && urdf.value().is_empty()
@@ -51,7 +78,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
     }
     let mut seen: Vec<Symbol> = Vec::new();
     for opt in attr.options {
-        if seen.contains(&opt.symbol) {
+        if seen.contains(&opt.symbol) && !opt.symbol.repeatable() {
             cx.error(
                 opt.key.span(),
                 format!(
@@ -62,6 +89,14 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
             continue;
         }
         seen.push(opt.symbol);
+        if CONTROL_OPTIONS.contains(&opt.symbol) && options.control.is_none() {
+            options.control = Some(Control {
+                task: None,
+                constraints: Vec::new(),
+                laws: Vec::new(),
+                first: opt.key.span(),
+            });
+        }
         match opt.value {
             None => {}
             Some(Value::Ee(link)) => {
@@ -75,6 +110,30 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
             Some(Value::Functions(list)) => {
                 if let Some(kinds) = functions(&list, cx) {
                     options.functions = kinds;
+                }
+            }
+            Some(Value::Task(ident)) => {
+                let control = options.control.as_mut().expect("created above");
+                control.task = task(&ident, cx).map(|kind| (kind, ident.span()));
+            }
+            Some(Value::Constraint(declared)) => {
+                let control = options.control.as_mut().expect("created above");
+                let name = declared.name.unraw();
+                if control.constraints.iter().any(|c| c.name.unraw() == name) {
+                    cx.error(
+                        declared.name.span(),
+                        format!(
+                            "duplicate constraint name `{name}`: an earlier `constraint({name} = …)` \
+                             in this attribute already declares it; give each constraint its own name"
+                        ),
+                    );
+                } else {
+                    control.constraints.push(declared);
+                }
+            }
+            Some(Value::Control(value)) => {
+                if let Some(list) = laws(&value, cx) {
+                    options.control.as_mut().expect("created above").laws = list;
                 }
             }
         }
@@ -168,6 +227,148 @@ fn unknown_function(ident: &Ident) -> String {
          (fk, jacobian, fk_jacobian, jdot_qd) and `dynamics` (the other six)",
         function_names()
     )
+}
+
+fn task(ident: &Ident, cx: &Ctxt) -> Option<TaskKind> {
+    let name = ident.unraw().to_string();
+    if let Some(kind) = TASKS.into_iter().find(|k| k.name() == name) {
+        return Some(kind);
+    }
+    let close = kinodyn_model::model::closest(&name, TASKS.iter().map(|k| k.name()));
+    let hint = match close.first() {
+        Some(best) => format!("did you mean `{best}`? "),
+        None => String::new(),
+    };
+    cx.error(
+        ident.span(),
+        format!(
+            "unknown task `{name}`; {hint}The task is `position` (m = 3 rows: the end-effector \
+             position) or `pose` (m = 6 rows: position and orientation)"
+        ),
+    );
+    None
+}
+
+fn laws(value: &Laws, cx: &Ctxt) -> Option<Vec<Law>> {
+    let list = match value {
+        Laws::All => return Some(Law::ALL.to_vec()),
+        Laws::List(list) => list,
+    };
+    if list.items.is_empty() {
+        cx.error(
+            list.span,
+            format!(
+                "`control` is empty: name at least one law ({}), write `control = all`, or leave \
+                 the option out",
+                law_names()
+            ),
+        );
+        return None;
+    }
+    let mut laws = Vec::new();
+    let mut ok = true;
+    for ident in &list.items {
+        match Law::from_name(&ident.unraw().to_string()) {
+            Some(law) if !laws.contains(&law) => laws.push(law),
+            Some(_) => {}
+            None => {
+                cx.error(ident.span(), unknown_law(ident));
+                ok = false;
+            }
+        }
+    }
+    ok.then_some(laws)
+}
+
+/// Every law's name, quoted.
+pub fn law_names() -> String {
+    symbol::quoted(Law::ALL.iter().map(|l| l.name()))
+}
+
+fn unknown_law(ident: &Ident) -> String {
+    let name = ident.unraw().to_string();
+    if ident == symbol::ALL {
+        return "`all` is not a law: write `control = all`, without brackets, for every law".into();
+    }
+    let close = kinodyn_model::model::closest(&name, Law::ALL.iter().map(|l| l.name()));
+    let hint = if close.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "did you mean {}? ",
+            close
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(" or ")
+        )
+    };
+    format!(
+        "unknown control law `{name}`; {hint}The laws are {}, or `control = all`",
+        law_names()
+    )
+}
+
+/// Checks the task-space options against the model: resolves every
+/// constraint expression (errors on the offending part of it) and checks
+/// that the task and the constraints fit the robot's degrees of freedom
+/// (`m + r ≤ n`). The spec, or `None` when something was reported.
+pub fn control(control: &Control, model: &Model, cx: &Ctxt) -> Option<ControlSpec> {
+    let task = control.task.map_or(TaskKind::Pose, |(kind, _)| kind);
+    let (n, m, r) = (model.dof(), task.rows(), control.constraints.len());
+    let mut ok = true;
+    if m > n {
+        let span = control.task.map_or(control.first, |(_, span)| span);
+        let hint = if task == TaskKind::Pose && n >= TaskKind::Position.rows() {
+            "; `task = position` (m = 3) fits"
+        } else {
+            ""
+        };
+        cx.error(
+            span,
+            format!(
+                "a {} task has m = {m} rows, more than the robot's n = {n} degrees of freedom \
+                 (m + r ≤ n){hint}",
+                task.name()
+            ),
+        );
+        ok = false;
+    } else if r > n - m {
+        let free = n - m;
+        let extra = &control.constraints[free];
+        let hint = if task == TaskKind::Pose && r <= n.saturating_sub(TaskKind::Position.rows()) {
+            format!("; with `task = position` (m = 3) all {r} fit")
+        } else {
+            String::new()
+        };
+        cx.error_spanned_by(
+            &extra.tokens,
+            format!(
+                "too many constraints: {r} declared, but a {} task (m = {m}) on a robot with \
+                 n = {n} degrees of freedom leaves room for n − m = {free} (r ≤ n − m); `{}` is \
+                 the first that does not fit{hint}",
+                task.name(),
+                extra.name.unraw()
+            ),
+        );
+        ok = false;
+    }
+    let mut constraints = Vec::new();
+    for declared in &control.constraints {
+        let name = declared.name.unraw().to_string();
+        match Constraint::parse(&name, &declared.expr, model) {
+            Ok(c) => constraints.push(c),
+            Err(e) => {
+                cx.error(e.span, format!("constraint `{name}`: {}", e.message));
+                ok = false;
+            }
+        }
+    }
+    ok.then(|| ControlSpec {
+        task,
+        constraints,
+        laws: control.laws.clone(),
+    })
 }
 
 /// `#[derive_robot]` needs a unit struct, for messages.
