@@ -376,7 +376,7 @@ fn constraints_that_do_not_fit_are_reported_on_the_first_extra_one() {
         ),
         "{messages:#?}"
     );
-    assert!(messages[0].ends_with("with `task = position` (m = 3) all 2 fit"));
+    assert!(messages[0].ends_with("with `task = position` (m = 3) both fit"));
     // The double pendulum (n = 2) has no room for a position task at all.
     let messages = errors(
         quote!(

@@ -210,23 +210,27 @@ fn unknown_function(ident: &Ident) -> String {
     let groups = [KINEMATICS.0, DYNAMICS.0];
     let names = Kind::ALL.iter().map(|k| k.name()).chain(groups);
     let close = kinodyn_model::model::closest(&name, names);
-    let hint = if close.is_empty() {
-        String::new()
-    } else {
-        format!(
-            "did you mean {}? ",
-            close
-                .iter()
-                .map(|n| format!("`{n}`"))
-                .collect::<Vec<_>>()
-                .join(" or ")
-        )
-    };
-    format!(
-        "unknown function `{name}`; {hint}The functions are {}, and the groups `kinematics` \
-         (fk, jacobian, fk_jacobian, jdot_qd) and `dynamics` (the other six)",
+    let functions = format!(
+        "{}, and the groups `kinematics` (fk, jacobian, fk_jacobian, jdot_qd) and `dynamics` \
+         (the other six)",
         function_names()
+    );
+    if close.is_empty() {
+        return format!("unknown function `{name}`; the functions are {functions}");
+    }
+    format!(
+        "unknown function `{name}`; did you mean {}? The functions are {functions}",
+        either(&close)
     )
+}
+
+/// `` `a` or `b` ``.
+fn either(names: &[String]) -> String {
+    names
+        .iter()
+        .map(|n| format!("`{n}`"))
+        .collect::<Vec<_>>()
+        .join(" or ")
 }
 
 fn task(ident: &Ident, cx: &Ctxt) -> Option<TaskKind> {
@@ -235,17 +239,13 @@ fn task(ident: &Ident, cx: &Ctxt) -> Option<TaskKind> {
         return Some(kind);
     }
     let close = kinodyn_model::model::closest(&name, TASKS.iter().map(|k| k.name()));
-    let hint = match close.first() {
-        Some(best) => format!("did you mean `{best}`? "),
-        None => String::new(),
+    let tasks = "`position` (m = 3 rows: the end-effector position) or `pose` (m = 6 rows: \
+                 position and orientation)";
+    let message = match close.first() {
+        Some(best) => format!("unknown task `{name}`; did you mean `{best}`? The task is {tasks}"),
+        None => format!("unknown task `{name}`; the task is {tasks}"),
     };
-    cx.error(
-        ident.span(),
-        format!(
-            "unknown task `{name}`; {hint}The task is `position` (m = 3 rows: the end-effector \
-             position) or `pose` (m = 6 rows: position and orientation)"
-        ),
-    );
+    cx.error(ident.span(), message);
     None
 }
 
@@ -291,21 +291,13 @@ fn unknown_law(ident: &Ident) -> String {
         return "`all` is not a law: write `control = all`, without brackets, for every law".into();
     }
     let close = kinodyn_model::model::closest(&name, Law::ALL.iter().map(|l| l.name()));
-    let hint = if close.is_empty() {
-        String::new()
-    } else {
-        format!(
-            "did you mean {}? ",
-            close
-                .iter()
-                .map(|n| format!("`{n}`"))
-                .collect::<Vec<_>>()
-                .join(" or ")
-        )
-    };
+    let laws = format!("{}, or `control = all`", law_names());
+    if close.is_empty() {
+        return format!("unknown control law `{name}`; the laws are {laws}");
+    }
     format!(
-        "unknown control law `{name}`; {hint}The laws are {}, or `control = all`",
-        law_names()
+        "unknown control law `{name}`; did you mean {}? The laws are {laws}",
+        either(&close)
     )
 }
 
@@ -337,7 +329,12 @@ pub fn control(control: &Control, model: &Model, cx: &Ctxt) -> Option<ControlSpe
         let free = n - m;
         let extra = &control.constraints[free];
         let hint = if task == TaskKind::Pose && r <= n.saturating_sub(TaskKind::Position.rows()) {
-            format!("; with `task = position` (m = 3) all {r} fit")
+            let all = if r == 2 {
+                "both".to_string()
+            } else {
+                format!("all {r}")
+            };
+            format!("; with `task = position` (m = 3) {all} fit")
         } else {
             String::new()
         };
