@@ -39,7 +39,8 @@ mod tests;
 /// # Arguments
 ///
 /// ```text
-/// #[derive_robot("path/to/robot.urdf", ee = "link", gravity = [x, y, z], functions = [name, …])]
+/// #[derive_robot("path/to/robot.urdf", ee = "link", gravity = [x, y, z], functions = [name, …],
+///                task = pose, constraint(name = <expr>), …, control = [law, …])]
 /// ```
 ///
 /// - **the URDF path** (first, a string literal, required). A relative path
@@ -59,6 +60,24 @@ mod tests;
 ///   `jdot_qd`, `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
 ///   `nonlinear_effects`, `forward_dynamics`, and the groups `kinematics`
 ///   (the first four) and `dynamics` (the other six).
+/// - **`task = pose`** or **`task = position`**: the end-effector part of the
+///   augmented task, m = 6 or 3 rows (default `pose` when any of the
+///   task-space options is given).
+/// - **`constraint(name = <expr>)`**, repeatable, in priority order: a
+///   scalar constraint function `x_c = f_c(q)` written in the constraint
+///   language of `kinodyn_codegen::constraint` (`q[i]`, `joint("name")`,
+///   `pos("link").x/.y/.z`, `rot("link")[i][j]`, `distance("link", [x, y,
+///   z])`, `joint_limits()`, `manipulability()`, numbers, `+ - * /`, `powi`,
+///   `sqrt`, `sin`, `cos`). The name is an identifier, unique in the
+///   attribute. With r constraints, r ≤ n − m must hold.
+/// - **`control = [law, …]`** or **`control = all`**: the control laws to
+///   emit, named as `kinodyn_codegen::control::Law::name`: `clik_transpose`,
+///   `clik`, `task_priority`, `clik2`, `computed_torque`, `decoupling`,
+///   `operational_space`. Order and repeats do not matter.
+///
+/// Any of `task`, `constraint` and `control` adds the task functions `task`,
+/// `task_jacobian` and `task_jdot_qd` of `x = [x_e; x_c]`; constraints
+/// without `control` and `control` without constraints (r = 0) are fine.
 ///
 /// # What it emits
 ///
@@ -67,7 +86,9 @@ mod tests;
 /// - `impl Name`: constants `DOF`, `JOINT_NAMES`, `LOWER_LIMITS`,
 ///   `UPPER_LIMITS`, `END_EFFECTOR`, `GRAVITY`, `URDF`, `URDF_PATH`, and one
 ///   plain-array function per generated function, e.g.
-///   `Name::mass_matrix(&[f64; N]) -> [[f64; N]; N]`;
+///   `Name::mass_matrix(&[f64; N]) -> [[f64; N]; N]`, and one per law, e.g.
+///   `Name::clik(&q, &kinodyn::control::Target<R>, &kinodyn::control::Gains<R>)
+///   -> kinodyn::control::Command<N>` (R: the number of constraints);
 /// - `impl kinodyn::Robot<N> for Name` (what the check harness uses), and
 ///   `kinodyn::Kinematics<N>` / `kinodyn::Dynamics<N>` (nalgebra types) when
 ///   all of the group's functions were generated.
@@ -82,8 +103,12 @@ mod tests;
 /// the span of what caused it: a URDF that is not found (with the path it
 /// resolved to) or does not load (the model's message, naming file, line
 /// and element), an unknown end-effector link (with the closest names), an
-/// unknown, duplicate or missing option, a bad value, or an item that is not
-/// a unit struct. The struct itself is still emitted, so the rest of the
+/// unknown, duplicate or missing option, a bad value, an unknown link or
+/// joint in a constraint (on its string literal, with the closest names), a
+/// constraint expression outside the language (on the offending part), an
+/// unknown law or task, a repeated constraint name, more constraints than
+/// the robot has room for (on the first that does not fit), or an item that
+/// is not a unit struct. The struct itself is still emitted, so the rest of the
 /// crate does not add errors about a missing type.
 #[proc_macro_attribute]
 pub fn derive_robot(
