@@ -124,8 +124,18 @@ impl Builder {
         let model = Model::from_urdf_file(&path)?;
         let mut spec = self.spec.clone();
         if self.task.is_some() || !self.constraints.is_empty() || !self.laws.is_empty() {
-            let mut constraints = Vec::new();
+            let mut constraints: Vec<Constraint> = Vec::new();
             for (name, text) in &self.constraints {
+                if syn::parse_str::<syn::Ident>(name).is_err() {
+                    return Err(model.error(ErrorKind::Spec {
+                        message: format!("constraint name `{name}` is not an identifier"),
+                    }));
+                }
+                if constraints.iter().any(|c| c.name == *name) {
+                    return Err(model.error(ErrorKind::Spec {
+                        message: format!("constraint `{name}` is declared twice"),
+                    }));
+                }
                 let c = Constraint::parse_str(name, text, &model)
                     .map_err(|e| model.error(ErrorKind::Spec { message: e.message }))?;
                 constraints.push(c);
