@@ -159,12 +159,14 @@ fn spin_matrix(g: &mut Graph, al: V3, wu: V3, ww: V3) -> (M3, M3) {
     let mut p = [[g.constant(0.0); 3]; 3];
     for a in 0..3 {
         for b in a..3 {
+            // With two fields, the Coriolis pass computes 2Γ (see
+            // `coriolis_columns`): the products are not halved.
             let x = if wu == ww {
                 g.mul(wu[a], wu[b])
             } else {
                 let x = g.mul(wu[a], ww[b]);
                 let y = g.mul(ww[a], wu[b]);
-                g.linear(0.0, &[(x, 0.5), (y, 0.5)])
+                g.add(x, y)
             };
             p[a][b] = x;
             p[b][a] = x;
@@ -240,7 +242,9 @@ fn body_force(
 }
 
 /// The Christoffel-consistent Coriolis matrix, as columns:
-/// `C[:, k] = Γ(q̇, e_k)` (see the module documentation).
+/// `C[:, k] = Γ(q̇, e_k)` (see the module documentation). The pass computes
+/// `2Γ` — symmetrised products `xᵘyʷ + xʷyᵘ` without the halves — and halves
+/// each entry once at the end.
 pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
     let local = transforms(g, canon, jv);
     let n = canon.bodies.len();
@@ -292,7 +296,8 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                     JointKind::Prismatic => {
                         let x = cross_z(g, ru, rate[i]);
                         let y = cross_z(g, rw, jv.vel[i]);
-                        let cor = g.v_add(x, y);
+                        let s = g.v_add(x, y);
+                        let cor = g.v_scale(2.0, s);
                         a = g.v_add(a, cor);
                         (rw, ral)
                     }
@@ -301,8 +306,7 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                         let w_w = g.v_add(rw, spin);
                         let x = cross_z(g, ru, rate[i]);
                         let y = cross_z(g, rw, jv.vel[i]);
-                        let s = g.v_add(x, y);
-                        let cor = g.v_scale(0.5, s);
+                        let cor = g.v_add(x, y);
                         (w_w, g.v_add(ral, cor))
                     }
                 };
@@ -311,7 +315,8 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                 quad.push((al, a, u));
                 forces.push(body_force(g, &mass[i], wu[i], w_w, al, a, (&u, &p)));
             }
-            project_forces(g, canon, &local, forces)
+            let doubled = project_forces(g, canon, &local, forces);
+            doubled.into_iter().map(|x| g.scale(0.5, x)).collect()
         })
         .collect()
 }
