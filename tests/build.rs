@@ -28,6 +28,15 @@ const NAMED: &[(&str, &str)] = &[
     ("robots/extra/z1.urdf", "gripperMover"),
 ];
 
+/// The modules `tests/robustness.rs` includes (compiled a second time there).
+const ROBUSTNESS: &[&str] = &[
+    "r_panda",
+    "r_ur5",
+    "r_tiny_inertia",
+    "r_huge_inertia",
+    "r_parallel_axes",
+];
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -43,10 +52,22 @@ fn main() {
         .filter(|p| p.extension().is_some_and(|x| x == "urdf"))
         .collect();
     files.sort();
+    // The numeric-robustness robots (scaled inertias, nearly parallel axes).
+    let robustness = root.join("tests/fixtures/robustness");
+    println!("cargo::rerun-if-changed={}", robustness.display());
+    files.extend(
+        std::fs::read_dir(&robustness)
+            .expect("tests/fixtures/robustness exists")
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "urdf")),
+    );
+    files.sort();
     for f in files {
         let rel = f.strip_prefix(&root).unwrap_or(&f).display().to_string();
         robots.push((rel, "ee".to_string()));
     }
+    // `robustness.rs` includes only the robots `tests/robustness.rs` drives.
+    let mut robustness_index = String::new();
     let mut index = String::new();
     for (rel, ee) in &robots {
         let path = root.join(rel);
@@ -64,13 +85,28 @@ fn main() {
             .file_name(&format!("{module}.rs"))
             .write(&out)
             .unwrap_or_else(|e| panic!("{e}"));
-        writeln!(
-            index,
-            "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
-             #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {dof}>({rel:?}); }}",
-            file.display().to_string()
-        )
-        .unwrap();
+        // The robustness robots are checked by `robustness.rs` with a
+        // scale-invariant error: the harness's absolute-below-1 error is not
+        // meant for masses of 1e9 (C entries near zero among entries of 1e9).
+        if !rel.starts_with("tests/fixtures/robustness/") {
+            writeln!(
+                index,
+                "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
+                 #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {dof}>({rel:?}); }}",
+                file.display().to_string()
+            )
+            .unwrap();
+        }
+        if ROBUSTNESS.contains(&module.as_str()) {
+            writeln!(
+                robustness_index,
+                "#[allow(dead_code)] pub mod {module} {{ include!({:?}); }}",
+                file.display().to_string()
+            )
+            .unwrap();
+        }
     }
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
+    std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
+        .expect("OUT_DIR is writable");
 }

@@ -23,7 +23,7 @@ for f in tests/corpus/bad/*.urdf tests/corpus/good/*.urdf robots/*.urdf \
     cp -n "$f" "$corpus/seed-$(basename "$f")" 2>/dev/null || true
 done
 cd fuzz
-# Debug assertions on: a NaN constant in the expression graph is a finding.
-RUSTC_BOOTSTRAP=1 exec cargo fuzz run --debug-assertions --release "$target" \
+# Debug assertions and overflow checks come from fuzz/Cargo.toml's profile.
+RUSTC_BOOTSTRAP=1 exec cargo fuzz run --release "$target" \
     "corpus/$target" -- -dict=urdf.dict -max_total_time="$seconds" \
     -max_len=262144 -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 "$@"
