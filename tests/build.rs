@@ -1,9 +1,13 @@
 //! Generates, at build time, every robot the compiled checks cover: the
 //! bundled robots, the Pinocchio fixture arms and the synthetic trees.
-//! `generated.rs` includes `OUT_DIR/robots.rs`: one module and one test per robot.
+//! `generated.rs` includes `OUT_DIR/robots.rs`: one module and one test per robot
+//! (the scale robots with their cheap functions only);
+//! `robustness.rs` includes `OUT_DIR/robustness.rs`.
 
 use std::fmt::Write as _;
 use std::path::Path;
+
+use kinodyn_codegen::functions::Kind;
 
 /// `(URDF relative to the workspace root, end-effector link)`.
 const NAMED: &[(&str, &str)] = &[
@@ -37,6 +41,18 @@ const ROBUSTNESS: &[&str] = &[
     "r_parallel_axes",
 ];
 
+/// What the scale robots compile: their kinematics, gravity and inverse
+/// dynamics (seconds of rustc); H, C and forward dynamics of a 50-joint chain
+/// take minutes (measured in tests/README.md, "Scale").
+const SCALE_FUNCTIONS: &[Kind] = &[
+    Kind::Fk,
+    Kind::Jacobian,
+    Kind::FkJacobian,
+    Kind::JdotQd,
+    Kind::Gravity,
+    Kind::InverseDynamics,
+];
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -52,15 +68,18 @@ fn main() {
         .filter(|p| p.extension().is_some_and(|x| x == "urdf"))
         .collect();
     files.sort();
-    // The numeric-robustness robots (scaled inertias, nearly parallel axes).
-    let robustness = root.join("tests/fixtures/robustness");
-    println!("cargo::rerun-if-changed={}", robustness.display());
-    files.extend(
-        std::fs::read_dir(&robustness)
-            .expect("tests/fixtures/robustness exists")
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "urdf")),
-    );
+    // The numeric-robustness robots (scaled inertias, nearly parallel axes)
+    // and the scale robots (a 50-joint chain, a 200-link tree).
+    for dir in ["tests/fixtures/robustness", "tests/fixtures/scale"] {
+        let dir = root.join(dir);
+        println!("cargo::rerun-if-changed={}", dir.display());
+        files.extend(
+            std::fs::read_dir(&dir)
+                .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.extension().is_some_and(|x| x == "urdf")),
+        );
+    }
     files.sort();
     for f in files {
         let rel = f.strip_prefix(&root).unwrap_or(&f).display().to_string();
@@ -79,7 +98,11 @@ fn main() {
         let module = format!("r_{}", stem.to_lowercase());
         let model = kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
         let dof = model.dof();
-        let file = kinodyn_codegen::Builder::new(&path)
+        let mut builder = kinodyn_codegen::Builder::new(&path);
+        if rel.starts_with("tests/fixtures/scale/") {
+            builder = builder.functions(SCALE_FUNCTIONS);
+        }
+        let file = builder
             .name("Robot")
             .end_effector(ee)
             .file_name(&format!("{module}.rs"))

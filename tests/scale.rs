@@ -112,6 +112,26 @@ fn scale_generate() {
     );
 }
 
+/// `tests/fixtures/scale/` holds the robots `build.rs` compiles (their cheap
+/// functions) for `generated.rs` to check; they must be what [`scale_urdf`]
+/// writes. `KINODYN_BLESS=1` rewrites them.
+#[test]
+fn scale_fixtures_are_current() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/fixtures/scale");
+    for (shape, joints) in [("chain", 50), ("tree", 198)] {
+        let path = format!("{dir}/{shape}{joints}.urdf");
+        let text = scale_urdf(shape, joints);
+        if std::env::var_os("KINODYN_BLESS").is_some() {
+            std::fs::write(&path, &text).expect("writable");
+        }
+        let stored = std::fs::read_to_string(&path).expect("the fixture exists");
+        assert!(
+            stored == text,
+            "{path} is stale: KINODYN_BLESS=1 cargo test --test scale"
+        );
+    }
+}
+
 /// The 200-link tree generates its cheap functions quickly and with op
 /// counts in the measured range (guards against a complexity regression).
 #[test]
