@@ -25,15 +25,24 @@ impl Id {
     }
 }
 
-/// A constant, hashed and compared by its bits (never NaN, never `-0.0`).
+/// A constant, hashed and compared by its bits (`-0.0` stored as `0.0`, every
+/// NaN as one canonical NaN).
 #[derive(Copy, Clone, PartialEq, Eq, Hash)]
 pub struct Num(u64);
 
 impl Num {
-    /// Wraps a finite value; `-0.0` becomes `0.0`.
+    /// Wraps a value; `-0.0` becomes `0.0`. Non-finite constants arise from
+    /// folding degenerate models (a zero pivot of a massless chain); they are
+    /// kept, so the generated code yields the same infinities and NaNs the
+    /// arithmetic would.
     pub fn new(x: f64) -> Num {
-        debug_assert!(!x.is_nan(), "NaN constant in expression graph");
-        Num(if x == 0.0 { 0 } else { x.to_bits() })
+        Num(if x == 0.0 {
+            0
+        } else if x.is_nan() {
+            f64::NAN.to_bits()
+        } else {
+            x.to_bits()
+        })
     }
 
     /// The value.

@@ -22,7 +22,7 @@ use crate::expr::{Graph, Id, Node, Num, Var};
 const SNAP: f64 = 4.0 * f64::EPSILON;
 
 impl Graph {
-    /// The constant `x` (must not be NaN).
+    /// The constant `x`.
     pub fn constant(&mut self, x: f64) -> Id {
         self.intern(Node::Const(Num::new(x)))
     }

@@ -56,3 +56,20 @@ fn double_pendulum_snapshot() {
         "double_pendulum.rs.txt",
     );
 }
+
+/// Degenerate models fold to non-finite constants (a massless chain has a
+/// zero pivot in forward dynamics): generation must still succeed.
+#[test]
+fn degenerate_models_generate() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/corpus/good");
+    for (file, ee) in [("quirks.urdf", "sensor"), ("mimic-gripper.urdf", "camera")] {
+        let model = Model::from_urdf_file(format!("{dir}/{file}")).unwrap();
+        let code = generate(
+            &model,
+            &RobotSpec::new("R", ee),
+            &UrdfEmbed::Inline(String::new()),
+        )
+        .unwrap();
+        assert!(code.to_file("R").contains("pub fn forward_dynamics"));
+    }
+}
