@@ -6,7 +6,8 @@
 Joint order is mapped by the files' joint_names. Error per scalar:
 |peer - kinodyn| / max(1, |kinodyn|) (absolute up to 1, relative above).
 Prints the worst error per quantity; exits 1 when one exceeds --tol or is
-missing in one file but not the other (quantities missing in both are skipped).
+missing in one file but not the other (quantities missing in both are skipped,
+and so is "nle" when only one file has it).
 Standard library only.
 """
 import argparse
@@ -26,6 +27,8 @@ QUANTITIES = {
     "nle": "vec",
     "fd_qdd": "vec",
 }
+# Not in the `kinodyn eval` contract: compared when both files have it.
+OPTIONAL = {"nle"}
 
 
 def reorder(values, kind, perm, n):
@@ -66,6 +69,9 @@ def main():
         have_a = all(q in s for s in a["samples"])
         have_b = all(q in s for s in b["samples"])
         if not have_a and not have_b:
+            continue
+        if have_a != have_b and q in OPTIONAL:
+            parts.append(f"{q} not in both")
             continue
         if have_a != have_b:
             parts.append(f"{q} missing")

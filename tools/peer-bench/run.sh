@@ -16,6 +16,7 @@
 #   PEER_BENCH_CASADI=0       skip the CasADi column (second venv, pin 2.6.20)
 #   PEER_BENCH_CLI=0          skip the `kinodyn eval` cross-check
 #   PEER_BENCH_WORK=DIR       work folder (default tools/peer-bench/work)
+#   PEER_BENCH_REV=TEXT       kinodyn version shown (default: git describe of the tree)
 #   RUSTFLAGS                 default "-C target-cpu=native" (as -march=native for C/C++)
 set -euo pipefail
 
@@ -67,7 +68,9 @@ build_pin() { # name extra-flags...
     local bin=$BUILD/$1; shift
     if [ ! -x "$bin" ] || [ "$HERE/pinocchio/bench.cpp" -nt "$bin" ] || [ "$HERE/requirements-pin.txt" -nt "$bin" ]; then
         step "g++: $bin (takes minutes: Pinocchio is header-heavy)"
-        g++ "${PIN_FLAGS[@]}" "$@" "$HERE/pinocchio/bench.cpp" -o "$bin" "${PIN_LINK[@]}"
+        # (Eigen's AVX-512 paths print pages of -Wstringop-overread warnings: kept in a log)
+        g++ "${PIN_FLAGS[@]}" "$@" "$HERE/pinocchio/bench.cpp" -o "$bin" "${PIN_LINK[@]}" 2> "$bin.log" \
+            || { tail -n 40 "$bin.log" >&2; exit 1; }
     fi
 }
 build_pin pinocchio_bench
@@ -167,10 +170,16 @@ done
 loads+=("$(cut -d' ' -f1 /proc/loadavg)")
 
 # ---------------------------------------------------------------- table
+# PEER_BENCH_REV names the kinodyn version when the tree is not a git checkout.
+REV=${PEER_BENCH_REV:-$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$ROOT" diff --quiet HEAD -- . 2>/dev/null || echo '+changes')}
 K_VERSION=$(grep -A1 '^name = "k"$' "$HERE/rust/Cargo.lock" | sed -n 's/^version = "\(.*\)"/\1/p')
 "$PYTHON" - "$OUT/env.json" <<EOF
 import json, sys
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+flags = next((l.split(":", 1)[1].split() for l in open("/proc/cpuinfo") if l.startswith("flags")), [])
+isa = [f for f in ["avx2", "fma", "avx512f"] if f in flags]
+if isa:
+    cpu += ", " + "/".join(isa)
 env = {
     "cpu": cpu,
     "cores": "$(nproc)",
@@ -180,7 +189,7 @@ env = {
     "rustflags": "$RUSTFLAGS",
     "gxx": "$(g++ --version | head -1)",
     "gcc": "$(gcc --version | head -1)",
-    "versions": "kinodyn $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$ROOT" diff --quiet HEAD 2>/dev/null || echo '+changes'), "
+    "versions": "kinodyn $REV, "
                 "pin $PIN_VERSION, casadi ${CAS_VERSION:-(skipped)} via cmeel-casadi-kin-dyn 1.6.14 (pin 2.6.20), k $K_VERSION",
 }
 json.dump(env, open(sys.argv[1], "w"), indent=1)

@@ -146,6 +146,36 @@ def main():
         lines.append("")
     table = "\n".join(lines)
 
+    # The compact form (for a top-level README): ns and, in parentheses, the
+    # ratio to kinodyn generated; the wheel-library Pinocchio build left out.
+    compact = []
+    cols = [e for e in ["pinocchio", "casadi", "k", "reference"] if any(k[2] == e for k in keys)]
+    for robot in ROBOTS:
+        counts = {}
+        cp = os.path.join(args.out, f"counts_{robot}.json")
+        if os.path.exists(cp):
+            with open(cp) as f:
+                counts = json.load(f)
+        head = ["function", "kinodyn"] + [titles[e] for e in cols]
+        if counts:
+            head.append("kinodyn ops (add+mul)")
+        compact.append(f"**{robot}** (ns per call; in parentheses: times slower than kinodyn)")
+        compact.append("")
+        compact.append("| " + " | ".join(head) + " |")
+        compact.append("|" + "|".join(["---"] + ["---:"] * (len(head) - 1)) + "|")
+        for fn in FUNCTIONS:
+            g = best.get((robot, fn, "generated"))
+            row = [f"`{fn}`", fmt_ns(g)]
+            for e in cols:
+                p = best.get((robot, fn, e))
+                row.append("—" if p is None else f"{fmt_ns(p)} ({fmt_ratio(p / g)})")
+            if counts:
+                c = counts.get(fn)
+                row.append(f"{c['add'] + c['mul']}" if c else "—")
+            compact.append("| " + " | ".join(row) + " |")
+        compact.append("")
+    table += "\n\nCompact form:\n\n" + "\n".join(compact)
+
     notes = []
     if env:
         notes.append(f"CPU: {env.get('cpu', '?')} ({env.get('cores', '?')} cores); "
