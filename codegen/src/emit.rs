@@ -250,6 +250,7 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
         Ret::Arrays if outputs.len() == 1 => (types.remove(0), outputs.remove(0)),
         Ret::Arrays => (quote! { (#(#types),*) }, quote! { (#(#outputs),*) }),
     };
+    let body = shallow_scopes(body, &ret);
     let doc = format!(" {}", f.doc);
     let count = format!(" Cost: {}.", OpCount::of(graph, &roots));
     let conventions = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`.";
@@ -258,7 +259,7 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
         #[doc = ""]
         #[doc = #conventions]
         #[doc = #count]
-        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines)]
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::let_and_return)]
         #[must_use]
         pub fn #fn_name(#(#params),*) -> #ret_type {
             #(#bindings)*
@@ -521,5 +522,83 @@ fn f_rows(shape: &Shape) -> usize {
     match *shape {
         Shape::Vector(_) => 1,
         Shape::Matrix(rows, _) => rows,
+    }
+}
+
+/// Above this many `let`s in one body, they are grouped into blocks.
+const LONG_BODY: usize = 1500;
+/// `let`s per block of a long body.
+const BLOCK: usize = 400;
+
+/// Keeps the nesting of `let` scopes shallow in long bodies.
+///
+/// Every `let` opens a scope nested in the previous one; with debuginfo
+/// (cargo's dev profile) rustc walks that nest recursively and overflows its
+/// stack near 3,000 `let`s in one function. A long body is therefore cut into
+/// blocks of [`BLOCK`] statements, each binding the values later statements
+/// (or the result) use: `let (t7, t9) = { let t0 = …; …; (t7, t9) };`. The
+/// arithmetic is unchanged.
+fn shallow_scopes(body: Vec<TokenStream>, tail: &TokenStream) -> Vec<TokenStream> {
+    if body.len() <= LONG_BODY {
+        return body;
+    }
+    let parsed: Vec<(Vec<Ident>, Vec<Ident>)> = body.iter().map(defs_and_uses).collect();
+    let mut last_use: HashMap<String, usize> = HashMap::new();
+    for (k, (_, uses)) in parsed.iter().enumerate() {
+        for u in uses {
+            last_use.insert(u.to_string(), k);
+        }
+    }
+    let mut tail_uses = Vec::new();
+    idents(tail.clone(), &mut tail_uses);
+    for u in tail_uses {
+        last_use.insert(u.to_string(), usize::MAX);
+    }
+    let mut out = Vec::new();
+    for (c, chunk) in body.chunks(BLOCK).enumerate() {
+        let end = (c + 1) * BLOCK;
+        let live_out: Vec<&Ident> = parsed[c * BLOCK..(c * BLOCK + chunk.len())]
+            .iter()
+            .flat_map(|(defs, _)| defs.iter())
+            .filter(|d| last_use.get(&d.to_string()).is_some_and(|&k| k >= end))
+            .collect();
+        out.push(match live_out.as_slice() {
+            [] => quote! { { #(#chunk)* } },
+            [one] => quote! { let #one = { #(#chunk)* #one }; },
+            many => quote! { let (#(#many),*) = { #(#chunk)* (#(#many),*) }; },
+        });
+    }
+    out
+}
+
+/// The names a `let pattern = value;` statement binds, and the names its value reads.
+fn defs_and_uses(stmt: &TokenStream) -> (Vec<Ident>, Vec<Ident>) {
+    let mut defs = Vec::new();
+    let mut value = TokenStream::new();
+    let mut in_value = false;
+    for tt in stmt.clone() {
+        match &tt {
+            proc_macro2::TokenTree::Punct(p) if p.as_char() == '=' && !in_value => in_value = true,
+            _ if in_value => value.extend(std::iter::once(tt)),
+            proc_macro2::TokenTree::Ident(_) | proc_macro2::TokenTree::Group(_) => {
+                let mut found = Vec::new();
+                idents(std::iter::once(tt).collect(), &mut found);
+                defs.extend(found.into_iter().filter(|i| i != "let" && i != "_"));
+            }
+            _ => {}
+        }
+    }
+    let mut uses = Vec::new();
+    idents(value, &mut uses);
+    (defs, uses)
+}
+
+fn idents(tokens: TokenStream, out: &mut Vec<Ident>) {
+    for tt in tokens {
+        match tt {
+            proc_macro2::TokenTree::Ident(i) => out.push(i),
+            proc_macro2::TokenTree::Group(g) => idents(g.stream(), out),
+            _ => {}
+        }
     }
 }
