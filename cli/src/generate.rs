@@ -1,4 +1,4 @@
-//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [-o FILE.rs]`.
+//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--max-ops N] [-o FILE.rs]`.
 
 use std::io::Write;
 use std::path::Path;
@@ -21,6 +21,8 @@ pub struct Options<'a> {
     pub gravity: Option<[f64; 3]>,
     /// The functions (default: all).
     pub functions: Option<&'a [Kind]>,
+    /// The largest operation count of one function.
+    pub max_ops: usize,
     /// Output file; stdout when `None` or `-`.
     pub output: Option<&'a Path>,
 }
@@ -35,6 +37,7 @@ pub fn run(opts: &Options) -> Result<()> {
     };
     let mut spec = RobotSpec::new(&name, opts.ee);
     spec.gravity = opts.gravity;
+    spec.max_ops = opts.max_ops;
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();
     }

@@ -80,6 +80,10 @@ enum Cmd {
         /// mass_matrix, coriolis, gravity, inverse_dynamics, nonlinear_effects, forward_dynamics.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
+        /// The largest operation count of one generated function; larger ones are refused
+        /// (rustc needs about a millisecond per operation).
+        #[arg(long, value_name = "N", default_value_t = kinodyn_codegen::robot::DEFAULT_MAX_OPS)]
+        max_ops: usize,
         /// Output file; stdout when absent or `-`.
         #[arg(short, long, value_name = "FILE.rs")]
         output: Option<PathBuf>,
@@ -181,6 +185,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name,
             gravity,
             functions,
+            max_ops,
             output,
         } => generate::run(&generate::Options {
             urdf,
@@ -188,6 +193,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name: name.as_deref(),
             gravity: *gravity,
             functions: functions.as_ref().map(|f| f.0.as_slice()),
+            max_ops: *max_ops,
             output: output.as_deref(),
         })?,
         Cmd::Check {

@@ -77,6 +77,13 @@ impl Builder {
         self
     }
 
+    /// The largest operation count of one generated function (default
+    /// [`crate::robot::DEFAULT_MAX_OPS`]).
+    pub fn max_ops(mut self, ops: usize) -> Builder {
+        self.spec.max_ops = ops;
+        self
+    }
+
     /// The end-effector task of the control laws (default: pose).
     pub fn task(mut self, task: TaskKind) -> Builder {
         self.task = Some(task);

@@ -29,7 +29,22 @@ pub struct RobotSpec {
     pub functions: Vec<Kind>,
     /// Task, constraint functions and control laws, if any.
     pub control: Option<crate::control::ControlSpec>,
+    /// The largest operation count one generated function may have (see
+    /// [`DEFAULT_MAX_OPS`]); larger functions are refused with an error
+    /// rather than emitted for rustc to choke on.
+    pub max_ops: usize,
 }
+
+/// Default of [`RobotSpec::max_ops`]: about 35 s and 400 MB of release
+/// rustc for the function (measured: the 50-joint chain's mass matrix, 52k
+/// operations; see tests/README.md, "Scale").
+pub const DEFAULT_MAX_OPS: usize = 60_000;
+
+/// Above this many DoFs the quadratic and cubic functions (mass matrix,
+/// Coriolis matrix, forward dynamics, control laws) are refused before their
+/// graph is built: the graph alone of a 198-DoF tree's forward dynamics
+/// takes 6 GB.
+pub const MAX_DOF_QUADRATIC: usize = 64;
 
 impl RobotSpec {
     /// Every function, default gravity.
@@ -40,6 +55,7 @@ impl RobotSpec {
             gravity: None,
             functions: Kind::ALL.to_vec(),
             control: None,
+            max_ops: DEFAULT_MAX_OPS,
         }
     }
 }
@@ -91,8 +107,34 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             }));
         }
     }
+    let quadratic = [Kind::MassMatrix, Kind::Coriolis, Kind::ForwardDynamics];
+    let heavy = spec
+        .functions
+        .iter()
+        .find(|k| quadratic.contains(k))
+        .map(|k| k.name());
+    let heavy = heavy.or(spec.control.as_ref().map(|_| "the control laws"));
+    if let (true, Some(what)) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
+        return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
+            what: format!(
+                "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for mass_matrix, coriolis, forward_dynamics and control laws); generate only the kinematics and inverse dynamics (functions = [kinematics, gravity, inverse_dynamics])",
+                model.dof()
+            ),
+        }));
+    }
     let functions =
         Functions::build_with(&model, &spec.ee, &spec.functions, spec.control.as_ref())?;
+    for f in &functions.functions {
+        let ops = OpCount::of(&functions.graph, &f.roots()).total();
+        if ops > spec.max_ops {
+            return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
+                what: format!(
+                    "`{}` would emit {ops} operations, above the limit of {} (rustc needs about a millisecond per operation); leave it out of `functions` or raise `max_ops`",
+                    f.name, spec.max_ops
+                ),
+            }));
+        }
+    }
     let n = model.dof();
     let name = format_ident!("{}", spec.name);
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
