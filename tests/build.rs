@@ -120,6 +120,21 @@ fn main() {
             )
             .unwrap();
         }
+        // Run time against the reference for the chains (2–50 joints): an
+        // ignored test, `cargo test --release -p kinodyn-tests --test generated
+        // timing -- --ignored --nocapture --test-threads 1`.
+        if module.starts_with("r_chain") {
+            let h = if rel.starts_with("tests/fixtures/scale/") {
+                "None::<fn(&[f64; 0]) -> [[f64; 0]; 0]>".replace('0', &dof.to_string())
+            } else {
+                format!("Some({module}::Robot::mass_matrix)")
+            };
+            writeln!(
+                index,
+                "#[test] #[ignore] fn {module}_timing() {{ time_robot::<{module}::Robot, {dof}>({rel:?}, {module}::Robot::fk, {module}::Robot::inverse_dynamics, {h}); }}"
+            )
+            .unwrap();
+        }
         if ROBUSTNESS.contains(&module.as_str()) {
             writeln!(
                 robustness_index,

@@ -10,4 +10,65 @@ fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
 }
 
+type Pose = ([f64; 3], [[f64; 3]; 3]);
+
+/// Median ns per call of `f` over the samples, in batches.
+fn median_ns(mut f: impl FnMut(usize)) -> f64 {
+    let mut runs: Vec<f64> = (0..15)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            for k in 0..2000 {
+                f(k);
+            }
+            t.elapsed().as_nanos() as f64 / 2000.0
+        })
+        .collect();
+    runs.sort_by(f64::total_cmp);
+    runs[7]
+}
+
+/// Prints one row of the run-time scaling table: generated vs reference.
+fn time_robot<R: Robot<N>, const N: usize>(
+    name: &str,
+    fk: fn(&[f64; N]) -> Pose,
+    tau: fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
+    h: Option<fn(&[f64; N]) -> [[f64; N]; N]>,
+) {
+    use std::hint::black_box;
+    let s = Samples::random::<R>(64, 3);
+    let model = R::model();
+    let ee = model.frame_index(R::END_EFFECTOR).unwrap();
+    let mut r = kinodyn::Reference::new(&model);
+    let k = |i: usize| i % s.len();
+    let fk_g = median_ns(|i| {
+        black_box(fk(black_box(&s.q[k(i)])));
+    });
+    let fk_r = median_ns(|i| {
+        black_box(r.frame_transform(black_box(&s.q[k(i)]), ee));
+    });
+    let tau_g = median_ns(|i| {
+        black_box(tau(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    let tau_r = median_ns(|i| {
+        black_box(r.compute_inverse_dynamics(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    let h_cells = match h {
+        Some(h) => {
+            let g = median_ns(|i| {
+                black_box(h(black_box(&s.q[k(i)])));
+            });
+            let rr = median_ns(|i| {
+                black_box(r.compute_mass_matrix(black_box(&s.q[k(i)])));
+            });
+            format!("{g:.0} | {rr:.0} | {:.1}x", rr / g)
+        }
+        None => "— | — | —".to_string(),
+    };
+    println!(
+        "| {name} | {N} | {fk_g:.0} | {fk_r:.0} | {:.1}x | {tau_g:.0} | {tau_r:.0} | {:.1}x | {h_cells} |",
+        fk_r / fk_g,
+        tau_r / tau_g
+    );
+}
+
 include!(concat!(env!("OUT_DIR"), "/robots.rs"));
