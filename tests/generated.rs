@@ -11,6 +11,8 @@ fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
 }
 
 type Pose = ([f64; 3], [[f64; 3]; 3]);
+type Tau<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N];
+type Mass<const N: usize> = fn(&[f64; N]) -> [[f64; N]; N];
 
 /// Median ns per call of `f` over the samples, in batches.
 fn median_ns(mut f: impl FnMut(usize)) -> f64 {
@@ -31,8 +33,8 @@ fn median_ns(mut f: impl FnMut(usize)) -> f64 {
 fn time_robot<R: Robot<N>, const N: usize>(
     name: &str,
     fk: fn(&[f64; N]) -> Pose,
-    tau: fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N],
-    h: Option<fn(&[f64; N]) -> [[f64; N]; N]>,
+    tau: Tau<N>,
+    h: Option<Mass<N>>,
 ) {
     use std::hint::black_box;
     let s = Samples::random::<R>(64, 3);
