@@ -440,6 +440,30 @@ pub fn build(
         let (t, target_arg, gains_arg) = task_inputs(g, kind, r, base);
         let e = task_error(g, kind, &aug, &t);
         let ke: Vec<Id> = e.iter().zip(&t.kp).map(|(&e, &k)| g.mul(e, k)).collect();
+        // ẋ_d + K e (first-order laws) and, per row, ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇
+        // (second-order laws); nodes a law does not use are never emitted.
+        let velocity_ref: Vec<Id> = t
+            .velocity
+            .iter()
+            .zip(&ke)
+            .map(|(&v, &k)| g.add(v, k))
+            .collect();
+        let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
+        let accel_ref: Vec<Id> = (0..m + r)
+            .map(|i| {
+                let verr = g.sub(t.velocity[i], jqd[i]);
+                let d = g.mul(t.kd[i], verr);
+                g.linear(
+                    0.0,
+                    &[
+                        (t.acceleration[i], 1.0),
+                        (d, 1.0),
+                        (ke[i], 1.0),
+                        (aug.jdot_qd[i], -1.0),
+                    ],
+                )
+            })
+            .collect();
         let nan_free_zero = g.constant(0.0);
         let f = match law {
             Law::ClikTranspose => {
@@ -454,14 +478,8 @@ pub fn build(
                 )
             }
             Law::Clik => {
-                let rhs: Vec<Id> = t
-                    .velocity
-                    .iter()
-                    .zip(&ke)
-                    .map(|(&v, &k)| g.add(v, k))
-                    .collect();
                 let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
-                let value = dls.apply(g, &rhs);
+                let value = dls.apply(g, &velocity_ref);
                 command(
                     law.name(),
                     "CLIK with the damped pseudoinverse (eq. 16): `q̇ = J⁺_λ (ẋ_d + K e)`; returns joint velocities.".into(),
@@ -471,13 +489,7 @@ pub fn build(
                 )
             }
             Law::TaskPriority => {
-                let rhs: Vec<Id> = t
-                    .velocity
-                    .iter()
-                    .zip(&ke)
-                    .map(|(&v, &k)| g.add(v, k))
-                    .collect();
-                let levels = levels_of(&aug.jacobian, &rhs);
+                let levels = levels_of(&aug.jacobian, &velocity_ref);
                 let (value, primary, worst, _) = prioritized(g, n, &levels, &t, false);
                 command(
                     law.name(),
@@ -488,23 +500,11 @@ pub fn build(
                 )
             }
             Law::Clik2 => {
-                let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
-                // ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇ + k_n J q̇
+                // accel_ref + k_n J q̇, so that J⁺(·) − k_n q̇ = J⁺ accel_ref − (I − J⁺J) k_n q̇.
                 let rhs: Vec<Id> = (0..m + r)
                     .map(|i| {
-                        let verr = g.sub(t.velocity[i], jqd[i]);
-                        let d = g.mul(t.kd[i], verr);
                         let kn = g.mul(t.null_space, jqd[i]);
-                        g.linear(
-                            0.0,
-                            &[
-                                (t.acceleration[i], 1.0),
-                                (d, 1.0),
-                                (ke[i], 1.0),
-                                (aug.jdot_qd[i], -1.0),
-                                (kn, 1.0),
-                            ],
-                        )
+                        g.add(accel_ref[i], kn)
                     })
                     .collect();
                 let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
@@ -559,23 +559,7 @@ pub fn build(
                 }
             }
             Law::Decoupling => {
-                let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
-                let accel: Vec<Id> = (0..m + r)
-                    .map(|i| {
-                        let verr = g.sub(t.velocity[i], jqd[i]);
-                        let d = g.mul(t.kd[i], verr);
-                        g.linear(
-                            0.0,
-                            &[
-                                (t.acceleration[i], 1.0),
-                                (d, 1.0),
-                                (ke[i], 1.0),
-                                (aug.jdot_qd[i], -1.0),
-                            ],
-                        )
-                    })
-                    .collect();
-                let levels = levels_of(&aug.jacobian, &accel);
+                let levels = levels_of(&aug.jacobian, &accel_ref);
                 let (y, primary, worst, projector) = prioritized(g, n, &levels, &t, true);
                 let projector = projector.expect("asked for");
                 // Null-space damping of any redundancy left: y ← y − N k_n q̇.
@@ -594,22 +578,7 @@ pub fn build(
             }
             Law::OperationalSpace => {
                 let je: Vec<Vec<Id>> = aug.jacobian[..m].to_vec();
-                let jqd = solve::mat_vec(g, &je, &qd);
-                let v: Vec<Id> = (0..m)
-                    .map(|i| {
-                        let verr = g.sub(t.velocity[i], jqd[i]);
-                        let d = g.mul(t.kd[i], verr);
-                        g.linear(
-                            0.0,
-                            &[
-                                (t.acceleration[i], 1.0),
-                                (d, 1.0),
-                                (ke[i], 1.0),
-                                (aug.jdot_qd[i], -1.0),
-                            ],
-                        )
-                    })
-                    .collect();
+                let v: Vec<Id> = accel_ref[..m].to_vec();
                 let zeros = vec![g.constant(0.0); n];
                 let jv_static = JointValues::new(g, canon, &q, &zeros, &zeros);
                 let h = dynamics::mass_matrix(g, canon, &jv_static);
