@@ -197,6 +197,22 @@ pub fn task_priority<const R: usize>(
     (x, c)
 }
 
+/// `ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇`, one entry per augmented row.
+fn second_order_reference<const R: usize>(
+    s: &TaskState,
+    qd: &DVector<f64>,
+    t: &Target<R>,
+    g: &Gains<R>,
+) -> DVector<f64> {
+    let m = s.task_rows;
+    let kp = rows(m, &g.kp, &g.kp_constraints);
+    let kd = rows(m, &g.kd, &g.kd_constraints);
+    rows(m, &t.acceleration, &t.constraint_acceleration)
+        + (rows(m, &t.velocity, &t.constraint_velocity) - &s.jacobian * qd).component_mul(&kd)
+        + task_error(s, t).component_mul(&kp)
+        - &s.jdot_qd
+}
+
 /// Second-order CLIK: joint accelerations.
 pub fn clik2<const R: usize>(
     s: &TaskState,
@@ -204,14 +220,8 @@ pub fn clik2<const R: usize>(
     t: &Target<R>,
     g: &Gains<R>,
 ) -> (DVector<f64>, Conditioning) {
-    let m = s.task_rows;
-    let kp = rows(m, &g.kp, &g.kp_constraints);
-    let kd = rows(m, &g.kd, &g.kd_constraints);
     let jqd = &s.jacobian * qd;
-    let rhs = rows(m, &t.acceleration, &t.constraint_acceleration)
-        + (rows(m, &t.velocity, &t.constraint_velocity) - &jqd).component_mul(&kd)
-        + task_error(s, t).component_mul(&kp)
-        - &s.jdot_qd;
+    let rhs = second_order_reference(s, qd, t, g);
     let inv = DampedInverse::new(s.jacobian.clone(), g.damping, g.threshold);
     // − (I − J⁺J) k_n q̇
     let null = qd - inv.apply(&jqd);
@@ -238,14 +248,7 @@ pub fn decoupling_acceleration<const R: usize>(
     t: &Target<R>,
     g: &Gains<R>,
 ) -> (DVector<f64>, Conditioning) {
-    let m = s.task_rows;
-    let kp = rows(m, &g.kp, &g.kp_constraints);
-    let kd = rows(m, &g.kd, &g.kd_constraints);
-    let jqd = &s.jacobian * qd;
-    let v = rows(m, &t.acceleration, &t.constraint_acceleration)
-        + (rows(m, &t.velocity, &t.constraint_velocity) - &jqd).component_mul(&kd)
-        + task_error(s, t).component_mul(&kp)
-        - &s.jdot_qd;
+    let v = second_order_reference(s, qd, t, g);
     let (y, c, projector) = prioritized(s, &v, g);
     (y - projector * qd * g.null_space, c)
 }
