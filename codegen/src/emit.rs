@@ -72,6 +72,14 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
 
     let (order, trig_args) = emission_order(graph, &live);
     let plan = crate::reuse::plan(graph, &order.iter().flatten().copied().collect::<Vec<_>>());
+    // The live sin/cos nodes, by node.
+    let trig_nodes: HashMap<Node, Id> = graph
+        .nodes()
+        .iter()
+        .enumerate()
+        .filter(|(i, n)| live[*i] && matches!(n, Node::Sin(_) | Node::Cos(_)))
+        .map(|(i, n)| (n.clone(), Id(i as u32)))
+        .collect();
     let mut trig_done = std::collections::HashSet::new();
     let emit_trig = |args: &[Id], refs: &mut HashMap<Id, Ref>, body: &mut Vec<TokenStream>| {
         let mut patterns = Vec::new();
@@ -89,7 +97,7 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
             let c = format_ident!("c_{}", base);
             // An unused half is dead code after inlining: bind it to `_`.
             for (node, name) in [(Node::Sin(x), s), (Node::Cos(x), c)] {
-                match find(graph, &live, node) {
+                match trig_nodes.get(&node).copied() {
                     Some(id) => {
                         refs.insert(id, Ref::Name(name.clone()));
                         patterns.push(quote! { #name });
@@ -267,16 +275,6 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
             #ret
         }
     }
-}
-
-fn find(graph: &Graph, live: &[bool], node: Node) -> Option<Id> {
-    // Trig nodes are few; a scan over the live set is cheap and keeps the graph API small.
-    graph
-        .nodes()
-        .iter()
-        .enumerate()
-        .find(|(i, n)| live[*i] && **n == node)
-        .map(|(i, _)| Id(i as u32))
 }
 
 /// The variable bound to element `i` of an array argument.
