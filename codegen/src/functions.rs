@@ -220,6 +220,10 @@ impl Kind {
     }
 }
 
+/// The most DoFs generated code supports (input variables are indexed by `u16`;
+/// well before this, [`crate::robot::generate`]'s size guard applies).
+pub const MAX_DOF: usize = 4096;
+
 /// Every generated function of a robot, on one graph.
 #[derive(Clone, Debug)]
 pub struct Functions {
@@ -245,6 +249,14 @@ impl Functions {
         control: Option<&crate::control::ControlSpec>,
     ) -> Result<Functions, Error> {
         let frame = model.frame_index(ee)?;
+        if model.dof() > MAX_DOF {
+            return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
+                what: format!(
+                    "{} DoF; generated code supports at most {MAX_DOF}",
+                    model.dof()
+                ),
+            }));
+        }
         let canon = Canonical::new(model);
         let n = model.dof();
         let mut g = Graph::new();
