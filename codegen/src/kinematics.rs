@@ -77,15 +77,48 @@ pub fn body_poses(
         }
     }
     let mut poses: Vec<Option<(M3, V3)>> = vec![None; n];
+    // Runs of parallel revolute joints: the world rotation of a body in a run
+    // is `B·Rz(Θ)` with `Θ` the sum of the run's angles (and constant
+    // offsets), so consecutive parallel axes cost one sin/cos of an angle sum
+    // instead of a matrix product (UR shoulders: c23 = cos(q2 + q3)).
+    let mut runs: Vec<Option<(M3, Id)>> = vec![None; n];
     for i in 0..n {
         if !wanted[i] {
             continue;
         }
         let body = &canon.bodies[i];
         let (r, t) = local_transform(g, body, jv.pos[i]);
-        poses[i] = Some(match body.parent.and_then(|p| poses[p]) {
-            None => (r, t),
-            Some((rp, pp)) => {
+        let parent = body.parent.and_then(|p| poses[p].map(|pose| (p, pose)));
+        let rotational = body.kind != JointKind::Prismatic;
+        let continued = match (parent, rotational, z_rotation(&body.rotation)) {
+            (Some((p, _)), true, Some(phi)) => runs[p].map(|(base, angle)| {
+                let sum = g.linear(phi, &[(angle, 1.0), (jv.pos[i], 1.0)]);
+                (base, sum)
+            }),
+            _ => None,
+        };
+        poses[i] = Some(match (continued, parent) {
+            (Some((base, angle)), Some((_, (_, pp)))) => {
+                runs[i] = Some((base, angle));
+                let rz = rot_z(g, angle);
+                let rp = poses[body.parent.expect("continued runs have a parent")]
+                    .expect("parent pose")
+                    .0;
+                let tw = g.m_v(&rp, t);
+                (g.m_m(&base, &rz), g.v_add(pp, tw))
+            }
+            (_, None) => {
+                if rotational {
+                    let base = g.m_const_unit(body.rotation);
+                    runs[i] = Some((base, jv.pos[i]));
+                }
+                (r, t)
+            }
+            (_, Some((_, (rp, pp)))) => {
+                if rotational {
+                    let p = g.m_const_unit(body.rotation);
+                    runs[i] = Some((g.m_m(&rp, &p), jv.pos[i]));
+                }
                 let rw = g.m_m(&rp, &r);
                 let tw = g.m_v(&rp, t);
                 (rw, g.v_add(pp, tw))
@@ -93,6 +126,22 @@ pub fn body_poses(
         });
     }
     poses
+}
+
+/// `φ` when `m` is (exactly) a rotation about z by `φ`.
+fn z_rotation(m: &[[f64; 3]; 3]) -> Option<f64> {
+    let about_z =
+        m[2][2] == 1.0 && m[0][2] == 0.0 && m[1][2] == 0.0 && m[2][0] == 0.0 && m[2][1] == 0.0;
+    about_z.then(|| m[1][0].atan2(m[0][0]))
+}
+
+/// `Rz(angle)` on the graph.
+fn rot_z(g: &mut Graph, angle: Id) -> M3 {
+    let (s, c) = (g.sin(angle), g.cos(angle));
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    let ms = g.neg(s);
+    [[c, ms, zero], [s, c, zero], [zero, zero, one]]
 }
 
 /// The bodies on the path from `frame` to the root.
