@@ -216,19 +216,18 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
                 types.push(quote! { [f64; #len] });
             }
             Shape::Matrix(rows, cols) => {
+                let row_tokens: Vec<TokenStream> = if cols == 0 {
+                    (0..rows).map(|_| quote! { [] }).collect()
+                } else {
+                    scalars
+                        .chunks(cols)
+                        .map(|row| quote! { [#(#row),*] })
+                        .collect()
+                };
                 let (rows, cols) = (
                     Literal::usize_unsuffixed(rows),
                     Literal::usize_unsuffixed(cols),
                 );
-                let width = o.shape.len() / f_rows(&o.shape).max(1);
-                let row_tokens: Vec<TokenStream> = if width == 0 {
-                    (0..f_rows(&o.shape)).map(|_| quote! { [] }).collect()
-                } else {
-                    scalars
-                        .chunks(width)
-                        .map(|row| quote! { [#(#row),*] })
-                        .collect()
-                };
                 outputs.push(quote! { [#(#row_tokens),*] });
                 types.push(quote! { [[f64; #cols]; #rows] });
             }
@@ -514,13 +513,6 @@ pub fn format_file(tokens: TokenStream) -> Result<String, syn::Error> {
 /// An identifier from a name known to be valid.
 pub fn ident(name: &str) -> Ident {
     Ident::new(name, Span::call_site())
-}
-
-fn f_rows(shape: &Shape) -> usize {
-    match *shape {
-        Shape::Vector(_) => 1,
-        Shape::Matrix(rows, _) => rows,
-    }
 }
 
 /// Above this many `let`s in one body, they are grouped into blocks.

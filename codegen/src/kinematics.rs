@@ -88,42 +88,33 @@ pub fn body_poses(
         }
         let body = &canon.bodies[i];
         let (r, t) = local_transform(g, body, jv.pos[i]);
-        let parent = body.parent.and_then(|p| poses[p].map(|pose| (p, pose)));
         let rotational = body.kind != JointKind::Prismatic;
-        let continued = match (parent, rotational, z_rotation(&body.rotation)) {
-            (Some((p, _)), true, Some(phi)) => runs[p].map(|(base, angle)| {
-                let sum = g.linear(phi, &[(angle, 1.0), (jv.pos[i], 1.0)]);
-                (base, sum)
-            }),
-            _ => None,
+        let Some((rp, pp)) = body.parent.and_then(|p| poses[p]) else {
+            if rotational {
+                runs[i] = Some((g.m_const_unit(body.rotation), jv.pos[i]));
+            }
+            poses[i] = Some((r, t));
+            continue;
         };
-        poses[i] = Some(match (continued, parent) {
-            (Some((base, angle)), Some((_, (_, pp)))) => {
-                runs[i] = Some((base, angle));
-                let rz = rot_z(g, angle);
-                let rp = poses[body.parent.expect("continued runs have a parent")]
-                    .expect("parent pose")
-                    .0;
-                let tw = g.m_v(&rp, t);
-                (g.m_m(&base, &rz), g.v_add(pp, tw))
+        let parent_run = body.parent.and_then(|p| runs[p]);
+        let rotation = match (rotational, z_rotation(&body.rotation), parent_run) {
+            // The joint turns about the parent's joint axis: extend the run.
+            (true, Some(phi), Some((base, angle))) => {
+                let sum = g.linear(phi, &[(angle, 1.0), (jv.pos[i], 1.0)]);
+                runs[i] = Some((base, sum));
+                let rz = rot_z(g, sum);
+                g.m_m(&base, &rz)
             }
-            (_, None) => {
-                if rotational {
-                    let base = g.m_const_unit(body.rotation);
-                    runs[i] = Some((base, jv.pos[i]));
-                }
-                (r, t)
-            }
-            (_, Some((_, (rp, pp)))) => {
+            _ => {
                 if rotational {
                     let p = g.m_const_unit(body.rotation);
                     runs[i] = Some((g.m_m(&rp, &p), jv.pos[i]));
                 }
-                let rw = g.m_m(&rp, &r);
-                let tw = g.m_v(&rp, t);
-                (rw, g.v_add(pp, tw))
+                g.m_m(&rp, &r)
             }
-        });
+        };
+        let tw = g.m_v(&rp, t);
+        poses[i] = Some((rotation, g.v_add(pp, tw)));
     }
     poses
 }
