@@ -8,28 +8,14 @@ use std::time::Instant;
 
 mod scenarios;
 mod svg;
+mod timing;
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use generated_example::{panda::Panda, ur5::Ur5};
 use kinodyn::{Reference, Robot, Samples, Tolerance, check};
-
-/// Median nanoseconds per call of `f` over a few batches.
-fn time_ns(mut f: impl FnMut()) -> f64 {
-    let batch = 2000;
-    let mut runs: Vec<f64> = (0..15)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..batch {
-                f();
-            }
-            t.elapsed().as_nanos() as f64 / batch as f64
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[runs.len() / 2]
-}
+use timing::time_ns;
 
 /// A generated function to time: its name and a call on sample `k`.
 type Timed<'a, const N: usize> = (&'a str, &'a dyn Fn(&Samples<N>, usize));
@@ -52,7 +38,7 @@ fn report<R: Robot<N>, const N: usize>(label: &str, generated: &[Timed<'_, N>]) 
         "function", "generated", "reference", "ratio"
     );
     for (name, run) in generated {
-        let g = time_ns(|| run(&samples, 17));
+        let g = time_ns(|_| run(&samples, 17));
         let (q, qd, qdd, tau) = (
             samples.q[17],
             samples.qd[17],
@@ -60,7 +46,7 @@ fn report<R: Robot<N>, const N: usize>(label: &str, generated: &[Timed<'_, N>]) 
             samples.tau[17],
         );
         // The reference's allocation-free entry points, results left in its workspace.
-        let r = time_ns(|| match *name {
+        let r = time_ns(|_| match *name {
             "fk" => {
                 black_box(reference.frame_transform(black_box(&q), ee));
             }

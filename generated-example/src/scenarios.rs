@@ -2,8 +2,8 @@
 //! task and the constraint function `elbow_side = pos("panda_link4").y`.
 
 use std::hint::black_box;
-use std::time::Instant;
 
+use crate::timing::time_ns;
 use generated_example::panda_control::PandaControl as P;
 use generated_example::reference_task;
 use kinodyn::control::reference as law;
@@ -118,22 +118,6 @@ fn angle_between(r: &[[f64; 3]; 3], rd: &[[f64; 3]; 3]) -> f64 {
     (((r.transpose() * rd).trace() - 1.0) / 2.0)
         .clamp(-1.0, 1.0)
         .acos()
-}
-
-/// Median ns per call over a few batches.
-fn time_ns(mut f: impl FnMut(usize)) -> f64 {
-    let batch = 500;
-    let mut runs: Vec<f64> = (0..9)
-        .map(|_| {
-            let t = Instant::now();
-            for k in 0..batch {
-                f(k);
-            }
-            t.elapsed().as_nanos() as f64 / batch as f64
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[runs.len() / 2]
 }
 
 /// The circle every scenario tracks: 10 cm radius in the vertical y–z plane,
