@@ -1,7 +1,7 @@
 //! Graph → Rust tokens: one `let` per live node, in graph order.
 //!
 //! Each generated function takes plain arrays (`&[f64; N]`), binds its
-//! inputs by destructuring, evaluates `sin`/`cos` once per joint angle
+//! inputs by destructuring, evaluates `sin`/`cos` once per angle
 //! (`s_q0`, `c_q0`), names temporaries `t0…tN` in evaluation order, and
 //! returns arrays by value. No allocation, no branch, no panic: the body is
 //! straight-line arithmetic.
