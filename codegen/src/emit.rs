@@ -1,10 +1,13 @@
-//! Graph → Rust tokens: one `let` per live node, in graph order.
+//! Graph → Rust tokens: one `let` per live node, in graph order, after the
+//! hoisted `sin`/`cos` calls; sums and products follow the [`crate::reuse`]
+//! plan; long bodies are grouped into blocks ([`LONG_BODY`]).
 //!
-//! Each generated function takes plain arrays (`&[f64; N]`), binds its
-//! inputs by destructuring, evaluates `sin`/`cos` once per angle
-//! (`s_q0`, `c_q0`), names temporaries `t0…tN` in evaluation order, and
-//! returns arrays by value. No allocation, no branch, no panic: the body is
-//! straight-line arithmetic.
+//! Each generated function takes plain arrays (`&[f64; N]`) or the control
+//! structs, binds its inputs by destructuring, evaluates `sin`/`cos` once per
+//! angle (`s_q0`, `c_q0`), names temporaries `t0…tN` in evaluation order, and
+//! returns by value. No allocation, no panic: the body is straight-line
+//! arithmetic (the only branch is inside `kinodyn::math::sin_cos`, which
+//! falls back to libm beyond 8.2e5 rad).
 
 use std::collections::HashMap;
 
