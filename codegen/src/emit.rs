@@ -1,6 +1,6 @@
 //! Graph → Rust tokens: one `let` per live node, in graph order, after the
 //! hoisted `sin`/`cos` calls; sums and products follow the [`crate::reuse`]
-//! plan; long bodies are grouped into blocks ([`LONG_BODY`]).
+//! plan; long bodies are grouped into blocks (see `shallow_scopes`).
 //!
 //! Each generated function takes plain arrays (`&[f64; N]`) or the control
 //! structs, binds its inputs by destructuring, evaluates `sin`/`cos` once per
