@@ -11,7 +11,7 @@ mod svg;
 mod timing;
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use generated_example::{panda::Panda, ur5::Ur5};
 use kinodyn::{Reference, Robot, Samples, Tolerance, check};
@@ -205,7 +205,10 @@ fn main() {
 fn output_dir() -> PathBuf {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target"));
+        .unwrap_or_else(|| {
+            let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+            manifest.parent().unwrap_or(manifest).join("target")
+        });
     target.join("kinodyn-demo")
 }
 
