@@ -64,6 +64,16 @@ pub enum ErrorKind {
         /// The text as written.
         value: String,
     },
+    /// A length, mass, inertia or mimic multiplier is finite but so large
+    /// that the dynamics would overflow.
+    OutOfRange {
+        /// The attribute holding it.
+        attribute: String,
+        /// The text as written.
+        value: String,
+        /// The largest accepted magnitude.
+        limit: f64,
+    },
     /// Two links or two joints share a name.
     DuplicateName {
         /// The repeated name.
@@ -233,6 +243,14 @@ impl fmt::Display for ErrorKind {
             ErrorKind::NonFinite { attribute, value } => {
                 write!(f, "`{attribute}=\"{value}\"` is not a finite number")
             }
+            ErrorKind::OutOfRange {
+                attribute,
+                value,
+                limit,
+            } => write!(
+                f,
+                "`{attribute}=\"{value}\"` is out of range: magnitudes above {limit:e} would overflow the dynamics"
+            ),
             ErrorKind::DuplicateName { name } => write!(f, "the name \"{name}\" is used twice"),
             ErrorKind::UnknownLink { role, link } => {
                 write!(f, "{role} link \"{link}\" does not exist")

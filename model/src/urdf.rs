@@ -228,14 +228,14 @@ impl Reader<'_> {
         let line = self.line(node);
         let origin = self.origin(node, element)?;
         let mass_node = self.required_child(node, "mass", element)?;
-        let mass = self.number(mass_node, "value", None, element)?;
+        let mass = self.number(mass_node, "value", None, Range::Physical, element)?;
         let inertia_node = self.required_child(node, "inertia", element)?;
         let mut inertia = [0.0; 6];
         for (value, attribute) in inertia
             .iter_mut()
             .zip(["ixx", "ixy", "ixz", "iyy", "iyz", "izz"])
         {
-            *value = self.number(inertia_node, attribute, None, element)?;
+            *value = self.number(inertia_node, attribute, None, Range::Physical, element)?;
         }
         Ok(Inertial {
             origin,
@@ -259,17 +259,17 @@ impl Reader<'_> {
         let origin = self.origin(node, &element)?;
         let (axis, axis_line) = match child(node, "axis") {
             Some(axis) => (
-                self.vector(axis, "xyz", Some([1.0, 0.0, 0.0]), &element)?,
+                self.vector(axis, "xyz", Some([1.0, 0.0, 0.0]), Range::Any, &element)?,
                 self.line(axis),
             ),
             None => ([1.0, 0.0, 0.0], line),
         };
         let limit = match child(node, "limit") {
             Some(limit) => Some(Limit {
-                lower: self.number(limit, "lower", Some(0.0), &element)?,
-                upper: self.number(limit, "upper", Some(0.0), &element)?,
-                effort: self.number(limit, "effort", Some(0.0), &element)?,
-                velocity: self.number(limit, "velocity", Some(0.0), &element)?,
+                lower: self.number(limit, "lower", Some(0.0), Range::Any, &element)?,
+                upper: self.number(limit, "upper", Some(0.0), Range::Any, &element)?,
+                effort: self.number(limit, "effort", Some(0.0), Range::Any, &element)?,
+                velocity: self.number(limit, "velocity", Some(0.0), Range::Any, &element)?,
                 line: self.line(limit),
             }),
             None => None,
@@ -277,8 +277,14 @@ impl Reader<'_> {
         let mimic = match child(node, "mimic") {
             Some(mimic) => Some(Mimic {
                 joint: self.required(mimic, "joint", &element)?.to_string(),
-                multiplier: self.number(mimic, "multiplier", Some(1.0), &element)?,
-                offset: self.number(mimic, "offset", Some(0.0), &element)?,
+                multiplier: self.number(
+                    mimic,
+                    "multiplier",
+                    Some(1.0),
+                    Range::Physical,
+                    &element,
+                )?,
+                offset: self.number(mimic, "offset", Some(0.0), Range::Any, &element)?,
                 line: self.line(mimic),
             }),
             None => None,
@@ -303,8 +309,8 @@ impl Reader<'_> {
     fn origin(&self, node: Node, element: &Element) -> Result<Origin, Error> {
         match child(node, "origin") {
             Some(origin) => Ok(Origin {
-                xyz: self.vector(origin, "xyz", Some([0.0; 3]), element)?,
-                rpy: self.vector(origin, "rpy", Some([0.0; 3]), element)?,
+                xyz: self.vector(origin, "xyz", Some([0.0; 3]), Range::Physical, element)?,
+                rpy: self.vector(origin, "rpy", Some([0.0; 3]), Range::Any, element)?,
             }),
             None => Ok(Origin::default()),
         }
@@ -350,10 +356,11 @@ impl Reader<'_> {
         node: Node,
         attribute: &str,
         default: Option<f64>,
+        range: Range,
         element: &Element,
     ) -> Result<f64, Error> {
         let default = default.map(|d| [d]);
-        let [x] = self.numbers::<1>(node, attribute, default, element)?;
+        let [x] = self.numbers::<1>(node, attribute, default, range, element)?;
         Ok(x)
     }
 
@@ -363,9 +370,10 @@ impl Reader<'_> {
         node: Node,
         attribute: &str,
         default: Option<Vec3>,
+        range: Range,
         element: &Element,
     ) -> Result<Vec3, Error> {
-        self.numbers::<3>(node, attribute, default, element)
+        self.numbers::<3>(node, attribute, default, range, element)
     }
 
     fn numbers<const N: usize>(
@@ -373,6 +381,7 @@ impl Reader<'_> {
         node: Node,
         attribute: &str,
         default: Option<[f64; N]>,
+        range: Range,
         element: &Element,
     ) -> Result<[f64; N], Error> {
         let Some(text) = node.attribute(attribute) else {
@@ -387,7 +396,7 @@ impl Reader<'_> {
                 )),
             };
         };
-        parse_numbers::<N>(text).map_err(|defect| {
+        parse_numbers::<N>(text, range).map_err(|defect| {
             let value = shown(text);
             let kind = match defect {
                 Defect::Bad => ErrorKind::BadNumber {
@@ -398,6 +407,11 @@ impl Reader<'_> {
                 Defect::NonFinite => ErrorKind::NonFinite {
                     attribute: attribute.to_string(),
                     value,
+                },
+                Defect::TooLarge => ErrorKind::OutOfRange {
+                    attribute: attribute.to_string(),
+                    value,
+                    limit: MAX_MAGNITUDE,
                 },
             };
             self.error(self.line(node), Some(element), kind)
@@ -412,6 +426,22 @@ fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
         .find(|n| n.is_element() && n.tag_name().name() == tag && n.tag_name().namespace() == ns)
 }
 
+/// The largest magnitude accepted for a length, a mass, an inertia entry
+/// or a mimic multiplier. Far beyond any robot (a light year is 9.5e15 m),
+/// it keeps the products the dynamics form (m·l², and products of two such
+/// in the factorization of H) finite: with `1e300` in the URDF every
+/// dynamics quantity would silently be NaN.
+pub const MAX_MAGNITUDE: f64 = 1e50;
+
+/// Which values an attribute may hold.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Range {
+    /// Any finite number (angles, axis directions, limits).
+    Any,
+    /// A length, mass, inertia or scale factor: `|x| <= MAX_MAGNITUDE`.
+    Physical,
+}
+
 /// Why a number list was rejected.
 #[derive(Debug, PartialEq)]
 enum Defect {
@@ -419,10 +449,13 @@ enum Defect {
     Bad,
     /// Every token is a number but one is NaN or infinite.
     NonFinite,
+    /// Every number is finite but one exceeds [`MAX_MAGNITUDE`] where the
+    /// range is [`Range::Physical`].
+    TooLarge,
 }
 
-/// Exactly `N` finite numbers separated by runs of XML whitespace.
-fn parse_numbers<const N: usize>(text: &str) -> Result<[f64; N], Defect> {
+/// Exactly `N` finite numbers in `range`, separated by runs of XML whitespace.
+fn parse_numbers<const N: usize>(text: &str, range: Range) -> Result<[f64; N], Defect> {
     let mut out = [0.0; N];
     let mut count = 0;
     let mut non_finite = false;
@@ -441,6 +474,8 @@ fn parse_numbers<const N: usize>(text: &str) -> Result<[f64; N], Defect> {
         Err(Defect::Bad)
     } else if non_finite {
         Err(Defect::NonFinite)
+    } else if range == Range::Physical && out.iter().any(|x| x.abs() > MAX_MAGNITUDE) {
+        Err(Defect::TooLarge)
     } else {
         Ok(out)
     }
@@ -526,21 +561,46 @@ mod tests {
     #[test]
     #[allow(clippy::approx_constant)] // 1.57079632679 as real URDFs write it
     fn number_lists_are_strict() {
-        assert_eq!(parse_numbers::<3>("1 2 3"), Ok([1.0, 2.0, 3.0]));
-        assert_eq!(parse_numbers::<3>("  1\t\t2 \n\r 3  "), Ok([1.0, 2.0, 3.0]));
-        assert_eq!(parse_numbers::<1>("4e-15"), Ok([4e-15]));
-        assert_eq!(parse_numbers::<1>("1.57079632679"), Ok([1.57079632679]));
-        assert_eq!(parse_numbers::<1>("-.5"), Ok([-0.5]));
-        assert_eq!(parse_numbers::<3>("1 x 0 0"), Err(Defect::Bad));
-        assert_eq!(parse_numbers::<3>("1 2"), Err(Defect::Bad));
-        assert_eq!(parse_numbers::<3>("1 2 3 4"), Err(Defect::Bad));
-        assert_eq!(parse_numbers::<3>("1,2,3"), Err(Defect::Bad));
-        assert_eq!(parse_numbers::<3>(""), Err(Defect::Bad));
-        assert_eq!(parse_numbers::<1>("0x10"), Err(Defect::Bad));
-        assert_eq!(parse_numbers::<3>("0 nan 0"), Err(Defect::NonFinite));
-        assert_eq!(parse_numbers::<1>("inf"), Err(Defect::NonFinite));
-        assert_eq!(parse_numbers::<1>("1e999"), Err(Defect::NonFinite));
-        assert_eq!(parse_numbers::<3>("nan nan"), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1 2 3", Range::Any), Ok([1.0, 2.0, 3.0]));
+        assert_eq!(
+            parse_numbers::<3>("  1\t\t2 \n\r 3  ", Range::Any),
+            Ok([1.0, 2.0, 3.0])
+        );
+        assert_eq!(parse_numbers::<1>("4e-15", Range::Any), Ok([4e-15]));
+        assert_eq!(
+            parse_numbers::<1>("1.57079632679", Range::Any),
+            Ok([1.57079632679])
+        );
+        assert_eq!(parse_numbers::<1>("-.5", Range::Any), Ok([-0.5]));
+        assert_eq!(parse_numbers::<3>("1 x 0 0", Range::Any), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1 2", Range::Any), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1 2 3 4", Range::Any), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("1,2,3", Range::Any), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<3>("", Range::Any), Err(Defect::Bad));
+        assert_eq!(parse_numbers::<1>("0x10", Range::Any), Err(Defect::Bad));
+        assert_eq!(
+            parse_numbers::<3>("0 nan 0", Range::Any),
+            Err(Defect::NonFinite)
+        );
+        assert_eq!(
+            parse_numbers::<1>("inf", Range::Any),
+            Err(Defect::NonFinite)
+        );
+        assert_eq!(
+            parse_numbers::<1>("1e999", Range::Any),
+            Err(Defect::NonFinite)
+        );
+        assert_eq!(parse_numbers::<1>("1e300", Range::Any), Ok([1e300]));
+        assert_eq!(
+            parse_numbers::<1>("-1e51", Range::Physical),
+            Err(Defect::TooLarge)
+        );
+        assert_eq!(parse_numbers::<1>("1e50", Range::Physical), Ok([1e50]));
+        assert_eq!(
+            parse_numbers::<3>("0 nan 1e300", Range::Physical),
+            Err(Defect::NonFinite)
+        );
+        assert_eq!(parse_numbers::<3>("nan nan", Range::Any), Err(Defect::Bad));
     }
 
     #[test]
