@@ -31,8 +31,10 @@ enum Ref {
 /// where the hoisted `sin_cos` calls go) and the trig arguments, in order.
 ///
 /// sin/cos are hoisted: the arguments' dependencies first, then every
-/// (sin, cos) pair, two angles per call (`sin_cos_2` evaluates them in one
-/// pair of SIMD lanes), then the rest in graph order. If an argument itself
+/// (sin, cos) pair, four angles per call (`sin_cos_4` evaluates them in one
+/// set of AVX2 lanes where the build enables AVX2, else as two SSE2 pairs;
+/// a rest of two or one angle takes `sin_cos_2` or `sin_cos`), then the rest
+/// in graph order. If an argument itself
 /// needs a sin or cos (nested trig), everything stays in graph order.
 pub(crate) fn emission_order(graph: &Graph, live: &[bool]) -> (Vec<Option<usize>>, Vec<Id>) {
     let mut trig_args: Vec<Id> = Vec::new();
@@ -111,15 +113,22 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
             values.push(reference(&refs[&x]));
         }
         body.push(match values.as_slice() {
+            [a, b, c, d] => {
+                quote! { let [#(#patterns),*] = ::kinodyn::math::sin_cos_4(#a, #b, #c, #d); }
+            }
+            // Three angles take a four-lane call with an unused lane.
+            [a, b, c] => {
+                quote! { let [#(#patterns),*, _, _] = ::kinodyn::math::sin_cos_4(#a, #b, #c, 0.0); }
+            }
             [a, b] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos_2(#a, #b); },
             [a] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos(#a); },
-            _ => unreachable!("one or two angles per call"),
+            _ => unreachable!("one to four angles per call"),
         });
     };
     for slot in order {
         let Some(i) = slot else {
-            for pair in trig_args.chunks(2) {
-                emit_trig(pair, &mut refs, &mut body);
+            for group in trig_args.chunks(4) {
+                emit_trig(group, &mut refs, &mut body);
             }
             continue;
         };

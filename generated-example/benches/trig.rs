@@ -1,4 +1,5 @@
-//! `kinodyn::math::sin_cos` against the platform's `f64::sin_cos`, seven angles.
+//! `kinodyn::math::sin_cos` (one, two or four angles per call) against the
+//! platform's `f64::sin_cos`, seven angles.
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -19,6 +20,14 @@ fn trig(c: &mut Criterion) {
             let c2 = kinodyn::math::sin_cos_2(q[4], q[5]);
             let d = kinodyn::math::sin_cos(q[6]);
             (a, b2, c2, d)
+        })
+    });
+    c.bench_function("sin_cos_x7/kinodyn_fours", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            let a = kinodyn::math::sin_cos_4(q[0], q[1], q[2], q[3]);
+            let b4 = kinodyn::math::sin_cos_4(q[4], q[5], q[6], 0.0);
+            (a, b4)
         })
     });
 }

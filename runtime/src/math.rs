@@ -8,6 +8,11 @@
 //! the quadrant chosen by selects and sign flips. Beyond `8.2e5` rad it falls
 //! back to `f64::sin_cos`. NaN and infinite inputs give NaN.
 //!
+//! [`sin_cos_2`] and [`sin_cos_4`] evaluate two or four angles in SIMD lanes
+//! (SSE2; AVX2 where the build enables it), bit-identical to scalar calls, so
+//! a generated function gives the same bits with or without
+//! `-C target-cpu=native`.
+//!
 //! ```
 //! let (s, c) = kinodyn::math::sin_cos(0.5);
 //! assert!((s - 0.5f64.sin()).abs() < 1e-16 && (c - 0.5f64.cos()).abs() < 1e-16);
@@ -54,7 +59,8 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 
 /// `(sin a, cos a, sin b, cos b)`: two [`sin_cos`] evaluated together in one
 /// pair of SIMD lanes (SSE2, part of every x86-64 CPU), bit-identical to two
-/// scalar calls. Generated code pairs its joint angles this way.
+/// scalar calls. Generated code uses it for a rest of two angles (see
+/// [`sin_cos_4`]).
 #[inline]
 pub fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
     #[cfg(target_arch = "x86_64")]
@@ -67,6 +73,27 @@ pub fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
     }
     let ((sa, ca), (sb, cb)) = (sin_cos(a), sin_cos(b));
     (sa, ca, sb, cb)
+}
+
+/// `[sin a, cos a, sin b, cos b, sin c, cos c, sin d, cos d]`: four
+/// [`sin_cos`] evaluated together, bit-identical to four scalar calls. With
+/// AVX2 enabled at compile time (`-C target-cpu=native` on any x86-64 CPU
+/// since 2013) the four angles share one set of 256-bit lanes; otherwise this
+/// is two [`sin_cos_2`]. Generated code takes its joint angles four at a time
+/// this way.
+#[inline]
+pub fn sin_cos_4(a: f64, b: f64, c: f64, d: f64) -> [f64; 8] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        if a.abs() <= LIMIT && b.abs() <= LIMIT && c.abs() <= LIMIT && d.abs() <= LIMIT {
+            // SAFETY: AVX2 is enabled for the whole build (the `cfg` above);
+            // the function only computes on registers.
+            return unsafe { avx2::sin_cos_4(a, b, c, d) };
+        }
+    }
+    let (sa, ca, sb, cb) = sin_cos_2(a, b);
+    let (sc, cc, sd, cd) = sin_cos_2(c, d);
+    [sa, ca, sb, cb, sc, cc, sd, cd]
 }
 
 /// Beyond this the three-part reduction loses accuracy; `f64::sin_cos` takes over.
@@ -165,6 +192,106 @@ mod sse2 {
     }
 }
 
+#[cfg(all(target_arch = "x86_64", any(test, target_feature = "avx2")))]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    /// Lane-wise the exact arithmetic of [`super::sin_cos`] (same constants,
+    /// same order) on four angles. Safe to call only where AVX2 is available:
+    /// compiled in when the target enables it, and tested on any machine
+    /// that has it (`is_x86_feature_detected!`).
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    pub(super) fn sin_cos_4(a: f64, b: f64, c: f64, d: f64) -> [f64; 8] {
+        let x = _mm256_set_pd(d, c, b, a);
+        let splat = |v: f64| _mm256_set1_pd(v);
+        let shifted = _mm256_add_pd(
+            _mm256_mul_pd(x, splat(super::TWO_OVER_PI)),
+            splat(super::ROUND),
+        );
+        let quadrant = _mm256_castpd_si256(shifted);
+        let k = _mm256_sub_pd(shifted, splat(super::ROUND));
+        let r = _mm256_sub_pd(
+            _mm256_sub_pd(
+                _mm256_sub_pd(x, _mm256_mul_pd(k, splat(super::PIO2_1))),
+                _mm256_mul_pd(k, splat(super::PIO2_2)),
+            ),
+            _mm256_mul_pd(k, splat(super::PIO2_3)),
+        );
+        // Kernels, as in `super::kernel`.
+        let z = _mm256_mul_pd(r, r);
+        let w = _mm256_mul_pd(z, z);
+        let ps = _mm256_add_pd(
+            _mm256_add_pd(splat(super::S2), _mm256_mul_pd(z, splat(super::S3))),
+            _mm256_mul_pd(
+                w,
+                _mm256_add_pd(
+                    _mm256_add_pd(splat(super::S4), _mm256_mul_pd(z, splat(super::S5))),
+                    _mm256_mul_pd(w, splat(super::S6)),
+                ),
+            ),
+        );
+        let sin = _mm256_add_pd(
+            r,
+            _mm256_mul_pd(
+                _mm256_mul_pd(z, r),
+                _mm256_add_pd(splat(super::S1), _mm256_mul_pd(z, ps)),
+            ),
+        );
+        let inner = _mm256_add_pd(
+            _mm256_add_pd(splat(super::C1), _mm256_mul_pd(z, splat(super::C2))),
+            _mm256_mul_pd(
+                w,
+                _mm256_add_pd(
+                    _mm256_add_pd(splat(super::C3), _mm256_mul_pd(z, splat(super::C4))),
+                    _mm256_mul_pd(
+                        w,
+                        _mm256_add_pd(splat(super::C5), _mm256_mul_pd(z, splat(super::C6))),
+                    ),
+                ),
+            ),
+        );
+        let pc = _mm256_mul_pd(z, inner);
+        let hz = _mm256_mul_pd(splat(0.5), z);
+        let one = splat(1.0);
+        let one_minus = _mm256_sub_pd(one, hz);
+        let cos = _mm256_add_pd(
+            one_minus,
+            _mm256_add_pd(
+                _mm256_sub_pd(_mm256_sub_pd(one, one_minus), hz),
+                _mm256_mul_pd(z, pc),
+            ),
+        );
+        // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
+        let odd = _mm256_castsi256_pd(_mm256_sub_epi64(
+            _mm256_setzero_si256(),
+            _mm256_and_si256(quadrant, _mm256_set1_epi64x(1)),
+        ));
+        let s_out = _mm256_blendv_pd(sin, cos, odd);
+        let c_out = _mm256_blendv_pd(cos, sin, odd);
+        let two = _mm256_set1_epi64x(2);
+        let s_sign = _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_and_si256(quadrant, two), 62));
+        let c_sign = _mm256_castsi256_pd(_mm256_slli_epi64(
+            _mm256_and_si256(_mm256_add_epi64(quadrant, _mm256_set1_epi64x(1)), two),
+            62,
+        ));
+        let s_out = _mm256_xor_pd(s_out, s_sign);
+        let c_out = _mm256_xor_pd(c_out, c_sign);
+        // Interleave to [s0, c0, s1, c1 | s2, c2, s3, c3].
+        let lo = _mm256_unpacklo_pd(s_out, c_out); // s0 c0 | s2 c2
+        let hi = _mm256_unpackhi_pd(s_out, c_out); // s1 c1 | s3 c3
+        let first = _mm256_permute2f128_pd::<0x20>(lo, hi); // s0 c0 s1 c1
+        let second = _mm256_permute2f128_pd::<0x31>(lo, hi); // s2 c2 s3 c3
+        let mut out = [0.0; 8];
+        // SAFETY: `out` holds exactly two __m256d.
+        unsafe {
+            _mm256_storeu_pd(out.as_mut_ptr(), first);
+            _mm256_storeu_pd(out.as_mut_ptr().add(4), second);
+        }
+        out
+    }
+}
+
 /// fdlibm's `__kernel_sin` and `__kernel_cos` for `|r| ≤ π/4`.
 #[inline(always)]
 fn kernel(r: f64) -> (f64, f64) {
@@ -249,6 +376,50 @@ mod tests {
                     x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()),
                     "{a} {b}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn fours_are_bit_identical_to_single_calls() {
+        let check = |x: [f64; 4], got: [f64; 8]| {
+            for (i, &a) in x.iter().enumerate() {
+                let (s, c) = sin_cos(a);
+                for (g, e) in [(got[2 * i], s), (got[2 * i + 1], c)] {
+                    assert!(
+                        g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()),
+                        "{x:?}"
+                    );
+                }
+            }
+        };
+        let specials = [
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            1e6,
+            -8.2e5,
+            8.2e5,
+            1e-300,
+        ];
+        let mut rng = crate::Rng::new(14);
+        for k in 0..100_000 {
+            let x: [f64; 4] = if k < 4096 {
+                [0, 1, 2, 3].map(|j| specials[(k >> (3 * j)) % specials.len()])
+            } else {
+                [0, 1, 2, 3].map(|j| {
+                    let range = if j % 2 == 0 { 20.0 } else { 1e4 };
+                    rng.uniform(-range, range)
+                })
+            };
+            check(x, super::sin_cos_4(x[0], x[1], x[2], x[3]));
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2")
+                && x.iter().all(|a| a.abs() <= super::LIMIT)
+            {
+                // SAFETY: AVX2 is present (checked just above).
+                check(x, unsafe { super::avx2::sin_cos_4(x[0], x[1], x[2], x[3]) });
             }
         }
     }
