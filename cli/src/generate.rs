@@ -33,7 +33,7 @@ pub fn run(opts: &Options) -> Result<()> {
     robot::end_effector(&loaded.model, opts.ee)?;
     let name = match opts.name {
         Some(n) => n.to_string(),
-        None => robot::type_name(&loaded.model.name),
+        None => kinodyn_codegen::robot::type_name(&loaded.model.name),
     };
     let mut spec = RobotSpec::new(&name, opts.ee);
     spec.gravity = opts.gravity;

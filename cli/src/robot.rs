@@ -85,45 +85,10 @@ pub fn parse_type_name(text: &str) -> std::result::Result<String, String> {
             "\"{text}\" is not a Rust type name (letters, digits and _, not starting with a digit)"
         ));
     }
-    if is_keyword(text) {
+    if kinodyn_codegen::robot::is_keyword(text) {
         return Err(format!("\"{text}\" is a Rust keyword"));
     }
     Ok(text.to_string())
-}
-
-fn is_keyword(s: &str) -> bool {
-    const KEYWORDS: &[&str] = &[
-        "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
-        "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
-        "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv",
-        "pub", "ref", "return", "self", "static", "struct", "super", "trait", "true", "try",
-        "type", "typeof", "union", "unsafe", "unsized", "use", "virtual", "where", "while",
-        "yield",
-    ];
-    KEYWORDS.contains(&s)
-}
-
-/// The default type name for a robot: its name in UpperCamelCase
-/// (`ur5_robot` → `Ur5Robot`, `R…` prefixed when it would start with a digit).
-pub fn type_name(robot: &str) -> String {
-    let mut out = String::new();
-    for part in robot
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|p| !p.is_empty())
-    {
-        let mut chars = part.chars();
-        if let Some(first) = chars.next() {
-            out.extend(first.to_uppercase());
-            out.extend(chars);
-        }
-    }
-    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
-        out.insert(0, 'R');
-    }
-    if is_keyword(&out) {
-        out.push_str("Robot");
-    }
-    out
 }
 
 /// Checks a `--samples`-like count.
@@ -148,6 +113,7 @@ mod tests {
 
     #[test]
     fn type_names() {
+        use kinodyn_codegen::robot::type_name;
         assert_eq!(type_name("ur5_robot"), "Ur5Robot");
         assert_eq!(type_name("2dof"), "R2dof");
         assert_eq!(type_name("self"), "SelfRobot");

@@ -58,7 +58,7 @@ pub fn run(opts: &Options) -> Result<()> {
     let loaded = robot::load(opts.urdf)?;
     let model = &loaded.model;
     robot::end_effector(model, opts.ee)?;
-    let name = robot::type_name(&model.name);
+    let name = kinodyn_codegen::robot::type_name(&model.name);
     let mut spec = RobotSpec::new(&name, opts.ee);
     spec.gravity = opts.gravity;
     if let Some(kinds) = opts.functions {

@@ -20,7 +20,7 @@ use kinodyn_model::{Error, ErrorKind, Model};
 use crate::constraint::Constraint;
 use crate::control::{ControlSpec, Law};
 use crate::functions::Kind;
-use crate::robot::{RobotSpec, UrdfEmbed, generate};
+use crate::robot::{RobotSpec, UrdfEmbed, generate, type_name};
 use crate::task::TaskKind;
 
 /// Options for one robot generated from a build script.
@@ -177,25 +177,6 @@ impl Builder {
         println!("cargo::rerun-if-changed={}", self.resolved_urdf().display());
         Ok(out)
     }
-}
-
-/// `ur5_robot` → `Ur5Robot`.
-fn type_name(stem: &str) -> String {
-    let mut out = String::new();
-    for part in stem
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|p| !p.is_empty())
-    {
-        let mut chars = part.chars();
-        if let Some(first) = chars.next() {
-            out.extend(first.to_uppercase());
-            out.extend(chars);
-        }
-    }
-    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
-        out.insert(0, 'R');
-    }
-    out
 }
 
 /// `Ur5Robot` → `ur5_robot`.

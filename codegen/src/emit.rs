@@ -33,8 +33,8 @@ enum Ref {
 /// sin/cos are hoisted: the arguments' dependencies first, then every
 /// (sin, cos) pair, four angles per call (`sin_cos_4` evaluates them in one
 /// set of AVX2 lanes where the build enables AVX2, else as two SSE2 pairs;
-/// a rest of two or one angle takes `sin_cos_2` or `sin_cos`), then the rest
-/// in graph order. If an argument itself
+/// a rest of three takes `sin_cos_4` with an unused lane, a rest of two or
+/// one `sin_cos_2` or `sin_cos`), then the rest in graph order. If an argument itself
 /// needs a sin or cos (nested trig), everything stays in graph order.
 pub(crate) fn emission_order(graph: &Graph, live: &[bool]) -> (Vec<Option<usize>>, Vec<Id>) {
     let mut trig_args: Vec<Id> = Vec::new();

@@ -198,6 +198,19 @@ impl Kind {
         Kind::ForwardDynamics,
     ];
 
+    /// The functions of `kinodyn::Kinematics` (the option group `kinematics`).
+    pub const KINEMATICS: [Kind; 4] = [Kind::Fk, Kind::Jacobian, Kind::FkJacobian, Kind::JdotQd];
+
+    /// The functions of `kinodyn::Dynamics` (the option group `dynamics`).
+    pub const DYNAMICS: [Kind; 6] = [
+        Kind::MassMatrix,
+        Kind::Coriolis,
+        Kind::Gravity,
+        Kind::InverseDynamics,
+        Kind::NonlinearEffects,
+        Kind::ForwardDynamics,
+    ];
+
     /// The function's name in emitted code and in options.
     pub fn name(self) -> &'static str {
         match self {

@@ -46,6 +46,51 @@ pub const DEFAULT_MAX_OPS: usize = 60_000;
 /// takes 6 GB.
 pub const MAX_DOF_QUADRATIC: usize = 64;
 
+/// Whether `s` is a Rust keyword (strict, reserved or weak), so it cannot
+/// name the generated type.
+pub fn is_keyword(s: &str) -> bool {
+    const KEYWORDS: &[&str] = &[
+        "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
+        "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
+        "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv",
+        "pub", "ref", "return", "self", "static", "struct", "super", "trait", "true", "try",
+        "type", "typeof", "union", "unsafe", "unsized", "use", "virtual", "where", "while",
+        "yield",
+    ];
+    KEYWORDS.contains(&s)
+}
+
+/// The default type name for a robot or URDF file stem: UpperCamelCase
+/// (`ur5_robot` → `Ur5Robot`), `R…` prefixed when it would start with a
+/// digit, `…Robot` appended when it would be a keyword (`self` → `SelfRobot`).
+///
+/// ```
+/// use kinodyn_codegen::robot::type_name;
+/// assert_eq!(type_name("ur5_robot"), "Ur5Robot");
+/// assert_eq!(type_name("2dof"), "R2dof");
+/// assert_eq!(type_name("self"), "SelfRobot");
+/// ```
+pub fn type_name(stem: &str) -> String {
+    let mut out = String::new();
+    for part in stem
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|p| !p.is_empty())
+    {
+        let mut chars = part.chars();
+        if let Some(first) = chars.next() {
+            out.extend(first.to_uppercase());
+            out.extend(chars);
+        }
+    }
+    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
+        out.insert(0, 'R');
+    }
+    if is_keyword(&out) {
+        out.push_str("Robot");
+    }
+    out
+}
+
 impl RobotSpec {
     /// Every function, default gravity.
     pub fn new(name: &str, ee: &str) -> RobotSpec {
@@ -296,7 +341,7 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
     };
     let conv = quote! { ::kinodyn::robot::convert };
     let vector = quote! { ::kinodyn::nalgebra::SVector<f64, #n_lit> };
-    let kinematics = (has(Kind::Fk) && has(Kind::Jacobian) && has(Kind::FkJacobian) && has(Kind::JdotQd)).then(|| quote! {
+    let kinematics = Kind::KINEMATICS.iter().all(|&k| has(k)).then(|| quote! {
         impl ::kinodyn::Kinematics<#n_lit> for #name {
             #[inline]
             fn fk(q: &#vector) -> ::kinodyn::nalgebra::Isometry3<f64> {
@@ -318,15 +363,7 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
             }
         }
     });
-    let dynamics_kinds = [
-        Kind::MassMatrix,
-        Kind::Coriolis,
-        Kind::Gravity,
-        Kind::InverseDynamics,
-        Kind::NonlinearEffects,
-        Kind::ForwardDynamics,
-    ];
-    let dynamics = dynamics_kinds.iter().all(|&k| has(k)).then(|| quote! {
+    let dynamics = Kind::DYNAMICS.iter().all(|&k| has(k)).then(|| quote! {
         impl ::kinodyn::Dynamics<#n_lit> for #name {
             #[inline]
             fn mass_matrix(q: &#vector) -> ::kinodyn::nalgebra::SMatrix<f64, #n_lit, #n_lit> {

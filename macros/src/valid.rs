@@ -48,19 +48,6 @@ pub struct Control {
 /// Every task kind, in the order messages list them.
 const TASKS: [TaskKind; 2] = [TaskKind::Position, TaskKind::Pose];
 
-/// `functions = [kinematics]`: the functions of `kinodyn::Kinematics`.
-pub const KINEMATICS_GROUP: [Kind; 4] = [Kind::Fk, Kind::Jacobian, Kind::FkJacobian, Kind::JdotQd];
-
-/// `functions = [dynamics]`: the functions of `kinodyn::Dynamics`.
-pub const DYNAMICS_GROUP: [Kind; 6] = [
-    Kind::MassMatrix,
-    Kind::Coriolis,
-    Kind::Gravity,
-    Kind::InverseDynamics,
-    Kind::NonlinearEffects,
-    Kind::ForwardDynamics,
-];
-
 /// Checks the parsed options.
 pub fn options(attr: Attr, cx: &Ctxt) -> Options {
     let mut options = Options {
@@ -185,9 +172,9 @@ fn functions(list: &List<Ident>, cx: &Ctxt) -> Option<Vec<Kind>> {
     let mut ok = true;
     for ident in &list.items {
         if ident == KINEMATICS {
-            kinds.extend(KINEMATICS_GROUP);
+            kinds.extend(Kind::KINEMATICS);
         } else if ident == DYNAMICS {
-            kinds.extend(DYNAMICS_GROUP);
+            kinds.extend(Kind::DYNAMICS);
         } else if let Some(kind) = Kind::from_name(&ident.to_string()) {
             kinds.push(kind);
         } else {

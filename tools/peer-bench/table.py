@@ -87,6 +87,15 @@ def fmt_ratio(x):
     return f"{x:.0f}x"
 
 
+def load_counts(out, robot):
+    """The generated functions' operation counts (counts_<robot>.json), or {}."""
+    path = os.path.join(out, f"counts_{robot}.json")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        return json.load(f)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("out")
@@ -118,11 +127,7 @@ def main():
     titles = dict(ENGINES)
     lines = []
     for robot in ROBOTS:
-        counts = {}
-        cp = os.path.join(args.out, f"counts_{robot}.json")
-        if os.path.exists(cp):
-            with open(cp) as f:
-                counts = json.load(f)
+        counts = load_counts(args.out, robot)
         lines.append(f"**{robot}** — median ns per call (lower is better); "
                      "ratio = peer time / kinodyn generated time")
         lines.append("")
@@ -151,11 +156,7 @@ def main():
     compact = []
     cols = [e for e in ["pinocchio", "casadi", "k", "reference"] if any(k[2] == e for k in keys)]
     for robot in ROBOTS:
-        counts = {}
-        cp = os.path.join(args.out, f"counts_{robot}.json")
-        if os.path.exists(cp):
-            with open(cp) as f:
-                counts = json.load(f)
+        counts = load_counts(args.out, robot)
         head = ["function", "kinodyn"] + [titles[e] for e in cols]
         if counts:
             head.append("kinodyn ops (add+mul)")

@@ -125,15 +125,20 @@ pub fn clik_transpose<const R: usize>(s: &TaskState, t: &Target<R>, g: &Gains<R>
     s.jacobian.transpose() * task_error(s, t).component_mul(&k)
 }
 
+/// The first-order reference task velocity `ẋ_d + K e`, one entry per
+/// augmented row.
+fn reference_velocity<const R: usize>(s: &TaskState, t: &Target<R>, g: &Gains<R>) -> DVector<f64> {
+    let k = rows(s.task_rows, &g.kp, &g.kp_constraints);
+    rows(s.task_rows, &t.velocity, &t.constraint_velocity) + task_error(s, t).component_mul(&k)
+}
+
 /// CLIK with the damped pseudoinverse: `q̇ = J⁺_λ (ẋ_d + K e)`.
 pub fn clik<const R: usize>(
     s: &TaskState,
     t: &Target<R>,
     g: &Gains<R>,
 ) -> (DVector<f64>, Conditioning) {
-    let k = rows(s.task_rows, &g.kp, &g.kp_constraints);
-    let v =
-        rows(s.task_rows, &t.velocity, &t.constraint_velocity) + task_error(s, t).component_mul(&k);
+    let v = reference_velocity(s, t, g);
     let inv = DampedInverse::new(s.jacobian.clone(), g.damping, g.threshold);
     (inv.apply(&v), inv.conditioning)
 }
@@ -190,9 +195,7 @@ pub fn task_priority<const R: usize>(
     t: &Target<R>,
     g: &Gains<R>,
 ) -> (DVector<f64>, Conditioning) {
-    let k = rows(s.task_rows, &g.kp, &g.kp_constraints);
-    let v =
-        rows(s.task_rows, &t.velocity, &t.constraint_velocity) + task_error(s, t).component_mul(&k);
+    let v = reference_velocity(s, t, g);
     let (x, c, _) = prioritized(s, &v, g);
     (x, c)
 }
