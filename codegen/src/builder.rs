@@ -190,3 +190,16 @@ fn snake_case(name: &str) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Builder;
+
+    #[test]
+    fn the_default_type_name_comes_from_the_file_stem() {
+        assert_eq!(Builder::new("urdf/ur5_robot.urdf").spec().name, "Ur5Robot");
+        assert_eq!(Builder::new("2dof.urdf").spec().name, "R2dof");
+        // A keyword stem must not name the struct `Self`.
+        assert_eq!(Builder::new("self.urdf").spec().name, "SelfRobot");
+    }
+}
