@@ -53,10 +53,11 @@ fn generated(text: &str, ee: &str) -> String {
     let code = generate(
         &model,
         &RobotSpec::new("Robot", ee),
-        &UrdfEmbed::IncludeStr("robot.urdf".into()),
+        // The embedded text is the input itself; the code is what must not vary.
+        &UrdfEmbed::Inline(String::new()),
     )
     .expect("generates");
-    mask_hash(&code.to_file("Robot"))
+    mask_hash(&code.to_file())
 }
 
 fn mask_hash(file: &str) -> String {

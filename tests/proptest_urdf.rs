@@ -265,7 +265,7 @@ fn exercise(text: &str) -> bool {
         &UrdfEmbed::Inline(text.to_string()),
     )
     .expect("a valid model generates");
-    assert!(code.to_file("Mutated").contains("pub struct Mutated;"));
+    assert!(code.to_file().contains("pub struct Mutated;"));
     true
 }
 

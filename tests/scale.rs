@@ -64,7 +64,7 @@ fn measure(model: &Model, kinds: &[Kind]) -> Measured {
     let mut spec = RobotSpec::new("Scaled", EE_LINK);
     spec.functions = kinds.to_vec();
     let code = generate(model, &spec, &UrdfEmbed::Inline(String::new())).expect("generates");
-    let file = code.to_file("Scaled");
+    let file = code.to_file();
     Measured {
         ops,
         nodes,

@@ -42,7 +42,7 @@ pub fn run(opts: &Options) -> Result<()> {
         spec.functions = kinds.to_vec();
     }
     let code = generate(&loaded.model, &spec, &UrdfEmbed::Inline(loaded.text))?;
-    let text = code.to_file(&name);
+    let text = code.to_file();
     match opts.output {
         None => write_stdout(&text),
         Some(p) if p == Path::new("-") => write_stdout(&text),

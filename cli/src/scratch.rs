@@ -78,7 +78,7 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
         ..RobotSpec::new(TYPE_NAME, ee)
     };
     let code = generate(model, &spec, &UrdfEmbed::Inline(urdf_text.to_string()))?;
-    Ok(code.to_file(TYPE_NAME))
+    Ok(code.to_file())
 }
 
 impl Program {

@@ -68,7 +68,7 @@ pub fn run(opts: &Options) -> Result<()> {
     let code = generate(model, &spec, &UrdfEmbed::Inline(loaded.text.clone()))?;
     let generation = start.elapsed().as_secs_f64();
     let start = Instant::now();
-    let file = code.to_file(&name);
+    let file = code.to_file();
     let format = start.elapsed().as_secs_f64();
     let graph = &code.functions.graph;
     let functions: Vec<FunctionStats> = code

@@ -12,6 +12,11 @@
 //!
 //! The file holds `pub struct Ur5;` and exactly the impls
 //! `#[derive_robot]` emits for the same options.
+//!
+//! The URDF is untrusted input: it is read once (at most
+//! [`kinodyn_model::MAX_URDF_BYTES`]), and its names and path reach the file
+//! only through [`crate::text`]; the output is written atomically and never
+//! over the URDF.
 
 use std::path::{Path, PathBuf};
 
@@ -20,8 +25,10 @@ use kinodyn_model::{Error, ErrorKind, Model};
 use crate::constraint::Constraint;
 use crate::control::{ControlSpec, Law};
 use crate::functions::Kind;
+use crate::output::{same_file, write_atomic};
 use crate::robot::{RobotSpec, UrdfEmbed, generate, type_name};
 use crate::task::TaskKind;
+use crate::text;
 
 /// Options for one robot generated from a build script.
 #[derive(Clone, Debug)]
@@ -126,24 +133,24 @@ impl Builder {
     pub fn source(&self) -> Result<String, Error> {
         let path = self.resolved_urdf();
         // Canonical, as `#[derive_robot]` reads it: `URDF_PATH` and the
-        // `include_str!` path then match the macro's for the same file.
+        // `include_bytes!` path then match the macro's for the same file.
         let path = std::fs::canonicalize(&path).unwrap_or(path);
-        let model = Model::from_urdf_file(&path)?;
+        let shown = path.display().to_string();
+        // Read once: the text validated is the text embedded.
+        let text = kinodyn_model::read_urdf(&path, kinodyn_model::MAX_URDF_BYTES)?;
+        let model = Model::from_urdf_str(&text, &shown)?;
         let mut spec = self.spec.clone();
         if self.task.is_some() || !self.constraints.is_empty() || !self.laws.is_empty() {
             let mut constraints: Vec<Constraint> = Vec::new();
-            for (name, text) in &self.constraints {
-                if syn::parse_str::<syn::Ident>(name).is_err() {
-                    return Err(model.error(ErrorKind::Spec {
-                        message: format!("constraint name `{name}` is not an identifier"),
-                    }));
-                }
+            for (name, expr) in &self.constraints {
+                text::ident(name, "constraint name")
+                    .map_err(|message| model.error(ErrorKind::Spec { message }))?;
                 if constraints.iter().any(|c| c.name == *name) {
                     return Err(model.error(ErrorKind::Spec {
                         message: format!("constraint `{name}` is declared twice"),
                     }));
                 }
-                let c = Constraint::parse_str(name, text, &model)
+                let c = Constraint::parse_str(name, expr, &model)
                     .map_err(|e| model.error(ErrorKind::Spec { message: e.message }))?;
                 constraints.push(c);
             }
@@ -153,28 +160,50 @@ impl Builder {
                 laws: self.laws.clone(),
             });
         }
-        let embed = UrdfEmbed::IncludeStr(path.display().to_string());
-        Ok(generate(&model, &spec, &embed)?.to_file(&spec.name))
+        let embed = UrdfEmbed::Tracked { path: shown, text };
+        Ok(generate(&model, &spec, &embed)?.to_file())
     }
 
     /// Generates into `dir` and tells cargo to rerun when the URDF changes;
     /// returns the written file's path.
+    ///
+    /// The file is written whole or not at all (a temporary file in `dir`,
+    /// then a rename): a failed build keeps the previous output. A target
+    /// that is the URDF itself (the same file, also through a link) is
+    /// refused, and so is a URDF path with a line break, which cargo could
+    /// not be told to watch (it would read the rest as another directive).
     pub fn write(&self, dir: impl AsRef<Path>) -> Result<PathBuf, Error> {
+        let urdf = self.resolved_urdf();
+        let shown = urdf.display().to_string();
+        if shown.contains(['\n', '\r']) {
+            return Err(Error::file(
+                text::comment(&shown),
+                ErrorKind::Spec {
+                    message: "the URDF path contains a line break, which cargo cannot watch (cargo::rerun-if-changed)".into(),
+                },
+            ));
+        }
         let text = self.source()?;
         let name = self
             .file_name
             .clone()
             .unwrap_or_else(|| format!("{}.rs", snake_case(&self.spec.name)));
         let out = dir.as_ref().join(name);
-        std::fs::write(&out, text).map_err(|e| {
+        let io = |e: std::io::Error| {
             Error::file(
                 out.display().to_string(),
                 ErrorKind::Io {
                     message: e.to_string(),
                 },
             )
-        })?;
-        println!("cargo::rerun-if-changed={}", self.resolved_urdf().display());
+        };
+        if same_file(&out, &urdf) {
+            return Err(io(std::io::Error::other(
+                "the output would replace the URDF it is generated from",
+            )));
+        }
+        write_atomic(&out, text.as_bytes()).map_err(io)?;
+        println!("cargo::rerun-if-changed={shown}");
         Ok(out)
     }
 }

@@ -270,7 +270,8 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
         Ret::Arrays => (quote! { (#(#types),*) }, quote! { (#(#outputs),*) }),
     };
     let body = shallow_scopes(body, &ret);
-    let doc = format!(" {}", f.doc);
+    // Docs name the end-effector link: text from the URDF.
+    let doc = format!(" {}", crate::text::comment(&f.doc));
     let count = format!(" Cost: {}.", OpCount::of(graph, &roots));
     let conventions = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`.";
     quote! {

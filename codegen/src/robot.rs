@@ -11,6 +11,7 @@ use quote::{format_ident, quote};
 use crate::emit;
 use crate::functions::{Arg, Functions, Kind};
 use crate::stats::OpCount;
+use crate::text;
 use kinodyn_model::{Error, Model};
 
 /// Generator version written into headers.
@@ -105,11 +106,20 @@ impl RobotSpec {
     }
 }
 
-/// How the generated `Robot::model()` gets the URDF text.
+/// How the generated `Robot::model()` gets the URDF text. Either way the
+/// text embedded is the text the model was validated from (read once): a
+/// file changed after it was read cannot slip in unvalidated.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum UrdfEmbed {
-    /// `include_str!("<absolute path>")`: also makes cargo rebuild when the file changes.
-    IncludeStr(String),
+    /// The text as a string literal, and `include_bytes!("<absolute path>")`
+    /// in an unused constant so that cargo rebuilds when the file changes
+    /// (the macro and build scripts).
+    Tracked {
+        /// The file's absolute path.
+        path: String,
+        /// The text the model was parsed from.
+        text: String,
+    },
     /// The text as a string literal (standalone files).
     Inline(String),
 }
@@ -117,6 +127,8 @@ pub enum UrdfEmbed {
 /// The generated code of one robot.
 #[derive(Clone, Debug)]
 pub struct RobotCode {
+    /// The robot's type name (checked).
+    pub name: proc_macro2::Ident,
     /// The functions on their graph (for statistics and interpretation).
     pub functions: Functions,
     /// `impl Name { … }`: constants and the plain-array functions.
@@ -124,17 +136,16 @@ pub struct RobotCode {
     /// `impl kinodyn::Robot<N> for Name` and the Kinematics/Dynamics impls
     /// whose functions were all generated.
     pub traits: TokenStream,
-    /// One-line-per-fact description of where the code came from.
+    /// One-line-per-fact description of where the code came from (names and
+    /// paths as read: [`RobotCode::to_file`] writes each line through
+    /// [`text::comment`]).
     pub header: Vec<String>,
 }
 
 /// Runs the pipeline: model → graph → simplified graph → tokens.
 pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<RobotCode, Error> {
-    if syn::parse_str::<syn::Ident>(&spec.name).is_err() {
-        return Err(model.error(kinodyn_model::ErrorKind::Spec {
-            message: format!("`{}` is not a valid Rust type name", spec.name),
-        }));
-    }
+    let name = text::ident(&spec.name, "Rust type name")
+        .map_err(|message| model.error(kinodyn_model::ErrorKind::Spec { message }))?;
     let mut model = model.clone();
     if let Some(g) = spec.gravity {
         model.gravity = g;
@@ -181,14 +192,13 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         }
     }
     let n = model.dof();
-    let name = format_ident!("{}", spec.name);
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let fns: Vec<TokenStream> = functions
         .functions
         .iter()
         .map(|f| emit::function(&functions.graph, f, n))
         .collect();
-    let joint_names = model.dof_names();
+    let joint_names = model.dof_names().into_iter().map(text::string_literal);
     let limits = model.dof_limits();
     let lower = limits
         .iter()
@@ -196,13 +206,24 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     let upper = limits
         .iter()
         .map(|l| emit::literal(l.map_or(f64::INFINITY, |l| l.upper)));
-    let ee = &spec.ee;
+    let ee = text::string_literal(&spec.ee);
     let [gx, gy, gz] = model.gravity.map(emit::literal);
-    let urdf_text = match urdf {
-        UrdfEmbed::IncludeStr(path) => quote! { include_str!(#path) },
-        UrdfEmbed::Inline(text) => quote! { #text },
+    let (urdf_text, tracked) = match urdf {
+        UrdfEmbed::Tracked { path, text } => {
+            let path = text::string_literal(path);
+            (
+                text::string_literal(text),
+                quote! {
+                    /// The URDF file, read by the compiler only so that cargo
+                    /// rebuilds when it changes (the code embeds the text it
+                    /// was generated from, `URDF`).
+                    const _URDF_FILE: &[u8] = include_bytes!(#path);
+                },
+            )
+        }
+        UrdfEmbed::Inline(text) => (text::string_literal(text), TokenStream::new()),
     };
-    let source_path = &model.source.path;
+    let source_path = text::string_literal(&model.source.path);
     let inherent = quote! {
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
@@ -223,6 +244,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             pub const URDF: &'static str = #urdf_text;
             /// Where the URDF was read from.
             pub const URDF_PATH: &'static str = #source_path;
+            #tracked
             #(#fns)*
         }
     };
@@ -244,6 +266,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         ));
     }
     Ok(RobotCode {
+        name,
         functions,
         inherent,
         traits,
@@ -253,8 +276,8 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
 
 impl RobotCode {
     /// A standalone source file: header comment, `pub struct Name;` and the impl.
-    pub fn to_file(&self, name: &str) -> String {
-        let ident = format_ident!("{}", name);
+    pub fn to_file(&self) -> String {
+        let ident = &self.name;
         let inherent = &self.inherent;
         let traits = &self.traits;
         let tokens = quote! {
@@ -268,7 +291,7 @@ impl RobotCode {
         let mut out = String::new();
         for line in &self.header {
             out.push_str("// ");
-            out.push_str(line);
+            out.push_str(&text::comment(line));
             out.push('\n');
         }
         out.push('\n');

@@ -14,17 +14,23 @@ fn snapshot(urdf: &str, ee: &str, name: &str, file: &str) {
     let code = generate(
         &model,
         &RobotSpec::new(name, ee),
-        &UrdfEmbed::IncludeStr(format!("../robots/{urdf}")),
+        &UrdfEmbed::Tracked {
+            path: format!("../robots/{urdf}"),
+            text: text.clone(),
+        },
     )
     .unwrap();
-    let emitted = code.to_file(name);
+    let emitted = code.to_file();
     let again = generate(
         &model,
         &RobotSpec::new(name, ee),
-        &UrdfEmbed::IncludeStr(format!("../robots/{urdf}")),
+        &UrdfEmbed::Tracked {
+            path: format!("../robots/{urdf}"),
+            text: text.clone(),
+        },
     )
     .unwrap()
-    .to_file(name);
+    .to_file();
     assert_eq!(emitted, again, "two generations differ");
     let golden = format!("{dir}/{file}");
     if std::env::var_os("KINODYN_BLESS").is_some() {
@@ -70,6 +76,6 @@ fn degenerate_models_generate() {
             &UrdfEmbed::Inline(String::new()),
         )
         .unwrap();
-        assert!(code.to_file("R").contains("pub fn forward_dynamics"));
+        assert!(code.to_file().contains("pub fn forward_dynamics"));
     }
 }

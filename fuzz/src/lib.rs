@@ -102,7 +102,7 @@ pub fn generate_small(model: &Model) {
     let spec = RobotSpec::new("Fuzzed", &ee);
     match generate(model, &spec, &UrdfEmbed::Inline(String::new())) {
         Ok(code) => {
-            let file = code.to_file("Fuzzed");
+            let file = code.to_file();
             assert!(file.contains("pub struct Fuzzed;"));
         }
         Err(e) => {

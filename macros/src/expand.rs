@@ -36,7 +36,14 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     spec.gravity = options.gravity;
     spec.functions = options.functions;
     spec.control = control;
-    match generate(&urdf.model, &spec, &UrdfEmbed::IncludeStr(urdf.absolute)) {
+    match generate(
+        &urdf.model,
+        &spec,
+        &UrdfEmbed::Tracked {
+            path: urdf.absolute,
+            text: urdf.text,
+        },
+    ) {
         Ok(code) => {
             let (inherent, traits) = (code.inherent, code.traits);
             quote! {

@@ -18,8 +18,11 @@ use crate::ctxt::Ctxt;
 pub struct Urdf {
     /// The validated model (its `source.path` is [`Urdf::absolute`]).
     pub model: Model,
-    /// The file's canonical absolute path, embedded with `include_str!`.
+    /// The file's canonical absolute path, named in `include_bytes!` so that
+    /// cargo rebuilds when the file changes.
     pub absolute: String,
+    /// The text the model was parsed from (embedded as it is: read once).
+    pub text: String,
     /// The path as written in the attribute, for messages.
     pub written: String,
 }
@@ -62,7 +65,7 @@ pub fn load(lit: &LitStr, cx: &Ctxt) -> Option<Urdf> {
     let base = base();
     let path = base.dir.join(&written);
     let shown = lexically_normal(&path).display().to_string();
-    let text = match std::fs::read_to_string(&path) {
+    let text = match kinodyn_model::read_urdf(&path, kinodyn_model::MAX_URDF_BYTES) {
         Ok(text) => text,
         Err(e) => {
             let relative = if Path::new(&written).is_relative() {
@@ -70,10 +73,10 @@ pub fn load(lit: &LitStr, cx: &Ctxt) -> Option<Urdf> {
             } else {
                 String::new()
             };
-            let message = if e.kind() == std::io::ErrorKind::NotFound {
+            let message = if !path.exists() {
                 format!("URDF not found: \"{written}\" resolves to {shown}{relative}")
             } else {
-                format!("cannot read the URDF {shown}: {e}{relative}")
+                format!("cannot read the URDF {shown}: {}{relative}", e.kind)
             };
             cx.error(lit.span(), message);
             return None;
@@ -87,6 +90,7 @@ pub fn load(lit: &LitStr, cx: &Ctxt) -> Option<Urdf> {
             model,
             absolute,
             written,
+            text,
         }),
         Err(mut e) => {
             // The file as the user wrote it: the error points at that literal.

@@ -74,6 +74,24 @@ pub enum ErrorKind {
         /// The largest accepted magnitude.
         limit: f64,
     },
+    /// An element that may appear once appears twice (two `<mass>` in one
+    /// `<inertial>`, two `<axis>` in one joint, …).
+    DuplicateElement {
+        /// The repeated element's tag.
+        element: String,
+        /// Line of the first one.
+        first_line: u32,
+    },
+    /// A name (or another string attribute) is longer than
+    /// [`crate::urdf::MAX_NAME_BYTES`].
+    NameTooLong {
+        /// The attribute holding it.
+        attribute: String,
+        /// Its length in bytes.
+        length: usize,
+        /// The limit in bytes.
+        limit: usize,
+    },
     /// Two links or two joints share a name.
     DuplicateName {
         /// The repeated name.
@@ -192,9 +210,11 @@ impl Error {
 }
 
 impl fmt::Display for Error {
-    /// One line: names and values taken from the document may hold newlines
-    /// or other control characters (`name="a&#10;b"`); they are shown
-    /// escaped (`a\nb`), so the message is always a single line.
+    /// One line: names and values taken from the document may hold newlines,
+    /// other control characters or bidirectional overrides
+    /// (`name="a&#10;b"`); they are shown escaped (`a\nb`, see
+    /// [`crate::text`]), so the message is always a single line and shows
+    /// what the file holds.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let mut text = self.file.clone();
         if let Some(line) = self.line {
@@ -205,14 +225,7 @@ impl fmt::Display for Error {
             text.push_str(&format!("{element}: "));
         }
         text.push_str(&self.kind.to_string());
-        for c in text.chars() {
-            if c.is_control() {
-                write!(f, "{}", c.escape_default())?;
-            } else {
-                write!(f, "{c}")?;
-            }
-        }
-        Ok(())
+        f.write_str(&crate::text::escape_hazards(&text))
     }
 }
 
@@ -250,6 +263,21 @@ impl fmt::Display for ErrorKind {
             } => write!(
                 f,
                 "`{attribute}=\"{value}\"` is out of range: magnitudes above {limit:e} would overflow the dynamics"
+            ),
+            ErrorKind::DuplicateElement {
+                element,
+                first_line,
+            } => write!(
+                f,
+                "a second <{element}> (the first is on line {first_line}); only one is allowed"
+            ),
+            ErrorKind::NameTooLong {
+                attribute,
+                length,
+                limit,
+            } => write!(
+                f,
+                "`{attribute}` is {length} bytes long, above the limit of {limit} bytes"
             ),
             ErrorKind::DuplicateName { name } => write!(f, "the name \"{name}\" is used twice"),
             ErrorKind::UnknownLink { role, link } => {

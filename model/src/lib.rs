@@ -33,6 +33,7 @@
 pub mod error;
 pub mod model;
 pub mod pose;
+pub mod text;
 pub mod tree;
 pub mod urdf;
 
@@ -47,20 +48,55 @@ impl Model {
         tree::build(&document, path, fnv1a64(text.as_bytes()))
     }
 
-    /// Reads, parses and validates a URDF file. Meshes it references are never opened.
+    /// Reads, parses and validates a URDF file of at most [`MAX_URDF_BYTES`].
+    /// Meshes it references are never opened.
     pub fn from_urdf_file(path: impl AsRef<std::path::Path>) -> Result<Model, Error> {
         let path = path.as_ref();
-        let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            Error::file(
-                shown.clone(),
-                ErrorKind::Io {
-                    message: e.to_string(),
-                },
-            )
-        })?;
-        Model::from_urdf_str(&text, &shown)
+        let text = read_urdf(path, MAX_URDF_BYTES)?;
+        Model::from_urdf_str(&text, &path.display().to_string())
     }
+}
+
+/// The default bound on a URDF file's size: 64 MiB, a hundred times the
+/// largest robot description in common use (meshes are separate files).
+pub const MAX_URDF_BYTES: u64 = 64 << 20;
+
+/// Reads the text of a URDF file of at most `max_bytes` bytes, once: parse
+/// and embed what this returns, so what is validated is what is used. A
+/// larger file, or an endless one (`/dev/zero`, a FIFO), is refused after
+/// reading `max_bytes + 1` bytes.
+pub fn read_urdf(path: &std::path::Path, max_bytes: u64) -> Result<String, Error> {
+    use std::io::Read;
+    let shown = path.display().to_string();
+    let io = |e: std::io::Error| {
+        Error::file(
+            shown.clone(),
+            ErrorKind::Io {
+                message: e.to_string(),
+            },
+        )
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(max_bytes.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(Error::file(
+            shown,
+            ErrorKind::TooLarge {
+                what: format!("the file is larger than the limit of {max_bytes} bytes"),
+            },
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        Error::file(
+            shown.clone(),
+            ErrorKind::Io {
+                message: format!("not UTF-8 text: {e}"),
+            },
+        )
+    })
 }
 
 /// FNV-1a, 64 bit: the content hash written into generated headers.

@@ -213,7 +213,7 @@ impl Reader<'_> {
         let line = self.line(node);
         let name = self.required(node, "name", &Element::Link(None))?;
         let element = Element::Link(Some(name));
-        let inertial = match child(node, "inertial") {
+        let inertial = match self.child(node, "inertial", &element)? {
             Some(inertial) => Some(self.inertial(inertial, &element)?),
             None => None,
         };
@@ -257,14 +257,14 @@ impl Reader<'_> {
         let child_node = self.required_child(node, "child", &element)?;
         let child_link = self.required(child_node, "link", &element)?;
         let origin = self.origin(node, &element)?;
-        let (axis, axis_line) = match child(node, "axis") {
+        let (axis, axis_line) = match self.child(node, "axis", &element)? {
             Some(axis) => (
                 self.vector(axis, "xyz", Some([1.0, 0.0, 0.0]), Range::Any, &element)?,
                 self.line(axis),
             ),
             None => ([1.0, 0.0, 0.0], line),
         };
-        let limit = match child(node, "limit") {
+        let limit = match self.child(node, "limit", &element)? {
             Some(limit) => Some(Limit {
                 lower: self.number(limit, "lower", Some(0.0), Range::Any, &element)?,
                 upper: self.number(limit, "upper", Some(0.0), Range::Any, &element)?,
@@ -274,7 +274,7 @@ impl Reader<'_> {
             }),
             None => None,
         };
-        let mimic = match child(node, "mimic") {
+        let mimic = match self.child(node, "mimic", &element)? {
             Some(mimic) => Some(Mimic {
                 joint: self.required(mimic, "joint", &element)?.to_string(),
                 multiplier: self.number(
@@ -307,7 +307,7 @@ impl Reader<'_> {
 
     /// The `<origin>` child of `node`, identity when absent.
     fn origin(&self, node: Node, element: &Element) -> Result<Origin, Error> {
-        match child(node, "origin") {
+        match self.child(node, "origin", element)? {
             Some(origin) => Ok(Origin {
                 xyz: self.vector(origin, "xyz", Some([0.0; 3]), Range::Physical, element)?,
                 rpy: self.vector(origin, "rpy", Some([0.0; 3]), Range::Any, element)?,
@@ -316,13 +316,40 @@ impl Reader<'_> {
         }
     }
 
+    /// The child element of `node` called `tag` (same namespace as `node`),
+    /// if any; a second one is an error (URDF allows one `<mass>`, one
+    /// `<axis>`, …, and silently taking the first would hide a typo).
+    fn child<'a, 'i>(
+        &self,
+        node: Node<'a, 'i>,
+        tag: &str,
+        element: &Element,
+    ) -> Result<Option<Node<'a, 'i>>, Error> {
+        let ns = node.tag_name().namespace();
+        let mut found = node.children().filter(|n| {
+            n.is_element() && n.tag_name().name() == tag && n.tag_name().namespace() == ns
+        });
+        let first = found.next();
+        if let (Some(first), Some(second)) = (first, found.next()) {
+            return Err(self.error(
+                self.line(second),
+                Some(element),
+                ErrorKind::DuplicateElement {
+                    element: tag.to_string(),
+                    first_line: self.line(first),
+                },
+            ));
+        }
+        Ok(first)
+    }
+
     fn required<'a>(
         &self,
         node: Node<'a, '_>,
         attribute: &str,
         element: &Element,
     ) -> Result<&'a str, Error> {
-        node.attribute(attribute).ok_or_else(|| {
+        let value = node.attribute(attribute).ok_or_else(|| {
             self.error(
                 self.line(node),
                 Some(element),
@@ -330,7 +357,19 @@ impl Reader<'_> {
                     attribute: attribute.to_string(),
                 },
             )
-        })
+        })?;
+        if value.len() > MAX_NAME_BYTES {
+            return Err(self.error(
+                self.line(node),
+                Some(element),
+                ErrorKind::NameTooLong {
+                    attribute: attribute.to_string(),
+                    length: value.len(),
+                    limit: MAX_NAME_BYTES,
+                },
+            ));
+        }
+        Ok(value)
     }
 
     fn required_child<'a, 'i>(
@@ -339,7 +378,7 @@ impl Reader<'_> {
         tag: &str,
         element: &Element,
     ) -> Result<Node<'a, 'i>, Error> {
-        child(node, tag).ok_or_else(|| {
+        self.child(node, tag, element)?.ok_or_else(|| {
             self.error(
                 self.line(node),
                 Some(element),
@@ -419,12 +458,11 @@ impl Reader<'_> {
     }
 }
 
-/// The first child element of `node` called `tag` (same namespace as `node`).
-fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
-    let ns = node.tag_name().namespace();
-    node.children()
-        .find(|n| n.is_element() && n.tag_name().name() == tag && n.tag_name().namespace() == ns)
-}
+/// The longest name (and joint type, link reference, …) accepted, in bytes.
+/// ROS names are a few dozen characters; the limit keeps every message, the
+/// generated code's string constants and the suggestion search over names
+/// small whatever the input.
+pub const MAX_NAME_BYTES: usize = 1024;
 
 /// The largest magnitude accepted for a length, a mass, an inertia entry
 /// or a mimic multiplier. Far beyond any robot (a light year is 9.5e15 m),
