@@ -9,6 +9,12 @@
 //!
 //! Errors are measured per scalar as `|generated − reference| / max(1, |reference|)`:
 //! absolute for values up to 1, relative above.
+//!
+//! A check that could not compare anything does not pass: an end effector
+//! the model does not have, a model whose DoF is not `N`, samples of unequal
+//! lengths, no sample, or no generated function with a reference are
+//! [`Report::problems`], each printed as a `FAIL:` line. Generated functions
+//! without a reference (`task`, …) are listed in [`Report::unchecked`].
 
 use std::fmt;
 
@@ -112,14 +118,26 @@ pub struct Report {
     pub samples: usize,
     /// The tolerance used.
     pub tolerance: Tolerance,
+    /// Why the check could not compare what it should have (unknown end
+    /// effector, DoF mismatch, no sample, nothing compared, an output of
+    /// the wrong length); any makes the check fail.
+    pub problems: Vec<String>,
+    /// Generated functions that were not compared, because the reference has
+    /// no counterpart or the evaluator does not provide them.
+    pub unchecked: Vec<String>,
 }
 
 impl Report {
-    /// True when every quantity is finite and within tolerance.
+    /// True when something was compared, nothing went wrong, and every
+    /// quantity is finite and within tolerance.
     pub fn passed(&self) -> bool {
-        self.quantities
-            .iter()
-            .all(|q| !q.non_finite && q.worst <= self.tolerance.0)
+        self.problems.is_empty()
+            && !self.quantities.is_empty()
+            && self.samples > 0
+            && self
+                .quantities
+                .iter()
+                .all(|q| !q.non_finite && q.worst <= self.tolerance.0)
     }
 
     /// The worst error over every quantity.
@@ -150,6 +168,19 @@ impl fmt::Display for Report {
                 } else {
                     "FAIL"
                 }
+            )?;
+        }
+        for problem in &self.problems {
+            writeln!(f, "FAIL: {problem}")?;
+        }
+        if self.problems.is_empty() && (self.quantities.is_empty() || self.samples == 0) {
+            writeln!(f, "FAIL: nothing was compared")?;
+        }
+        if !self.unchecked.is_empty() {
+            writeln!(
+                f,
+                "not compared (no reference): {}",
+                self.unchecked.join(", ")
             )?;
         }
         Ok(())
@@ -266,6 +297,10 @@ pub fn check<R: Robot<N>, const N: usize>(samples: &Samples<N>, tolerance: Toler
 
 /// [`check`] for code reached through an evaluator (for tools that load the
 /// generated robot dynamically).
+///
+/// Never panics on a mismatched robot: an unknown `end_effector`, a model
+/// whose DoF is not `N` or samples of unequal lengths are reported in
+/// [`Report::problems`] and nothing is compared.
 pub fn check_with<const N: usize>(
     model: crate::Model,
     end_effector: &str,
@@ -274,25 +309,86 @@ pub fn check_with<const N: usize>(
     samples: &Samples<N>,
     tolerance: Tolerance,
 ) -> Report {
-    let frame = model.frame_index(end_effector).ok();
+    let mut report = Report {
+        quantities: Vec::new(),
+        samples: samples.len(),
+        tolerance,
+        problems: Vec::new(),
+        unchecked: Vec::new(),
+    };
+    let frame = match model.frame_index(end_effector) {
+        Ok(frame) => Some(frame),
+        Err(e) => {
+            report
+                .problems
+                .push(format!("unknown end effector \"{end_effector}\": {e}"));
+            None
+        }
+    };
+    if model.dof() != N {
+        report.problems.push(format!(
+            "the model \"{}\" has {} DoF, the robot {N}",
+            model.name,
+            model.dof()
+        ));
+    }
+    let lengths = [
+        samples.q.len(),
+        samples.qd.len(),
+        samples.qdd.len(),
+        samples.tau.len(),
+    ];
+    if lengths.iter().any(|&l| l != lengths[0]) {
+        report.problems.push(format!(
+            "samples of unequal lengths: q {}, qd {}, qdd {}, tau {}",
+            lengths[0], lengths[1], lengths[2], lengths[3]
+        ));
+    }
+    if samples.is_empty() {
+        report.problems.push("no samples".to_string());
+    }
+    let Some(frame) = frame.filter(|_| report.problems.is_empty()) else {
+        return report;
+    };
     let mut reference = Reference::new(&model);
-    let mut rows: Vec<QuantityReport> = Vec::new();
+    let rows = &mut report.quantities;
     for &name in functions {
-        let Some(frame) = frame else { break };
+        let mut compared = false;
         for k in 0..samples.len() {
             let args = arguments(name, samples, k);
             let (Some(generated), Some(expected)) = (
                 evaluate(name, &args),
                 reference_outputs(&mut reference, frame, name, &args),
             ) else {
-                continue;
+                break;
             };
+            compared = true;
+            if generated.len() != expected.len() {
+                let problem = format!(
+                    "{name}: {} generated outputs, the reference has {}",
+                    generated.len(),
+                    expected.len()
+                );
+                if !report.problems.contains(&problem) {
+                    report.problems.push(problem);
+                }
+            }
             for ((output, want), got) in expected.iter().zip(&generated) {
                 let label = if expected.len() > 1 {
                     format!("{name}.{output}")
                 } else {
                     name.to_string()
                 };
+                if got.len() != want.len() {
+                    let problem = format!(
+                        "{label}: {} generated values, the reference has {}",
+                        got.len(),
+                        want.len()
+                    );
+                    if !report.problems.contains(&problem) {
+                        report.problems.push(problem);
+                    }
+                }
                 let row = match rows.iter_mut().position(|r| r.name == label) {
                     Some(i) => &mut rows[i],
                     None => {
@@ -320,10 +416,302 @@ pub fn check_with<const N: usize>(
                 }
             }
         }
+        if !compared {
+            report.unchecked.push(name.to_string());
+        }
     }
-    Report {
-        quantities: rows,
-        samples: samples.len(),
-        tolerance,
+    if report.quantities.is_empty() {
+        report.problems.push(format!(
+            "nothing was compared: none of the functions [{}] has both generated code and a reference",
+            functions.join(", ")
+        ));
+    }
+    report
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A two-joint arm with a fixed tool frame.
+    const ARM: &str = r#"<robot name="arm">
+  <link name="base"/>
+  <link name="upper"><inertial><origin xyz="0 0 0.2"/><mass value="1.5"/>
+    <inertia ixx="0.02" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.001"/></inertial></link>
+  <link name="lower"><inertial><origin xyz="0.1 0 0.15"/><mass value="0.8"/>
+    <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.012" iyz="0" izz="0.002"/></inertial></link>
+  <link name="tool"/>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="10" velocity="3"/></joint>
+  <joint name="elbow" type="continuous"><parent link="upper"/><child link="lower"/>
+    <origin xyz="0 0 0.4" rpy="0.3 0 0"/><axis xyz="1 0 0"/></joint>
+  <joint name="flange" type="fixed"><parent link="lower"/><child link="tool"/>
+    <origin xyz="0 0 0.3"/></joint>
+</robot>"#;
+
+    const STANDARD: &[&str] = &[
+        "fk",
+        "jacobian",
+        "fk_jacobian",
+        "jdot_qd",
+        "mass_matrix",
+        "coriolis",
+        "gravity",
+        "inverse_dynamics",
+        "nonlinear_effects",
+        "forward_dynamics",
+    ];
+
+    /// The outputs of the reference, standing in for generated code, with
+    /// `bias` added to every value of `mass_matrix`.
+    fn evaluate_arm(ee: &str, bias: f64, name: &str, args: &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> {
+        let model = Model::from_urdf_str(ARM, "arm.urdf").ok()?;
+        let frame = model.frame_index(ee).ok()?;
+        let mut reference = Reference::new(&model);
+        let outputs = reference_outputs(&mut reference, frame, name, args)?;
+        Some(
+            outputs
+                .into_iter()
+                .map(|(_, mut v)| {
+                    if name == "mass_matrix" {
+                        v.iter_mut().for_each(|x| *x += bias);
+                    }
+                    v
+                })
+                .collect(),
+        )
+    }
+
+    use crate::Model;
+
+    macro_rules! arm_robot {
+        ($name:ident, ee = $ee:expr, functions = $functions:expr, evaluate = $evaluate:expr) => {
+            struct $name;
+            impl Robot<2> for $name {
+                const JOINT_NAMES: [&'static str; 2] = ["shoulder", "elbow"];
+                const LOWER_LIMITS: [f64; 2] = [-2.0, f64::NEG_INFINITY];
+                const UPPER_LIMITS: [f64; 2] = [2.0, f64::INFINITY];
+                const END_EFFECTOR: &'static str = $ee;
+                const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
+                const FUNCTIONS: &'static [&'static str] = $functions;
+                fn model() -> Model {
+                    Model::from_urdf_str(ARM, "arm.urdf").expect("valid")
+                }
+                fn evaluate(name: &str, args: &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> {
+                    let evaluate: fn(&str, &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> = $evaluate;
+                    evaluate(name, args)
+                }
+            }
+        };
+    }
+
+    arm_robot!(
+        Good,
+        ee = "tool",
+        functions = STANDARD,
+        evaluate = |n, a| evaluate_arm("tool", 0.0, n, a)
+    );
+    arm_robot!(
+        Off,
+        ee = "tool",
+        functions = STANDARD,
+        evaluate = |n, a| evaluate_arm("tool", 1e-6, n, a)
+    );
+    arm_robot!(
+        NoSuchLink,
+        ee = "toool",
+        functions = STANDARD,
+        evaluate = |n, a| evaluate_arm("tool", 0.0, n, a)
+    );
+    arm_robot!(
+        NoFunctions,
+        ee = "tool",
+        functions = &[],
+        evaluate = |n, a| evaluate_arm("tool", 0.0, n, a)
+    );
+    arm_robot!(
+        Unreferenced,
+        ee = "tool",
+        functions = &["task", "task_jacobian"],
+        evaluate = |_, _| Some(vec![vec![0.0; 3]])
+    );
+    arm_robot!(
+        Silent,
+        ee = "tool",
+        functions = STANDARD,
+        evaluate = |_, _| None
+    );
+    arm_robot!(
+        Short,
+        ee = "tool",
+        functions = &["gravity"],
+        evaluate = |_, _| Some(vec![vec![0.0]])
+    );
+    arm_robot!(
+        WithTask,
+        ee = "tool",
+        functions = &["fk", "task", "gravity"],
+        evaluate = |n, a| match n {
+            "task" => Some(vec![vec![0.0; 3]]),
+            _ => evaluate_arm("tool", 0.0, n, a),
+        }
+    );
+
+    fn samples() -> Samples<2> {
+        Samples::random::<Good>(20, 9)
+    }
+
+    #[test]
+    fn an_ordinary_robot_passes() {
+        let report = check::<Good, 2>(&samples(), Tolerance::default());
+        assert!(report.passed(), "{report}");
+        assert!(
+            report.problems.is_empty() && report.unchecked.is_empty(),
+            "{report:?}"
+        );
+        assert_eq!(report.samples, 20);
+        assert_eq!(report.quantities.len(), 13, "{report}");
+        assert_eq!(report.worst(), 0.0);
+        let text = report.to_string();
+        assert!(!text.contains("FAIL"), "{text}");
+        assert_eq!(text.lines().count(), 14, "{text}");
+    }
+
+    #[test]
+    fn an_error_beyond_the_tolerance_fails_and_says_where() {
+        let report = check::<Off, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert!(report.problems.is_empty(), "{report:?}");
+        let row = report
+            .quantities
+            .iter()
+            .find(|q| q.name == "mass_matrix")
+            .unwrap();
+        assert!((row.worst - 1e-6).abs() < 1e-9, "{row:?}");
+        assert!(report.to_string().contains("FAIL"));
+        assert!(check::<Off, 2>(&samples(), Tolerance(1e-5)).passed());
+    }
+
+    #[test]
+    fn an_unknown_end_effector_fails() {
+        let report = check::<NoSuchLink, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert!(report.quantities.is_empty());
+        assert_eq!(report.problems.len(), 1, "{report:?}");
+        let text = report.to_string();
+        assert!(
+            text.contains("FAIL: unknown end effector \"toool\"") && text.contains("\"tool\""),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn no_samples_fails() {
+        let empty = Samples::random::<Good>(0, 1);
+        assert!(empty.is_empty());
+        let report = check::<Good, 2>(&empty, Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert!(report.to_string().contains("FAIL: no samples"), "{report}");
+    }
+
+    #[test]
+    fn samples_of_unequal_lengths_fail_without_panicking() {
+        let mut s = samples();
+        s.tau.pop();
+        let report = check::<Good, 2>(&s, Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert!(report.to_string().contains("unequal lengths"), "{report}");
+    }
+
+    #[test]
+    fn no_generated_function_fails() {
+        let report = check::<NoFunctions, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert!(
+            report.to_string().contains("FAIL: nothing was compared"),
+            "{report}"
+        );
+    }
+
+    #[test]
+    fn functions_without_a_reference_alone_fail() {
+        let report = check::<Unreferenced, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert_eq!(report.unchecked, ["task", "task_jacobian"]);
+        let text = report.to_string();
+        assert!(text.contains("FAIL: nothing was compared"), "{text}");
+        assert!(
+            text.contains("not compared (no reference): task, task_jacobian"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn an_evaluator_that_provides_nothing_fails() {
+        let report = check::<Silent, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert_eq!(report.unchecked.len(), STANDARD.len());
+        assert!(
+            report.to_string().contains("FAIL: nothing was compared"),
+            "{report}"
+        );
+    }
+
+    #[test]
+    fn an_output_of_the_wrong_length_fails() {
+        let report = check::<Short, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        assert_eq!(report.problems.len(), 1, "{report:?}");
+        assert!(
+            report
+                .to_string()
+                .contains("FAIL: gravity: 1 generated values, the reference has 2"),
+            "{report}"
+        );
+    }
+
+    #[test]
+    fn a_function_without_a_reference_beside_checked_ones_passes() {
+        let report = check::<WithTask, 2>(&samples(), Tolerance::default());
+        assert!(report.passed(), "{report}");
+        assert_eq!(report.unchecked, ["task"]);
+        assert_eq!(report.quantities.len(), 3);
+        assert!(
+            report
+                .to_string()
+                .contains("not compared (no reference): task")
+        );
+    }
+
+    #[test]
+    fn a_model_of_another_dof_fails_without_panicking() {
+        let samples = Samples::<3>::random_within(&[-1.0; 3], &[1.0; 3], 5, 1);
+        let model = Model::from_urdf_str(ARM, "arm.urdf").unwrap();
+        let report = check_with::<3>(
+            model,
+            "tool",
+            STANDARD,
+            &|_, _| None,
+            &samples,
+            Tolerance::default(),
+        );
+        assert!(!report.passed(), "{report}");
+        assert!(
+            report.to_string().contains("has 2 DoF, the robot 3"),
+            "{report}"
+        );
+    }
+
+    #[test]
+    fn a_report_without_quantities_never_passes() {
+        let report = Report {
+            quantities: Vec::new(),
+            samples: 10,
+            tolerance: Tolerance::default(),
+            problems: Vec::new(),
+            unchecked: Vec::new(),
+        };
+        assert!(!report.passed());
+        assert!(report.to_string().contains("FAIL: nothing was compared"));
     }
 }
