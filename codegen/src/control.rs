@@ -1,5 +1,5 @@
 //! The paper's control laws, unrolled on the graph on top of the generated
-//! quantities (Sciavicco & Siciliano, task space augmentation; DESIGN.md
+//! quantities (Sciavicco & Siciliano, task space augmentation; docs/DESIGN.md
 //! equations 3–24).
 //!
 //! | law | function | equation |

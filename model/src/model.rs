@@ -5,7 +5,7 @@
 //! lumped into the nearest moving ancestor body and its frame is kept in
 //! [`Model::frames`], so any link can be an end effector.
 //!
-//! Conventions (see DESIGN.md): SI units; body `i` is the child link of
+//! Conventions (see docs/DESIGN.md): SI units; body `i` is the child link of
 //! moving joint `i` and its frame is that joint's frame; joints are numbered
 //! depth-first from the root, children in document order, so
 //! `joints[i].parent < i`.

@@ -2,7 +2,7 @@
 //! generic reference on the robot's own model.
 //!
 //! ```ignore
-//! let report = kinodyn::check::<Panda, 7>(&Samples::random::<Panda, 7>(1000, 42), Tolerance::default());
+//! let report = kinodyn::check::<Panda, 7>(&Samples::random::<Panda>(1000, 42), Tolerance::default());
 //! println!("{report}");
 //! assert!(report.passed());
 //! ```

@@ -26,7 +26,7 @@
 //!   `linear` and `angular` parts; as 6-vectors the order is linear first.
 //! * [`Data::v`], [`Data::a`], [`Data::f`] are expressed in each body's own
 //!   frame; the Coriolis recursion works in the world frame (`Data::world_*`).
-//! * Results follow DESIGN.md and Pinocchio: the Jacobian and J̇q̇ give the
+//! * Results follow docs/DESIGN.md and Pinocchio: the Jacobian and J̇q̇ give the
 //!   linear velocity/acceleration of the frame *origin* and the angular
 //!   velocity/acceleration, both in world axes (Pinocchio's
 //!   `LOCAL_WORLD_ALIGNED`); J̇q̇ is the *classical* acceleration (p̈, ω̇) at
