@@ -11,7 +11,8 @@
 //!                  prints kinodyn::check's report; exit 0 within tolerance, 1 not
 //! ```
 //!
-//! Bad usage or input: a message on stderr, exit status 3.
+//! Bad usage or input: a message on stderr, exit status 3. A panic: one line
+//! `scratch program: panic: <message>` on stderr (exit status 101).
 
 mod robot;
 
@@ -24,6 +25,25 @@ type R = robot::ScratchRobot;
 const N: usize = robot::ScratchRobot::DOF;
 
 fn main() {
+    // One line naming the panic, which the parent reports (not the default
+    // hook's `note: run with RUST_BACKTRACE=1 ...`).
+    std::panic::set_hook(Box::new(|info| {
+        let payload = info.payload();
+        let message = payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown payload".to_string());
+        let place = info
+            .location()
+            .map(|l| format!(" at {}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        let line: String = format!("{message}{place}")
+            .chars()
+            .map(|c| if c.is_control() { ' ' } else { c })
+            .collect();
+        eprintln!("scratch program: panic: {line}");
+    }));
     let args: Vec<String> = std::env::args().skip(1).collect();
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let outcome = match args.as_slice() {
@@ -117,6 +137,9 @@ fn check(samples: &str, seed: &str, tolerance: &str) -> Result<i32, String> {
     let tolerance: f64 = tolerance.parse().map_err(|e| format!("TOLERANCE: {e}"))?;
     let samples = kinodyn::Samples::<N>::random::<R>(samples, seed);
     let report = kinodyn::check::<R, N>(&samples, kinodyn::Tolerance(tolerance));
-    print!("{report}");
+    let mut stdout = std::io::stdout().lock();
+    write!(stdout, "{report}")
+        .and_then(|()| stdout.flush())
+        .map_err(|e| format!("cannot write stdout: {e}"))?;
     Ok(if report.passed() { 0 } else { 1 })
 }

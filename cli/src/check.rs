@@ -11,6 +11,13 @@ use crate::error::Result;
 use crate::robot;
 use crate::scratch::Program;
 
+/// The largest `--samples`.
+pub const MAX_SAMPLES: usize = 10_000_000;
+
+/// Memory the samples of the harness may take (a robot with many DoFs gets
+/// fewer than [`MAX_SAMPLES`]).
+const MAX_SAMPLE_BYTES: usize = 1 << 30;
+
 /// Options of the command.
 pub struct Options<'a> {
     /// The URDF.
@@ -36,27 +43,40 @@ pub fn run(opts: &Options) -> Result<bool> {
             opts.tolerance
         );
     }
+    if samples > MAX_SAMPLES {
+        crate::fail!("--samples {samples} is more than the maximum, {MAX_SAMPLES}");
+    }
     let loaded = robot::load(opts.urdf)?;
     robot::end_effector(&loaded.model, opts.ee)?;
-    let program = Program::build(&loaded.model, &loaded.text, opts.ee, opts.verbose)?;
-    let (passed, table) = program.check(samples, opts.seed, opts.tolerance)?;
     let model = &loaded.model;
-    println!(
+    // The harness keeps q, q̇, q̈ and τ of every sample: 4 · n f64.
+    let per_sample = 32 * model.dof().max(1);
+    let most = (MAX_SAMPLE_BYTES / per_sample).min(MAX_SAMPLES);
+    if samples > most {
+        crate::fail!(
+            "--samples {samples} is more than the maximum for a robot of {} DoFs, {most} (the samples take 4 x {} numbers each, at most {} MiB in all)",
+            model.dof(),
+            model.dof(),
+            MAX_SAMPLE_BYTES >> 20
+        );
+    }
+    let mut program = Program::build(model, &loaded.text, opts.ee, opts.verbose)?;
+    let (passed, table) = program.check(samples, opts.seed, opts.tolerance)?;
+    let mut out = crate::output::Text::default();
+    out.line(format!(
         "{}: robot \"{}\", {} DoF, end effector \"{}\": generated code vs reference, seed {}",
         opts.urdf.display(),
         model.name,
         model.dof(),
         opts.ee,
         opts.seed
-    );
-    print!("{table}");
-    println!(
-        "{}",
-        if passed {
-            "passed"
-        } else {
-            "FAILED: out of tolerance"
-        }
-    );
+    ));
+    out.0.push_str(&table);
+    out.line(if passed {
+        "passed"
+    } else {
+        "FAILED: out of tolerance"
+    });
+    out.flush()?;
     Ok(passed)
 }

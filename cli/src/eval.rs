@@ -6,7 +6,6 @@
 //! per line. Floats are printed shortest-round-trip (they parse back to the
 //! same bits); a non-finite value (forward dynamics of a singular H) is `null`.
 
-use std::io::Write;
 use std::path::Path;
 
 use clap::ValueEnum;
@@ -16,6 +15,7 @@ use serde::Serialize;
 
 use crate::error::{CliError, Result};
 use crate::input::{self, EvalInput, Sample};
+use crate::output;
 use crate::robot;
 use crate::scratch;
 
@@ -97,41 +97,62 @@ pub struct Options<'a> {
 }
 
 /// Runs the command.
+///
+/// The output is written as it is computed, a chunk of samples at a time
+/// (the generated program runs once per chunk of at most
+/// [`CHUNK_VALUES`] output values), so memory stays bounded by a chunk.
 pub fn run(opts: &Options) -> Result<()> {
     let loaded = robot::load(opts.urdf)?;
     let mut model = loaded.model;
+    let limits = crate::limits();
+    if model.dof() > limits.max_dof {
+        crate::fail!(
+            "{}: the robot has {} DoFs, more than the limit of {} for eval (its matrices are n x n; --max-dof raises the limit)",
+            opts.urdf.display(),
+            model.dof(),
+            limits.max_dof
+        );
+    }
     let frame = robot::end_effector(&model, opts.ee)?;
-    let (text, source) = read_input(opts.input)?;
+    let (text, source) = input::read(opts.input)?;
     let input = input::parse(&text, &source, &model)?;
+    drop(text);
+    let per_sample = scratch::values_per_sample(model.dof());
+    let total = (input.samples.len() as u64).saturating_mul(per_sample);
+    if total > limits.max_output_values {
+        crate::fail!(
+            "{source}: {} samples of a {}-DoF robot are {total} output values, more than the limit of {} (--max-output-values raises it)",
+            input.samples.len(),
+            model.dof(),
+            limits.max_output_values
+        );
+    }
     if let Some(g) = input.gravity {
         model.gravity = g;
     }
-    let outputs = match opts.engine {
-        Engine::Reference => reference(&model, frame, &input.samples),
-        Engine::Generated => {
-            let program = scratch::Program::build(&model, &loaded.text, opts.ee, opts.verbose)?;
-            generated(&program, &input.samples)?
+    let chunk = usize::try_from((CHUNK_VALUES / per_sample.max(1)).max(1)).unwrap_or(1);
+    let mut printer = Printer::new(&input)?;
+    match opts.engine {
+        Engine::Reference => {
+            let mut r = Reference::new(&model);
+            for s in &input.samples {
+                printer.sample(&reference_one(&mut r, frame, s))?;
+            }
         }
-    };
-    print(&input, &outputs)
+        Engine::Generated => {
+            let mut program = scratch::Program::build(&model, &loaded.text, opts.ee, opts.verbose)?;
+            for samples in input.samples.chunks(chunk) {
+                for o in generated(&mut program, samples)? {
+                    printer.sample(&o)?;
+                }
+            }
+        }
+    }
+    printer.finish()
 }
 
-/// The input text and its name in messages.
-fn read_input(path: &Path) -> Result<(String, String)> {
-    if path == Path::new("-") {
-        let mut text = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
-            .map_err(|e| CliError::new(format!("<stdin>: cannot read the input: {e}")))?;
-        return Ok((text, "<stdin>".to_string()));
-    }
-    let source = path.display().to_string();
-    match std::fs::read_to_string(path) {
-        Ok(text) => Ok((text, source)),
-        Err(e) => Err(CliError::new(format!(
-            "{source}: cannot read the input file: {e}"
-        ))),
-    }
-}
+/// Output values per run of the generated program (and per write).
+const CHUNK_VALUES: u64 = 1_000_000;
 
 /// Row-major entries of a (column-major) nalgebra matrix.
 fn row_major<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>) -> Vec<f64> {
@@ -140,43 +161,37 @@ fn row_major<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>)
         .collect()
 }
 
-/// The reference engine.
-pub fn reference(model: &kinodyn::Model, frame: usize, samples: &[Sample]) -> Vec<Outputs> {
-    let mut r = Reference::new(model);
-    samples
-        .iter()
-        .map(|s| {
-            let pose = r.frame_transform(&s.q, frame);
-            Outputs {
-                ee_pos: pose.translation.iter().copied().collect(),
-                ee_rot: row_major(&pose.rotation),
-                jacobian: row_major(r.compute_jacobian(&s.q, frame)),
-                jdot_qd: r
-                    .compute_jdot_qd(&s.q, &s.qd, frame)
-                    .iter()
-                    .copied()
-                    .collect(),
-                h: row_major(r.compute_mass_matrix(&s.q)),
-                c: row_major(r.compute_coriolis(&s.q, &s.qd)),
-                g: r.compute_gravity(&s.q).iter().copied().collect(),
-                tau: r
-                    .compute_inverse_dynamics(&s.q, &s.qd, &s.qdd)
-                    .iter()
-                    .copied()
-                    .collect(),
-                fd_qdd: s.tau.as_ref().map(|tau| {
-                    r.compute_forward_dynamics(&s.q, &s.qd, tau)
-                        .iter()
-                        .copied()
-                        .collect()
-                }),
-            }
-        })
-        .collect()
+/// The reference engine on one sample.
+pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
+    let pose = r.frame_transform(&s.q, frame);
+    Outputs {
+        ee_pos: pose.translation.iter().copied().collect(),
+        ee_rot: row_major(&pose.rotation),
+        jacobian: row_major(r.compute_jacobian(&s.q, frame)),
+        jdot_qd: r
+            .compute_jdot_qd(&s.q, &s.qd, frame)
+            .iter()
+            .copied()
+            .collect(),
+        h: row_major(r.compute_mass_matrix(&s.q)),
+        c: row_major(r.compute_coriolis(&s.q, &s.qd)),
+        g: r.compute_gravity(&s.q).iter().copied().collect(),
+        tau: r
+            .compute_inverse_dynamics(&s.q, &s.qd, &s.qdd)
+            .iter()
+            .copied()
+            .collect(),
+        fd_qdd: s.tau.as_ref().map(|tau| {
+            r.compute_forward_dynamics(&s.q, &s.qd, tau)
+                .iter()
+                .copied()
+                .collect()
+        }),
+    }
 }
 
 /// The generated engine: the compiled scratch program.
-pub fn generated(program: &scratch::Program, samples: &[Sample]) -> Result<Vec<Outputs>> {
+pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<Vec<Outputs>> {
     let results = program.evaluate(samples)?;
     let take = |r: &scratch::Results, name: &str, k: usize| -> Result<Vec<f64>> {
         r.get(name)
@@ -210,22 +225,44 @@ pub fn generated(program: &scratch::Program, samples: &[Sample]) -> Result<Vec<O
         .collect()
 }
 
-/// Prints `{"joint_names": [...], "samples": [...]}`, one sample per line.
-fn print(input: &EvalInput, outputs: &[Outputs]) -> Result<()> {
-    let mut out = String::new();
-    out.push_str("{\"joint_names\": ");
-    out.push_str(&json(&input.joint_names)?);
-    out.push_str(", \"samples\": [");
-    for (k, o) in outputs.iter().enumerate() {
-        out.push_str(if k == 0 { "\n  " } else { ",\n  " });
-        out.push_str(&json(&o.reordered(&input.order))?);
+/// Writes `{"joint_names": [...], "samples": [...]}`, one sample per line,
+/// as the samples come.
+struct Printer<'a> {
+    input: &'a EvalInput,
+    buffer: String,
+    count: usize,
+}
+
+impl<'a> Printer<'a> {
+    fn new(input: &'a EvalInput) -> Result<Printer<'a>> {
+        let mut buffer = String::from("{\"joint_names\": ");
+        buffer.push_str(&json(&input.joint_names)?);
+        buffer.push_str(", \"samples\": [");
+        Ok(Printer {
+            input,
+            buffer,
+            count: 0,
+        })
     }
-    out.push_str(if outputs.is_empty() { "]}\n" } else { "\n]}\n" });
-    let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(out.as_bytes())
-        .and_then(|()| stdout.flush())
-        .map_err(|e| CliError::new(format!("cannot write the output: {e}")))
+
+    fn sample(&mut self, o: &Outputs) -> Result<()> {
+        self.buffer
+            .push_str(if self.count == 0 { "\n  " } else { ",\n  " });
+        self.buffer
+            .push_str(&json(&o.reordered(&self.input.order))?);
+        self.count += 1;
+        if self.buffer.len() >= 1 << 20 {
+            output::write(self.buffer.as_bytes())?;
+            self.buffer.clear();
+        }
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<()> {
+        self.buffer
+            .push_str(if self.count == 0 { "]}\n" } else { "\n]}\n" });
+        output::write(self.buffer.as_bytes())
+    }
 }
 
 fn json<T: Serialize>(value: &T) -> Result<String> {

@@ -1,13 +1,12 @@
 //! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--max-ops N] [-o FILE.rs]`.
 
-use std::io::Write;
 use std::path::Path;
 
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
 
-use crate::error::{CliError, Result};
-use crate::robot;
+use crate::error::Result;
+use crate::{fsio, output, robot};
 
 /// Options of the command.
 pub struct Options<'a> {
@@ -29,6 +28,10 @@ pub struct Options<'a> {
 
 /// Runs the command.
 pub fn run(opts: &Options) -> Result<()> {
+    let output = opts.output.filter(|p| *p != Path::new("-"));
+    if let Some(p) = output {
+        fsio::refuse_input_as_output(p, &[opts.urdf])?;
+    }
     let loaded = robot::load(opts.urdf)?;
     robot::end_effector(&loaded.model, opts.ee)?;
     let name = match opts.name {
@@ -43,17 +46,12 @@ pub fn run(opts: &Options) -> Result<()> {
     }
     let code = generate(&loaded.model, &spec, &UrdfEmbed::Inline(loaded.text))?;
     let text = code.to_file(&name);
-    match opts.output {
-        None => write_stdout(&text),
-        Some(p) if p == Path::new("-") => write_stdout(&text),
-        Some(p) => std::fs::write(p, text)
-            .map_err(|e| CliError::new(format!("{}: cannot write the file: {e}", p.display()))),
+    match output {
+        None => output::write(text.as_bytes()),
+        Some(p) => {
+            // Checked again: the input may have been linked there meanwhile.
+            fsio::refuse_input_as_output(p, &[opts.urdf])?;
+            fsio::write_atomic(p, text.as_bytes())
+        }
     }
-}
-
-fn write_stdout(text: &str) -> Result<()> {
-    let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes())
-        .and_then(|()| out.flush())
-        .map_err(|e| CliError::new(format!("cannot write the output: {e}")))
 }

@@ -62,7 +62,7 @@ struct Mimic<'a> {
 
 /// Runs the command: prints the JSON on stdout.
 pub fn run(urdf: &Path) -> Result<()> {
-    let model = kinodyn_model::Model::from_urdf_file(urdf)?;
+    let model = crate::robot::load(urdf)?.model;
     let joints = model
         .joints
         .iter()

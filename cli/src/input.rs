@@ -13,8 +13,9 @@
 
 use serde_json::Value;
 
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::fail;
+use crate::fsio::ReadError;
 use kinodyn_model::Model;
 
 /// One sample, in model DoF order.
@@ -44,8 +45,41 @@ pub struct EvalInput {
     pub samples: Vec<Sample>,
 }
 
+/// Reads the input file (`-`: stdin) once, at most `--max-input-bytes`:
+/// its text and its name in messages.
+pub fn read(path: &std::path::Path) -> Result<(String, String)> {
+    let limit = crate::limits().max_input_bytes;
+    if path == std::path::Path::new("-") {
+        let source = "<stdin>".to_string();
+        let bytes = crate::fsio::read_limited(std::io::stdin().lock(), limit).map_err(|e| {
+            CliError::new(format!(
+                "{source}: cannot read the input: {}",
+                crate::fsio::describe(&e)
+            ))
+        })?;
+        let Some(bytes) = bytes else {
+            return Err(crate::fsio::too_large(&source, limit));
+        };
+        return match String::from_utf8(bytes) {
+            Ok(text) => Ok((text, source)),
+            Err(_) => fail!("{source}: cannot read the input: stream did not contain valid UTF-8"),
+        };
+    }
+    let source = path.display().to_string();
+    match crate::fsio::read_text(path, limit) {
+        Ok(text) => Ok((text, source)),
+        Err(ReadError::TooLarge) => Err(crate::fsio::too_large(&source, limit)),
+        Err(ReadError::Io(e)) => fail!(
+            "{source}: cannot read the input file: {}",
+            crate::fsio::describe(&e)
+        ),
+    }
+}
+
 /// Parses and validates the input text (`source` names it in messages).
+/// A leading UTF-8 byte order mark is skipped.
 pub fn parse(text: &str, source: &str, model: &Model) -> Result<EvalInput> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let value: Value = match serde_json::from_str(text) {
         Ok(v) => v,
         Err(e) => fail!("{source}: bad JSON: {e}"),
@@ -65,7 +99,13 @@ pub fn parse(text: &str, source: &str, model: &Model) -> Result<EvalInput> {
     };
     let gravity = match top.get("gravity") {
         None | Some(Value::Null) => None,
-        Some(g) => Some(vector::<3>(g, source, "gravity")?),
+        Some(g) => {
+            let g = vector::<3>(g, source, "gravity")?;
+            Some(
+                crate::robot::check_gravity(g, "gravity")
+                    .map_err(|e| CliError::new(format!("{source}: {e}")))?,
+            )
+        }
     };
     let samples = match top.get("samples") {
         None => fail!("{source}: \"samples\" is missing"),
@@ -139,7 +179,7 @@ fn joint_order(names: &Value, source: &str, model: &Model) -> Result<(Vec<String
                 kind(item)
             );
         };
-        let index = match model.dof_index(name) {
+        let index = match crate::robot::dof_index(model, name) {
             Ok(i) => i,
             Err(e) => {
                 if let Some(joint) = model.joints.iter().find(|j| &j.name == name)
@@ -152,7 +192,7 @@ fn joint_order(names: &Value, source: &str, model: &Model) -> Result<(Vec<String
                 if model.fixed_joints.iter().any(|j| j == name) {
                     fail!("{source}: joint_names[{k}]: joint \"{name}\" is fixed and has no DoF");
                 }
-                fail!("{source}: joint_names[{k}]: {}", e.kind);
+                fail!("{source}: joint_names[{k}]: {e}");
             }
         };
         if let Some(first) = order.iter().position(|&i| i == index) {
@@ -277,6 +317,11 @@ mod tests {
             "in.json: gravity has 2 numbers, expected 3"
         );
         assert!(err("{\"samples\": [").starts_with("in.json: bad JSON: EOF while parsing"));
+        assert_eq!(
+            err(r#"{"gravity": [0, 1e51, 0], "samples": []}"#),
+            "in.json: gravity[1] = 1e51 is out of range: magnitudes above 1e50 would overflow the dynamics"
+        );
+        assert!(parse("\u{feff}{\"samples\": []}", "in.json", &m).is_ok());
         assert_eq!(
             err("[]"),
             "in.json: expected a JSON object {\"samples\": [...]}, found an array"

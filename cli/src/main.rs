@@ -5,18 +5,22 @@
 //! check out of tolerance exits with 1). See `cli/README.md`.
 
 mod check;
+mod child;
 mod error;
 mod eval;
+mod fsio;
 mod generate;
 mod info;
 mod input;
+mod output;
 mod robot;
 mod scratch;
 mod stats;
 
-use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::OnceLock;
+use std::time::Duration;
 
 use clap::{Parser, Subcommand};
 
@@ -33,6 +37,21 @@ struct Cli {
     /// On failures of the generated engine, show cargo's output; report the scratch crate used.
     #[arg(short, long, global = true)]
     verbose: bool,
+    /// The largest URDF or JSON input read, in bytes (a larger one is refused unread).
+    #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_INPUT_BYTES)]
+    max_input_bytes: u64,
+    /// The most DoFs `eval` accepts (the reference engine builds n × n matrices).
+    #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_DOF)]
+    max_dof: usize,
+    /// The most numbers `eval` prints: samples × (2n² + 9n + 18) for n DoFs.
+    #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_OUTPUT_VALUES)]
+    max_output_values: u64,
+    /// Seconds the cargo build of generated code may take before it is stopped.
+    #[arg(long, global = true, value_name = "SECS", default_value_t = 900.0, value_parser = parse_seconds)]
+    build_timeout: f64,
+    /// Seconds a compiled generated program may run before it is killed.
+    #[arg(long, global = true, value_name = "SECS", default_value_t = 300.0, value_parser = parse_seconds)]
+    run_timeout: f64,
     #[command(subcommand)]
     command: Cmd,
 }
@@ -124,9 +143,73 @@ enum Cmd {
         #[arg(long)]
         json: bool,
     },
+    /// The cache of compiled generated code (the scratch crates).
+    Cache {
+        #[command(subcommand)]
+        action: CacheCmd,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum CacheCmd {
+    /// Remove every cached scratch crate, its program and the shared build directory.
+    Clean,
+}
+
+/// Default of `--max-input-bytes`: 64 MiB.
+const DEFAULT_MAX_INPUT_BYTES: u64 = 64 << 20;
+/// Default of `--max-dof`.
+const DEFAULT_MAX_DOF: usize = 1024;
+/// Default of `--max-output-values`.
+const DEFAULT_MAX_OUTPUT_VALUES: u64 = 100_000_000;
+
+/// The resource limits of this run (global options).
+#[derive(Clone, Debug)]
+pub struct Limits {
+    /// `--max-input-bytes`.
+    pub max_input_bytes: u64,
+    /// `--max-dof`.
+    pub max_dof: usize,
+    /// `--max-output-values`.
+    pub max_output_values: u64,
+    /// `--build-timeout`.
+    pub build_timeout: Duration,
+    /// `--run-timeout`.
+    pub run_timeout: Duration,
+}
+
+impl Default for Limits {
+    fn default() -> Limits {
+        Limits {
+            max_input_bytes: DEFAULT_MAX_INPUT_BYTES,
+            max_dof: DEFAULT_MAX_DOF,
+            max_output_values: DEFAULT_MAX_OUTPUT_VALUES,
+            build_timeout: Duration::from_secs(900),
+            run_timeout: Duration::from_secs(300),
+        }
+    }
+}
+
+static LIMITS: OnceLock<Limits> = OnceLock::new();
+
+/// The limits of this run (the defaults until the command line is parsed).
+pub fn limits() -> &'static Limits {
+    LIMITS.get_or_init(Limits::default)
+}
+
+/// A positive, finite number of seconds (clap value parser).
+fn parse_seconds(text: &str) -> std::result::Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() && x > 0.0 && x <= 1e9 => Ok(x),
+        _ => Err(format!(
+            "\"{text}\" is not a number of seconds (more than 0, at most 1e9)"
+        )),
+    }
 }
 
 fn main() -> ExitCode {
+    // Before any file is opened (see `output`).
+    output::init();
     std::panic::set_hook(Box::new(|info| {
         let message = info
             .payload()
@@ -134,10 +217,6 @@ fn main() -> ExitCode {
             .map(|s| s.to_string())
             .or_else(|| info.payload().downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "panic".to_string());
-        // `kinodyn stats … | head`: the reader went away; that is not an error.
-        if message.starts_with("failed printing to stdout") && message.contains("Broken pipe") {
-            std::process::exit(0);
-        }
         let place = info
             .location()
             .map(|l| format!(" at {}:{}", l.file(), l.line()))
@@ -152,6 +231,13 @@ fn main() -> ExitCode {
         Err(e) => return usage_error(&e),
     };
     let verbose = cli.verbose;
+    let _ = LIMITS.set(Limits {
+        max_input_bytes: cli.max_input_bytes,
+        max_dof: cli.max_dof,
+        max_output_values: cli.max_output_values,
+        build_timeout: Duration::from_secs_f64(cli.build_timeout),
+        run_timeout: Duration::from_secs_f64(cli.run_timeout),
+    });
     match std::panic::catch_unwind(move || run(cli)) {
         Ok(Ok(code)) => code,
         Ok(Err(e)) => {
@@ -232,6 +318,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             functions: functions.as_ref().map(|f| f.0.as_slice()),
             json: *json,
         })?,
+        Cmd::Cache {
+            action: CacheCmd::Clean,
+        } => output::write(scratch::clean()?.as_bytes())?,
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -246,7 +335,7 @@ fn usage_error(e: &clap::Error) -> ExitCode {
         }
         ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             eprintln!(
-                "error: a command is required: info, eval, gen, check or stats (see 'kinodyn --help')"
+                "error: a command is required: info, eval, gen, check, stats or cache (see 'kinodyn --help')"
             );
             return ExitCode::from(EXIT_ERROR);
         }
@@ -283,8 +372,5 @@ fn one_line(rendered: &str) -> String {
 fn print_json<T: serde::Serialize>(value: &T) -> Result<()> {
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| CliError::new(format!("cannot serialise the output: {e}")))?;
-    let mut out = std::io::stdout().lock();
-    writeln!(out, "{text}")
-        .and_then(|()| out.flush())
-        .map_err(|e| CliError::new(format!("cannot write the output: {e}")))
+    output::write(format!("{text}\n").as_bytes())
 }

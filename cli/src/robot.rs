@@ -3,10 +3,12 @@
 use std::path::Path;
 
 use kinodyn_codegen::functions::Kind;
-use kinodyn_model::Model;
+use kinodyn_model::urdf::MAX_MAGNITUDE;
+use kinodyn_model::{ErrorKind, Model};
 
-use crate::error::{CliError, Result};
+use crate::error::Result;
 use crate::fail;
+use crate::fsio::{self, ReadError};
 
 /// A parsed URDF and its text.
 pub struct Loaded {
@@ -16,17 +18,133 @@ pub struct Loaded {
     pub text: String,
 }
 
-/// Reads and validates `path` (errors are the model's one-line messages).
+/// Reads `path` once (at most `--max-input-bytes`) and validates exactly
+/// those bytes, which are the text embedded in generated code (errors are
+/// the model's one-line messages).
 pub fn load(path: &Path) -> Result<Loaded> {
-    let model = Model::from_urdf_file(path)?;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::new(format!("{}: cannot read the file: {e}", path.display())))?;
+    let shown = path.display().to_string();
+    let limit = crate::limits().max_input_bytes;
+    let text = match fsio::read_text(path, limit) {
+        Ok(text) => text,
+        Err(ReadError::TooLarge) => return Err(fsio::too_large(&shown, limit)),
+        Err(ReadError::Io(e)) => {
+            let message = fsio::describe(&e);
+            return Err(kinodyn_model::Error::file(shown, ErrorKind::Io { message }).into());
+        }
+    };
+    let model = Model::from_urdf_str(&text, &shown)?;
     Ok(Loaded { model, text })
 }
 
 /// The frame index of the end-effector link (the error lists the closest names).
 pub fn end_effector(model: &Model, ee: &str) -> Result<usize> {
-    Ok(model.frame_index(ee)?)
+    if let Some(i) = model.frames.iter().position(|f| f.name == ee) {
+        return Ok(i);
+    }
+    let suggestions = closest(ee, model.frames.iter().map(|f| f.name.as_str()));
+    Err(model
+        .error(ErrorKind::UnknownFrame {
+            name: shown_name(ee),
+            suggestions,
+        })
+        .into())
+}
+
+/// The DoF index of the joint `name` (the error lists the closest names).
+pub fn dof_index(model: &Model, name: &str) -> std::result::Result<usize, ErrorKind> {
+    if let Some(i) = model.dofs.iter().position(|d| d.name == name) {
+        return Ok(i);
+    }
+    Err(ErrorKind::UnknownJoint {
+        name: shown_name(name),
+        suggestions: closest(name, model.dofs.iter().map(|d| d.name.as_str())),
+    })
+}
+
+/// A name as shown in a message: a very long one is cut.
+pub fn shown_name(name: &str) -> String {
+    const MAX: usize = 120;
+    if name.chars().count() <= MAX {
+        return name.to_string();
+    }
+    let head: String = name.chars().take(MAX).collect();
+    format!("{head}... ({} bytes)", name.len())
+}
+
+/// Cells of the edit-distance tables one lookup may fill: the suggestions
+/// cost at most about this many steps, whatever the lengths of the names.
+const SUGGESTION_BUDGET: usize = 20_000_000;
+
+/// Up to three names closest to `wanted`, as `kinodyn_model::model::closest`
+/// ranks them (substrings first, then edit distance), in bounded time: a
+/// name too far in length to qualify is not compared, and the comparisons
+/// stop when [`SUGGESTION_BUDGET`] is spent. Long names are shown cut.
+pub fn closest<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let wanted_lower: Vec<char> = wanted.to_lowercase().chars().collect();
+    let wanted_text: String = wanted_lower.iter().collect();
+    let mut budget = SUGGESTION_BUDGET;
+    let mut scored: Vec<(usize, &str)> = Vec::new();
+    for n in names {
+        let lower = n.to_lowercase();
+        let (a, b) = (wanted_lower.len(), lower.chars().count());
+        let substring = lower.contains(&wanted_text) || wanted_text.contains(&lower);
+        // The edit distance is at least the difference of the lengths.
+        let allowed = if substring {
+            999
+        } else {
+            (wanted.len().max(n.len()) / 2).max(2)
+        };
+        if a.abs_diff(b) > allowed {
+            continue;
+        }
+        let cells = a.saturating_mul(b);
+        if cells > budget {
+            continue;
+        }
+        budget -= cells;
+        let d = edit_distance(&wanted_lower, &lower);
+        if d > allowed {
+            continue;
+        }
+        scored.push((if substring { d } else { 1000 + d }, n));
+    }
+    scored.sort();
+    scored
+        .into_iter()
+        .take(3)
+        .map(|(_, n)| shown_name(n))
+        .collect()
+}
+
+fn edit_distance(a: &[char], b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, &ca) in a.iter().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let here = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(here + 1);
+            prev = here;
+        }
+    }
+    row[b.len()]
+}
+
+/// Checks a gravity component like a URDF value: finite, magnitude at most
+/// 1e50. `what` names it (`--gravity`, `in.json: gravity[2]`).
+pub fn check_gravity(g: [f64; 3], what: &str) -> std::result::Result<[f64; 3], String> {
+    for (i, x) in g.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(format!("{what}[{i}] = {x} is not finite"));
+        }
+        if x.abs() > MAX_MAGNITUDE {
+            return Err(format!(
+                "{what}[{i}] = {x:e} is out of range: magnitudes above {MAX_MAGNITUDE:e} would overflow the dynamics"
+            ));
+        }
+    }
+    Ok(g)
 }
 
 /// `x,y,z` → a gravity vector (clap value parser).
@@ -46,7 +164,7 @@ pub fn parse_gravity(text: &str) -> std::result::Result<[f64; 3], String> {
             _ => return Err(format!("\"{part}\" is not a finite number")),
         }
     }
-    Ok(g)
+    check_gravity(g, "gravity")
 }
 
 /// A `--functions` list (a newtype, so that clap takes it as one value).
@@ -109,6 +227,33 @@ mod tests {
         assert!(parse_gravity("0,0").is_err());
         assert!(parse_gravity("0,0,x").is_err());
         assert!(parse_gravity("0,0,inf").is_err());
+        assert_eq!(parse_gravity("0,0,1e50"), Ok([0.0, 0.0, 1e50]));
+        assert_eq!(
+            parse_gravity("0,-1e51,0"),
+            Err("gravity[1] = -1e51 is out of range: magnitudes above 1e50 would overflow the dynamics".to_string())
+        );
+    }
+
+    #[test]
+    fn suggestions_match_the_model_and_stay_bounded() {
+        let names = [
+            "wrist_1_link",
+            "wrist_2_link",
+            "wrist_3_link",
+            "tool0",
+            "base_link",
+        ];
+        let ours = closest("wrist3_link", names.iter().copied());
+        let model = kinodyn_model::model::closest("wrist3_link", names.iter().copied());
+        assert_eq!(ours, model);
+        assert_eq!(closest("tool", names.iter().copied()), ["tool0"]);
+        // A 2 MB name against a 1 MB one: no table of 2e12 cells.
+        let long = "a".repeat(2_000_000);
+        let other = format!("{}b", "a".repeat(1_000_000));
+        let start = std::time::Instant::now();
+        let found = closest(&long, [other.as_str()].into_iter());
+        assert!(start.elapsed().as_secs() < 5);
+        assert!(found.iter().all(|n| n.len() < 200));
     }
 
     #[test]

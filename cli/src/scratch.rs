@@ -28,17 +28,18 @@
 
 use std::collections::BTreeMap;
 use std::fs;
-use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 use std::time::Instant;
 
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
 use kinodyn_model::{Model, fnv1a64};
 use serde_json::{Map, Value};
 
+use crate::child;
 use crate::error::{CliError, Result};
 use crate::fail;
+use crate::fsio::describe;
 use crate::input::Sample;
 
 /// The type name of the generated robot inside the scratch crate.
@@ -68,7 +69,19 @@ pub type Results = BTreeMap<String, Vec<Vec<f64>>>;
 pub struct Program {
     /// The executable.
     exe: PathBuf,
+    /// The generated source (to rebuild a cached program that fails to start).
+    robot_rs: String,
+    /// Show progress and cargo's output.
+    verbose: bool,
 }
+
+/// Number of crate directories kept in the scratch root; after a successful
+/// build the least recently used ones beyond it are removed.
+pub const MAX_CACHED_CRATES: usize = 32;
+
+/// Bytes of a child's stderr kept for messages and `--verbose` (its last
+/// 1 MiB, and its first quarter of that).
+const KEEP_STDERR: usize = 1 << 20;
 
 /// The source file the scratch crate compiles: `kinodyn gen` output for
 /// `model` (with its gravity), every function, type [`TYPE_NAME`].
@@ -81,6 +94,13 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
     Ok(code.to_file(TYPE_NAME))
 }
 
+/// Values one sample's `eval` outputs hold for `n` DoFs (pose, Jacobian,
+/// J̇q̇, H, C, g, τ, forward dynamics).
+pub fn values_per_sample(n: usize) -> u64 {
+    let n = n as u64;
+    3 + 9 + 6 * n + 6 + 2 * n * n + 3 * n
+}
+
 impl Program {
     /// Generates the code for `model` (its gravity baked in) and compiles it,
     /// or finds the cached build.
@@ -90,119 +110,16 @@ impl Program {
 
     /// Compiles `robot_rs` (a file defining [`TYPE_NAME`]) or finds the cached build.
     pub fn from_source(robot_rs: &str, verbose: bool) -> Result<Program> {
-        let workspace = workspace()?;
-        let root = scratch_root(&workspace);
-        let manifest_tail = manifest_tail(&workspace);
-        let mut keyed = String::new();
-        for part in [
-            env!("CARGO_PKG_VERSION"),
-            robot_rs,
-            MAIN_RS,
-            &manifest_tail,
-            &fingerprint(&workspace),
-        ] {
-            keyed.push_str(part);
-            keyed.push('\u{0}');
-        }
-        let key = format!("{:016x}", fnv1a64(keyed.as_bytes()));
-        let dir = root.join(&key);
-        let bin = format!("kinodyn-scratch-{key}");
-        let exe = dir.join(format!("{bin}{}", std::env::consts::EXE_SUFFIX));
-        let program = Program { exe: exe.clone() };
-        note(verbose, format!("scratch crate {}", dir.display()));
-        if exe.is_file() {
-            note(verbose, format!("using the cached build {}", exe.display()));
-            return Ok(program);
-        }
-
-        create_dir(&dir.join("src"))?;
-        let lock_path = root.join(format!("{key}.lock"));
-        let lock = fs::File::create(&lock_path).map_err(|e| io_error(&lock_path, e))?;
-        lock.lock().map_err(|e| io_error(&lock_path, e))?;
-        if exe.is_file() {
-            note(verbose, format!("using the cached build {}", exe.display()));
-            return Ok(program);
-        }
-        let manifest = format!(
-            "[package]\nname = \"{bin}\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[[bin]]\nname = \"{bin}\"\npath = \"src/main.rs\"\n{manifest_tail}"
-        );
-        write_atomic(&dir.join("Cargo.toml"), manifest.as_bytes())?;
-        write_atomic(&dir.join("src/main.rs"), MAIN_RS.as_bytes())?;
-        write_atomic(&dir.join("src/robot.rs"), robot_rs.as_bytes())?;
-        if !dir.join("Cargo.lock").is_file()
-            && let Ok(lock_text) = fs::read(workspace.join("Cargo.lock"))
-        {
-            write_atomic(&dir.join("Cargo.lock"), &lock_text)?;
-        }
-
-        let target = root.join("target");
-        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-        if std::io::IsTerminal::is_terminal(&std::io::stderr()) || verbose {
-            eprintln!(
-                "kinodyn: compiling the generated code in {} (once per robot and gravity)...",
-                dir.display()
-            );
-        }
-        let start = Instant::now();
-        let output = Command::new(&cargo)
-            .arg("build")
-            .arg("--release")
-            .arg("--manifest-path")
-            .arg(dir.join("Cargo.toml"))
-            .arg("--target-dir")
-            .arg(&target)
-            .env_remove("CARGO_TARGET_DIR")
-            .env_remove("CARGO_BUILD_TARGET")
-            .stdin(Stdio::null())
-            .output()
-            .map_err(|e| {
-                CliError::new(format!(
-                    "cannot run cargo ({}) to compile the generated code: {e}",
-                    Path::new(&cargo).display()
-                ))
-            })?;
-        let stderr = String::from_utf8_lossy(&output.stderr).into_owned();
-        if !output.status.success() {
-            let first = stderr
-                .lines()
-                .find(|l| l.starts_with("error"))
-                .unwrap_or("no error message")
-                .trim();
-            let mut e = CliError::new(format!(
-                "compiling the generated code failed ({}, in {}): {first}{}",
-                output.status,
-                dir.display(),
-                if verbose {
-                    ""
-                } else {
-                    " (--verbose shows cargo's output)"
-                }
-            ));
-            if verbose {
-                e = e.with_detail(stderr);
-            }
-            return Err(e);
-        }
-        let built = target
-            .join("release")
-            .join(format!("{bin}{}", std::env::consts::EXE_SUFFIX));
-        let tmp = dir.join(format!(".{bin}.tmp"));
-        fs::copy(&built, &tmp).map_err(|e| io_error(&built, e))?;
-        fs::rename(&tmp, &exe).map_err(|e| io_error(&exe, e))?;
-        note(
+        let exe = compile(robot_rs, verbose)?;
+        Ok(Program {
+            exe,
+            robot_rs: robot_rs.to_string(),
             verbose,
-            format!(
-                "compiled in {:.1} s: {}",
-                start.elapsed().as_secs_f64(),
-                exe.display()
-            ),
-        );
-        drop(lock);
-        Ok(program)
+        })
     }
 
     /// Evaluates the generated functions of `eval` on `samples` (model order).
-    pub fn evaluate(&self, samples: &[Sample]) -> Result<Vec<Results>> {
+    pub fn evaluate(&mut self, samples: &[Sample]) -> Result<Vec<Results>> {
         let bits = |v: &[f64]| Value::Array(v.iter().map(|x| Value::from(x.to_bits())).collect());
         let samples_json: Vec<Value> = samples
             .iter()
@@ -222,7 +139,14 @@ impl Program {
         );
         top.insert("samples".into(), Value::Array(samples_json));
         let input = Value::Object(top).to_string();
-        let stdout = self.run(&["eval"], input.as_bytes(), &[0])?.1;
+        // Every value is at most 20 digits and a comma; names and brackets
+        // take well under 512 bytes a sample.
+        let n = samples.first().map_or(0, |s| s.q.len());
+        let max_stdout = (samples.len() as u64)
+            .saturating_mul(values_per_sample(n).saturating_mul(21).saturating_add(512))
+            .saturating_add(1024);
+        let max_stdout = usize::try_from(max_stdout).unwrap_or(usize::MAX);
+        let stdout = self.run(&["eval"], input.into_bytes(), &[0], max_stdout)?.1;
         let text = String::from_utf8_lossy(&stdout);
         let bad = |what: &str| CliError::new(format!("the generated program's output is {what}"));
         let value: Value = serde_json::from_str(&text).map_err(|e| bad(&e.to_string()))?;
@@ -261,7 +185,7 @@ impl Program {
     }
 
     /// Runs the check harness in the program: `(passed, report table)`.
-    pub fn check(&self, samples: usize, seed: u64, tolerance: f64) -> Result<(bool, String)> {
+    pub fn check(&mut self, samples: usize, seed: u64, tolerance: f64) -> Result<(bool, String)> {
         let (code, stdout) = self.run(
             &[
                 "check",
@@ -269,42 +193,401 @@ impl Program {
                 &seed.to_string(),
                 &format!("{tolerance:e}"),
             ],
-            b"",
+            Vec::new(),
             &[0, 1],
+            1 << 20,
         )?;
         Ok((code == 0, String::from_utf8_lossy(&stdout).into_owned()))
     }
 
-    /// Runs the program; an exit status outside `ok` is an error.
-    fn run(&self, args: &[&str], stdin: &[u8], ok: &[i32]) -> Result<(i32, Vec<u8>)> {
-        let mut child = Command::new(&self.exe)
-            .args(args)
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .map_err(|e| io_error(&self.exe, e))?;
-        if let Some(mut pipe) = child.stdin.take() {
-            // The program reads all of stdin before writing anything.
-            pipe.write_all(stdin).map_err(|e| io_error(&self.exe, e))?;
+    /// Runs the program; an exit status outside `ok` is an error. A cached
+    /// program that does not start is removed and rebuilt once; one that is
+    /// killed by a signal or times out is removed from the cache.
+    fn run(
+        &mut self,
+        args: &[&str],
+        stdin: Vec<u8>,
+        ok: &[i32],
+        max_stdout: usize,
+    ) -> Result<(i32, Vec<u8>)> {
+        let timeout = crate::limits().run_timeout;
+        let bounds = child::Bounds {
+            timeout,
+            max_stdout,
+            keep_stderr: KEEP_STDERR,
+            process_group: false,
+        };
+        let mut rebuilt = false;
+        let outcome = loop {
+            match child::run(Command::new(&self.exe).args(args), stdin.clone(), &bounds) {
+                Ok(outcome) => break outcome,
+                Err(e) if !rebuilt => {
+                    note(
+                        self.verbose,
+                        format!(
+                            "the cached program {} does not start ({}); rebuilding it",
+                            self.exe.display(),
+                            describe(&e)
+                        ),
+                    );
+                    let _ = fs::remove_file(&self.exe);
+                    self.exe = compile(&self.robot_rs, self.verbose)?;
+                    rebuilt = true;
+                }
+                Err(e) => {
+                    let _ = fs::remove_file(&self.exe);
+                    fail!(
+                        "{}: the compiled generated code does not start, even rebuilt: {}",
+                        self.exe.display(),
+                        describe(&e)
+                    );
+                }
+            }
+        };
+        let evict = |why: String| -> CliError {
+            let removed = fs::remove_file(&self.exe).is_ok();
+            CliError::new(format!(
+                "the compiled generated code {why}{}",
+                if removed {
+                    "; it was removed from the cache, the next run rebuilds it"
+                } else {
+                    ""
+                }
+            ))
+            .with_detail(outcome.stderr.clone())
+        };
+        if outcome.timed_out {
+            return Err(evict(format!(
+                "did not finish within {} s (--run-timeout raises the limit)",
+                timeout.as_secs_f64()
+            )));
         }
-        let output = child
-            .wait_with_output()
-            .map_err(|e| io_error(&self.exe, e))?;
-        match output.status.code() {
-            Some(code) if ok.contains(&code) => Ok((code, output.stdout)),
-            _ => {
-                let stderr = String::from_utf8_lossy(&output.stderr);
-                let last = stderr.lines().rev().find(|l| !l.trim().is_empty());
-                Err(CliError::new(format!(
-                    "the compiled generated code failed ({}): {}",
-                    output.status,
-                    last.unwrap_or("no message")
-                ))
-                .with_detail(stderr.into_owned()))
+        if outcome.stdout_overflow {
+            return Err(evict(format!(
+                "wrote more than {max_stdout} bytes on stdout, more than its output can be"
+            )));
+        }
+        let Some(status) = outcome.status else {
+            fail!("the compiled generated code could not be waited for");
+        };
+        match status.code() {
+            Some(code) if ok.contains(&code) => Ok((code, outcome.stdout)),
+            Some(_) => Err(CliError::new(format!(
+                "the compiled generated code failed ({status}): {}",
+                message_line(&outcome.stderr)
+            ))
+            .with_detail(outcome.stderr.clone())),
+            None => Err(evict(format!(
+                "crashed ({status}): {}",
+                message_line(&outcome.stderr)
+            ))),
+        }
+    }
+}
+
+/// The line of a child's stderr that says what happened: the driver's
+/// `scratch program: ...` line, else the last line that is not a `note:`.
+fn message_line(stderr: &str) -> &str {
+    let lines = || stderr.lines().map(str::trim).filter(|l| !l.is_empty());
+    lines()
+        .rev()
+        .find(|l| l.starts_with("scratch program:"))
+        .or_else(|| lines().rev().find(|l| !l.starts_with("note:")))
+        .unwrap_or("no message")
+}
+
+/// Compiles `robot_rs` in its scratch crate, or finds the cached build: the executable.
+fn compile(robot_rs: &str, verbose: bool) -> Result<PathBuf> {
+    let workspace = workspace()?;
+    let root = scratch_root(&workspace);
+    let manifest_tail = manifest_tail(&workspace);
+    let mut keyed = String::new();
+    for part in [
+        env!("CARGO_PKG_VERSION"),
+        robot_rs,
+        MAIN_RS,
+        &manifest_tail,
+        &fingerprint(&workspace),
+    ] {
+        keyed.push_str(part);
+        keyed.push('\u{0}');
+    }
+    let key = format!("{:016x}", fnv1a64(keyed.as_bytes()));
+    let dir = root.join(&key);
+    let bin = format!("kinodyn-scratch-{key}");
+    let exe = dir.join(format!("{bin}{}", std::env::consts::EXE_SUFFIX));
+    note(verbose, format!("scratch crate {}", dir.display()));
+    if exe.is_file() {
+        note(verbose, format!("using the cached build {}", exe.display()));
+        touch(&dir);
+        return Ok(exe);
+    }
+
+    create_dir(&dir.join("src"))?;
+    let lock_path = root.join(format!("{key}.lock"));
+    let lock = fs::File::create(&lock_path).map_err(|e| io_error(&lock_path, e))?;
+    lock.lock().map_err(|e| io_error(&lock_path, e))?;
+    if exe.is_file() {
+        note(verbose, format!("using the cached build {}", exe.display()));
+        touch(&dir);
+        return Ok(exe);
+    }
+    // An eviction by another process may have removed the directory.
+    create_dir(&dir.join("src"))?;
+    let manifest = format!(
+        "[package]\nname = \"{bin}\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[[bin]]\nname = \"{bin}\"\npath = \"src/main.rs\"\n{manifest_tail}"
+    );
+    write_atomic(&dir.join("Cargo.toml"), manifest.as_bytes())?;
+    write_atomic(&dir.join("src/main.rs"), MAIN_RS.as_bytes())?;
+    write_atomic(&dir.join("src/robot.rs"), robot_rs.as_bytes())?;
+    if !dir.join("Cargo.lock").is_file()
+        && let Ok(lock_text) = fs::read(workspace.join("Cargo.lock"))
+    {
+        write_atomic(&dir.join("Cargo.lock"), &lock_text)?;
+    }
+
+    let target = root.join("target");
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    if std::io::IsTerminal::is_terminal(&std::io::stderr()) || verbose {
+        eprintln!(
+            "kinodyn: compiling the generated code in {} (once per robot and gravity)...",
+            dir.display()
+        );
+    }
+    let start = Instant::now();
+    let timeout = crate::limits().build_timeout;
+    let mut command = Command::new(&cargo);
+    command
+        .arg("build")
+        .arg("--release")
+        .arg("--manifest-path")
+        .arg(dir.join("Cargo.toml"))
+        .arg("--target-dir")
+        .arg(&target)
+        .env_remove("CARGO_TARGET_DIR")
+        .env_remove("CARGO_BUILD_TARGET");
+    let bounds = child::Bounds {
+        timeout,
+        max_stdout: KEEP_STDERR,
+        keep_stderr: KEEP_STDERR,
+        process_group: true,
+    };
+    let output = child::run(&mut command, Vec::new(), &bounds).map_err(|e| {
+        CliError::new(format!(
+            "cannot run cargo ({}) to compile the generated code: {}",
+            Path::new(&cargo).display(),
+            describe(&e)
+        ))
+    })?;
+    let stderr = output.stderr;
+    if output.timed_out {
+        let mut e = CliError::new(format!(
+            "compiling the generated code did not finish within {} s and was stopped (in {}; --build-timeout raises the limit)",
+            timeout.as_secs_f64(),
+            dir.display()
+        ));
+        if verbose {
+            e = e.with_detail(stderr);
+        }
+        return Err(e);
+    }
+    let status = output.status;
+    if !status.is_some_and(|s| s.success()) {
+        let first = stderr
+            .lines()
+            .find(|l| l.starts_with("error"))
+            .unwrap_or("no error message")
+            .trim();
+        let shown = status.map_or("killed".to_string(), |s| s.to_string());
+        let mut e = CliError::new(format!(
+            "compiling the generated code failed ({shown}, in {}): {first}{}",
+            dir.display(),
+            if verbose {
+                ""
+            } else {
+                " (--verbose shows cargo's output)"
+            }
+        ));
+        if verbose {
+            e = e.with_detail(stderr);
+        }
+        return Err(e);
+    }
+    let built = target
+        .join("release")
+        .join(format!("{bin}{}", std::env::consts::EXE_SUFFIX));
+    let tmp = dir.join(format!(".{bin}.tmp"));
+    fs::copy(&built, &tmp).map_err(|e| io_error(&built, e))?;
+    fs::rename(&tmp, &exe).map_err(|e| io_error(&exe, e))?;
+    note(
+        verbose,
+        format!(
+            "compiled in {:.1} s: {}",
+            start.elapsed().as_secs_f64(),
+            exe.display()
+        ),
+    );
+    touch(&dir);
+    drop(lock);
+    for removed in evict(&root, MAX_CACHED_CRATES) {
+        note(verbose, format!("evicted the cached crate {removed}"));
+    }
+    Ok(exe)
+}
+
+/// The file whose modification time records a crate's last use.
+const LAST_USED: &str = "last-used";
+
+/// Records the use of a crate directory (for the LRU eviction).
+fn touch(dir: &Path) {
+    let _ = fs::write(dir.join(LAST_USED), b"");
+}
+
+/// Whether `name` is a crate directory's name (a 16-digit hex key).
+fn is_key(name: &str) -> bool {
+    name.len() == 16 && name.bytes().all(|b| b.is_ascii_hexdigit())
+}
+
+/// The crate directories of `root`, least recently used first.
+fn crates_by_age(root: &Path) -> Vec<(std::time::SystemTime, String)> {
+    let Ok(entries) = fs::read_dir(root) else {
+        return Vec::new();
+    };
+    let mut crates: Vec<(std::time::SystemTime, String)> = entries
+        .flatten()
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_dir()))
+        .filter_map(|e| {
+            let name = e.file_name().to_str()?.to_string();
+            if !is_key(&name) {
+                return None;
+            }
+            let path = e.path();
+            let used = fs::metadata(path.join(LAST_USED))
+                .or_else(|_| fs::metadata(&path))
+                .and_then(|m| m.modified())
+                .unwrap_or(std::time::UNIX_EPOCH);
+            Some((used, name))
+        })
+        .collect();
+    crates.sort();
+    crates
+}
+
+/// Removes one crate: its directory, lock file and build products in the
+/// shared target directory. Skipped (false) when another process holds its lock.
+fn remove_crate(root: &Path, key: &str) -> bool {
+    let lock_path = root.join(format!("{key}.lock"));
+    let lock = match fs::File::options().write(true).open(&lock_path) {
+        Ok(lock) => match lock.try_lock() {
+            Ok(()) => Some(lock),
+            Err(_) => return false,
+        },
+        Err(_) => None,
+    };
+    let removed = fs::remove_dir_all(root.join(key)).is_ok();
+    let release = root.join("target").join("release");
+    let bin = format!("kinodyn-scratch-{key}");
+    let stem = format!("kinodyn_scratch_{key}");
+    let _ = fs::remove_file(release.join(format!("{bin}{}", std::env::consts::EXE_SUFFIX)));
+    let _ = fs::remove_file(release.join(format!("{bin}.d")));
+    for (sub, prefix) in [("deps", stem.as_str()), (".fingerprint", bin.as_str())] {
+        if let Ok(entries) = fs::read_dir(release.join(sub)) {
+            for entry in entries.flatten() {
+                let name = entry.file_name();
+                if name.to_string_lossy().starts_with(&format!("{prefix}-")) {
+                    let path = entry.path();
+                    let _ = if path.is_dir() {
+                        fs::remove_dir_all(&path)
+                    } else {
+                        fs::remove_file(&path)
+                    };
+                }
             }
         }
     }
+    if lock.is_some() {
+        let _ = fs::remove_file(&lock_path);
+    }
+    removed
+}
+
+/// Removes the least recently used crates beyond `keep`; their keys.
+fn evict(root: &Path, keep: usize) -> Vec<String> {
+    let crates = crates_by_age(root);
+    let excess = crates.len().saturating_sub(keep);
+    crates
+        .into_iter()
+        .take(excess)
+        .filter(|(_, key)| remove_crate(root, key))
+        .map(|(_, key)| key)
+        .collect()
+}
+
+/// `kinodyn cache clean`: removes every cached crate and the shared target
+/// directory of the scratch root; a report of what was removed.
+pub fn clean() -> Result<String> {
+    let root = match std::env::var_os("KINODYN_SCRATCH") {
+        Some(dir) if !dir.is_empty() => PathBuf::from(dir),
+        _ => {
+            let workspace = match std::env::var_os("KINODYN_WORKSPACE") {
+                Some(dir) => PathBuf::from(dir),
+                None => Path::new(env!("CARGO_MANIFEST_DIR")).join(".."),
+            };
+            let workspace = fs::canonicalize(&workspace).unwrap_or(workspace);
+            workspace.join("target").join("kinodyn-scratch")
+        }
+    };
+    if !root.is_dir() {
+        return Ok(format!(
+            "nothing to remove: the scratch root {} does not exist\n",
+            root.display()
+        ));
+    }
+    let crates = crates_by_age(&root);
+    let mut removed = 0usize;
+    let mut skipped = Vec::new();
+    for (_, key) in &crates {
+        if remove_crate(&root, key) {
+            removed += 1;
+        } else {
+            skipped.push(key.clone());
+        }
+    }
+    // Stale lock files of crates that are gone.
+    if let Ok(entries) = fs::read_dir(&root) {
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            if let Some(key) = name.strip_suffix(".lock")
+                && is_key(key)
+                && !root.join(key).exists()
+            {
+                let _ = fs::remove_file(entry.path());
+            }
+        }
+    }
+    let mut report = format!(
+        "removed {removed} cached crate{} from {}\n",
+        if removed == 1 { "" } else { "s" },
+        root.display()
+    );
+    if !skipped.is_empty() {
+        report.push_str(&format!(
+            "kept {} crate{} in use by another kinodyn: {}\n",
+            skipped.len(),
+            if skipped.len() == 1 { "" } else { "s" },
+            skipped.join(", ")
+        ));
+    } else {
+        let target = root.join("target");
+        if target.is_dir() {
+            fs::remove_dir_all(&target).map_err(|e| io_error(&target, e))?;
+            report.push_str(&format!(
+                "removed the shared build directory {}\n",
+                target.display()
+            ));
+        }
+    }
+    Ok(report)
 }
 
 /// The kinodyn workspace the scratch crates depend on.
@@ -410,7 +693,7 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
 }
 
 fn io_error(path: &Path, e: std::io::Error) -> CliError {
-    CliError::new(format!("{}: {e}", path.display()))
+    CliError::new(format!("{}: {}", path.display(), describe(&e)))
 }
 
 /// A progress note on stderr (with `--verbose`).

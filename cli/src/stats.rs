@@ -101,28 +101,29 @@ pub fn run(opts: &Options) -> Result<()> {
     if opts.json {
         return crate::print_json(&stats);
     }
-    println!(
+    let mut out = crate::output::Text::default();
+    out.line(format!(
         "{}: robot \"{}\", {} DoF, end effector \"{}\"",
         opts.urdf.display(),
         stats.robot,
         stats.dof,
         stats.ee
-    );
-    println!(
+    ));
+    out.line(format!(
         "generation {:.3} s, formatting {:.3} s, {} lines emitted",
         stats.generation_seconds, stats.format_seconds, stats.lines
-    );
-    println!(
+    ));
+    out.line(format!(
         "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7}",
         "function", "add", "mul", "div", "sqrt", "sin_cos", "total", "lines"
-    );
+    ));
     for f in &stats.functions {
-        println!(
+        out.line(format!(
             "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7}",
             f.name, f.add, f.mul, f.div, f.sqrt, f.sin_cos, f.total, f.lines
-        );
+        ));
     }
-    Ok(())
+    out.flush()
 }
 
 /// Lines of the inherent function `name` in the formatted file: from its
