@@ -1,11 +1,12 @@
 //! Command output on stdout, through fallible writes only.
 //!
-//! Rust's `print!` panics on a write error and `std::io::stdout()` silently
-//! discards output when file descriptor 1 is closed (EBADF is ignored). So
-//! [`init`] duplicates fd 1 before anything else is opened; every command
-//! writes through that duplicate, and a closed stdout, a full disk or a
-//! closed pipe is the one-line error `cannot write the output: <reason>`
-//! (exit status 2).
+//! Rust's `print!` panics on a write error, and a process started with
+//! file descriptor 1 closed gets `/dev/null` (opened read-write by Rust's
+//! runtime) as stdout, so its output would vanish with exit status 0. So
+//! [`init`] duplicates fd 1 and recognises that case (Linux: a read-write
+//! `/dev/null`, see [`closed_at_startup`]); every command writes through the
+//! duplicate, and a closed stdout, a full disk or a closed pipe is the
+//! one-line error `cannot write the output: <reason>` (exit status 2).
 
 use std::fs::File;
 use std::io::Write;
@@ -28,7 +29,13 @@ pub fn init() {
 fn duplicate() -> std::result::Result<File, String> {
     use std::os::fd::{AsFd, AsRawFd};
     match std::io::stdout().as_fd().try_clone_to_owned() {
-        Ok(fd) => Ok(File::from(fd)),
+        Ok(fd) => {
+            let file = File::from(fd);
+            if closed_at_startup(&file) {
+                return Err("stdout is closed (Bad file descriptor)".to_string());
+            }
+            Ok(file)
+        }
         Err(e) => {
             // Fill the lowest free descriptors (0, 1, 2) with /dev/null: a
             // descriptor that landed there is kept open for the process's life.
@@ -41,6 +48,31 @@ fn duplicate() -> std::result::Result<File, String> {
             Err(format!("stdout is closed ({})", describe(&e)))
         }
     }
+}
+
+/// Whether fd 1 was closed when the process started. Rust's runtime then
+/// opens `/dev/null` read-write on it (so writes would vanish); a shell's
+/// `>/dev/null` opens it write-only. Linux only (it reads
+/// `/proc/self/fdinfo/1`); elsewhere `false`.
+#[cfg(unix)]
+fn closed_at_startup(file: &File) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    if !cfg!(target_os = "linux") {
+        return false;
+    }
+    let (Ok(ours), Ok(null)) = (file.metadata(), std::fs::metadata("/dev/null")) else {
+        return false;
+    };
+    if ours.rdev() != null.rdev() || ours.dev() != null.dev() || ours.ino() != null.ino() {
+        return false;
+    }
+    let Ok(info) = std::fs::read_to_string("/proc/self/fdinfo/1") else {
+        return false;
+    };
+    info.lines()
+        .find_map(|l| l.strip_prefix("flags:"))
+        .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+        .is_some_and(|flags| flags & 3 == 2)
 }
 
 #[cfg(not(unix))]

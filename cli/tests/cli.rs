@@ -6,91 +6,17 @@
 //! runtime and nalgebra once (about 25 s on 2 cores); the UR5 and double
 //! pendulum crates then take a few seconds each and are cached afterwards.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+
+use common::*;
 
 use serde::Deserialize;
 use serde_json::{Value, json};
 
 /// Relative error above 1, absolute below.
 const TOLERANCE: f64 = 1e-9;
-
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .canonicalize()
-        .unwrap()
-}
-
-/// Runs `kinodyn args` in the workspace root with `stdin`.
-fn kinodyn_with(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_kinodyn"))
-        .args(args)
-        .current_dir(workspace())
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the kinodyn binary runs");
-    // The program may exit (bad input) before reading stdin: ignore a broken pipe.
-    let _ = std::io::Write::write_all(&mut child.stdin.take().unwrap(), stdin.as_bytes());
-    child.wait_with_output().unwrap()
-}
-
-fn kinodyn(args: &[&str]) -> Output {
-    kinodyn_with(args, "")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).unwrap()
-}
-
-/// Asserts success and parses stdout as JSON.
-fn json_of(args: &[&str], stdin: &str) -> Value {
-    let out = kinodyn_with(args, stdin);
-    assert!(
-        out.status.success(),
-        "kinodyn {args:?} failed: {}",
-        stderr(&out)
-    );
-    serde_json::from_str(&stdout(&out)).unwrap_or_else(|e| panic!("kinodyn {args:?}: {e}"))
-}
-
-/// Asserts exit status 2 and exactly `error: <message>` on stderr.
-fn assert_error(args: &[&str], stdin: &str, message: &str) {
-    let out = kinodyn_with(args, stdin);
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "kinodyn {args:?}: {}",
-        stderr(&out)
-    );
-    assert_eq!(
-        stderr(&out),
-        format!("error: {message}\n"),
-        "kinodyn {args:?}"
-    );
-    assert!(out.stdout.is_empty(), "kinodyn {args:?} printed to stdout");
-}
-
-/// Asserts exit status 2 and one line `error: ...` containing `part`.
-fn assert_error_contains(args: &[&str], stdin: &str, part: &str) {
-    let out = kinodyn_with(args, stdin);
-    let err = stderr(&out);
-    assert_eq!(out.status.code(), Some(2), "kinodyn {args:?}: {err}");
-    assert!(
-        err.starts_with("error: ") && err.ends_with('\n') && err.lines().count() == 1,
-        "kinodyn {args:?}: not one error line: {err:?}"
-    );
-    assert!(
-        err.contains(part),
-        "kinodyn {args:?}: {err:?} lacks {part:?}"
-    );
-}
 
 // ---------------------------------------------------------------- fixtures
 
