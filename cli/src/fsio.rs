@@ -40,10 +40,8 @@ pub fn too_large(shown: &str, limit: u64) -> CliError {
     ))
 }
 
-/// Reads the file at `path` once, at most `limit` bytes, as UTF-8 text.
-///
-/// `Err(Ok(message))` for an input over the limit, `Err(Err(io error))`
-/// otherwise, so that callers can phrase the I/O failure their way.
+/// Reads the file at `path` once, at most `limit` bytes, as UTF-8 text
+/// (callers phrase the failures their way).
 pub fn read_text(path: &Path, limit: u64) -> std::result::Result<String, ReadError> {
     let file = fs::File::open(path).map_err(ReadError::Io)?;
     // A regular file's size is known: refuse it without reading.

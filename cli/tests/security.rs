@@ -634,6 +634,28 @@ fn cached_programs_that_fail_are_rebuilt_or_removed() {
     assert!(!exe.exists());
 }
 
+#[test]
+fn the_generated_engine_runs_in_chunks() {
+    // 44 values a sample: 22,727 samples a chunk of 10⁶ values; 23,000 make two.
+    let sample = json!({"q": [0.3, -0.8], "qd": [0.4, 1.1], "qdd": [-0.2, 0.5]});
+    let samples: Vec<serde_json::Value> = (0..23_000).map(|_| sample.clone()).collect();
+    let input = json!({"gravity": [0.0, 4.5, -9.0], "samples": samples}).to_string();
+    let args = [
+        "eval",
+        "robots/double_pendulum_continuous.urdf",
+        "--ee",
+        "link2",
+        "--input",
+        "-",
+        "--engine",
+        "generated",
+    ];
+    let out = json_of(&args, &input);
+    let rows = out["samples"].as_array().unwrap();
+    assert_eq!(rows.len(), 23_000);
+    assert_eq!(rows[0], rows[22_999]);
+}
+
 /// With `-v` stderr has progress notes: the last line is the error line.
 fn assert_one_error_lines(out: &std::process::Output, part: &str) {
     let err = stderr(out);
