@@ -708,6 +708,18 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_message_line_skips_notes() {
+        let old = "thread 'main' panicked at src/robot.rs:1:1:\nboom\nnote: run with `RUST_BACKTRACE=1` environment variable to display a backtrace\n";
+        assert_eq!(message_line(old), "boom");
+        let hooked = "scratch program: panic: boom at src/main.rs:3\n";
+        assert_eq!(
+            message_line(hooked),
+            "scratch program: panic: boom at src/main.rs:3"
+        );
+        assert_eq!(message_line(""), "no message");
+    }
+
+    #[test]
     fn toml_strings_are_escaped() {
         assert_eq!(toml_string(r#"C:\a "b""#), r#""C:\\a \"b\"""#);
     }
