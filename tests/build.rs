@@ -30,6 +30,11 @@ const NAMED: &[(&str, &str)] = &[
     ("robots/extra/ur10.urdf", "tool0"),
     ("robots/extra/xarm7.urdf", "link_eef"),
     ("robots/extra/z1.urdf", "gripperMover"),
+    // Names that try to inject code (see the file); the end effector too.
+    (
+        "tests/fixtures/hostile/names.urdf",
+        "tip\r\npub fn injected() {}\u{2028}\"#; r#\"\\",
+    ),
 ];
 
 /// The modules `tests/robustness.rs` includes (compiled a second time there).
@@ -144,6 +149,27 @@ fn main() {
             .unwrap();
         }
     }
+    // The same hostile robot read from a file whose name holds a
+    // bidirectional override, quotes and a backslash: the path reaches the
+    // header, `URDF_PATH` and `include_bytes!`.
+    let hostile_dir = Path::new(&out).join("hostile \u{202e}\"dir\"\\ */");
+    std::fs::create_dir_all(&hostile_dir).expect("OUT_DIR is writable");
+    let hostile = hostile_dir.join("a\u{2066}\"#.urdf");
+    std::fs::copy(root.join("tests/fixtures/hostile/names.urdf"), &hostile)
+        .expect("OUT_DIR is writable");
+    let file = kinodyn_codegen::Builder::new(&hostile)
+        .name("Robot")
+        .end_effector(NAMED.last().expect("the hostile robot").1)
+        .file_name("r_hostile_path.rs")
+        .write(&out)
+        .unwrap_or_else(|e| panic!("{e}"));
+    writeln!(
+        index,
+        "#[allow(dead_code)] mod r_hostile_path {{ include!({:?}); }}\n\
+         #[test] fn r_hostile_path_matches_reference() {{ check_robot::<r_hostile_path::Robot, 2>(\"hostile path\"); }}",
+        file.display().to_string()
+    )
+    .unwrap();
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
     std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
         .expect("OUT_DIR is writable");

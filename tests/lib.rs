@@ -2,7 +2,7 @@
 
 pub mod fixtures {
     //! The Pinocchio truth fixtures in `tests/fixtures/pinocchio/*.json`
-    //! (format: `/work/shared/refs/README.md`): loading, the model they
+    //! (format: `tests/fixtures/pinocchio/README.md`): loading, the model they
     //! describe, and the map between their joint order and the model's.
 
     use std::path::{Path, PathBuf};

@@ -55,14 +55,17 @@ impl<const N: usize> Input<N> {
     }
 
     /// The arguments of the standard function `name`.
-    fn args(&self, name: &str) -> Vec<&[f64; N]> {
-        match name {
-            "fk" | "jacobian" | "fk_jacobian" | "mass_matrix" | "gravity" => vec![&self.q],
-            "jdot_qd" | "coriolis" | "nonlinear_effects" => vec![&self.q, &self.qd],
-            "inverse_dynamics" => vec![&self.q, &self.qd, &self.qdd],
-            "forward_dynamics" => vec![&self.q, &self.qd, &self.tau],
-            _ => Vec::new(),
-        }
+    /// The arguments named `names` (a function's argument names).
+    fn args<'a>(&self, names: impl IntoIterator<Item = &'a str>) -> Vec<&[f64; N]> {
+        names
+            .into_iter()
+            .map(|name| match name {
+                "q" => &self.q,
+                "qd" => &self.qd,
+                "qdd" => &self.qdd,
+                _ => &self.tau,
+            })
+            .collect()
     }
 }
 
@@ -74,11 +77,12 @@ fn worst_errors<R: Robot<N>, const N: usize>(inputs: &[Input<N>]) -> Vec<(String
         .expect("the end effector");
     let mut reference = Reference::new(&model);
     let mut worst = Vec::new();
-    for &name in R::FUNCTIONS {
+    for signature in R::FUNCTIONS {
+        let name = signature.name;
         // (label, per-sample (max abs difference, ‖reference‖∞))
         let mut rows: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
         for input in inputs {
-            let args = input.args(name);
+            let args = input.args(signature.args.iter().copied());
             let (Some(generated), Some(expected)) = (
                 R::evaluate(name, &args),
                 reference_outputs(&mut reference, frame, name, &args),
@@ -370,7 +374,7 @@ fn non_finite_inputs<R: Robot<N>, const N: usize>() -> (usize, usize) {
     let model = R::model();
     let kinds: Vec<Kind> = R::FUNCTIONS
         .iter()
-        .filter_map(|f| Kind::from_name(f))
+        .filter_map(|f| Kind::from_name(f.name))
         .collect();
     let functions = Functions::build(&model, R::END_EFFECTOR, &kinds).expect("builds");
     let frame = model
@@ -410,7 +414,7 @@ fn non_finite_inputs<R: Robot<N>, const N: usize>() -> (usize, usize) {
                         _ => (&mut input.tau, Var::Input(i as u16)),
                     };
                     slot[i] = bad;
-                    let args = input.args(f.name);
+                    let args = input.args(f.args.iter().map(|a| a.name()));
                     let got: Vec<f64> = R::evaluate(f.name, &args).expect("generated").concat();
                     let want: Vec<f64> = reference_outputs(&mut reference, frame, f.name, &args)
                         .expect("a standard function")

@@ -4,6 +4,7 @@
 #
 #   tools/fuzz.sh parse 600      # target, seconds (default 300)
 #   tools/fuzz.sh generate 600
+#   tools/fuzz.sh names 600      # names and paths -> generated file audit
 #
 # Needs `cargo install cargo-fuzz` and a C++ compiler (libFuzzer is built
 # from source by libfuzzer-sys). Findings land in fuzz/artifacts/TARGET/;
@@ -22,6 +23,11 @@ for f in tests/corpus/bad/*.urdf tests/corpus/good/*.urdf robots/*.urdf \
     [ -s "$f" ] || continue
     cp -n "$f" "$corpus/seed-$(basename "$f")" 2>/dev/null || true
 done
+if [ "$target" = names ]; then
+    # Seeds: names separated by NUL (robot, three links, two joints, path).
+    printf 'x\npub fn injected() {}\n//\0base\0upper\0tip\0shoulder\0elbow\0a.urdf' > "$corpus/seed-newline"
+    printf 'arm\0b */ x /*\0u \342\200\256x\0t"#\0s\\\0e\342\200\250\0p\r\n' > "$corpus/seed-mixed"
+fi
 cd fuzz
 # Debug assertions and overflow checks come from fuzz/Cargo.toml's profile.
 RUSTC_BOOTSTRAP=1 exec cargo fuzz run --release "$target" \

@@ -95,8 +95,9 @@ enum Cmd {
         /// Gravity in the root frame, baked into the dynamics [default: 0,0,-9.81].
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = robot::parse_gravity)]
         gravity: Option<[f64; 3]>,
-        /// Comma-separated functions [default: all]: fk, jacobian, fk_jacobian, jdot_qd,
-        /// mass_matrix, coriolis, gravity, inverse_dynamics, nonlinear_effects, forward_dynamics.
+        /// Comma-separated functions or groups [default: all]: fk, jacobian, fk_jacobian,
+        /// jdot_qd, mass_matrix, coriolis, gravity, inverse_dynamics, nonlinear_effects,
+        /// forward_dynamics, kinetic_energy, potential_energy; kinematics, dynamics, energy.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// The largest operation count of one generated function; larger ones are refused
@@ -136,7 +137,7 @@ enum Cmd {
         /// Gravity in the root frame [default: 0,0,-9.81].
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = robot::parse_gravity)]
         gravity: Option<[f64; 3]>,
-        /// Comma-separated functions [default: all].
+        /// Comma-separated functions or groups [default: all] (as for `gen`).
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// Print JSON instead of a table.
@@ -373,4 +374,25 @@ fn print_json<T: serde::Serialize>(value: &T) -> Result<()> {
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| CliError::new(format!("cannot serialise the output: {e}")))?;
     output::write(format!("{text}\n").as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    /// `gen --help` names every function and group of the registry.
+    #[test]
+    fn help_names_every_registered_function() {
+        let mut cli = super::Cli::command();
+        let gen_help = cli
+            .find_subcommand_mut("gen")
+            .expect("gen")
+            .render_long_help()
+            .to_string();
+        let names = kinodyn_codegen::functions::Kind::ALL.map(|k| k.name());
+        let groups = kinodyn_codegen::registry::Group::ALL.map(|g| g.name());
+        for name in names.iter().chain(&groups) {
+            assert!(gen_help.contains(name), "`kinodyn gen --help` lacks {name}");
+        }
+    }
 }

@@ -173,22 +173,30 @@ pub struct FunctionList(pub Vec<Kind>);
 
 /// `fk,jacobian,...` → function kinds (clap value parser).
 pub fn parse_functions(text: &str) -> std::result::Result<FunctionList, String> {
+    use kinodyn_codegen::registry::Group;
     let mut kinds = Vec::new();
     for name in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-        match Kind::from_name(name) {
-            Some(k) => kinds.push(k),
-            None => {
-                let all: Vec<&str> = Kind::ALL.iter().map(|k| k.name()).collect();
-                return Err(format!(
-                    "unknown function \"{name}\" (known: {})",
-                    all.join(", ")
-                ));
-            }
+        if let Some(group) = Group::from_name(name) {
+            kinds.extend(group.kinds());
+        } else if let Some(k) = Kind::from_name(name) {
+            kinds.push(k);
+        } else {
+            let all: Vec<&str> = Kind::ALL
+                .iter()
+                .map(|k| k.name())
+                .chain(Group::ALL.map(Group::name))
+                .collect();
+            return Err(format!(
+                "unknown function \"{name}\" (known: {})",
+                all.join(", ")
+            ));
         }
     }
     if kinds.is_empty() {
         return Err("no function named".to_string());
     }
+    kinds.sort();
+    kinds.dedup();
     Ok(FunctionList(kinds))
 }
 

@@ -39,6 +39,11 @@ pub struct Body {
     pub first_moment: Vec3,
     /// Rotational inertia about the body-frame origin (kg m², grouped).
     pub inertia: Mat3,
+    /// The body's own mass, before grouping (for the potential energy,
+    /// which grouping changes by a constant).
+    pub own_mass: f64,
+    /// The body's own first moment `m·c` before grouping.
+    pub own_first_moment: Vec3,
     /// Child bodies, in model order.
     pub children: Vec<usize>,
 }
@@ -107,6 +112,8 @@ impl Canonical {
                     mass: m,
                     first_moment: scale(m, c),
                     inertia: io,
+                    own_mass: m,
+                    own_first_moment: scale(m, c),
                     children: Vec::new(),
                 }
             })

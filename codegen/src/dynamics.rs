@@ -439,3 +439,59 @@ fn symmetric_matrix(mut entry: impl FnMut(usize, usize) -> Id) -> M3 {
     }
     m.map(|row| row.map(|x| x.expect("filled")))
 }
+
+/// Kinetic energy `T = Σᵢ ½ mᵢ vᵢ·vᵢ + vᵢ·(ωᵢ × hᵢ) + ½ ωᵢᵀ Iᵢ ωᵢ` from
+/// the body velocities `(ωᵢ, vᵢ)` of a forward recursion in body frames (a
+/// linear number of operations, where `½ q̇ᵀ H q̇` takes `n²`). The grouped
+/// parameters leave `T` unchanged: what grouping moves has the same kinetic
+/// energy on the parent, and what reaches the base does not move.
+pub fn kinetic_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Id {
+    let local = transforms(g, canon, jv);
+    let zero = g.v_zero();
+    let mut velocity: Vec<(V3, V3)> = Vec::with_capacity(canon.bodies.len());
+    let mut terms = Vec::new();
+    for (i, body) in canon.bodies.iter().enumerate() {
+        let (r, t) = local[i];
+        let (w_p, v_p) = body.parent.map_or((zero, zero), |p| velocity[p]);
+        let lever = g.cross(w_p, t);
+        let at_origin = g.v_add(v_p, lever);
+        let mut w = g.mt_v(&r, w_p);
+        let mut v = g.mt_v(&r, at_origin);
+        let rate = along_z(g, jv.vel[i]);
+        match body.kind {
+            JointKind::Prismatic => v = g.v_add(v, rate),
+            _ => w = g.v_add(w, rate),
+        }
+        velocity.push((w, v));
+        let mp = MassProperties::new(g, body);
+        let vv = g.v_dot(v, v);
+        terms.push((g.mul(mp.mass, vv), 0.5));
+        let wh = g.cross(w, mp.first_moment);
+        terms.push((g.v_dot(v, wh), 1.0));
+        let iw = g.m_v(&mp.inertia, w);
+        terms.push((g.v_dot(w, iw), 0.5));
+    }
+    g.linear(0.0, &terms)
+}
+
+/// Potential energy `U = −Σ gᵀ (mᵢ pᵢ + Rᵢ hᵢ)` of every body's own mass
+/// (not the grouped parameters, which leave `∂U/∂q` but not `U` unchanged),
+/// with `(Rᵢ, pᵢ)` the body's world pose; zero for masses at the root origin.
+pub fn potential_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Id {
+    let all = vec![true; canon.bodies.len()];
+    let poses = crate::kinematics::body_poses(g, canon, jv, &all);
+    let gravity = g.v_const(canon.gravity);
+    let mut terms = Vec::new();
+    for (body, pose) in canon.bodies.iter().zip(&poses) {
+        let Some((r, p)) = pose else { continue };
+        if body.own_mass == 0.0 && body.own_first_moment == [0.0; 3] {
+            continue;
+        }
+        let h = g.v_const(body.own_first_moment);
+        let rh = g.m_v(r, h);
+        let mp = g.v_scale(body.own_mass, *p);
+        let moment = g.v_add(mp, rh);
+        terms.push((g.v_dot(gravity, moment), -1.0));
+    }
+    g.linear(0.0, &terms)
+}

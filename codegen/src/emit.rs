@@ -222,6 +222,10 @@ pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
             .collect();
         start += o.roots.len();
         match o.shape {
+            Shape::Scalar => {
+                outputs.push(scalars[0].clone());
+                types.push(quote! { f64 });
+            }
             Shape::Vector(len) => {
                 let len = Literal::usize_unsuffixed(len);
                 outputs.push(quote! { [#(#scalars),*] });

@@ -4,9 +4,9 @@
 //! built once.
 
 use crate::canonical::Canonical;
-use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
 use crate::kinematics::{self, JointValues};
+use crate::registry::{Context, Dims, Param};
 use kinodyn_model::{Error, Model};
 
 /// One argument of a generated function.
@@ -88,6 +88,17 @@ impl Arg {
     }
 }
 
+impl From<Param> for Arg {
+    fn from(p: Param) -> Arg {
+        match p {
+            Param::Q => Arg::Q,
+            Param::Qd => Arg::Qd,
+            Param::Qdd => Arg::Qdd,
+            Param::Tau => Arg::TAU,
+        }
+    }
+}
+
 /// How a generated function returns its outputs.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Ret {
@@ -101,6 +112,8 @@ pub enum Ret {
 /// The shape of one returned value.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Shape {
+    /// One `f64`.
+    Scalar,
     /// `[f64; n]`.
     Vector(usize),
     /// `[[f64; cols]; rows]`, row-major.
@@ -111,6 +124,7 @@ impl Shape {
     /// Number of scalars.
     pub fn len(&self) -> usize {
         match *self {
+            Shape::Scalar => 1,
             Shape::Vector(n) => n,
             Shape::Matrix(r, c) => r * c,
         }
@@ -158,73 +172,12 @@ impl Function {
     }
 }
 
-/// The kinds of generated function, in emission order.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Kind {
-    /// End-effector pose `(p, R)`.
-    Fk,
-    /// End-effector Jacobian.
-    Jacobian,
-    /// Pose and Jacobian together.
-    FkJacobian,
-    /// `J̇q̇`.
-    JdotQd,
-    /// Mass matrix `H(q)`.
-    MassMatrix,
-    /// Coriolis matrix `C(q, q̇)`.
-    Coriolis,
-    /// Gravity torques `g(q)`.
-    Gravity,
-    /// Inverse dynamics `τ`.
-    InverseDynamics,
-    /// `C q̇ + g`.
-    NonlinearEffects,
-    /// Forward dynamics `q̈ = H⁻¹(τ − C q̇ − g)`.
-    ForwardDynamics,
-}
+pub use crate::registry::Kind;
 
 impl Kind {
-    /// Every kind, in emission order.
-    pub const ALL: [Kind; 10] = [
-        Kind::Fk,
-        Kind::Jacobian,
-        Kind::FkJacobian,
-        Kind::JdotQd,
-        Kind::MassMatrix,
-        Kind::Coriolis,
-        Kind::Gravity,
-        Kind::InverseDynamics,
-        Kind::NonlinearEffects,
-        Kind::ForwardDynamics,
-    ];
-
-    /// The functions of `kinodyn::Kinematics` (the option group `kinematics`).
-    pub const KINEMATICS: [Kind; 4] = [Kind::Fk, Kind::Jacobian, Kind::FkJacobian, Kind::JdotQd];
-
-    /// The functions of `kinodyn::Dynamics` (the option group `dynamics`).
-    pub const DYNAMICS: [Kind; 6] = [
-        Kind::MassMatrix,
-        Kind::Coriolis,
-        Kind::Gravity,
-        Kind::InverseDynamics,
-        Kind::NonlinearEffects,
-        Kind::ForwardDynamics,
-    ];
-
     /// The function's name in emitted code and in options.
     pub fn name(self) -> &'static str {
-        match self {
-            Kind::Fk => "fk",
-            Kind::Jacobian => "jacobian",
-            Kind::FkJacobian => "fk_jacobian",
-            Kind::JdotQd => "jdot_qd",
-            Kind::MassMatrix => "mass_matrix",
-            Kind::Coriolis => "coriolis",
-            Kind::Gravity => "gravity",
-            Kind::InverseDynamics => "inverse_dynamics",
-            Kind::NonlinearEffects => "nonlinear_effects",
-            Kind::ForwardDynamics => "forward_dynamics",
-        }
+        self.entry().name
     }
 
     /// The kind called `name`.
@@ -289,125 +242,40 @@ impl Functions {
         let mut kinds = kinds.to_vec();
         kinds.sort();
         kinds.dedup();
+        let ee = &model.frames[frame].name;
         let mut functions = Vec::new();
         for kind in kinds {
-            let (doc, args, outputs): (String, Vec<Arg>, Vec<Output>) = match kind {
-                Kind::Fk | Kind::Jacobian | Kind::FkJacobian => {
-                    let poses = kinematics::body_poses(&mut g, &canon, &jv, &on_path);
-                    let (r, p) = kinematics::frame_pose(&mut g, &placement, &poses);
-                    let pose = vec![
-                        Output {
-                            name: "position",
-                            shape: Shape::Vector(3),
-                            roots: p.to_vec(),
-                        },
-                        Output {
-                            name: "rotation",
-                            shape: Shape::Matrix(3, 3),
-                            roots: r.iter().flatten().copied().collect(),
-                        },
-                    ];
-                    let columns = kinematics::jacobian(&mut g, &canon, &poses, p, placement.body);
-                    let jac = Output {
-                        name: "jacobian",
-                        shape: Shape::Matrix(6, n),
-                        roots: (0..6)
-                            .flat_map(|row| columns.iter().map(move |c| c[row]))
-                            .collect(),
-                    };
-                    match kind {
-                        Kind::Fk => (
-                            format!(
-                                "Pose of `{ee}` in the root frame: position and rotation (root ← ee)."
-                            ),
-                            vec![Arg::Q],
-                            pose,
-                        ),
-                        Kind::Jacobian => (
-                            format!(
-                                "Geometric Jacobian of `{ee}` (6 x {n}): rows linear then angular velocity, root coordinates."
-                            ),
-                            vec![Arg::Q],
-                            vec![jac],
-                        ),
-                        _ => (
-                            format!(
-                                "Pose and geometric Jacobian of `{ee}` together, sharing the forward kinematics."
-                            ),
-                            vec![Arg::Q],
-                            [pose, vec![jac]].concat(),
-                        ),
-                    }
-                }
-                Kind::JdotQd => {
-                    let poses = kinematics::body_poses(&mut g, &canon, &jv, &on_path);
-                    let (_, p) = kinematics::frame_pose(&mut g, &placement, &poses);
-                    let acc = kinematics::jdot_qd(&mut g, &canon, &jv, &poses, p, placement.body);
-                    (
-                        format!(
-                            "Drift `J̇ q̇` of `{ee}`: its classical acceleration `[p̈; ω̇]` at `q̈ = 0`, root coordinates."
-                        ),
-                        vec![Arg::Q, Arg::Qd],
-                        vec![Output {
-                            name: "jdot_qd",
-                            shape: Shape::Vector(6),
-                            roots: acc.to_vec(),
-                        }],
-                    )
-                }
-                Kind::MassMatrix => {
-                    let h = dynamics::mass_matrix(&mut g, &canon, &jv_static);
-                    (
-                        "Joint-space mass matrix `H(q)` (symmetric positive definite).".into(),
-                        vec![Arg::Q],
-                        vec![matrix("mass_matrix", &h)],
-                    )
-                }
-                Kind::Coriolis => {
-                    let cols = dynamics::coriolis_columns(&mut g, &canon, &jv_velocity);
-                    let rows: Vec<Vec<Id>> = (0..n)
-                        .map(|i| cols.iter().map(|c| c[i]).collect())
-                        .collect();
-                    ("Coriolis matrix `C(q, q̇)`, Christoffel-consistent: `Ḣ − 2C` is skew-symmetric.".into(), vec![Arg::Q, Arg::Qd], vec![matrix("coriolis", &rows)])
-                }
-                Kind::Gravity => {
-                    let tau = dynamics::inverse_dynamics(&mut g, &canon, &jv_static, true);
-                    (
-                        "Gravity torques `g(q)`.".into(),
-                        vec![Arg::Q],
-                        vec![vector("gravity", tau)],
-                    )
-                }
-                Kind::InverseDynamics => {
-                    let tau = dynamics::inverse_dynamics(&mut g, &canon, &jv, true);
-                    (
-                        "Inverse dynamics `τ = H(q) q̈ + C(q, q̇) q̇ + g(q)` (Newton–Euler).".into(),
-                        vec![Arg::Q, Arg::Qd, Arg::Qdd],
-                        vec![vector("tau", tau)],
-                    )
-                }
-                Kind::NonlinearEffects => {
-                    let tau = dynamics::inverse_dynamics(&mut g, &canon, &jv_velocity, true);
-                    (
-                        "Nonlinear effects `C(q, q̇) q̇ + g(q)`.".into(),
-                        vec![Arg::Q, Arg::Qd],
-                        vec![vector("nonlinear_effects", tau)],
-                    )
-                }
-                Kind::ForwardDynamics => {
-                    let h = dynamics::mass_matrix(&mut g, &canon, &jv_static);
-                    let nle = dynamics::inverse_dynamics(&mut g, &canon, &jv_velocity, true);
-                    let tau: Vec<Id> = (0..n).map(|i| g.var(Var::Input(i as u16))).collect();
-                    let rhs: Vec<Id> = (0..n).map(|i| g.sub(tau[i], nle[i])).collect();
-                    let qdd = crate::solve::cholesky_solve(&mut g, &h, &rhs);
-                    ("Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` by an unrolled Cholesky solve (NaN if `H` is not positive definite).".into(), vec![Arg::Q, Arg::Qd, Arg::TAU], vec![vector("qdd", qdd)])
-                }
+            let entry = kind.entry();
+            let mut cx = Context {
+                graph: &mut g,
+                model,
+                canon: &canon,
+                placement: &placement,
+                on_path: &on_path,
+                full: &jv,
+                velocity: &jv_velocity,
+                position: &jv_static,
             };
+            let roots = (entry.build)(&mut cx);
+            let outputs = entry
+                .outputs
+                .iter()
+                .zip(roots)
+                .map(|(&(name, dims), roots)| {
+                    let shape = match dims {
+                        Dims::Scalar => Shape::Scalar,
+                        Dims::Vector(len) => Shape::Vector(len.of(n)),
+                        Dims::Matrix(r, c) => Shape::Matrix(r.of(n), c.of(n)),
+                    };
+                    debug_assert_eq!(shape.len(), roots.len(), "{name}");
+                    Output { name, shape, roots }
+                })
+                .collect();
             functions.push(Function {
                 ret: Ret::Arrays,
-                name: kind.name(),
-                doc,
-                args,
+                name: entry.name,
+                doc: entry.doc_for(ee, n),
+                args: entry.params.iter().map(|&p| Arg::from(p)).collect(),
                 outputs,
             });
         }
@@ -449,23 +317,5 @@ impl Functions {
                 head.to_vec()
             })
             .collect()
-    }
-}
-
-fn vector(name: &'static str, roots: Vec<Id>) -> Output {
-    Output {
-        name,
-        shape: Shape::Vector(roots.len()),
-        roots,
-    }
-}
-
-fn matrix(name: &'static str, rows: &[Vec<Id>]) -> Output {
-    let n = rows.len();
-    let m = rows.first().map_or(0, Vec::len);
-    Output {
-        name,
-        shape: Shape::Matrix(n, m),
-        roots: rows.iter().flatten().copied().collect(),
     }
 }

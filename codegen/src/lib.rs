@@ -21,6 +21,7 @@ pub use builder::Builder;
 pub mod constraint;
 pub mod control;
 pub mod derive;
+pub mod registry;
 pub mod reuse;
 pub mod task;
 pub mod text;

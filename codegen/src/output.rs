@@ -45,8 +45,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let old_permissions = std::fs::metadata(&target).ok().map(|m| m.permissions());
     let mut attempt = 0u32;
     let (tmp, mut file) = loop {
-        let tmp = dir.join(format!(".{name}.kinodyn-tmp-{}-{attempt}", std::process::id()));
-        match std::fs::File::options().write(true).create_new(true).open(&tmp) {
+        let tmp = dir.join(format!(
+            ".{name}.kinodyn-tmp-{}-{attempt}",
+            std::process::id()
+        ));
+        match std::fs::File::options()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+        {
             Ok(f) => break (tmp, f),
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && attempt < 100 => {
                 attempt += 1;

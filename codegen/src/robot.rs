@@ -9,7 +9,8 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use crate::emit;
-use crate::functions::{Arg, Functions, Kind};
+use crate::functions::{Arg, Function, Functions, Kind, Shape};
+use crate::registry::{Group, Size};
 use crate::stats::OpCount;
 use crate::text;
 use kinodyn_model::{Error, Model};
@@ -163,18 +164,23 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             }));
         }
     }
-    let quadratic = [Kind::MassMatrix, Kind::Coriolis, Kind::ForwardDynamics];
     let heavy = spec
         .functions
         .iter()
-        .find(|k| quadratic.contains(k))
+        .find(|k| k.entry().size == Size::Quadratic)
         .map(|k| k.name());
     let heavy = heavy.or(spec.control.as_ref().map(|_| "the control laws"));
     if let (true, Some(what)) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
         return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
             what: format!(
-                "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for mass_matrix, coriolis, forward_dynamics and control laws); generate only the kinematics and inverse dynamics (functions = [kinematics, gravity, inverse_dynamics])",
-                model.dof()
+                "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and inverse dynamics (functions = [kinematics, gravity, inverse_dynamics])",
+                model.dof(),
+                Kind::ALL
+                    .iter()
+                    .filter(|k| k.entry().size == Size::Quadratic)
+                    .map(|k| k.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ),
         }));
     }
@@ -300,11 +306,15 @@ impl RobotCode {
     }
 }
 
-/// The `kinodyn::Robot` impl and the typed group impls.
+/// The `kinodyn::Robot` impl and, for each registry group whose functions
+/// were all generated, its runtime trait with nalgebra types.
 fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> TokenStream {
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
-    let has = |k: Kind| functions.get(k.name()).is_some();
-    let names: Vec<&str> = functions.functions.iter().map(|f| f.name).collect();
+    let signatures = functions.functions.iter().map(|f| {
+        let fname = f.name;
+        let args = f.args.iter().map(Arg::name);
+        quote! { ::kinodyn::robot::Signature { name: #fname, args: &[#(#args),*] } }
+    });
     let arms = functions
         .functions
         .iter()
@@ -320,10 +330,9 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
                 .map(|i| format_ident!("o{}", i))
                 .collect();
             let flat = f.outputs.iter().zip(&outs).map(|(o, v)| match o.shape {
-                crate::functions::Shape::Vector(_) => quote! { #v.to_vec() },
-                crate::functions::Shape::Matrix(..) => {
-                    quote! { ::kinodyn::robot::convert::flatten(&#v) }
-                }
+                Shape::Scalar => quote! { vec![#v] },
+                Shape::Vector(_) => quote! { #v.to_vec() },
+                Shape::Matrix(..) => quote! { ::kinodyn::robot::convert::flatten(&#v) },
             });
             let fname_str = f.name;
             let pattern = if outs.len() == 1 {
@@ -345,7 +354,7 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
             const UPPER_LIMITS: [f64; #n_lit] = #name::UPPER_LIMITS;
             const END_EFFECTOR: &'static str = #name::END_EFFECTOR;
             const GRAVITY: [f64; 3] = #name::GRAVITY;
-            const FUNCTIONS: &'static [&'static str] = &[#(#names),*];
+            const FUNCTIONS: &'static [::kinodyn::robot::Signature] = &[#(#signatures),*];
 
             fn model() -> ::kinodyn::Model {
                 let mut model = ::kinodyn::Model::from_urdf_str(#name::URDF, #name::URDF_PATH)
@@ -362,57 +371,88 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
             }
         }
     };
+    let groups = Group::ALL.into_iter().filter_map(|group| {
+        let path = format_ident!("{}", group.runtime_trait()?);
+        let members: Vec<&Function> = group
+            .kinds()
+            .iter()
+            .map(|k| functions.get(k.name()))
+            .collect::<Option<_>>()?;
+        let methods = members.iter().map(|f| typed_method(name, n, f));
+        Some(quote! {
+            impl ::kinodyn::#path<#n_lit> for #name {
+                #(#methods)*
+            }
+        })
+    });
+    quote! { #robot #(#groups)* }
+}
+
+/// A trait method with nalgebra types over the plain-array function `f`:
+/// each argument an `SVector`, a `position` and `rotation` pair an
+/// `Isometry3`, a vector an `SVector`, a matrix an `SMatrix`, a scalar `f64`.
+fn typed_method(name: &proc_macro2::Ident, n: usize, f: &Function) -> TokenStream {
+    let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let conv = quote! { ::kinodyn::robot::convert };
-    let vector = quote! { ::kinodyn::nalgebra::SVector<f64, #n_lit> };
-    let kinematics = Kind::KINEMATICS.iter().all(|&k| has(k)).then(|| quote! {
-        impl ::kinodyn::Kinematics<#n_lit> for #name {
-            #[inline]
-            fn fk(q: &#vector) -> ::kinodyn::nalgebra::Isometry3<f64> {
-                let (p, r) = #name::fk(&#conv::array(q));
-                #conv::pose(p, r)
+    let na = quote! { ::kinodyn::nalgebra };
+    let fname = format_ident!("{}", f.name);
+    let args: Vec<proc_macro2::Ident> = f
+        .args
+        .iter()
+        .map(|a| format_ident!("{}", a.name()))
+        .collect();
+    let outs: Vec<proc_macro2::Ident> = (0..f.outputs.len())
+        .map(|i| format_ident!("o{}", i))
+        .collect();
+    let (mut types, mut values) = (Vec::new(), Vec::new());
+    let mut k = 0;
+    while k < f.outputs.len() {
+        let (o, v) = (&f.outputs[k], &outs[k]);
+        let pose =
+            o.name == "position" && f.outputs.get(k + 1).is_some_and(|r| r.name == "rotation");
+        if pose {
+            let r = &outs[k + 1];
+            types.push(quote! { #na::Isometry3<f64> });
+            values.push(quote! { #conv::pose(#v, #r) });
+            k += 2;
+            continue;
+        }
+        match o.shape {
+            Shape::Scalar => {
+                types.push(quote! { f64 });
+                values.push(quote! { #v });
             }
-            #[inline]
-            fn jacobian(q: &#vector) -> ::kinodyn::nalgebra::SMatrix<f64, 6, #n_lit> {
-                #conv::matrix(#name::jacobian(&#conv::array(q)))
+            Shape::Vector(len) => {
+                let len = proc_macro2::Literal::usize_unsuffixed(len);
+                types.push(quote! { #na::SVector<f64, #len> });
+                values.push(quote! { #conv::vector(#v) });
             }
-            #[inline]
-            fn fk_jacobian(q: &#vector) -> (::kinodyn::nalgebra::Isometry3<f64>, ::kinodyn::nalgebra::SMatrix<f64, 6, #n_lit>) {
-                let (p, r, j) = #name::fk_jacobian(&#conv::array(q));
-                (#conv::pose(p, r), #conv::matrix(j))
-            }
-            #[inline]
-            fn jdot_qd(q: &#vector, qd: &#vector) -> ::kinodyn::nalgebra::Vector6<f64> {
-                #conv::vector(#name::jdot_qd(&#conv::array(q), &#conv::array(qd)))
+            Shape::Matrix(r, c) => {
+                let (r, c) = (
+                    proc_macro2::Literal::usize_unsuffixed(r),
+                    proc_macro2::Literal::usize_unsuffixed(c),
+                );
+                types.push(quote! { #na::SMatrix<f64, #r, #c> });
+                values.push(quote! { #conv::matrix(#v) });
             }
         }
-    });
-    let dynamics = Kind::DYNAMICS.iter().all(|&k| has(k)).then(|| quote! {
-        impl ::kinodyn::Dynamics<#n_lit> for #name {
-            #[inline]
-            fn mass_matrix(q: &#vector) -> ::kinodyn::nalgebra::SMatrix<f64, #n_lit, #n_lit> {
-                #conv::matrix(#name::mass_matrix(&#conv::array(q)))
-            }
-            #[inline]
-            fn coriolis(q: &#vector, qd: &#vector) -> ::kinodyn::nalgebra::SMatrix<f64, #n_lit, #n_lit> {
-                #conv::matrix(#name::coriolis(&#conv::array(q), &#conv::array(qd)))
-            }
-            #[inline]
-            fn gravity(q: &#vector) -> #vector {
-                #conv::vector(#name::gravity(&#conv::array(q)))
-            }
-            #[inline]
-            fn inverse_dynamics(q: &#vector, qd: &#vector, qdd: &#vector) -> #vector {
-                #conv::vector(#name::inverse_dynamics(&#conv::array(q), &#conv::array(qd), &#conv::array(qdd)))
-            }
-            #[inline]
-            fn nonlinear_effects(q: &#vector, qd: &#vector) -> #vector {
-                #conv::vector(#name::nonlinear_effects(&#conv::array(q), &#conv::array(qd)))
-            }
-            #[inline]
-            fn forward_dynamics(q: &#vector, qd: &#vector, tau: &#vector) -> #vector {
-                #conv::vector(#name::forward_dynamics(&#conv::array(q), &#conv::array(qd), &#conv::array(tau)))
-            }
+        k += 1;
+    }
+    let (ret, value) = if types.len() == 1 {
+        (types.remove(0), values.remove(0))
+    } else {
+        (quote! { (#(#types),*) }, quote! { (#(#values),*) })
+    };
+    let pattern = if outs.len() == 1 {
+        quote! { #(#outs)* }
+    } else {
+        quote! { (#(#outs),*) }
+    };
+    quote! {
+        #[inline]
+        fn #fname(#(#args: &#na::SVector<f64, #n_lit>),*) -> #ret {
+            let #pattern = #name::#fname(#(&#conv::array(#args)),*);
+            #value
         }
-    });
-    quote! { #robot #kinematics #dynamics }
+    }
 }

@@ -111,3 +111,29 @@ pub fn generate_small(model: &Model) {
         }
     }
 }
+
+/// The injection audit shared with `codegen/tests/injection.rs`.
+#[path = "../../codegen/tests/support/hostile.rs"]
+#[allow(dead_code)]
+mod hostile;
+
+/// Arbitrary names and path (the input split at `\u{0}`: robot, three
+/// links, two joints, path) → the generated file parses, holds exactly the
+/// plain robot's items, shows no raw hazard, and its string constants give
+/// the names back (see `codegen/tests/support/hostile.rs`).
+pub fn names(text: &str) {
+    let mut parts = text.split('\u{0}').map(str::to_string);
+    let mut next = || parts.next().unwrap_or_default();
+    let names = hostile::Names {
+        robot: next(),
+        links: [next(), next(), next()],
+        joints: [next(), next()],
+        path: next(),
+    };
+    if !names.usable() {
+        return;
+    }
+    if let Err(e) = hostile::audit(&names) {
+        panic!("{names:?}: {e}");
+    }
+}

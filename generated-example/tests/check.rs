@@ -9,7 +9,7 @@ fn panda_matches_reference() {
     let report = check::<Panda, 7>(&Samples::random::<Panda>(1000, 1), Tolerance::default());
     println!("{report}");
     assert!(report.passed(), "{report}");
-    assert_eq!(report.quantities.len(), 13);
+    assert_eq!(report.quantities.len(), 15);
 }
 
 #[test]
@@ -27,7 +27,7 @@ fn panda_macro_matches_reference() {
     );
     println!("{report}");
     assert!(report.passed(), "{report}");
-    assert_eq!(report.quantities.len(), 13);
+    assert_eq!(report.quantities.len(), 15);
 }
 
 #[test]

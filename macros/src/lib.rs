@@ -58,8 +58,10 @@ mod tests;
 /// - **`functions = [..]`**: which functions to emit (default: all of
 ///   them; fewer compile faster). Names: `fk`, `jacobian`, `fk_jacobian`,
 ///   `jdot_qd`, `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
-///   `nonlinear_effects`, `forward_dynamics`, and the groups `kinematics`
-///   (the first four) and `dynamics` (the other six).
+///   `nonlinear_effects`, `forward_dynamics`, `kinetic_energy`,
+///   `potential_energy`, and the groups `kinematics` (`fk` to `jdot_qd`),
+///   `dynamics` (`mass_matrix` to `forward_dynamics`) and `energy` (the
+///   last two).
 /// - **`task = pose`** or **`task = position`**: the end-effector part of the
 ///   augmented task, m = 6 or 3 rows (default `pose` when any of the
 ///   task-space options is given).

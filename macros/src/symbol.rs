@@ -38,10 +38,6 @@ pub const REPEATABLE: &[Symbol] = &[CONSTRAINT];
 /// them makes the generator emit the task functions.
 pub const CONTROL_OPTIONS: &[Symbol] = &[TASK, CONSTRAINT, CONTROL];
 
-/// `functions = [kinematics]`: fk, jacobian, fk_jacobian, jdot_qd.
-pub const KINEMATICS: Symbol = Symbol("kinematics");
-/// `functions = [dynamics]`: the six joint-space dynamics functions.
-pub const DYNAMICS: Symbol = Symbol("dynamics");
 /// `control = all`: every law.
 pub const ALL: Symbol = Symbol("all");
 

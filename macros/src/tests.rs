@@ -432,3 +432,17 @@ fn control_syntax_errors_do_not_hide_the_next_option() {
         assert!(message.starts_with(start), "{message:?} vs {start:?}");
     }
 }
+
+/// The attribute's docs name every function and group of the registry.
+#[test]
+fn docs_name_every_registered_function() {
+    let docs = include_str!("lib.rs");
+    let names = Kind::ALL.map(|k| k.name());
+    let groups = kinodyn_codegen::registry::Group::ALL.map(|g| g.name());
+    for name in names.iter().chain(&groups) {
+        assert!(
+            docs.contains(&format!("`{name}`")),
+            "macros/src/lib.rs lacks `{name}`"
+        );
+    }
+}

@@ -6,6 +6,7 @@
 use kinodyn_codegen::constraint::Constraint;
 use kinodyn_codegen::control::{ControlSpec, Law};
 use kinodyn_codegen::functions::Kind;
+use kinodyn_codegen::registry::Group;
 use kinodyn_codegen::task::TaskKind;
 use kinodyn_model::Model;
 use proc_macro2::{Ident, Span, TokenStream};
@@ -15,7 +16,7 @@ use syn::{Fields, Item, LitStr};
 
 use crate::attr::{Attr, Declared, Laws, List, Number, Value};
 use crate::ctxt::Ctxt;
-use crate::symbol::{self, CONTROL_OPTIONS, DYNAMICS, EE, KINEMATICS, Symbol};
+use crate::symbol::{self, CONTROL_OPTIONS, EE, Symbol};
 
 /// The options, checked; defaults filled in.
 pub struct Options {
@@ -171,11 +172,10 @@ fn functions(list: &List<Ident>, cx: &Ctxt) -> Option<Vec<Kind>> {
     let mut kinds = Vec::new();
     let mut ok = true;
     for ident in &list.items {
-        if ident == KINEMATICS {
-            kinds.extend(Kind::KINEMATICS);
-        } else if ident == DYNAMICS {
-            kinds.extend(Kind::DYNAMICS);
-        } else if let Some(kind) = Kind::from_name(&ident.to_string()) {
+        let name = ident.to_string();
+        if let Some(group) = Group::from_name(&name) {
+            kinds.extend(group.kinds());
+        } else if let Some(kind) = Kind::from_name(&name) {
             kinds.push(kind);
         } else {
             cx.error(ident.span(), unknown_function(ident));
@@ -194,14 +194,17 @@ pub fn function_names() -> String {
 
 fn unknown_function(ident: &Ident) -> String {
     let name = ident.to_string();
-    let groups = [KINEMATICS.0, DYNAMICS.0];
+    let groups = Group::ALL.map(Group::name);
     let names = Kind::ALL.iter().map(|k| k.name()).chain(groups);
     let close = kinodyn_model::model::closest(&name, names);
-    let functions = format!(
-        "{}, and the groups `kinematics` (fk, jacobian, fk_jacobian, jdot_qd) and `dynamics` \
-         (the other six)",
-        function_names()
-    );
+    let groups: Vec<String> = Group::ALL
+        .iter()
+        .map(|g| {
+            let members: Vec<&str> = g.kinds().iter().map(|k| k.name()).collect();
+            format!("`{}` ({})", g.name(), members.join(", "))
+        })
+        .collect();
+    let functions = format!("{}, and the groups {}", function_names(), groups.join(", "));
     if close.is_empty() {
         return format!("unknown function `{name}`; the functions are {functions}");
     }

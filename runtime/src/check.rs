@@ -18,6 +18,7 @@
 
 use std::fmt;
 
+use crate::robot::Signature;
 use crate::{Reference, Rng, Robot};
 
 /// Joint-space samples to evaluate at.
@@ -264,19 +265,35 @@ pub fn reference_outputs<const N: usize>(
                 .copied()
                 .collect(),
         )],
+        ("kinetic_energy", [q, qd]) => {
+            vec![("kinetic_energy", vec![reference.kinetic_energy(*q, *qd)])]
+        }
+        ("potential_energy", [q]) => {
+            vec![("potential_energy", vec![reference.potential_energy(*q)])]
+        }
         _ => return None,
     })
 }
 
-/// The arguments of the standard function `name` at sample `k`.
-fn arguments<'a, const N: usize>(name: &str, s: &'a Samples<N>, k: usize) -> Vec<&'a [f64; N]> {
-    match name {
-        "fk" | "jacobian" | "fk_jacobian" | "mass_matrix" | "gravity" => vec![&s.q[k]],
-        "jdot_qd" | "coriolis" | "nonlinear_effects" => vec![&s.q[k], &s.qd[k]],
-        "inverse_dynamics" => vec![&s.q[k], &s.qd[k], &s.qdd[k]],
-        "forward_dynamics" => vec![&s.q[k], &s.qd[k], &s.tau[k]],
-        _ => Vec::new(),
-    }
+/// The arguments of a function at sample `k`, by their names in its
+/// [`Signature`]; `None` for an argument the samples do not hold (a
+/// control law's target).
+fn arguments<'a, const N: usize>(
+    signature: &Signature,
+    s: &'a Samples<N>,
+    k: usize,
+) -> Option<Vec<&'a [f64; N]>> {
+    signature
+        .args
+        .iter()
+        .map(|&arg| match arg {
+            "q" => Some(&s.q[k]),
+            "qd" => Some(&s.qd[k]),
+            "qdd" => Some(&s.qdd[k]),
+            "tau" => Some(&s.tau[k]),
+            _ => None,
+        })
+        .collect()
 }
 
 /// A by-name evaluator of generated functions, as [`Robot::evaluate`].
@@ -304,7 +321,7 @@ pub fn check<R: Robot<N>, const N: usize>(samples: &Samples<N>, tolerance: Toler
 pub fn check_with<const N: usize>(
     model: crate::Model,
     end_effector: &str,
-    functions: &[&str],
+    functions: &[Signature],
     evaluate: Evaluator<'_, N>,
     samples: &Samples<N>,
     tolerance: Tolerance,
@@ -352,10 +369,13 @@ pub fn check_with<const N: usize>(
     };
     let mut reference = Reference::new(&model);
     let rows = &mut report.quantities;
-    for &name in functions {
+    for signature in functions {
+        let name = signature.name;
         let mut compared = false;
         for k in 0..samples.len() {
-            let args = arguments(name, samples, k);
+            let Some(args) = arguments(signature, samples, k) else {
+                break;
+            };
             let (Some(generated), Some(expected)) = (
                 evaluate(name, &args),
                 reference_outputs(&mut reference, frame, name, &args),
@@ -423,7 +443,11 @@ pub fn check_with<const N: usize>(
     if report.quantities.is_empty() {
         report.problems.push(format!(
             "nothing was compared: none of the functions [{}] has both generated code and a reference",
-            functions.join(", ")
+            functions
+                .iter()
+                .map(|f| f.name)
+                .collect::<Vec<_>>()
+                .join(", ")
         ));
     }
     report
@@ -449,17 +473,47 @@ mod tests {
     <origin xyz="0 0 0.3"/></joint>
 </robot>"#;
 
-    const STANDARD: &[&str] = &[
-        "fk",
-        "jacobian",
-        "fk_jacobian",
-        "jdot_qd",
-        "mass_matrix",
-        "coriolis",
-        "gravity",
-        "inverse_dynamics",
-        "nonlinear_effects",
-        "forward_dynamics",
+    const STANDARD: &[Signature] = &[
+        Signature {
+            name: "fk",
+            args: &["q"],
+        },
+        Signature {
+            name: "jacobian",
+            args: &["q"],
+        },
+        Signature {
+            name: "fk_jacobian",
+            args: &["q"],
+        },
+        Signature {
+            name: "jdot_qd",
+            args: &["q", "qd"],
+        },
+        Signature {
+            name: "mass_matrix",
+            args: &["q"],
+        },
+        Signature {
+            name: "coriolis",
+            args: &["q", "qd"],
+        },
+        Signature {
+            name: "gravity",
+            args: &["q"],
+        },
+        Signature {
+            name: "inverse_dynamics",
+            args: &["q", "qd", "qdd"],
+        },
+        Signature {
+            name: "nonlinear_effects",
+            args: &["q", "qd"],
+        },
+        Signature {
+            name: "forward_dynamics",
+            args: &["q", "qd", "tau"],
+        },
     ];
 
     /// The outputs of the reference, standing in for generated code, with
@@ -493,7 +547,7 @@ mod tests {
                 const UPPER_LIMITS: [f64; 2] = [2.0, f64::INFINITY];
                 const END_EFFECTOR: &'static str = $ee;
                 const GRAVITY: [f64; 3] = [0.0, 0.0, -9.81];
-                const FUNCTIONS: &'static [&'static str] = $functions;
+                const FUNCTIONS: &'static [Signature] = $functions;
                 fn model() -> Model {
                     Model::from_urdf_str(ARM, "arm.urdf").expect("valid")
                 }
@@ -532,7 +586,16 @@ mod tests {
     arm_robot!(
         Unreferenced,
         ee = "tool",
-        functions = &["task", "task_jacobian"],
+        functions = &[
+            Signature {
+                name: "task",
+                args: &["q"]
+            },
+            Signature {
+                name: "task_jacobian",
+                args: &["q"]
+            }
+        ],
         evaluate = |_, _| Some(vec![vec![0.0; 3]])
     );
     arm_robot!(
@@ -544,13 +607,29 @@ mod tests {
     arm_robot!(
         Short,
         ee = "tool",
-        functions = &["gravity"],
+        functions = &[Signature {
+            name: "gravity",
+            args: &["q"]
+        }],
         evaluate = |_, _| Some(vec![vec![0.0]])
     );
     arm_robot!(
         WithTask,
         ee = "tool",
-        functions = &["fk", "task", "gravity"],
+        functions = &[
+            Signature {
+                name: "fk",
+                args: &["q"]
+            },
+            Signature {
+                name: "task",
+                args: &["q"]
+            },
+            Signature {
+                name: "gravity",
+                args: &["q"]
+            }
+        ],
         evaluate = |n, a| match n {
             "task" => Some(vec![vec![0.0; 3]]),
             _ => evaluate_arm("tool", 0.0, n, a),

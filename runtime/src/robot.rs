@@ -16,6 +16,17 @@ use nalgebra::{Isometry3, SMatrix, SVector, Vector6};
 
 use crate::Model;
 
+/// A generated function as [`Robot::evaluate`] takes it: its name and the
+/// names of its arguments (`q`, `qd`, `qdd`, `tau`, or a control law's
+/// `target` and `gains`), in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Signature {
+    /// The function's name.
+    pub name: &'static str,
+    /// Its arguments' names, in order.
+    pub args: &'static [&'static str],
+}
+
 /// A generated robot: its description and a by-name evaluator.
 pub trait Robot<const N: usize> {
     /// Joint names, in the order of every vector and matrix index.
@@ -28,8 +39,8 @@ pub trait Robot<const N: usize> {
     const END_EFFECTOR: &'static str;
     /// Gravity in the root frame, baked into the dynamics.
     const GRAVITY: [f64; 3];
-    /// Names of the generated functions.
-    const FUNCTIONS: &'static [&'static str];
+    /// The generated functions: names and argument names, in emission order.
+    const FUNCTIONS: &'static [Signature];
 
     /// The model the code was generated from (with the generation's
     /// gravity), for the reference and the check harness.

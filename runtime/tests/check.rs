@@ -16,7 +16,7 @@ impl Robot<2> for Misnamed {
     const UPPER_LIMITS: [f64; 2] = <Pendulum as Robot<2>>::UPPER_LIMITS;
     const END_EFFECTOR: &'static str = "link3";
     const GRAVITY: [f64; 3] = <Pendulum as Robot<2>>::GRAVITY;
-    const FUNCTIONS: &'static [&'static str] = <Pendulum as Robot<2>>::FUNCTIONS;
+    const FUNCTIONS: &'static [kinodyn::robot::Signature] = <Pendulum as Robot<2>>::FUNCTIONS;
 
     fn model() -> Model {
         <Pendulum as Robot<2>>::model()
@@ -31,7 +31,7 @@ impl Robot<2> for Misnamed {
 fn generated_code_passes() {
     let report = check::<Pendulum, 2>(&Samples::random::<Pendulum>(200, 5), Tolerance::default());
     assert!(report.passed(), "{report}");
-    assert_eq!(report.quantities.len(), 13, "{report}");
+    assert_eq!(report.quantities.len(), 15, "{report}");
     assert!(
         report.problems.is_empty() && report.unchecked.is_empty(),
         "{report:?}"

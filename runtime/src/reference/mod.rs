@@ -17,6 +17,7 @@
 //! | H | [`Reference::mass_matrix`] | composite rigid body (CRBA) | `crba.rs` |
 //! | C | [`Reference::coriolis`] | Christoffel-consistent recursion | `coriolis.rs` |
 //! | q̈ | [`Reference::forward_dynamics`] | articulated body (ABA); Cholesky of H with mimic joints | `aba.rs` |
+//! | T, U | [`Reference::kinetic_energy`], [`Reference::potential_energy`] | body velocities and world centres of mass | `energy.rs` |
 //!
 //! # Frames and conventions
 //!
@@ -85,6 +86,7 @@
 mod aba;
 mod coriolis;
 mod crba;
+mod energy;
 mod kinematics;
 mod rnea;
 pub mod spatial;

@@ -20,7 +20,10 @@ fn main() {
     assert!((pose.translation.vector.x - p[0]).abs() < 1e-12);
     assert!(g.iter().all(|x| x.is_finite()));
     assert_eq!(
-        <MoonUr5 as kinodyn::Robot<6>>::FUNCTIONS,
+        <MoonUr5 as kinodyn::Robot<6>>::FUNCTIONS
+            .iter()
+            .map(|f| f.name)
+            .collect::<Vec<_>>(),
         ["fk", "jacobian", "fk_jacobian", "jdot_qd", "gravity"]
     );
     println!("{:?}", MoonUr5);
