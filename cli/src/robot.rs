@@ -71,64 +71,13 @@ pub fn shown_name(name: &str) -> String {
     format!("{head}... ({} bytes)", name.len())
 }
 
-/// Cells of the edit-distance tables one lookup may fill: the suggestions
-/// cost at most about this many steps, whatever the lengths of the names.
-const SUGGESTION_BUDGET: usize = 20_000_000;
-
-/// Up to three names closest to `wanted`, as `kinodyn_model::model::closest`
-/// ranks them (substrings first, then edit distance), in bounded time: a
-/// name too far in length to qualify is not compared, and the comparisons
-/// stop when [`SUGGESTION_BUDGET`] is spent. Long names are shown cut.
+/// Up to three names closest to `wanted` ([`kinodyn_model::model::closest`],
+/// bounded in time), long names shown cut.
 pub fn closest<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<String> {
-    let wanted_lower: Vec<char> = wanted.to_lowercase().chars().collect();
-    let wanted_text: String = wanted_lower.iter().collect();
-    let mut budget = SUGGESTION_BUDGET;
-    let mut scored: Vec<(usize, &str)> = Vec::new();
-    for n in names {
-        let lower = n.to_lowercase();
-        let (a, b) = (wanted_lower.len(), lower.chars().count());
-        let substring = lower.contains(&wanted_text) || wanted_text.contains(&lower);
-        // The edit distance is at least the difference of the lengths.
-        let allowed = if substring {
-            999
-        } else {
-            (wanted.len().max(n.len()) / 2).max(2)
-        };
-        if a.abs_diff(b) > allowed {
-            continue;
-        }
-        let cells = a.saturating_mul(b);
-        if cells > budget {
-            continue;
-        }
-        budget -= cells;
-        let d = edit_distance(&wanted_lower, &lower);
-        if d > allowed {
-            continue;
-        }
-        scored.push((if substring { d } else { 1000 + d }, n));
-    }
-    scored.sort();
-    scored
-        .into_iter()
-        .take(3)
-        .map(|(_, n)| shown_name(n))
+    kinodyn_model::model::closest(wanted, names)
+        .iter()
+        .map(|n| shown_name(n))
         .collect()
-}
-
-fn edit_distance(a: &[char], b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, &ca) in a.iter().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let here = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(here + 1);
-            prev = here;
-        }
-    }
-    row[b.len()]
 }
 
 /// Checks a gravity component like a URDF value: finite, magnitude at most
@@ -200,21 +149,9 @@ pub fn parse_functions(text: &str) -> std::result::Result<FunctionList, String> 
     Ok(FunctionList(kinds))
 }
 
-/// A type name: a Rust identifier (clap value parser).
+/// A type name: a checked Rust identifier (clap value parser).
 pub fn parse_type_name(text: &str) -> std::result::Result<String, String> {
-    let mut chars = text.chars();
-    let valid_start = chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
-    if !valid_start || !chars.all(|c| c.is_ascii_alphanumeric() || c == '_') || text == "_" {
-        return Err(format!(
-            "\"{text}\" is not a Rust type name (letters, digits and _, not starting with a digit)"
-        ));
-    }
-    if kinodyn_codegen::robot::is_keyword(text) {
-        return Err(format!("\"{text}\" is a Rust keyword"));
-    }
-    Ok(text.to_string())
+    kinodyn_codegen::text::ident(text, "Rust type name").map(|ident| ident.to_string())
 }
 
 /// Checks a `--samples`-like count.

@@ -577,7 +577,7 @@ fn bad_command_lines_are_one_error_line() {
             "my-robot",
         ],
         "",
-        "is not a Rust type name",
+        "is not a valid Rust type name",
     );
     assert_error_contains(
         &[
@@ -681,7 +681,9 @@ fn stats_counts_every_function() {
             "gravity",
             "inverse_dynamics",
             "nonlinear_effects",
-            "forward_dynamics"
+            "forward_dynamics",
+            "kinetic_energy",
+            "potential_energy"
         ]
     );
     for f in functions {

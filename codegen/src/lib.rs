@@ -20,7 +20,7 @@ pub mod vec3;
 pub use builder::Builder;
 pub mod constraint;
 pub mod control;
-pub mod derive;
+pub mod differentiate;
 pub mod registry;
 pub mod reuse;
 pub mod task;

@@ -354,13 +354,13 @@ registry! {
         group: Group::Dynamics,
         params: &[Q, Qd, Tau],
         outputs: &[("qdd", Vector(Dof))],
-        doc: "Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` by an unrolled Cholesky solve (NaN if `H` is not positive definite).",
+        doc: "Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` by an unrolled LDLᵀ solve of `H` (NaN if `H` is not positive definite).",
         build: |cx| {
             let h = dynamics::mass_matrix(cx.graph, cx.canon, cx.position);
             let nle = dynamics::inverse_dynamics(cx.graph, cx.canon, cx.velocity, true);
             let tau = cx.tau();
             let rhs: Vec<Id> = tau.iter().zip(&nle).map(|(&t, &b)| cx.graph.sub(t, b)).collect();
-            vec![crate::solve::cholesky_solve(cx.graph, &h, &rhs)]
+            vec![crate::solve::ldlt_solve(cx.graph, &h, &rhs)]
         },
     },
     /// Kinetic energy `½ q̇ᵀ H q̇`.

@@ -88,8 +88,8 @@ impl Ldlt {
     }
 }
 
-/// Solves `A x = b` for a symmetric positive definite `A`.
-pub fn cholesky_solve(g: &mut Graph, a: &[Vec<Id>], b: &[Id]) -> Vec<Id> {
+/// Solves `A x = b` for a symmetric positive definite `A` by its unrolled `L D Lᵀ` factorisation.
+pub fn ldlt_solve(g: &mut Graph, a: &[Vec<Id>], b: &[Id]) -> Vec<Id> {
     Ldlt::new(g, a).solve(g, b)
 }
 

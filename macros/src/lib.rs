@@ -47,9 +47,10 @@ mod tests;
 ///   is resolved like `include_str!`: against the directory of the source
 ///   file that contains the attribute. Only when the compiler knows no
 ///   source file on disk for the attribute is it resolved against
-///   `CARGO_MANIFEST_DIR` instead. The file is embedded
-///   with `include_str!("<absolute path>")`, so cargo rebuilds the crate
-///   when the URDF changes.
+///   `CARGO_MANIFEST_DIR` instead. The file is read once and the text
+///   validated is embedded as a literal; an unused
+///   `include_bytes!("<absolute path>")` makes cargo rebuild the crate when
+///   the URDF changes.
 /// - **`ee = "link"`** (required): the end-effector link, the frame of `fk`,
 ///   `jacobian`, `fk_jacobian` and `jdot_qd`. Any link, also one behind fixed
 ///   joints (`"tool0"`, `"panda_hand_tcp"`).

@@ -271,24 +271,38 @@ impl Model {
     }
 }
 
-/// Up to three names closest to `wanted` (by edit distance, substrings first).
+/// Cells of the edit-distance tables one lookup may fill: suggestions cost
+/// at most about this many steps, whatever the lengths of the names.
+const SUGGESTION_BUDGET: usize = 20_000_000;
+
+/// Up to three names closest to `wanted` (by edit distance, substrings
+/// first), in bounded time: a name too far in length to qualify is not
+/// compared, and the comparisons stop when [`SUGGESTION_BUDGET`] is spent.
 pub fn closest<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<String> {
     let wanted_lower = wanted.to_lowercase();
-    let mut scored: Vec<(usize, &str)> = names
-        .map(|n| {
-            let lower = n.to_lowercase();
-            let d = edit_distance(&wanted_lower, &lower);
-            let bonus = if lower.contains(&wanted_lower) || wanted_lower.contains(&lower) {
-                0
-            } else {
-                1
-            };
-            (bonus * 1000 + d, n)
-        })
-        .filter(|&(score, n)| {
-            score < 1000 || score - 1000 <= (wanted.len().max(n.len()) / 2).max(2)
-        })
-        .collect();
+    let wanted_len = wanted_lower.chars().count();
+    let mut budget = SUGGESTION_BUDGET;
+    let mut scored: Vec<(usize, &str)> = Vec::new();
+    for n in names {
+        let lower = n.to_lowercase();
+        let len = lower.chars().count();
+        let substring = lower.contains(&wanted_lower) || wanted_lower.contains(&lower);
+        // The edit distance is at least the difference of the lengths.
+        let allowed = if substring {
+            999
+        } else {
+            (wanted.len().max(n.len()) / 2).max(2)
+        };
+        let cells = wanted_len.saturating_mul(len);
+        if wanted_len.abs_diff(len) > allowed || cells > budget {
+            continue;
+        }
+        budget -= cells;
+        let d = edit_distance(&wanted_lower, &lower);
+        if d <= allowed {
+            scored.push((if substring { d } else { 1000 + d }, n));
+        }
+    }
     scored.sort();
     scored
         .into_iter()
