@@ -4,6 +4,8 @@
 pub mod expr;
 pub mod simplify;
 
+pub mod algebra;
+
 pub use expr::{Graph, Id, Node, Var};
 pub mod builder;
 pub mod canonical;
