@@ -11,6 +11,8 @@
 //! Everything here is a number: this stage bakes the URDF's values into the
 //! forms the symbolic algorithms consume.
 
+use crate::algebra::F64;
+use crate::vec3::cross;
 use kinodyn_model::pose::{Mat3, Vec3, mat_mul, mat_vec, scale, transpose};
 use kinodyn_model::{JointKind, Model};
 
@@ -203,6 +205,14 @@ pub fn group_parameters(bodies: &mut [Body]) {
 /// Mass properties `(m, h, I)` about a frame's origin, re-expressed about
 /// the origin of a frame in which the first has rotation `r` and origin `t`:
 /// `h' = R h + m t`, `I' = R I Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
+///
+/// The same formula as [`crate::dynamics::shift_mass_properties`], not yet
+/// the same code: that one, on [`F64`], rounds differently (it forms
+/// `m·|t|² − m·tₐ²` where this forms `m·(|t|² − tₐ²)`, sums in another
+/// order, and mirrors the upper triangle), which moves grouped parameters by
+/// ulps, changes generated constants (UR5) and, where a constant then
+/// cancels, operation counts (the Coriolis matrix of 7 synthetic robots).
+/// Switching is a separate, output-changing step.
 fn shift((m, h, i): (f64, Vec3, Mat3), r: &Mat3, t: Vec3) -> (f64, Vec3, Mat3) {
     let rh = mat_vec(r, h);
     let rot = mat_mul(&mat_mul(r, &i), &transpose(r));
@@ -229,17 +239,9 @@ pub fn axis_frame(axis: Vec3) -> Mat3 {
         .unwrap_or(0);
     let mut e = [0.0; 3];
     e[k] = 1.0;
-    let x = normalize(cross(e, z));
-    let y = cross(z, x);
+    let x = normalize(cross(&mut F64, e, z));
+    let y = cross(&mut F64, z, x);
     snap([[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]])
-}
-
-fn cross(a: Vec3, b: Vec3) -> Vec3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn normalize(a: Vec3) -> Vec3 {
@@ -249,4 +251,31 @@ fn normalize(a: Vec3) -> Vec3 {
 /// Rotation entries within a few ulps of 0 or ±1 set exactly.
 fn snap(m: Mat3) -> Mat3 {
     m.map(|row| row.map(crate::simplify::snap_unit))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::shift_mass_properties;
+
+    /// The `f64` shift and the generic one are one formula (to rounding).
+    #[test]
+    fn shift_is_the_generic_shift() {
+        let r = axis_frame([0.48, -0.6, 0.64]);
+        let t = [0.3, -0.125, 0.07];
+        let moved = (
+            1.7,
+            [0.05, -0.02, 0.11],
+            [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]],
+        );
+        let (m, h, i) = shift(moved, &r, t);
+        let (gm, gh, gi) = shift_mass_properties(&mut F64, moved, (&r, t));
+        assert_eq!(m, gm);
+        for a in 0..3 {
+            assert!((h[a] - gh[a]).abs() < 1e-14, "h[{a}]");
+            for b in 0..3 {
+                assert!((i[a][b] - gi[a][b]).abs() < 1e-14, "I[{a}][{b}]");
+            }
+        }
+    }
 }

@@ -15,10 +15,11 @@
 //! Newton–Euler pass in which every product of two velocity-linear
 //! quantities `x ⊗ y` is replaced by `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`.
 
+use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical};
 use crate::expr::{Graph, Id};
 use crate::kinematics::{JointValues, local_transform};
-use crate::vec3::{M3, V3};
+use crate::vec3::{self, M3, V3};
 use kinodyn_model::JointKind;
 
 /// A body's constant mass properties as graph constants.
@@ -337,7 +338,8 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
         .collect();
     for i in (0..n).rev() {
         if let Some(p) = canon.bodies[i].parent {
-            let moved = shift_inertia(g, composite[i], local[i]);
+            let (r, t) = local[i];
+            let moved = shift_mass_properties(g, composite[i], (&r, t));
             let (pm, ph, pi) = composite[p];
             let m = g.add(pm, moved.0);
             let h = g.v_add(ph, moved.1);
@@ -392,15 +394,26 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
     h
 }
 
-/// Mass properties `(m, h, I)` of a body moved into its parent's frame by
-/// `(R, t)`: `h' = R·h + m·t`, `I' = R·I·Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
-fn shift_inertia(g: &mut Graph, (m, h, i): (Id, V3, M3), (r, t): (M3, V3)) -> (Id, V3, M3) {
-    let rh = g.m_v(&r, h);
-    let mt = g.v_mul(m, t);
-    let h_new = g.v_add(rh, mt);
-    let ri = g.m_m(&r, &i);
-    let tt = g.v_dot(t, t);
-    let trh = g.v_dot(t, rh);
+/// Mass properties `(m, h, I)` about a frame's origin, re-expressed about the
+/// origin of a frame in which the first has rotation `R` and origin `t` (a
+/// body's into its parent's frame): `h' = R·h + m·t`,
+/// `I' = R·I·Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
+///
+/// Generic over the algebra; on the graph it forms the composite bodies of
+/// [`mass_matrix`]. The grouping of inertial parameters
+/// ([`crate::canonical::group_parameters`]) still has its own `f64` copy,
+/// which rounds differently (see there).
+pub fn shift_mass_properties<A: Algebra>(
+    g: &mut A,
+    (m, h, i): (A::S, V3<A::S>, M3<A::S>),
+    (r, t): (&M3<A::S>, V3<A::S>),
+) -> (A::S, V3<A::S>, M3<A::S>) {
+    let rh = vec3::m_v(g, r, h);
+    let mt = vec3::v_mul(g, m, t);
+    let h_new = vec3::v_add(g, rh, mt);
+    let ri = vec3::m_m(g, r, &i);
+    let tt = vec3::v_dot(g, t, t);
+    let trh = vec3::v_dot(g, t, rh);
     let inertia = symmetric_matrix(|a, b| {
         let rot_ab = g.dot(&ri[a], &r[b]);
         let diag = if a == b {
@@ -428,7 +441,7 @@ fn shift_inertia(g: &mut Graph, (m, h, i): (Id, V3, M3), (r, t): (M3, V3)) -> (I
 }
 
 /// A symmetric matrix built from its upper triangle (`entry(r, c)` for `r ≤ c`).
-fn symmetric_matrix(mut entry: impl FnMut(usize, usize) -> Id) -> M3 {
+fn symmetric_matrix<S: Copy>(mut entry: impl FnMut(usize, usize) -> S) -> M3<S> {
     let mut m = [[None; 3]; 3];
     for r in 0..3 {
         for c in r..3 {
