@@ -7,7 +7,7 @@
 
 use crate::canonical::{Body, Canonical, FramePlacement};
 use crate::expr::{Graph, Id};
-use crate::vec3::{M3, V3};
+use crate::vec3::{self, M3, V3};
 use kinodyn_model::JointKind;
 
 /// The symbolic joint values of every body: `θᵢ = mᵢ·q[dofᵢ] + oᵢ` and its
@@ -46,11 +46,7 @@ pub fn local_transform(g: &mut Graph, body: &Body, theta: Id) -> (M3, V3) {
     let t = g.v_const(body.translation);
     match body.kind {
         JointKind::Revolute | JointKind::Continuous => {
-            let (s, c) = (g.sin(theta), g.cos(theta));
-            let zero = g.constant(0.0);
-            let one = g.constant(1.0);
-            let ms = g.neg(s);
-            let rz = [[c, ms, zero], [s, c, zero], [zero, zero, one]];
+            let rz = vec3::rot_z(g, theta);
             (g.m_m(&p, &rz), t)
         }
         JointKind::Prismatic => {
@@ -102,7 +98,7 @@ pub fn body_poses(
             (true, Some(phi), Some((base, angle))) => {
                 let sum = g.linear(phi, &[(angle, 1.0), (jv.pos[i], 1.0)]);
                 runs[i] = Some((base, sum));
-                let rz = rot_z(g, sum);
+                let rz = vec3::rot_z(g, sum);
                 g.m_m(&base, &rz)
             }
             _ => {
@@ -124,15 +120,6 @@ fn z_rotation(m: &[[f64; 3]; 3]) -> Option<f64> {
     let about_z =
         m[2][2] == 1.0 && m[0][2] == 0.0 && m[1][2] == 0.0 && m[2][0] == 0.0 && m[2][1] == 0.0;
     about_z.then(|| m[1][0].atan2(m[0][0]))
-}
-
-/// `Rz(angle)` on the graph.
-fn rot_z(g: &mut Graph, angle: Id) -> M3 {
-    let (s, c) = (g.sin(angle), g.cos(angle));
-    let zero = g.constant(0.0);
-    let one = g.constant(1.0);
-    let ms = g.neg(s);
-    [[c, ms, zero], [s, c, zero], [zero, zero, one]]
 }
 
 /// The bodies on the path from `frame` to the root.

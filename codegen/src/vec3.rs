@@ -100,8 +100,9 @@ pub fn column<S: Copy>(m: &M3<S>, j: usize) -> V3<S> {
     [m[0][j], m[1][j], m[2][j]]
 }
 
-/// `Rz(θ)` from `(sin θ, cos θ)`.
-pub fn rot_z<A: Algebra>(g: &mut A, (s, c): (A::S, A::S)) -> M3<A::S> {
+/// `Rz(θ)`: the rotation by `θ` about z.
+pub fn rot_z<A: Algebra>(g: &mut A, theta: A::S) -> M3<A::S> {
+    let (s, c) = g.sin_cos(theta);
     let zero = g.constant(0.0);
     let one = g.constant(1.0);
     let ms = g.neg(s);
