@@ -23,6 +23,7 @@ use crate::vec3::{self, M3, V3};
 use kinodyn_model::JointKind;
 
 /// A body's constant mass properties as graph constants.
+#[derive(Clone, Copy)]
 struct MassProperties {
     mass: Id,
     first_moment: V3,
@@ -104,51 +105,139 @@ pub fn inverse_dynamics(
     with_gravity: bool,
 ) -> Vec<Id> {
     let local = transforms(g, canon, jv);
+    let pass = Pass {
+        fields: Fields::One(&jv.vel),
+        gravity: with_gravity,
+        joint_acc: Some(&jv.acc),
+        mass: None,
+    };
+    let forces = forward_forces(g, canon, &local, &pass);
+    project_forces(g, canon, &local, forces)
+}
+
+/// The velocity fields of a Newton–Euler forward pass.
+enum Fields<'a> {
+    /// One field with these joint rates (per body): plain Newton–Euler, every
+    /// velocity product `x ⊗ x`.
+    One(&'a [Id]),
+    /// Two fields (the Coriolis pass): `u` with these joint rates and body
+    /// angular velocities, `w` with these joint rates; every velocity product
+    /// is symmetrised to `xᵘ ⊗ yʷ + xʷ ⊗ yᵘ` (twice the polarisation, see
+    /// [`coriolis_columns`]).
+    Two {
+        u_rate: &'a [Id],
+        u_omega: &'a [V3],
+        w_rate: &'a [Id],
+    },
+}
+
+/// What a forward pass includes besides its velocity fields.
+struct Pass<'a> {
+    fields: Fields<'a>,
+    /// The base accelerates at `−g` (otherwise it is at rest).
+    gravity: bool,
+    /// Joint accelerations per body (`None`: zero).
+    joint_acc: Option<&'a [Id]>,
+    /// Mass properties already on the graph (`None`: each body's are built
+    /// when the pass reaches it).
+    mass: Option<&'a [MassProperties]>,
+}
+
+/// The Coriolis term of a joint's rate in the body frame:
+/// `ω × (q̇·e_z)` with one field, `ωᵘ × (q̇ʷ·e_z) + ωʷ × (q̇ᵘ·e_z)` with two.
+fn joint_coriolis(g: &mut Graph, two: bool, (ru, rw): (V3, V3), (rate_u, rate_w): (Id, Id)) -> V3 {
+    if two {
+        let x = cross_z(g, ru, rate_w);
+        let y = cross_z(g, rw, rate_u);
+        g.v_add(x, y)
+    } else {
+        cross_z(g, rw, rate_u)
+    }
+}
+
+/// The forward pass of Newton–Euler, root to leaves, in body frames: each
+/// body's angular velocity `ωʷ`, angular acceleration `α`, origin
+/// acceleration `a` and acceleration field `U` (see [`spin_matrix`]), and
+/// from them its force (see [`body_force`]). Plain inverse dynamics is the
+/// one-field pass; the Coriolis pass is the same with two fields.
+fn forward_forces(
+    g: &mut Graph,
+    canon: &Canonical,
+    local: &[(M3, V3)],
+    pass: &Pass,
+) -> Vec<(V3, V3)> {
     let n = canon.bodies.len();
-    // (ω, α, a, U) per body, body frame; the base accelerates at −g.
+    // (ωʷ, α, a, U) per body, body frame; the base accelerates at −g.
     let mut motion: Vec<(V3, V3, V3, M3)> = Vec::with_capacity(n);
     let zero = g.v_zero();
     let zero_m = [zero; 3];
-    let base_acc = if with_gravity {
+    let base_acc = if pass.gravity {
         g.v_const(canon.gravity.map(|x| -x))
     } else {
         zero
     };
+    let two = matches!(pass.fields, Fields::Two { .. });
     let mut forces = Vec::with_capacity(n);
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, t) = local[i];
-        let (w_p, al_p, a_p, u_p) = body
+        let (ww_p, al_p, a_p, u_p) = body
             .parent
             .map_or((zero, zero, base_acc, zero_m), |p| motion[p]);
+        let (wu_p, rates) = match pass.fields {
+            Fields::One(rate) => (ww_p, (rate[i], rate[i])),
+            Fields::Two {
+                u_rate,
+                u_omega,
+                w_rate,
+            } => (
+                body.parent.map_or(zero, |p| u_omega[p]),
+                (u_rate[i], w_rate[i]),
+            ),
+        };
         let ut = g.m_v(&u_p, t);
         let at_origin = g.v_add(a_p, ut);
-        let rw = g.mt_v(&r, w_p);
+        let ru = g.mt_v(&r, wu_p);
+        let rw = if two { g.mt_v(&r, ww_p) } else { ru };
         let ral = g.mt_v(&r, al_p);
         let mut a = g.mt_v(&r, at_origin);
-        let (w, al) = match body.kind {
+        let (ww, al) = match body.kind {
             JointKind::Prismatic => {
-                let cor = cross_z(g, rw, jv.vel[i]);
+                let cor = joint_coriolis(g, two, (ru, rw), rates);
                 let cor = g.v_scale(2.0, cor);
-                let lin = along_z(g, jv.acc[i]);
                 a = g.v_add(a, cor);
-                a = g.v_add(a, lin);
+                if let Some(acc) = pass.joint_acc {
+                    let lin = along_z(g, acc[i]);
+                    a = g.v_add(a, lin);
+                }
                 (rw, ral)
             }
             _ => {
-                let spin = along_z(g, jv.vel[i]);
+                let spin = along_z(g, rates.1);
                 let w = g.v_add(rw, spin);
-                let acc = along_z(g, jv.acc[i]);
-                let cor = cross_z(g, rw, jv.vel[i]);
-                let al = g.v_add(ral, acc);
+                let cor = joint_coriolis(g, two, (ru, rw), rates);
+                let al = match pass.joint_acc {
+                    Some(acc) => {
+                        let acc = along_z(g, acc[i]);
+                        g.v_add(ral, acc)
+                    }
+                    None => ral,
+                };
                 (w, g.v_add(al, cor))
             }
         };
-        let (u, p) = spin_matrix(g, al, w, w);
-        motion.push((w, al, a, u));
-        let mp = MassProperties::new(g, body);
-        forces.push(body_force(g, &mp, w, w, al, a, (&u, &p)));
+        let wu = match pass.fields {
+            Fields::One(_) => ww,
+            Fields::Two { u_omega, .. } => u_omega[i],
+        };
+        let (u, p) = spin_matrix(g, al, wu, ww);
+        motion.push((ww, al, a, u));
+        let mp = match pass.mass {
+            Some(mass) => mass[i],
+            None => MassProperties::new(g, body),
+        };
+        forces.push(body_force(g, &mp, wu, ww, al, a, (&u, &p)));
     }
-    project_forces(g, canon, &local, forces)
+    forces
 }
 
 /// `U = [α]× + ½([ωᵘ]×[ωʷ]× + [ωʷ]×[ωᵘ]×)`, so that
@@ -277,45 +366,17 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                 .iter()
                 .map(|b| g.constant(if b.dof == k { b.multiplier } else { 0.0 }))
                 .collect();
-            let mut ww: Vec<V3> = Vec::with_capacity(n);
-            let mut quad: Vec<(V3, V3, M3)> = Vec::with_capacity(n); // (α, a, U)
-            let mut forces = Vec::with_capacity(n);
-            let zero_m = [zero; 3];
-            for (i, body) in canon.bodies.iter().enumerate() {
-                let (r, t) = local[i];
-                let (wu_p, ww_p, a_p, u_p, al_p) = match body.parent {
-                    None => (zero, zero, zero, zero_m, zero),
-                    Some(p) => (wu[p], ww[p], quad[p].1, quad[p].2, quad[p].0),
-                };
-                let ut = g.m_v(&u_p, t);
-                let at_origin = g.v_add(a_p, ut);
-                let ru = g.mt_v(&r, wu_p);
-                let rw = g.mt_v(&r, ww_p);
-                let ral = g.mt_v(&r, al_p);
-                let mut a = g.mt_v(&r, at_origin);
-                let (w_w, al) = match body.kind {
-                    JointKind::Prismatic => {
-                        let x = cross_z(g, ru, rate[i]);
-                        let y = cross_z(g, rw, jv.vel[i]);
-                        let s = g.v_add(x, y);
-                        let cor = g.v_scale(2.0, s);
-                        a = g.v_add(a, cor);
-                        (rw, ral)
-                    }
-                    _ => {
-                        let spin = along_z(g, rate[i]);
-                        let w_w = g.v_add(rw, spin);
-                        let x = cross_z(g, ru, rate[i]);
-                        let y = cross_z(g, rw, jv.vel[i]);
-                        let cor = g.v_add(x, y);
-                        (w_w, g.v_add(ral, cor))
-                    }
-                };
-                let (u, p) = spin_matrix(g, al, wu[i], w_w);
-                ww.push(w_w);
-                quad.push((al, a, u));
-                forces.push(body_force(g, &mass[i], wu[i], w_w, al, a, (&u, &p)));
-            }
+            let pass = Pass {
+                fields: Fields::Two {
+                    u_rate: &jv.vel,
+                    u_omega: &wu,
+                    w_rate: &rate,
+                },
+                gravity: false,
+                joint_acc: None,
+                mass: Some(&mass),
+            };
+            let forces = forward_forces(g, canon, &local, &pass);
             let doubled = project_forces(g, canon, &local, forces);
             doubled.into_iter().map(|x| g.scale(0.5, x)).collect()
         })
