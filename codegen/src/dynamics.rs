@@ -19,8 +19,11 @@ use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical};
 use crate::expr::{Graph, Id};
 use crate::kinematics::{JointValues, local_transform};
-use crate::vec3::{self, M3, V3};
+use crate::vec3::{self, M3, Transform, V3};
 use kinodyn_model::JointKind;
+
+/// A spatial force `(f, n)`: force and moment about a body's origin.
+type Force<S = Id> = (V3<S>, V3<S>);
 
 /// A body's constant mass properties as graph constants.
 #[derive(Clone, Copy)]
@@ -43,15 +46,15 @@ impl MassProperties {
 }
 
 /// `e_z · x` as a vector `[0, 0, x]`.
-fn along_z(g: &mut Graph, x: Id) -> V3 {
+fn along_z<A: Algebra>(g: &mut A, x: A::S) -> V3<A::S> {
     let z = g.constant(0.0);
     [z, z, x]
 }
 
 /// `v × (x·e_z) = [v₁x, −v₀x, 0]`.
-fn cross_z(g: &mut Graph, v: V3, x: Id) -> V3 {
+fn cross_z<A: Algebra>(g: &mut A, v: V3<A::S>, x: A::S) -> V3<A::S> {
     let z = along_z(g, x);
-    g.cross(v, z)
+    vec3::cross(g, v, z)
 }
 
 /// The local transforms of every body (parent ← body) at the joint values.
@@ -67,12 +70,12 @@ fn transforms(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<(M3, V3
 /// Backward pass: per-body spatial forces `(f, n)` (body frame, about the body
 /// origin) accumulated towards the root, projected on each joint axis and
 /// summed per DoF.
-fn project_forces(
-    g: &mut Graph,
+fn project_forces<A: Algebra>(
+    g: &mut A,
     canon: &Canonical,
-    local: &[(M3, V3)],
-    mut forces: Vec<(V3, V3)>,
-) -> Vec<Id> {
+    local: &[Transform<A::S>],
+    mut forces: Vec<Force<A::S>>,
+) -> Vec<A::S> {
     let zero = g.constant(0.0);
     let mut tau = vec![zero; canon.dof];
     for i in (0..canon.bodies.len()).rev() {
@@ -85,12 +88,12 @@ fn project_forces(
         tau[body.dof] = g.linear(0.0, &[(tau[body.dof], 1.0), (along, body.multiplier)]);
         if let Some(p) = body.parent {
             let (r, t) = local[i];
-            let fp = g.m_v(&r, f);
-            let np = g.m_v(&r, n);
-            let moment = g.cross(t, fp);
-            let np = g.v_add(np, moment);
+            let fp = vec3::m_v(g, &r, f);
+            let np = vec3::m_v(g, &r, n);
+            let moment = vec3::cross(g, t, fp);
+            let np = vec3::v_add(g, np, moment);
             let (pf, pn) = forces[p];
-            forces[p] = (g.v_add(pf, fp), g.v_add(pn, np));
+            forces[p] = (vec3::v_add(g, pf, fp), vec3::v_add(g, pn, np));
         }
     }
     tau

@@ -5,9 +5,10 @@
 //! `R₀ᵢ = R₀ₚ·Pᵢ·Rz(θᵢ)`, `p₀ᵢ = p₀ₚ + R₀ₚ·tᵢ`. Joint `i`'s world axis is
 //! the third column of `R₀ₚ·Pᵢ`.
 
+use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical, FramePlacement};
 use crate::expr::{Graph, Id};
-use crate::vec3::{self, M3, V3};
+use crate::vec3::{self, M3, Transform, V3};
 use kinodyn_model::JointKind;
 
 /// The symbolic joint values of every body: `θᵢ = mᵢ·q[dofᵢ] + oᵢ` and its
@@ -40,19 +41,20 @@ impl JointValues {
     }
 }
 
-/// Rotation parent ← body and body origin in the parent frame at joint value `theta`.
-pub fn local_transform(g: &mut Graph, body: &Body, theta: Id) -> (M3, V3) {
-    let p = g.m_const_unit(body.rotation);
-    let t = g.v_const(body.translation);
+/// Rotation parent ← body and body origin in the parent frame at joint value
+/// `theta` (generic over the algebra).
+pub fn local_transform<A: Algebra>(g: &mut A, body: &Body, theta: A::S) -> Transform<A::S> {
+    let p = vec3::m_const_unit(g, body.rotation);
+    let t = vec3::v_const(g, body.translation);
     match body.kind {
         JointKind::Revolute | JointKind::Continuous => {
             let rz = vec3::rot_z(g, theta);
-            (g.m_m(&p, &rz), t)
+            (vec3::m_m(g, &p, &rz), t)
         }
         JointKind::Prismatic => {
-            let axis = Graph::column(&p, 2);
-            let shift = g.v_mul(theta, axis);
-            (p, g.v_add(t, shift))
+            let axis = vec3::column(&p, 2);
+            let shift = vec3::v_mul(g, theta, axis);
+            (p, vec3::v_add(g, t, shift))
         }
     }
 }
@@ -252,10 +254,16 @@ pub fn jdot_qd(
 }
 
 /// Acceleration of a point at offset `r` on a body: `a + α × r + ω × (ω × r)`.
-fn point_acceleration(g: &mut Graph, a: V3, alpha: V3, omega: V3, r: V3) -> V3 {
-    let t1 = g.cross(alpha, r);
-    let wr = g.cross(omega, r);
-    let t2 = g.cross(omega, wr);
-    let s = g.v_add(a, t1);
-    g.v_add(s, t2)
+fn point_acceleration<A: Algebra>(
+    g: &mut A,
+    a: V3<A::S>,
+    alpha: V3<A::S>,
+    omega: V3<A::S>,
+    r: V3<A::S>,
+) -> V3<A::S> {
+    let t1 = vec3::cross(g, alpha, r);
+    let wr = vec3::cross(g, omega, r);
+    let t2 = vec3::cross(g, omega, wr);
+    let s = vec3::v_add(g, a, t1);
+    vec3::v_add(g, s, t2)
 }

@@ -13,6 +13,8 @@ use crate::expr::{Graph, Id};
 pub type V3<S = Id> = [S; 3];
 /// A row-major 3x3 matrix (of graph nodes unless told otherwise).
 pub type M3<S = Id> = [[S; 3]; 3];
+/// A rigid transform `(R, t)`: rotation and origin.
+pub type Transform<S = Id> = (M3<S>, V3<S>);
 
 /// A constant vector.
 pub fn v_const<A: Algebra>(g: &mut A, v: [f64; 3]) -> V3<A::S> {
