@@ -87,16 +87,26 @@ fn project_forces<A: Algebra>(
         };
         tau[body.dof] = g.linear(0.0, &[(tau[body.dof], 1.0), (along, body.multiplier)]);
         if let Some(p) = body.parent {
-            let (r, t) = local[i];
-            let fp = vec3::m_v(g, &r, f);
-            let np = vec3::m_v(g, &r, n);
-            let moment = vec3::cross(g, t, fp);
-            let np = vec3::v_add(g, np, moment);
+            let (fp, np) = force_to_parent(g, local[i], (f, n));
             let (pf, pn) = forces[p];
             forces[p] = (vec3::v_add(g, pf, fp), vec3::v_add(g, pn, np));
         }
     }
     tau
+}
+
+/// A spatial force `(f, n)` about a body's origin, expressed in the parent
+/// frame about the parent's origin, with `(R, t)` the body's transform:
+/// `(R·f, R·n + t × R·f)`.
+fn force_to_parent<A: Algebra>(
+    g: &mut A,
+    (r, t): Transform<A::S>,
+    (f, n): Force<A::S>,
+) -> Force<A::S> {
+    let fp = vec3::m_v(g, &r, f);
+    let np = vec3::m_v(g, &r, n);
+    let moment = vec3::cross(g, t, fp);
+    (fp, vec3::v_add(g, np, moment))
 }
 
 /// Inverse dynamics `τ = H(q)q̈ + C(q, q̇)q̇ + g(q)` by Newton–Euler; with
@@ -443,12 +453,7 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
                 h[b][a] = g.add(h[b][a], weighted);
             }
             if let Some(p) = other.parent {
-                let (r, t) = local[k];
-                let fp = g.m_v(&r, f);
-                let np = g.m_v(&r, nm);
-                let moment = g.cross(t, fp);
-                nm = g.v_add(np, moment);
-                f = fp;
+                (f, nm) = force_to_parent(g, local[k], (f, nm));
                 j = Some(p);
             } else {
                 j = None;
