@@ -15,13 +15,18 @@
 //! Newton–Euler pass in which every product of two velocity-linear
 //! quantities `x ⊗ y` is replaced by `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`.
 
+use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical};
 use crate::expr::{Graph, Id};
 use crate::kinematics::{JointValues, local_transform};
-use crate::vec3::{M3, V3};
+use crate::vec3::{self, M3, Transform, V3};
 use kinodyn_model::JointKind;
 
+/// A spatial force `(f, n)`: force and moment about a body's origin.
+type Force<S = Id> = (V3<S>, V3<S>);
+
 /// A body's constant mass properties as graph constants.
+#[derive(Clone, Copy)]
 struct MassProperties {
     mass: Id,
     first_moment: V3,
@@ -41,15 +46,15 @@ impl MassProperties {
 }
 
 /// `e_z · x` as a vector `[0, 0, x]`.
-fn along_z(g: &mut Graph, x: Id) -> V3 {
+fn along_z<A: Algebra>(g: &mut A, x: A::S) -> V3<A::S> {
     let z = g.constant(0.0);
     [z, z, x]
 }
 
 /// `v × (x·e_z) = [v₁x, −v₀x, 0]`.
-fn cross_z(g: &mut Graph, v: V3, x: Id) -> V3 {
+fn cross_z<A: Algebra>(g: &mut A, v: V3<A::S>, x: A::S) -> V3<A::S> {
     let z = along_z(g, x);
-    g.cross(v, z)
+    vec3::cross(g, v, z)
 }
 
 /// The local transforms of every body (parent ← body) at the joint values.
@@ -65,12 +70,12 @@ fn transforms(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<(M3, V3
 /// Backward pass: per-body spatial forces `(f, n)` (body frame, about the body
 /// origin) accumulated towards the root, projected on each joint axis and
 /// summed per DoF.
-fn project_forces(
-    g: &mut Graph,
+fn project_forces<A: Algebra>(
+    g: &mut A,
     canon: &Canonical,
-    local: &[(M3, V3)],
-    mut forces: Vec<(V3, V3)>,
-) -> Vec<Id> {
+    local: &[Transform<A::S>],
+    mut forces: Vec<Force<A::S>>,
+) -> Vec<A::S> {
     let zero = g.constant(0.0);
     let mut tau = vec![zero; canon.dof];
     for i in (0..canon.bodies.len()).rev() {
@@ -82,16 +87,26 @@ fn project_forces(
         };
         tau[body.dof] = g.linear(0.0, &[(tau[body.dof], 1.0), (along, body.multiplier)]);
         if let Some(p) = body.parent {
-            let (r, t) = local[i];
-            let fp = g.m_v(&r, f);
-            let np = g.m_v(&r, n);
-            let moment = g.cross(t, fp);
-            let np = g.v_add(np, moment);
+            let (fp, np) = force_to_parent(g, local[i], (f, n));
             let (pf, pn) = forces[p];
-            forces[p] = (g.v_add(pf, fp), g.v_add(pn, np));
+            forces[p] = (vec3::v_add(g, pf, fp), vec3::v_add(g, pn, np));
         }
     }
     tau
+}
+
+/// A spatial force `(f, n)` about a body's origin, expressed in the parent
+/// frame about the parent's origin, with `(R, t)` the body's transform:
+/// `(R·f, R·n + t × R·f)`.
+fn force_to_parent<A: Algebra>(
+    g: &mut A,
+    (r, t): Transform<A::S>,
+    (f, n): Force<A::S>,
+) -> Force<A::S> {
+    let fp = vec3::m_v(g, &r, f);
+    let np = vec3::m_v(g, &r, n);
+    let moment = vec3::cross(g, t, fp);
+    (fp, vec3::v_add(g, np, moment))
 }
 
 /// Inverse dynamics `τ = H(q)q̈ + C(q, q̇)q̇ + g(q)` by Newton–Euler; with
@@ -103,51 +118,139 @@ pub fn inverse_dynamics(
     with_gravity: bool,
 ) -> Vec<Id> {
     let local = transforms(g, canon, jv);
+    let pass = Pass {
+        fields: Fields::One(&jv.vel),
+        gravity: with_gravity,
+        joint_acc: Some(&jv.acc),
+        mass: None,
+    };
+    let forces = forward_forces(g, canon, &local, &pass);
+    project_forces(g, canon, &local, forces)
+}
+
+/// The velocity fields of a Newton–Euler forward pass.
+enum Fields<'a> {
+    /// One field with these joint rates (per body): plain Newton–Euler, every
+    /// velocity product `x ⊗ x`.
+    One(&'a [Id]),
+    /// Two fields (the Coriolis pass): `u` with these joint rates and body
+    /// angular velocities, `w` with these joint rates; every velocity product
+    /// is symmetrised to `xᵘ ⊗ yʷ + xʷ ⊗ yᵘ` (twice the polarisation, see
+    /// [`coriolis_columns`]).
+    Two {
+        u_rate: &'a [Id],
+        u_omega: &'a [V3],
+        w_rate: &'a [Id],
+    },
+}
+
+/// What a forward pass includes besides its velocity fields.
+struct Pass<'a> {
+    fields: Fields<'a>,
+    /// The base accelerates at `−g` (otherwise it is at rest).
+    gravity: bool,
+    /// Joint accelerations per body (`None`: zero).
+    joint_acc: Option<&'a [Id]>,
+    /// Mass properties already on the graph (`None`: each body's are built
+    /// when the pass reaches it).
+    mass: Option<&'a [MassProperties]>,
+}
+
+/// The Coriolis term of a joint's rate in the body frame:
+/// `ω × (q̇·e_z)` with one field, `ωᵘ × (q̇ʷ·e_z) + ωʷ × (q̇ᵘ·e_z)` with two.
+fn joint_coriolis(g: &mut Graph, two: bool, (ru, rw): (V3, V3), (rate_u, rate_w): (Id, Id)) -> V3 {
+    if two {
+        let x = cross_z(g, ru, rate_w);
+        let y = cross_z(g, rw, rate_u);
+        g.v_add(x, y)
+    } else {
+        cross_z(g, rw, rate_u)
+    }
+}
+
+/// The forward pass of Newton–Euler, root to leaves, in body frames: each
+/// body's angular velocity `ωʷ`, angular acceleration `α`, origin
+/// acceleration `a` and acceleration field `U` (see [`spin_matrix`]), and
+/// from them its force (see [`body_force`]). Plain inverse dynamics is the
+/// one-field pass; the Coriolis pass is the same with two fields.
+fn forward_forces(
+    g: &mut Graph,
+    canon: &Canonical,
+    local: &[(M3, V3)],
+    pass: &Pass,
+) -> Vec<(V3, V3)> {
     let n = canon.bodies.len();
-    // (ω, α, a, U) per body, body frame; the base accelerates at −g.
+    // (ωʷ, α, a, U) per body, body frame; the base accelerates at −g.
     let mut motion: Vec<(V3, V3, V3, M3)> = Vec::with_capacity(n);
     let zero = g.v_zero();
     let zero_m = [zero; 3];
-    let base_acc = if with_gravity {
+    let base_acc = if pass.gravity {
         g.v_const(canon.gravity.map(|x| -x))
     } else {
         zero
     };
+    let two = matches!(pass.fields, Fields::Two { .. });
     let mut forces = Vec::with_capacity(n);
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, t) = local[i];
-        let (w_p, al_p, a_p, u_p) = body
+        let (ww_p, al_p, a_p, u_p) = body
             .parent
             .map_or((zero, zero, base_acc, zero_m), |p| motion[p]);
+        let (wu_p, rates) = match pass.fields {
+            Fields::One(rate) => (ww_p, (rate[i], rate[i])),
+            Fields::Two {
+                u_rate,
+                u_omega,
+                w_rate,
+            } => (
+                body.parent.map_or(zero, |p| u_omega[p]),
+                (u_rate[i], w_rate[i]),
+            ),
+        };
         let ut = g.m_v(&u_p, t);
         let at_origin = g.v_add(a_p, ut);
-        let rw = g.mt_v(&r, w_p);
+        let ru = g.mt_v(&r, wu_p);
+        let rw = if two { g.mt_v(&r, ww_p) } else { ru };
         let ral = g.mt_v(&r, al_p);
         let mut a = g.mt_v(&r, at_origin);
-        let (w, al) = match body.kind {
+        let (ww, al) = match body.kind {
             JointKind::Prismatic => {
-                let cor = cross_z(g, rw, jv.vel[i]);
+                let cor = joint_coriolis(g, two, (ru, rw), rates);
                 let cor = g.v_scale(2.0, cor);
-                let lin = along_z(g, jv.acc[i]);
                 a = g.v_add(a, cor);
-                a = g.v_add(a, lin);
+                if let Some(acc) = pass.joint_acc {
+                    let lin = along_z(g, acc[i]);
+                    a = g.v_add(a, lin);
+                }
                 (rw, ral)
             }
             _ => {
-                let spin = along_z(g, jv.vel[i]);
+                let spin = along_z(g, rates.1);
                 let w = g.v_add(rw, spin);
-                let acc = along_z(g, jv.acc[i]);
-                let cor = cross_z(g, rw, jv.vel[i]);
-                let al = g.v_add(ral, acc);
+                let cor = joint_coriolis(g, two, (ru, rw), rates);
+                let al = match pass.joint_acc {
+                    Some(acc) => {
+                        let acc = along_z(g, acc[i]);
+                        g.v_add(ral, acc)
+                    }
+                    None => ral,
+                };
                 (w, g.v_add(al, cor))
             }
         };
-        let (u, p) = spin_matrix(g, al, w, w);
-        motion.push((w, al, a, u));
-        let mp = MassProperties::new(g, body);
-        forces.push(body_force(g, &mp, w, w, al, a, (&u, &p)));
+        let wu = match pass.fields {
+            Fields::One(_) => ww,
+            Fields::Two { u_omega, .. } => u_omega[i],
+        };
+        let (u, p) = spin_matrix(g, al, wu, ww);
+        motion.push((ww, al, a, u));
+        let mp = match pass.mass {
+            Some(mass) => mass[i],
+            None => MassProperties::new(g, body),
+        };
+        forces.push(body_force(g, &mp, wu, ww, al, a, (&u, &p)));
     }
-    project_forces(g, canon, &local, forces)
+    forces
 }
 
 /// `U = [α]× + ½([ωᵘ]×[ωʷ]× + [ωʷ]×[ωᵘ]×)`, so that
@@ -276,45 +379,17 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                 .iter()
                 .map(|b| g.constant(if b.dof == k { b.multiplier } else { 0.0 }))
                 .collect();
-            let mut ww: Vec<V3> = Vec::with_capacity(n);
-            let mut quad: Vec<(V3, V3, M3)> = Vec::with_capacity(n); // (α, a, U)
-            let mut forces = Vec::with_capacity(n);
-            let zero_m = [zero; 3];
-            for (i, body) in canon.bodies.iter().enumerate() {
-                let (r, t) = local[i];
-                let (wu_p, ww_p, a_p, u_p, al_p) = match body.parent {
-                    None => (zero, zero, zero, zero_m, zero),
-                    Some(p) => (wu[p], ww[p], quad[p].1, quad[p].2, quad[p].0),
-                };
-                let ut = g.m_v(&u_p, t);
-                let at_origin = g.v_add(a_p, ut);
-                let ru = g.mt_v(&r, wu_p);
-                let rw = g.mt_v(&r, ww_p);
-                let ral = g.mt_v(&r, al_p);
-                let mut a = g.mt_v(&r, at_origin);
-                let (w_w, al) = match body.kind {
-                    JointKind::Prismatic => {
-                        let x = cross_z(g, ru, rate[i]);
-                        let y = cross_z(g, rw, jv.vel[i]);
-                        let s = g.v_add(x, y);
-                        let cor = g.v_scale(2.0, s);
-                        a = g.v_add(a, cor);
-                        (rw, ral)
-                    }
-                    _ => {
-                        let spin = along_z(g, rate[i]);
-                        let w_w = g.v_add(rw, spin);
-                        let x = cross_z(g, ru, rate[i]);
-                        let y = cross_z(g, rw, jv.vel[i]);
-                        let cor = g.v_add(x, y);
-                        (w_w, g.v_add(ral, cor))
-                    }
-                };
-                let (u, p) = spin_matrix(g, al, wu[i], w_w);
-                ww.push(w_w);
-                quad.push((al, a, u));
-                forces.push(body_force(g, &mass[i], wu[i], w_w, al, a, (&u, &p)));
-            }
+            let pass = Pass {
+                fields: Fields::Two {
+                    u_rate: &jv.vel,
+                    u_omega: &wu,
+                    w_rate: &rate,
+                },
+                gravity: false,
+                joint_acc: None,
+                mass: Some(&mass),
+            };
+            let forces = forward_forces(g, canon, &local, &pass);
             let doubled = project_forces(g, canon, &local, forces);
             doubled.into_iter().map(|x| g.scale(0.5, x)).collect()
         })
@@ -337,7 +412,8 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
         .collect();
     for i in (0..n).rev() {
         if let Some(p) = canon.bodies[i].parent {
-            let moved = shift_inertia(g, composite[i], local[i]);
+            let (r, t) = local[i];
+            let moved = shift_mass_properties(g, composite[i], (&r, t));
             let (pm, ph, pi) = composite[p];
             let m = g.add(pm, moved.0);
             let h = g.v_add(ph, moved.1);
@@ -377,12 +453,7 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
                 h[b][a] = g.add(h[b][a], weighted);
             }
             if let Some(p) = other.parent {
-                let (r, t) = local[k];
-                let fp = g.m_v(&r, f);
-                let np = g.m_v(&r, nm);
-                let moment = g.cross(t, fp);
-                nm = g.v_add(np, moment);
-                f = fp;
+                (f, nm) = force_to_parent(g, local[k], (f, nm));
                 j = Some(p);
             } else {
                 j = None;
@@ -392,15 +463,26 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
     h
 }
 
-/// Mass properties `(m, h, I)` of a body moved into its parent's frame by
-/// `(R, t)`: `h' = R·h + m·t`, `I' = R·I·Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
-fn shift_inertia(g: &mut Graph, (m, h, i): (Id, V3, M3), (r, t): (M3, V3)) -> (Id, V3, M3) {
-    let rh = g.m_v(&r, h);
-    let mt = g.v_mul(m, t);
-    let h_new = g.v_add(rh, mt);
-    let ri = g.m_m(&r, &i);
-    let tt = g.v_dot(t, t);
-    let trh = g.v_dot(t, rh);
+/// Mass properties `(m, h, I)` about a frame's origin, re-expressed about the
+/// origin of a frame in which the first has rotation `R` and origin `t` (a
+/// body's into its parent's frame): `h' = R·h + m·t`,
+/// `I' = R·I·Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
+///
+/// Generic over the algebra; on the graph it forms the composite bodies of
+/// [`mass_matrix`]. The grouping of inertial parameters
+/// ([`crate::canonical::group_parameters`]) still has its own `f64` copy,
+/// which rounds differently (see there).
+pub fn shift_mass_properties<A: Algebra>(
+    g: &mut A,
+    (m, h, i): (A::S, V3<A::S>, M3<A::S>),
+    (r, t): (&M3<A::S>, V3<A::S>),
+) -> (A::S, V3<A::S>, M3<A::S>) {
+    let rh = vec3::m_v(g, r, h);
+    let mt = vec3::v_mul(g, m, t);
+    let h_new = vec3::v_add(g, rh, mt);
+    let ri = vec3::m_m(g, r, &i);
+    let tt = vec3::v_dot(g, t, t);
+    let trh = vec3::v_dot(g, t, rh);
     let inertia = symmetric_matrix(|a, b| {
         let rot_ab = g.dot(&ri[a], &r[b]);
         let diag = if a == b {
@@ -428,7 +510,7 @@ fn shift_inertia(g: &mut Graph, (m, h, i): (Id, V3, M3), (r, t): (M3, V3)) -> (I
 }
 
 /// A symmetric matrix built from its upper triangle (`entry(r, c)` for `r ≤ c`).
-fn symmetric_matrix(mut entry: impl FnMut(usize, usize) -> Id) -> M3 {
+fn symmetric_matrix<S: Copy>(mut entry: impl FnMut(usize, usize) -> S) -> M3<S> {
     let mut m = [[None; 3]; 3];
     for r in 0..3 {
         for c in r..3 {

@@ -5,9 +5,10 @@
 //! `R₀ᵢ = R₀ₚ·Pᵢ·Rz(θᵢ)`, `p₀ᵢ = p₀ₚ + R₀ₚ·tᵢ`. Joint `i`'s world axis is
 //! the third column of `R₀ₚ·Pᵢ`.
 
+use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical, FramePlacement};
 use crate::expr::{Graph, Id};
-use crate::vec3::{M3, V3};
+use crate::vec3::{self, M3, Transform, V3};
 use kinodyn_model::JointKind;
 
 /// The symbolic joint values of every body: `θᵢ = mᵢ·q[dofᵢ] + oᵢ` and its
@@ -40,23 +41,20 @@ impl JointValues {
     }
 }
 
-/// Rotation parent ← body and body origin in the parent frame at joint value `theta`.
-pub fn local_transform(g: &mut Graph, body: &Body, theta: Id) -> (M3, V3) {
-    let p = g.m_const_unit(body.rotation);
-    let t = g.v_const(body.translation);
+/// Rotation parent ← body and body origin in the parent frame at joint value
+/// `theta` (generic over the algebra).
+pub fn local_transform<A: Algebra>(g: &mut A, body: &Body, theta: A::S) -> Transform<A::S> {
+    let p = vec3::m_const_unit(g, body.rotation);
+    let t = vec3::v_const(g, body.translation);
     match body.kind {
         JointKind::Revolute | JointKind::Continuous => {
-            let (s, c) = (g.sin(theta), g.cos(theta));
-            let zero = g.constant(0.0);
-            let one = g.constant(1.0);
-            let ms = g.neg(s);
-            let rz = [[c, ms, zero], [s, c, zero], [zero, zero, one]];
-            (g.m_m(&p, &rz), t)
+            let rz = vec3::rot_z(g, theta);
+            (vec3::m_m(g, &p, &rz), t)
         }
         JointKind::Prismatic => {
-            let axis = Graph::column(&p, 2);
-            let shift = g.v_mul(theta, axis);
-            (p, g.v_add(t, shift))
+            let axis = vec3::column(&p, 2);
+            let shift = vec3::v_mul(g, theta, axis);
+            (p, vec3::v_add(g, t, shift))
         }
     }
 }
@@ -102,7 +100,7 @@ pub fn body_poses(
             (true, Some(phi), Some((base, angle))) => {
                 let sum = g.linear(phi, &[(angle, 1.0), (jv.pos[i], 1.0)]);
                 runs[i] = Some((base, sum));
-                let rz = rot_z(g, sum);
+                let rz = vec3::rot_z(g, sum);
                 g.m_m(&base, &rz)
             }
             _ => {
@@ -124,15 +122,6 @@ fn z_rotation(m: &[[f64; 3]; 3]) -> Option<f64> {
     let about_z =
         m[2][2] == 1.0 && m[0][2] == 0.0 && m[1][2] == 0.0 && m[2][0] == 0.0 && m[2][1] == 0.0;
     about_z.then(|| m[1][0].atan2(m[0][0]))
-}
-
-/// `Rz(angle)` on the graph.
-fn rot_z(g: &mut Graph, angle: Id) -> M3 {
-    let (s, c) = (g.sin(angle), g.cos(angle));
-    let zero = g.constant(0.0);
-    let one = g.constant(1.0);
-    let ms = g.neg(s);
-    [[c, ms, zero], [s, c, zero], [zero, zero, one]]
 }
 
 /// The bodies on the path from `frame` to the root.
@@ -265,10 +254,16 @@ pub fn jdot_qd(
 }
 
 /// Acceleration of a point at offset `r` on a body: `a + α × r + ω × (ω × r)`.
-fn point_acceleration(g: &mut Graph, a: V3, alpha: V3, omega: V3, r: V3) -> V3 {
-    let t1 = g.cross(alpha, r);
-    let wr = g.cross(omega, r);
-    let t2 = g.cross(omega, wr);
-    let s = g.v_add(a, t1);
-    g.v_add(s, t2)
+fn point_acceleration<A: Algebra>(
+    g: &mut A,
+    a: V3<A::S>,
+    alpha: V3<A::S>,
+    omega: V3<A::S>,
+    r: V3<A::S>,
+) -> V3<A::S> {
+    let t1 = vec3::cross(g, alpha, r);
+    let wr = vec3::cross(g, omega, r);
+    let t2 = vec3::cross(g, omega, wr);
+    let s = vec3::v_add(g, a, t1);
+    vec3::v_add(g, s, t2)
 }
