@@ -1,19 +1,17 @@
 //! The one list of what can be generated.
 //!
-//! Each entry of [`registry!`] names a function, its option group, its typed
+//! Each entry of the `registry!` table below names a function, its option group, its typed
 //! signature (arguments and output shapes), its doc line and the algorithm
 //! that builds its outputs on the graph. Everything else is derived from
 //! this table: [`Kind`] and its names, the option groups of the macro and
 //! `kinodyn gen --functions`, the generated signatures and docs, the
-//! `Robot::evaluate` arms and [`kinodyn::Robot::FUNCTIONS`] that the check
+//! `Robot::evaluate` arms and `kinodyn::Robot::FUNCTIONS` that the check
 //! harness reads, and the `kinodyn::Kinematics` / `kinodyn::Dynamics` impls.
 //! Adding a function is one entry here and its algorithm (plus, as the
 //! independent check requires, its reference in the runtime crate).
 //!
 //! The control laws are built by [`crate::control`] from the task and the
 //! constraints, and are listed there.
-//!
-//! [`kinodyn::Robot::FUNCTIONS`]: https://docs.rs/kinodyn
 
 use kinodyn_model::Model;
 

@@ -277,7 +277,7 @@ const SUGGESTION_BUDGET: usize = 20_000_000;
 
 /// Up to three names closest to `wanted` (by edit distance, substrings
 /// first), in bounded time: a name too far in length to qualify is not
-/// compared, and the comparisons stop when [`SUGGESTION_BUDGET`] is spent.
+/// compared, and the comparisons stop after 2·10⁷ edit-distance cells.
 pub fn closest<'a>(wanted: &str, names: impl Iterator<Item = &'a str>) -> Vec<String> {
     let wanted_lower = wanted.to_lowercase();
     let wanted_len = wanted_lower.chars().count();

@@ -201,11 +201,15 @@ pub fn audit(names: &Names) -> Result<bool, String> {
 /// Holds `file`, generated from `text` (parsed as `model`), against the
 /// plain robot's file.
 pub fn check(names: &Names, model: &Model, text: &str, file: &str) -> Result<(), String> {
-    let (_, _, plain) = generated(&Names::plain()).expect("the plain robot generates");
+    static PLAIN: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    let plain = PLAIN.get_or_init(|| {
+        let (_, _, plain) = generated(&Names::plain()).expect("the plain robot generates");
+        plain
+    });
     if let Some(c) = file.chars().find(|&c| c != '\n' && is_hazard(c)) {
         return Err(format!("raw {c:?} in the generated file"));
     }
-    let (head, plain_head) = (header(file), header(&plain));
+    let (head, plain_head) = (header(file), header(plain));
     if head.len() != plain_head.len() || !head.iter().all(|l| l.starts_with("// ")) {
         return Err(format!(
             "the header is not {} comment lines: {head:?}",
@@ -213,7 +217,7 @@ pub fn check(names: &Names, model: &Model, text: &str, file: &str) -> Result<(),
         ));
     }
     let parsed = syn::parse_file(file).map_err(|e| format!("does not parse: {e}"))?;
-    let plain_parsed = syn::parse_file(&plain).expect("the plain file parses");
+    let plain_parsed = syn::parse_file(plain).expect("the plain file parses");
     if shape(&parsed) != shape(&plain_parsed) {
         return Err(format!(
             "other items than the plain robot's:\n{:?}\n{:?}",
