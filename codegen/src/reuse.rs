@@ -11,6 +11,7 @@
 
 use std::collections::HashMap;
 
+use crate::cost;
 use crate::expr::{Graph, Id, Node};
 
 /// How a sum is computed from an earlier one.
@@ -42,11 +43,6 @@ pub struct Plan {
     pub sums: HashMap<Id, SumPlan>,
     /// Products computed from earlier products.
     pub prods: HashMap<Id, ProdPlan>,
-}
-
-/// Operations a sum costs on its own (additions plus scaled terms).
-fn sum_cost(terms: &[(Id, crate::expr::Num)], constant: f64) -> usize {
-    terms.len() - 1 + usize::from(constant != 0.0) + crate::stats::scaled_terms(terms)
 }
 
 /// Plans the nodes of `order` (each evaluated once, in that order).
@@ -84,7 +80,7 @@ pub fn plan(graph: &Graph, order: &[usize]) -> Plan {
                 }
             }
             Node::Prod(factors) if factors[0].1 > 0 => {
-                let mut best: Option<(i32, ProdPlan)> = None;
+                let mut best: Option<(usize, ProdPlan)> = None;
                 let mut seen = Vec::new();
                 for (f, _) in factors.iter() {
                     for &b in prods_with.get(f).map_or(&[][..], |v| v.as_slice()) {
@@ -155,9 +151,13 @@ fn match_sum(
         return None;
     }
     let rest_constant = constant - sign * b0.get();
-    let own = sum_cost(terms, constant);
-    let scaled = rest.iter().filter(|(_, c)| c.abs() != 1.0).count();
-    let reused = rest.len() + usize::from(rest_constant != 0.0) + scaled;
+    let own_coefficients: Vec<f64> = terms.iter().map(|t| t.1.get()).collect();
+    let own = cost::sum(&own_coefficients, constant).total();
+    // As emitted: `±base` (coefficient ±1), then the rest.
+    let reused_coefficients: Vec<f64> = std::iter::once(sign)
+        .chain(rest.iter().map(|r| r.1))
+        .collect();
+    let reused = cost::sum(&reused_coefficients, rest_constant).total();
     (reused < own).then(|| {
         (
             own - reused,
@@ -172,7 +172,7 @@ fn match_sum(
 }
 
 /// `factors` as `base · rest` when `base`'s factors are a sub-multiset.
-fn match_prod(graph: &Graph, factors: &[(Id, i32)], base: Id) -> Option<(i32, ProdPlan)> {
+fn match_prod(graph: &Graph, factors: &[(Id, i32)], base: Id) -> Option<(usize, ProdPlan)> {
     let Node::Prod(bf) = graph.node(base) else {
         return None;
     };
@@ -200,8 +200,9 @@ fn match_prod(graph: &Graph, factors: &[(Id, i32)], base: Id) -> Option<(i32, Pr
     if j < bf.len() || rest.is_empty() {
         return None;
     }
-    let degree = |fs: &[(Id, i32)]| fs.iter().map(|f| f.1).sum::<i32>();
-    let own = degree(factors) - 1;
-    let reused = degree(&rest);
+    let degree = |fs: &[(Id, i32)]| fs.iter().map(|f| f.1 as usize).sum::<usize>();
+    let own = cost::product(degree(factors)).total();
+    // As emitted: `base`, then each remaining factor.
+    let reused = cost::product(1 + degree(&rest)).total();
     (reused < own).then(|| (own - reused, ProdPlan { base, rest }))
 }

@@ -1,0 +1,448 @@
+//! One generated function lowered to a straight-line program, built once
+//! from the graph, the schedule ([`emission_order`]) and the reuse plan
+//! ([`crate::reuse::plan`]).
+//!
+//! A [`Program`] lists the live inputs, the statements in evaluation order
+//! (each `let` binds temporary `tK`; each `sin_cos` call binds the sines and
+//! cosines of up to four hoisted angles), the outputs, and, for long bodies,
+//! the blocks the statements are grouped into. Operands refer to an input
+//! variable, a constant, an earlier temporary or the sine or cosine of an
+//! angle, possibly negated: negations are written where they are used, never
+//! bound. [`crate::emit`] prints a program; [`crate::stats`] counts it with
+//! [`Stmt::cost`].
+
+use std::collections::{BTreeSet, HashMap};
+use std::ops::Range;
+
+use crate::cost::{self, OpCount};
+use crate::expr::{Graph, Id, Node, Var};
+use crate::reuse;
+
+/// What an operand reads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    /// An input variable.
+    Var(Var),
+    /// A constant.
+    Const(f64),
+    /// Temporary `tK`.
+    Temp(usize),
+    /// The sine of angle `k` ([`Program::angles`]).
+    Sin(usize),
+    /// The cosine of angle `k`.
+    Cos(usize),
+}
+
+/// A value, possibly negated (a negated constant is folded into the constant).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Operand {
+    /// What is read.
+    pub value: Value,
+    /// `-value`.
+    pub negated: bool,
+}
+
+impl Operand {
+    fn of(value: Value) -> Operand {
+        Operand {
+            value,
+            negated: false,
+        }
+    }
+
+    fn neg(self) -> Operand {
+        match self.value {
+            Value::Const(x) => Operand::of(Value::Const(-x)),
+            value => Operand {
+                value,
+                negated: !self.negated,
+            },
+        }
+    }
+}
+
+/// The right-hand side of one `let`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Op {
+    /// `c · x` (`-x` when `c` is −1): a sum of one scaled term.
+    Scale(Operand, f64),
+    /// `Σ cᵢ·xᵢ + constant`, in order; written `m · (±x ± y …)` when the
+    /// coefficients share a magnitude ([`cost::common_coefficient`]). A sum
+    /// planned on an earlier one has that one first, at coefficient ±1.
+    Sum {
+        /// `(operand, coefficient)`.
+        terms: Vec<(Operand, f64)>,
+        /// The constant term.
+        constant: f64,
+    },
+    /// `x · y · …` (a power repeats its factor; a planned product starts
+    /// with the earlier one).
+    Prod(Vec<Operand>),
+    /// `1 / x`.
+    Recip(Operand),
+    /// `x.sqrt()`.
+    Sqrt(Operand),
+    /// `max(a, b)`.
+    Max(Operand, Operand),
+    /// `min(a, b)`.
+    Min(Operand, Operand),
+}
+
+/// A hoisted (or nested) trig argument: its sine and cosine are bound by one
+/// `sin_cos` statement; a half no node uses is not bound.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Angle {
+    /// The angle.
+    pub arg: Operand,
+    /// The sine is used.
+    pub sin: bool,
+    /// The cosine is used.
+    pub cos: bool,
+}
+
+/// One statement.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Stmt {
+    /// `let tK = op;`.
+    Let {
+        /// `K`.
+        temp: usize,
+        /// The value.
+        op: Op,
+    },
+    /// One `sin_cos` call over these angles (one to four).
+    SinCos(Range<usize>),
+}
+
+impl Stmt {
+    /// The operations the statement costs as emitted: the one cost model.
+    pub fn cost(&self) -> OpCount {
+        match self {
+            Stmt::SinCos(angles) => cost::sin_cos(angles.len()),
+            Stmt::Let { op, .. } => match op {
+                Op::Scale(_, c) => cost::sum(&[*c], 0.0),
+                Op::Sum { terms, constant } => {
+                    let coefficients: Vec<f64> = terms.iter().map(|t| t.1).collect();
+                    cost::sum(&coefficients, *constant)
+                }
+                Op::Prod(factors) => cost::product(factors.len()),
+                Op::Recip(_) => cost::RECIPROCAL,
+                Op::Sqrt(_) => cost::SQRT,
+                Op::Max(..) | Op::Min(..) => cost::MAX_MIN,
+            },
+        }
+    }
+
+    /// The operands the statement reads.
+    fn reads(&self, angles: &[Angle], out: &mut Vec<Operand>) {
+        match self {
+            Stmt::SinCos(range) => out.extend(angles[range.clone()].iter().map(|a| a.arg)),
+            Stmt::Let { op, .. } => match op {
+                Op::Scale(x, _) | Op::Recip(x) | Op::Sqrt(x) => out.push(*x),
+                Op::Sum { terms, .. } => out.extend(terms.iter().map(|t| t.0)),
+                Op::Prod(factors) => out.extend(factors.iter().copied()),
+                Op::Max(a, b) | Op::Min(a, b) => out.extend([*a, *b]),
+            },
+        }
+    }
+}
+
+/// A group of statements emitted as one block, binding the values later
+/// statements or the outputs read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Block {
+    /// The statements, by index.
+    pub stmts: Range<usize>,
+    /// The values defined inside and read after the block, in definition order.
+    pub live_out: Vec<Value>,
+}
+
+/// One function, lowered.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    /// The input variables the body reads.
+    pub inputs: BTreeSet<Var>,
+    /// The trig arguments, in the order they are bound.
+    pub angles: Vec<Angle>,
+    /// The statements, in evaluation order.
+    pub stmts: Vec<Stmt>,
+    /// The value of each root, in order.
+    pub outputs: Vec<Operand>,
+    /// The blocks of a long body (empty when the body is short: see [`LONG_BODY`]).
+    pub blocks: Vec<Block>,
+}
+
+/// Above this many statements in one body, they are grouped into blocks.
+pub const LONG_BODY: usize = 1500;
+/// Statements per block of a long body.
+pub const BLOCK: usize = 400;
+
+/// The order in which a function's live nodes are evaluated (`None` marks
+/// where the hoisted `sin_cos` calls go) and the trig arguments, in order.
+///
+/// sin/cos are hoisted: the arguments' dependencies first, then every
+/// (sin, cos) pair, four angles per call (`sin_cos_4` evaluates them in one
+/// set of AVX2 lanes where the build enables AVX2, else as two SSE2 pairs;
+/// a rest of three takes `sin_cos_4` with an unused lane, a rest of two or
+/// one `sin_cos_2` or `sin_cos`), then the rest in graph order. If an argument itself
+/// needs a sin or cos (nested trig), everything stays in graph order.
+fn emission_order(graph: &Graph, live: &[bool]) -> (Vec<Option<usize>>, Vec<Id>) {
+    let mut trig_args: Vec<Id> = Vec::new();
+    for (i, node) in graph.nodes().iter().enumerate() {
+        if let (true, Node::Sin(x) | Node::Cos(x)) = (live[i], node)
+            && !trig_args.contains(x)
+        {
+            trig_args.push(*x);
+        }
+    }
+    let deps = graph.reachable(&trig_args);
+    let is_trig = |i: usize| matches!(graph.nodes()[i], Node::Sin(_) | Node::Cos(_));
+    let hoist = !(0..deps.len()).any(|i| deps[i] && is_trig(i));
+    let mut order: Vec<Option<usize>> = Vec::new();
+    if hoist {
+        order.extend((0..live.len()).filter(|&i| live[i] && deps[i]).map(Some));
+        order.push(None);
+        order.extend(
+            (0..live.len())
+                .filter(|&i| live[i] && !deps[i] && !is_trig(i))
+                .map(Some),
+        );
+    } else {
+        order.extend((0..live.len()).filter(|&i| live[i]).map(Some));
+        trig_args.clear();
+    }
+    (order, trig_args)
+}
+
+impl Program {
+    /// Lowers the evaluation of `roots`: schedules the live nodes, plans the
+    /// reuse of earlier sums and products, and assigns temporaries.
+    pub fn new(graph: &Graph, roots: &[Id]) -> Program {
+        let live = graph.reachable(roots);
+        let (order, trig_args) = emission_order(graph, &live);
+        let plan = reuse::plan(graph, &order.iter().flatten().copied().collect::<Vec<_>>());
+        // The live sin/cos nodes, by (argument, is sine).
+        let trig_nodes: HashMap<(Id, bool), Id> = graph
+            .nodes()
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| live[*i])
+            .filter_map(|(i, n)| match n {
+                Node::Sin(x) => Some(((*x, true), Id(i as u32))),
+                Node::Cos(x) => Some(((*x, false), Id(i as u32))),
+                _ => None,
+            })
+            .collect();
+        let mut lowering = Lowering {
+            refs: vec![None; graph.len()],
+            program: Program {
+                inputs: BTreeSet::new(),
+                angles: Vec::new(),
+                stmts: Vec::new(),
+                outputs: Vec::new(),
+                blocks: Vec::new(),
+            },
+            trig_nodes,
+            temps: 0,
+        };
+        let mut trig_done = std::collections::HashSet::new();
+        for slot in order {
+            let Some(i) = slot else {
+                for group in trig_args.chunks(4) {
+                    lowering.sin_cos(group);
+                }
+                continue;
+            };
+            let node = &graph.nodes()[i];
+            let id = Id(i as u32);
+            let r = |l: &Lowering, x: Id| l.operand(x);
+            match node {
+                Node::Const(c) => lowering.refs[i] = Some(Operand::of(Value::Const(c.get()))),
+                Node::Var(v) => {
+                    lowering.program.inputs.insert(*v);
+                    lowering.refs[i] = Some(Operand::of(Value::Var(*v)));
+                }
+                Node::Sin(x) | Node::Cos(x) => {
+                    if trig_done.insert(*x) {
+                        lowering.sin_cos(&[*x]);
+                    }
+                }
+                Node::Sum { constant, terms }
+                    if constant.get() == 0.0 && terms.len() == 1 && terms[0].1.get() == -1.0 =>
+                {
+                    lowering.refs[i] = Some(r(&lowering, terms[0].0).neg());
+                }
+                _ => {
+                    let op = match (plan.sums.get(&id), plan.prods.get(&id), node) {
+                        (Some(p), _, _) => Op::Sum {
+                            terms: std::iter::once((r(&lowering, p.base), p.sign))
+                                .chain(p.rest.iter().map(|&(t, c)| (r(&lowering, t), c)))
+                                .collect(),
+                            constant: p.constant,
+                        },
+                        (_, Some(p), _) => Op::Prod(
+                            std::iter::once(r(&lowering, p.base))
+                                .chain(p.rest.iter().flat_map(|&(f, e)| {
+                                    std::iter::repeat_n(r(&lowering, f), e as usize)
+                                }))
+                                .collect(),
+                        ),
+                        (_, _, Node::Sum { constant, terms })
+                            if terms.len() == 1 && constant.get() == 0.0 =>
+                        {
+                            Op::Scale(r(&lowering, terms[0].0), terms[0].1.get())
+                        }
+                        (_, _, Node::Sum { constant, terms }) => Op::Sum {
+                            terms: terms
+                                .iter()
+                                .map(|&(t, c)| (r(&lowering, t), c.get()))
+                                .collect(),
+                            constant: constant.get(),
+                        },
+                        (_, _, Node::Prod(factors)) if factors[0].1 < 0 => {
+                            Op::Recip(r(&lowering, factors[0].0))
+                        }
+                        (_, _, Node::Prod(factors)) => Op::Prod(
+                            factors
+                                .iter()
+                                .flat_map(|&(f, e)| {
+                                    std::iter::repeat_n(r(&lowering, f), e.max(0) as usize)
+                                })
+                                .collect(),
+                        ),
+                        (_, _, Node::Sqrt(x)) => Op::Sqrt(r(&lowering, *x)),
+                        (_, _, Node::Max(a, b)) => Op::Max(r(&lowering, *a), r(&lowering, *b)),
+                        (_, _, Node::Min(a, b)) => Op::Min(r(&lowering, *a), r(&lowering, *b)),
+                        (_, _, Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_)) => {
+                            unreachable!("handled above")
+                        }
+                    };
+                    let temp = lowering.temps;
+                    lowering.temps += 1;
+                    lowering.program.stmts.push(Stmt::Let { temp, op });
+                    lowering.refs[i] = Some(Operand::of(Value::Temp(temp)));
+                }
+            }
+        }
+        let mut program = lowering.program;
+        program.outputs = roots
+            .iter()
+            .map(|r| lowering.refs[r.index()].expect("a root is evaluated"))
+            .collect();
+        program.blocks = program.split();
+        program
+    }
+
+    /// The operation counts of the whole program.
+    pub fn cost(&self) -> OpCount {
+        let mut count = OpCount::default();
+        for s in &self.stmts {
+            count += s.cost();
+        }
+        count
+    }
+
+    /// Groups a long body into blocks of [`BLOCK`] statements.
+    ///
+    /// Every `let` opens a scope nested in the previous one; with debuginfo
+    /// (cargo's dev profile) rustc walks that nest recursively and overflows
+    /// its stack near 3,000 `let`s in one function. A long body is therefore
+    /// cut into blocks, each binding the values later statements (or the
+    /// result) read. Liveness is by statement index.
+    fn split(&self) -> Vec<Block> {
+        if self.stmts.len() <= LONG_BODY {
+            return Vec::new();
+        }
+        // The last statement reading each value (usize::MAX: an output).
+        let mut temp_last = vec![None; self.stmts.len()];
+        let mut sin_last = vec![None; self.angles.len()];
+        let mut cos_last = vec![None; self.angles.len()];
+        let mut note = |o: &Operand, k: usize| {
+            let slot = match o.value {
+                Value::Temp(t) => &mut temp_last[t],
+                Value::Sin(a) => &mut sin_last[a],
+                Value::Cos(a) => &mut cos_last[a],
+                Value::Var(_) | Value::Const(_) => return,
+            };
+            *slot = Some(slot.map_or(k, |l: usize| l.max(k)));
+        };
+        let mut reads = Vec::new();
+        for (k, s) in self.stmts.iter().enumerate() {
+            reads.clear();
+            s.reads(&self.angles, &mut reads);
+            for o in &reads {
+                note(o, k);
+            }
+        }
+        for o in &self.outputs {
+            note(o, usize::MAX);
+        }
+        let read_after = |last: Option<usize>, end: usize| last.is_some_and(|l| l >= end);
+        let mut blocks = Vec::new();
+        for start in (0..self.stmts.len()).step_by(BLOCK) {
+            let range = start..(start + BLOCK).min(self.stmts.len());
+            let end = start + BLOCK;
+            let mut live_out = Vec::new();
+            for s in &self.stmts[range.clone()] {
+                match s {
+                    Stmt::Let { temp, .. } => {
+                        if read_after(temp_last[*temp], end) {
+                            live_out.push(Value::Temp(*temp));
+                        }
+                    }
+                    Stmt::SinCos(angles) => {
+                        for a in angles.clone() {
+                            if self.angles[a].sin && read_after(sin_last[a], end) {
+                                live_out.push(Value::Sin(a));
+                            }
+                            if self.angles[a].cos && read_after(cos_last[a], end) {
+                                live_out.push(Value::Cos(a));
+                            }
+                        }
+                    }
+                }
+            }
+            blocks.push(Block {
+                stmts: range,
+                live_out,
+            });
+        }
+        blocks
+    }
+}
+
+/// State while lowering.
+struct Lowering {
+    refs: Vec<Option<Operand>>,
+    program: Program,
+    trig_nodes: HashMap<(Id, bool), Id>,
+    temps: usize,
+}
+
+impl Lowering {
+    fn operand(&self, id: Id) -> Operand {
+        self.refs[id.index()].expect("operands are evaluated first")
+    }
+
+    /// One `sin_cos` statement over `args`.
+    fn sin_cos(&mut self, args: &[Id]) {
+        let first = self.program.angles.len();
+        for &x in args {
+            let a = self.program.angles.len();
+            let arg = self.operand(x);
+            let mut half = |is_sin: bool, value: Value| match self.trig_nodes.get(&(x, is_sin)) {
+                Some(id) => {
+                    self.refs[id.index()] = Some(Operand::of(value));
+                    true
+                }
+                None => false,
+            };
+            let sin = half(true, Value::Sin(a));
+            let cos = half(false, Value::Cos(a));
+            self.program.angles.push(Angle { arg, sin, cos });
+        }
+        self.program
+            .stmts
+            .push(Stmt::SinCos(first..self.program.angles.len()));
+    }
+}
