@@ -446,3 +446,86 @@ impl Lowering {
             .push(Stmt::SinCos(first..self.program.angles.len()));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A long chain with values read far ahead: every value read after its
+    /// block is bound by the block, and a block binds nothing else.
+    #[test]
+    fn blocks_bind_exactly_what_is_read_later() {
+        let mut g = Graph::new();
+        let q = g.var(Var::Q(0));
+        let (s, c) = (g.sin(q), g.cos(q));
+        let mut xs = vec![g.add(s, c)];
+        for k in 1..2000 {
+            let prev = xs[k - 1];
+            let far = xs[k / 2];
+            let m = g.mul(prev, far);
+            xs.push(g.linear(0.5, &[(m, 1.0), (s, 2.0)]));
+        }
+        let roots = [xs[1999], xs[3], c];
+        let p = Program::new(&g, &roots);
+        assert!(p.stmts.len() > LONG_BODY);
+        assert_eq!(p.blocks.len(), p.stmts.len().div_ceil(BLOCK));
+        let defined_in = |v: Value| -> usize {
+            p.stmts
+                .iter()
+                .position(|st| match (st, v) {
+                    (Stmt::Let { temp, .. }, Value::Temp(t)) => *temp == t,
+                    (Stmt::SinCos(r), Value::Sin(a) | Value::Cos(a)) => r.contains(&a),
+                    _ => false,
+                })
+                .expect("a bound value")
+        };
+        let mut read_later = BTreeSet::new();
+        for (k, st) in p.stmts.iter().enumerate() {
+            let mut reads = Vec::new();
+            st.reads(&p.angles, &mut reads);
+            for o in reads {
+                if !matches!(o.value, Value::Var(_) | Value::Const(_))
+                    && defined_in(o.value) / BLOCK != k / BLOCK
+                {
+                    read_later.insert(format!("{:?}", o.value));
+                }
+            }
+        }
+        for o in &p.outputs {
+            read_later.insert(format!("{:?}", o.value));
+        }
+        let bound: BTreeSet<String> = p
+            .blocks
+            .iter()
+            .flat_map(|b| b.live_out.iter().map(|v| format!("{v:?}")))
+            .collect();
+        assert_eq!(bound, read_later);
+    }
+
+    /// The counts follow the cost rules: a factored common coefficient counts
+    /// one multiplication.
+    #[test]
+    fn statement_costs() {
+        let mut g = Graph::new();
+        let (a, b) = (g.var(Var::Q(0)), g.var(Var::Q(1)));
+        let common = g.linear(0.0, &[(a, 3.0), (b, -3.0)]);
+        let scaled = g.linear(1.0, &[(a, 3.0), (b, 2.0)]);
+        let p = Program::new(&g, &[common, scaled]);
+        let costs: Vec<OpCount> = p.stmts.iter().map(Stmt::cost).collect();
+        assert_eq!(
+            costs,
+            [
+                OpCount {
+                    add: 1,
+                    mul: 1,
+                    ..OpCount::default()
+                },
+                OpCount {
+                    add: 2,
+                    mul: 2,
+                    ..OpCount::default()
+                }
+            ]
+        );
+    }
+}

@@ -6,8 +6,9 @@
 //! per generated function over the nodes it evaluates, rewrites each sum as
 //! `±(an earlier sum) + the remaining terms` and each product as `(an earlier
 //! product) · the remaining factors`, choosing the earlier node that saves
-//! the most operations. Emission and the operation counts both follow the
-//! plan.
+//! the most operations (weighed with the rules of [`crate::cost`]). The
+//! lowered program ([`crate::lower`]) follows the plan, so emission and the
+//! operation counts do.
 
 use std::collections::HashMap;
 
