@@ -6,7 +6,6 @@ use std::time::Instant;
 
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
-use kinodyn_codegen::stats::OpCount;
 use serde::Serialize;
 
 use crate::error::Result;
@@ -70,23 +69,20 @@ pub fn run(opts: &Options) -> Result<()> {
     let start = Instant::now();
     let file = code.to_file();
     let format = start.elapsed().as_secs_f64();
-    let graph = &code.functions.graph;
     let functions: Vec<FunctionStats> = code
         .functions
         .functions
         .iter()
-        .map(|f| {
-            let c = OpCount::of(graph, &f.roots());
-            FunctionStats {
-                name: f.name,
-                add: c.add,
-                mul: c.mul,
-                div: c.div,
-                sqrt: c.sqrt,
-                sin_cos: c.sin_cos,
-                total: c.total(),
-                lines: function_lines(&file, f.name),
-            }
+        .zip(&code.counts)
+        .map(|(f, c)| FunctionStats {
+            name: f.name,
+            add: c.add,
+            mul: c.mul,
+            div: c.div,
+            sqrt: c.sqrt,
+            sin_cos: c.sin_cos,
+            total: c.total(),
+            lines: function_lines(&file, f.name),
         })
         .collect();
     let stats = Stats {

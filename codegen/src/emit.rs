@@ -16,18 +16,13 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::cost;
-use crate::expr::{Graph, Var};
+use crate::expr::Var;
 use crate::functions::{Arg, Function, Ret, Shape};
 use crate::lower::{Op, Operand, Program, Stmt, Value};
 use crate::stats::OpCount;
 
-/// Tokens of one generated function (an associated `pub fn`).
-pub fn function(graph: &Graph, f: &Function, n: usize) -> TokenStream {
-    lowered(&Program::new(graph, &f.roots()), f, n)
-}
-
-/// Tokens of one generated function from its lowered program (`program` is
-/// `Program::new(graph, &f.roots())`).
+/// Tokens of one generated function (an associated `pub fn`) from its
+/// lowered program (`program` is `Program::new(graph, &f.roots())`).
 pub fn lowered(program: &Program, f: &Function, n: usize) -> TokenStream {
     let names = Names::new(&f.args, n, program);
     let used_vars = &program.inputs;

@@ -10,6 +10,7 @@ use quote::{format_ident, quote};
 
 use crate::emit;
 use crate::functions::{Arg, Function, Functions, Kind, Shape};
+use crate::lower::Program;
 use crate::registry::{Group, Size};
 use crate::stats::OpCount;
 use crate::text;
@@ -130,6 +131,8 @@ pub enum UrdfEmbed {
 pub struct RobotCode {
     /// The robot's type name (checked).
     pub name: proc_macro2::Ident,
+    /// The operation count of each function, in [`RobotCode::functions`] order.
+    pub counts: Vec<OpCount>,
     /// The functions on their graph (for statistics and interpretation).
     pub functions: Functions,
     /// `impl Name { … }`: constants and the plain-array functions.
@@ -186,8 +189,16 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     }
     let functions =
         Functions::build_with(&model, &spec.ee, &spec.functions, spec.control.as_ref())?;
-    for f in &functions.functions {
-        let ops = OpCount::of(&functions.graph, &f.roots()).total();
+    // Each function lowered once: its count guards the size, heads the
+    // file and is what emission prints.
+    let programs: Vec<Program> = functions
+        .functions
+        .iter()
+        .map(|f| Program::new(&functions.graph, &f.roots()))
+        .collect();
+    let counts: Vec<OpCount> = programs.iter().map(OpCount::of_program).collect();
+    for (f, count) in functions.functions.iter().zip(&counts) {
+        let ops = count.total();
         if ops > spec.max_ops {
             return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
                 what: format!(
@@ -202,7 +213,8 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     let fns: Vec<TokenStream> = functions
         .functions
         .iter()
-        .map(|f| emit::function(&functions.graph, f, n))
+        .zip(&programs)
+        .map(|(f, program)| emit::lowered(program, f, n))
         .collect();
     let joint_names = model.dof_names().into_iter().map(text::string_literal);
     let limits = model.dof_limits();
@@ -264,15 +276,12 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         format!("Gravity: {:?} m/s².", model.gravity),
         "Operation counts:".to_string(),
     ];
-    for f in &functions.functions {
-        header.push(format!(
-            "  {:<18} {}",
-            f.name,
-            OpCount::of(&functions.graph, &f.roots())
-        ));
+    for (f, count) in functions.functions.iter().zip(&counts) {
+        header.push(format!("  {:<18} {count}", f.name));
     }
     Ok(RobotCode {
         name,
+        counts,
         functions,
         inherent,
         traits,
