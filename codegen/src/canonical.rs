@@ -213,7 +213,7 @@ pub fn group_parameters(bodies: &mut [Body]) {
 /// ulps, changes generated constants (UR5) and, where a constant then
 /// cancels, operation counts (the Coriolis matrix of 7 synthetic robots).
 /// Switching is a separate, output-changing step.
-fn shift((m, h, i): (f64, Vec3, Mat3), r: &Mat3, t: Vec3) -> (f64, Vec3, Mat3) {
+pub(crate) fn shift((m, h, i): (f64, Vec3, Mat3), r: &Mat3, t: Vec3) -> (f64, Vec3, Mat3) {
     let rh = mat_vec(r, h);
     let rot = mat_mul(&mat_mul(r, &i), &transpose(r));
     let tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
@@ -251,31 +251,4 @@ fn normalize(a: Vec3) -> Vec3 {
 /// Rotation entries within a few ulps of 0 or ±1 set exactly.
 fn snap(m: Mat3) -> Mat3 {
     m.map(|row| row.map(crate::simplify::snap_unit))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::dynamics::shift_mass_properties;
-
-    /// The `f64` shift and the generic one are one formula (to rounding).
-    #[test]
-    fn shift_is_the_generic_shift() {
-        let r = axis_frame([0.48, -0.6, 0.64]);
-        let t = [0.3, -0.125, 0.07];
-        let moved = (
-            1.7,
-            [0.05, -0.02, 0.11],
-            [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]],
-        );
-        let (m, h, i) = shift(moved, &r, t);
-        let (gm, gh, gi) = shift_mass_properties(&mut F64, moved, (&r, t));
-        assert_eq!(m, gm);
-        for a in 0..3 {
-            assert!((h[a] - gh[a]).abs() < 1e-14, "h[{a}]");
-            for b in 0..3 {
-                assert!((i[a][b] - gi[a][b]).abs() < 1e-14, "I[{a}][{b}]");
-            }
-        }
-    }
 }

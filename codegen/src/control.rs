@@ -29,7 +29,7 @@ use crate::canonical::Canonical;
 use crate::constraint::Constraint;
 use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
-use crate::functions::{Arg, Function, Output, Ret, Shape};
+use crate::function::{Arg, Function, Output, Ret, Shape};
 use crate::kinematics::JointValues;
 use crate::solve::{self, Ldlt};
 use crate::task::{self, Augmented, TaskKind};

@@ -577,3 +577,31 @@ pub fn potential_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> I
     }
     g.linear(0.0, &terms)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::F64;
+    use crate::canonical::{axis_frame, shift};
+
+    /// The `f64` shift and the generic one are one formula (to rounding).
+    #[test]
+    fn shift_is_the_generic_shift() {
+        let r = axis_frame([0.48, -0.6, 0.64]);
+        let t = [0.3, -0.125, 0.07];
+        let moved = (
+            1.7,
+            [0.05, -0.02, 0.11],
+            [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]],
+        );
+        let (m, h, i) = shift(moved, &r, t);
+        let (gm, gh, gi) = shift_mass_properties(&mut F64, moved, (&r, t));
+        assert_eq!(m, gm);
+        for a in 0..3 {
+            assert!((h[a] - gh[a]).abs() < 1e-14, "h[{a}]");
+            for b in 0..3 {
+                assert!((i[a][b] - gi[a][b]).abs() < 1e-14, "I[{a}][{b}]");
+            }
+        }
+    }
+}

@@ -11,6 +11,7 @@ pub mod builder;
 pub mod canonical;
 pub mod dynamics;
 pub mod emit;
+pub mod function;
 pub mod functions;
 pub mod kinematics;
 pub mod lower;

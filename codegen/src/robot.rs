@@ -49,19 +49,7 @@ pub const DEFAULT_MAX_OPS: usize = 60_000;
 /// takes 6 GB.
 pub const MAX_DOF_QUADRATIC: usize = 64;
 
-/// Whether `s` is a Rust keyword (strict, reserved or weak), so it cannot
-/// name the generated type.
-pub fn is_keyword(s: &str) -> bool {
-    const KEYWORDS: &[&str] = &[
-        "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
-        "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
-        "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv",
-        "pub", "ref", "return", "self", "static", "struct", "super", "trait", "true", "try",
-        "type", "typeof", "union", "unsafe", "unsized", "use", "virtual", "where", "while",
-        "yield",
-    ];
-    KEYWORDS.contains(&s)
-}
+pub use crate::text::is_keyword;
 
 /// The default type name for a robot or URDF file stem: UpperCamelCase
 /// (`ur5_robot` → `Ur5Robot`), `R…` prefixed when it would start with a

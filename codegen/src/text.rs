@@ -54,10 +54,24 @@ pub fn ident(text: &str, what: &str) -> Result<Ident, String> {
             comment(text)
         ));
     }
-    if crate::robot::is_keyword(text) {
+    if is_keyword(text) {
         return Err(format!("`{text}` is a Rust keyword, not a valid {what}"));
     }
     Ok(Ident::new(text, Span::call_site()))
+}
+
+/// Whether `s` is a Rust keyword (strict, reserved or weak), so it cannot
+/// name the generated type.
+pub fn is_keyword(s: &str) -> bool {
+    const KEYWORDS: &[&str] = &[
+        "Self", "abstract", "as", "async", "await", "become", "box", "break", "const", "continue",
+        "crate", "do", "dyn", "else", "enum", "extern", "false", "final", "fn", "for", "gen", "if",
+        "impl", "in", "let", "loop", "macro", "match", "mod", "move", "mut", "override", "priv",
+        "pub", "ref", "return", "self", "static", "struct", "super", "trait", "true", "try",
+        "type", "typeof", "union", "unsafe", "unsized", "use", "virtual", "where", "while",
+        "yield",
+    ];
+    KEYWORDS.contains(&s)
 }
 
 #[cfg(test)]
