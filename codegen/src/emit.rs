@@ -15,6 +15,7 @@ use std::collections::HashMap;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
+use crate::backend::{self, Backend};
 use crate::cost;
 use crate::expr::Var;
 use crate::functions::{Arg, Function, Ret, Shape};
@@ -22,9 +23,21 @@ use crate::lower::{Op, Operand, Program, Stmt, Value};
 use crate::stats::OpCount;
 
 /// Tokens of one generated function (an associated `pub fn`) from its
-/// lowered program (`program` is `Program::new(graph, &f.roots())`).
+/// lowered program (`program` is `Program::new(graph, &f.roots())`), in
+/// plain `f64`.
 pub fn lowered(program: &Program, f: &Function, n: usize) -> TokenStream {
-    let names = Names::new(&f.args, n, program);
+    lowered_with(&backend::F64, program, f, n)
+}
+
+/// [`lowered`] through `backend`.
+pub fn lowered_with(
+    backend: &dyn Backend,
+    program: &Program,
+    f: &Function,
+    n: usize,
+) -> TokenStream {
+    let names = Names::new(backend, &f.args, n, program);
+    let scalar = backend.scalar();
     let used_vars = &program.inputs;
     let fn_name = format_ident!("{}", f.name);
     let n_lit = Literal::usize_unsuffixed(n);
@@ -51,7 +64,7 @@ pub fn lowered(program: &Program, f: &Function, n: usize) -> TokenStream {
                 }
             }
             _ => {
-                params.push(quote! { #name: &[f64; #n_lit] });
+                params.push(quote! { #name: &[#scalar; #n_lit] });
                 if used {
                     let elements = (0..n).map(|i| {
                         let v = array_var(a, i);
@@ -79,12 +92,12 @@ pub fn lowered(program: &Program, f: &Function, n: usize) -> TokenStream {
         match o.shape {
             Shape::Scalar => {
                 outputs.push(scalars[0].clone());
-                types.push(quote! { f64 });
+                types.push(scalar.clone());
             }
             Shape::Vector(len) => {
                 let len = Literal::usize_unsuffixed(len);
                 outputs.push(quote! { [#(#scalars),*] });
-                types.push(quote! { [f64; #len] });
+                types.push(quote! { [#scalar; #len] });
             }
             Shape::Matrix(rows, cols) => {
                 let row_tokens: Vec<TokenStream> = if cols == 0 {
@@ -100,7 +113,7 @@ pub fn lowered(program: &Program, f: &Function, n: usize) -> TokenStream {
                     Literal::usize_unsuffixed(cols),
                 );
                 outputs.push(quote! { [#(#row_tokens),*] });
-                types.push(quote! { [[f64; #cols]; #rows] });
+                types.push(quote! { [[#scalar; #cols]; #rows] });
             }
         }
     }
@@ -212,41 +225,26 @@ impl InputNames {
     }
 }
 
-/// A float literal that round-trips (`{:?}` prints the shortest exact form).
+/// A float literal that round-trips ([`backend::f64_literal`]), for the
+/// `f64` constants of the robot's description (limits, gravity).
 pub fn literal(x: f64) -> TokenStream {
-    if x.is_infinite() {
-        return if x > 0.0 {
-            quote! { f64::INFINITY }
-        } else {
-            quote! { f64::NEG_INFINITY }
-        };
-    }
-    if x.is_nan() {
-        return quote! { f64::NAN };
-    }
-    let text = format!("{:?}", x.abs());
-    let lit: Literal = text
-        .parse()
-        .unwrap_or_else(|_| Literal::f64_unsuffixed(x.abs()));
-    if x < 0.0 {
-        quote! { -#lit }
-    } else {
-        quote! { #lit }
-    }
+    backend::f64_literal(x)
 }
 
 /// Names of a function's values: its inputs ([`InputNames`]), temporaries
 /// `tK`, and the sines and cosines of its angles, `s_q0`, `c_t12`,
 /// `s_neg_t3` (named after the angle's operand).
-struct Names {
+struct Names<'b> {
+    backend: &'b dyn Backend,
     inputs: InputNames,
     /// Per angle, the name its sine and cosine are built from.
     angles: Vec<String>,
 }
 
-impl Names {
-    fn new(args: &[Arg], n: usize, program: &Program) -> Names {
+impl<'b> Names<'b> {
+    fn new(backend: &'b dyn Backend, args: &[Arg], n: usize, program: &Program) -> Names<'b> {
         let mut names = Names {
+            backend,
             inputs: InputNames::new(args, n),
             angles: Vec::with_capacity(program.angles.len()),
         };
@@ -281,8 +279,8 @@ impl Names {
 
     fn operand(&self, o: &Operand) -> TokenStream {
         match (o.value, o.negated) {
-            (Value::Const(x), false) => literal(x),
-            (Value::Const(x), true) => literal(-x),
+            (Value::Const(x), false) => self.backend.literal(x),
+            (Value::Const(x), true) => self.backend.literal(-x),
             (v, false) => {
                 let name = self.ident(v);
                 quote! { #name }
@@ -348,18 +346,7 @@ impl Names {
                     }
                     values.push(self.operand(&angle.arg));
                 }
-                match values.as_slice() {
-                    [a, b, c, d] => {
-                        quote! { let [#(#patterns),*] = ::kinodyn::math::sin_cos_4(#a, #b, #c, #d); }
-                    }
-                    // Three angles take a four-lane call with an unused lane.
-                    [a, b, c] => {
-                        quote! { let [#(#patterns),*, _, _] = ::kinodyn::math::sin_cos_4(#a, #b, #c, 0.0); }
-                    }
-                    [a, b] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos_2(#a, #b); },
-                    [a] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos(#a); },
-                    _ => unreachable!("one to four angles per call"),
-                }
+                self.backend.sin_cos(&patterns, &values)
             }
         }
     }
@@ -372,7 +359,7 @@ impl Names {
                 if *c == -1.0 {
                     quote! { -#x }
                 } else {
-                    let lit = literal(*c);
+                    let lit = self.backend.literal(*c);
                     quote! { #lit * #x }
                 }
             }
@@ -386,7 +373,7 @@ impl Names {
                     let term = if common.is_some() || magnitude == 1.0 {
                         x
                     } else {
-                        let lit = literal(magnitude);
+                        let lit = self.backend.literal(magnitude);
                         quote! { #lit * #x }
                     };
                     out.extend(match (k, *c < 0.0) {
@@ -397,14 +384,14 @@ impl Names {
                     });
                 }
                 if let Some(m) = common {
-                    let lit = literal(m);
+                    let lit = self.backend.literal(m);
                     out = quote! { #lit * (#out) };
                 }
                 if *constant > 0.0 {
-                    let lit = literal(*constant);
+                    let lit = self.backend.literal(*constant);
                     out.extend(quote! { + #lit });
                 } else if *constant < 0.0 {
-                    let lit = literal(-constant);
+                    let lit = self.backend.literal(-constant);
                     out.extend(quote! { - #lit });
                 }
                 out
@@ -419,22 +406,10 @@ impl Names {
                 }
                 out
             }
-            Op::Recip(x) => {
-                let x = self.operand(x);
-                quote! { 1.0 / #x }
-            }
-            Op::Sqrt(x) => {
-                let x = self.operand(x);
-                quote! { #x.sqrt() }
-            }
-            Op::Max(a, b) => {
-                let (a, b) = (self.operand(a), self.operand(b));
-                quote! { f64::max(#a, #b) }
-            }
-            Op::Min(a, b) => {
-                let (a, b) = (self.operand(a), self.operand(b));
-                quote! { f64::min(#a, #b) }
-            }
+            Op::Recip(x) => self.backend.recip(self.operand(x)),
+            Op::Sqrt(x) => self.backend.sqrt(self.operand(x)),
+            Op::Max(a, b) => self.backend.max(self.operand(a), self.operand(b)),
+            Op::Min(a, b) => self.backend.min(self.operand(a), self.operand(b)),
         }
     }
 }

@@ -7,6 +7,7 @@ pub mod simplify;
 pub mod algebra;
 
 pub use expr::{Graph, Id, Node, Var};
+pub mod backend;
 pub mod builder;
 pub mod canonical;
 pub mod dynamics;

@@ -88,7 +88,7 @@ fn cycle(graph: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
 #[test]
 fn codegen_and_macro_modules_have_no_cycle() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    for krate in ["codegen/src"] {
+    for krate in ["codegen/src", "macros/src"] {
         let graph = edges(&root.join(krate));
         assert!(graph.len() > 3, "{krate}: read {} modules", graph.len());
         if let Some(c) = cycle(&graph) {

@@ -1,0 +1,143 @@
+//! How a lowered program's scalars are spelled in Rust: the scalar type,
+//! literals, the grouped `sin_cos` calls, square roots, reciprocals, `max`
+//! and `min`. [`crate::emit`] prints every function through a [`Backend`];
+//! [`F64`] — plain `f64` with kinodyn's branch-free `sin_cos` kernels (two
+//! and four angles per call in SIMD lanes) — is the first one. Another
+//! scalar type or a lane type is another implementation, not another
+//! emitter.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+/// The spelling of one scalar type.
+pub trait Backend {
+    /// The scalar type (`f64`).
+    fn scalar(&self) -> TokenStream;
+    /// A literal of the scalar type that round-trips `x`.
+    fn literal(&self, x: f64) -> TokenStream;
+    /// `let` bindings of the sines and cosines of one to four angles;
+    /// `patterns` holds `sin, cos` per angle (`_` for an unused half).
+    fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream;
+    /// `1 / x`.
+    fn recip(&self, x: TokenStream) -> TokenStream;
+    /// `√x`.
+    fn sqrt(&self, x: TokenStream) -> TokenStream;
+    /// `max(a, b)`.
+    fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream;
+    /// `min(a, b)`.
+    fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream;
+}
+
+/// Plain `f64`, `kinodyn::math::{sin_cos, sin_cos_2, sin_cos_4}`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct F64;
+
+impl Backend for F64 {
+    fn scalar(&self) -> TokenStream {
+        quote! { f64 }
+    }
+
+    fn literal(&self, x: f64) -> TokenStream {
+        f64_literal(x)
+    }
+
+    fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
+        match angles {
+            [a, b, c, d] => {
+                quote! { let [#(#patterns),*] = ::kinodyn::math::sin_cos_4(#a, #b, #c, #d); }
+            }
+            // Three angles take a four-lane call with an unused lane.
+            [a, b, c] => {
+                quote! { let [#(#patterns),*, _, _] = ::kinodyn::math::sin_cos_4(#a, #b, #c, 0.0); }
+            }
+            [a, b] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos_2(#a, #b); },
+            [a] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos(#a); },
+            _ => unreachable!("one to four angles per call"),
+        }
+    }
+
+    fn recip(&self, x: TokenStream) -> TokenStream {
+        quote! { 1.0 / #x }
+    }
+
+    fn sqrt(&self, x: TokenStream) -> TokenStream {
+        quote! { #x.sqrt() }
+    }
+
+    fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { f64::max(#a, #b) }
+    }
+
+    fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { f64::min(#a, #b) }
+    }
+}
+
+/// An `f64` literal that round-trips (`{:?}` prints the shortest exact
+/// form); infinities and NaN as `f64::INFINITY`, … .
+pub fn f64_literal(x: f64) -> TokenStream {
+    if x.is_infinite() {
+        return if x > 0.0 {
+            quote! { f64::INFINITY }
+        } else {
+            quote! { f64::NEG_INFINITY }
+        };
+    }
+    if x.is_nan() {
+        return quote! { f64::NAN };
+    }
+    let text = format!("{:?}", x.abs());
+    let lit: Literal = text
+        .parse()
+        .unwrap_or_else(|_| Literal::f64_unsuffixed(x.abs()));
+    if x < 0.0 {
+        quote! { -#lit }
+    } else {
+        quote! { #lit }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn literals_round_trip() {
+        for x in [0.1, -2.5e-300, 1e22, f64::MIN_POSITIVE, 0.3, -1.0 / 3.0] {
+            let text = f64_literal(x).to_string().replace(' ', "");
+            assert_eq!(
+                text.parse::<f64>().unwrap().to_bits(),
+                x.to_bits(),
+                "{text}"
+            );
+        }
+        assert_eq!(
+            f64_literal(f64::NEG_INFINITY).to_string(),
+            "f64 :: NEG_INFINITY"
+        );
+    }
+
+    #[test]
+    fn sin_cos_groups_take_the_widest_call() {
+        let p = |k: usize| -> Vec<TokenStream> {
+            (0..2 * k)
+                .map(|i| quote::format_ident!("v{i}"))
+                .map(|v| quote! { #v })
+                .collect()
+        };
+        let a = |k: usize| -> Vec<TokenStream> {
+            (0..k)
+                .map(|i| quote::format_ident!("q{i}"))
+                .map(|v| quote! { #v })
+                .collect()
+        };
+        assert!(F64.sin_cos(&p(4), &a(4)).to_string().contains("sin_cos_4"));
+        assert!(F64.sin_cos(&p(3), &a(3)).to_string().contains("sin_cos_4"));
+        assert!(F64.sin_cos(&p(2), &a(2)).to_string().contains("sin_cos_2"));
+        assert!(
+            F64.sin_cos(&p(1), &a(1))
+                .to_string()
+                .contains(":: sin_cos (")
+        );
+    }
+}
