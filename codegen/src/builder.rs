@@ -20,25 +20,28 @@
 
 use std::path::{Path, PathBuf};
 
-use kinodyn_model::{Error, ErrorKind, Model};
+use kinodyn_model::Model;
 
-use crate::constraint::Constraint;
-use crate::control::{ControlSpec, Law};
+use crate::control::Law;
+use crate::error::{Defect, Error, Where};
 use crate::functions::Kind;
+use crate::options::{Declared, Options, resolve};
 use crate::output::{same_file, write_atomic};
 use crate::robot::{RobotSpec, UrdfEmbed, generate, type_name};
 use crate::task::TaskKind;
 use crate::text;
 
 /// Options for one robot generated from a build script.
+///
+/// Nothing is checked until [`Builder::source`] or [`Builder::write`]: then
+/// every defect of the options is reported at once, each worded as
+/// `#[derive_robot]` words it ([`crate::options`]), in an [`Error`] whose
+/// `Display` and `Debug` print one defect per line.
 #[derive(Clone, Debug)]
 pub struct Builder {
     urdf: PathBuf,
-    spec: RobotSpec,
+    options: Options,
     file_name: Option<String>,
-    task: Option<TaskKind>,
-    constraints: Vec<(String, String)>,
-    laws: Vec<Law>,
 }
 
 impl Builder {
@@ -52,61 +55,58 @@ impl Builder {
             .unwrap_or_else(|| "robot".into());
         Builder {
             urdf,
-            spec: RobotSpec::new(&type_name(&stem), ""),
+            options: Options::new(RobotSpec::new(&type_name(&stem), "")),
             file_name: None,
-            task: None,
-            constraints: Vec::new(),
-            laws: Vec::new(),
         }
     }
 
     /// The struct's name (default: the URDF file stem in CamelCase).
     pub fn name(mut self, name: &str) -> Builder {
-        self.spec.name = name.to_string();
+        self.options.spec.name = name.to_string();
         self
     }
 
     /// The end-effector link (required).
     pub fn end_effector(mut self, link: &str) -> Builder {
-        self.spec.ee = link.to_string();
+        self.options.spec.ee = link.to_string();
         self
     }
 
     /// Gravity in the root frame (default `(0, 0, −9.81)`).
     pub fn gravity(mut self, g: [f64; 3]) -> Builder {
-        self.spec.gravity = Some(g);
+        self.options.spec.gravity = Some(g);
         self
     }
 
     /// Only these functions (default: all).
     pub fn functions(mut self, kinds: &[Kind]) -> Builder {
-        self.spec.functions = kinds.to_vec();
+        self.options.spec.functions = kinds.to_vec();
         self
     }
 
     /// The largest operation count of one generated function (default
     /// [`crate::robot::DEFAULT_MAX_OPS`]).
     pub fn max_ops(mut self, ops: usize) -> Builder {
-        self.spec.max_ops = ops;
+        self.options.spec.max_ops = ops;
         self
     }
 
     /// The end-effector task of the control laws (default: pose).
     pub fn task(mut self, task: TaskKind) -> Builder {
-        self.task = Some(task);
+        self.options.task = Some(task);
         self
     }
 
     /// Declares a constraint function `name = expr` (see
     /// [`crate::constraint`] for the language), in priority order.
     pub fn constraint(mut self, name: &str, expr: &str) -> Builder {
-        self.constraints.push((name.to_string(), expr.to_string()));
+        self.options.constraints.push(Declared::text(name, expr));
         self
     }
 
     /// Control laws to generate.
     pub fn control(mut self, laws: &[Law]) -> Builder {
-        self.laws.extend_from_slice(laws);
+        self.options.laws.extend_from_slice(laws);
         self
     }
 
@@ -116,9 +116,10 @@ impl Builder {
         self
     }
 
-    /// The spec this builder will generate.
+    /// The spec this builder will generate (before the task, constraints
+    /// and laws are resolved against the URDF).
     pub fn spec(&self) -> &RobotSpec {
-        &self.spec
+        &self.options.spec
     }
 
     /// The URDF path, resolved.
@@ -129,7 +130,8 @@ impl Builder {
         }
     }
 
-    /// Generates the source text (without writing it).
+    /// Generates the source text (without writing it); every defect of the
+    /// options at once when they do not fit the URDF.
     pub fn source(&self) -> Result<String, Error> {
         let path = self.resolved_urdf();
         // Canonical, as `#[derive_robot]` reads it: `URDF_PATH` and the
@@ -139,27 +141,7 @@ impl Builder {
         // Read once: the text validated is the text embedded.
         let text = kinodyn_model::read_urdf(&path, kinodyn_model::MAX_URDF_BYTES)?;
         let model = Model::from_urdf_str(&text, &shown)?;
-        let mut spec = self.spec.clone();
-        if self.task.is_some() || !self.constraints.is_empty() || !self.laws.is_empty() {
-            let mut constraints: Vec<Constraint> = Vec::new();
-            for (name, expr) in &self.constraints {
-                text::ident(name, "constraint name")
-                    .map_err(|message| model.error(ErrorKind::Spec { message }))?;
-                if constraints.iter().any(|c| c.name == *name) {
-                    return Err(model.error(ErrorKind::Spec {
-                        message: format!("constraint `{name}` is declared twice"),
-                    }));
-                }
-                let c = Constraint::parse_str(name, expr, &model)
-                    .map_err(|e| model.error(ErrorKind::Spec { message: e.message }))?;
-                constraints.push(c);
-            }
-            spec.control = Some(ControlSpec {
-                task: self.task.unwrap_or(TaskKind::Pose),
-                constraints,
-                laws: self.laws.clone(),
-            });
-        }
+        let spec = resolve(&model, &shown, &self.options)?;
         let embed = UrdfEmbed::Tracked { path: shown, text };
         Ok(generate(&model, &spec, &embed)?.to_file())
     }
@@ -176,25 +158,31 @@ impl Builder {
         let urdf = self.resolved_urdf();
         let shown = urdf.display().to_string();
         if shown.contains(['\n', '\r']) {
-            return Err(Error::file(
+            return Err(Error::new(
                 text::comment(&shown),
-                ErrorKind::Spec {
-                    message: "the URDF path contains a line break, which cargo cannot watch (cargo::rerun-if-changed)".into(),
-                },
+                vec![Defect::new(
+                    Where::Urdf,
+                    format!(
+                        "{}: the URDF path contains a line break, which cargo cannot watch (cargo::rerun-if-changed)",
+                        text::comment(&shown)
+                    ),
+                )],
             ));
         }
         let text = self.source()?;
         let name = self
             .file_name
             .clone()
-            .unwrap_or_else(|| format!("{}.rs", snake_case(&self.spec.name)));
+            .unwrap_or_else(|| format!("{}.rs", snake_case(&self.options.spec.name)));
         let out = dir.as_ref().join(name);
         let io = |e: std::io::Error| {
-            Error::file(
-                out.display().to_string(),
-                ErrorKind::Io {
-                    message: e.to_string(),
-                },
+            let shown = out.display().to_string();
+            Error::new(
+                shown.clone(),
+                vec![Defect::new(
+                    Where::Output,
+                    format!("{shown}: cannot write the file: {e}"),
+                )],
             )
         };
         if same_file(&out, &urdf) {
@@ -230,5 +218,89 @@ mod tests {
         assert_eq!(Builder::new("2dof.urdf").spec().name, "R2dof");
         // A keyword stem must not name the struct `Self`.
         assert_eq!(Builder::new("self.urdf").spec().name, "SelfRobot");
+    }
+
+    /// The Panda, by absolute path (the tests run with the crate's directory
+    /// as `CARGO_MANIFEST_DIR`).
+    fn panda() -> Builder {
+        Builder::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/panda.urdf")).name("Panda")
+    }
+
+    #[test]
+    fn every_defect_is_reported_at_once_as_the_macro_words_it() {
+        use crate::error::Where;
+        let e = panda()
+            .end_effector("panda_hand_tcpp")
+            .constraint("elbow", r#"pos("panda_link44").z"#)
+            .constraint("elbow", "q[0]")
+            .constraint("2nd", "q[1]")
+            .source()
+            .unwrap_err();
+        let at: Vec<Where> = e.defects.iter().map(|d| d.at).collect();
+        assert_eq!(
+            at,
+            [
+                Where::ConstraintExpr(0),
+                Where::ConstraintName(1),
+                Where::ConstraintName(2),
+                Where::EndEffector
+            ],
+            "{e}"
+        );
+        let text = e.to_string();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 4, "{text}");
+        assert!(
+            lines[0].contains(
+                "panda.urdf: constraint `elbow`: no link named \"panda_link44\"; did you mean \"panda_link4\""
+            ),
+            "{text}"
+        );
+        assert!(
+            lines[1].contains("duplicate constraint name `elbow`"),
+            "{text}"
+        );
+        assert!(
+            lines[2].contains("`2nd` is not a valid constraint name"),
+            "{text}"
+        );
+        assert!(
+            lines[3].starts_with("no link named \"panda_hand_tcpp\" in /")
+                && lines[3].contains("panda.urdf; did you mean \"panda_hand_tcp\""),
+            "{text}"
+        );
+        // `.unwrap()` in a build script prints the same lines, not a struct.
+        assert_eq!(format!("{e:?}"), text);
+    }
+
+    #[test]
+    fn constraints_that_do_not_fit_are_reported_with_the_bad_ones() {
+        use crate::error::Where;
+        let e = panda()
+            .end_effector("panda_hand_tcp")
+            .constraint("a", "q[0]")
+            .constraint("b", "q[7]")
+            .source()
+            .unwrap_err();
+        let at: Vec<Where> = e.defects.iter().map(|d| d.at).collect();
+        assert_eq!(at, [Where::ConstraintExpr(1), Where::Constraint(1)], "{e}");
+        assert!(
+            e.defects[1].message.starts_with(
+                "too many constraints: 2 declared, but a pose task (m = 6) on a robot with n = 7"
+            ),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_missing_end_effector_is_named() {
+        let e = panda().source().unwrap_err();
+        assert!(e.to_string().contains("missing `ee = \"<link>\"`"), "{e}");
+    }
+
+    #[test]
+    fn the_error_is_send_and_sync_for_question_marks_into_any_error() {
+        fn is<T: Send + Sync + std::error::Error + 'static>() {}
+        is::<crate::Error>();
     }
 }

@@ -11,8 +11,10 @@ pub mod builder;
 pub mod canonical;
 pub mod dynamics;
 pub mod emit;
+pub mod error;
 pub mod functions;
 pub mod kinematics;
+pub mod options;
 pub mod output;
 pub mod robot;
 pub mod solve;
@@ -20,6 +22,7 @@ pub mod stats;
 pub mod vec3;
 
 pub use builder::Builder;
+pub use error::Error;
 pub mod constraint;
 pub mod control;
 pub mod differentiate;

@@ -8,10 +8,13 @@
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
+use crate::control::ControlSpec;
 use crate::emit;
+use crate::error::{Defect, Where};
 use crate::functions::{Arg, Function, Functions, Kind, Shape};
 use crate::registry::{Group, Size};
 use crate::stats::OpCount;
+use crate::task::TaskKind;
 use crate::text;
 use kinodyn_model::{Error, Model};
 
@@ -143,46 +146,166 @@ pub struct RobotCode {
     pub header: Vec<String>,
 }
 
-/// Runs the pipeline: model → graph → simplified graph → tokens.
-pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<RobotCode, Error> {
-    let name = text::ident(&spec.name, "Rust type name")
-        .map_err(|message| model.error(kinodyn_model::ErrorKind::Spec { message }))?;
-    let mut model = model.clone();
-    if let Some(g) = spec.gravity {
-        model.gravity = g;
+/// Every defect of `spec` against `model`, each worded as `#[derive_robot]`
+/// words it (`file`: the URDF as the user named it): the type name, the
+/// end-effector link, gravity, whether the task and the constraints fit the
+/// degrees of freedom (`m ≤ n`, `r ≤ n − m`; [`Where::Constraint`] indexes
+/// `spec.control`'s constraints) and the DoF limit of the quadratic
+/// functions. [`crate::options`] resolves the options as written into a
+/// spec and calls this; [`generate`] calls it too, for callers that build a
+/// spec themselves.
+pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
+    use kinodyn_model::ErrorKind;
+    let spec_error = |message: &str| {
+        model.error(ErrorKind::Spec {
+            message: message.to_string(),
+        })
+    };
+    let mut defects = Vec::new();
+    if let Err(message) = text::ident(&spec.name, "Rust type name") {
+        let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Name, message, e));
+    }
+    if spec.ee.is_empty() {
+        let message = "missing `ee = \"<link>\"`: name the end-effector link, the frame `fk`, \
+                       `jacobian` and `jdot_qd` refer to (e.g. `ee = \"tool0\"`)";
+        defects.push(Defect::with_model(
+            Where::EndEffector,
+            message,
+            spec_error(message),
+        ));
+    } else if let Err(e) = model.frame_index(&spec.ee) {
+        defects.push(Defect::with_model(
+            Where::EndEffector,
+            unknown_ee(model, &e, file),
+            e,
+        ));
+    }
+    if let Some(g) = spec.gravity
+        && !g.iter().all(|x| x.is_finite())
+    {
+        let message = format!("gravity {g:?} is not finite: give 3 finite numbers in m/s²");
+        let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Gravity, message, e));
     }
     if let Some(control) = &spec.control {
-        let (n, m, r) = (model.dof(), control.task.rows(), control.constraints.len());
-        if m + r > n {
-            return Err(model.error(kinodyn_model::ErrorKind::Spec {
-                message: format!(
-                    "{r} constraint function(s) on a {} task need {} degrees of freedom, the robot has {n}: at most {} constraint(s) (r ≤ n − m)",
-                    control.task.name(),
-                    m + r,
-                    n.saturating_sub(m)
-                ),
-            }));
-        }
+        defects.extend(fit(model.dof(), control, |message| spec_error(message)));
     }
     let heavy = spec
         .functions
         .iter()
         .find(|k| k.entry().size == Size::Quadratic)
-        .map(|k| k.name());
-    let heavy = heavy.or(spec.control.as_ref().map(|_| "the control laws"));
-    if let (true, Some(what)) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
-        return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
-            what: format!(
-                "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and inverse dynamics (functions = [kinematics, gravity, inverse_dynamics])",
-                model.dof(),
-                Kind::ALL
-                    .iter()
-                    .filter(|k| k.entry().size == Size::Quadratic)
-                    .map(|k| k.name())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        }));
+        .map(|k| (Where::Functions, k.name()));
+    let heavy = heavy.or(spec
+        .control
+        .as_ref()
+        .map(|_| (Where::Control, "the control laws")));
+    if let (true, Some((at, what))) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
+        let what = format!(
+            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and inverse dynamics (functions = [kinematics, gravity, inverse_dynamics])",
+            model.dof(),
+            Kind::ALL
+                .iter()
+                .filter(|k| k.entry().size == Size::Quadratic)
+                .map(|k| k.name())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        let e = model.error(ErrorKind::TooLarge { what: what.clone() });
+        defects.push(Defect::with_model(at, e.kind.to_string(), e));
+    }
+    defects
+}
+
+/// The end-effector message: the closest names, or the links when none is close.
+fn unknown_ee(model: &Model, e: &Error, file: &str) -> String {
+    match &e.kind {
+        kinodyn_model::ErrorKind::UnknownFrame { name, suggestions } if !suggestions.is_empty() => {
+            format!(
+                "no link named \"{name}\" in {file}; did you mean {}?",
+                quoted(suggestions)
+            )
+        }
+        kinodyn_model::ErrorKind::UnknownFrame { name, .. } => {
+            const SHOWN: usize = 12;
+            let links: Vec<String> = model.frames.iter().map(|f| f.name.clone()).collect();
+            let more = if links.len() > SHOWN { ", …" } else { "" };
+            format!(
+                "no link named \"{name}\" in {file}; its links are {}{more}",
+                quoted(&links[..links.len().min(SHOWN)])
+            )
+        }
+        _ => format!("{file}: {}", e.kind),
+    }
+}
+
+fn quoted(names: &[String]) -> String {
+    names
+        .iter()
+        .map(|n| format!("\"{n}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Whether the task and the constraints fit the robot's `n` degrees of
+/// freedom: `m ≤ n` ([`Where::Task`]) and `r ≤ n − m` (on the first
+/// constraint that does not fit).
+fn fit(n: usize, control: &ControlSpec, spec_error: impl Fn(&str) -> Error) -> Option<Defect> {
+    let task = control.task;
+    let (m, r) = (task.rows(), control.constraints.len());
+    if m > n {
+        let hint = if task == TaskKind::Pose && n >= TaskKind::Position.rows() {
+            "; `task = position` (m = 3) fits"
+        } else {
+            ""
+        };
+        let message = format!(
+            "a {} task has m = {m} rows, more than the robot's n = {n} degrees of freedom \
+             (m + r ≤ n){hint}",
+            task.name()
+        );
+        let e = spec_error(&message);
+        return Some(Defect::with_model(Where::Task, message, e));
+    }
+    if r > n - m {
+        let free = n - m;
+        let hint = if task == TaskKind::Pose && r <= n.saturating_sub(TaskKind::Position.rows()) {
+            let all = if r == 2 {
+                "both".to_string()
+            } else {
+                format!("all {r}")
+            };
+            format!("; with `task = position` (m = 3) {all} fit")
+        } else {
+            String::new()
+        };
+        let message = format!(
+            "too many constraints: {r} declared, but a {} task (m = {m}) on a robot with \
+             n = {n} degrees of freedom leaves room for n − m = {free} (r ≤ n − m); `{}` is \
+             the first that does not fit{hint}",
+            task.name(),
+            control.constraints[free].name
+        );
+        let e = spec_error(&message);
+        return Some(Defect::with_model(Where::Constraint(free), message, e));
+    }
+    None
+}
+
+/// Runs the pipeline: model → graph → simplified graph → tokens.
+///
+/// The spec is [`check`]ed first; its defects come back as one
+/// [`kinodyn_model::Error`] (see [`crate::error::Error::into_model_error`]).
+pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<RobotCode, Error> {
+    let defects = check(model, spec, &model.source.path);
+    if !defects.is_empty() {
+        return Err(crate::error::Error::new(model.source.path.clone(), defects).into_model_error());
+    }
+    let name = text::ident(&spec.name, "Rust type name")
+        .map_err(|message| model.error(kinodyn_model::ErrorKind::Spec { message }))?;
+    let mut model = model.clone();
+    if let Some(g) = spec.gravity {
+        model.gravity = g;
     }
     let functions =
         Functions::build_with(&model, &spec.ee, &spec.functions, spec.control.as_ref())?;

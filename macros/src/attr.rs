@@ -18,8 +18,9 @@
 //!
 //! Only the syntax is checked here. What the values mean (three gravity
 //! components, known function and law names, the task's name, duplicates, a
-//! missing `ee`) is checked by [`crate::valid`], and what a constraint
-//! expression names (links, joints) once the URDF is loaded; so a gravity of
+//! missing `ee`) is checked by `valid` (which uses this module's types; this
+//! module does not use it), and what a constraint expression names (links,
+//! joints) by `kinodyn_codegen::options` once the URDF is loaded; so a gravity of
 //! two numbers and an unknown law come out of this stage as parsed values.
 //! A syntax error inside one option is reported and parsing resumes at the
 //! next top-level comma, so every bad option of the attribute is reported in
@@ -316,7 +317,7 @@ fn parse_functions(input: ParseStream, symbol: Symbol) -> syn::Result<List<Ident
         } else {
             Err(content.error(format!(
                 "expected a function name ({}) or a group (`kinematics`, `dynamics`)",
-                crate::valid::function_names()
+                symbol::function_names()
             )))
         }
     })
@@ -362,7 +363,7 @@ fn parse_control(input: ParseStream, symbol: Symbol) -> syn::Result<Laws> {
         } else {
             Err(content.error(format!(
                 "expected the name of a control law: {}",
-                crate::valid::law_names()
+                symbol::law_names()
             )))
         }
     })

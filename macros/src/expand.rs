@@ -1,11 +1,17 @@
-//! Expand: parse → validate → load the URDF → generate, or the errors and
-//! the item unchanged.
+//! Expand: parse → validate → load the URDF → check the options against it
+//! (`kinodyn_codegen::options`, shared with the Builder) → generate, or the
+//! errors and the item unchanged.
 
+use kinodyn_codegen::error::{Defect, Where};
+use kinodyn_codegen::options::{self, Declared, Options, Written};
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
-use proc_macro2::{Span, TokenStream};
+use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
+use syn::LitStr;
+use syn::ext::IdentExt;
 
 use crate::ctxt::Ctxt;
+use crate::valid::Options as Checked;
 use crate::{attr, urdf, valid};
 
 /// The expansion of `#[derive_robot(attr)] item`.
@@ -19,23 +25,52 @@ use crate::{attr, urdf, valid};
 pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     let cx = Ctxt::new();
     let attr = attr::parse(attr, &cx);
-    let options = valid::options(attr, &cx);
+    let checked = valid::options(attr, &cx);
     let name = valid::item(&item, &cx);
-    let urdf = options.urdf.as_ref().and_then(|lit| urdf::load(lit, &cx));
-    if let (Some(urdf), Some(ee)) = (&urdf, &options.ee) {
-        urdf::check_ee(urdf, ee, &cx);
-    }
-    let control = match (&urdf, &options.control) {
-        (Some(urdf), Some(control)) => valid::control(control, &urdf.model, &cx),
-        _ => None,
-    };
-    let (Some(name), Some(urdf), Some(ee), true) = (name, urdf, &options.ee, cx.is_ok()) else {
+    let Some(urdf) = checked.urdf.as_ref().and_then(|lit| urdf::load(lit, &cx)) else {
         return fallback(cx, item);
     };
-    let mut spec = RobotSpec::new(&name.to_string(), &ee.value());
-    spec.gravity = options.gravity;
-    spec.functions = options.functions;
-    spec.control = control;
+    // A bad item is reported already: its options are still checked, under
+    // a stand-in name.
+    let type_name = name.as_ref().map_or("Robot".to_string(), |n| n.to_string());
+    let ee = checked.ee.as_ref().map_or(String::new(), |lit| lit.value());
+    let mut spec = RobotSpec::new(&type_name, &ee);
+    spec.gravity = checked.gravity;
+    spec.functions = checked.functions.clone();
+    let mut options = Options::new(spec);
+    if let Some(control) = &checked.control {
+        // `task` alone asks for the task-space part: pose unless given.
+        options.task = Some(
+            control
+                .task
+                .map_or(kinodyn_codegen::task::TaskKind::Pose, |(kind, _)| kind),
+        );
+        options.constraints = control
+            .constraints
+            .iter()
+            .map(|d| Declared {
+                name: d.name.unraw().to_string(),
+                expr: Written::Tokens(d.expr.clone()),
+            })
+            .collect();
+        options.laws = control.laws.clone();
+    }
+    let spec = match options::resolve_spanned(&urdf.model, &urdf.written, &options) {
+        Ok(spec) => Some(spec),
+        Err(spanned) => {
+            for (defect, span) in spanned.error.defects.iter().zip(spanned.spans) {
+                // A missing `ee` is reported already, on the attribute.
+                if defect.at == Where::EndEffector && checked.ee.is_none() {
+                    continue;
+                }
+                report(&cx, defect, span, &checked, name.as_ref());
+            }
+            None
+        }
+    };
+    let (Some(_), Some(spec), true) = (name, spec, cx.is_ok()) else {
+        return fallback(cx, item);
+    };
     match generate(
         &urdf.model,
         &spec,
@@ -54,15 +89,42 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
         }
         Err(mut e) => {
             e.file = urdf.written;
-            let span = match (&e.kind, &options.urdf) {
-                (kinodyn_model::ErrorKind::UnknownFrame { .. }, _) => ee.span(),
-                (_, Some(lit)) => lit.span(),
-                (_, None) => Span::call_site(),
-            };
+            let span = checked
+                .urdf
+                .as_ref()
+                .map_or(Span::call_site(), |l| l.span());
             cx.error(span, e);
             fallback(cx, item)
         }
     }
+}
+
+/// Reports `defect` on the token it is about (`span`: where in a constraint
+/// expression, when known): the option that holds it, else the URDF path.
+fn report(cx: &Ctxt, defect: &Defect, span: Option<Span>, checked: &Checked, name: Option<&Ident>) {
+    let message = &defect.message;
+    if let Some(span) = span {
+        return cx.error(span, message);
+    }
+    let control = checked.control.as_ref();
+    let declared = |i: usize| control.and_then(|c| c.constraints.get(i));
+    let span = match defect.at {
+        Where::Constraint(i) | Where::ConstraintExpr(i) if declared(i).is_some() => {
+            let d = declared(i).expect("checked");
+            return match defect.at {
+                Where::Constraint(_) => cx.error_spanned_by(&d.tokens, message),
+                _ => cx.error_spanned_by(&d.expr, message),
+            };
+        }
+        Where::ConstraintName(i) => declared(i).map(|d| d.name.span()),
+        Where::Name => name.map(Ident::span),
+        Where::EndEffector => checked.ee.as_ref().map(LitStr::span),
+        Where::Task => control.map(|c| c.task.map_or(c.first, |(_, span)| span)),
+        Where::Control => control.map(|c| c.first),
+        _ => None,
+    };
+    let urdf = checked.urdf.as_ref().map(LitStr::span);
+    cx.error(span.or(urdf).unwrap_or_else(Span::call_site), message);
 }
 
 /// The errors, and the item as written.

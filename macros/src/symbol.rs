@@ -7,6 +7,8 @@
 
 use std::fmt;
 
+use kinodyn_codegen::control::Law;
+use kinodyn_codegen::functions::Kind;
 use proc_macro2::Ident;
 
 /// One keyword of the attribute.
@@ -78,4 +80,14 @@ pub fn quoted<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
         .map(|n| format!("`{n}`"))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// Every function name, quoted (for messages of `attr` and `valid`).
+pub fn function_names() -> String {
+    quoted(Kind::ALL.iter().map(|k| k.name()))
+}
+
+/// Every law's name, quoted (for messages of `attr` and `valid`).
+pub fn law_names() -> String {
+    quoted(Law::ALL.iter().map(|l| l.name()))
 }

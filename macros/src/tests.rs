@@ -334,19 +334,21 @@ fn every_control_error_of_an_attribute_is_reported() {
         ),
     );
     // In the order found (the compiler sorts them by position): the
-    // options, then what needs the model. The task is bad, so it is a pose
-    // task, which leaves the UR5 (n = 6) no room for constraints.
+    // options, then what needs the model (kinodyn_codegen::options: the
+    // constraints in declaration order, then whether they fit). The task is
+    // bad, so it is a pose task, which leaves the UR5 (n = 6) no room for
+    // constraints.
     let expected = [
         "unknown task `orientation`",
-        "duplicate constraint name `a`",
         "unknown control law `clk`; did you mean `clik` or `clik2`?",
         "`all` is not a law",
         "duplicate option `task`",
         "duplicate option `control`",
-        "too many constraints: 4 declared, but a pose task (m = 6)",
         "constraint `a`: no link named \"forearm\"; did you mean \"forearm_link\"",
         "constraint `b`: no moving joint named \"elbow\"; did you mean \"elbow_joint\"",
         "constraint `c`: only + - * / are allowed",
+        "duplicate constraint name `a`",
+        "too many constraints: 4 declared, but a pose task (m = 6)",
     ];
     assert_eq!(messages.len(), expected.len(), "{messages:#?}");
     for (message, start) in messages.iter().zip(expected) {

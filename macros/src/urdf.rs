@@ -9,7 +9,7 @@
 
 use std::path::{Component, Path, PathBuf};
 
-use kinodyn_model::{ErrorKind, Model};
+use kinodyn_model::Model;
 use syn::LitStr;
 
 use crate::ctxt::Ctxt;
@@ -99,41 +99,6 @@ pub fn load(lit: &LitStr, cx: &Ctxt) -> Option<Urdf> {
             None
         }
     }
-}
-
-/// Checks that the end-effector link exists; reports on the literal's span.
-pub fn check_ee(urdf: &Urdf, ee: &LitStr, cx: &Ctxt) -> bool {
-    let Err(e) = urdf.model.frame_index(&ee.value()) else {
-        return true;
-    };
-    let message = match &e.kind {
-        ErrorKind::UnknownFrame { name, suggestions } if !suggestions.is_empty() => format!(
-            "no link named \"{name}\" in {}; did you mean {}?",
-            urdf.written,
-            quoted(suggestions)
-        ),
-        ErrorKind::UnknownFrame { name, .. } => {
-            const SHOWN: usize = 12;
-            let links: Vec<String> = urdf.model.frames.iter().map(|f| f.name.clone()).collect();
-            let more = if links.len() > SHOWN { ", …" } else { "" };
-            format!(
-                "no link named \"{name}\" in {}; its links are {}{more}",
-                urdf.written,
-                quoted(&links[..links.len().min(SHOWN)])
-            )
-        }
-        _ => format!("{}: {}", urdf.written, e.kind),
-    };
-    cx.error(ee.span(), message);
-    false
-}
-
-fn quoted(names: &[String]) -> String {
-    names
-        .iter()
-        .map(|n| format!("\"{n}\""))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// `a/b/../c` → `a/c`, without touching the file system (for messages about

@@ -1,14 +1,15 @@
-//! Validate: what the parsed values mean, and whether the item can carry a
-//! robot; once the URDF is loaded, what the constraint expressions name and
-//! whether they fit the robot ([`control`]). Every defect goes to the
-//! [`Ctxt`]; nothing stops at the first.
+//! Validate: what the parsed values mean (names of functions, laws and the
+//! task, gravity's count, duplicate and missing options), and whether the
+//! item can carry a robot. What needs the URDF (the end-effector link, the
+//! constraints, whether they fit the robot) is checked once, for the macro
+//! and the Builder alike, by `kinodyn_codegen::options` (called in
+//! [`crate::expand`]). Every defect goes to the [`Ctxt`]; nothing stops at
+//! the first.
 
-use kinodyn_codegen::constraint::Constraint;
-use kinodyn_codegen::control::{ControlSpec, Law};
+use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::registry::Group;
 use kinodyn_codegen::task::TaskKind;
-use kinodyn_model::Model;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 use syn::ext::IdentExt;
@@ -16,7 +17,7 @@ use syn::{Fields, Item, LitStr};
 
 use crate::attr::{Attr, Declared, Laws, List, Number, Value};
 use crate::ctxt::Ctxt;
-use crate::symbol::{self, CONTROL_OPTIONS, EE, Symbol};
+use crate::symbol::{self, CONTROL_OPTIONS, EE, Symbol, function_names, law_names};
 
 /// The options, checked; defaults filled in.
 pub struct Options {
@@ -33,12 +34,12 @@ pub struct Options {
 }
 
 /// `task`, `constraint(…)` and `control`, checked as far as possible
-/// without the model.
+/// without the model (the rest: `kinodyn_codegen::options`).
 pub struct Control {
     /// The task and the span of its value; `None`: not given (pose) or bad
     /// (reported).
     pub task: Option<(TaskKind, Span)>,
-    /// The constraints in declaration (priority) order, names unique.
+    /// The constraints in declaration (priority) order.
     pub constraints: Vec<Declared>,
     /// The laws, in the order written.
     pub laws: Vec<Law>,
@@ -106,18 +107,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
             }
             Some(Value::Constraint(declared)) => {
                 let control = options.control.as_mut().expect("created above");
-                let name = declared.name.unraw();
-                if control.constraints.iter().any(|c| c.name.unraw() == name) {
-                    cx.error(
-                        declared.name.span(),
-                        format!(
-                            "duplicate constraint name `{name}`: an earlier `constraint({name} = …)` \
-                             in this attribute already declares it; give each constraint its own name"
-                        ),
-                    );
-                } else {
-                    control.constraints.push(declared);
-                }
+                control.constraints.push(declared);
             }
             Some(Value::Control(value)) => {
                 if let Some(list) = laws(&value, cx) {
@@ -185,11 +175,6 @@ fn functions(list: &List<Ident>, cx: &Ctxt) -> Option<Vec<Kind>> {
     kinds.sort();
     kinds.dedup();
     ok.then_some(kinds)
-}
-
-/// Every function and group name, quoted.
-pub fn function_names() -> String {
-    symbol::quoted(Kind::ALL.iter().map(|k| k.name()))
 }
 
 fn unknown_function(ident: &Ident) -> String {
@@ -270,11 +255,6 @@ fn laws(value: &Laws, cx: &Ctxt) -> Option<Vec<Law>> {
     ok.then_some(laws)
 }
 
-/// Every law's name, quoted.
-pub fn law_names() -> String {
-    symbol::quoted(Law::ALL.iter().map(|l| l.name()))
-}
-
 fn unknown_law(ident: &Ident) -> String {
     let name = ident.unraw().to_string();
     if ident == symbol::ALL {
@@ -289,73 +269,6 @@ fn unknown_law(ident: &Ident) -> String {
         "unknown control law `{name}`; did you mean {}? The laws are {laws}",
         either(&close)
     )
-}
-
-/// Checks the task-space options against the model: resolves every
-/// constraint expression (errors on the offending part of it) and checks
-/// that the task and the constraints fit the robot's degrees of freedom
-/// (`m + r ≤ n`). The spec, or `None` when something was reported.
-pub fn control(control: &Control, model: &Model, cx: &Ctxt) -> Option<ControlSpec> {
-    let task = control.task.map_or(TaskKind::Pose, |(kind, _)| kind);
-    let (n, m, r) = (model.dof(), task.rows(), control.constraints.len());
-    let mut ok = true;
-    if m > n {
-        let span = control.task.map_or(control.first, |(_, span)| span);
-        let hint = if task == TaskKind::Pose && n >= TaskKind::Position.rows() {
-            "; `task = position` (m = 3) fits"
-        } else {
-            ""
-        };
-        cx.error(
-            span,
-            format!(
-                "a {} task has m = {m} rows, more than the robot's n = {n} degrees of freedom \
-                 (m + r ≤ n){hint}",
-                task.name()
-            ),
-        );
-        ok = false;
-    } else if r > n - m {
-        let free = n - m;
-        let extra = &control.constraints[free];
-        let hint = if task == TaskKind::Pose && r <= n.saturating_sub(TaskKind::Position.rows()) {
-            let all = if r == 2 {
-                "both".to_string()
-            } else {
-                format!("all {r}")
-            };
-            format!("; with `task = position` (m = 3) {all} fit")
-        } else {
-            String::new()
-        };
-        cx.error_spanned_by(
-            &extra.tokens,
-            format!(
-                "too many constraints: {r} declared, but a {} task (m = {m}) on a robot with \
-                 n = {n} degrees of freedom leaves room for n − m = {free} (r ≤ n − m); `{}` is \
-                 the first that does not fit{hint}",
-                task.name(),
-                extra.name.unraw()
-            ),
-        );
-        ok = false;
-    }
-    let mut constraints = Vec::new();
-    for declared in &control.constraints {
-        let name = declared.name.unraw().to_string();
-        match Constraint::parse(&name, &declared.expr, model) {
-            Ok(c) => constraints.push(c),
-            Err(e) => {
-                cx.error(e.span, format!("constraint `{name}`: {}", e.message));
-                ok = false;
-            }
-        }
-    }
-    ok.then(|| ControlSpec {
-        task,
-        constraints,
-        laws: control.laws.clone(),
-    })
 }
 
 /// `#[derive_robot]` needs a unit struct, for messages.
