@@ -1,5 +1,5 @@
 //! The generation options as written, checked against the model once, for
-//! `#[derive_robot]` and [`crate::Builder`] alike.
+//! `#[derive_robot]` and the `Builder` alike.
 //!
 //! [`resolve`] turns [`Options`] (constraint expressions still unresolved)
 //! into a [`RobotSpec`], or returns every defect at once as an

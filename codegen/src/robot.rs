@@ -151,7 +151,7 @@ pub struct RobotCode {
 /// end-effector link, gravity, whether the task and the constraints fit the
 /// degrees of freedom (`m ≤ n`, `r ≤ n − m`; [`Where::Constraint`] indexes
 /// `spec.control`'s constraints) and the DoF limit of the quadratic
-/// functions. [`crate::options`] resolves the options as written into a
+/// functions. `options::resolve` turns the options as written into a
 /// spec and calls this; [`generate`] calls it too, for callers that build a
 /// spec themselves.
 pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {

@@ -6,9 +6,14 @@
 //! The crate is a shell: the work is in plain modules that tests call
 //! without a compiler, one stage each — `attr` parses the attribute into
 //! typed values that keep their spans (keywords in `symbol`), `valid`
-//! checks them and the item, `urdf` finds and loads the file, `expand`
-//! calls `kinodyn_codegen::robot::generate`; every error goes to a `ctxt`
-//! and all of them are reported together.
+//! checks what they mean and the item, `urdf` finds and loads the file,
+//! `expand` checks the options against the URDF with
+//! `kinodyn_codegen::options` (the one check the `Builder` also runs; each
+//! defect's `Where` tag names the token its error goes on) and calls
+//! `kinodyn_codegen::robot::generate`; every error goes to a `ctxt` and all
+//! of them are reported together. The modules form no cycle: `symbol` and
+//! `ctxt` depend on none, `attr` on those two, `valid` on `attr`, `urdf` on
+//! `ctxt`, `expand` on all of them.
 
 mod attr;
 mod ctxt;

@@ -3,7 +3,7 @@
 //! item can carry a robot. What needs the URDF (the end-effector link, the
 //! constraints, whether they fit the robot) is checked once, for the macro
 //! and the Builder alike, by `kinodyn_codegen::options` (called in
-//! [`crate::expand`]). Every defect goes to the [`Ctxt`]; nothing stops at
+//! `expand`). Every defect goes to the [`Ctxt`]; nothing stops at
 //! the first.
 
 use kinodyn_codegen::control::Law;
