@@ -1,5 +1,5 @@
 //! One generated function lowered to a straight-line program, built once
-//! from the graph, the schedule ([`emission_order`]) and the reuse plan
+//! from the graph, the schedule (`emission_order`) and the reuse plan
 //! ([`crate::reuse::plan`]).
 //!
 //! A [`Program`] lists the live inputs, the statements in evaluation order
