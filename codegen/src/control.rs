@@ -29,7 +29,7 @@ use crate::canonical::Canonical;
 use crate::constraint::Constraint;
 use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
-use crate::function::{Arg, Function, Output, Ret, Shape};
+use crate::function::{Arg, ControlType, FIRST_STRUCT_INPUT, Field, Function, Output, Ret, Shape};
 use crate::kinematics::JointValues;
 use crate::solve::{self, Ldlt};
 use crate::task::{self, Augmented, TaskKind};
@@ -99,13 +99,13 @@ pub struct ControlSpec {
 /// Allocates input slots for a struct argument.
 struct Layout {
     name: &'static str,
-    ty: String,
+    ty: ControlType,
     next: u16,
-    fields: Vec<(u16, String)>,
+    fields: Vec<(u16, Field)>,
 }
 
 impl Layout {
-    fn new(name: &'static str, ty: String, base: u16) -> Layout {
+    fn new(name: &'static str, ty: ControlType, base: u16) -> Layout {
         Layout {
             name,
             ty,
@@ -114,16 +114,26 @@ impl Layout {
         }
     }
 
-    fn scalar(&mut self, g: &mut Graph, access: String) -> Id {
+    fn scalar(&mut self, g: &mut Graph, field: Field) -> Id {
         let slot = self.next;
         self.next += 1;
-        self.fields.push((slot, access));
+        self.fields.push((slot, field));
         g.var(Var::Input(slot))
     }
 
-    fn array(&mut self, g: &mut Graph, field: &str, len: usize) -> Vec<Id> {
+    /// The `len` scalars `field[outer…][i]`.
+    fn array(
+        &mut self,
+        g: &mut Graph,
+        field: &'static str,
+        outer: &[usize],
+        len: usize,
+    ) -> Vec<Id> {
         (0..len)
-            .map(|i| self.scalar(g, format!("{field}[{i}]")))
+            .map(|i| {
+                let index = [outer, &[i]].concat();
+                self.scalar(g, Field { name: field, index })
+            })
             .collect()
     }
 
@@ -133,6 +143,14 @@ impl Layout {
             ty: self.ty,
             fields: self.fields,
         }
+    }
+}
+
+/// A scalar field.
+fn field(name: &'static str) -> Field {
+    Field {
+        name,
+        index: Vec::new(),
     }
 }
 
@@ -155,27 +173,26 @@ struct TaskInputs {
 }
 
 fn task_inputs(g: &mut Graph, kind: TaskKind, r: usize, base: u16) -> (TaskInputs, Arg, Arg) {
-    let mut t = Layout::new("target", format!("::kinodyn::control::Target<{r}>"), base);
-    let position = t.array(g, "position", 3);
-    let rotation: Vec<Vec<Id>> = (0..3)
-        .map(|i| t.array(g, &format!("rotation[{i}]"), 3))
-        .collect();
-    let constraints = t.array(g, "constraints", r);
+    let ty = |name| ControlType { name, size: r };
+    let mut t = Layout::new("target", ty("Target"), base);
+    let position = t.array(g, "position", &[], 3);
+    let rotation: Vec<Vec<Id>> = (0..3).map(|i| t.array(g, "rotation", &[i], 3)).collect();
+    let constraints = t.array(g, "constraints", &[], r);
     let m = kind.rows();
-    let v6 = t.array(g, "velocity", 6);
-    let vc = t.array(g, "constraint_velocity", r);
-    let a6 = t.array(g, "acceleration", 6);
-    let ac = t.array(g, "constraint_acceleration", r);
-    let mut k = Layout::new("gains", format!("::kinodyn::control::Gains<{r}>"), t.next);
-    let kp6 = k.array(g, "kp", 6);
-    let kd6 = k.array(g, "kd", 6);
-    let kpc = k.array(g, "kp_constraints", r);
-    let kdc = k.array(g, "kd_constraints", r);
-    let null_space = k.scalar(g, "null_space".into());
-    let damping = k.scalar(g, "damping".into());
-    let threshold = k.scalar(g, "threshold".into());
-    let constraint_damping = k.scalar(g, "constraint_damping".into());
-    let constraint_threshold = k.scalar(g, "constraint_threshold".into());
+    let v6 = t.array(g, "velocity", &[], 6);
+    let vc = t.array(g, "constraint_velocity", &[], r);
+    let a6 = t.array(g, "acceleration", &[], 6);
+    let ac = t.array(g, "constraint_acceleration", &[], r);
+    let mut k = Layout::new("gains", ty("Gains"), t.next);
+    let kp6 = k.array(g, "kp", &[], 6);
+    let kd6 = k.array(g, "kd", &[], 6);
+    let kpc = k.array(g, "kp_constraints", &[], r);
+    let kdc = k.array(g, "kd_constraints", &[], r);
+    let null_space = k.scalar(g, field("null_space"));
+    let damping = k.scalar(g, field("damping"));
+    let threshold = k.scalar(g, field("threshold"));
+    let constraint_damping = k.scalar(g, field("constraint_damping"));
+    let constraint_threshold = k.scalar(g, field("constraint_threshold"));
     let cat = |a: &[Id], b: &[Id]| [&a[..m], b].concat();
     let inputs = TaskInputs {
         position,
@@ -423,7 +440,7 @@ pub fn build(
             ret: Ret::Arrays,
         },
     ];
-    let base = 1000;
+    let base = FIRST_STRUCT_INPUT;
     let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
     let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
     let levels_of = |rows: &[Vec<Id>], target: &[Id]| -> Vec<(Vec<Vec<Id>>, Vec<Id>)> {
@@ -524,21 +541,14 @@ pub fn build(
                 )
             }
             Law::ComputedTorque => {
-                let mut jt = Layout::new(
-                    "reference",
-                    format!("::kinodyn::control::JointTarget<{n}>"),
-                    base,
-                );
-                let qr = jt.array(g, "q", n);
-                let qdr = jt.array(g, "qd", n);
-                let qddr = jt.array(g, "qdd", n);
-                let mut jg = Layout::new(
-                    "gains",
-                    format!("::kinodyn::control::JointGains<{n}>"),
-                    jt.next,
-                );
-                let kp = jg.array(g, "kp", n);
-                let kd = jg.array(g, "kd", n);
+                let joint = |name| ControlType { name, size: n };
+                let mut jt = Layout::new("reference", joint("JointTarget"), base);
+                let qr = jt.array(g, "q", &[], n);
+                let qdr = jt.array(g, "qd", &[], n);
+                let qddr = jt.array(g, "qdd", &[], n);
+                let mut jg = Layout::new("gains", joint("JointGains"), jt.next);
+                let kp = jg.array(g, "kp", &[], n);
+                let kd = jg.array(g, "kd", &[], n);
                 let u: Vec<Id> = (0..n)
                     .map(|i| {
                         let ep = g.sub(qr[i], q[i]);

@@ -52,14 +52,18 @@ pub fn lowered_with(
         };
         match a {
             Arg::Struct { ty, fields, .. } => {
-                let ty: TokenStream = ty.parse().expect("a Rust type path");
-                params.push(quote! { #name: &#ty });
-                for (slot, access) in fields {
+                let (ty_name, size) = (
+                    format_ident!("{}", ty.name),
+                    Literal::usize_unsuffixed(ty.size),
+                );
+                params.push(quote! { #name: &::kinodyn::control::#ty_name<#size> });
+                for (slot, field) in fields {
                     let v = Var::Input(*slot);
                     if used_vars.contains(&v) {
                         let id = names.var(v);
-                        let access: TokenStream = access.parse().expect("a field access");
-                        bindings.push(quote! { let #id = #name.#access; });
+                        let f = format_ident!("{}", field.name);
+                        let index = field.index.iter().map(|&i| Literal::usize_unsuffixed(i));
+                        bindings.push(quote! { let #id = #name.#f #([#index])*; });
                     }
                 }
             }
@@ -193,17 +197,8 @@ impl InputNames {
                     }
                 }
                 Arg::Struct { name, fields, .. } => {
-                    for (slot, access) in fields {
-                        let flat: String = access
-                            .chars()
-                            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
-                            .collect();
-                        let flat = flat
-                            .split('_')
-                            .filter(|p| !p.is_empty())
-                            .collect::<Vec<_>>()
-                            .join("_");
-                        inputs.insert(*slot, format!("{name}_{flat}"));
+                    for (slot, field) in fields {
+                        inputs.insert(*slot, format!("{name}_{}", field.flat()));
                     }
                 }
                 _ => {}

@@ -26,11 +26,48 @@ pub enum Arg {
     Struct {
         /// The parameter name.
         name: &'static str,
-        /// Its Rust type, e.g. `::kinodyn::control::Target<1>`.
-        ty: String,
-        /// `(input slot, field access such as "position[0]")`, in evaluation order.
-        fields: Vec<(u16, String)>,
+        /// Its type, e.g. `::kinodyn::control::Target<1>`.
+        ty: ControlType,
+        /// `(input slot, field)`, in evaluation order.
+        fields: Vec<(u16, Field)>,
     },
+}
+
+/// The most DoFs generated code supports (input variables are indexed by `u16`;
+/// well before this, [`crate::robot::generate`]'s size guard applies).
+pub const MAX_DOF: usize = 4096;
+
+/// The first input slot of struct fields: after every slot a joint-space
+/// array (`tau`, `first = 0`) can take.
+pub const FIRST_STRUCT_INPUT: u16 = MAX_DOF as u16;
+
+/// A control type of the runtime, `::kinodyn::control::<name><size>`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ControlType {
+    /// The type's name in `kinodyn::control` (`Target`, `Gains`, …).
+    pub name: &'static str,
+    /// Its const generic: the number of constraints, or the DoF.
+    pub size: usize,
+}
+
+/// One scalar field of a struct argument: a field name and the indices
+/// into it (`rotation[1][2]` is `("rotation", [1, 2])`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Field {
+    /// The field's name.
+    pub name: &'static str,
+    /// Indices into it, outermost first.
+    pub index: Vec<usize>,
+}
+
+impl Field {
+    /// The access path flattened into an identifier part: `rotation_1_2`.
+    pub fn flat(&self) -> String {
+        std::iter::once(self.name.to_string())
+            .chain(self.index.iter().map(usize::to_string))
+            .collect::<Vec<_>>()
+            .join("_")
+    }
 }
 
 impl Arg {

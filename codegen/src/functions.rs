@@ -5,7 +5,7 @@
 
 use crate::canonical::Canonical;
 use crate::expr::{Graph, Id, Var};
-pub use crate::function::{Arg, Function, Output, Ret, Shape};
+pub use crate::function::{Arg, Function, MAX_DOF, Output, Ret, Shape};
 use crate::kinematics::{self, JointValues};
 use crate::registry::{Context, Dims};
 use kinodyn_model::{Error, Model};
@@ -23,10 +23,6 @@ impl Kind {
         Kind::ALL.into_iter().find(|k| k.name() == name)
     }
 }
-
-/// The most DoFs generated code supports (input variables are indexed by `u16`;
-/// well before this, [`crate::robot::generate`]'s size guard applies).
-pub const MAX_DOF: usize = 4096;
 
 /// Every generated function of a robot, on one graph.
 #[derive(Clone, Debug)]
