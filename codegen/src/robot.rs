@@ -440,26 +440,18 @@ fn trait_impls(name: &proc_macro2::Ident, n: usize, functions: &Functions) -> To
         .iter()
         .filter(|f| f.args.iter().all(Arg::is_array))
         .map(|f| {
-            let fname = format_ident!("{}", f.name);
-            let args: Vec<proc_macro2::Ident> = f
-                .args
-                .iter()
-                .map(|a| format_ident!("{}", a.name()))
-                .collect();
-            let outs: Vec<proc_macro2::Ident> = (0..f.outputs.len())
-                .map(|i| format_ident!("o{}", i))
-                .collect();
+            let Call {
+                fname,
+                args,
+                outs,
+                pattern,
+            } = Call::of(f);
             let flat = f.outputs.iter().zip(&outs).map(|(o, v)| match o.shape {
                 Shape::Scalar => quote! { vec![#v] },
                 Shape::Vector(_) => quote! { #v.to_vec() },
                 Shape::Matrix(..) => quote! { ::kinodyn::robot::convert::flatten(&#v) },
             });
             let fname_str = f.name;
-            let pattern = if outs.len() == 1 {
-                quote! { #(#outs)* }
-            } else {
-                quote! { (#(#outs),*) }
-            };
             quote! {
                 (#fname_str, [#(#args),*]) => {
                     let #pattern = Self::#fname(#(#args),*);
@@ -515,15 +507,12 @@ fn typed_method(name: &proc_macro2::Ident, n: usize, f: &Function) -> TokenStrea
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let conv = quote! { ::kinodyn::robot::convert };
     let na = quote! { ::kinodyn::nalgebra };
-    let fname = format_ident!("{}", f.name);
-    let args: Vec<proc_macro2::Ident> = f
-        .args
-        .iter()
-        .map(|a| format_ident!("{}", a.name()))
-        .collect();
-    let outs: Vec<proc_macro2::Ident> = (0..f.outputs.len())
-        .map(|i| format_ident!("o{}", i))
-        .collect();
+    let Call {
+        fname,
+        args,
+        outs,
+        pattern,
+    } = Call::of(f);
     let (mut types, mut values) = (Vec::new(), Vec::new());
     let mut k = 0;
     while k < f.outputs.len() {
@@ -563,16 +552,44 @@ fn typed_method(name: &proc_macro2::Ident, n: usize, f: &Function) -> TokenStrea
     } else {
         (quote! { (#(#types),*) }, quote! { (#(#values),*) })
     };
-    let pattern = if outs.len() == 1 {
-        quote! { #(#outs)* }
-    } else {
-        quote! { (#(#outs),*) }
-    };
     quote! {
         #[inline]
         fn #fname(#(#args: &#na::SVector<f64, #n_lit>),*) -> #ret {
             let #pattern = #name::#fname(#(&#conv::array(#args)),*);
             #value
+        }
+    }
+}
+
+/// The pieces of a call of a generated function: its name, its argument
+/// names, one name per output (`o0`, `o1`, …) and the pattern binding them.
+struct Call {
+    fname: proc_macro2::Ident,
+    args: Vec<proc_macro2::Ident>,
+    outs: Vec<proc_macro2::Ident>,
+    pattern: TokenStream,
+}
+
+impl Call {
+    fn of(f: &Function) -> Call {
+        let args = f
+            .args
+            .iter()
+            .map(|a| format_ident!("{}", a.name()))
+            .collect();
+        let outs: Vec<proc_macro2::Ident> = (0..f.outputs.len())
+            .map(|i| format_ident!("o{}", i))
+            .collect();
+        let pattern = if outs.len() == 1 {
+            quote! { #(#outs)* }
+        } else {
+            quote! { (#(#outs),*) }
+        };
+        Call {
+            fname: format_ident!("{}", f.name),
+            args,
+            outs,
+            pattern,
         }
     }
 }
