@@ -245,6 +245,18 @@ impl Program {
             trig_nodes,
             temps: 0,
         };
+        // The shared temporaries (`reuse::Shared`) evaluated before each node.
+        let mut shared_before: HashMap<Id, Vec<usize>> = HashMap::new();
+        for (k, s) in plan.shared.iter().enumerate() {
+            shared_before.entry(s.before).or_default().push(k);
+        }
+        let mut shared_temps: Vec<Option<usize>> = vec![None; plan.shared.len()];
+        let factor = |l: &Lowering, shared_temps: &[Option<usize>], f: reuse::Factor| match f {
+            reuse::Factor::Node(x) => l.operand(x),
+            reuse::Factor::Shared(k) => Operand::of(Value::Temp(
+                shared_temps[k].expect("a shared temporary is evaluated before it is read"),
+            )),
+        };
         let mut trig_done = std::collections::HashSet::new();
         for slot in order {
             let Some(i) = slot else {
@@ -255,6 +267,17 @@ impl Program {
             };
             let node = &graph.nodes()[i];
             let id = Id(i as u32);
+            for &k in shared_before.get(&id).map_or(&[][..], |v| v.as_slice()) {
+                let [a, b] = plan.shared[k].factors;
+                let op = Op::Prod(vec![
+                    factor(&lowering, &shared_temps, a),
+                    factor(&lowering, &shared_temps, b),
+                ]);
+                let temp = lowering.temps;
+                lowering.temps += 1;
+                lowering.program.stmts.push(Stmt::Let { temp, op });
+                shared_temps[k] = Some(temp);
+            }
             let r = |l: &Lowering, x: Id| l.operand(x);
             match node {
                 Node::Const(c) => lowering.refs[i] = Some(Operand::of(Value::Const(c.get()))),
@@ -274,6 +297,12 @@ impl Program {
                 }
                 _ => {
                     let op = match (plan.sums.get(&id), plan.prods.get(&id), node) {
+                        _ if plan.factored.contains_key(&id) => Op::Prod(
+                            plan.factored[&id]
+                                .iter()
+                                .map(|&f| factor(&lowering, &shared_temps, f))
+                                .collect(),
+                        ),
                         (Some(p), _, _) => Op::Sum {
                             terms: std::iter::once((r(&lowering, p.base), p.sign))
                                 .chain(p.rest.iter().map(|&(t, c)| (r(&lowering, t), c)))
@@ -527,5 +556,40 @@ mod tests {
                 }
             ]
         );
+    }
+
+    /// `qd0·qd0·s` and `qd0·qd0·c` share `qd0·qd0`, no node: three
+    /// multiplications instead of four, the shared one first.
+    #[test]
+    fn a_pair_common_to_two_products_is_shared() {
+        let mut g = Graph::new();
+        let (qd, s, c) = (g.var(Var::Qd(0)), g.var(Var::Q(0)), g.var(Var::Q(1)));
+        let x = g.product(&[qd, qd, s]);
+        let y = g.product(&[qd, qd, c]);
+        let p = Program::new(&g, &[x, y]);
+        assert_eq!(p.cost().mul, 3);
+        assert_eq!(p.stmts.len(), 3);
+        let first = format!("{:?}", p.stmts[0]);
+        assert!(
+            first.contains("Qd(0)") && !first.contains("Q(0)"),
+            "{first}"
+        );
+        let p = Program::new(&g, &[x]);
+        assert_eq!(p.cost().mul, 2, "one product shares nothing");
+        assert!(matches!(&p.stmts[..], [Stmt::Let { op: Op::Prod(f), .. }] if f.len() == 3));
+    }
+
+    /// Repeated rounds: `a·b·c·d` in three products shares `a·b`, then
+    /// `(a·b)·c`, each saving.
+    #[test]
+    fn shared_pairs_nest() {
+        let mut g = Graph::new();
+        let v: Vec<_> = (0..6).map(|k| g.var(Var::Q(k))).collect();
+        let roots: Vec<_> = (3..6)
+            .map(|k| g.product(&[v[0], v[1], v[2], v[k]]))
+            .collect();
+        let p = Program::new(&g, &roots);
+        // a·b, (a·b)·c, then one multiplication each.
+        assert_eq!(p.cost().mul, 5);
     }
 }

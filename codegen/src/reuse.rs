@@ -9,8 +9,14 @@
 //! the most operations (weighed with the rules of [`crate::cost`]). The
 //! lowered program ([`crate::lower`]) follows the plan, so emission and the
 //! operation counts do.
+//!
+//! Products then share factors that are no node: a pair of factors (`qd0 ·
+//! qd0`, `c_q0 · c_q1`) occurring in two or more emitted products of three or
+//! more factors becomes a new temporary ([`Shared`]) that those products
+//! read instead, the pair saving the most chosen first, while one saves.
 
-use std::collections::HashMap;
+use std::cmp::Reverse;
+use std::collections::{BTreeSet, HashMap};
 
 use crate::cost;
 use crate::expr::{Graph, Id, Node};
@@ -37,6 +43,25 @@ pub struct ProdPlan {
     pub rest: Vec<(Id, i32)>,
 }
 
+/// A factor of an emitted product: a node or a shared temporary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Factor {
+    /// The value of a node.
+    Node(Id),
+    /// [`Plan::shared`]`[k]`.
+    Shared(usize),
+}
+
+/// A temporary no node is: the product of two factors, shared by products.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shared {
+    /// The two factors (a shared one is an earlier one).
+    pub factors: [Factor; 2],
+    /// Evaluated just before this node, its first reader (or its first
+    /// reader's, when read by a later shared temporary).
+    pub before: Id,
+}
+
 /// The rewrites of one function.
 #[derive(Clone, Debug, Default)]
 pub struct Plan {
@@ -44,6 +69,11 @@ pub struct Plan {
     pub sums: HashMap<Id, SumPlan>,
     /// Products computed from earlier products.
     pub prods: HashMap<Id, ProdPlan>,
+    /// Products reading shared temporaries: their factors as emitted (a
+    /// power repeated), in place of [`Plan::prods`].
+    pub factored: HashMap<Id, Vec<Factor>>,
+    /// The shared temporaries, in the order they are evaluated.
+    pub shared: Vec<Shared>,
 }
 
 /// Plans the nodes of `order` (each evaluated once, in that order).
@@ -108,7 +138,181 @@ pub fn plan(graph: &Graph, order: &[usize]) -> Plan {
             _ => {}
         }
     }
+    share_factors(graph, order, &mut plan);
     plan
+}
+
+/// A pair of factors, the smaller first.
+type Pair = (Factor, Factor);
+
+/// Calls `f(pair, occurrences)` for each pair of factors of `factors`
+/// (sorted) that a shared temporary could replace: a product of three or
+/// more factors; `(a, a)` occurs `⌊mₐ/2⌋` times, `(a, b)` `min(mₐ, m_b)`.
+fn pairs(factors: &[Factor], mut f: impl FnMut(Pair, usize)) {
+    if factors.len() < 3 {
+        return;
+    }
+    let mut runs: Vec<(Factor, usize)> = Vec::with_capacity(factors.len());
+    for &x in factors {
+        match runs.last_mut() {
+            Some((y, m)) if *y == x => *m += 1,
+            _ => runs.push((x, 1)),
+        }
+    }
+    for (i, &(a, ma)) in runs.iter().enumerate() {
+        if ma >= 2 {
+            f((a, a), ma / 2);
+        }
+        for &(b, mb) in &runs[i + 1..] {
+            f((a, b), ma.min(mb));
+        }
+    }
+}
+
+/// Introduces the shared temporaries ([`Shared`]): greedily, the pair of
+/// factors with the most occurrences in the emitted products (ties: the
+/// smallest pair), while it occurs at least twice (one multiplication for
+/// the temporary, one saved per occurrence). Each choice saves, so the
+/// rounds are bounded by the products' multiplications.
+fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
+    // The emitted products: (position in `order`, node, factors sorted).
+    let mut prods: Vec<(usize, Id, Vec<Factor>)> = Vec::new();
+    for (pos, &i) in order.iter().enumerate() {
+        let id = Id(i as u32);
+        let Node::Prod(factors) = graph.node(id) else {
+            continue;
+        };
+        if factors[0].1 < 0 {
+            continue;
+        }
+        let mut fs: Vec<Factor> = match plan.prods.get(&id) {
+            Some(p) => std::iter::once(Factor::Node(p.base))
+                .chain(
+                    p.rest
+                        .iter()
+                        .flat_map(|&(f, e)| std::iter::repeat_n(Factor::Node(f), e as usize)),
+                )
+                .collect(),
+            None => factors
+                .iter()
+                .flat_map(|&(f, e)| std::iter::repeat_n(Factor::Node(f), e as usize))
+                .collect(),
+        };
+        if fs.len() >= 3 {
+            fs.sort_unstable();
+            prods.push((pos, id, fs));
+        }
+    }
+    if prods.len() < 2 {
+        return;
+    }
+    let mut count: HashMap<Pair, usize> = HashMap::new();
+    // (occurrences, pair), for occurrences ≥ 2: the last is the best.
+    let mut queue: BTreeSet<(usize, Reverse<Pair>)> = BTreeSet::new();
+    // factor → the products that hold (or held) it.
+    let mut holders: HashMap<Factor, Vec<usize>> = HashMap::new();
+    let update = |count: &mut HashMap<Pair, usize>,
+                  queue: &mut BTreeSet<(usize, Reverse<Pair>)>,
+                  factors: &[Factor],
+                  add: bool| {
+        pairs(factors, |pair, m| {
+            let c = count.entry(pair).or_insert(0);
+            if *c >= 2 {
+                queue.remove(&(*c, Reverse(pair)));
+            }
+            if add {
+                *c += m;
+            } else {
+                *c -= m;
+            }
+            if *c >= 2 {
+                queue.insert((*c, Reverse(pair)));
+            }
+        });
+    };
+    for (k, (_, _, fs)) in prods.iter().enumerate() {
+        update(&mut count, &mut queue, fs, true);
+        let mut last = None;
+        for &f in fs {
+            if last != Some(f) {
+                holders.entry(f).or_default().push(k);
+                last = Some(f);
+            }
+        }
+    }
+    let mut changed = vec![false; prods.len()];
+    while let Some(&(occurrences, Reverse((a, b)))) = queue.last() {
+        let s = Factor::Shared(plan.shared.len());
+        plan.shared.push(Shared {
+            factors: [a, b],
+            before: Id(0),
+        });
+        // The products holding the rarer factor (pruned of former holders).
+        let key = if holders[&a].len() <= holders[&b].len() {
+            a
+        } else {
+            b
+        };
+        let mut list = holders.remove(&key).unwrap_or_default();
+        list.retain(|&k| prods[k].2.binary_search(&key).is_ok());
+        let mut replaced = 0;
+        for &k in &list {
+            let fs = &prods[k].2;
+            let (ma, mb) = (
+                fs.iter().filter(|&&f| f == a).count(),
+                fs.iter().filter(|&&f| f == b).count(),
+            );
+            let m = if a == b { ma / 2 } else { ma.min(mb) };
+            if m == 0 || fs.len() < 3 {
+                continue;
+            }
+            update(&mut count, &mut queue, &prods[k].2, false);
+            let fs = &mut prods[k].2;
+            let (mut ra, mut rb) = (m, m);
+            fs.retain(|&f| {
+                if f == a && ra > 0 {
+                    ra -= 1;
+                    false
+                } else if f == b && rb > 0 {
+                    rb -= 1;
+                    false
+                } else {
+                    true
+                }
+            });
+            fs.extend(std::iter::repeat_n(s, m));
+            fs.sort_unstable();
+            update(&mut count, &mut queue, &prods[k].2, true);
+            changed[k] = true;
+            holders.entry(s).or_default().push(k);
+            replaced += m;
+        }
+        assert_eq!(replaced, occurrences, "the pair counts follow the products");
+        list.retain(|&k| prods[k].2.binary_search(&key).is_ok());
+        holders.insert(key, list);
+    }
+    // Where each shared temporary goes: before its first reader.
+    let mut first = vec![usize::MAX; plan.shared.len()];
+    for (k, (pos, id, fs)) in prods.into_iter().enumerate() {
+        if !changed[k] {
+            continue;
+        }
+        for &f in &fs {
+            if let Factor::Shared(j) = f {
+                first[j] = first[j].min(pos);
+            }
+        }
+        plan.factored.insert(id, fs);
+    }
+    for j in (0..plan.shared.len()).rev() {
+        assert!(first[j] != usize::MAX, "a shared temporary is read");
+        for f in plan.shared[j].factors {
+            if let Factor::Shared(i) = f {
+                first[i] = first[i].min(first[j]);
+            }
+        }
+        plan.shared[j].before = Id(order[first[j]] as u32);
+    }
 }
 
 /// `terms + constant` as `sign·base + rest`, when `base`'s terms are a subset
