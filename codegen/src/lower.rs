@@ -257,6 +257,17 @@ impl Program {
                 shared_temps[k].expect("a shared temporary is evaluated before it is read"),
             )),
         };
+        let mut sums_before: HashMap<Id, Vec<usize>> = HashMap::new();
+        for (k, s) in plan.shared_sums.iter().enumerate() {
+            sums_before.entry(s.before).or_default().push(k);
+        }
+        let mut sum_temps: Vec<Option<usize>> = vec![None; plan.shared_sums.len()];
+        let term = |l: &Lowering, sum_temps: &[Option<usize>], t: reuse::Term| match t {
+            reuse::Term::Node(x) => l.operand(x),
+            reuse::Term::Shared(k) => Operand::of(Value::Temp(
+                sum_temps[k].expect("a shared sum is evaluated before it is read"),
+            )),
+        };
         let mut trig_done = std::collections::HashSet::new();
         for slot in order {
             let Some(i) = slot else {
@@ -278,6 +289,20 @@ impl Program {
                 lowering.program.stmts.push(Stmt::Let { temp, op });
                 shared_temps[k] = Some(temp);
             }
+            for &k in sums_before.get(&id).map_or(&[][..], |v| v.as_slice()) {
+                let shared = &plan.shared_sums[k];
+                let op = Op::Sum {
+                    terms: vec![
+                        (term(&lowering, &sum_temps, shared.terms[0]), 1.0),
+                        (term(&lowering, &sum_temps, shared.terms[1]), shared.sign),
+                    ],
+                    constant: 0.0,
+                };
+                let temp = lowering.temps;
+                lowering.temps += 1;
+                lowering.program.stmts.push(Stmt::Let { temp, op });
+                sum_temps[k] = Some(temp);
+            }
             let r = |l: &Lowering, x: Id| l.operand(x);
             match node {
                 Node::Const(c) => lowering.refs[i] = Some(Operand::of(Value::Const(c.get()))),
@@ -297,6 +322,14 @@ impl Program {
                 }
                 _ => {
                     let op = match (plan.sums.get(&id), plan.prods.get(&id), node) {
+                        _ if plan.summed.contains_key(&id) => Op::Sum {
+                            terms: plan.summed[&id]
+                                .terms
+                                .iter()
+                                .map(|&(t, c)| (term(&lowering, &sum_temps, t), c))
+                                .collect(),
+                            constant: plan.summed[&id].constant,
+                        },
                         _ if plan.factored.contains_key(&id) => Op::Prod(
                             plan.factored[&id]
                                 .iter()
@@ -591,5 +624,21 @@ mod tests {
         let p = Program::new(&g, &roots);
         // a·b, (a·b)·c, then one multiplication each.
         assert_eq!(p.cost().mul, 5);
+    }
+
+    /// `2a − 2b + c` and `3a − 3b + d` share `a − b`: one addition for it,
+    /// one saved by each sum, and `2·(a − b)` no multiplication more.
+    #[test]
+    fn a_sub_sum_common_to_two_sums_is_shared() {
+        let mut g = Graph::new();
+        let v: Vec<_> = (0..4).map(|k| g.var(Var::Q(k))).collect();
+        let x = g.linear(0.0, &[(v[0], 2.0), (v[1], -2.0), (v[2], 1.0)]);
+        let y = g.linear(0.0, &[(v[0], 3.0), (v[1], -3.0), (v[3], 1.0)]);
+        let p = Program::new(&g, &[x, y]);
+        assert_eq!(p.cost().add, 3);
+        assert_eq!(p.cost().mul, 2);
+        assert!(
+            matches!(&p.stmts[0], Stmt::Let { op: Op::Sum { terms, .. }, .. } if terms.len() == 2 && terms[1].1 == -1.0)
+        );
     }
 }

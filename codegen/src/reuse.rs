@@ -62,6 +62,35 @@ pub struct Shared {
     pub before: Id,
 }
 
+/// A term of an emitted sum: a node or a shared sum.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Term {
+    /// The value of a node.
+    Node(Id),
+    /// [`Plan::shared_sums`]`[k]`.
+    Shared(usize),
+}
+
+/// A temporary no node is: `a ± b`, shared by sums holding `c·a ± c·b`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SharedSum {
+    /// `a`, `b` (a shared one is an earlier one).
+    pub terms: [Term; 2],
+    /// `b`'s coefficient, `±1`.
+    pub sign: f64,
+    /// Evaluated just before this node (as [`Shared::before`]).
+    pub before: Id,
+}
+
+/// A sum reading shared sums, as emitted.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TermsPlan {
+    /// `(term, coefficient)`, in order.
+    pub terms: Vec<(Term, f64)>,
+    /// The constant term.
+    pub constant: f64,
+}
+
 /// The rewrites of one function.
 #[derive(Clone, Debug, Default)]
 pub struct Plan {
@@ -74,6 +103,10 @@ pub struct Plan {
     pub factored: HashMap<Id, Vec<Factor>>,
     /// The shared temporaries, in the order they are evaluated.
     pub shared: Vec<Shared>,
+    /// Sums reading shared sums, in place of [`Plan::sums`].
+    pub summed: HashMap<Id, TermsPlan>,
+    /// The shared sums, in the order they are evaluated.
+    pub shared_sums: Vec<SharedSum>,
 }
 
 /// Plans the nodes of `order` (each evaluated once, in that order).
@@ -139,7 +172,163 @@ pub fn plan(graph: &Graph, order: &[usize]) -> Plan {
         }
     }
     share_factors(graph, order, &mut plan);
+    share_terms(graph, order, &mut plan);
     plan
+}
+
+/// A pair of terms `(a, b, b's sign)`, `a < b`: the sub-sum `a ± b`.
+type TermPair = (Term, Term, bool);
+
+/// Calls `f(pair)` for each pair of terms of a sum of three or more terms
+/// whose coefficients share a magnitude (`c·a ± c·b`).
+fn term_pairs(terms: &[(Term, f64)], mut f: impl FnMut(TermPair)) {
+    if terms.len() < 3 {
+        return;
+    }
+    let mut by_size: Vec<(u64, Term, f64)> = terms
+        .iter()
+        .map(|&(t, c)| (c.abs().to_bits(), t, c))
+        .collect();
+    by_size.sort_unstable_by_key(|x| (x.0, x.1));
+    for (i, &(m, a, ca)) in by_size.iter().enumerate() {
+        for &(n, b, cb) in &by_size[i + 1..] {
+            if n != m {
+                break;
+            }
+            f((a, b, cb != ca));
+        }
+    }
+}
+
+/// Introduces the shared sums ([`SharedSum`]) as [`share_factors`] does the
+/// shared products: the sub-sum `a ± b` occurring (scaled) in the most
+/// emitted sums of three or more terms, while it occurs at least twice (one
+/// addition for it; each occurrence saves an addition and costs no
+/// multiplication more). Sums repeating a term are left alone.
+fn share_terms(graph: &Graph, order: &[usize], plan: &mut Plan) {
+    let mut sums: Vec<(usize, Id, TermsPlan)> = Vec::new();
+    for (pos, &i) in order.iter().enumerate() {
+        let id = Id(i as u32);
+        let Node::Sum { constant, terms } = graph.node(id) else {
+            continue;
+        };
+        let form = match plan.sums.get(&id) {
+            Some(p) => TermsPlan {
+                terms: std::iter::once((Term::Node(p.base), p.sign))
+                    .chain(p.rest.iter().map(|&(t, c)| (Term::Node(t), c)))
+                    .collect(),
+                constant: p.constant,
+            },
+            None => TermsPlan {
+                terms: terms
+                    .iter()
+                    .map(|&(t, c)| (Term::Node(t), c.get()))
+                    .collect(),
+                constant: constant.get(),
+            },
+        };
+        if form.terms.len() < 3 {
+            continue;
+        }
+        let mut ts: Vec<Term> = form.terms.iter().map(|t| t.0).collect();
+        ts.sort_unstable();
+        ts.dedup();
+        if ts.len() == form.terms.len() {
+            sums.push((pos, id, form));
+        }
+    }
+    if sums.len() < 2 {
+        return;
+    }
+    let mut count: HashMap<TermPair, usize> = HashMap::new();
+    let mut queue: BTreeSet<(usize, Reverse<TermPair>)> = BTreeSet::new();
+    let mut holders: HashMap<Term, Vec<usize>> = HashMap::new();
+    let update = |count: &mut HashMap<TermPair, usize>,
+                  queue: &mut BTreeSet<(usize, Reverse<TermPair>)>,
+                  terms: &[(Term, f64)],
+                  add: bool| {
+        term_pairs(terms, |pair| {
+            let c = count.entry(pair).or_insert(0);
+            if *c >= 2 {
+                queue.remove(&(*c, Reverse(pair)));
+            }
+            if add {
+                *c += 1;
+            } else {
+                *c -= 1;
+            }
+            if *c >= 2 {
+                queue.insert((*c, Reverse(pair)));
+            }
+        });
+    };
+    for (k, (_, _, form)) in sums.iter().enumerate() {
+        update(&mut count, &mut queue, &form.terms, true);
+        for &(t, _) in &form.terms {
+            holders.entry(t).or_default().push(k);
+        }
+    }
+    let holds = |form: &TermsPlan, t: Term| form.terms.iter().position(|x| x.0 == t);
+    let mut changed = vec![false; sums.len()];
+    while let Some(&(occurrences, Reverse((a, b, negative)))) = queue.last() {
+        let sign = if negative { -1.0 } else { 1.0 };
+        let s = Term::Shared(plan.shared_sums.len());
+        plan.shared_sums.push(SharedSum {
+            terms: [a, b],
+            sign,
+            before: Id(0),
+        });
+        let key = if holders[&a].len() <= holders[&b].len() {
+            a
+        } else {
+            b
+        };
+        let mut list = holders.remove(&key).unwrap_or_default();
+        list.retain(|&k| holds(&sums[k].2, key).is_some());
+        let mut replaced = 0;
+        for &k in &list {
+            let form = &sums[k].2;
+            let (Some(i), Some(j)) = (holds(form, a), holds(form, b)) else {
+                continue;
+            };
+            let (ca, cb) = (form.terms[i].1, form.terms[j].1);
+            if form.terms.len() < 3 || cb != sign * ca {
+                continue;
+            }
+            update(&mut count, &mut queue, &sums[k].2.terms, false);
+            let terms = &mut sums[k].2.terms;
+            terms[i] = (s, ca);
+            terms.remove(j);
+            update(&mut count, &mut queue, &sums[k].2.terms, true);
+            changed[k] = true;
+            holders.entry(s).or_default().push(k);
+            replaced += 1;
+        }
+        assert_eq!(replaced, occurrences, "the pair counts follow the sums");
+        list.retain(|&k| holds(&sums[k].2, key).is_some());
+        holders.insert(key, list);
+    }
+    let mut first = vec![usize::MAX; plan.shared_sums.len()];
+    for (k, (pos, id, form)) in sums.into_iter().enumerate() {
+        if !changed[k] {
+            continue;
+        }
+        for &(t, _) in &form.terms {
+            if let Term::Shared(j) = t {
+                first[j] = first[j].min(pos);
+            }
+        }
+        plan.summed.insert(id, form);
+    }
+    for j in (0..plan.shared_sums.len()).rev() {
+        assert!(first[j] != usize::MAX, "a shared sum is read");
+        for t in plan.shared_sums[j].terms {
+            if let Term::Shared(i) = t {
+                first[i] = first[i].min(first[j]);
+            }
+        }
+        plan.shared_sums[j].before = Id(order[first[j]] as u32);
+    }
 }
 
 /// A pair of factors, the smaller first.
