@@ -107,3 +107,13 @@ fn the_audit_catches_injections() {
         assert!(hostile::check(&names, &model, &text, t).is_err(), "{t}");
     }
 }
+
+/// Names the generator refuses give no file (found by the `names` fuzz
+/// target: an empty end-effector name is a "missing `ee`" error).
+#[test]
+fn refused_names_give_no_file() {
+    let mut names = Names::plain();
+    names.links[2] = String::new();
+    assert!(names.usable());
+    assert_eq!(audit(&names), Ok(false));
+}

@@ -91,7 +91,7 @@ pub fn urdf(n: &Names) -> String {
 }
 
 /// The file `kinodyn gen` writes for these names (every function), or
-/// `None` when the model refuses them.
+/// `None` when the model or the generator refuses them.
 pub fn generated(n: &Names) -> Option<(Model, String, String)> {
     let text = urdf(n);
     let model = Model::from_urdf_str(&text, &n.path).ok()?;
@@ -103,7 +103,8 @@ pub fn generated(n: &Names) -> Option<(Model, String, String)> {
             text: text.clone(),
         },
     )
-    .expect("a valid model generates");
+    // Refused options (an empty end-effector name) are an error, not a file.
+    .ok()?;
     Some((model, text, code.to_file()))
 }
 
