@@ -179,6 +179,46 @@ pub fn plan(graph: &Graph, order: &[usize]) -> Plan {
 /// A pair of terms `(a, b, b's sign)`, `a < b`: the sub-sum `a ± b`.
 type TermPair = (Term, Term, bool);
 
+/// How often each pair occurs, and the pairs occurring at least twice
+/// ordered by (count, then the smallest pair first): the last is the one to
+/// share next. Deterministic: no decision reads a hash map's order.
+struct PairCounts<P> {
+    count: HashMap<P, usize>,
+    queue: BTreeSet<(usize, Reverse<P>)>,
+}
+
+impl<P> Default for PairCounts<P> {
+    fn default() -> Self {
+        PairCounts {
+            count: HashMap::new(),
+            queue: BTreeSet::new(),
+        }
+    }
+}
+
+impl<P: Copy + Ord + std::hash::Hash> PairCounts<P> {
+    /// Counts `by` more (`add`) or fewer occurrences of `pair`.
+    fn change(&mut self, pair: P, by: usize, add: bool) {
+        let c = self.count.entry(pair).or_insert(0);
+        if *c >= 2 {
+            self.queue.remove(&(*c, Reverse(pair)));
+        }
+        if add {
+            *c += by;
+        } else {
+            *c -= by;
+        }
+        if *c >= 2 {
+            self.queue.insert((*c, Reverse(pair)));
+        }
+    }
+
+    /// The most frequent pair occurring at least twice, and its count.
+    fn best(&self) -> Option<(usize, P)> {
+        self.queue.last().map(|&(c, Reverse(p))| (c, p))
+    }
+}
+
 /// Calls `f(pair)` for each pair of terms of a sum of three or more terms
 /// whose coefficients share a magnitude (`c·a ± c·b`).
 fn term_pairs(terms: &[(Term, f64)], mut f: impl FnMut(TermPair)) {
@@ -240,37 +280,20 @@ fn share_terms(graph: &Graph, order: &[usize], plan: &mut Plan) {
     if sums.len() < 2 {
         return;
     }
-    let mut count: HashMap<TermPair, usize> = HashMap::new();
-    let mut queue: BTreeSet<(usize, Reverse<TermPair>)> = BTreeSet::new();
+    let mut counts: PairCounts<TermPair> = PairCounts::default();
     let mut holders: HashMap<Term, Vec<usize>> = HashMap::new();
-    let update = |count: &mut HashMap<TermPair, usize>,
-                  queue: &mut BTreeSet<(usize, Reverse<TermPair>)>,
-                  terms: &[(Term, f64)],
-                  add: bool| {
-        term_pairs(terms, |pair| {
-            let c = count.entry(pair).or_insert(0);
-            if *c >= 2 {
-                queue.remove(&(*c, Reverse(pair)));
-            }
-            if add {
-                *c += 1;
-            } else {
-                *c -= 1;
-            }
-            if *c >= 2 {
-                queue.insert((*c, Reverse(pair)));
-            }
-        });
+    let update = |counts: &mut PairCounts<TermPair>, terms: &[(Term, f64)], add: bool| {
+        term_pairs(terms, |pair| counts.change(pair, 1, add));
     };
     for (k, (_, _, form)) in sums.iter().enumerate() {
-        update(&mut count, &mut queue, &form.terms, true);
+        update(&mut counts, &form.terms, true);
         for &(t, _) in &form.terms {
             holders.entry(t).or_default().push(k);
         }
     }
     let holds = |form: &TermsPlan, t: Term| form.terms.iter().position(|x| x.0 == t);
     let mut changed = vec![false; sums.len()];
-    while let Some(&(occurrences, Reverse((a, b, negative)))) = queue.last() {
+    while let Some((occurrences, (a, b, negative))) = counts.best() {
         let sign = if negative { -1.0 } else { 1.0 };
         let s = Term::Shared(plan.shared_sums.len());
         plan.shared_sums.push(SharedSum {
@@ -295,11 +318,11 @@ fn share_terms(graph: &Graph, order: &[usize], plan: &mut Plan) {
             if form.terms.len() < 3 || cb != sign * ca {
                 continue;
             }
-            update(&mut count, &mut queue, &sums[k].2.terms, false);
+            update(&mut counts, &sums[k].2.terms, false);
             let terms = &mut sums[k].2.terms;
             terms[i] = (s, ca);
             terms.remove(j);
-            update(&mut count, &mut queue, &sums[k].2.terms, true);
+            update(&mut counts, &sums[k].2.terms, true);
             changed[k] = true;
             holders.entry(s).or_default().push(k);
             replaced += 1;
@@ -395,32 +418,14 @@ fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
     if prods.len() < 2 {
         return;
     }
-    let mut count: HashMap<Pair, usize> = HashMap::new();
-    // (occurrences, pair), for occurrences ≥ 2: the last is the best.
-    let mut queue: BTreeSet<(usize, Reverse<Pair>)> = BTreeSet::new();
+    let mut counts: PairCounts<Pair> = PairCounts::default();
     // factor → the products that hold (or held) it.
     let mut holders: HashMap<Factor, Vec<usize>> = HashMap::new();
-    let update = |count: &mut HashMap<Pair, usize>,
-                  queue: &mut BTreeSet<(usize, Reverse<Pair>)>,
-                  factors: &[Factor],
-                  add: bool| {
-        pairs(factors, |pair, m| {
-            let c = count.entry(pair).or_insert(0);
-            if *c >= 2 {
-                queue.remove(&(*c, Reverse(pair)));
-            }
-            if add {
-                *c += m;
-            } else {
-                *c -= m;
-            }
-            if *c >= 2 {
-                queue.insert((*c, Reverse(pair)));
-            }
-        });
+    let update = |counts: &mut PairCounts<Pair>, factors: &[Factor], add: bool| {
+        pairs(factors, |pair, m| counts.change(pair, m, add));
     };
     for (k, (_, _, fs)) in prods.iter().enumerate() {
-        update(&mut count, &mut queue, fs, true);
+        update(&mut counts, fs, true);
         let mut last = None;
         for &f in fs {
             if last != Some(f) {
@@ -430,7 +435,7 @@ fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
         }
     }
     let mut changed = vec![false; prods.len()];
-    while let Some(&(occurrences, Reverse((a, b)))) = queue.last() {
+    while let Some((occurrences, (a, b))) = counts.best() {
         let s = Factor::Shared(plan.shared.len());
         plan.shared.push(Shared {
             factors: [a, b],
@@ -455,7 +460,7 @@ fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
             if m == 0 || fs.len() < 3 {
                 continue;
             }
-            update(&mut count, &mut queue, &prods[k].2, false);
+            update(&mut counts, &prods[k].2, false);
             let fs = &mut prods[k].2;
             let (mut ra, mut rb) = (m, m);
             fs.retain(|&f| {
@@ -471,7 +476,7 @@ fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
             });
             fs.extend(std::iter::repeat_n(s, m));
             fs.sort_unstable();
-            update(&mut count, &mut queue, &prods[k].2, true);
+            update(&mut counts, &prods[k].2, true);
             changed[k] = true;
             holders.entry(s).or_default().push(k);
             replaced += m;
