@@ -768,34 +768,43 @@ fn gen_of(urdf: &Path, ee: &str) -> String {
     stdout(&out)
 }
 
+/// `kinodyn gen` of a URDF named `file` whose robot is `robot` and whose
+/// end-effector link is `link` (XML text), asked for `ee`: a clean header.
+fn gen_header_is_clean(case: &str, file: &str, robot: &str, link: &str, ee: &str) {
+    let urdf = temp_dir(case).join(file);
+    fs::write(&urdf, injection_urdf(robot, link)).unwrap();
+    assert_clean_header(&gen_of(&urdf, ee));
+}
+
 #[test]
 fn header_injection_through_the_robot_name() {
-    let dir = temp_dir("inject-robot");
-    let urdf = dir.join("r.urdf");
-    fs::write(
-        &urdf,
-        injection_urdf("x&#10;pub fn injected() {}&#10;//", "tip"),
-    )
-    .unwrap();
-    assert_clean_header(&gen_of(&urdf, "tip"));
+    gen_header_is_clean(
+        "inject-robot",
+        "r.urdf",
+        "x&#10;pub fn injected() {}&#10;//",
+        "tip",
+        "tip",
+    );
 }
 
 #[test]
 fn header_injection_through_the_end_effector_name() {
-    let dir = temp_dir("inject-ee");
-    let urdf = dir.join("r.urdf");
-    fs::write(
-        &urdf,
-        injection_urdf("r", "tip&#10;pub fn injected() {}&#10;//"),
-    )
-    .unwrap();
-    assert_clean_header(&gen_of(&urdf, "tip\npub fn injected() {}\n//"));
+    gen_header_is_clean(
+        "inject-ee",
+        "r.urdf",
+        "r",
+        "tip&#10;pub fn injected() {}&#10;//",
+        "tip\npub fn injected() {}\n//",
+    );
 }
 
 #[test]
 fn header_injection_through_the_file_name() {
-    let dir = temp_dir("inject-file");
-    let urdf = dir.join("r\npub fn injected() {}\n.urdf");
-    fs::write(&urdf, injection_urdf("r", "tip")).unwrap();
-    assert_clean_header(&gen_of(&urdf, "tip"));
+    gen_header_is_clean(
+        "inject-file",
+        "r\npub fn injected() {}\n.urdf",
+        "r",
+        "tip",
+        "tip",
+    );
 }
