@@ -2,6 +2,11 @@
 //! quantities (Sciavicco & Siciliano, task space augmentation; docs/DESIGN.md
 //! equations 3–24).
 //!
+//! Each law is one entry of the `laws!` table below ([`Law`], [`LawEntry`]):
+//! name, doc line, typed arguments, what it returns, and its build over a
+//! `LawContext` of the pieces the laws share. Adding a law is one entry
+//! and its build function.
+//!
 //! | law | function | equation |
 //! |---|---|---|
 //! | CLIK, Jacobian transpose | `clik_transpose` | (15)/(16): `q̇ = Jᵀ K e` |
@@ -29,54 +34,146 @@ use crate::canonical::Canonical;
 use crate::constraint::Constraint;
 use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
-use crate::function::{Arg, ControlType, FIRST_STRUCT_INPUT, Field, Function, Output, Ret, Shape};
+use crate::function::{
+    Arg, CONDITIONING_FIELDS, ControlType, FIRST_STRUCT_INPUT, Field, Function, Output, Ret, Shape,
+};
 use crate::kinematics::JointValues;
 use crate::solve::{self, Ldlt};
 use crate::task::{self, Augmented, TaskKind};
 use kinodyn_model::Model;
 
-/// A control law to generate.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Law {
+/// A law's argument, in the order of its signature.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum LawArg {
+    /// Joint positions `q`.
+    Q,
+    /// Joint velocities `qd`.
+    Qd,
+    /// The task-space target `&Target<R>`.
+    Target,
+    /// The task-space gains `&Gains<R>`.
+    Gains,
+    /// The joint-space reference `&JointTarget<N>`.
+    JointTarget,
+    /// The joint-space gains `&JointGains<N>`.
+    JointGains,
+    /// Null-space torques `tau0: &[f64; N]`.
+    Tau0,
+}
+
+/// What a law returns.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Returns {
+    /// `Command<N>`: joint velocities, accelerations or torques with their
+    /// conditioning report.
+    Command,
+    /// Joint torques `[f64; N]` alone (no inversion to report on).
+    Torques,
+}
+
+/// Everything the law table knows of one law.
+#[derive(Clone, Copy, Debug)]
+pub struct LawEntry {
+    /// The generated function's name and the option keyword.
+    pub name: &'static str,
+    /// Its doc line.
+    pub doc: &'static str,
+    /// Its arguments, in order.
+    pub args: &'static [LawArg],
+    /// What it returns.
+    pub returns: Returns,
+    /// Builds its command (and report) on the graph.
+    build: fn(&mut LawContext) -> Built,
+}
+
+/// Declares [`Law`] and its [`LawEntry`] table from one list.
+macro_rules! laws {
+    ($( $(#[$meta:meta])* $law:ident => $entry:expr, )*) => {
+        /// A control law to generate (one per law-table entry), in emission order.
+        #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum Law {
+            $( $(#[$meta])* $law, )*
+        }
+
+        impl Law {
+            /// Every law, in emission order.
+            pub const ALL: [Law; [$(Law::$law),*].len()] = [$(Law::$law),*];
+
+            /// The law-table entry of this law.
+            pub fn entry(self) -> &'static LawEntry {
+                match self {
+                    $( Law::$law => { const E: LawEntry = $entry; &E } )*
+                }
+            }
+        }
+    };
+}
+
+use LawArg::{Gains, JointGains, JointTarget, Q, Qd, Target, Tau0};
+
+laws! {
     /// CLIK with the Jacobian transpose.
-    ClikTranspose,
+    ClikTranspose => LawEntry {
+        name: "clik_transpose",
+        doc: "CLIK with the Jacobian transpose (eq. 15/16): `q̇ = Jᵀ K e`; returns joint velocities.",
+        args: &[Q, Target, Gains],
+        returns: Returns::Command,
+        build: clik_transpose,
+    },
     /// CLIK with the damped pseudoinverse.
-    Clik,
+    Clik => LawEntry {
+        name: "clik",
+        doc: "CLIK with the damped pseudoinverse (eq. 16): `q̇ = J⁺_λ (ẋ_d + K e)`; returns joint velocities.",
+        args: &[Q, Target, Gains],
+        returns: Returns::Command,
+        build: clik,
+    },
     /// Task-priority CLIK.
-    TaskPriority,
+    TaskPriority => LawEntry {
+        name: "task_priority",
+        doc: "Task-priority CLIK (eq. 17): the end-effector task exactly (undamped away from singularities), each constraint in declaration order in the null space of the levels above; returns joint velocities. `constraint_conditioning` is the smallest norm of a projected constraint row: near zero the constraint conflicts with the task.",
+        args: &[Q, Target, Gains],
+        returns: Returns::Command,
+        build: task_priority,
+    },
     /// Second-order CLIK (joint accelerations for the joint-space controllers).
-    Clik2,
+    Clik2 => LawEntry {
+        name: "clik2",
+        doc: "Second-order CLIK: `q̈_d = J⁺_λ (ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇) − (I − J⁺J) k_n q̇`; returns joint accelerations (integrate them for `q̇_d`, `q_d`).",
+        args: &[Q, Qd, Target, Gains],
+        returns: Returns::Command,
+        build: clik2,
+    },
     /// Computed torque.
-    ComputedTorque,
+    ComputedTorque => LawEntry {
+        name: "computed_torque",
+        doc: "Computed torque (eq. 18): `τ = H u + C q̇ + g` with `u = q̈_d + K_v (q̇_d − q̇) + K_p (q_d − q)`, evaluated as one Newton–Euler pass at `q̈ = u`; returns joint torques.",
+        args: &[Q, Qd, JointTarget, JointGains],
+        returns: Returns::Torques,
+        build: computed_torque,
+    },
     /// Task-space nonlinear decoupling on the augmented task.
-    Decoupling,
+    Decoupling => LawEntry {
+        name: "decoupling",
+        doc: "Task-space nonlinear decoupling on the augmented task (eq. 19–23): `τ = H y + C q̇ + g`, `y = J^# (v − J̇ q̇)`, `v = ẍ_d + K_D (ẋ_d − J q̇) + K_P e`; `J^#` resolves the task and then each constraint by priority (eq. 24), which is `J⁻¹` when the augmented Jacobian is square and full rank; returns joint torques.",
+        args: &[Q, Qd, Target, Gains],
+        returns: Returns::Command,
+        build: decoupling,
+    },
     /// Khatib's operational-space control with null-space torques.
-    OperationalSpace,
+    OperationalSpace => LawEntry {
+        name: "operational_space",
+        doc: "Operational-space control (Khatib, eq. 9–10) of the end-effector task: `τ = J_eᵀ Λ (v − J̇_e q̇) + C q̇ + g + (I − J_eᵀ J̄_eᵀ) τ₀`, `Λ = (J_e H⁻¹ J_eᵀ + λ² I)⁻¹`, `J̄_e = H⁻¹ J_eᵀ Λ`, `τ₀ = tau0 − k_n q̇`; returns joint torques.",
+        args: &[Q, Qd, Target, Gains, Tau0],
+        returns: Returns::Command,
+        build: operational_space,
+    },
 }
 
 impl Law {
-    /// Every law, in emission order.
-    pub const ALL: [Law; 7] = [
-        Law::ClikTranspose,
-        Law::Clik,
-        Law::TaskPriority,
-        Law::Clik2,
-        Law::ComputedTorque,
-        Law::Decoupling,
-        Law::OperationalSpace,
-    ];
-
     /// The generated function's name (and the option keyword).
     pub fn name(self) -> &'static str {
-        match self {
-            Law::ClikTranspose => "clik_transpose",
-            Law::Clik => "clik",
-            Law::TaskPriority => "task_priority",
-            Law::Clik2 => "clik2",
-            Law::ComputedTorque => "computed_torque",
-            Law::Decoupling => "decoupling",
-            Law::OperationalSpace => "operational_space",
-        }
+        self.entry().name
     }
 
     /// The law called `name`.
@@ -341,35 +438,240 @@ fn prioritized(
     (x, primary, worst, projector)
 }
 
-fn report(dls: &Dls, constraint: Id) -> Vec<Id> {
-    vec![dls.manipulability, dls.lambda2, dls.pivot_ratio, constraint]
+/// The conditioning report of a command, by field of
+/// `kinodyn::control::Conditioning`.
+#[derive(Clone, Copy, Debug)]
+struct Report {
+    manipulability: Id,
+    damping: Id,
+    pivot_ratio: Id,
+    constraint_conditioning: Id,
 }
 
-fn command(
-    name: &'static str,
-    doc: String,
-    args: Vec<Arg>,
+impl Report {
+    /// The report of a damped inverse, with the constraint levels' conditioning.
+    fn of(dls: &Dls, constraint_conditioning: Id) -> Report {
+        Report {
+            manipulability: dls.manipulability,
+            damping: dls.lambda2,
+            pivot_ratio: dls.pivot_ratio,
+            constraint_conditioning,
+        }
+    }
+
+    /// The roots in [`CONDITIONING_FIELDS`] order.
+    fn roots(&self) -> Vec<Id> {
+        let by_name = |name: &str| match name {
+            "manipulability" => self.manipulability,
+            "damping" => self.damping,
+            "pivot_ratio" => self.pivot_ratio,
+            _ => self.constraint_conditioning,
+        };
+        CONDITIONING_FIELDS.iter().map(|f| by_name(f)).collect()
+    }
+}
+
+/// What a law's build returns: the command and, for [`Returns::Command`], its report.
+struct Built {
     value: Vec<Id>,
-    report: Vec<Id>,
-) -> Function {
-    let n = value.len();
-    Function {
-        name,
-        doc,
-        args,
-        outputs: vec![
-            Output {
-                name: "value",
-                shape: Shape::Vector(n),
-                roots: value,
-            },
-            Output {
-                name: "conditioning",
-                shape: Shape::Vector(4),
-                roots: report,
-            },
-        ],
-        ret: Ret::Command,
+    report: Option<Report>,
+}
+
+/// The joint-space reference and gains of computed torque, as graph inputs.
+struct JointInputs {
+    q: Vec<Id>,
+    qd: Vec<Id>,
+    qdd: Vec<Id>,
+    kp: Vec<Id>,
+    kd: Vec<Id>,
+}
+
+/// What every law is built from: the augmented task, the inputs, and the
+/// reference velocities and accelerations the laws share (nodes a law does
+/// not use are never emitted).
+struct LawContext<'a> {
+    g: &'a mut Graph,
+    canon: &'a Canonical,
+    n: usize,
+    m: usize,
+    r: usize,
+    aug: &'a Augmented,
+    t: &'a TaskInputs,
+    joint: &'a JointInputs,
+    q: &'a [Id],
+    qd: &'a [Id],
+    /// `K e`.
+    ke: Vec<Id>,
+    /// `ẋ_d + K e` (first-order laws).
+    velocity_ref: Vec<Id>,
+    /// Per row, `ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇` (second-order laws).
+    accel_ref: Vec<Id>,
+    /// `J q̇`.
+    jqd: Vec<Id>,
+    /// Reported as `constraint_conditioning` by laws that do not prioritise.
+    zero: Id,
+}
+
+impl LawContext<'_> {
+    /// The prioritised levels of a target: the task rows, then each constraint.
+    fn levels(&self, target: &[Id]) -> Vec<(Vec<Vec<Id>>, Vec<Id>)> {
+        let (m, rows) = (self.m, &self.aug.jacobian);
+        let mut levels = vec![(rows[..m].to_vec(), target[..m].to_vec())];
+        for c in 0..self.r {
+            levels.push((vec![rows[m + c].clone()], vec![target[m + c]]));
+        }
+        levels
+    }
+
+    /// The damped inverse of the augmented Jacobian with the task's damping.
+    fn dls(&mut self) -> Dls {
+        Dls::new(
+            self.g,
+            self.aug.jacobian.clone(),
+            self.t.damping,
+            self.t.threshold,
+        )
+    }
+
+    /// `τ` by one Newton–Euler pass at `(q, q̇, q̈)`.
+    fn torques(&mut self, qdd: &[Id]) -> Vec<Id> {
+        let jv = JointValues::new(self.g, self.canon, self.q, self.qd, qdd);
+        dynamics::inverse_dynamics(self.g, self.canon, &jv, true)
+    }
+}
+
+fn clik_transpose(cx: &mut LawContext) -> Built {
+    let value = solve::mat_t_vec(cx.g, &cx.aug.jacobian, &cx.ke);
+    let dls = cx.dls();
+    Built {
+        value,
+        report: Some(Report::of(&dls, cx.zero)),
+    }
+}
+
+fn clik(cx: &mut LawContext) -> Built {
+    let dls = cx.dls();
+    let value = dls.apply(cx.g, &cx.velocity_ref);
+    Built {
+        value,
+        report: Some(Report::of(&dls, cx.zero)),
+    }
+}
+
+fn task_priority(cx: &mut LawContext) -> Built {
+    let levels = cx.levels(&cx.velocity_ref);
+    let (value, primary, worst, _) = prioritized(cx.g, cx.n, &levels, cx.t, false);
+    Built {
+        value,
+        report: Some(Report::of(&primary, worst)),
+    }
+}
+
+fn clik2(cx: &mut LawContext) -> Built {
+    let g = &mut *cx.g;
+    let t = cx.t;
+    // accel_ref + k_n J q̇, so that J⁺(·) − k_n q̇ = J⁺ accel_ref − (I − J⁺J) k_n q̇.
+    let rhs: Vec<Id> = (0..cx.m + cx.r)
+        .map(|i| {
+            let kn = g.mul(t.null_space, cx.jqd[i]);
+            g.add(cx.accel_ref[i], kn)
+        })
+        .collect();
+    let dls = cx.dls();
+    let x = dls.apply(cx.g, &rhs);
+    let value = (0..cx.n)
+        .map(|i| {
+            let damp = cx.g.mul(t.null_space, cx.qd[i]);
+            cx.g.sub(x[i], damp)
+        })
+        .collect();
+    Built {
+        value,
+        report: Some(Report::of(&dls, cx.zero)),
+    }
+}
+
+fn computed_torque(cx: &mut LawContext) -> Built {
+    let (g, j) = (&mut *cx.g, cx.joint);
+    let u: Vec<Id> = (0..cx.n)
+        .map(|i| {
+            let ep = g.sub(j.q[i], cx.q[i]);
+            let ev = g.sub(j.qd[i], cx.qd[i]);
+            let p = g.mul(j.kp[i], ep);
+            let d = g.mul(j.kd[i], ev);
+            g.linear(0.0, &[(j.qdd[i], 1.0), (p, 1.0), (d, 1.0)])
+        })
+        .collect();
+    Built {
+        value: cx.torques(&u),
+        report: None,
+    }
+}
+
+fn decoupling(cx: &mut LawContext) -> Built {
+    let levels = cx.levels(&cx.accel_ref);
+    let (y, primary, worst, projector) = prioritized(cx.g, cx.n, &levels, cx.t, true);
+    let projector = projector.expect("prioritized returns the projector when asked");
+    // Null-space damping of any redundancy left: y ← y − N k_n q̇.
+    let g = &mut *cx.g;
+    let damp: Vec<Id> = cx.qd.iter().map(|&v| g.mul(cx.t.null_space, v)).collect();
+    let nd = solve::mat_vec(g, &projector, &damp);
+    let y: Vec<Id> = y.iter().zip(&nd).map(|(&a, &b)| g.sub(a, b)).collect();
+    Built {
+        value: cx.torques(&y),
+        report: Some(Report::of(&primary, worst)),
+    }
+}
+
+fn operational_space(cx: &mut LawContext) -> Built {
+    let (m, n, t) = (cx.m, cx.n, cx.t);
+    let je: Vec<Vec<Id>> = cx.aug.jacobian[..m].to_vec();
+    let v: Vec<Id> = cx.accel_ref[..m].to_vec();
+    let kin = Dls::new(cx.g, je.clone(), t.damping, t.threshold);
+    let g = &mut *cx.g;
+    let zeros = vec![g.constant(0.0); n];
+    let jv_static = JointValues::new(g, cx.canon, cx.q, &zeros, &zeros);
+    let h = dynamics::mass_matrix(g, cx.canon, &jv_static);
+    let jv_vel = JointValues::new(g, cx.canon, cx.q, cx.qd, &zeros);
+    let nle = dynamics::inverse_dynamics(g, cx.canon, &jv_vel, true);
+    let hf = Ldlt::new(g, &h);
+    // A = J H⁻¹ Jᵀ (+ λ² I); Λ = A⁻¹.
+    let hinv_jt: Vec<Vec<Id>> = je.iter().map(|row| hf.solve(g, row)).collect(); // rows = columns of H⁻¹Jᵀ
+    let mut damped = solve::mul_transposed(g, &je, &hinv_jt);
+    for (i, row) in damped.iter_mut().enumerate() {
+        row[i] = g.add(row[i], kin.lambda2);
+    }
+    let af = Ldlt::new(g, &damped);
+    let force = af.solve(g, &v);
+    let jt_force = solve::mat_t_vec(g, &je, &force);
+    // τ₀ = tau0 − k_n q̇; Nᵀ τ₀ = τ₀ − Jᵀ Λ J H⁻¹ τ₀.
+    let tau0: Vec<Id> = (0..n)
+        .map(|i| {
+            let input = g.var(Var::Input(i as u16));
+            let d = g.mul(t.null_space, cx.qd[i]);
+            g.sub(input, d)
+        })
+        .collect();
+    let hinv_tau0 = hf.solve(g, &tau0);
+    let j_hinv_tau0 = solve::mat_vec(g, &je, &hinv_tau0);
+    let lam = af.solve(g, &j_hinv_tau0);
+    let back = solve::mat_t_vec(g, &je, &lam);
+    let value = (0..n)
+        .map(|i| {
+            g.linear(
+                0.0,
+                &[
+                    (jt_force[i], 1.0),
+                    (nle[i], 1.0),
+                    (tau0[i], 1.0),
+                    (back[i], -1.0),
+                ],
+            )
+        })
+        .collect();
+    Built {
+        value,
+        report: Some(Report::of(&kin, cx.zero)),
     }
 }
 
@@ -440,207 +742,124 @@ pub fn build(
             ret: Ret::Arrays,
         },
     ];
-    let base = FIRST_STRUCT_INPUT;
-    let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
-    let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
-    let levels_of = |rows: &[Vec<Id>], target: &[Id]| -> Vec<(Vec<Vec<Id>>, Vec<Id>)> {
-        let mut levels = vec![(rows[..m].to_vec(), target[..m].to_vec())];
-        for c in 0..r {
-            levels.push((vec![rows[m + c].clone()], vec![target[m + c]]));
-        }
-        levels
-    };
     let mut laws = spec.laws.clone();
     laws.sort();
     laws.dedup();
+    if laws.is_empty() {
+        return out;
+    }
+    let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
+    let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
+    // The task-space and the joint-space structs both start at the first
+    // struct slot: no law takes both.
+    let (t, target_arg, gains_arg) = task_inputs(g, kind, r, FIRST_STRUCT_INPUT);
+    let (joint, joint_target_arg, joint_gains_arg) = joint_inputs(g, n, FIRST_STRUCT_INPUT);
+    let e = task_error(g, kind, &aug, &t);
+    let ke: Vec<Id> = e.iter().zip(&t.kp).map(|(&e, &k)| g.mul(e, k)).collect();
+    let velocity_ref: Vec<Id> = t
+        .velocity
+        .iter()
+        .zip(&ke)
+        .map(|(&v, &k)| g.add(v, k))
+        .collect();
+    let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
+    let accel_ref: Vec<Id> = (0..m + r)
+        .map(|i| {
+            let verr = g.sub(t.velocity[i], jqd[i]);
+            let d = g.mul(t.kd[i], verr);
+            g.linear(
+                0.0,
+                &[
+                    (t.acceleration[i], 1.0),
+                    (d, 1.0),
+                    (ke[i], 1.0),
+                    (aug.jdot_qd[i], -1.0),
+                ],
+            )
+        })
+        .collect();
+    let zero = g.constant(0.0);
+    let mut cx = LawContext {
+        g,
+        canon,
+        n,
+        m,
+        r,
+        aug: &aug,
+        t: &t,
+        joint: &joint,
+        q: &q,
+        qd: &qd,
+        ke,
+        velocity_ref,
+        accel_ref,
+        jqd,
+        zero,
+    };
     for law in laws {
-        let (t, target_arg, gains_arg) = task_inputs(g, kind, r, base);
-        let e = task_error(g, kind, &aug, &t);
-        let ke: Vec<Id> = e.iter().zip(&t.kp).map(|(&e, &k)| g.mul(e, k)).collect();
-        // ẋ_d + K e (first-order laws) and, per row, ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇
-        // (second-order laws); nodes a law does not use are never emitted.
-        let velocity_ref: Vec<Id> = t
-            .velocity
+        let entry = law.entry();
+        let built = (entry.build)(&mut cx);
+        let args = entry
+            .args
             .iter()
-            .zip(&ke)
-            .map(|(&v, &k)| g.add(v, k))
-            .collect();
-        let jqd = solve::mat_vec(g, &aug.jacobian, &qd);
-        let accel_ref: Vec<Id> = (0..m + r)
-            .map(|i| {
-                let verr = g.sub(t.velocity[i], jqd[i]);
-                let d = g.mul(t.kd[i], verr);
-                g.linear(
-                    0.0,
-                    &[
-                        (t.acceleration[i], 1.0),
-                        (d, 1.0),
-                        (ke[i], 1.0),
-                        (aug.jdot_qd[i], -1.0),
-                    ],
-                )
+            .map(|a| match a {
+                LawArg::Q => Arg::Q,
+                LawArg::Qd => Arg::Qd,
+                LawArg::Target => target_arg.clone(),
+                LawArg::Gains => gains_arg.clone(),
+                LawArg::JointTarget => joint_target_arg.clone(),
+                LawArg::JointGains => joint_gains_arg.clone(),
+                LawArg::Tau0 => Arg::Inputs {
+                    name: "tau0",
+                    first: 0,
+                },
             })
             .collect();
-        let nan_free_zero = g.constant(0.0);
-        let f = match law {
-            Law::ClikTranspose => {
-                let value = solve::mat_t_vec(g, &aug.jacobian, &ke);
-                let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
-                command(
-                    law.name(),
-                    "CLIK with the Jacobian transpose (eq. 15/16): `q̇ = Jᵀ K e`; returns joint velocities.".into(),
-                    vec![Arg::Q, target_arg, gains_arg],
-                    value,
-                    report(&dls, nan_free_zero),
-                )
-            }
-            Law::Clik => {
-                let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
-                let value = dls.apply(g, &velocity_ref);
-                command(
-                    law.name(),
-                    "CLIK with the damped pseudoinverse (eq. 16): `q̇ = J⁺_λ (ẋ_d + K e)`; returns joint velocities.".into(),
-                    vec![Arg::Q, target_arg, gains_arg],
-                    value,
-                    report(&dls, nan_free_zero),
-                )
-            }
-            Law::TaskPriority => {
-                let levels = levels_of(&aug.jacobian, &velocity_ref);
-                let (value, primary, worst, _) = prioritized(g, n, &levels, &t, false);
-                command(
-                    law.name(),
-                    "Task-priority CLIK (eq. 17): the end-effector task exactly (undamped away from singularities), each constraint in declaration order in the null space of the levels above; returns joint velocities. `constraint_conditioning` is the smallest norm of a projected constraint row: near zero the constraint conflicts with the task.".into(),
-                    vec![Arg::Q, target_arg, gains_arg],
-                    value,
-                    report(&primary, worst),
-                )
-            }
-            Law::Clik2 => {
-                // accel_ref + k_n J q̇, so that J⁺(·) − k_n q̇ = J⁺ accel_ref − (I − J⁺J) k_n q̇.
-                let rhs: Vec<Id> = (0..m + r)
-                    .map(|i| {
-                        let kn = g.mul(t.null_space, jqd[i]);
-                        g.add(accel_ref[i], kn)
-                    })
-                    .collect();
-                let dls = Dls::new(g, aug.jacobian.clone(), t.damping, t.threshold);
-                let x = dls.apply(g, &rhs);
-                let value: Vec<Id> = (0..n)
-                    .map(|i| {
-                        let damp = g.mul(t.null_space, qd[i]);
-                        g.sub(x[i], damp)
-                    })
-                    .collect();
-                command(
-                    law.name(),
-                    "Second-order CLIK: `q̈_d = J⁺_λ (ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇) − (I − J⁺J) k_n q̇`; returns joint accelerations (integrate them for `q̇_d`, `q_d`).".into(),
-                    vec![Arg::Q, Arg::Qd, target_arg, gains_arg],
-                    value,
-                    report(&dls, nan_free_zero),
-                )
-            }
-            Law::ComputedTorque => {
-                let joint = |name| ControlType { name, size: n };
-                let mut jt = Layout::new("reference", joint("JointTarget"), base);
-                let qr = jt.array(g, "q", &[], n);
-                let qdr = jt.array(g, "qd", &[], n);
-                let qddr = jt.array(g, "qdd", &[], n);
-                let mut jg = Layout::new("gains", joint("JointGains"), jt.next);
-                let kp = jg.array(g, "kp", &[], n);
-                let kd = jg.array(g, "kd", &[], n);
-                let u: Vec<Id> = (0..n)
-                    .map(|i| {
-                        let ep = g.sub(qr[i], q[i]);
-                        let ev = g.sub(qdr[i], qd[i]);
-                        let p = g.mul(kp[i], ep);
-                        let d = g.mul(kd[i], ev);
-                        g.linear(0.0, &[(qddr[i], 1.0), (p, 1.0), (d, 1.0)])
-                    })
-                    .collect();
-                let jv = JointValues::new(g, canon, &q, &qd, &u);
-                let tau = dynamics::inverse_dynamics(g, canon, &jv, true);
-                Function {
-                    name: law.name(),
-                    doc: "Computed torque (eq. 18): `τ = H u + C q̇ + g` with `u = q̈_d + K_v (q̇_d − q̇) + K_p (q_d − q)`, evaluated as one Newton–Euler pass at `q̈ = u`; returns joint torques.".into(),
-                    args: vec![Arg::Q, Arg::Qd, jt.arg(), jg.arg()],
-                    outputs: vec![Output { name: "tau", shape: Shape::Vector(n), roots: tau }],
-                    ret: Ret::Arrays,
-                }
-            }
-            Law::Decoupling => {
-                let levels = levels_of(&aug.jacobian, &accel_ref);
-                let (y, primary, worst, projector) = prioritized(g, n, &levels, &t, true);
-                let projector = projector.expect("asked for");
-                // Null-space damping of any redundancy left: y ← y − N k_n q̇.
-                let damp: Vec<Id> = qd.iter().map(|&v| g.mul(t.null_space, v)).collect();
-                let nd = solve::mat_vec(g, &projector, &damp);
-                let y: Vec<Id> = y.iter().zip(&nd).map(|(&a, &b)| g.sub(a, b)).collect();
-                let jv = JointValues::new(g, canon, &q, &qd, &y);
-                let tau = dynamics::inverse_dynamics(g, canon, &jv, true);
-                command(
-                    law.name(),
-                    "Task-space nonlinear decoupling on the augmented task (eq. 19–23): `τ = H y + C q̇ + g`, `y = J^# (v − J̇ q̇)`, `v = ẍ_d + K_D (ẋ_d − J q̇) + K_P e`; `J^#` resolves the task and then each constraint by priority (eq. 24), which is `J⁻¹` when the augmented Jacobian is square and full rank; returns joint torques.".into(),
-                    vec![Arg::Q, Arg::Qd, target_arg, gains_arg],
-                    tau,
-                    report(&primary, worst),
-                )
-            }
-            Law::OperationalSpace => {
-                let je: Vec<Vec<Id>> = aug.jacobian[..m].to_vec();
-                let v: Vec<Id> = accel_ref[..m].to_vec();
-                let zeros = vec![g.constant(0.0); n];
-                let jv_static = JointValues::new(g, canon, &q, &zeros, &zeros);
-                let h = dynamics::mass_matrix(g, canon, &jv_static);
-                let jv_vel = JointValues::new(g, canon, &q, &qd, &zeros);
-                let nle = dynamics::inverse_dynamics(g, canon, &jv_vel, true);
-                let hf = Ldlt::new(g, &h);
-                // A = J H⁻¹ Jᵀ (+ λ² I); Λ = A⁻¹.
-                let hinv_jt: Vec<Vec<Id>> = je.iter().map(|row| hf.solve(g, row)).collect(); // rows = columns of H⁻¹Jᵀ
-                let a = solve::mul_transposed(g, &je, &hinv_jt);
-                let kin = Dls::new(g, je.clone(), t.damping, t.threshold);
-                let mut damped = a.clone();
-                for (i, row) in damped.iter_mut().enumerate() {
-                    row[i] = g.add(row[i], kin.lambda2);
-                }
-                let af = Ldlt::new(g, &damped);
-                let force = af.solve(g, &v);
-                let jt_force = solve::mat_t_vec(g, &je, &force);
-                // τ₀ = tau0 − k_n q̇; Nᵀ τ₀ = τ₀ − Jᵀ Λ J H⁻¹ τ₀.
-                let tau0_in: Vec<Id> = (0..n).map(|i| g.var(Var::Input(i as u16))).collect();
-                let tau0: Vec<Id> = (0..n)
-                    .map(|i| {
-                        let d = g.mul(t.null_space, qd[i]);
-                        g.sub(tau0_in[i], d)
-                    })
-                    .collect();
-                let hinv_tau0 = hf.solve(g, &tau0);
-                let j_hinv_tau0 = solve::mat_vec(g, &je, &hinv_tau0);
-                let lam = af.solve(g, &j_hinv_tau0);
-                let back = solve::mat_t_vec(g, &je, &lam);
-                let tau: Vec<Id> = (0..n)
-                    .map(|i| {
-                        g.linear(
-                            0.0,
-                            &[
-                                (jt_force[i], 1.0),
-                                (nle[i], 1.0),
-                                (tau0[i], 1.0),
-                                (back[i], -1.0),
-                            ],
-                        )
-                    })
-                    .collect();
-                command(
-                    law.name(),
-                    "Operational-space control (Khatib, eq. 9–10) of the end-effector task: `τ = J_eᵀ Λ (v − J̇_e q̇) + C q̇ + g + (I − J_eᵀ J̄_eᵀ) τ₀`, `Λ = (J_e H⁻¹ J_eᵀ + λ² I)⁻¹`, `J̄_e = H⁻¹ J_eᵀ Λ`, `τ₀ = tau0 − k_n q̇`; returns joint torques.".into(),
-                    vec![Arg::Q, Arg::Qd, target_arg, gains_arg, Arg::Inputs { name: "tau0", first: 0 }],
-                    tau,
-                    report(&kin, nan_free_zero),
-                )
-            }
+        let value = Output {
+            name: "value",
+            shape: Shape::Vector(n),
+            roots: built.value,
         };
-        out.push(f);
+        let (outputs, ret) = match (entry.returns, built.report) {
+            (Returns::Command, Some(report)) => (
+                vec![
+                    value,
+                    Output {
+                        name: "conditioning",
+                        shape: Shape::Vector(CONDITIONING_FIELDS.len()),
+                        roots: report.roots(),
+                    },
+                ],
+                Ret::Command,
+            ),
+            _ => (
+                vec![Output {
+                    name: "tau",
+                    ..value
+                }],
+                Ret::Arrays,
+            ),
+        };
+        out.push(Function {
+            name: entry.name,
+            doc: entry.doc.into(),
+            args,
+            outputs,
+            ret,
+        });
     }
     out
+}
+
+/// The joint-space reference and gains structs of computed torque.
+fn joint_inputs(g: &mut Graph, n: usize, base: u16) -> (JointInputs, Arg, Arg) {
+    let joint = |name| ControlType { name, size: n };
+    let mut jt = Layout::new("reference", joint("JointTarget"), base);
+    let q = jt.array(g, "q", &[], n);
+    let qd = jt.array(g, "qd", &[], n);
+    let qdd = jt.array(g, "qdd", &[], n);
+    let mut jg = Layout::new("gains", joint("JointGains"), jt.next);
+    let kp = jg.array(g, "kp", &[], n);
+    let kd = jg.array(g, "kd", &[], n);
+    (JointInputs { q, qd, qdd, kp, kd }, jt.arg(), jg.arg())
 }

@@ -18,6 +18,7 @@ use quote::{format_ident, quote};
 use crate::backend::{self, Backend};
 use crate::cost;
 use crate::expr::Var;
+use crate::function::CONDITIONING_FIELDS;
 use crate::functions::{Arg, Function, Ret, Shape};
 use crate::lower::{Op, Operand, Program, Stmt, Value};
 use crate::stats::OpCount;
@@ -124,23 +125,18 @@ pub fn lowered_with(
     let (ret_type, ret) = match f.ret {
         Ret::Command => {
             let value = &outputs[0];
-            let report = f.outputs[0].roots.len()..f.outputs[0].roots.len() + 4;
-            let c: Vec<TokenStream> = program.outputs[report]
-                .iter()
-                .map(|r| names.operand(r))
-                .collect();
-            let (w, damping, pivot, constraint) = (&c[0], &c[1], &c[2], &c[3]);
+            let start = f.outputs[0].roots.len();
+            let fields = CONDITIONING_FIELDS.iter().enumerate().map(|(i, field)| {
+                let field = Ident::new(field, Span::call_site());
+                let value = names.operand(&program.outputs[start + i]);
+                quote! { #field: #value }
+            });
             (
                 quote! { ::kinodyn::control::Command<#n_lit> },
                 quote! {
                     ::kinodyn::control::Command {
                         value: #value,
-                        conditioning: ::kinodyn::control::Conditioning {
-                            manipulability: #w,
-                            damping: #damping,
-                            pivot_ratio: #pivot,
-                            constraint_conditioning: #constraint,
-                        },
+                        conditioning: ::kinodyn::control::Conditioning { #(#fields),* },
                     }
                 },
             )

@@ -133,13 +133,23 @@ impl From<Param> for Arg {
     }
 }
 
+/// The fields of `kinodyn::control::Conditioning`, in the order of a
+/// [`Ret::Command`] function's second output.
+pub const CONDITIONING_FIELDS: [&str; 4] = [
+    "manipulability",
+    "damping",
+    "pivot_ratio",
+    "constraint_conditioning",
+];
+
 /// How a generated function returns its outputs.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Ret {
     /// One array, or a tuple of arrays.
     Arrays,
     /// `::kinodyn::control::Command { value, conditioning }` from two outputs:
-    /// the command (N) and the conditioning report (4).
+    /// the command (N) and the conditioning report, one scalar per
+    /// [`CONDITIONING_FIELDS`] entry.
     Command,
 }
 

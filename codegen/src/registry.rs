@@ -10,8 +10,10 @@
 //! Adding a function is one entry here and its algorithm (plus, as the
 //! independent check requires, its reference in the runtime crate).
 //!
-//! The control laws are built by [`crate::control`] from the task and the
-//! constraints, and are listed there.
+//! The control laws have a table of the same form in [`crate::control`]
+//! (`laws!`: name, doc, typed arguments, what it returns, build), since
+//! they are built from the task and the constraints rather than the
+//! model alone.
 
 use kinodyn_model::Model;
 

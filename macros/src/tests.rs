@@ -435,13 +435,15 @@ fn control_syntax_errors_do_not_hide_the_next_option() {
     }
 }
 
-/// The attribute's docs name every function and group of the registry.
+/// The attribute's docs name every function and group of the registry, and
+/// every law of the law table.
 #[test]
 fn docs_name_every_registered_function() {
     let docs = include_str!("lib.rs");
     let names = Kind::ALL.map(|k| k.name());
     let groups = kinodyn_codegen::registry::Group::ALL.map(|g| g.name());
-    for name in names.iter().chain(&groups) {
+    let laws = kinodyn_codegen::control::Law::ALL.map(|l| l.name());
+    for name in names.iter().chain(&groups).chain(&laws) {
         assert!(
             docs.contains(&format!("`{name}`")),
             "macros/src/lib.rs lacks `{name}`"
