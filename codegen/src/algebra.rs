@@ -42,8 +42,16 @@ pub trait Algebra {
     /// `a · b`.
     fn mul(&mut self, a: Self::S, b: Self::S) -> Self::S;
     /// `1 / a`.
+    #[allow(
+        dead_code,
+        reason = "part of the algebra; the algorithms over it (kinematics, RNEA, CRBA) do not divide yet"
+    )]
     fn recip(&mut self, a: Self::S) -> Self::S;
     /// `√a`.
+    #[allow(
+        dead_code,
+        reason = "part of the algebra; the algorithms over it (kinematics, RNEA, CRBA) take no roots yet"
+    )]
     fn sqrt(&mut self, a: Self::S) -> Self::S;
     /// `(sin a, cos a)`.
     fn sin_cos(&mut self, a: Self::S) -> (Self::S, Self::S);

@@ -1,6 +1,6 @@
 //! Lowered program → Rust tokens: one `let` per statement of the
-//! [`crate::lower::Program`] (live nodes in graph order after the hoisted
-//! `sin`/`cos` calls, sums and products as the [`crate::reuse`] plan
+//! `crate::lower::Program` (live nodes in graph order after the hoisted
+//! `sin`/`cos` calls, sums and products as the `crate::reuse` plan
 //! rewrites them), long bodies grouped into the program's blocks.
 //!
 //! Each generated function takes plain arrays (`&[f64; N]`) or the control
@@ -216,7 +216,7 @@ impl InputNames {
     }
 }
 
-/// A float literal that round-trips ([`backend::f64_literal`]), for the
+/// A float literal that round-trips (`backend::f64_literal`), for the
 /// `f64` constants of the robot's description (limits, gravity).
 pub fn literal(x: f64) -> TokenStream {
     backend::f64_literal(x)

@@ -6,7 +6,7 @@
 //! subexpression twice returns the same [`Id`].
 //!
 //! Nodes are kept in a canonical form by the constructors in
-//! [`crate::simplify`]: sums are flat linear combinations `c0 + Σ cᵢ·xᵢ`
+//! `crate::simplify`: sums are flat linear combinations `c0 + Σ cᵢ·xᵢ`
 //! sorted by operand, products are flat power products `Π xᵢ^eᵢ` sorted by
 //! operand, constants are folded. This module holds only the data and the
 //! interning; the rules live in `simplify`.

@@ -1,34 +1,44 @@
 //! kinodyn's generator: Model → expression graph → simplified graph → Rust.
 //! The stages and the module map are in `docs/DESIGN.md`.
+//!
+//! For a build script, [`Builder`] is the whole interface. The public
+//! modules are what the `derive_robot` macro, the `kinodyn` command-line
+//! tool and the test suites use besides: the registry of generated
+//! functions and laws, the option check, `generate` and its output, the
+//! interpreter over the graph ([`functions::Functions`]). The algorithms,
+//! the simplifier, the lowering and the emission backends are internal.
 #![warn(missing_docs)]
 
-pub mod algebra;
-pub mod backend;
+// The interface.
 pub mod builder;
-pub mod canonical;
 pub mod constraint;
 pub mod control;
-pub mod cost;
-pub mod differentiate;
-pub mod dynamics;
 pub mod emit;
 pub mod error;
 pub mod expr;
 pub mod function;
 pub mod functions;
-pub mod kinematics;
-pub mod lower;
 pub mod options;
 pub mod output;
 pub mod registry;
-pub mod reuse;
 pub mod robot;
-pub mod simplify;
-pub mod solve;
 pub mod stats;
 pub mod task;
 pub mod text;
-pub mod vec3;
+
+// The stages behind it.
+mod algebra;
+mod backend;
+mod canonical;
+mod cost;
+mod differentiate;
+mod dynamics;
+mod kinematics;
+mod lower;
+mod reuse;
+mod simplify;
+mod solve;
+mod vec3;
 
 pub use builder::Builder;
 pub use error::Error;

@@ -1,7 +1,7 @@
 //! Operation counts of generated functions: the noise-free cost figure.
 //!
-//! A function is counted as emitted: its [`Program`] statement by statement,
-//! each with [`crate::lower::Stmt::cost`] (the rules are in [`crate::cost`]).
+//! A function is counted as emitted: its `Program` statement by statement,
+//! each with `crate::lower::Stmt::cost` (the rules are in `crate::cost`).
 
 use crate::expr::{Graph, Id};
 use crate::lower::Program;
