@@ -189,7 +189,8 @@ pub fn group_parameters(bodies: &mut [Body]) {
         };
         let (rotation, translation, parent) = (b.rotation, b.translation, b.parent);
         if let Some(p) = parent {
-            let (m, h, inertia) = shift(moved, &rotation, translation);
+            let (m, h, inertia) =
+                crate::dynamics::shift_mass_properties(&mut F64, moved, (&rotation, translation));
             let parent = &mut bodies[p];
             parent.mass += m;
             for k in 0..3 {
@@ -200,33 +201,6 @@ pub fn group_parameters(bodies: &mut [Body]) {
             }
         }
     }
-}
-
-/// Mass properties `(m, h, I)` about a frame's origin, re-expressed about
-/// the origin of a frame in which the first has rotation `r` and origin `t`:
-/// `h' = R h + m t`, `I' = R I Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
-///
-/// The same formula as [`crate::dynamics::shift_mass_properties`], not yet
-/// the same code: that one, on [`F64`], rounds differently (it forms
-/// `m·|t|² − m·tₐ²` where this forms `m·(|t|² − tₐ²)`, sums in another
-/// order, and mirrors the upper triangle), which moves grouped parameters by
-/// ulps, changes generated constants (UR5) and, where a constant then
-/// cancels, operation counts (the Coriolis matrix of 7 synthetic robots).
-/// Switching is a separate, output-changing step.
-pub(crate) fn shift((m, h, i): (f64, Vec3, Mat3), r: &Mat3, t: Vec3) -> (f64, Vec3, Mat3) {
-    let rh = mat_vec(r, h);
-    let rot = mat_mul(&mat_mul(r, &i), &transpose(r));
-    let tt = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
-    let trh = t[0] * rh[0] + t[1] * rh[1] + t[2] * rh[2];
-    let mut out = rot;
-    for a in 0..3 {
-        for b in 0..3 {
-            let delta = if a == b { 1.0 } else { 0.0 };
-            out[a][b] +=
-                m * (tt * delta - t[a] * t[b]) + 2.0 * trh * delta - t[a] * rh[b] - rh[a] * t[b];
-        }
-    }
-    (m, [0, 1, 2].map(|k| rh[k] + m * t[k]), out)
 }
 
 /// A rotation `A` with `A·e_z = axis`: a signed permutation when the axis is

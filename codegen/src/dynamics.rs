@@ -468,10 +468,9 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
 /// body's into its parent's frame): `h' = R·h + m·t`,
 /// `I' = R·I·Rᵀ + m(|t|²𝟙 − t tᵀ) + 2(t·Rh)𝟙 − t(Rh)ᵀ − (Rh)tᵀ`.
 ///
-/// Generic over the algebra; on the graph it forms the composite bodies of
-/// [`mass_matrix`]. The grouping of inertial parameters
-/// ([`crate::canonical::group_parameters`]) still has its own `f64` copy,
-/// which rounds differently (see there).
+/// Generic over the algebra: on the graph it forms the composite bodies of
+/// [`mass_matrix`]; in `f64` it moves the grouped inertial parameters of
+/// the canonical model (`crate::canonical`) into the parent body.
 pub fn shift_mass_properties<A: Algebra>(
     g: &mut A,
     (m, h, i): (A::S, V3<A::S>, M3<A::S>),
@@ -582,26 +581,51 @@ pub fn potential_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> I
 mod tests {
     use super::*;
     use crate::algebra::F64;
-    use crate::canonical::{axis_frame, shift};
+    use crate::canonical::axis_frame;
 
-    /// The `f64` shift and the generic one are one formula (to rounding).
+    type Props = (f64, [f64; 3], [[f64; 3]; 3]);
+
+    fn close(a: Props, b: Props) {
+        assert!((a.0 - b.0).abs() < 1e-14);
+        for k in 0..3 {
+            assert!((a.1[k] - b.1[k]).abs() < 1e-14, "h[{k}]");
+            for l in 0..3 {
+                assert!((a.2[k][l] - b.2[k][l]).abs() < 1e-14, "I[{k}][{l}]");
+            }
+        }
+    }
+
+    /// About the centre of mass (`h = 0`) and without rotation the shift is
+    /// the parallel-axis theorem `I + m(|t|²𝟙 − t tᵀ)`, `h = m t`.
     #[test]
-    fn shift_is_the_generic_shift() {
-        let r = axis_frame([0.48, -0.6, 0.64]);
-        let t = [0.3, -0.125, 0.07];
-        let moved = (
+    fn shift_is_the_parallel_axis_theorem() {
+        let eye = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let (m, t) = (1.7, [0.3, -0.125, 0.07]);
+        let inertia = [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]];
+        let tt: f64 = t.iter().map(|x| x * x).sum();
+        let want = std::array::from_fn(|a| {
+            std::array::from_fn(|b| inertia[a][b] + m * (tt * eye[a][b] - t[a] * t[b]))
+        });
+        let got = shift_mass_properties(&mut F64, (m, [0.0; 3], inertia), (&eye, t));
+        close(got, (m, t.map(|x| m * x), want));
+    }
+
+    /// Two shifts are the shift by the composed placement
+    /// `(R₂R₁, R₂t₁ + t₂)`.
+    #[test]
+    fn shifts_compose() {
+        let body = (
             1.7,
             [0.05, -0.02, 0.11],
             [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]],
         );
-        let (m, h, i) = shift(moved, &r, t);
-        let (gm, gh, gi) = shift_mass_properties(&mut F64, moved, (&r, t));
-        assert_eq!(m, gm);
-        for a in 0..3 {
-            assert!((h[a] - gh[a]).abs() < 1e-14, "h[{a}]");
-            for b in 0..3 {
-                assert!((i[a][b] - gi[a][b]).abs() < 1e-14, "I[{a}][{b}]");
-            }
-        }
+        let (r1, t1) = (axis_frame([0.48, -0.6, 0.64]), [0.3, -0.125, 0.07]);
+        let (r2, t2) = (axis_frame([0.0, 0.6, -0.8]), [-0.2, 0.4, 0.5]);
+        let once = shift_mass_properties(&mut F64, body, (&r1, t1));
+        let twice = shift_mass_properties(&mut F64, once, (&r2, t2));
+        let r = vec3::m_m(&mut F64, &r2, &r1);
+        let r2t1 = vec3::m_v(&mut F64, &r2, t1);
+        let t = vec3::v_add(&mut F64, r2t1, t2);
+        close(twice, shift_mass_properties(&mut F64, body, (&r, t)));
     }
 }
