@@ -41,12 +41,16 @@ pub trait Algebra {
     fn dot(&mut self, a: &[Self::S], b: &[Self::S]) -> Self::S;
     /// `a · b`.
     fn mul(&mut self, a: Self::S, b: Self::S) -> Self::S;
+    /// `Π items` (`1` when empty).
+    fn product(&mut self, items: &[Self::S]) -> Self::S;
     /// `1 / a`.
-    #[allow(
-        dead_code,
-        reason = "part of the algebra; the algorithms over it (kinematics, RNEA, CRBA) do not divide yet"
-    )]
     fn recip(&mut self, a: Self::S) -> Self::S;
+    /// `a / b`.
+    fn div(&mut self, a: Self::S, b: Self::S) -> Self::S;
+    /// The smaller of `a` and `b`.
+    fn min(&mut self, a: Self::S, b: Self::S) -> Self::S;
+    /// The larger of `a` and `b`.
+    fn max(&mut self, a: Self::S, b: Self::S) -> Self::S;
     /// `√a`.
     #[allow(
         dead_code,
@@ -90,8 +94,20 @@ impl Algebra for Graph {
     fn mul(&mut self, a: Id, b: Id) -> Id {
         Graph::mul(self, a, b)
     }
+    fn product(&mut self, items: &[Id]) -> Id {
+        Graph::product(self, items)
+    }
     fn recip(&mut self, a: Id) -> Id {
         Graph::recip(self, a)
+    }
+    fn div(&mut self, a: Id, b: Id) -> Id {
+        Graph::div(self, a, b)
+    }
+    fn min(&mut self, a: Id, b: Id) -> Id {
+        Graph::min(self, a, b)
+    }
+    fn max(&mut self, a: Id, b: Id) -> Id {
+        Graph::max(self, a, b)
     }
     fn sqrt(&mut self, a: Id) -> Id {
         Graph::sqrt(self, a)
@@ -149,8 +165,20 @@ impl Algebra for F64 {
     fn mul(&mut self, a: f64, b: f64) -> f64 {
         a * b
     }
+    fn product(&mut self, items: &[f64]) -> f64 {
+        items.iter().product()
+    }
     fn recip(&mut self, a: f64) -> f64 {
         1.0 / a
+    }
+    fn div(&mut self, a: f64, b: f64) -> f64 {
+        a / b
+    }
+    fn min(&mut self, a: f64, b: f64) -> f64 {
+        a.min(b)
+    }
+    fn max(&mut self, a: f64, b: f64) -> f64 {
+        a.max(b)
     }
     fn sqrt(&mut self, a: f64) -> f64 {
         a.sqrt()

@@ -335,7 +335,7 @@ fn task_error(g: &mut Graph, kind: TaskKind, aug: &Augmented, t: &TaskInputs) ->
 /// A damped least-squares inverse `J⁺_λ = Jᵀ (J Jᵀ + λ² I)⁻¹` and its conditioning.
 struct Dls {
     jac: Vec<Vec<Id>>,
-    damped: Ldlt,
+    damped: Ldlt<Id>,
     manipulability: Id,
     lambda2: Id,
     pivot_ratio: Id,

@@ -1,22 +1,22 @@
-//! Small dense linear algebra unrolled on the graph: fixed-size factorisations
-//! with no branches (a non-positive pivot yields an infinity or NaN at run
-//! time, never a panic).
+//! Small dense linear algebra unrolled over an [`Algebra`] (on the graph:
+//! fixed-size factorisations with no branches; a non-positive pivot yields
+//! an infinity or NaN at run time, never a panic).
 
-use crate::expr::{Graph, Id};
+use crate::algebra::Algebra;
 
 /// An unrolled `A = L D Lᵀ` factorisation of a symmetric matrix (no square
 /// roots; `L` unit lower triangular).
 #[derive(Clone, Debug)]
-pub struct Ldlt {
-    l: Vec<Vec<Id>>,
+pub struct Ldlt<S> {
+    l: Vec<Vec<S>>,
     /// The pivots `D`.
-    pub d: Vec<Id>,
-    d_inv: Vec<Id>,
+    pub d: Vec<S>,
+    d_inv: Vec<S>,
 }
 
-impl Ldlt {
+impl<S: Copy> Ldlt<S> {
     /// Factorises the symmetric matrix `a` (only the lower triangle is read).
-    pub fn new(g: &mut Graph, a: &[Vec<Id>]) -> Ldlt {
+    pub fn new<A: Algebra<S = S>>(g: &mut A, a: &[Vec<S>]) -> Ldlt<S> {
         let n = a.len();
         let zero = g.constant(0.0);
         let mut l = vec![vec![zero; n]; n];
@@ -46,7 +46,7 @@ impl Ldlt {
     }
 
     /// Solves `A x = b`.
-    pub fn solve(&self, g: &mut Graph, b: &[Id]) -> Vec<Id> {
+    pub fn solve<A: Algebra<S = S>>(&self, g: &mut A, b: &[S]) -> Vec<S> {
         let n = b.len();
         let zero = g.constant(0.0);
         let mut y = vec![zero; n];
@@ -58,7 +58,7 @@ impl Ldlt {
             }
             y[i] = g.linear(0.0, &terms);
         }
-        let z: Vec<Id> = (0..n).map(|i| g.mul(y[i], self.d_inv[i])).collect();
+        let z: Vec<S> = (0..n).map(|i| g.mul(y[i], self.d_inv[i])).collect();
         let mut x = vec![zero; n];
         for i in (0..n).rev() {
             let mut terms = vec![(z[i], 1.0)];
@@ -72,13 +72,13 @@ impl Ldlt {
     }
 
     /// `det A = Π dᵢ`.
-    pub fn determinant(&self, g: &mut Graph) -> Id {
+    pub fn determinant<A: Algebra<S = S>>(&self, g: &mut A) -> S {
         g.product(&self.d)
     }
 
     /// `min dᵢ / max dᵢ`: 1 for a well-conditioned matrix, towards 0 as it
     /// loses rank (a cheap conditioning indicator).
-    pub fn pivot_ratio(&self, g: &mut Graph) -> Id {
+    pub fn pivot_ratio<A: Algebra<S = S>>(&self, g: &mut A) -> S {
         let (mut lo, mut hi) = (self.d[0], self.d[0]);
         for &x in &self.d[1..] {
             lo = g.min(lo, x);
@@ -89,29 +89,74 @@ impl Ldlt {
 }
 
 /// Solves `A x = b` for a symmetric positive definite `A` by its unrolled `L D Lᵀ` factorisation.
-pub fn ldlt_solve(g: &mut Graph, a: &[Vec<Id>], b: &[Id]) -> Vec<Id> {
+pub fn ldlt_solve<A: Algebra>(g: &mut A, a: &[Vec<A::S>], b: &[A::S]) -> Vec<A::S> {
     Ldlt::new(g, a).solve(g, b)
 }
 
 /// `A Bᵀ` for row-major `A` (r x k) and `B` (s x k).
-pub fn mul_transposed(g: &mut Graph, a: &[Vec<Id>], b: &[Vec<Id>]) -> Vec<Vec<Id>> {
+pub fn mul_transposed<A: Algebra>(g: &mut A, a: &[Vec<A::S>], b: &[Vec<A::S>]) -> Vec<Vec<A::S>> {
     a.iter()
         .map(|ra| b.iter().map(|rb| g.dot(ra, rb)).collect())
         .collect()
 }
 
 /// `A x`.
-pub fn mat_vec(g: &mut Graph, a: &[Vec<Id>], x: &[Id]) -> Vec<Id> {
+pub fn mat_vec<A: Algebra>(g: &mut A, a: &[Vec<A::S>], x: &[A::S]) -> Vec<A::S> {
     a.iter().map(|row| g.dot(row, x)).collect()
 }
 
 /// `Aᵀ x`.
-pub fn mat_t_vec(g: &mut Graph, a: &[Vec<Id>], x: &[Id]) -> Vec<Id> {
+pub fn mat_t_vec<A: Algebra>(g: &mut A, a: &[Vec<A::S>], x: &[A::S]) -> Vec<A::S> {
     let cols = a.first().map_or(0, Vec::len);
     (0..cols)
         .map(|j| {
-            let col: Vec<Id> = a.iter().map(|row| row[j]).collect();
+            let col: Vec<A::S> = a.iter().map(|row| row[j]).collect();
             g.dot(&col, x)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::F64;
+
+    /// An SPD matrix `M Mᵀ + I`.
+    fn spd(n: usize) -> Vec<Vec<f64>> {
+        let m: Vec<Vec<f64>> = (0..n)
+            .map(|i| (0..n).map(|j| ((i * 7 + j * 3) % 5) as f64 - 1.5).collect())
+            .collect();
+        let mut a = mul_transposed(&mut F64, &m, &m);
+        for (i, row) in a.iter_mut().enumerate() {
+            row[i] += 1.0;
+        }
+        a
+    }
+
+    /// The unrolled solve, run on numbers, solves the system.
+    #[test]
+    fn ldlt_solves_on_numbers() {
+        for n in 1..8 {
+            let a = spd(n);
+            let b: Vec<f64> = (0..n).map(|i| i as f64 - 0.5).collect();
+            let x = ldlt_solve(&mut F64, &a, &b);
+            let ax = mat_vec(&mut F64, &a, &x);
+            for (l, r) in ax.iter().zip(&b) {
+                assert!((l - r).abs() < 1e-10, "n = {n}: {ax:?} vs {b:?}");
+            }
+        }
+    }
+
+    /// `det A = Π dᵢ`, and the pivot ratio is 1 for a multiple of `I` and in
+    /// (0, 1] otherwise.
+    #[test]
+    fn determinant_and_pivot_ratio() {
+        let a = vec![vec![4.0, 2.0], vec![2.0, 3.0]];
+        let f = Ldlt::new(&mut F64, &a);
+        assert!((f.determinant(&mut F64) - 8.0).abs() < 1e-12);
+        let r = f.pivot_ratio(&mut F64);
+        assert!((r - 2.0 / 4.0).abs() < 1e-12, "{r}");
+        let i = Ldlt::new(&mut F64, &[vec![2.0, 0.0], vec![0.0, 2.0]]);
+        assert_eq!(i.pivot_ratio(&mut F64), 1.0);
+    }
 }
