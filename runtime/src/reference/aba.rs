@@ -80,17 +80,27 @@ fn cholesky_solve(
     factor: &mut DMatrix<f64>,
     x: &mut DVector<f64>,
 ) {
+    if !cholesky_factor(a, factor) {
+        x.fill(f64::NAN);
+        return;
+    }
+    x.copy_from(b);
+    cholesky_substitute(factor, x.as_mut_slice());
+}
+
+/// Factors symmetric `a = L Lᵀ` into the lower triangle of `factor` (in
+/// place, no allocation; the strict upper triangle keeps `a`'s values).
+/// False when `a` is not positive definite (a pivot is not positive or NaN).
+pub(super) fn cholesky_factor(a: &DMatrix<f64>, factor: &mut DMatrix<f64>) -> bool {
     let n = a.nrows();
     factor.copy_from(a);
-    // Lower-triangular L with a = L Lᵀ, in place.
     for j in 0..n {
         let mut d = factor[(j, j)];
         for k in 0..j {
             d -= factor[(j, k)] * factor[(j, k)];
         }
         if d.is_nan() || d <= 0.0 {
-            x.fill(f64::NAN);
-            return;
+            return false;
         }
         let l = d.sqrt();
         factor[(j, j)] = l;
@@ -102,9 +112,15 @@ fn cholesky_solve(
             factor[(i, j)] = s / l;
         }
     }
-    // L y = b, then Lᵀ x = y.
+    true
+}
+
+/// Overwrites `x` (holding `b`) with the solution of `L Lᵀ x = b`, `L` the
+/// lower triangle of a [`cholesky_factor`] result: `L y = b`, then `Lᵀ x = y`.
+pub(super) fn cholesky_substitute(factor: &DMatrix<f64>, x: &mut [f64]) {
+    let n = factor.nrows();
     for i in 0..n {
-        let mut s = b[i];
+        let mut s = x[i];
         for k in 0..i {
             s -= factor[(i, k)] * x[k];
         }

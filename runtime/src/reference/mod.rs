@@ -18,6 +18,10 @@
 //! | C | [`Reference::coriolis`] | Christoffel-consistent recursion | `coriolis.rs` |
 //! | q̈ | [`Reference::forward_dynamics`] | articulated body (ABA); Cholesky of H with mimic joints | `aba.rs` |
 //! | T, U | [`Reference::kinetic_energy`], [`Reference::potential_energy`] | body velocities and world centres of mass | `energy.rs` |
+//! | ∂τ/∂q, ∂τ/∂q̇ | [`Reference::inverse_dynamics_derivatives`] | forward-mode (tangent) RNEA, one pass per DoF | `derivatives.rs` |
+//! | ∂g/∂q | [`Reference::gravity_derivatives`] | tangent RNEA at q̇ = q̈ = 0 | `derivatives.rs` |
+//! | H⁻¹ | [`Reference::inverse_mass_matrix`] | Cholesky of H (CRBA) | `derivatives.rs` |
+//! | ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ | [`Reference::forward_dynamics_derivatives`] | −H⁻¹ ∂τ/∂(q, q̇) at q̈ = FD(q, q̇, τ); H⁻¹ | `derivatives.rs` |
 //!
 //! # Frames and conventions
 //!
@@ -86,6 +90,7 @@
 mod aba;
 mod coriolis;
 mod crba;
+mod derivatives;
 mod energy;
 mod kinematics;
 mod rnea;
@@ -281,8 +286,27 @@ pub struct Data {
     pub jacobian: Matrix6xX<f64>,
     /// Frame drift J̇q̇ (classical acceleration at q̈ = 0, world axes).
     pub jdot_qd: Vector6<f64>,
-    /// Cholesky factor workspace (forward dynamics with mimic joints).
+    /// Cholesky factor workspace (forward dynamics with mimic joints, H⁻¹).
     pub cholesky: DMatrix<f64>,
+    /// Derivatives: tangent (derivative along one input) of each body's
+    /// velocity, body frame.
+    pub tangent_v: Vec<Motion>,
+    /// Derivatives: tangent of each body's acceleration, body frame.
+    pub tangent_a: Vec<Motion>,
+    /// Derivatives: tangent of the force through each joint, body frame.
+    pub tangent_f: Vec<Force>,
+    /// ∂τ/∂q of inverse dynamics (row: output DoF, column: input DoF).
+    pub dtau_dq: DMatrix<f64>,
+    /// ∂τ/∂q̇ of inverse dynamics.
+    pub dtau_dqd: DMatrix<f64>,
+    /// ∂g/∂q of the gravity torques.
+    pub dg_dq: DMatrix<f64>,
+    /// H⁻¹, which is also ∂q̈/∂τ of forward dynamics.
+    pub inverse_mass_matrix: DMatrix<f64>,
+    /// ∂q̈/∂q of forward dynamics.
+    pub dqdd_dq: DMatrix<f64>,
+    /// ∂q̈/∂q̇ of forward dynamics.
+    pub dqdd_dqd: DMatrix<f64>,
 }
 
 impl Data {
@@ -317,6 +341,15 @@ impl Data {
             jacobian: Matrix6xX::zeros(n),
             jdot_qd: Vector6::zeros(),
             cholesky: DMatrix::zeros(n, n),
+            tangent_v: vec![Motion::zero(); nb],
+            tangent_a: vec![Motion::zero(); nb],
+            tangent_f: vec![Force::zero(); nb],
+            dtau_dq: DMatrix::zeros(n, n),
+            dtau_dqd: DMatrix::zeros(n, n),
+            dg_dq: DMatrix::zeros(n, n),
+            inverse_mass_matrix: DMatrix::zeros(n, n),
+            dqdd_dq: DMatrix::zeros(n, n),
+            dqdd_dqd: DMatrix::zeros(n, n),
         }
     }
 }
@@ -428,6 +461,59 @@ impl Reference {
     /// If a slice's length is not the number of DoFs.
     pub fn forward_dynamics(&mut self, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
         self.compute_forward_dynamics(q, qd, tau).clone()
+    }
+
+    /// Derivatives of inverse dynamics `(∂τ/∂q, ∂τ/∂q̇)` at (q, q̇, q̈), n x n,
+    /// entry `(r, c)` = ∂τ\[r\]/∂x\[c\], by forward-mode (tangent) RNEA
+    /// (Pinocchio `computeRNEADerivatives`). ∂τ/∂q̈ is H. With mimic joints
+    /// the columns are the derivatives by each DoF (chain rule through the
+    /// multipliers).
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn inverse_dynamics_derivatives(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+    ) -> (DMatrix<f64>, DMatrix<f64>) {
+        let (dq, dqd) = self.compute_inverse_dynamics_derivatives(q, qd, qdd);
+        (dq.clone(), dqd.clone())
+    }
+
+    /// ∂g/∂q of the gravity torques, n x n, by tangent RNEA at q̇ = q̈ = 0
+    /// (Pinocchio `computeGeneralizedGravityDerivatives`).
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs.
+    pub fn gravity_derivatives(&mut self, q: &[f64]) -> DMatrix<f64> {
+        self.compute_gravity_derivatives(q).clone()
+    }
+
+    /// The inverse mass matrix H(q)⁻¹ (symmetric), from the Cholesky factor
+    /// of H. Not finite when H is singular.
+    ///
+    /// # Panics
+    /// If `q.len()` is not the number of DoFs.
+    pub fn inverse_mass_matrix(&mut self, q: &[f64]) -> DMatrix<f64> {
+        self.compute_inverse_mass_matrix(q).clone()
+    }
+
+    /// Derivatives of forward dynamics `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` at (q, q̇, τ),
+    /// each n x n, entry `(r, c)` = ∂q̈\[r\]/∂x\[c\]: ∂q̈/∂τ = H⁻¹ and
+    /// ∂q̈/∂x = −H⁻¹ ∂τ/∂x with ∂τ/∂x of inverse dynamics at q̈ = FD(q, q̇, τ)
+    /// (Pinocchio `computeABADerivatives`). Not finite when H is singular.
+    ///
+    /// # Panics
+    /// If a slice's length is not the number of DoFs.
+    pub fn forward_dynamics_derivatives(
+        &mut self,
+        q: &[f64],
+        qd: &[f64],
+        tau: &[f64],
+    ) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let (dq, dqd, dtau) = self.compute_forward_dynamics_derivatives(q, qd, tau);
+        (dq.clone(), dqd.clone(), dtau.clone())
     }
 
     /// Pose `world ← frame` of a frame as an isometry.

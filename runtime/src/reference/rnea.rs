@@ -21,10 +21,13 @@ use super::spatial::Motion;
 use super::{Data, Reference, SpatialModel, check_len};
 
 /// Which inputs are present; a missing one is zero.
-struct Inputs<'a> {
-    q: &'a [f64],
-    qd: Option<&'a [f64]>,
-    qdd: Option<&'a [f64]>,
+pub(super) struct Inputs<'a> {
+    /// Positions.
+    pub(super) q: &'a [f64],
+    /// Velocities, `None` for zero.
+    pub(super) qd: Option<&'a [f64]>,
+    /// Accelerations, `None` for zero.
+    pub(super) qdd: Option<&'a [f64]>,
 }
 
 /// Forward step of body `i`: kinematics, velocity, acceleration and net force.
@@ -63,8 +66,10 @@ fn backward_step(model: &SpatialModel, data: &mut Data, i: usize, tau: &mut DVec
 }
 
 impl Reference {
-    /// Runs both passes and leaves the generalised forces in `data.tau`.
-    fn newton_euler(&mut self, inputs: Inputs) {
+    /// Runs both passes and leaves the generalised forces in `data.tau`
+    /// (and, per body, `v`, `a` and the force `f` through its joint, which
+    /// carries its whole subtree after the backward pass).
+    pub(super) fn newton_euler(&mut self, inputs: Inputs) {
         let Reference { spatial, data, .. } = self;
         for i in 0..spatial.bodies.len() {
             forward_step(spatial, data, i, &inputs);
