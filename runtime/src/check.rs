@@ -265,6 +265,28 @@ pub fn reference_outputs<const N: usize>(
                 .copied()
                 .collect(),
         )],
+        ("inverse_dynamics_derivatives", [q, qd, qdd]) => {
+            let (dq, dqd) = reference.compute_inverse_dynamics_derivatives(*q, *qd, *qdd);
+            vec![("dtau_dq", row_major(dq)), ("dtau_dqd", row_major(dqd))]
+        }
+        ("gravity_derivatives", [q]) => {
+            vec![(
+                "dg_dq",
+                row_major(reference.compute_gravity_derivatives(*q)),
+            )]
+        }
+        ("forward_dynamics_derivatives", [q, qd, tau]) => {
+            let (dq, dqd, dtau) = reference.compute_forward_dynamics_derivatives(*q, *qd, *tau);
+            vec![
+                ("dqdd_dq", row_major(dq)),
+                ("dqdd_dqd", row_major(dqd)),
+                ("dqdd_dtau", row_major(dtau)),
+            ]
+        }
+        ("inverse_mass_matrix", [q]) => vec![(
+            "inverse_mass_matrix",
+            row_major(reference.compute_inverse_mass_matrix(*q)),
+        )],
         ("kinetic_energy", [q, qd]) => {
             vec![("kinetic_energy", vec![reference.kinetic_energy(*q, *qd)])]
         }
@@ -516,6 +538,25 @@ mod tests {
         },
     ];
 
+    const DERIVATIVES: &[Signature] = &[
+        Signature {
+            name: "inverse_dynamics_derivatives",
+            args: &["q", "qd", "qdd"],
+        },
+        Signature {
+            name: "gravity_derivatives",
+            args: &["q"],
+        },
+        Signature {
+            name: "forward_dynamics_derivatives",
+            args: &["q", "qd", "tau"],
+        },
+        Signature {
+            name: "inverse_mass_matrix",
+            args: &["q"],
+        },
+    ];
+
     /// The outputs of the reference, standing in for generated code, with
     /// `bias` added to every value of `mass_matrix`.
     fn evaluate_arm(ee: &str, bias: f64, name: &str, args: &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> {
@@ -564,6 +605,24 @@ mod tests {
         ee = "tool",
         functions = STANDARD,
         evaluate = |n, a| evaluate_arm("tool", 0.0, n, a)
+    );
+    arm_robot!(
+        Derivatives,
+        ee = "tool",
+        functions = DERIVATIVES,
+        evaluate = |n, a| evaluate_arm("tool", 0.0, n, a)
+    );
+    arm_robot!(
+        TransposedDerivatives,
+        ee = "tool",
+        functions = DERIVATIVES,
+        evaluate = |n, a| {
+            let mut outputs = evaluate_arm("tool", 0.0, n, a)?;
+            for m in &mut outputs {
+                m.swap(1, 2);
+            }
+            Some(outputs)
+        }
     );
     arm_robot!(
         Off,
@@ -654,6 +713,59 @@ mod tests {
         let text = report.to_string();
         assert!(!text.contains("FAIL"), "{text}");
         assert_eq!(text.lines().count(), 14, "{text}");
+    }
+
+    #[test]
+    fn derivative_functions_are_compared_row_major() {
+        let report = check::<Derivatives, 2>(&samples(), Tolerance::default());
+        assert!(report.passed(), "{report}");
+        let names: Vec<&str> = report.quantities.iter().map(|q| q.name.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "inverse_dynamics_derivatives.dtau_dq",
+                "inverse_dynamics_derivatives.dtau_dqd",
+                "gravity_derivatives",
+                "forward_dynamics_derivatives.dqdd_dq",
+                "forward_dynamics_derivatives.dqdd_dqd",
+                "forward_dynamics_derivatives.dqdd_dtau",
+                "inverse_mass_matrix",
+            ]
+        );
+        // Row-major: entry 1 is (0, 1) = ∂ output 0 / ∂ input 1.
+        let model = Model::from_urdf_str(ARM, "arm.urdf").unwrap();
+        let mut reference = Reference::new(&model);
+        let (q, qd, qdd) = ([0.3, -0.7], [0.4, 1.1], [-0.2, 0.5]);
+        let outputs = reference_outputs(
+            &mut reference,
+            0,
+            "inverse_dynamics_derivatives",
+            &[&q, &qd, &qdd],
+        )
+        .unwrap();
+        let (dq, _) = reference.inverse_dynamics_derivatives(&q, &qd, &qdd);
+        assert_eq!(
+            outputs[0].1,
+            [dq[(0, 0)], dq[(0, 1)], dq[(1, 0)], dq[(1, 1)]]
+        );
+        // A transposed generated matrix (column-major) fails: ∂τ/∂q and ∂q̈/∂q
+        // are not symmetric.
+        let report = check::<TransposedDerivatives, 2>(&samples(), Tolerance::default());
+        assert!(!report.passed(), "{report}");
+        let failed: Vec<&str> = report
+            .quantities
+            .iter()
+            .filter(|q| q.worst > 1e-10)
+            .map(|q| q.name.as_str())
+            .collect();
+        assert!(
+            failed.contains(&"inverse_dynamics_derivatives.dtau_dq"),
+            "{report}"
+        );
+        assert!(
+            failed.contains(&"forward_dynamics_derivatives.dqdd_dq"),
+            "{report}"
+        );
     }
 
     #[test]
