@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Regenerate fixtures with make_fixture.py and compare them with the stored ones.
 
-    python3 tools/pinocchio/check_against_ref.py tests/fixtures/pinocchio/*.json
+    python3 tools/pinocchio/check_against_ref.py [--update] tests/fixtures/pinocchio/*.json
 
 For each fixture the same URDF text (the embedded `urdf.content`, so the check does
 not even need the package), ee frame, locked joints, mimic mode, seed and sample
@@ -10,8 +10,15 @@ be identical, sample numbers must agree to 1e-12 (and are reported as bit-identi
 when they are). checks_max_abs_error is only reported (finite-difference errors
 depend on the step and were not part of the reference's stated format).
 Exit status 1 when any fixture does not reproduce.
+
+A stored fixture without the derivative fields (make_fixture.DERIVATIVE_FIELDS, added to
+the script later) does not reproduce. With --update such a file is rewritten with the
+regenerated fixture, but only when the regenerated fixture with those fields (and their
+conventions and checks) removed is byte for byte the stored file: every earlier value
+stays exactly as it was.
 """
 
+import copy
 import json
 import os
 import sys
@@ -45,6 +52,18 @@ def regenerate(ref):
     for k in ("package", "package_version", "package_root", "path"):
         fx["urdf"][k] = ref["urdf"][k]
     return json.loads(make_fixture.dumps(fx))
+
+
+def strip_derivatives(fx):
+    """fx without what make_fixture added for the derivatives."""
+    fx = copy.deepcopy(fx)
+    for k in make_fixture.DERIVATIVE_FIELDS:
+        fx["conventions"].pop(k, None)
+        for s in fx["samples"]:
+            s.pop(k, None)
+    for k in make_fixture.DERIVATIVE_CHECKS:
+        fx["checks_max_abs_error"].pop(k, None)
+    return fx
 
 
 def compare(ref, new):
@@ -83,12 +102,29 @@ def compare(ref, new):
     return problems, worst, n_exact, n_total
 
 
-def main(paths):
+def update(path, text, new):
+    """Rewrites path with new when only the derivative fields are new; True if written."""
+    if make_fixture.dumps(strip_derivatives(new)) != text:
+        print("    not updated: without the derivative fields the regenerated fixture is "
+              "not byte for byte the stored file")
+        return False
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(make_fixture.dumps(new))
+    print("    updated: derivative fields added, the stored text otherwise byte-identical")
+    return True
+
+
+def main(args):
+    do_update = "--update" in args
+    paths = [a for a in args if a != "--update"]
     bad = 0
     for p in paths:
         with open(p, encoding="utf-8") as f:
-            ref = json.load(f)
+            text = f.read()
+        ref = json.loads(text)
         new = regenerate(ref)
+        if do_update and "dtau_dq" not in ref["samples"][0] and update(p, text, new):
+            ref = new
         problems, worst, n_exact, n_total = compare(ref, new)
         status = "OK" if not problems else "MISMATCH"
         print("%s %s: max |diff| %.3e, %d/%d numbers bit-identical" % (

@@ -45,7 +45,29 @@ CONVENTIONS = {
     "g": "pin.computeGeneralizedGravity(q) with the gravity vector above",
     "tau": "pin.rnea(q, qd, qdd) = H qdd + C qd + g (no damping/friction/armature)",
     "aba_qdd": "pin.aba(q, qd, tau) (should reproduce qdd)",
+    "dtau_dq": "pin.computeRNEADerivatives(q, qd, qdd)[0]: d tau / d q, row-major nv x nv, entry (r, c) = d tau_r / d q_c (tangent space: the angle for continuous joints)",
+    "dtau_dqd": "pin.computeRNEADerivatives(q, qd, qdd)[1]: d tau / d qd, row-major (d tau / d qdd is H)",
+    "dg_dq": "pin.computeGeneralizedGravityDerivatives(q): d g / d q, row-major",
+    "dqdd_dq": "pin.computeABADerivatives(q, qd, tau)[0]: d qdd / d q of forward dynamics at the sample's tau, row-major",
+    "dqdd_dqd": "pin.computeABADerivatives(q, qd, tau)[1]: d qdd / d qd, row-major",
+    "dqdd_dtau": "pin.computeABADerivatives(q, qd, tau)[2] = Minv = H^-1 (Pinocchio fills the upper triangle; symmetrised from it), row-major",
 }
+# Per-sample fields added after the first fixtures were made (the three original fixtures
+# got them later, every earlier field unchanged): check_against_ref.py --update.
+DERIVATIVE_FIELDS = ("dtau_dq", "dtau_dqd", "dg_dq", "dqdd_dq", "dqdd_dqd", "dqdd_dtau")
+DERIVATIVE_CHECKS = ("rnea_derivatives_fd", "gravity_derivatives_fd", "aba_derivatives_fd",
+                     "aba_derivatives_vs_minus_Minv_rnea_derivatives", "Minv_H_minus_identity")
+MIMIC_DERIVATIVES_CONVENTION = (
+    "Pinocchio 4.1's derivative algorithms refuse mimic joints, so: dtau_dq, dtau_dqd, dg_dq "
+    "are G^T D_full G with D_full = computeRNEADerivatives / "
+    "computeGeneralizedGravityDerivatives of the same URDF built with mimic=False at "
+    "q_full = G q + offset, qd_full = G qd, qdd_full = G qdd (chain rule through the constant "
+    "mimic map G); dqdd_dtau = inv(H) (symmetrised); dqdd_dq, dqdd_dqd = -inv(H) G^T D_full G "
+    "with D_full at qdd_full = G aba_qdd (the identity computeABADerivatives satisfies, checked "
+    "on every fixture without mimic joints: aba_derivatives_vs_minus_Minv_rnea_derivatives). "
+    "All are checked against central differences of the mimic model's own pin.rnea, "
+    "computeGeneralizedGravity and solve(H, tau - nle)"
+)
 ABA_MIMIC_CONVENTION = (
     "pin.aba does not support mimic joints (Pinocchio 4.1), so this is "
     "numpy.linalg.solve(H, tau - pin.nonLinearEffects(q, qd)) (should reproduce qdd)"
@@ -343,6 +365,89 @@ def pose(model, data, fid, qp):
 def mass_matrix(model, data, qp):
     M = pin.crba(model, data, qp).copy()
     return np.triu(M) + np.triu(M, 1).T
+
+
+def symmetrised_upper(m):
+    return np.triu(m) + np.triu(m, 1).T
+
+
+def derivatives(model, data, qp, qd, qdd, tau):
+    """Pinocchio's dynamics derivatives at one sample (a model without mimic joints)."""
+    out = {}
+    dq, dv, _ = pin.computeRNEADerivatives(model, data, qp, qd, qdd)
+    out["dtau_dq"], out["dtau_dqd"] = dq.copy(), dv.copy()
+    out["dg_dq"] = pin.computeGeneralizedGravityDerivatives(model, data, qp).copy()
+    ddq_dq, ddq_dv, minv = pin.computeABADerivatives(model, data, qp, qd, tau)
+    out["dqdd_dq"], out["dqdd_dqd"] = ddq_dq.copy(), ddq_dv.copy()
+    out["dqdd_dtau"] = symmetrised_upper(minv.copy())
+    return out
+
+
+def projected_derivatives(full, fdata, fids, G, offs, q, qd, qdd, qdd_fd, H):
+    """The derivatives of a mimic model through the full model (see
+    MIMIC_DERIVATIVES_CONVENTION): q, qd, qdd, qdd_fd in the mimic model's DoFs."""
+    out = {}
+    qpf = q_to_pin(full, fids, G @ q + offs)
+    dq, dv, _ = pin.computeRNEADerivatives(full, fdata, qpf, G @ qd, G @ qdd)
+    out["dtau_dq"], out["dtau_dqd"] = G.T @ dq @ G, G.T @ dv @ G
+    out["dg_dq"] = G.T @ pin.computeGeneralizedGravityDerivatives(full, fdata, qpf) @ G
+    dq, dv, _ = pin.computeRNEADerivatives(full, fdata, qpf, G @ qd, G @ qdd_fd)
+    minv = np.linalg.inv(H)
+    minv = 0.5 * (minv + minv.T)
+    out["dqdd_dq"], out["dqdd_dqd"] = -minv @ (G.T @ dq @ G), -minv @ (G.T @ dv @ G)
+    out["dqdd_dtau"] = minv
+    return out
+
+
+def forward_dynamics(model, data, qp, qd, tau, mimic):
+    if mimic:
+        return np.linalg.solve(mass_matrix(model, data, qp),
+                               tau - pin.nonLinearEffects(model, data, qp, qd))
+    return pin.aba(model, data, qp, qd, tau).copy()
+
+
+def derivative_checks(ck, model, data, qp, qd, qdd, tau, out, mimic):
+    """The derivatives against central differences of the model's own rnea, gravity and
+    forward dynamics (step FD_STEP along q; along qd and tau the functions are quadratic and
+    linear, where central differences are exact but for rounding), and, without mimic
+    joints, computeABADerivatives against -Minv computeRNEADerivatives at qdd = aba."""
+    nv = model.nv
+    h = FD_STEP
+    fd = {k: np.zeros((nv, nv)) for k in DERIVATIVE_FIELDS}
+    for k in range(nv):
+        e = np.zeros(nv)
+        e[k] = h
+        qpp, qpm = pin.integrate(model, qp, e), pin.integrate(model, qp, -e)
+        fd["dtau_dq"][:, k] = (pin.rnea(model, data, qpp, qd, qdd)
+                               - pin.rnea(model, data, qpm, qd, qdd)) / (2 * h)
+        fd["dtau_dqd"][:, k] = (pin.rnea(model, data, qp, qd + e, qdd)
+                                - pin.rnea(model, data, qp, qd - e, qdd)) / (2 * h)
+        fd["dg_dq"][:, k] = (pin.computeGeneralizedGravity(model, data, qpp)
+                             - pin.computeGeneralizedGravity(model, data, qpm)) / (2 * h)
+        fd["dqdd_dq"][:, k] = (forward_dynamics(model, data, qpp, qd, tau, mimic)
+                               - forward_dynamics(model, data, qpm, qd, tau, mimic)) / (2 * h)
+        fd["dqdd_dqd"][:, k] = (forward_dynamics(model, data, qp, qd + e, tau, mimic)
+                                - forward_dynamics(model, data, qp, qd - e, tau, mimic)) / (2 * h)
+        fd["dqdd_dtau"][:, k] = (forward_dynamics(model, data, qp, qd, tau + e, mimic)
+                                 - forward_dynamics(model, data, qp, qd, tau - e, mimic)) / (2 * h)
+
+    def add(key, fields):
+        err = max(amax(out[f] - fd[f]) / max(1.0, amax(out[f])) for f in fields)
+        ck.add(key, err, 1.0, TOL_FD)
+
+    add("rnea_derivatives_fd", ("dtau_dq", "dtau_dqd"))
+    add("gravity_derivatives_fd", ("dg_dq",))
+    add("aba_derivatives_fd", ("dqdd_dq", "dqdd_dqd", "dqdd_dtau"))
+    if not mimic:
+        qdd_fd = pin.aba(model, data, qp, qd, tau).copy()
+        dq, dv, _ = pin.computeRNEADerivatives(model, data, qp, qd, qdd_fd)
+        minv = out["dqdd_dtau"]
+        err = max(amax(out["dqdd_dq"] + minv @ dq), amax(out["dqdd_dqd"] + minv @ dv))
+        ck.add("aba_derivatives_vs_minus_Minv_rnea_derivatives", err, amax(out["dqdd_dq"]),
+               TOL_EXACT)
+    minv_h = out["dqdd_dtau"] @ out["H"]
+    ck.add("Minv_H_minus_identity", amax(minv_h - np.eye(nv)), np.linalg.cond(out["H"]),
+           TOL_EXACT)
 
 
 # ---------------------------------------------------------------------------- checks
@@ -667,12 +772,20 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
                 rout["C"] = out["C"]  # see above: not Pinocchio's mimic C
             ck.add("locked_urdf_vs_reduced_model", compare_outputs(out, rout),
                    amax(out["tau"]), TOL_EXACT)
+        tau_sample = np.asarray(out["tau"])
+        if mimic_full is not None:
+            out.update(projected_derivatives(mimic_full, mfdata, mf_ids, G, offs, q, qd, qdd,
+                                             np.asarray(out["aba_qdd"]), out["H"]))
+        else:
+            out.update(derivatives(model, data, qp, qd, qdd, tau_sample))
+        derivative_checks(ck, model, data, qp, qd, qdd, tau_sample, out, mimic)
         s = collections.OrderedDict()
         s["q"] = q.tolist()
         s["q_pinocchio"] = qp.tolist()
         s["qd"] = qd.tolist()
         s["qdd"] = qdd.tolist()
-        for k in ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "aba_qdd"]:
+        for k in ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "aba_qdd",
+                  *DERIVATIVE_FIELDS]:
             s[k] = np.asarray(out[k]).reshape(-1).tolist()  # row-major
         samples.append(s)
 
@@ -684,6 +797,8 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
         conventions["aba_qdd"] = ABA_MIMIC_CONVENTION
     if mimic_full is not None:
         conventions["C"] = MIMIC_C_CONVENTION
+        for k in DERIVATIVE_FIELDS:
+            conventions[k] = MIMIC_DERIVATIVES_CONVENTION
     if mimic and mimics:
         txt = "; ".join("%s = %s * %s + %s" % (n, m.get("multiplier", "1"), m.get("joint"),
                                                 m.get("offset", "0"))
