@@ -51,6 +51,25 @@ pub mod fixtures {
         pub tau: Vec<f64>,
         /// Forward dynamics of (q, qd, tau).
         pub aba_qdd: Vec<f64>,
+        /// ∂τ/∂q at (q, qd, qdd), row-major (absent from fixtures made
+        /// before the derivative fields existed).
+        #[serde(default)]
+        pub dtau_dq: Option<Vec<f64>>,
+        /// ∂τ/∂q̇ at (q, qd, qdd).
+        #[serde(default)]
+        pub dtau_dqd: Option<Vec<f64>>,
+        /// ∂g/∂q at q.
+        #[serde(default)]
+        pub dg_dq: Option<Vec<f64>>,
+        /// ∂q̈/∂q of forward dynamics at (q, qd, tau).
+        #[serde(default)]
+        pub dqdd_dq: Option<Vec<f64>>,
+        /// ∂q̈/∂q̇ at (q, qd, tau).
+        #[serde(default)]
+        pub dqdd_dqd: Option<Vec<f64>>,
+        /// ∂q̈/∂τ = H⁻¹ at q.
+        #[serde(default)]
+        pub dqdd_dtau: Option<Vec<f64>>,
     }
 
     /// A fixture file.

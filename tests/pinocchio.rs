@@ -1,6 +1,7 @@
 //! The generic numeric reference against Pinocchio, on every fixture in
 //! `tests/fixtures/pinocchio/`: pose, Jacobian, J̇q̇, H, C, g, τ and forward
-//! dynamics, sample by sample, to 1e-9 (absolute, relative above 1).
+//! dynamics, and the derivatives ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q, ∂q̈/∂q, ∂q̈/∂q̇,
+//! ∂q̈/∂τ = H⁻¹, sample by sample, to 1e-9 (absolute, relative above 1).
 
 use kinodyn::Reference;
 use kinodyn_tests::fixtures::{self, vector_to_fixture, vector_to_model};
@@ -27,6 +28,122 @@ fn matrix_to_fixture(order: &[usize], m: &kinodyn::nalgebra::DMatrix<f64>) -> Ve
         .iter()
         .flat_map(|&r| order.iter().map(move |&c| m[(r, c)]))
         .collect()
+}
+
+/// Derivative quantities compared, in report order (the fixture fields).
+const DERIVATIVES: [&str; 6] = [
+    "dtau_dq",
+    "dtau_dqd",
+    "dg_dq",
+    "dqdd_dq",
+    "dqdd_dqd",
+    "dqdd_dtau",
+];
+
+/// Fixtures that may lack the derivative fields, with the reason. Empty:
+/// every fixture has them (Pinocchio 4.1's derivative algorithms refuse
+/// mimic joints, so the three mimic fixtures hold them through the full
+/// model projected by the mimic map; `tools/pinocchio/README.md`).
+const WITHOUT_DERIVATIVES: &[(&str, &str)] = &[];
+
+#[test]
+fn reference_derivatives_match_pinocchio() {
+    let all = fixtures::load_all();
+    assert!(
+        !all.is_empty(),
+        "no fixtures in {}",
+        fixtures::dir().display()
+    );
+    let mut worst = [0.0f64; DERIVATIVES.len()];
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for (name, fixture) in &all {
+        let stem = name.trim_end_matches(".json");
+        if let Some((_, reason)) = WITHOUT_DERIVATIVES.iter().find(|(f, _)| *f == stem) {
+            eprintln!("{name}: derivatives skipped: {reason}");
+            continue;
+        }
+        let model = fixture.model().unwrap_or_else(|e| panic!("{name}: {e}"));
+        let order = fixture
+            .dof_order(&model)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mut reference = Reference::new(&model);
+        let mut fixture_worst = [0.0f64; DERIVATIVES.len()];
+        for (s, sample) in fixture.samples.iter().enumerate() {
+            let truth: [&Option<Vec<f64>>; 6] = [
+                &sample.dtau_dq,
+                &sample.dtau_dqd,
+                &sample.dg_dq,
+                &sample.dqdd_dq,
+                &sample.dqdd_dqd,
+                &sample.dqdd_dtau,
+            ];
+            let truth = truth.map(|t| {
+                t.as_deref().unwrap_or_else(|| {
+                    panic!(
+                        "{name} sample {s}: no derivative fields; regenerate with \
+                         tools/pinocchio/check_against_ref.py --update, or list the fixture in \
+                         WITHOUT_DERIVATIVES with a reason"
+                    )
+                })
+            });
+            let q = vector_to_model(&order, &sample.q);
+            let qd = vector_to_model(&order, &sample.qd);
+            let qdd = vector_to_model(&order, &sample.qdd);
+            let tau = vector_to_model(&order, &sample.tau);
+            let (dtau_dq, dtau_dqd) = reference.inverse_dynamics_derivatives(&q, &qd, &qdd);
+            let dg_dq = reference.gravity_derivatives(&q);
+            let (dqdd_dq, dqdd_dqd, dqdd_dtau) =
+                reference.forward_dynamics_derivatives(&q, &qd, &tau);
+            let ours = [dtau_dq, dtau_dqd, dg_dq, dqdd_dq, dqdd_dqd, dqdd_dtau]
+                .map(|m| matrix_to_fixture(&order, &m));
+            for (k, quantity) in DERIVATIVES.iter().enumerate() {
+                let e = error(&ours[k], truth[k]);
+                fixture_worst[k] = fixture_worst[k].max(e);
+                if e > TOLERANCE {
+                    failures.push(format!(
+                        "{name} sample {s}: {quantity} error {e:.3e}\n  ours  {:?}\n  truth {:?}",
+                        ours[k], truth[k]
+                    ));
+                }
+            }
+        }
+        compared += 1;
+        let line: Vec<String> = DERIVATIVES
+            .iter()
+            .zip(fixture_worst)
+            .map(|(q, e)| format!("{q} {e:.1e}"))
+            .collect();
+        eprintln!(
+            "{name} ({} samples, {} DoF): {}",
+            fixture.samples.len(),
+            model.dof(),
+            line.join(", ")
+        );
+        for (w, e) in worst.iter_mut().zip(fixture_worst) {
+            *w = w.max(e);
+        }
+    }
+    let line: Vec<String> = DERIVATIVES
+        .iter()
+        .zip(worst)
+        .map(|(q, e)| format!("{q} {e:.1e}"))
+        .collect();
+    eprintln!(
+        "derivatives, worst over {compared} fixtures: {}",
+        line.join(", ")
+    );
+    assert_eq!(
+        compared + WITHOUT_DERIVATIVES.len(),
+        all.len(),
+        "a fixture listed in WITHOUT_DERIVATIVES is missing"
+    );
+    assert!(
+        failures.is_empty(),
+        "{} derivative disagreements with Pinocchio:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
