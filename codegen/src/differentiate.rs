@@ -16,10 +16,18 @@ impl Graph {
     /// would be: not supported, they yield zero (the constraint language
     /// never produces them).
     pub fn directional(&mut self, root: Id, tangent: &dyn Fn(Var) -> Option<Id>) -> Id {
-        let live = self.reachable(&[root]);
+        self.directional_all(&[root], tangent)[0]
+    }
+
+    /// [`Graph::directional`] of every root, in one pass over the graph.
+    pub fn directional_all(&mut self, roots: &[Id], tangent: &dyn Fn(Var) -> Option<Id>) -> Vec<Id> {
+        let Some(last) = roots.iter().map(|r| r.index()).max() else {
+            return Vec::new();
+        };
+        let live = self.reachable(roots);
         let zero = self.constant(0.0);
-        let mut d: Vec<Id> = vec![zero; root.index() + 1];
-        for i in 0..=root.index() {
+        let mut d: Vec<Id> = vec![zero; last + 1];
+        for i in 0..=last {
             if !live[i] {
                 continue;
             }
@@ -79,7 +87,49 @@ impl Graph {
                 }
             };
         }
-        d[root.index()]
+        roots.iter().map(|r| d[r.index()]).collect()
+    }
+
+    /// The roots with every variable `v` that `map` names replaced by
+    /// `map(v)`, rebuilt through the canonicalising constructors (so the
+    /// result is simplified and shared like everything else).
+    pub fn substitute(&mut self, roots: &[Id], map: &dyn Fn(Var) -> Option<Id>) -> Vec<Id> {
+        let Some(last) = roots.iter().map(|r| r.index()).max() else {
+            return Vec::new();
+        };
+        let live = self.reachable(roots);
+        let mut new: Vec<Id> = (0..=last).map(|i| Id(i as u32)).collect();
+        for i in 0..=last {
+            if !live[i] {
+                continue;
+            }
+            let node = self.node(Id(i as u32)).clone();
+            let at = |x: Id| new[x.index()];
+            new[i] = match node {
+                Node::Const(_) => Id(i as u32),
+                Node::Var(v) => map(v).unwrap_or(Id(i as u32)),
+                Node::Sum { constant, terms } => {
+                    let parts: Vec<(Id, f64)> =
+                        terms.iter().map(|&(t, c)| (at(t), c.get())).collect();
+                    self.linear(constant.get(), &parts)
+                }
+                Node::Prod(factors) => {
+                    let parts: Vec<(Id, i32)> = factors.iter().map(|&(x, e)| (at(x), e)).collect();
+                    let mut p = self.constant(1.0);
+                    for (x, e) in parts {
+                        let f = self.powi(x, e);
+                        p = self.mul(p, f);
+                    }
+                    p
+                }
+                Node::Sin(x) => self.sin(at(x)),
+                Node::Cos(x) => self.cos(at(x)),
+                Node::Sqrt(x) => self.sqrt(at(x)),
+                Node::Max(a, b) => self.max(at(a), at(b)),
+                Node::Min(a, b) => self.min(at(a), at(b)),
+            };
+        }
+        roots.iter().map(|r| new[r.index()]).collect()
     }
 
     /// `∂root/∂v`.
@@ -121,6 +171,39 @@ mod tests {
             let fd = (numeric(&g, f, x + h, 0.0) - numeric(&g, f, x - h, 0.0)) / (2.0 * h);
             assert!((numeric(&g, df, x, 0.0) - fd).abs() < 1e-8);
             assert!((numeric(&g, dt, x, 0.7) - 0.7 * fd).abs() < 1e-8);
+        }
+        // Every root at once is each root alone.
+        let all = g.directional_all(&[f, sq, df], &|v| (v == Var::Q(0)).then_some(qd_var));
+        assert_eq!(all[0], dt);
+        assert_eq!(all[1], g.directional(sq, &|v| (v == Var::Q(0)).then_some(qd_var)));
+    }
+
+    /// Substituting a variable is evaluating at its replacement.
+    #[test]
+    fn substitution_evaluates_at_the_replacement() {
+        let mut g = Graph::new();
+        let q = g.var(Var::Q(0));
+        let a = g.var(Var::Qdd(0));
+        let s = g.sin(q);
+        let p = g.mul(s, a);
+        let r = g.recip(a);
+        let sq = g.sqrt(p);
+        let f = g.linear(0.5, &[(sq, 2.0), (r, -1.0), (a, 3.0)]);
+        // a := q² + 1
+        let q2 = g.mul(q, q);
+        let repl = g.linear(1.0, &[(q2, 1.0)]);
+        let out = g.substitute(&[f, q], &|v| (v == Var::Qdd(0)).then_some(repl));
+        assert_eq!(out[1], q, "untouched roots stay");
+        for x in [0.3, 1.1, 2.0] {
+            let direct = g.eval(&[f], &|v| match v {
+                Var::Q(_) => x,
+                _ => x * x + 1.0,
+            })[0];
+            let substituted = g.eval(&[out[0]], &|v| match v {
+                Var::Q(_) => x,
+                _ => f64::NAN,
+            })[0];
+            assert!((direct - substituted).abs() < 1e-12, "{direct} vs {substituted}");
         }
     }
 }

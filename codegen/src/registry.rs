@@ -18,6 +18,7 @@
 use kinodyn_model::Model;
 
 use crate::canonical::{Canonical, FramePlacement};
+use crate::solve::Ldlt;
 use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
 use crate::kinematics::{self, JointValues};
@@ -33,11 +34,19 @@ pub enum Group {
     Dynamics,
     /// Kinetic and potential energy (no trait).
     Energy,
+    /// Derivatives of the dynamics and the inverse mass matrix (no trait;
+    /// not generated unless asked for: they are the largest functions).
+    Derivatives,
 }
 
 impl Group {
     /// Every group.
-    pub const ALL: [Group; 3] = [Group::Kinematics, Group::Dynamics, Group::Energy];
+    pub const ALL: [Group; 4] = [
+        Group::Kinematics,
+        Group::Dynamics,
+        Group::Energy,
+        Group::Derivatives,
+    ];
 
     /// The option name (`functions = [kinematics]`).
     pub fn name(self) -> &'static str {
@@ -45,7 +54,13 @@ impl Group {
             Group::Kinematics => "kinematics",
             Group::Dynamics => "dynamics",
             Group::Energy => "energy",
+            Group::Derivatives => "derivatives",
         }
+    }
+
+    /// Whether its functions are generated when no `functions` option is given.
+    pub fn by_default(self) -> bool {
+        self != Group::Derivatives
     }
 
     /// The runtime trait the group's functions implement together, if any.
@@ -53,7 +68,7 @@ impl Group {
         match self {
             Group::Kinematics => Some("Kinematics"),
             Group::Dynamics => Some("Dynamics"),
-            Group::Energy => None,
+            Group::Energy | Group::Derivatives => None,
         }
     }
 
@@ -137,6 +152,17 @@ pub enum Size {
     Quadratic,
 }
 
+impl Kind {
+    /// The kinds generated when no `functions` option is given: those of the
+    /// groups on [by default](Group::by_default).
+    pub fn defaults() -> Vec<Kind> {
+        Kind::ALL
+            .into_iter()
+            .filter(|k| k.entry().group.by_default())
+            .collect()
+    }
+}
+
 /// What the algorithms of an entry work on: the model, the shared graph
 /// and the symbolic inputs, built once for all entries of a robot.
 pub struct Context<'a> {
@@ -181,6 +207,53 @@ impl Context<'_> {
             .map(|i| self.graph.var(Var::Input(i as u16)))
             .collect()
     }
+
+    /// The mass matrix `H(q)`.
+    fn mass_matrix(&mut self) -> Vec<Vec<Id>> {
+        dynamics::mass_matrix(self.graph, self.canon, self.position)
+    }
+
+    /// Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` and the factorisation of `H`.
+    fn forward_dynamics(&mut self) -> (Vec<Id>, Ldlt<Id>) {
+        let h = self.mass_matrix();
+        let nle = dynamics::inverse_dynamics(self.graph, self.canon, self.velocity, true);
+        let tau = self.tau();
+        let rhs: Vec<Id> = tau
+            .iter()
+            .zip(&nle)
+            .map(|(&t, &b)| self.graph.sub(t, b))
+            .collect();
+        let factors = Ldlt::new(self.graph, &h);
+        (factors.solve(self.graph, &rhs), factors)
+    }
+}
+
+/// The partial derivatives `∂roots/∂vars` as a row-major matrix (rows the
+/// roots, columns the variables): one forward-mode pass over the graph per
+/// variable ([`Graph::directional_all`]).
+fn jacobian_of(g: &mut Graph, roots: &[Id], vars: &[Var]) -> Vec<Vec<Id>> {
+    let one = g.constant(1.0);
+    let columns: Vec<Vec<Id>> = vars
+        .iter()
+        .map(|&v| g.directional_all(roots, &|w| (w == v).then_some(one)))
+        .collect();
+    (0..roots.len())
+        .map(|row| columns.iter().map(|c| c[row]).collect())
+        .collect()
+}
+
+/// The DoF variables `make(0..n)`.
+fn dof_vars(n: usize, make: fn(u16) -> Var) -> Vec<Var> {
+    (0..n).map(|i| make(i as u16)).collect()
+}
+
+/// `∂τ/∂q` and `∂τ/∂q̇` of the Newton–Euler pass at `(q, q̇, q̈)`.
+fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
+    let n = cx.canon.dof;
+    let tau = dynamics::inverse_dynamics(cx.graph, cx.canon, cx.full, true);
+    let dq = jacobian_of(cx.graph, &tau, &dof_vars(n, Var::Q));
+    let dqd = jacobian_of(cx.graph, &tau, &dof_vars(n, Var::Qd));
+    (dq, dqd)
 }
 
 /// Everything the registry knows of one function.
@@ -355,13 +428,7 @@ registry! {
         params: &[Q, Qd, Tau],
         outputs: &[("qdd", Vector(Dof))],
         doc: "Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` by an unrolled LDLᵀ solve of `H` (NaN if `H` is not positive definite).",
-        build: |cx| {
-            let h = dynamics::mass_matrix(cx.graph, cx.canon, cx.position);
-            let nle = dynamics::inverse_dynamics(cx.graph, cx.canon, cx.velocity, true);
-            let tau = cx.tau();
-            let rhs: Vec<Id> = tau.iter().zip(&nle).map(|(&t, &b)| cx.graph.sub(t, b)).collect();
-            vec![crate::solve::ldlt_solve(cx.graph, &h, &rhs)]
-        },
+        build: |cx| vec![cx.forward_dynamics().0],
     },
     /// Kinetic energy `½ q̇ᵀ H q̇`.
     KineticEnergy => Entry {
@@ -382,6 +449,86 @@ registry! {
         outputs: &[("potential_energy", Scalar)],
         doc: "Potential energy `U(q) = −Σ mᵢ gᵀ cᵢ(q)` of the bodies in the gravity field (J; zero at the root origin), so that `g(q) = ∂U/∂q`.",
         build: |cx| vec![vec![dynamics::potential_energy(cx.graph, cx.canon, cx.position)]],
+    },
+    /// `∂g/∂q`.
+    GravityDerivatives => Entry {
+        name: "gravity_derivatives",
+        size: Size::Quadratic,
+        group: Group::Derivatives,
+        params: &[Q],
+        outputs: &[("dg_dq", Matrix(Dof, Dof))],
+        doc: "Gravity derivatives `∂g/∂q` (`[row][column]` = `∂g_row/∂q_column`), by forward-mode differentiation of the unrolled Newton–Euler pass.",
+        build: |cx| {
+            let n = cx.canon.dof;
+            let g = dynamics::inverse_dynamics(cx.graph, cx.canon, cx.position, true);
+            vec![jacobian_of(cx.graph, &g, &dof_vars(n, Var::Q)).concat()]
+        },
+    },
+    /// `∂τ/∂q`, `∂τ/∂q̇`.
+    InverseDynamicsDerivatives => Entry {
+        name: "inverse_dynamics_derivatives",
+        size: Size::Quadratic,
+        group: Group::Derivatives,
+        params: &[Q, Qd, Qdd],
+        outputs: &[("dtau_dq", Matrix(Dof, Dof)), ("dtau_dqd", Matrix(Dof, Dof))],
+        doc: "Inverse-dynamics derivatives `(∂τ/∂q, ∂τ/∂q̇)` (`[row][column]` = `∂τ_row/∂x_column`; `∂τ/∂q̈` is `H`), by forward-mode differentiation of the unrolled Newton–Euler pass.",
+        build: |cx| {
+            let (dq, dqd) = inverse_dynamics_partials(cx);
+            vec![dq.concat(), dqd.concat()]
+        },
+    },
+    /// `H⁻¹`.
+    InverseMassMatrix => Entry {
+        name: "inverse_mass_matrix",
+        size: Size::Quadratic,
+        group: Group::Derivatives,
+        params: &[Q],
+        outputs: &[("inverse_mass_matrix", Matrix(Dof, Dof))],
+        doc: "Inverse mass matrix `H⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `H` (symmetric by construction; NaN if `H` is not positive definite).",
+        build: |cx| {
+            let h = cx.mass_matrix();
+            vec![Ldlt::new(cx.graph, &h).inverse(cx.graph).concat()]
+        },
+    },
+    /// `∂q̈/∂q`, `∂q̈/∂q̇`, `∂q̈/∂τ`.
+    ForwardDynamicsDerivatives => Entry {
+        name: "forward_dynamics_derivatives",
+        size: Size::Quadratic,
+        group: Group::Derivatives,
+        params: &[Q, Qd, Tau],
+        outputs: &[
+            ("dqdd_dq", Matrix(Dof, Dof)),
+            ("dqdd_dqd", Matrix(Dof, Dof)),
+            ("dqdd_dtau", Matrix(Dof, Dof)),
+        ],
+        doc: "Forward-dynamics derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = H⁻¹)` at `q̈ = H⁻¹ (τ − C q̇ − g)`: `∂q̈/∂x = −H⁻¹ ∂τ/∂x` with the inverse-dynamics derivatives taken at that `q̈`, through the unrolled LDLᵀ of `H`.",
+        build: |cx| {
+            let n = cx.canon.dof;
+            let (qdd, factors) = cx.forward_dynamics();
+            let (dq, dqd) = inverse_dynamics_partials(cx);
+            // The partials hold q̈ as the variables Qdd: evaluate them at the solution.
+            let flat = [dq.concat(), dqd.concat()].concat();
+            let at = cx.graph.substitute(&flat, &|v| match v {
+                Var::Qdd(i) => qdd.get(usize::from(i)).copied(),
+                _ => None,
+            });
+            let g = &mut *cx.graph;
+            // −H⁻¹ D, column by column.
+            let mut solve_columns = |d: &[Id]| -> Vec<Id> {
+                let mut out = vec![vec![d[0]; n]; n];
+                for col in 0..n {
+                    let rhs: Vec<Id> = (0..n).map(|row| g.neg(d[row * n + col])).collect();
+                    for (row, x) in factors.solve(g, &rhs).into_iter().enumerate() {
+                        out[row][col] = x;
+                    }
+                }
+                out.concat()
+            };
+            let dqdd_dq = solve_columns(&at[..n * n]);
+            let dqdd_dqd = solve_columns(&at[n * n..]);
+            let hinv = factors.inverse(cx.graph).concat();
+            vec![dqdd_dq, dqdd_dqd, hinv]
+        },
     },
 }
 

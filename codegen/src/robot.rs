@@ -92,7 +92,7 @@ impl RobotSpec {
             name: name.to_string(),
             ee: ee.to_string(),
             gravity: None,
-            functions: Kind::ALL.to_vec(),
+            functions: Kind::defaults(),
             control: None,
             max_ops: DEFAULT_MAX_OPS,
         }

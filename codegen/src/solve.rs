@@ -71,6 +71,41 @@ impl<S: Copy> Ldlt<S> {
         x
     }
 
+    /// `A⁻¹ = L⁻ᵀ D⁻¹ L⁻¹`, symmetric by construction (each entry of the
+    /// upper triangle built once and mirrored).
+    pub fn inverse<A: Algebra<S = S>>(&self, g: &mut A) -> Vec<Vec<S>> {
+        let n = self.d.len();
+        let zero = g.constant(0.0);
+        let one = g.constant(1.0);
+        // M = L⁻¹, unit lower triangular: M[i][j] = −Σ_{j ≤ k < i} L[i][k] M[k][j].
+        let mut m = vec![vec![zero; n]; n];
+        for i in 0..n {
+            m[i][i] = one;
+            for j in 0..i {
+                let terms: Vec<(S, f64)> = (j..i)
+                    .map(|k| (g.mul(self.l[i][k], m[k][j]), -1.0))
+                    .collect();
+                m[i][j] = g.linear(0.0, &terms);
+            }
+        }
+        let mut inv = vec![vec![zero; n]; n];
+        for i in 0..n {
+            for j in i..n {
+                // Σ_{k ≥ j} M[k][i] D⁻¹ₖ M[k][j]
+                let terms: Vec<S> = (j..n)
+                    .map(|k| {
+                        let a = g.mul(m[k][i], self.d_inv[k]);
+                        g.mul(a, m[k][j])
+                    })
+                    .collect();
+                let x = g.sum(&terms);
+                inv[i][j] = x;
+                inv[j][i] = x;
+            }
+        }
+        inv
+    }
+
     /// `det A = Π dᵢ`.
     pub fn determinant<A: Algebra<S = S>>(&self, g: &mut A) -> S {
         g.product(&self.d)
@@ -86,11 +121,6 @@ impl<S: Copy> Ldlt<S> {
         }
         g.div(lo, hi)
     }
-}
-
-/// Solves `A x = b` for a symmetric positive definite `A` by its unrolled `L D Lᵀ` factorisation.
-pub fn ldlt_solve<A: Algebra>(g: &mut A, a: &[Vec<A::S>], b: &[A::S]) -> Vec<A::S> {
-    Ldlt::new(g, a).solve(g, b)
 }
 
 /// `A Bᵀ` for row-major `A` (r x k) and `B` (s x k).
@@ -139,10 +169,26 @@ mod tests {
         for n in 1..8 {
             let a = spd(n);
             let b: Vec<f64> = (0..n).map(|i| i as f64 - 0.5).collect();
-            let x = ldlt_solve(&mut F64, &a, &b);
+            let x = Ldlt::new(&mut F64, &a).solve(&mut F64, &b);
             let ax = mat_vec(&mut F64, &a, &x);
             for (l, r) in ax.iter().zip(&b) {
                 assert!((l - r).abs() < 1e-10, "n = {n}: {ax:?} vs {b:?}");
+            }
+        }
+    }
+
+    /// `A⁻¹ A = I` for the unrolled inverse, run on numbers.
+    #[test]
+    fn inverse_on_numbers() {
+        for n in 1..8 {
+            let a = spd(n);
+            let inv = Ldlt::new(&mut F64, &a).inverse(&mut F64);
+            let p = mul_transposed(&mut F64, &inv, &a); // A symmetric: A⁻¹ Aᵀ = A⁻¹ A
+            for (i, row) in p.iter().enumerate() {
+                for (j, x) in row.iter().enumerate() {
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    assert!((x - want).abs() < 1e-9, "n = {n}: [{i}][{j}] = {x}");
+                }
             }
         }
     }

@@ -56,7 +56,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         urdf: attr.urdf,
         ee: None,
         gravity: None,
-        functions: Kind::ALL.to_vec(),
+        functions: Kind::defaults(),
         control: None,
     };
     if let Some(urdf) = &options.urdf
