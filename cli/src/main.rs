@@ -100,6 +100,21 @@ enum Cmd {
         /// forward_dynamics, kinetic_energy, potential_energy; kinematics, dynamics, energy.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
+        /// The end-effector task of the control laws: position (m = 3 rows) or pose (m = 6)
+        /// [default: pose, when --constraint or --control is given]. Any of --task,
+        /// --constraint, --control also adds task, task_jacobian and task_jdot_qd.
+        #[arg(long, value_name = "TASK", value_parser = robot::parse_task)]
+        task: Option<kinodyn_codegen::task::TaskKind>,
+        /// A constraint function x_c = f_c(q) appended to the task, as the macro's
+        /// constraint(NAME = EXPR); repeatable, in priority order, at most n − m. EXPR: q[i],
+        /// joint("name"), pos("link").x/.y/.z, rot("link")[i][j], distance("link", [x, y, z]),
+        /// joint_limits(), manipulability(), numbers, + - * /, powi, sqrt, sin, cos.
+        #[arg(long = "constraint", value_name = "NAME=EXPR", value_parser = robot::parse_constraint)]
+        constraints: Vec<robot::ConstraintArg>,
+        /// Comma-separated control laws, or all: clik_transpose, clik, task_priority, clik2,
+        /// computed_torque, decoupling, operational_space.
+        #[arg(long, value_name = "LIST", value_parser = robot::parse_laws)]
+        control: Option<robot::LawList>,
         /// The largest operation count of one generated function; larger ones are refused
         /// (rustc needs about a millisecond per operation).
         #[arg(long, value_name = "N", default_value_t = kinodyn_codegen::robot::DEFAULT_MAX_OPS)]
@@ -276,6 +291,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name,
             gravity,
             functions,
+            task,
+            constraints,
+            control,
             max_ops,
             output,
         } => generate::run(&generate::Options {
@@ -284,6 +302,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name: name.as_deref(),
             gravity: *gravity,
             functions: functions.as_ref().map(|f| f.0.as_slice()),
+            task: *task,
+            constraints,
+            laws: control.as_ref().map_or(&[], |l| l.0.as_slice()),
             max_ops: *max_ops,
             output: output.as_deref(),
         })?,
@@ -392,6 +413,22 @@ mod tests {
         let names = kinodyn_codegen::functions::Kind::ALL.map(|k| k.name());
         let groups = kinodyn_codegen::registry::Group::ALL.map(|g| g.name());
         for name in names.iter().chain(&groups) {
+            assert!(gen_help.contains(name), "`kinodyn gen --help` lacks {name}");
+        }
+    }
+
+    /// `gen --help` names every control law and task.
+    #[test]
+    fn help_names_every_law_and_task() {
+        let mut cli = super::Cli::command();
+        let gen_help = cli
+            .find_subcommand_mut("gen")
+            .expect("gen")
+            .render_long_help()
+            .to_string();
+        let laws = kinodyn_codegen::control::Law::ALL.map(|l| l.name());
+        let tasks = crate::robot::TASKS.map(|t| t.name());
+        for name in laws.iter().chain(&tasks) {
             assert!(gen_help.contains(name), "`kinodyn gen --help` lacks {name}");
         }
     }

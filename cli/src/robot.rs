@@ -2,7 +2,9 @@
 
 use std::path::Path;
 
+use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
+use kinodyn_codegen::task::TaskKind;
 use kinodyn_model::urdf::MAX_MAGNITUDE;
 use kinodyn_model::{ErrorKind, Model};
 
@@ -149,6 +151,109 @@ pub fn parse_functions(text: &str) -> std::result::Result<FunctionList, String> 
     Ok(FunctionList(kinds))
 }
 
+/// Every task kind, in the order messages list them.
+pub const TASKS: [TaskKind; 2] = [TaskKind::Position, TaskKind::Pose];
+
+/// `position` or `pose` → the end-effector task (clap value parser), the
+/// macro's `task = …`.
+pub fn parse_task(text: &str) -> std::result::Result<TaskKind, String> {
+    let name = text.trim();
+    if let Some(kind) = TASKS.into_iter().find(|k| k.name() == name) {
+        return Ok(kind);
+    }
+    let close = closest(name, TASKS.iter().map(|k| k.name()));
+    let hint = match close.first() {
+        Some(best) => format!("; did you mean \"{best}\"?"),
+        None => String::new(),
+    };
+    Err(format!(
+        "unknown task \"{}\"{hint} (position: m = 3 rows, the end-effector position; pose: m = 6 rows, position and orientation)",
+        shown_name(name)
+    ))
+}
+
+/// One `--constraint NAME=EXPR`, as written (checked against the model by
+/// `kinodyn_codegen::options::resolve`, as the macro's `constraint(…)`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstraintArg {
+    /// The name, before the first `=`.
+    pub name: String,
+    /// The expression, after it (the language of `kinodyn_codegen::constraint`).
+    pub expr: String,
+    /// The value as given on the command line (for messages).
+    pub given: String,
+}
+
+/// `NAME=EXPR` → a constraint (clap value parser): split at the first `=`
+/// (the expression language has no `=`); the name and the expression are
+/// checked with the model.
+pub fn parse_constraint(text: &str) -> std::result::Result<ConstraintArg, String> {
+    const FORM: &str = "NAME=EXPR, e.g. elbow_height='pos(\"forearm_link\").z'";
+    let Some((name, expr)) = text.split_once('=') else {
+        return Err(format!("expected {FORM}: there is no `=`"));
+    };
+    let (name, expr) = (name.trim(), expr.trim());
+    if name.is_empty() {
+        return Err(format!("expected {FORM}: the name before `=` is empty"));
+    }
+    if expr.is_empty() {
+        return Err(format!(
+            "expected {FORM}: the expression after `=` is empty"
+        ));
+    }
+    Ok(ConstraintArg {
+        name: name.to_string(),
+        expr: expr.to_string(),
+        given: text.to_string(),
+    })
+}
+
+/// A `--control` list (a newtype, so that clap takes it as one value).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LawList(pub Vec<Law>);
+
+/// `clik,task_priority` or `all` → control laws in the order written,
+/// without repeats (clap value parser), the macro's `control = […]`.
+pub fn parse_laws(text: &str) -> std::result::Result<LawList, String> {
+    let all: Vec<&str> = Law::ALL.iter().map(|l| l.name()).collect();
+    let known = format!("laws: {}; or all", all.join(", "));
+    let names: Vec<&str> = text
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    if names == ["all"] {
+        return Ok(LawList(Law::ALL.to_vec()));
+    }
+    if names.is_empty() {
+        return Err(format!("no law named ({known})"));
+    }
+    let mut laws = Vec::new();
+    for name in names {
+        if name == "all" {
+            return Err(format!(
+                "`all` is every law: give it alone (--control all), not in a list ({known})"
+            ));
+        }
+        match Law::from_name(name) {
+            Some(law) if !laws.contains(&law) => laws.push(law),
+            Some(_) => {}
+            None => {
+                let close = closest(name, all.iter().copied());
+                let hint = match close.first() {
+                    Some(best) => format!("; did you mean \"{best}\"?"),
+                    None => String::new(),
+                };
+                return Err(format!(
+                    "unknown control law \"{}\"{hint} ({known})",
+                    shown_name(name)
+                ));
+            }
+        }
+    }
+    Ok(LawList(laws))
+}
+
 /// A type name: a checked Rust identifier (clap value parser).
 pub fn parse_type_name(text: &str) -> std::result::Result<String, String> {
     kinodyn_codegen::text::ident(text, "Rust type name").map(|ident| ident.to_string())
@@ -199,6 +304,68 @@ mod tests {
         let found = closest(&long, [other.as_str()].into_iter());
         assert!(start.elapsed().as_secs() < 5);
         assert!(found.iter().all(|n| n.len() < 200));
+    }
+
+    #[test]
+    fn task_values() {
+        assert_eq!(parse_task("position"), Ok(TaskKind::Position));
+        assert_eq!(parse_task("pose"), Ok(TaskKind::Pose));
+        let e = parse_task("poses").unwrap_err();
+        assert!(
+            e.starts_with("unknown task \"poses\"; did you mean \"pose\"?"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn constraint_values() {
+        let c = parse_constraint(r#"elbow = pos("forearm_link").z"#).unwrap();
+        assert_eq!(
+            (c.name.as_str(), c.expr.as_str()),
+            ("elbow", r#"pos("forearm_link").z"#)
+        );
+        assert_eq!(parse_constraint("a=q[0] ").unwrap().expr, "q[0]");
+        assert!(
+            parse_constraint("q[0]")
+                .unwrap_err()
+                .contains("there is no `=`")
+        );
+        assert!(
+            parse_constraint("=q[0]")
+                .unwrap_err()
+                .contains("the name before `=` is empty")
+        );
+        assert!(
+            parse_constraint("a=")
+                .unwrap_err()
+                .contains("the expression after `=` is empty")
+        );
+    }
+
+    #[test]
+    fn law_values() {
+        assert_eq!(parse_laws("all"), Ok(LawList(Law::ALL.to_vec())));
+        assert_eq!(
+            parse_laws("task_priority, clik,task_priority"),
+            Ok(LawList(vec![Law::TaskPriority, Law::Clik]))
+        );
+        for name in Law::ALL.map(Law::name) {
+            assert_eq!(
+                parse_laws(name),
+                Ok(LawList(vec![Law::from_name(name).unwrap()]))
+            );
+        }
+        let e = parse_laws("clik,clk").unwrap_err();
+        assert!(
+            e.starts_with("unknown control law \"clk\"; did you mean \"clik\"?"),
+            "{e}"
+        );
+        assert!(
+            parse_laws("clik,all")
+                .unwrap_err()
+                .contains("give it alone")
+        );
+        assert!(parse_laws(",").unwrap_err().starts_with("no law named"));
     }
 
     #[test]

@@ -660,6 +660,200 @@ fn gen_is_deterministic_and_honours_its_options() {
     );
 }
 
+/// `gen` with `--task`, `--constraint` and `--control` emits exactly what the
+/// Builder (and so the macro) emits for the same options; only the source
+/// path and the Builder's rebuild tracking differ.
+#[test]
+fn gen_takes_the_task_space_options_of_the_macro() {
+    use kinodyn_codegen::control::Law;
+    use kinodyn_codegen::task::TaskKind;
+    let out = kinodyn(&[
+        "gen",
+        "robots/ur5.urdf",
+        "--ee",
+        "tool0",
+        "--task",
+        "position",
+        "--constraint",
+        r#"elbow_height = pos("forearm_link").z"#,
+        "--constraint",
+        "wrist=q[4] * 0.5",
+        "--control",
+        "clik,task_priority",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let ours = stdout(&out);
+    for f in [
+        "task",
+        "task_jacobian",
+        "task_jdot_qd",
+        "clik",
+        "task_priority",
+    ] {
+        assert!(ours.contains(&format!("pub fn {f}(")), "no {f}");
+    }
+    assert!(!ours.contains("pub fn decoupling("));
+    assert!(ours.contains("pub fn task_jacobian(q: &[f64; 6]) -> [[f64; 6]; 5]"));
+    let builder = kinodyn_codegen::Builder::new(workspace().join("robots/ur5.urdf"))
+        .name("Ur5")
+        .end_effector("tool0")
+        .task(TaskKind::Position)
+        .constraint("elbow_height", r#"pos("forearm_link").z"#)
+        .constraint("wrist", "q[4] * 0.5")
+        .control(&[Law::Clik, Law::TaskPriority])
+        .source()
+        .unwrap();
+    let after = |text: &str, marker: &str| -> String {
+        let at = text.find(marker).unwrap_or_else(|| panic!("no {marker}"));
+        let rest = &text[at..];
+        rest[rest.find('\n').unwrap()..].to_string()
+    };
+    assert_eq!(
+        after(&ours, "pub const URDF_PATH"),
+        after(&builder, "include_bytes!("),
+        "gen and the Builder differ"
+    );
+
+    // `--control all` is every law; any of the three options alone adds the
+    // task functions (pose by default); groups and laws combine.
+    let all = stdout(&kinodyn(&[
+        "gen",
+        "robots/panda.urdf",
+        "--ee",
+        "panda_hand_tcp",
+        "--functions",
+        "kinematics,energy",
+        "--control",
+        "all",
+    ]));
+    for law in Law::ALL {
+        assert!(all.contains(&format!("pub fn {}(", law.name())), "{law:?}");
+    }
+    assert!(all.contains("pub fn kinetic_energy(") && all.contains("pub fn fk("));
+    assert!(!all.contains("pub fn mass_matrix("));
+    let task = stdout(&kinodyn(&[
+        "gen",
+        "robots/panda.urdf",
+        "--ee",
+        "panda_hand_tcp",
+        "--constraint",
+        r#"elbow=pos("panda_link4").y"#,
+    ]));
+    assert!(task.contains("pub fn task_jacobian(q: &[f64; 7]) -> [[f64; 7]; 7]"));
+    assert!(!task.contains("pub fn clik("));
+}
+
+/// Bad task-space values: one error line naming the flag and what is
+/// wrong, exit status 2; the constraint expressions are checked by codegen,
+/// as the macro's, and every defect is on the line.
+#[test]
+fn gen_refuses_bad_task_space_values_naming_the_flag() {
+    let ur5 = |extra: &[&str]| {
+        let mut args = vec!["gen", "robots/ur5.urdf", "--ee", "tool0"];
+        args.extend_from_slice(extra);
+        kinodyn(&args)
+    };
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["--task", "poses"],
+            "error: invalid value 'poses' for '--task <TASK>': unknown task \"poses\"; did you mean \"pose\"?",
+        ),
+        (
+            &["--constraint", "q[0]"],
+            "error: invalid value 'q[0]' for '--constraint <NAME=EXPR>': expected NAME=EXPR",
+        ),
+        (&["--constraint", "a="], "the expression after `=` is empty"),
+        (
+            &["--control", "clik,clk"],
+            "error: invalid value 'clik,clk' for '--control <LIST>': unknown control law \"clk\"; did you mean \"clik\"?",
+        ),
+        (&["--control", "all,clik"], "give it alone (--control all)"),
+        (&["--control", ""], "no law named"),
+        (
+            &[
+                "--task",
+                "position",
+                "--constraint",
+                r#"elbow=pos("forearm_lnk").z"#,
+            ],
+            "error: invalid value 'elbow=pos(\"forearm_lnk\").z' for '--constraint <NAME=EXPR>': robots/ur5.urdf: constraint `elbow`: no link named \"forearm_lnk\"; did you mean \"forearm_link\"",
+        ),
+        (
+            &["--task", "position", "--constraint", "a=q[6]"],
+            "for '--constraint <NAME=EXPR>': robots/ur5.urdf: constraint `a`: index 6 is out of range 0..6",
+        ),
+        (
+            &["--task", "position", "--constraint", "a=q[0] ** 2"],
+            "for '--constraint <NAME=EXPR>': robots/ur5.urdf: constraint `a`: expected a number",
+        ),
+        (
+            &["--task", "position", "--constraint", "2nd=q[0]"],
+            "error: invalid value '2nd=q[0]' for '--constraint <NAME=EXPR>': robots/ur5.urdf: `2nd` is not a valid constraint name",
+        ),
+        (
+            &[
+                "--task",
+                "position",
+                "--constraint",
+                "a=q[0]",
+                "--constraint",
+                "a=q[1]",
+            ],
+            "error: invalid value 'a=q[1]' for '--constraint <NAME=EXPR>': robots/ur5.urdf: duplicate constraint name `a`",
+        ),
+        // The default pose task leaves the 6-DoF UR5 no room.
+        (
+            &["--constraint", "a=q[0]"],
+            "error: invalid value 'a=q[0]' for '--constraint <NAME=EXPR>': robots/ur5.urdf: too many constraints: 1 declared, but a pose task (m = 6)",
+        ),
+    ];
+    for (extra, part) in cases {
+        let out = ur5(extra);
+        assert!(out.stdout.is_empty(), "{extra:?}");
+        assert_one_error(&out, part);
+    }
+    // Two defects on one line, in declaration order.
+    let out = ur5(&[
+        "--task",
+        "position",
+        "--constraint",
+        r#"elbow=pos("forearm_lnk").z"#,
+        "--constraint",
+        "b=q[0]",
+        "--constraint",
+        "c=q[1]",
+        "--constraint",
+        "d=q[2]",
+    ]);
+    assert_one_error(&out, "no link named \"forearm_lnk\"");
+    assert_one_error(
+        &out,
+        "; invalid value 'd=q[2]' for '--constraint <NAME=EXPR>': robots/ur5.urdf: too many constraints: 4 declared",
+    );
+    // A task the robot cannot hold names --task.
+    let out = kinodyn(&[
+        "gen",
+        "robots/double_pendulum_continuous.urdf",
+        "--ee",
+        "link2",
+        "--control",
+        "clik",
+    ]);
+    assert_one_error(
+        &out,
+        "error: '--task <TASK>' (default pose): robots/double_pendulum_continuous.urdf: a pose task has m = 6 rows, more than the robot's n = 2",
+    );
+    let out = kinodyn(&[
+        "gen",
+        "robots/double_pendulum_continuous.urdf",
+        "--ee",
+        "link2",
+        "--task",
+        "position",
+    ]);
+    assert_one_error(&out, "error: invalid value 'position' for '--task <TASK>'");
+}
+
 #[test]
 fn stats_counts_every_function() {
     let stats = json_of(&["stats", "robots/ur5.urdf", "--ee", "tool0", "--json"], "");
