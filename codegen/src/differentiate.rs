@@ -20,7 +20,11 @@ impl Graph {
     }
 
     /// [`Graph::directional`] of every root, in one pass over the graph.
-    pub fn directional_all(&mut self, roots: &[Id], tangent: &dyn Fn(Var) -> Option<Id>) -> Vec<Id> {
+    pub fn directional_all(
+        &mut self,
+        roots: &[Id],
+        tangent: &dyn Fn(Var) -> Option<Id>,
+    ) -> Vec<Id> {
         let Some(last) = roots.iter().map(|r| r.index()).max() else {
             return Vec::new();
         };
@@ -175,7 +179,10 @@ mod tests {
         // Every root at once is each root alone.
         let all = g.directional_all(&[f, sq, df], &|v| (v == Var::Q(0)).then_some(qd_var));
         assert_eq!(all[0], dt);
-        assert_eq!(all[1], g.directional(sq, &|v| (v == Var::Q(0)).then_some(qd_var)));
+        assert_eq!(
+            all[1],
+            g.directional(sq, &|v| (v == Var::Q(0)).then_some(qd_var))
+        );
     }
 
     /// Substituting a variable is evaluating at its replacement.
@@ -203,7 +210,10 @@ mod tests {
                 Var::Q(_) => x,
                 _ => f64::NAN,
             })[0];
-            assert!((direct - substituted).abs() < 1e-12, "{direct} vs {substituted}");
+            assert!(
+                (direct - substituted).abs() < 1e-12,
+                "{direct} vs {substituted}"
+            );
         }
     }
 }

@@ -18,10 +18,10 @@
 use kinodyn_model::Model;
 
 use crate::canonical::{Canonical, FramePlacement};
-use crate::solve::Ldlt;
 use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
 use crate::kinematics::{self, JointValues};
+use crate::solve::Ldlt;
 use crate::vec3::{M3, V3};
 
 /// A group of functions: an option name that selects all of them, and the

@@ -109,6 +109,24 @@ fn interpreted_graph_matches_pinocchio() {
             check("tau", &t[0], tau.clone());
             let fd = f.eval(f.get("forward_dynamics").unwrap(), &[&q, &qd, &tau]);
             check("fd_qdd", &fd[0], qdd.clone());
+            let m = |key: &str| mat_to_model(&floats(&s[key]));
+            let dg = f.eval(f.get("gravity_derivatives").unwrap(), &[&q]);
+            check("dg_dq", &dg[0], m("dg_dq"));
+            let did = f.eval(
+                f.get("inverse_dynamics_derivatives").unwrap(),
+                &[&q, &qd, &qdd],
+            );
+            check("dtau_dq", &did[0], m("dtau_dq"));
+            check("dtau_dqd", &did[1], m("dtau_dqd"));
+            let hinv = f.eval(f.get("inverse_mass_matrix").unwrap(), &[&q]);
+            check("inverse_mass_matrix", &hinv[0], m("dqdd_dtau"));
+            let dfd = f.eval(
+                f.get("forward_dynamics_derivatives").unwrap(),
+                &[&q, &qd, &tau],
+            );
+            check("dqdd_dq", &dfd[0], m("dqdd_dq"));
+            check("dqdd_dqd", &dfd[1], m("dqdd_dqd"));
+            check("dqdd_dtau", &dfd[2], m("dqdd_dtau"));
         }
         eprintln!("{name}: {errs:?}");
         for (what, e) in errs {
