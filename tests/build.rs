@@ -58,6 +58,26 @@ const SCALE_FUNCTIONS: &[Kind] = &[
     Kind::InverseDynamics,
 ];
 
+/// The robots whose dynamics derivatives (group `derivatives`, off by
+/// default) are compiled and checked too: revolute, prismatic and mimic
+/// joints, chains and trees, within a few seconds of rustc each. Every
+/// Pinocchio fixture robot is checked through the graph interpreter in
+/// `codegen/tests/pinocchio_interpreted.rs`.
+const DERIVATIVES: &[&str] = &[
+    "robots/panda.urdf",
+    "robots/ur5.urdf",
+    "robots/double_pendulum_continuous.urdf",
+    "robots/extra/panda_mimic.urdf",
+    "robots/extra/z1.urdf",
+    "tests/fixtures/synthetic/chain02.urdf",
+    "tests/fixtures/synthetic/chain04.urdf",
+    "tests/fixtures/synthetic/chain05.urdf",
+    "tests/fixtures/synthetic/mimic04.urdf",
+    "tests/fixtures/synthetic/tree04.urdf",
+    "tests/fixtures/synthetic/tree05.urdf",
+    "tests/fixtures/synthetic/tree09.urdf",
+];
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -106,6 +126,9 @@ fn main() {
         let mut builder = kinodyn_codegen::Builder::new(&path);
         if rel.starts_with("tests/fixtures/scale/") {
             builder = builder.functions(SCALE_FUNCTIONS);
+        }
+        if DERIVATIVES.contains(&rel.as_str()) {
+            builder = builder.functions(&Kind::ALL);
         }
         let file = builder
             .name("Robot")
