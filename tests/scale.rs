@@ -91,7 +91,7 @@ fn scale_generate() {
             .split(',')
             .map(|k| Kind::from_name(k).unwrap_or_else(|| panic!("unknown function {k}")))
             .collect(),
-        _ => Kind::ALL.to_vec(),
+        _ => Kind::defaults(),
     };
     let model = scale_model(shape, joints);
     let m = measure(&model, &kinds);

@@ -513,9 +513,10 @@ registry! {
                 _ => None,
             });
             let g = &mut *cx.graph;
+            let zero = g.constant(0.0);
             // −H⁻¹ D, column by column.
             let mut solve_columns = |d: &[Id]| -> Vec<Id> {
-                let mut out = vec![vec![d[0]; n]; n];
+                let mut out = vec![vec![zero; n]; n];
                 for col in 0..n {
                     let rhs: Vec<Id> = (0..n).map(|row| g.neg(d[row * n + col])).collect();
                     for (row, x) in factors.solve(g, &rhs).into_iter().enumerate() {
