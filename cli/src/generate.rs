@@ -24,7 +24,7 @@ pub struct Options<'a> {
     pub name: Option<&'a str>,
     /// Gravity baked into the dynamics (default: the model's, 0, 0, −9.81).
     pub gravity: Option<[f64; 3]>,
-    /// The functions (default: all).
+    /// The functions (default: `Kind::defaults()`, all but the derivatives).
     pub functions: Option<&'a [Kind]>,
     /// The end-effector task of the control laws (`None`: pose when any
     /// of task, constraints, laws is given).

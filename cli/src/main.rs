@@ -95,9 +95,11 @@ enum Cmd {
         /// Gravity in the root frame, baked into the dynamics [default: 0,0,-9.81].
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = robot::parse_gravity)]
         gravity: Option<[f64; 3]>,
-        /// Comma-separated functions or groups [default: all]: fk, jacobian, fk_jacobian,
-        /// jdot_qd, mass_matrix, coriolis, gravity, inverse_dynamics, nonlinear_effects,
-        /// forward_dynamics, kinetic_energy, potential_energy; kinematics, dynamics, energy.
+        /// Comma-separated functions or groups [default: all but the derivatives]: fk,
+        /// jacobian, fk_jacobian, jdot_qd, mass_matrix, coriolis, gravity, inverse_dynamics,
+        /// nonlinear_effects, forward_dynamics, kinetic_energy, potential_energy,
+        /// gravity_derivatives, inverse_dynamics_derivatives, inverse_mass_matrix,
+        /// forward_dynamics_derivatives; kinematics, dynamics, energy, derivatives.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// The end-effector task of the control laws: position (m = 3 rows) or pose (m = 6)
@@ -152,7 +154,7 @@ enum Cmd {
         /// Gravity in the root frame [default: 0,0,-9.81].
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = robot::parse_gravity)]
         gravity: Option<[f64; 3]>,
-        /// Comma-separated functions or groups [default: all] (as for `gen`).
+        /// Comma-separated functions or groups [default: all but the derivatives] (as for `gen`).
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// Print JSON instead of a table.

@@ -61,13 +61,17 @@ mod tests;
 ///   joints (`"tool0"`, `"panda_hand_tcp"`).
 /// - **`gravity = [x, y, z]`**: gravity in the root frame, m/s² (default
 ///   `[0, 0, -9.81]`). Integer and negative literals are fine.
-/// - **`functions = [..]`**: which functions to emit (default: all of
-///   them; fewer compile faster). Names: `fk`, `jacobian`, `fk_jacobian`,
-///   `jdot_qd`, `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
-///   `nonlinear_effects`, `forward_dynamics`, `kinetic_energy`,
-///   `potential_energy`, and the groups `kinematics` (`fk` to `jdot_qd`),
-///   `dynamics` (`mass_matrix` to `forward_dynamics`) and `energy` (the
-///   last two).
+/// - **`functions = [..]`**: which functions to emit (default: all but the
+///   derivatives; fewer compile faster). Names: `fk`, `jacobian`,
+///   `fk_jacobian`, `jdot_qd`, `mass_matrix`, `coriolis`, `gravity`,
+///   `inverse_dynamics`, `nonlinear_effects`, `forward_dynamics`,
+///   `kinetic_energy`, `potential_energy`, `gravity_derivatives`,
+///   `inverse_dynamics_derivatives`, `inverse_mass_matrix`,
+///   `forward_dynamics_derivatives`, and the groups `kinematics` (`fk` to
+///   `jdot_qd`), `dynamics` (`mass_matrix` to `forward_dynamics`), `energy`
+///   (`kinetic_energy`, `potential_energy`) and `derivatives` (the last
+///   four: `∂g/∂q`, `(∂τ/∂q, ∂τ/∂q̇)`, `H⁻¹`, `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)`;
+///   not in the default, since they are the largest functions).
 /// - **`task = pose`** or **`task = position`**: the end-effector part of the
 ///   augmented task, m = 6 or 3 rows (default `pose` when any of the
 ///   task-space options is given).

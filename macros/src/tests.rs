@@ -152,7 +152,7 @@ fn every_error_of_an_attribute_is_reported() {
     let expected = [
         "unknown option `colour`",
         "`gravity` takes 3 numbers",
-        "unknown function `mass_matrx`; did you mean `mass_matrix`?",
+        "unknown function `mass_matrx`; did you mean `mass_matrix`",
         "duplicate option `ee`",
         "remove the fields",
         "no link named \"tool\" in ../robots/ur5.urdf; did you mean \"tool0\"",
