@@ -100,16 +100,26 @@ fn eval() -> Result<i32, String> {
         let tau = vector(s.get("tau"), "tau")?;
         let mut row = Map::new();
         for &f in &functions {
-            let args: Vec<&[f64; N]> = match f {
-                "fk" | "jacobian" | "fk_jacobian" | "mass_matrix" | "gravity" => vec![&q],
-                "jdot_qd" | "coriolis" | "nonlinear_effects" => vec![&q, &qd],
-                "inverse_dynamics" => vec![&q, &qd, &qdd],
-                "forward_dynamics" => match &tau {
-                    Some(tau) => vec![&q, &qd, tau],
-                    None => continue,
-                },
-                other => return Err(format!("unknown function {other}")),
-            };
+            let signature = <R as Robot<N>>::FUNCTIONS
+                .iter()
+                .find(|sig| sig.name == f)
+                .ok_or_else(|| format!("unknown function {f}"))?;
+            let mut args: Vec<&[f64; N]> = Vec::new();
+            for &arg in signature.args {
+                args.push(match arg {
+                    "q" => &q,
+                    "qd" => &qd,
+                    "qdd" => &qdd,
+                    "tau" => match &tau {
+                        Some(tau) => tau,
+                        None => break,
+                    },
+                    other => return Err(format!("{f}: no sample array for argument {other}")),
+                });
+            }
+            if args.len() != signature.args.len() {
+                continue; // a function of τ, and the sample has none
+            }
             if let Some(outputs) = <R as Robot<N>>::evaluate(f, &args) {
                 let outputs = outputs
                     .iter()

@@ -1,7 +1,8 @@
 //! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]`.
 //!
 //! Both engines compute, per sample and in model order, the pose, Jacobian,
-//! J̇q̇, H, C, g, τ and (when τ is given) forward dynamics; the result is
+//! J̇q̇, H, C, g, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q and (when τ is given) forward
+//! dynamics and its derivatives ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ; the result is
 //! reordered into the input's joint order and printed as JSON, one sample
 //! per line. Floats are printed shortest-round-trip (they parse back to the
 //! same bits); a non-finite value (forward dynamics of a singular H) is `null`.
@@ -52,6 +53,21 @@ pub struct Outputs {
     /// Forward dynamics of the input τ.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fd_qdd: Option<Vec<f64>>,
+    /// `∂τ/∂q` at `(q, q̇, q̈)`, n x n.
+    pub dtau_dq: Vec<f64>,
+    /// `∂τ/∂q̇` at `(q, q̇, q̈)`.
+    pub dtau_dqd: Vec<f64>,
+    /// `∂g/∂q`.
+    pub dg_dq: Vec<f64>,
+    /// `∂q̈/∂q` of forward dynamics at the input τ.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dqdd_dq: Option<Vec<f64>>,
+    /// `∂q̈/∂q̇` at the input τ.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dqdd_dqd: Option<Vec<f64>>,
+    /// `∂q̈/∂τ = H⁻¹` (given with τ, like the other forward-dynamics fields).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dqdd_dtau: Option<Vec<f64>>,
 }
 
 impl Outputs {
@@ -78,6 +94,12 @@ impl Outputs {
             g: vector(&self.g),
             tau: vector(&self.tau),
             fd_qdd: self.fd_qdd.as_deref().map(vector),
+            dtau_dq: square(&self.dtau_dq),
+            dtau_dqd: square(&self.dtau_dqd),
+            dg_dq: square(&self.dg_dq),
+            dqdd_dq: self.dqdd_dq.as_deref().map(square),
+            dqdd_dqd: self.dqdd_dqd.as_deref().map(square),
+            dqdd_dtau: self.dqdd_dtau.as_deref().map(square),
         }
     }
 }
@@ -164,6 +186,11 @@ fn row_major<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>)
 /// The reference engine on one sample.
 pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
     let pose = r.frame_transform(&s.q, frame);
+    let (dtau_dq, dtau_dqd) = r.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+    let fd_derivatives = s
+        .tau
+        .as_ref()
+        .map(|tau| r.forward_dynamics_derivatives(&s.q, &s.qd, tau));
     Outputs {
         ee_pos: pose.translation.iter().copied().collect(),
         ee_rot: row_major(&pose.rotation),
@@ -187,6 +214,12 @@ pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
                 .copied()
                 .collect()
         }),
+        dtau_dq: row_major(&dtau_dq),
+        dtau_dqd: row_major(&dtau_dqd),
+        dg_dq: row_major(&r.gravity_derivatives(&s.q)),
+        dqdd_dq: fd_derivatives.as_ref().map(|d| row_major(&d.0)),
+        dqdd_dqd: fd_derivatives.as_ref().map(|d| row_major(&d.1)),
+        dqdd_dtau: fd_derivatives.as_ref().map(|d| row_major(&d.2)),
     }
 }
 
@@ -216,13 +249,21 @@ pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<V
                 c: take(r, "coriolis", 0)?,
                 g: take(r, "gravity", 0)?,
                 tau: take(r, "inverse_dynamics", 0)?,
-                fd_qdd: match s.tau {
-                    Some(_) => Some(take(r, "forward_dynamics", 0)?),
-                    None => None,
-                },
+                fd_qdd: with_tau(s, || take(r, "forward_dynamics", 0))?,
+                dtau_dq: take(r, "inverse_dynamics_derivatives", 0)?,
+                dtau_dqd: take(r, "inverse_dynamics_derivatives", 1)?,
+                dg_dq: take(r, "gravity_derivatives", 0)?,
+                dqdd_dq: with_tau(s, || take(r, "forward_dynamics_derivatives", 0))?,
+                dqdd_dqd: with_tau(s, || take(r, "forward_dynamics_derivatives", 1))?,
+                dqdd_dtau: with_tau(s, || take(r, "forward_dynamics_derivatives", 2))?,
             })
         })
         .collect()
+}
+
+/// `Some(value())` for a sample with τ, `None` without.
+fn with_tau(s: &Sample, value: impl FnOnce() -> Result<Vec<f64>>) -> Result<Option<Vec<f64>>> {
+    s.tau.as_ref().map(|_| value()).transpose()
 }
 
 /// Writes `{"joint_names": [...], "samples": [...]}`, one sample per line,

@@ -43,7 +43,7 @@ struct Cli {
     /// The most DoFs `eval` accepts (the reference engine builds n × n matrices).
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_DOF)]
     max_dof: usize,
-    /// The most numbers `eval` prints: samples × (2n² + 9n + 18) for n DoFs.
+    /// The most numbers `eval` prints: samples × (8n² + 9n + 18) for n DoFs.
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_OUTPUT_VALUES)]
     max_output_values: u64,
     /// Seconds the cargo build of generated code may take before it is stopped.

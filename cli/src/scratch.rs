@@ -32,6 +32,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
+use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
 use kinodyn_model::{Model, fnv1a64};
 use serde_json::{Map, Value};
@@ -49,7 +50,7 @@ pub const TYPE_NAME: &str = "ScratchRobot";
 const MAIN_RS: &str = include_str!("../scratch/main.rs");
 
 /// The functions `eval` asks for.
-const EVAL_FUNCTIONS: [&str; 8] = [
+const EVAL_FUNCTIONS: [&str; 12] = [
     "fk",
     "jacobian",
     "jdot_qd",
@@ -58,6 +59,10 @@ const EVAL_FUNCTIONS: [&str; 8] = [
     "gravity",
     "inverse_dynamics",
     "forward_dynamics",
+    "gravity_derivatives",
+    "inverse_dynamics_derivatives",
+    "forward_dynamics_derivatives",
+    "inverse_mass_matrix",
 ];
 
 /// Outputs of the generated functions for one sample: function name → its
@@ -84,10 +89,12 @@ pub const MAX_CACHED_CRATES: usize = 32;
 const KEEP_STDERR: usize = 1 << 20;
 
 /// The source file the scratch crate compiles: `kinodyn gen` output for
-/// `model` (with its gravity), every function, type [`TYPE_NAME`].
+/// `model` (with its gravity), every function (the derivatives too), type
+/// [`TYPE_NAME`].
 pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
     let spec = RobotSpec {
         gravity: Some(model.gravity),
+        functions: Kind::ALL.to_vec(),
         ..RobotSpec::new(TYPE_NAME, ee)
     };
     let code = generate(model, &spec, &UrdfEmbed::Inline(urdf_text.to_string()))?;
@@ -95,10 +102,10 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
 }
 
 /// Values one sample's `eval` outputs hold for `n` DoFs (pose, Jacobian,
-/// J̇q̇, H, C, g, τ, forward dynamics).
+/// J̇q̇, H, C, g, τ, forward dynamics, and the six derivative matrices).
 pub fn values_per_sample(n: usize) -> u64 {
     let n = n as u64;
-    3 + 9 + 6 * n + 6 + 2 * n * n + 3 * n
+    3 + 9 + 6 * n + 6 + 8 * n * n + 3 * n
 }
 
 impl Program {

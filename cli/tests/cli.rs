@@ -42,6 +42,12 @@ struct Sample {
     g: Vec<f64>,
     tau: Vec<f64>,
     aba_qdd: Vec<f64>,
+    dtau_dq: Vec<f64>,
+    dtau_dqd: Vec<f64>,
+    dg_dq: Vec<f64>,
+    dqdd_dq: Vec<f64>,
+    dqdd_dqd: Vec<f64>,
+    dqdd_dtau: Vec<f64>,
 }
 
 #[derive(Deserialize)]
@@ -144,7 +150,7 @@ fn compare(name: &str, fx: &Fixture, perm: &[usize], out: &Value) -> f64 {
         let jacobian: Vec<f64> = (0..6)
             .flat_map(|r| perm.iter().map(move |&c| s.jacobian[r * n + c]))
             .collect();
-        let truth: [(&str, Vec<f64>); 9] = [
+        let truth: [(&str, Vec<f64>); 15] = [
             ("ee_pos", s.ee_pos.clone()),
             ("ee_rot", s.ee_rot.clone()),
             ("jacobian", jacobian),
@@ -154,6 +160,12 @@ fn compare(name: &str, fx: &Fixture, perm: &[usize], out: &Value) -> f64 {
             ("g", vector(&s.g)),
             ("tau", vector(&s.tau)),
             ("fd_qdd", vector(&s.aba_qdd)),
+            ("dtau_dq", square(&s.dtau_dq)),
+            ("dtau_dqd", square(&s.dtau_dqd)),
+            ("dg_dq", square(&s.dg_dq)),
+            ("dqdd_dq", square(&s.dqdd_dq)),
+            ("dqdd_dqd", square(&s.dqdd_dqd)),
+            ("dqdd_dtau", square(&s.dqdd_dtau)),
         ];
         for (key, want) in &truth {
             let e = error(&floats(&o[*key]), want);
@@ -948,6 +960,8 @@ fn generated_engine_compiles_exactly_the_gen_output() {
         "tool0",
         "--name",
         "ScratchRobot",
+        "--functions",
+        "kinematics,dynamics,energy,derivatives",
     ]);
     assert_eq!(stdout(&generated), compiled);
     // A second run uses the cached build.
@@ -965,7 +979,21 @@ fn generated_engine_compiles_exactly_the_gen_output() {
     );
     let generated: Value = serde_json::from_str(&stdout(&out)).unwrap();
     for key in [
-        "ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "fd_qdd",
+        "ee_pos",
+        "ee_rot",
+        "jacobian",
+        "jdot_qd",
+        "H",
+        "C",
+        "g",
+        "tau",
+        "fd_qdd",
+        "dtau_dq",
+        "dtau_dqd",
+        "dg_dq",
+        "dqdd_dq",
+        "dqdd_dqd",
+        "dqdd_dtau",
     ] {
         let e = error(
             &floats(&generated["samples"][0][key]),
@@ -990,7 +1018,15 @@ fn generated_engine_bakes_in_the_input_gravity() {
     .to_string();
     let reference = json_of(&args, &input);
     let generated = json_of(&[&args[..], &["--engine", "generated"]].concat(), &input);
-    for key in ["g", "tau", "fd_qdd"] {
+    for key in [
+        "g",
+        "tau",
+        "fd_qdd",
+        "dg_dq",
+        "dtau_dq",
+        "dqdd_dq",
+        "dqdd_dtau",
+    ] {
         let e = error(
             &floats(&generated["samples"][0][key]),
             &floats(&reference["samples"][0][key]),

@@ -222,7 +222,7 @@ fn eval_bounds_the_dofs_and_the_output() {
         r#"{"samples": []}"#,
     );
     assert!(out.status.success(), "{}", stderr(&out));
-    // The output budget: samples x (2n² + 9n + 18) values.
+    // The output budget: samples x (8n² + 9n + 18) values.
     let sample = json!({"q": [0.1, 0.2], "qd": [0.0, 0.0], "qdd": [0.0, 0.0]});
     let input = json!({"samples": [sample, sample]}).to_string();
     let pendulum = [
@@ -233,17 +233,17 @@ fn eval_bounds_the_dofs_and_the_output() {
         "--input",
         "-",
     ];
-    // n = 2: 44 values a sample, 88 for two.
+    // n = 2: 68 values a sample, 136 for two.
     let out = kinodyn_with(
-        &[&pendulum[..], &["--max-output-values", "87"]].concat(),
+        &[&pendulum[..], &["--max-output-values", "135"]].concat(),
         &input,
     );
     assert_one_error(
         &out,
-        "<stdin>: 2 samples of a 2-DoF robot are 88 output values, more than the limit of 87 (--max-output-values raises it)",
+        "<stdin>: 2 samples of a 2-DoF robot are 136 output values, more than the limit of 135 (--max-output-values raises it)",
     );
     let out = kinodyn_with(
-        &[&pendulum[..], &["--max-output-values", "88"]].concat(),
+        &[&pendulum[..], &["--max-output-values", "136"]].concat(),
         &input,
     );
     assert!(out.status.success(), "{}", stderr(&out));

@@ -28,7 +28,8 @@ import json
 import math
 import sys
 
-QUANTITIES = ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "fd_qdd"]
+DERIVATIVES = ["dtau_dq", "dtau_dqd", "dg_dq", "dqdd_dq", "dqdd_dqd", "dqdd_dtau"]
+QUANTITIES = ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "fd_qdd"] + DERIVATIVES
 
 
 class BadInput(Exception):
@@ -59,13 +60,15 @@ def urdf_text(fx):
 
 def shapes(n):
     return {"ee_pos": (1, 3), "ee_rot": (3, 3), "jacobian": (6, n), "jdot_qd": (1, 6),
-            "H": (n, n), "C": (n, n), "g": (1, n), "tau": (1, n), "fd_qdd": (1, n)}
+            "H": (n, n), "C": (n, n), "g": (1, n), "tau": (1, n), "fd_qdd": (1, n),
+            **{k: (n, n) for k in DERIVATIVES}}
 
 
 # which axes of each quantity are joint-indexed: (rows, columns)
 JOINT_AXES = {"ee_pos": (False, False), "ee_rot": (False, False), "jacobian": (False, True),
               "jdot_qd": (False, False), "H": (True, True), "C": (True, True),
-              "g": (False, True), "tau": (False, True), "fd_qdd": (False, True)}
+              "g": (False, True), "tau": (False, True), "fd_qdd": (False, True),
+              **{k: (True, True) for k in DERIVATIVES}}
 
 
 def reindex(k, flat, n, perm):
