@@ -148,6 +148,9 @@ pub fn lowered_with(
     // Docs name the end-effector link: text from the URDF.
     let doc = format!(" {}", crate::text::comment(&f.doc));
     let count = format!(" Cost: {}.", OpCount::of_program(program));
+    // A tuple of matrices (the derivatives) is a "very complex type" to clippy.
+    let tuple = (f.ret == Ret::Arrays && f.outputs.len() > 1)
+        .then(|| quote! { #[allow(clippy::type_complexity)] });
     let conventions = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`.";
     quote! {
         #[doc = #doc]
@@ -155,6 +158,7 @@ pub fn lowered_with(
         #[doc = #conventions]
         #[doc = #count]
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::let_and_return)]
+        #tuple
         #[must_use]
         pub fn #fn_name(#(#params),*) -> #ret_type {
             #(#bindings)*
