@@ -78,6 +78,21 @@ const DERIVATIVES: &[&str] = &[
     "tests/fixtures/synthetic/tree09.urdf",
 ];
 
+/// The robots also generated in `f32` (`scalar = f32`) and checked against
+/// the `f64` reference by `single.rs`: revolute, prismatic, continuous and
+/// mimic joints, chains and trees.
+const SINGLE: &[&str] = &[
+    "robots/panda.urdf",
+    "robots/ur5.urdf",
+    "robots/double_pendulum_continuous.urdf",
+    "robots/extra/kuka_iiwa.urdf",
+    "robots/extra/panda_mimic.urdf",
+    "robots/extra/z1.urdf",
+    "tests/fixtures/synthetic/chain05.urdf",
+    "tests/fixtures/synthetic/mimic04.urdf",
+    "tests/fixtures/synthetic/tree09.urdf",
+];
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -113,6 +128,7 @@ fn main() {
     // `robustness.rs` includes only the robots `tests/robustness.rs` drives.
     let mut robustness_index = String::new();
     let mut index = String::new();
+    let mut single_index = String::new();
     for (rel, ee) in &robots {
         let path = root.join(rel);
         let stem = path
@@ -163,6 +179,23 @@ fn main() {
             )
             .unwrap();
         }
+        if SINGLE.contains(&rel.as_str()) {
+            let single = format!("{module}_f32");
+            let file = kinodyn_codegen::Builder::new(&path)
+                .name("Robot")
+                .end_effector(ee)
+                .scalar(kinodyn_codegen::robot::Scalar::F32)
+                .file_name(&format!("{single}.rs"))
+                .write(&out)
+                .unwrap_or_else(|e| panic!("{e}"));
+            writeln!(
+                single_index,
+                "#[allow(dead_code)] mod {single} {{ include!({:?}); }}\n\
+                 #[test] fn {single}_matches_reference() {{ check_single::<{single}::Robot, {dof}>({rel:?}); }}",
+                file.display().to_string()
+            )
+            .unwrap();
+        }
         if ROBUSTNESS.contains(&module.as_str()) {
             writeln!(
                 robustness_index,
@@ -196,4 +229,5 @@ fn main() {
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
     std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
         .expect("OUT_DIR is writable");
+    std::fs::write(Path::new(&out).join("single.rs"), single_index).expect("OUT_DIR is writable");
 }

@@ -1,4 +1,4 @@
-//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--task
+//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--task
 //! position|pose] [--constraint NAME=EXPR]... [--control LIST] [--max-ops N] [-o FILE.rs]`.
 
 use std::path::Path;
@@ -7,7 +7,7 @@ use kinodyn_codegen::control::Law;
 use kinodyn_codegen::error::{Error, Where};
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::options::{Declared, Options as Declarations, resolve};
-use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
+use kinodyn_codegen::robot::{RobotSpec, Scalar, UrdfEmbed, generate};
 use kinodyn_codegen::task::TaskKind;
 
 use crate::error::{CliError, Result};
@@ -26,6 +26,8 @@ pub struct Options<'a> {
     pub gravity: Option<[f64; 3]>,
     /// The functions (default: `Kind::defaults()`, all but the derivatives).
     pub functions: Option<&'a [Kind]>,
+    /// The number type of the generated code.
+    pub scalar: Scalar,
     /// The end-effector task of the control laws (`None`: pose when any
     /// of task, constraints, laws is given).
     pub task: Option<TaskKind>,
@@ -54,6 +56,7 @@ pub fn run(opts: &Options) -> Result<()> {
     let mut spec = RobotSpec::new(&name, opts.ee);
     spec.gravity = opts.gravity;
     spec.max_ops = opts.max_ops;
+    spec.scalar = opts.scalar;
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();
     }

@@ -102,6 +102,10 @@ enum Cmd {
         /// forward_dynamics_derivatives; kinematics, dynamics, energy, derivatives.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
+        /// The number type of every argument, constant, operation and result: f64 or f32
+        /// (f32: constants rounded once, kinodyn::math::sin_cos_f32; no control laws).
+        #[arg(long, value_name = "TYPE", default_value = "f64", value_parser = robot::parse_scalar)]
+        scalar: kinodyn_codegen::robot::Scalar,
         /// The end-effector task of the control laws: position (m = 3 rows) or pose (m = 6)
         /// [default: pose, when --constraint or --control is given]. Any of --task,
         /// --constraint, --control also adds task, task_jacobian and task_jdot_qd.
@@ -293,6 +297,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name,
             gravity,
             functions,
+            scalar,
             task,
             constraints,
             control,
@@ -304,6 +309,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name: name.as_deref(),
             gravity: *gravity,
             functions: functions.as_ref().map(|f| f.0.as_slice()),
+            scalar: *scalar,
             task: *task,
             constraints,
             laws: control.as_ref().map_or(&[], |l| l.0.as_slice()),

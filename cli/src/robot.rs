@@ -151,6 +151,14 @@ pub fn parse_functions(text: &str) -> std::result::Result<FunctionList, String> 
     Ok(FunctionList(kinds))
 }
 
+/// `f64` or `f32` → the scalar type (clap value parser), the macro's `scalar = …`.
+pub fn parse_scalar(text: &str) -> std::result::Result<kinodyn_codegen::robot::Scalar, String> {
+    use kinodyn_codegen::robot::Scalar;
+    let name = text.trim();
+    Scalar::from_name(name)
+        .ok_or_else(|| format!("unknown scalar type \"{}\" (f64 or f32)", shown_name(name)))
+}
+
 /// Every task kind, in the order messages list them.
 pub const TASKS: [TaskKind; 2] = [TaskKind::Position, TaskKind::Pose];
 

@@ -2,9 +2,9 @@
 //! literals, the grouped `sin_cos` calls, square roots, reciprocals, `max`
 //! and `min`. [`crate::emit`] prints every function through a [`Backend`];
 //! [`F64`] — plain `f64` with kinodyn's branch-free `sin_cos` kernels (two
-//! and four angles per call in SIMD lanes) — is the first one. Another
-//! scalar type or a lane type is another implementation, not another
-//! emitter.
+//! and four angles per call in SIMD lanes) — is the first one, [`F32`]
+//! the second. Another scalar type or a lane type is another
+//! implementation, not another emitter.
 
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -73,6 +73,69 @@ impl Backend for F64 {
     }
 }
 
+/// Plain `f32`: constants rounded once to the nearest `f32`, one
+/// `kinodyn::math::sin_cos_f32` per angle (single precision throughout, for
+/// controllers with an `f32` FPU).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct F32;
+
+impl Backend for F32 {
+    fn scalar(&self) -> TokenStream {
+        quote! { f32 }
+    }
+
+    fn literal(&self, x: f64) -> TokenStream {
+        f32_literal(x as f32)
+    }
+
+    fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
+        let calls = patterns.chunks(2).zip(angles).map(|(p, a)| {
+            let (s, c) = (&p[0], &p[1]);
+            quote! { let (#s, #c) = ::kinodyn::math::sin_cos_f32(#a); }
+        });
+        quote! { #(#calls)* }
+    }
+
+    fn recip(&self, x: TokenStream) -> TokenStream {
+        quote! { 1.0 / #x }
+    }
+
+    fn sqrt(&self, x: TokenStream) -> TokenStream {
+        quote! { #x.sqrt() }
+    }
+
+    fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { f32::max(#a, #b) }
+    }
+
+    fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { f32::min(#a, #b) }
+    }
+}
+
+/// An `f32` literal that round-trips; infinities and NaN as `f32::INFINITY`, … .
+pub fn f32_literal(x: f32) -> TokenStream {
+    if x.is_infinite() {
+        return if x > 0.0 {
+            quote! { f32::INFINITY }
+        } else {
+            quote! { f32::NEG_INFINITY }
+        };
+    }
+    if x.is_nan() {
+        return quote! { f32::NAN };
+    }
+    let text = format!("{:?}", x.abs());
+    let lit: Literal = text
+        .parse()
+        .unwrap_or_else(|_| Literal::f32_unsuffixed(x.abs()));
+    if x < 0.0 {
+        quote! { -#lit }
+    } else {
+        quote! { #lit }
+    }
+}
+
 /// An `f64` literal that round-trips (`{:?}` prints the shortest exact
 /// form); infinities and NaN as `f64::INFINITY`, … .
 pub fn f64_literal(x: f64) -> TokenStream {
@@ -115,6 +178,31 @@ mod tests {
             f64_literal(f64::NEG_INFINITY).to_string(),
             "f64 :: NEG_INFINITY"
         );
+    }
+
+    #[test]
+    fn f32_literals_are_rounded_once_and_round_trip() {
+        for x in [0.1, -2.5e-30, 1e22, 0.3, -1.0 / 3.0, 1e-7] {
+            let text = F32.literal(x).to_string().replace(' ', "");
+            assert_eq!(
+                text.parse::<f32>().unwrap().to_bits(),
+                (x as f32).to_bits(),
+                "{text}"
+            );
+        }
+        assert_eq!(F32.literal(1e300).to_string(), "f32 :: INFINITY");
+    }
+
+    #[test]
+    fn f32_sin_cos_is_one_call_per_angle() {
+        let p: Vec<TokenStream> = ["s0", "c0", "_", "c1"]
+            .iter()
+            .map(|v| v.parse().unwrap())
+            .collect();
+        let a: Vec<TokenStream> = ["q0", "q1"].iter().map(|v| v.parse().unwrap()).collect();
+        let text = F32.sin_cos(&p, &a).to_string();
+        assert_eq!(text.matches("sin_cos_f32").count(), 2, "{text}");
+        assert!(text.contains("let (_ , c1)"), "{text}");
     }
 
     #[test]

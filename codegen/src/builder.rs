@@ -27,7 +27,7 @@ use crate::error::{Defect, Error, Where};
 use crate::functions::Kind;
 use crate::options::{Declared, Options, resolve};
 use crate::output::{same_file, write_atomic};
-use crate::robot::{RobotSpec, UrdfEmbed, generate, type_name};
+use crate::robot::{RobotSpec, Scalar, UrdfEmbed, generate, type_name};
 use crate::task::TaskKind;
 use crate::text;
 
@@ -81,6 +81,14 @@ impl Builder {
     /// Only these functions (default: all).
     pub fn functions(mut self, kinds: &[Kind]) -> Builder {
         self.options.spec.functions = kinds.to_vec();
+        self
+    }
+
+    /// The number type of the generated functions (default `f64`): with
+    /// [`Scalar::F32`] every argument, constant, operation and result is
+    /// `f32`.
+    pub fn scalar(mut self, scalar: Scalar) -> Builder {
+        self.options.spec.scalar = scalar;
         self
     }
 

@@ -34,7 +34,7 @@ use syn::{Expr, Ident, LitFloat, LitInt, LitStr, Token, bracketed, parenthesized
 
 use crate::ctxt::Ctxt;
 use crate::symbol::{
-    self, ALL, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, OPTIONS, Symbol, TASK,
+    self, ALL, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, OPTIONS, SCALAR, Symbol, TASK,
 };
 
 /// The attribute as written.
@@ -64,6 +64,8 @@ pub enum Value {
     Gravity(List<Number>),
     /// `functions = [fk, dynamics, …]`, names unchecked.
     Functions(List<Ident>),
+    /// `scalar = f32`, the name unchecked.
+    Scalar(Ident),
     /// `task = pose`, the name unchecked.
     Task(Ident),
     /// `constraint(name = expr)`, the expression unresolved.
@@ -178,7 +180,8 @@ fn parse_option(input: ParseStream, cx: &Ctxt) -> Option<Opt> {
         EE => option_value(input, &key, symbol, parse_ee).map(Value::Ee),
         GRAVITY => option_value(input, &key, symbol, parse_gravity).map(Value::Gravity),
         FUNCTIONS => option_value(input, &key, symbol, parse_functions).map(Value::Functions),
-        TASK => option_value(input, &key, symbol, parse_task).map(Value::Task),
+        SCALAR => option_value(input, &key, symbol, parse_word).map(Value::Scalar),
+        TASK => option_value(input, &key, symbol, parse_word).map(Value::Task),
         CONSTRAINT => parse_constraint(input, &key).map(Value::Constraint),
         CONTROL => option_value(input, &key, symbol, parse_control).map(Value::Control),
         _ => unreachable!("every entry of OPTIONS has a branch"),
@@ -227,6 +230,7 @@ fn example(symbol: Symbol) -> &'static str {
         EE => "`ee = \"tool0\"`",
         GRAVITY => "`gravity = [0, 0, -9.81]`",
         FUNCTIONS => "`functions = [fk, jacobian, dynamics]`",
+        SCALAR => "`scalar = f32` or `scalar = f64`",
         TASK => "`task = pose` or `task = position`",
         CONSTRAINT => "`constraint(elbow_height = pos(\"link4\").z)`",
         CONTROL => "`control = [clik, task_priority]` or `control = all`",
@@ -323,7 +327,13 @@ fn parse_functions(input: ParseStream, symbol: Symbol) -> syn::Result<List<Ident
     })
 }
 
-fn parse_task(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
+/// A one-word value (`task = pose`, `scalar = f32`).
+fn parse_word(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
+    let what = if symbol == SCALAR {
+        "scalar type"
+    } else {
+        "task"
+    };
     if input.peek(Ident::peek_any) {
         return input.call(Ident::parse_any);
     }
@@ -332,7 +342,7 @@ fn parse_task(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
         return Err(syn::Error::new(
             lit.span(),
             format!(
-                "the task is a word, not a string literal: `task = {}`",
+                "the {what} is a word, not a string literal: `{symbol} = {}`",
                 lit.value()
             ),
         ));
@@ -340,7 +350,7 @@ fn parse_task(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
     let value = take_to_comma(input);
     Err(syn::Error::new_spanned(
         value,
-        format!("expected the task: {}", example(symbol)),
+        format!("expected the {what}: {}", example(symbol)),
     ))
 }
 

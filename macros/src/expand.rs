@@ -37,6 +37,7 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     let mut spec = RobotSpec::new(&type_name, &ee);
     spec.gravity = checked.gravity;
     spec.functions = checked.functions.clone();
+    spec.scalar = checked.scalar;
     let mut options = Options::new(spec);
     if let Some(control) = &checked.control {
         // `task` alone asks for the task-space part: pose unless given.

@@ -45,7 +45,7 @@ mod tests;
 ///
 /// ```text
 /// #[derive_robot("path/to/robot.urdf", ee = "link", gravity = [x, y, z], functions = [name, …],
-///                task = pose, constraint(name = <expr>), …, control = [law, …])]
+///                scalar = f32, task = pose, constraint(name = <expr>), …, control = [law, …])]
 /// ```
 ///
 /// - **the URDF path** (first, a string literal, required). A relative path
@@ -72,6 +72,13 @@ mod tests;
 ///   (`kinetic_energy`, `potential_energy`) and `derivatives` (the last
 ///   four: `∂g/∂q`, `(∂τ/∂q, ∂τ/∂q̇)`, `H⁻¹`, `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)`;
 ///   not in the default, since they are the largest functions).
+/// - **`scalar = f32`** or **`scalar = f64`** (default): the number type of
+///   every generated function's arguments, constants, arithmetic and
+///   results. With `f32` the constants are rounded once, `sin`/`cos` come
+///   from `kinodyn::math::sin_cos_f32` (bit-reproducible across targets and
+///   flags) and the robot implements `kinodyn::Robot` through `f64 → f32 →
+///   f64` conversions (so `kinodyn::check` measures its error against the
+///   `f64` reference), not the nalgebra traits. Control laws are `f64` only.
 /// - **`task = pose`** or **`task = position`**: the end-effector part of the
 ///   augmented task, m = 6 or 3 rows (default `pose` when any of the
 ///   task-space options is given).

@@ -21,6 +21,8 @@ pub const EE: Symbol = Symbol("ee");
 pub const GRAVITY: Symbol = Symbol("gravity");
 /// `functions = [fk, dynamics, …]`: what to emit (default: everything).
 pub const FUNCTIONS: Symbol = Symbol("functions");
+/// `scalar = f64 | f32`: the number type of the generated functions.
+pub const SCALAR: Symbol = Symbol("scalar");
 
 /// `task = pose | position`: the end-effector part of the augmented task.
 pub const TASK: Symbol = Symbol("task");
@@ -30,7 +32,7 @@ pub const CONSTRAINT: Symbol = Symbol("constraint");
 pub const CONTROL: Symbol = Symbol("control");
 
 /// Every option, in the order the documentation and messages list them.
-pub const OPTIONS: &[Symbol] = &[EE, GRAVITY, FUNCTIONS, TASK, CONSTRAINT, CONTROL];
+pub const OPTIONS: &[Symbol] = &[EE, GRAVITY, FUNCTIONS, SCALAR, TASK, CONSTRAINT, CONTROL];
 
 /// The options that may be given more than once (exempt from the
 /// duplicate check).

@@ -9,6 +9,7 @@
 use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::registry::Group;
+use kinodyn_codegen::robot::Scalar;
 use kinodyn_codegen::task::TaskKind;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
@@ -29,6 +30,8 @@ pub struct Options {
     pub gravity: Option<[f64; 3]>,
     /// The functions to emit, in [`Kind`] order, without repeats.
     pub functions: Vec<Kind>,
+    /// The number type (default `f64`).
+    pub scalar: Scalar,
     /// The task-space part, when any of `task`, `constraint`, `control` is given.
     pub control: Option<Control>,
 }
@@ -57,6 +60,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         ee: None,
         gravity: None,
         functions: Kind::defaults(),
+        scalar: Scalar::F64,
         control: None,
     };
     if let Some(urdf) = &options.urdf
@@ -99,6 +103,11 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
             Some(Value::Functions(list)) => {
                 if let Some(kinds) = functions(&list, cx) {
                     options.functions = kinds;
+                }
+            }
+            Some(Value::Scalar(ident)) => {
+                if let Some(s) = scalar(&ident, cx) {
+                    options.scalar = s;
                 }
             }
             Some(Value::Task(ident)) => {
@@ -206,6 +215,23 @@ fn either(names: &[String]) -> String {
         .map(|n| format!("`{n}`"))
         .collect::<Vec<_>>()
         .join(" or ")
+}
+
+fn scalar(ident: &Ident, cx: &Ctxt) -> Option<Scalar> {
+    let name = ident.unraw().to_string();
+    if let Some(s) = Scalar::from_name(&name) {
+        return Some(s);
+    }
+    let close = kinodyn_model::model::closest(&name, Scalar::ALL.iter().map(|s| s.name()));
+    let scalars = "`f64` (the default) or `f32`";
+    let message = match close.first() {
+        Some(best) => {
+            format!("unknown scalar type `{name}`; did you mean `{best}`? The scalar is {scalars}")
+        }
+        None => format!("unknown scalar type `{name}`; the scalar is {scalars}"),
+    };
+    cx.error(ident.span(), message);
+    None
 }
 
 fn task(ident: &Ident, cx: &Ctxt) -> Option<TaskKind> {

@@ -18,6 +18,10 @@
 //! assert!((s - 0.5f64.sin()).abs() < 1e-16 && (c - 0.5f64.cos()).abs() < 1e-16);
 //! ```
 
+mod single;
+
+pub use single::sin_cos_f32;
+
 const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
 // π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.
 const PIO2_1: f64 = 1.570_796_326_734_125_6;

@@ -122,8 +122,21 @@ pub mod convert {
         v.data.0[0]
     }
 
-    /// Row-major flattening of a matrix given as rows.
-    pub fn flatten<const R: usize, const C: usize>(m: &[[f64; C]; R]) -> Vec<f64> {
-        m.iter().flatten().copied().collect()
+    /// Row-major flattening of a matrix given as rows (of `f64` or `f32`),
+    /// in `f64`.
+    pub fn flatten<T: Copy + Into<f64>, const R: usize, const C: usize>(
+        m: &[[T; C]; R],
+    ) -> Vec<f64> {
+        m.iter().flatten().map(|&x| x.into()).collect()
+    }
+
+    /// An `f32` array in `f64`.
+    pub fn widen<const N: usize>(v: &[f32; N]) -> Vec<f64> {
+        v.iter().map(|&x| f64::from(x)).collect()
+    }
+
+    /// An `f64` array rounded to `f32` (the arguments of `f32` code).
+    pub fn narrow<const N: usize>(v: &[f64; N]) -> [f32; N] {
+        v.map(|x| x as f32)
     }
 }
