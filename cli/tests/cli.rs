@@ -1066,3 +1066,51 @@ fn check_passes_on_ur5_and_fails_at_zero_tolerance() {
     assert_eq!(strict.status.code(), Some(1), "{}", stdout(&strict));
     assert!(stdout(&strict).contains("FAIL"));
 }
+
+#[test]
+fn gen_scalar_f32_is_the_builders_f32_file() {
+    let out = kinodyn(&[
+        "gen",
+        "robots/ur5.urdf",
+        "--ee",
+        "tool0",
+        "--name",
+        "Ur5",
+        "--scalar",
+        "f32",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let built = kinodyn_codegen::Builder::new(workspace().join("robots/ur5.urdf"))
+        .name("Ur5")
+        .end_effector("tool0")
+        .scalar(kinodyn_codegen::robot::Scalar::F32)
+        .source()
+        .unwrap();
+    let text = stdout(&out);
+    assert!(text.contains("// Scalar: f32"), "header");
+    assert!(text.contains("pub fn mass_matrix(q: &[f32; 6]) -> [[f32; 6]; 6]"));
+    // The same functions and Robot impl (the files differ in how they
+    // embed the URDF: inline here, tracked by path in the Builder's).
+    let functions = |t: &str| -> String {
+        let start = t.find("    pub fn fk(").expect("fk");
+        let end = t.find("    fn model()").expect("model()");
+        t[start..end].to_string()
+    };
+    assert!(
+        functions(&text) == functions(&built),
+        "gen --scalar f32 and the Builder differ"
+    );
+    let bad = kinodyn(&["gen", "robots/ur5.urdf", "--ee", "tool0", "--scalar", "f16"]);
+    assert_one_error(&bad, "unknown scalar type \"f16\" (f64 or f32)");
+    let laws = kinodyn(&[
+        "gen",
+        "robots/ur5.urdf",
+        "--ee",
+        "tool0",
+        "--scalar",
+        "f32",
+        "--control",
+        "clik",
+    ]);
+    assert_one_error(&laws, "the control laws are generated in f64 only");
+}

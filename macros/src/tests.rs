@@ -450,3 +450,73 @@ fn docs_name_every_registered_function() {
         );
     }
 }
+
+/// `scalar = f32` emits what the Builder's `.scalar(Scalar::F32)` emits.
+#[test]
+fn macro_and_builder_agree_on_scalar_f32() {
+    use kinodyn_codegen::robot::Scalar;
+    let expanded = derive_robot(
+        quote!("../robots/ur5.urdf", ee = "tool0", scalar = f32),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    let built = Builder::new("../robots/ur5.urdf")
+        .name("Ur5")
+        .end_effector("tool0")
+        .scalar(Scalar::F32)
+        .source()
+        .expect("UR5 generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    assert!(expanded.contains("q: &[f32; 6]"), "an f32 signature");
+    assert!(!expanded.contains("impl ::kinodyn::Dynamics<6>"));
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+}
+
+/// A bad scalar value, a string for it, and laws in f32 are errors.
+#[test]
+fn scalar_errors() {
+    let unknown = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", scalar = f16),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(unknown.len(), 1, "{unknown:#?}");
+    assert!(
+        unknown[0].starts_with("unknown scalar type `f16`; did you mean `f32`?"),
+        "{unknown:?}"
+    );
+    let quoted = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", scalar = "f32"),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(
+        quoted,
+        ["the scalar type is a word, not a string literal: `scalar = f32`"]
+    );
+    let laws = errors(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            scalar = f32,
+            control = [clik]
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(laws.len(), 1, "{laws:#?}");
+    assert!(
+        laws[0].starts_with("the control laws are generated in f64 only"),
+        "{laws:?}"
+    );
+}
