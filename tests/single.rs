@@ -60,3 +60,86 @@ fn check_single<R: Robot<N>, const N: usize>(name: &str) {
 }
 
 include!(concat!(env!("OUT_DIR"), "/single.rs"));
+
+/// The `f64` Panda, for the timing comparison.
+#[allow(dead_code)]
+mod r_panda_f64 {
+    include!(concat!(env!("OUT_DIR"), "/r_panda.rs"));
+}
+
+/// Median ns per call of `f` over 64 samples, in batches.
+fn median_ns(mut f: impl FnMut(usize)) -> f64 {
+    let mut runs: Vec<f64> = (0..21)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            for k in 0..4000 {
+                f(k % 64);
+            }
+            t.elapsed().as_nanos() as f64 / 4000.0
+        })
+        .collect();
+    runs.sort_by(f64::total_cmp);
+    runs[10]
+}
+
+/// The Panda's functions in `f32` and `f64`, side by side (ns per call):
+/// `cargo test --release -p kinodyn-tests --test single timing -- --ignored --nocapture`.
+#[test]
+#[ignore = "a measurement"]
+fn timing_f32_vs_f64() {
+    use r_panda_f32::Robot as P32;
+    use r_panda_f64::Robot as P64;
+    use std::hint::black_box;
+    let s = Samples::random::<P64>(64, 3);
+    let n32 = |v: &[f64; 7]| v.map(|x| x as f32);
+    let (q32, qd32, tau32): (Vec<_>, Vec<_>, Vec<_>) = (
+        s.q.iter().map(n32).collect(),
+        s.qd.iter().map(n32).collect(),
+        s.tau.iter().map(n32).collect(),
+    );
+    macro_rules! row {
+        ($name:literal, |$k:ident| $f64:expr, $f32:expr) => {{
+            let a = median_ns(|$k| {
+                black_box($f64);
+            });
+            let b = median_ns(|$k| {
+                black_box($f32);
+            });
+            println!(
+                "{:<18} f64 {a:7.1} ns   f32 {b:7.1} ns   f64/f32 {:.2}",
+                $name,
+                a / b
+            );
+        }};
+    }
+    row!(
+        "fk",
+        |k| P64::fk(black_box(&s.q[k])),
+        P32::fk(black_box(&q32[k]))
+    );
+    row!(
+        "jacobian",
+        |k| P64::jacobian(black_box(&s.q[k])),
+        P32::jacobian(black_box(&q32[k]))
+    );
+    row!(
+        "mass_matrix",
+        |k| P64::mass_matrix(black_box(&s.q[k])),
+        P32::mass_matrix(black_box(&q32[k]))
+    );
+    row!(
+        "coriolis",
+        |k| P64::coriolis(black_box(&s.q[k]), &s.qd[k]),
+        P32::coriolis(black_box(&q32[k]), &qd32[k])
+    );
+    row!(
+        "inverse_dynamics",
+        |k| P64::inverse_dynamics(black_box(&s.q[k]), &s.qd[k], &s.qdd[k]),
+        P32::inverse_dynamics(black_box(&q32[k]), &qd32[k], &qd32[k])
+    );
+    row!(
+        "forward_dynamics",
+        |k| P64::forward_dynamics(black_box(&s.q[k]), &s.qd[k], &s.tau[k]),
+        P32::forward_dynamics(black_box(&q32[k]), &qd32[k], &tau32[k])
+    );
+}
