@@ -93,6 +93,87 @@ const SINGLE: &[&str] = &[
     "tests/fixtures/synthetic/tree09.urdf",
 ];
 
+/// The robots also generated with `batch = L` (`<function>_batch`, L
+/// configurations per call), as a second module `<module>_batch` with the
+/// functions listed (batch code takes rustc 10-20x the time of scalar code:
+/// the Panda's Coriolis matrix in 4 lanes alone takes 95 s): `generated.rs`
+/// holds every lane of every batch function to the scalar function's bits.
+const BATCH: &[(&str, usize, &[Kind])] = &[
+    (
+        "robots/panda.urdf",
+        4,
+        &[
+            Kind::Fk,
+            Kind::Jacobian,
+            Kind::Gravity,
+            Kind::InverseDynamics,
+        ],
+    ),
+    ("robots/ur5.urdf", 8, &[Kind::FkJacobian, Kind::MassMatrix]),
+    (
+        "robots/double_pendulum_continuous.urdf",
+        3,
+        &[
+            Kind::Fk,
+            Kind::JdotQd,
+            Kind::MassMatrix,
+            Kind::Coriolis,
+            Kind::ForwardDynamics,
+            Kind::KineticEnergy,
+            Kind::GravityDerivatives,
+            Kind::ForwardDynamicsDerivatives,
+        ],
+    ),
+    (
+        "tests/fixtures/synthetic/mimic04.urdf",
+        2,
+        &[Kind::Fk, Kind::InverseDynamics, Kind::ForwardDynamics],
+    ),
+];
+
+/// A test that every lane of each `_batch` function of `module` is the
+/// scalar function of the same module (same function set) on that configuration.
+fn batch_test(module: &str, batch: &str, lanes: usize, kinds: &[Kind]) -> String {
+    let mut calls = String::new();
+    for k in kinds {
+        let e = k.entry();
+        let args: Vec<&str> = e.params.iter().map(|p| p.name()).collect();
+        let packed: Vec<String> = args.iter().map(|a| format!("&{a}")).collect();
+        let single: Vec<String> = args.iter().map(|a| format!("&s.{a}[k]")).collect();
+        let compare = if e.outputs.len() == 1 {
+            "same(&b, &o, lane);".to_string()
+        } else {
+            (0..e.outputs.len())
+                .map(|i| format!("same(&b.{i}, &o.{i}, lane);"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        writeln!(
+            calls,
+            "let b = B::{name}_batch({packed}); for lane in 0..{lanes} {{ let k = start + lane; let o = B::{name}({single}); {compare} }}",
+            name = e.name,
+            packed = packed.join(", "),
+            single = single.join(", "),
+        )
+        .unwrap();
+    }
+    format!(
+        "#[test] fn {batch}_lanes_are_the_scalar_bits() {{\n\
+         use {module}::Robot as R;\n\
+         use {batch}::Robot as B;\n\
+         const N: usize = R::DOF;\n\
+         use kinodyn::batch::pack;\n\
+         let s = Samples::random::<R>({count}, 0xba7c);\n\
+         for start in (0..{count}).step_by({lanes}) {{\n\
+         let end = start + {lanes};\n\
+         let pack = |v: &[[f64; N]]| -> [[f64; {lanes}]; N] {{ pack(v) }};\n\
+         let (q, qd, qdd, tau) = (pack(&s.q[start..end]), pack(&s.qd[start..end]), pack(&s.qdd[start..end]), pack(&s.tau[start..end]));\n\
+         let _ = (&q, &qd, &qdd, &tau);\n\
+         {calls}}}\n}}\n",
+        count = lanes * 50,
+    )
+}
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -155,6 +236,24 @@ fn main() {
         // The robustness robots are checked by `robustness.rs` with a
         // scale-invariant error: the harness's absolute-below-1 error is not
         // meant for masses of 1e9 (C entries near zero among entries of 1e9).
+        if let Some((_, lanes, kinds)) = BATCH.iter().find(|b| b.0 == rel.as_str()) {
+            let batch = format!("{module}_batch");
+            let file = kinodyn_codegen::Builder::new(&path)
+                .name("Robot")
+                .end_effector(ee)
+                .functions(kinds)
+                .batch(*lanes)
+                .file_name(&format!("{batch}.rs"))
+                .write(&out)
+                .unwrap_or_else(|e| panic!("{e}"));
+            writeln!(
+                index,
+                "#[allow(dead_code)] mod {batch} {{ include!({:?}); }}",
+                file.display().to_string()
+            )
+            .unwrap();
+            index.push_str(&batch_test(&module, &batch, *lanes, kinds));
+        }
         if !rel.starts_with("tests/fixtures/robustness/") {
             writeln!(
                 index,

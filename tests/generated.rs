@@ -22,6 +22,44 @@ fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
     }
 }
 
+/// Scalars and nested arrays of them, flattened (row-major, the lane index
+/// of a batch value innermost).
+trait Flat {
+    fn flat(&self, out: &mut Vec<u64>);
+}
+
+impl Flat for f64 {
+    fn flat(&self, out: &mut Vec<u64>) {
+        out.push(self.to_bits());
+    }
+}
+
+impl<T: Flat, const K: usize> Flat for [T; K] {
+    fn flat(&self, out: &mut Vec<u64>) {
+        for x in self {
+            x.flat(out);
+        }
+    }
+}
+
+/// Lane `lane` of the batch value `b` has the bits of the scalar value `o`.
+fn same(b: &impl Flat, o: &impl Flat, lane: usize) {
+    let (mut bb, mut oo) = (Vec::new(), Vec::new());
+    b.flat(&mut bb);
+    o.flat(&mut oo);
+    let lanes = bb.len() / oo.len().max(1);
+    assert_eq!(bb.len(), oo.len() * lanes);
+    for (i, &x) in oo.iter().enumerate() {
+        assert_eq!(
+            bb[i * lanes + lane],
+            x,
+            "lane {lane}, entry {i}: {} vs {}",
+            f64::from_bits(bb[i * lanes + lane]),
+            f64::from_bits(x)
+        );
+    }
+}
+
 type Pose = ([f64; 3], [[f64; 3]; 3]);
 type Tau<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N];
 type Mass<const N: usize> = fn(&[f64; N]) -> [[f64; N]; N];

@@ -1,4 +1,4 @@
-//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--task
+//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--batch L] [--task
 //! position|pose] [--constraint NAME=EXPR]... [--control LIST] [--max-ops N] [-o FILE.rs]`.
 
 use std::path::Path;
@@ -28,6 +28,8 @@ pub struct Options<'a> {
     pub functions: Option<&'a [Kind]>,
     /// The number type of the generated code.
     pub scalar: Scalar,
+    /// Lanes of the `_batch` functions, if any.
+    pub batch: Option<usize>,
     /// The end-effector task of the control laws (`None`: pose when any
     /// of task, constraints, laws is given).
     pub task: Option<TaskKind>,
@@ -57,6 +59,7 @@ pub fn run(opts: &Options) -> Result<()> {
     spec.gravity = opts.gravity;
     spec.max_ops = opts.max_ops;
     spec.scalar = opts.scalar;
+    spec.batch = opts.batch;
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();
     }
@@ -100,6 +103,9 @@ fn flag_error(e: Error, opts: &Options) -> CliError {
                 .constraints
                 .get(i)
                 .map(|c| format!("invalid value '{}' for '--constraint <NAME=EXPR>'", c.given)),
+            Where::Batch => opts
+                .batch
+                .map(|l| format!("invalid value '{l}' for '--batch <L>'")),
             Where::Control => Some(match opts.laws.len() {
                 0 => "'--control <LIST>'".to_string(),
                 _ => {

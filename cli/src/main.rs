@@ -106,6 +106,10 @@ enum Cmd {
         /// (f32: constants rounded once, kinodyn::math::sin_cos_f32; no control laws).
         #[arg(long, value_name = "TYPE", default_value = "f64", value_parser = robot::parse_scalar)]
         scalar: kinodyn_codegen::robot::Scalar,
+        /// Also every function as <function>_batch, L configurations per call in SIMD lanes
+        /// (1 to 16; arguments and results get a trailing lane index).
+        #[arg(long, value_name = "L")]
+        batch: Option<usize>,
         /// The end-effector task of the control laws: position (m = 3 rows) or pose (m = 6)
         /// [default: pose, when --constraint or --control is given]. Any of --task,
         /// --constraint, --control also adds task, task_jacobian and task_jdot_qd.
@@ -298,6 +302,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             gravity,
             functions,
             scalar,
+            batch,
             task,
             constraints,
             control,
@@ -310,6 +315,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             gravity: *gravity,
             functions: functions.as_ref().map(|f| f.0.as_slice()),
             scalar: *scalar,
+            batch: *batch,
             task: *task,
             constraints,
             laws: control.as_ref().map_or(&[], |l| l.0.as_slice()),

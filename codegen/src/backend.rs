@@ -9,6 +9,17 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
+/// What an output value is, for [`Backend::output`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputKind {
+    /// A number.
+    Literal,
+    /// A bound name.
+    Name,
+    /// `-name`.
+    Negated,
+}
+
 /// The spelling of one scalar type.
 pub trait Backend {
     /// The scalar type (`f64`).
@@ -26,6 +37,23 @@ pub trait Backend {
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream;
     /// `min(a, b)`.
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream;
+    /// What the function's name gets appended (`_batch`).
+    fn suffix(&self) -> &'static str {
+        ""
+    }
+    /// A sentence for the doc comment on how arguments and results are laid out.
+    fn layout_doc(&self) -> String {
+        String::new()
+    }
+    /// The array of scalars an array argument `name` (`&[_; N]`) binds.
+    fn input_array(&self, name: TokenStream) -> TokenStream {
+        quote! { *#name }
+    }
+    /// An output value as returned: a literal, a name, or a negated name.
+    fn output(&self, value: TokenStream, kind: OutputKind) -> TokenStream {
+        let _ = kind;
+        value
+    }
 }
 
 /// Plain `f64`, `kinodyn::math::{sin_cos, sin_cos_2, sin_cos_4}`.
@@ -110,6 +138,92 @@ impl Backend for F32 {
 
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
         quote! { f32::min(#a, #b) }
+    }
+}
+
+/// `L` configurations at once: every scalar a `kinodyn::batch::Lanes<T, L>`
+/// of the inner backend's type `T` (`f64` or `f32`), arguments and results
+/// with a trailing lane index (`q: &[[T; L]; N]`). The arithmetic is the
+/// inner backend's, operation for operation; literals stay numbers (the
+/// operators take a number on either side).
+#[derive(Clone, Copy)]
+pub struct Batch<'a> {
+    /// The scalar backend of each lane.
+    pub inner: &'a dyn Backend,
+    /// The number of lanes.
+    pub lanes: usize,
+}
+
+impl Batch<'_> {
+    /// `::kinodyn::batch::Lanes<T, L>`.
+    fn lanes_type(&self) -> TokenStream {
+        let t = self.inner.scalar();
+        let l = Literal::usize_unsuffixed(self.lanes);
+        quote! { ::kinodyn::batch::Lanes::<#t, #l> }
+    }
+}
+
+impl Backend for Batch<'_> {
+    fn scalar(&self) -> TokenStream {
+        let t = self.inner.scalar();
+        let l = Literal::usize_unsuffixed(self.lanes);
+        quote! { [#t; #l] }
+    }
+
+    fn literal(&self, x: f64) -> TokenStream {
+        self.inner.literal(x)
+    }
+
+    fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
+        let calls = patterns.chunks(2).zip(angles).map(|(p, a)| {
+            let (s, c) = (&p[0], &p[1]);
+            quote! { let (#s, #c) = #a.sin_cos(); }
+        });
+        quote! { #(#calls)* }
+    }
+
+    fn recip(&self, x: TokenStream) -> TokenStream {
+        quote! { 1.0 / #x }
+    }
+
+    fn sqrt(&self, x: TokenStream) -> TokenStream {
+        quote! { #x.sqrt() }
+    }
+
+    fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        let t = self.lanes_type();
+        quote! { #t::max(#a, #b) }
+    }
+
+    fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        let t = self.lanes_type();
+        quote! { #t::min(#a, #b) }
+    }
+
+    fn suffix(&self) -> &'static str {
+        "_batch"
+    }
+
+    fn layout_doc(&self) -> String {
+        format!(
+            " {} configurations at once, one per lane: every argument and result has a trailing lane index (`q[joint][lane]`, `m[row][col][lane]`); lane `k` is bit-identical to the scalar function on configuration `k`.",
+            self.lanes
+        )
+    }
+
+    fn input_array(&self, name: TokenStream) -> TokenStream {
+        quote! { #name.map(::kinodyn::batch::Lanes) }
+    }
+
+    fn output(&self, value: TokenStream, kind: OutputKind) -> TokenStream {
+        match kind {
+            OutputKind::Literal => {
+                let l = Literal::usize_unsuffixed(self.lanes);
+                quote! { [#value; #l] }
+            }
+            OutputKind::Name => quote! { #value.0 },
+            OutputKind::Negated => quote! { (#value).0 },
+        }
     }
 }
 

@@ -92,6 +92,14 @@ impl Builder {
         self
     }
 
+    /// Also every function as `<function>_batch`, `lanes` configurations
+    /// per call in SIMD lanes (`kinodyn::batch`; 1 to 16, 4 and 8 are the
+    /// usual widths).
+    pub fn batch(mut self, lanes: usize) -> Builder {
+        self.options.spec.batch = Some(lanes);
+        self
+    }
+
     /// The largest operation count of one generated function (default
     /// [`crate::robot::DEFAULT_MAX_OPS`]).
     pub fn max_ops(mut self, ops: usize) -> Builder {

@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::backend::{self, Backend};
+use crate::backend::{self, Backend, OutputKind};
 use crate::cost;
 use crate::expr::Var;
 use crate::function::CONDITIONING_FIELDS;
@@ -40,7 +40,7 @@ pub fn lowered_with(
     let names = Names::new(backend, &f.args, n, program);
     let scalar = backend.scalar();
     let used_vars = &program.inputs;
-    let fn_name = format_ident!("{}", f.name);
+    let fn_name = format_ident!("{}{}", f.name, backend.suffix());
     let n_lit = Literal::usize_unsuffixed(n);
     let mut params = Vec::new();
     let mut bindings = Vec::new();
@@ -80,7 +80,8 @@ pub fn lowered_with(
                             quote! { _ }
                         }
                     });
-                    bindings.push(quote! { let [#(#elements),*] = *#name; });
+                    let array = backend.input_array(quote! { #name });
+                    bindings.push(quote! { let [#(#elements),*] = #array; });
                 }
             }
         }
@@ -91,7 +92,14 @@ pub fn lowered_with(
     for o in &f.outputs {
         let scalars: Vec<TokenStream> = program.outputs[start..start + o.roots.len()]
             .iter()
-            .map(|r| names.operand(r))
+            .map(|r| {
+                let kind = match (r.value, r.negated) {
+                    (Value::Const(_), _) => OutputKind::Literal,
+                    (_, false) => OutputKind::Name,
+                    (_, true) => OutputKind::Negated,
+                };
+                backend.output(names.operand(r), kind)
+            })
             .collect();
         start += o.roots.len();
         match o.shape {
@@ -146,7 +154,7 @@ pub fn lowered_with(
     };
     let body = names.body(program);
     // Docs name the end-effector link: text from the URDF.
-    let doc = format!(" {}", crate::text::comment(&f.doc));
+    let doc = format!(" {}{}", crate::text::comment(&f.doc), backend.layout_doc());
     let count = format!(" Cost: {}.", OpCount::of_program(program));
     // A tuple of matrices (the derivatives) is a "very complex type" to clippy.
     let tuple = (f.ret == Ret::Arrays && f.outputs.len() > 1)

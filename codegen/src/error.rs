@@ -53,6 +53,8 @@ pub enum Where {
     ConstraintExpr(usize),
     /// The control laws (`control = …`, `Builder::control`).
     Control,
+    /// The lane count (`batch = L`, `Builder::batch`).
+    Batch,
     /// The output file (`Builder::write`).
     Output,
 }

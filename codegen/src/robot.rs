@@ -42,7 +42,13 @@ pub struct RobotSpec {
     /// The number type of every generated function's arguments, arithmetic
     /// and results.
     pub scalar: Scalar,
+    /// With `Some(L)`, every function also as `<function>_batch`, `L`
+    /// configurations per call in SIMD lanes (`1 ≤ L ≤` [`MAX_LANES`]).
+    pub batch: Option<usize>,
 }
+
+/// The most lanes of a batch.
+pub const MAX_LANES: usize = 16;
 
 /// The number type generated code computes in.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq, Hash)]
@@ -139,6 +145,7 @@ impl RobotSpec {
             control: None,
             max_ops: DEFAULT_MAX_OPS,
             scalar: Scalar::F64,
+            batch: None,
         }
     }
 }
@@ -223,8 +230,21 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         let e = spec_error(&message);
         defects.push(Defect::with_model(Where::Gravity, message, e));
     }
+    if let Some(lanes) = spec.batch
+        && !(1..=MAX_LANES).contains(&lanes)
+    {
+        let message = format!("a batch has 1 to {MAX_LANES} lanes, not {lanes}");
+        let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Batch, message, e));
+    }
     if let Some(control) = &spec.control {
         defects.extend(fit(model.dof(), control, |message| spec_error(message)));
+        if spec.batch.is_some() && !control.laws.is_empty() {
+            let message =
+                "the control laws have no batch version yet: leave out `control` or `batch`";
+            let e = spec_error(message);
+            defects.push(Defect::with_model(Where::Control, message, e));
+        }
         if spec.scalar != Scalar::F64 && !control.laws.is_empty() {
             let message = format!(
                 "the control laws are generated in f64 only (their `Target`, `Gains` and `Command` types are f64): leave out `control` or use `scalar = f64` (the scalar is {})",
@@ -373,12 +393,26 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     }
     let n = model.dof();
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
-    let fns: Vec<TokenStream> = functions
+    let mut fns: Vec<TokenStream> = functions
         .functions
         .iter()
         .zip(&programs)
         .map(|(f, program)| emit::lowered_with(spec.scalar.backend(), program, f, n))
         .collect();
+    if let Some(lanes) = spec.batch {
+        let batch = crate::backend::Batch {
+            inner: spec.scalar.backend(),
+            lanes,
+        };
+        fns.extend(
+            functions
+                .functions
+                .iter()
+                .zip(&programs)
+                .filter(|(f, _)| f.args.iter().all(Arg::is_array))
+                .map(|(f, program)| emit::lowered_with(&batch, program, f, n)),
+        );
+    }
     let joint_names = model.dof_names().into_iter().map(text::string_literal);
     let limits = model.dof_limits();
     let lower = limits
@@ -442,6 +476,11 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         header.push(format!(
             "Scalar: {} (arguments, arithmetic and results).",
             spec.scalar.name()
+        ));
+    }
+    if let Some(lanes) = spec.batch {
+        header.push(format!(
+            "Batch: every function also as `<function>_batch`, {lanes} lanes."
         ));
     }
     header.push("Operation counts:".to_string());

@@ -34,7 +34,7 @@ use syn::{Expr, Ident, LitFloat, LitInt, LitStr, Token, bracketed, parenthesized
 
 use crate::ctxt::Ctxt;
 use crate::symbol::{
-    self, ALL, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, OPTIONS, SCALAR, Symbol, TASK,
+    self, ALL, BATCH, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, OPTIONS, SCALAR, Symbol, TASK,
 };
 
 /// The attribute as written.
@@ -66,6 +66,8 @@ pub enum Value {
     Functions(List<Ident>),
     /// `scalar = f32`, the name unchecked.
     Scalar(Ident),
+    /// `batch = 4`, the count unchecked.
+    Batch(LitInt),
     /// `task = pose`, the name unchecked.
     Task(Ident),
     /// `constraint(name = expr)`, the expression unresolved.
@@ -181,6 +183,7 @@ fn parse_option(input: ParseStream, cx: &Ctxt) -> Option<Opt> {
         GRAVITY => option_value(input, &key, symbol, parse_gravity).map(Value::Gravity),
         FUNCTIONS => option_value(input, &key, symbol, parse_functions).map(Value::Functions),
         SCALAR => option_value(input, &key, symbol, parse_word).map(Value::Scalar),
+        BATCH => option_value(input, &key, symbol, parse_lanes).map(Value::Batch),
         TASK => option_value(input, &key, symbol, parse_word).map(Value::Task),
         CONSTRAINT => parse_constraint(input, &key).map(Value::Constraint),
         CONTROL => option_value(input, &key, symbol, parse_control).map(Value::Control),
@@ -231,6 +234,7 @@ fn example(symbol: Symbol) -> &'static str {
         GRAVITY => "`gravity = [0, 0, -9.81]`",
         FUNCTIONS => "`functions = [fk, jacobian, dynamics]`",
         SCALAR => "`scalar = f32` or `scalar = f64`",
+        BATCH => "`batch = 4`",
         TASK => "`task = pose` or `task = position`",
         CONSTRAINT => "`constraint(elbow_height = pos(\"link4\").z)`",
         CONTROL => "`control = [clik, task_priority]` or `control = all`",
@@ -325,6 +329,18 @@ fn parse_functions(input: ParseStream, symbol: Symbol) -> syn::Result<List<Ident
             )))
         }
     })
+}
+
+/// An integer literal (`batch = 4`).
+fn parse_lanes(input: ParseStream, symbol: Symbol) -> syn::Result<LitInt> {
+    if input.peek(LitInt) {
+        return input.parse();
+    }
+    let value = take_to_comma(input);
+    Err(syn::Error::new_spanned(
+        value,
+        format!("expected the number of lanes: {}", example(symbol)),
+    ))
 }
 
 /// A one-word value (`task = pose`, `scalar = f32`).

@@ -38,6 +38,7 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     spec.gravity = checked.gravity;
     spec.functions = checked.functions.clone();
     spec.scalar = checked.scalar;
+    spec.batch = checked.batch.map(|(lanes, _)| lanes);
     let mut options = Options::new(spec);
     if let Some(control) = &checked.control {
         // `task` alone asks for the task-space part: pose unless given.
@@ -122,6 +123,7 @@ fn report(cx: &Ctxt, defect: &Defect, span: Option<Span>, checked: &Checked, nam
         Where::EndEffector => checked.ee.as_ref().map(LitStr::span),
         Where::Task => control.map(|c| c.task.map_or(c.first, |(_, span)| span)),
         Where::Control => control.map(|c| c.first),
+        Where::Batch => checked.batch.map(|(_, span)| span),
         _ => None,
     };
     let urdf = checked.urdf.as_ref().map(LitStr::span);

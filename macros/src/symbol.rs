@@ -24,6 +24,9 @@ pub const FUNCTIONS: Symbol = Symbol("functions");
 /// `scalar = f64 | f32`: the number type of the generated functions.
 pub const SCALAR: Symbol = Symbol("scalar");
 
+/// `batch = L`: every function also in `L` SIMD lanes.
+pub const BATCH: Symbol = Symbol("batch");
+
 /// `task = pose | position`: the end-effector part of the augmented task.
 pub const TASK: Symbol = Symbol("task");
 /// `constraint(name = <expr>)`: one declared constraint function (repeatable).
@@ -32,7 +35,9 @@ pub const CONSTRAINT: Symbol = Symbol("constraint");
 pub const CONTROL: Symbol = Symbol("control");
 
 /// Every option, in the order the documentation and messages list them.
-pub const OPTIONS: &[Symbol] = &[EE, GRAVITY, FUNCTIONS, SCALAR, TASK, CONSTRAINT, CONTROL];
+pub const OPTIONS: &[Symbol] = &[
+    EE, GRAVITY, FUNCTIONS, SCALAR, BATCH, TASK, CONSTRAINT, CONTROL,
+];
 
 /// The options that may be given more than once (exempt from the
 /// duplicate check).

@@ -9,7 +9,7 @@
 use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::registry::Group;
-use kinodyn_codegen::robot::Scalar;
+use kinodyn_codegen::robot::{MAX_LANES, Scalar};
 use kinodyn_codegen::task::TaskKind;
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
@@ -32,6 +32,8 @@ pub struct Options {
     pub functions: Vec<Kind>,
     /// The number type (default `f64`).
     pub scalar: Scalar,
+    /// The lane count and its literal, when given (the range is codegen's check).
+    pub batch: Option<(usize, Span)>,
     /// The task-space part, when any of `task`, `constraint`, `control` is given.
     pub control: Option<Control>,
 }
@@ -61,6 +63,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         gravity: None,
         functions: Kind::defaults(),
         scalar: Scalar::F64,
+        batch: None,
         control: None,
     };
     if let Some(urdf) = &options.urdf
@@ -110,6 +113,13 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
                     options.scalar = s;
                 }
             }
+            Some(Value::Batch(lit)) => match lit.base10_parse::<usize>() {
+                Ok(lanes) => options.batch = Some((lanes, lit.span())),
+                Err(_) => cx.error(
+                    lit.span(),
+                    format!("`batch` takes a lane count, 1 to {MAX_LANES} (e.g. `batch = 4`)"),
+                ),
+            },
             Some(Value::Task(ident)) => {
                 let control = options.control.as_mut().expect("created above");
                 control.task = task(&ident, cx).map(|kind| (kind, ident.span()));

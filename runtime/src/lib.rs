@@ -1,6 +1,7 @@
 //! kinodyn runtime: what a crate with a generated robot depends on.
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod check;
 pub mod control;
 pub mod math;

@@ -1,0 +1,279 @@
+//! Batches: one call of a generated `<function>_batch` evaluates `L`
+//! configurations at once, one per SIMD lane.
+//!
+//! A robot generated with `batch = L` gets, beside each function, a
+//! `<function>_batch` whose arguments and results carry a trailing lane
+//! index: `q: &[[f64; L]; N]` is `q[joint][lane]`, a matrix result is
+//! `H[row][col][lane]`. Inside, every scalar is a [`Lanes`]: `L` numbers
+//! operated on element by element (LLVM vectorises the fixed-size loops: SSE2
+//! always, AVX2/AVX-512 with `-C target-cpu=native`), and `sin`/`cos` come
+//! from [`Lanes::sin_cos`], which evaluates [`crate::math::sin_cos_4`] across
+//! the lanes. Every lane computes exactly what the scalar function computes,
+//! operation for operation, so lane `k` of a batch result is bit-identical to
+//! the scalar call on configuration `k`.
+//!
+//! [`pack`] and [`unpack`] move between a slice of samples and the lane
+//! layout (the last chunk padded with its last sample), so any generated
+//! function runs over a slice of any length:
+//!
+//! ```
+//! use kinodyn::batch::{Lanes, pack, unpack};
+//! // A "generated" batch function of one input and one output.
+//! fn double_batch(q: &[[f64; 4]; 2]) -> [[f64; 4]; 2] {
+//!     let [a, b] = q.map(Lanes);
+//!     [(2.0 * a).0, (2.0 * b).0]
+//! }
+//! let samples: Vec<[f64; 2]> = (0..6).map(|i| [i as f64, -(i as f64)]).collect();
+//! let mut out = Vec::new();
+//! for chunk in samples.chunks(4) {
+//!     let lanes = double_batch(&pack(chunk));
+//!     out.extend(unpack(&lanes).into_iter().take(chunk.len()));
+//! }
+//! assert_eq!(out[5], [10.0, -10.0]);
+//! ```
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+/// `L` numbers of type `T`, one per lane, operated on element by element.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(transparent)]
+pub struct Lanes<T, const L: usize>(pub [T; L]);
+
+/// Element-wise binary operators between lanes, and between lanes and a
+/// number (a constant of the generated code), both ways.
+macro_rules! binary {
+    ($t:ty, $tr:ident, $f:ident, $op:tt) => {
+        impl<const L: usize> $tr for Lanes<$t, L> {
+            type Output = Lanes<$t, L>;
+            #[inline(always)]
+            fn $f(self, rhs: Lanes<$t, L>) -> Lanes<$t, L> {
+                let (a, b) = (self.0, rhs.0);
+                Lanes(core::array::from_fn(|k| a[k] $op b[k]))
+            }
+        }
+        impl<const L: usize> $tr<$t> for Lanes<$t, L> {
+            type Output = Lanes<$t, L>;
+            #[inline(always)]
+            fn $f(self, rhs: $t) -> Lanes<$t, L> {
+                Lanes(self.0.map(|x| x $op rhs))
+            }
+        }
+        impl<const L: usize> $tr<Lanes<$t, L>> for $t {
+            type Output = Lanes<$t, L>;
+            #[inline(always)]
+            fn $f(self, rhs: Lanes<$t, L>) -> Lanes<$t, L> {
+                Lanes(rhs.0.map(|x| self $op x))
+            }
+        }
+    };
+}
+
+/// Everything lanes of one float type need.
+macro_rules! lanes_of {
+    ($t:ident) => {
+        binary!($t, Add, add, +);
+        binary!($t, Sub, sub, -);
+        binary!($t, Mul, mul, *);
+        binary!($t, Div, div, /);
+
+        impl<const L: usize> Neg for Lanes<$t, L> {
+            type Output = Lanes<$t, L>;
+            #[inline(always)]
+            fn neg(self) -> Lanes<$t, L> {
+                Lanes(self.0.map(|x| -x))
+            }
+        }
+
+        impl<const L: usize> From<$t> for Lanes<$t, L> {
+            /// The same number in every lane.
+            #[inline(always)]
+            fn from(x: $t) -> Lanes<$t, L> {
+                Lanes([x; L])
+            }
+        }
+
+        impl<const L: usize> Lanes<$t, L> {
+            /// Lane-wise `√x`.
+            #[inline(always)]
+            pub fn sqrt(self) -> Lanes<$t, L> {
+                Lanes(self.0.map($t::sqrt))
+            }
+
+            /// Lane-wise maximum (as `max` of the scalar type).
+            #[inline(always)]
+            pub fn max(a: impl Into<Lanes<$t, L>>, b: impl Into<Lanes<$t, L>>) -> Lanes<$t, L> {
+                let (mut a, b) = (a.into(), b.into());
+                for (x, y) in a.0.iter_mut().zip(b.0) {
+                    *x = $t::max(*x, y);
+                }
+                a
+            }
+
+            /// Lane-wise minimum (as `min` of the scalar type).
+            #[inline(always)]
+            pub fn min(a: impl Into<Lanes<$t, L>>, b: impl Into<Lanes<$t, L>>) -> Lanes<$t, L> {
+                let (mut a, b) = (a.into(), b.into());
+                for (x, y) in a.0.iter_mut().zip(b.0) {
+                    *x = $t::min(*x, y);
+                }
+                a
+            }
+
+            /// The lanes of a result: a number (a constant output) in every
+            /// lane, or the lanes themselves.
+            #[inline(always)]
+            pub fn of(x: impl Into<Lanes<$t, L>>) -> [$t; L] {
+                x.into().0
+            }
+        }
+    };
+}
+
+lanes_of!(f64);
+lanes_of!(f32);
+
+impl<const L: usize> Lanes<f64, L> {
+    /// `(sin x, cos x)` lane by lane, four lanes per
+    /// [`crate::math::sin_cos_4`] call (a rest of two by `sin_cos_2`, one by
+    /// `sin_cos`): bit-identical to [`crate::math::sin_cos`] on each lane.
+    #[inline(always)]
+    pub fn sin_cos(self) -> (Lanes<f64, L>, Lanes<f64, L>) {
+        let (mut s, mut c) = ([0.0; L], [0.0; L]);
+        let x = &self.0;
+        let mut i = 0;
+        while i + 4 <= L {
+            let r = crate::math::sin_cos_4(x[i], x[i + 1], x[i + 2], x[i + 3]);
+            for k in 0..4 {
+                s[i + k] = r[2 * k];
+                c[i + k] = r[2 * k + 1];
+            }
+            i += 4;
+        }
+        if i + 2 <= L {
+            let (s0, c0, s1, c1) = crate::math::sin_cos_2(x[i], x[i + 1]);
+            (s[i], c[i], s[i + 1], c[i + 1]) = (s0, c0, s1, c1);
+            i += 2;
+        }
+        if i < L {
+            (s[i], c[i]) = crate::math::sin_cos(x[i]);
+        }
+        (Lanes(s), Lanes(c))
+    }
+}
+
+impl<const L: usize> Lanes<f32, L> {
+    /// `(sin x, cos x)` lane by lane with [`crate::math::sin_cos_f32`].
+    #[inline(always)]
+    pub fn sin_cos(self) -> (Lanes<f32, L>, Lanes<f32, L>) {
+        let (mut s, mut c) = ([0.0; L], [0.0; L]);
+        for (k, &x) in self.0.iter().enumerate() {
+            (s[k], c[k]) = crate::math::sin_cos_f32(x);
+        }
+        (Lanes(s), Lanes(c))
+    }
+}
+
+/// Up to `L` samples in the lane layout `[joint][lane]`; a short chunk is
+/// padded with its last sample (an empty one with zeros).
+pub fn pack<T: Copy + Default, const N: usize, const L: usize>(samples: &[[T; N]]) -> [[T; L]; N] {
+    let mut out = [[T::default(); L]; N];
+    for lane in 0..L {
+        if let Some(s) = samples.get(lane).or(samples.last()) {
+            for (joint, &x) in s.iter().enumerate() {
+                out[joint][lane] = x;
+            }
+        }
+    }
+    out
+}
+
+/// The `L` samples of a lane-layout array `[index][lane]`.
+pub fn unpack<T: Copy + Default, const M: usize, const L: usize>(
+    lanes: &[[T; L]; M],
+) -> [[T; M]; L] {
+    let mut out = [[T::default(); M]; L];
+    for (i, row) in lanes.iter().enumerate() {
+        for (lane, &x) in row.iter().enumerate() {
+            out[lane][i] = x;
+        }
+    }
+    out
+}
+
+/// Lane `lane` of a lane-layout matrix `[row][col][lane]`.
+pub fn lane_of_matrix<T: Copy + Default, const R: usize, const C: usize, const L: usize>(
+    m: &[[[T; L]; C]; R],
+    lane: usize,
+) -> [[T; C]; R] {
+    let mut out = [[T::default(); C]; R];
+    for (r, row) in m.iter().enumerate() {
+        for (c, x) in row.iter().enumerate() {
+            out[r][c] = x[lane];
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn operators_are_lane_wise_and_mix_with_numbers() {
+        let a: Lanes<f64, 3> = Lanes([1.0, 2.0, 3.0]);
+        let b: Lanes<f64, 3> = Lanes([0.5, -1.0, 4.0]);
+        assert_eq!((a + b).0, [1.5, 1.0, 7.0]);
+        assert_eq!((a - 1.0).0, [0.0, 1.0, 2.0]);
+        assert_eq!((2.0 * a - b).0, [1.5, 5.0, 2.0]);
+        assert_eq!((1.0 / b).0, [2.0, -1.0, 0.25]);
+        assert_eq!((-a).0, [-1.0, -2.0, -3.0]);
+        assert_eq!(Lanes::<f64, 3>::max(a, 2.5).0, [2.5, 2.5, 3.0]);
+        assert_eq!(Lanes::<f64, 3>::min(0.0, b).0, [0.0, -1.0, 0.0]);
+        assert_eq!(Lanes::<f64, 3>::of(7.0), [7.0; 3]);
+        assert_eq!(Lanes([4.0f32, 9.0]).sqrt().0, [2.0, 3.0]);
+    }
+
+    /// Every lane of `sin_cos` is the scalar kernel's bits, for every width.
+    #[test]
+    fn sin_cos_lanes_are_the_scalar_bits() {
+        fn check<const L: usize>() {
+            let mut rng = crate::Rng::new(L as u64);
+            for _ in 0..500 {
+                let x: [f64; L] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+                let (s, c) = Lanes(x).sin_cos();
+                for k in 0..L {
+                    let (ws, wc) = crate::math::sin_cos(x[k]);
+                    assert_eq!(
+                        (s.0[k].to_bits(), c.0[k].to_bits()),
+                        (ws.to_bits(), wc.to_bits())
+                    );
+                }
+                let x32 = x.map(|v| v as f32);
+                let (s, c) = Lanes(x32).sin_cos();
+                for k in 0..L {
+                    assert_eq!((s.0[k], c.0[k]), crate::math::sin_cos_f32(x32[k]));
+                }
+            }
+        }
+        check::<1>();
+        check::<2>();
+        check::<3>();
+        check::<4>();
+        check::<7>();
+        check::<8>();
+        check::<16>();
+    }
+
+    #[test]
+    fn pack_pads_with_the_last_sample_and_unpack_inverts() {
+        let s = [[1.0, 2.0], [3.0, 4.0], [5.0, 6.0]];
+        let p: [[f64; 4]; 2] = pack(&s);
+        assert_eq!(p, [[1.0, 3.0, 5.0, 5.0], [2.0, 4.0, 6.0, 6.0]]);
+        let u = unpack(&p);
+        assert_eq!(&u[..3], &s[..]);
+        let m = [[[1.0, 2.0], [3.0, 4.0]]];
+        assert_eq!(lane_of_matrix(&m, 1), [[2.0, 4.0]]);
+        let empty: [[f64; 2]; 1] = pack::<f64, 1, 2>(&[]);
+        assert_eq!(empty, [[0.0, 0.0]]);
+    }
+}
