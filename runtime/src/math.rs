@@ -6,12 +6,18 @@
 //! branches taken out: Cody–Waite reduction by π/2 in three parts (exact for
 //! `|x| < 2¹⁹·π/2 ≈ 8.2e5`), the fdlibm minimax kernels on `[−π/4, π/4]`, and
 //! the quadrant chosen by selects and sign flips. Beyond `8.2e5` rad it falls
-//! back to `f64::sin_cos`. NaN and infinite inputs give NaN.
+//! back to the platform's `sin` and `cos` (`f64::sin_cos`; `libm` without the
+//! `std` feature, which may differ from the platform's in the last bit).
+//! NaN and infinite inputs give NaN.
 //!
 //! [`sin_cos_2`] and [`sin_cos_4`] evaluate two or four angles in SIMD lanes
 //! (SSE2; AVX2 where the build enables it), bit-identical to scalar calls, so
 //! a generated function gives the same bits with or without
 //! `-C target-cpu=native`.
+//!
+//! [`sqrt`] and [`sqrt_f32`] are the correctly rounded square roots
+//! (`f64::sqrt` with `std`, `libm` without: the same bits), so that generated
+//! code compiles in `#![no_std]` crates.
 //!
 //! ```
 //! let (s, c) = kinodyn::math::sin_cos(0.5);
@@ -22,7 +28,7 @@ mod single;
 
 pub use single::sin_cos_f32;
 
-const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
+const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
 // π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.
 const PIO2_1: f64 = 1.570_796_326_734_125_6;
 const PIO2_2: f64 = 6.077_100_506_303_966e-11;
@@ -48,7 +54,7 @@ const C6: f64 = -1.135_964_755_778_819_5e-11;
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() > LIMIT {
-        return x.sin_cos();
+        return fallback(x);
     }
     let shifted = x * TWO_OVER_PI + ROUND;
     let quadrant = shifted.to_bits();
@@ -100,12 +106,61 @@ pub fn sin_cos_4(a: f64, b: f64, c: f64, d: f64) -> [f64; 8] {
     [sa, ca, sb, cb, sc, cc, sd, cd]
 }
 
-/// Beyond this the three-part reduction loses accuracy; `f64::sin_cos` takes over.
+/// Beyond this the three-part reduction loses accuracy; [`fallback`] takes over.
 const LIMIT: f64 = 8.2e5;
+
+/// `(sin x, cos x)` by the platform's libm: for `|x| > LIMIT` and non-finite `x`.
+#[inline]
+fn fallback(x: f64) -> (f64, f64) {
+    #[cfg(feature = "std")]
+    {
+        x.sin_cos()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        (libm::sin(x), libm::cos(x))
+    }
+}
+
+/// `√x`, correctly rounded (IEEE 754): `f64::sqrt` with the `std` feature,
+/// `libm::sqrt` without — the same bits. Negative `x` gives NaN.
+///
+/// ```
+/// assert_eq!(kinodyn::math::sqrt(2.0), 2f64.sqrt());
+/// ```
+#[inline]
+pub fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// `√x` in `f32`, correctly rounded: `f32::sqrt` with the `std` feature,
+/// `libm::sqrtf` without — the same bits. Negative `x` gives NaN.
+///
+/// ```
+/// assert_eq!(kinodyn::math::sqrt_f32(2.0), 2f32.sqrt());
+/// ```
+#[inline]
+pub fn sqrt_f32(x: f32) -> f32 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrtf(x)
+    }
+}
 
 #[cfg(target_arch = "x86_64")]
 mod sse2 {
-    use std::arch::x86_64::*;
+    use core::arch::x86_64::*;
 
     /// Lane-wise the exact arithmetic of [`super::sin_cos`] (same constants, same order).
     #[inline]
@@ -198,7 +253,7 @@ mod sse2 {
 
 #[cfg(all(target_arch = "x86_64", any(test, target_feature = "avx2")))]
 mod avx2 {
-    use std::arch::x86_64::*;
+    use core::arch::x86_64::*;
 
     /// Lane-wise the exact arithmetic of [`super::sin_cos`] (same constants,
     /// same order) on four angles. Safe to call only where AVX2 is available:
@@ -426,6 +481,44 @@ mod tests {
                 check(x, unsafe { super::avx2::sin_cos_4(x[0], x[1], x[2], x[3]) });
             }
         }
+    }
+
+    /// With `std` this is `f64::sin_cos` itself; without, `libm` against
+    /// the platform's (the test harness links `std`).
+    #[test]
+    fn fallback_within_one_ulp_of_the_platform() {
+        let mut rng = crate::Rng::new(15);
+        let mut worst = 0;
+        for k in 0..20_000 {
+            let x = if k % 2 == 0 {
+                rng.uniform(8.2e5, 1e9)
+            } else {
+                -(10f64).powf(rng.uniform(6.0, 300.0))
+            };
+            let (s, c) = sin_cos(x);
+            worst = worst.max(ulps(s, x.sin())).max(ulps(c, x.cos()));
+        }
+        assert!(worst <= 1, "worst difference {worst} ulp");
+    }
+
+    /// Correctly rounded either way: the same bits as the hardware's.
+    #[test]
+    fn square_roots_are_exact() {
+        let mut rng = crate::Rng::new(16);
+        for k in 0..100_000 {
+            let x = match k {
+                0 => 0.0,
+                1 => -0.0,
+                2 => f64::INFINITY,
+                3 => f64::MIN_POSITIVE / 3.0,
+                _ => (10f64).powf(rng.uniform(-300.0, 300.0)),
+            };
+            assert_eq!(super::sqrt(x).to_bits(), x.sqrt().to_bits(), "{x}");
+            let y = x as f32;
+            assert_eq!(super::sqrt_f32(y).to_bits(), y.sqrt().to_bits(), "{y}");
+        }
+        assert!(super::sqrt(-1.0).is_nan() && super::sqrt_f32(-1.0).is_nan());
+        assert!(super::sqrt(f64::NAN).is_nan() && super::sqrt_f32(f32::NAN).is_nan());
     }
 
     #[test]

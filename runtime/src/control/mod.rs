@@ -7,7 +7,11 @@
 //! or `Panda::computed_torque(&q, &qd, &JointTarget<N>, &JointGains<N>) -> [f64; N]`;
 //! `R` is the number of declared constraints. See `kinodyn_codegen::control`
 //! for the laws and their equations.
+//!
+//! The types and their constructors need neither `std` nor an allocator;
+//! [`reference`] (nalgebra) needs the `std` feature.
 
+#[cfg(feature = "std")]
 pub mod reference;
 
 /// The desired augmented task: end-effector pose, constraint values and
