@@ -3,7 +3,7 @@
 //! # Features
 //!
 //! * `std` (default): everything — the [`Robot`], [`Kinematics`] and
-//!   [`Dynamics`] traits, the numeric [`Reference`], the [`check`] harness,
+//!   [`Dynamics`] traits, the numeric [`Reference`], the [`check`](mod@check) harness,
 //!   [`sim`], [`synthetic`] robots, [`trajectory`], [`Rng`],
 //!   [`control::reference`], the [`derive_robot`] macro and the re-exports
 //!   of [`nalgebra`] and the [`model`] (`kinodyn-model`).

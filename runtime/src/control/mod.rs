@@ -9,7 +9,7 @@
 //! for the laws and their equations.
 //!
 //! The types and their constructors need neither `std` nor an allocator;
-//! [`reference`] (nalgebra) needs the `std` feature.
+//! [`reference`](mod@reference) (nalgebra) needs the `std` feature.
 
 #[cfg(feature = "std")]
 pub mod reference;
