@@ -1,4 +1,4 @@
-//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--batch L] [--task
+//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--batch L] [--no-std] [--task
 //! position|pose] [--constraint NAME=EXPR]... [--control LIST] [--max-ops N] [-o FILE.rs]`.
 
 use std::path::Path;
@@ -30,6 +30,8 @@ pub struct Options<'a> {
     pub scalar: Scalar,
     /// Lanes of the `_batch` functions, if any.
     pub batch: Option<usize>,
+    /// Without the trait impls, for a `#![no_std]` crate.
+    pub no_std: bool,
     /// The end-effector task of the control laws (`None`: pose when any
     /// of task, constraints, laws is given).
     pub task: Option<TaskKind>,
@@ -60,6 +62,7 @@ pub fn run(opts: &Options) -> Result<()> {
     spec.max_ops = opts.max_ops;
     spec.scalar = opts.scalar;
     spec.batch = opts.batch;
+    spec.no_std = opts.no_std;
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();
     }

@@ -110,6 +110,10 @@ enum Cmd {
         /// (1 to 16; arguments and results get a trailing lane index).
         #[arg(long, value_name = "L")]
         batch: Option<usize>,
+        /// Code for a #![no_std] crate (kinodyn without its std feature): the inherent
+        /// functions and constants only, no kinodyn::Robot impl.
+        #[arg(long)]
+        no_std: bool,
         /// The end-effector task of the control laws: position (m = 3 rows) or pose (m = 6)
         /// [default: pose, when --constraint or --control is given]. Any of --task,
         /// --constraint, --control also adds task, task_jacobian and task_jdot_qd.
@@ -303,6 +307,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             functions,
             scalar,
             batch,
+            no_std,
             task,
             constraints,
             control,
@@ -316,6 +321,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             functions: functions.as_ref().map(|f| f.0.as_slice()),
             scalar: *scalar,
             batch: *batch,
+            no_std: *no_std,
             task: *task,
             constraints,
             laws: control.as_ref().map_or(&[], |l| l.0.as_slice()),

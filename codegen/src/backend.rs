@@ -89,7 +89,7 @@ impl Backend for F64 {
     }
 
     fn sqrt(&self, x: TokenStream) -> TokenStream {
-        quote! { #x.sqrt() }
+        quote! { ::kinodyn::math::sqrt(#x) }
     }
 
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {
@@ -129,7 +129,7 @@ impl Backend for F32 {
     }
 
     fn sqrt(&self, x: TokenStream) -> TokenStream {
-        quote! { #x.sqrt() }
+        quote! { ::kinodyn::math::sqrt_f32(#x) }
     }
 
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {

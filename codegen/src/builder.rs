@@ -92,6 +92,15 @@ impl Builder {
         self
     }
 
+    /// Code for a `#![no_std]` crate (`kinodyn = { default-features = false }`):
+    /// the inherent functions and constants only, without the
+    /// `kinodyn::Robot`, `Kinematics` and `Dynamics` impls (they need `std`;
+    /// check the same robot generated without this in a host test).
+    pub fn no_std(mut self) -> Builder {
+        self.options.spec.no_std = true;
+        self
+    }
+
     /// Also every function as `<function>_batch`, `lanes` configurations
     /// per call in SIMD lanes (`kinodyn::batch`; 1 to 16, 4 and 8 are the
     /// usual widths).

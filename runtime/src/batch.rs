@@ -68,6 +68,16 @@ macro_rules! binary {
     };
 }
 
+/// The square root of the float type (`kinodyn::math`: std or libm).
+macro_rules! sqrt_of {
+    (f64) => {
+        crate::math::sqrt
+    };
+    (f32) => {
+        crate::math::sqrt_f32
+    };
+}
+
 /// Everything lanes of one float type need.
 macro_rules! lanes_of {
     ($t:ident) => {
@@ -96,7 +106,7 @@ macro_rules! lanes_of {
             /// Lane-wise `√x`.
             #[inline(always)]
             pub fn sqrt(self) -> Lanes<$t, L> {
-                Lanes(self.0.map($t::sqrt))
+                Lanes(self.0.map(sqrt_of!($t)))
             }
 
             /// Lane-wise maximum (as `max` of the scalar type).
