@@ -488,9 +488,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         ));
     }
     if spec.no_std {
-        header.push(
-            "no_std: the inherent functions only (no kinodyn::Robot impl).".to_string(),
-        );
+        header.push("no_std: the inherent functions only (no kinodyn::Robot impl).".to_string());
     }
     if let Some(lanes) = spec.batch {
         header.push(format!(

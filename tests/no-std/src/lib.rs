@@ -296,3 +296,30 @@ mod tests {
         assert!(damped.conditioning.damping > 0.0 && damped.value.iter().all(|v| v.is_finite()));
     }
 }
+
+/// Generated code (`build.rs`, `Builder::no_std`), compiled without `std`.
+pub mod generated {
+    include!(concat!(env!("OUT_DIR"), "/ur5.rs"));
+    include!(concat!(env!("OUT_DIR"), "/ur5_f32.rs"));
+    include!(concat!(env!("OUT_DIR"), "/pendulum_batch.rs"));
+
+    #[cfg(test)]
+    mod tests {
+        use super::{PendulumBatch, Ur5, Ur5Single};
+
+        /// The generated functions run (their values are checked against
+        /// the reference where `std` is available: `kinodyn-tests`).
+        #[test]
+        fn generated_functions_run_without_std() {
+            let q = [0.1, -0.4, 0.7, 0.2, -0.3, 0.5];
+            let h = Ur5::mass_matrix(&q);
+            assert!(h[0][0] > 0.0 && (h[0][1] - h[1][0]).abs() < 1e-12);
+            let hs = Ur5Single::mass_matrix(&q.map(|x| x as f32));
+            assert!((f64::from(hs[2][2]) - h[2][2]).abs() < 1e-5);
+            let lanes = [[0.1, 0.2, 0.3, 0.4], [0.5, 0.6, 0.7, 0.8]];
+            let b = PendulumBatch::mass_matrix_batch(&lanes);
+            let one = PendulumBatch::mass_matrix(&[0.3, 0.7]);
+            assert_eq!(b[0][1][2], one[0][1]);
+        }
+    }
+}
