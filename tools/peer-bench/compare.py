@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compare two result files in `kinodyn eval` output format (plus optional "nle").
+"""Compare two result files in `kinodyn eval` output format (plus optional "nle", "Minv").
 
     compare.py KINODYN.json PEER.json [--tol 1e-9] [--label NAME]
 
@@ -7,7 +7,7 @@ Joint order is mapped by the files' joint_names. Error per scalar:
 |peer - kinodyn| / max(1, |kinodyn|) (absolute up to 1, relative above).
 Prints the worst error per quantity; exits 1 when one exceeds --tol or is
 missing in one file but not the other (quantities missing in both are skipped,
-and so is "nle" when only one file has it).
+and so are "nle" and "Minv" when only one file has them).
 Standard library only.
 """
 import argparse
@@ -26,9 +26,17 @@ QUANTITIES = {
     "tau": "vec",
     "nle": "vec",
     "fd_qdd": "vec",
+    # Derivatives, row-major: entry [row * n + col] = d out_row / d in_col.
+    "dg_dq": "mat",
+    "dtau_dq": "mat",
+    "dtau_dqd": "mat",
+    "Minv": "mat",
+    "dqdd_dq": "mat",
+    "dqdd_dqd": "mat",
+    "dqdd_dtau": "mat",
 }
 # Not in the `kinodyn eval` contract: compared when both files have it.
-OPTIONAL = {"nle"}
+OPTIONAL = {"nle", "Minv"}
 
 
 def reorder(values, kind, perm, n):

@@ -81,7 +81,7 @@ step "Rust: kinodyn generated, reference and k 0.32 (RUSTFLAGS=$RUSTFLAGS)"
 cargo build -q --release --manifest-path "$MANIFEST" --bins --benches
 "$HERE/rust/target/release/kinodyn-peer-bench" export "$OUT"
 for robot in "${ROBOTS[@]}"; do
-    gen=$(ls -t "$HERE"/rust/target/release/build/generated-example-*/out/"$robot".rs | head -1)
+    gen=$(ls -t "$HERE"/rust/target/release/build/kinodyn-peer-bench-*/out/"$robot".rs | head -1)
     "$PYTHON" "$HERE/counts.py" "$gen" -o "$OUT/counts_$robot.json"
 done
 

@@ -30,6 +30,10 @@ FUNCTIONS = [
     "inverse_dynamics",
     "nonlinear_effects",
     "forward_dynamics",
+    "gravity_derivatives",
+    "inverse_dynamics_derivatives",
+    "inverse_mass_matrix",
+    "forward_dynamics_derivatives",
 ]
 # engine key -> column title
 ENGINES = [

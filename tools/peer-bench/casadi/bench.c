@@ -83,6 +83,12 @@ int main(int argc, char **argv) {
     {"inverse_dynamics", inverse_dynamics, inverse_dynamics_work, 3, 0, {n, 0, 0}},
     {"nonlinear_effects", nonlinear_effects, nonlinear_effects_work, 2, 0, {n, 0, 0}},
     {"forward_dynamics", forward_dynamics, forward_dynamics_work, 3, 1, {n, 0, 0}},
+    {"gravity_derivatives", gravity_derivatives, gravity_derivatives_work, 1, 0, {n * n, 0, 0}},
+    {"inverse_dynamics_derivatives", inverse_dynamics_derivatives, inverse_dynamics_derivatives_work,
+     3, 0, {n * n, n * n, 0}},
+    {"inverse_mass_matrix", inverse_mass_matrix, inverse_mass_matrix_work, 1, 0, {n * n, 0, 0}},
+    {"forward_dynamics_derivatives", forward_dynamics_derivatives, forward_dynamics_derivatives_work,
+     3, 1, {n * n, n * n, n * n}},
   };
   const int nf = sizeof fns / sizeof fns[0];
   double out[3][512];
@@ -104,12 +110,15 @@ int main(int argc, char **argv) {
   fprintf(o, "{\"joint_names\":[");
   for (int i = 0; i < n; i++) fprintf(o, "%s\"%s\"", i ? "," : "", names[i]);
   fprintf(o, "],\"samples\":[");
-  const char *keys[] = {"ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "nle", "fd_qdd"};
-  const int which[] = {0, 0, 1, 3, 4, 5, 6, 7, 8, 9}; /* function of each key */
-  const int slot[] = {0, 1, 0, 0, 0, 0, 0, 0, 0, 0};  /* output of that function */
+  const char *keys[] = {"ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "nle", "fd_qdd",
+                        "dg_dq", "dtau_dq", "dtau_dqd", "Minv", "dqdd_dq", "dqdd_dqd", "dqdd_dtau"};
+  /* function of each key, and which of its outputs */
+  const int which[] = {0, 0, 1, 3, 4, 5, 6, 7, 8, 9, 10, 11, 11, 12, 13, 13, 13};
+  const int slot[] = {0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 1, 2};
+  const int n_keys = sizeof keys / sizeof keys[0];
   for (int k = 0; k < count; k++) {
     fprintf(o, "%s{", k ? "," : "");
-    for (int e = 0; e < 10; e++) {
+    for (int e = 0; e < n_keys; e++) {
       struct Fn *fn = &fns[which[e]];
       CALL(fn, k);
       fprintf(o, "%s\"%s\":", e ? "," : "", keys[e]);
@@ -147,7 +156,7 @@ int main(int argc, char **argv) {
     qsort(per_call, m, sizeof(double), cmp);
     fprintf(o, "%s\"%s\":{\"median_ns\":%g,\"min_ns\":%g,\"batches\":%d,\"calls_per_batch\":%ld}",
             f ? "," : "", fn->name, per_call[m / 2], per_call[0], m, batch);
-    fprintf(stderr, "  %-18s %10.1f ns\n", fn->name, per_call[m / 2]);
+    fprintf(stderr, "  %-28s %10.1f ns\n", fn->name, per_call[m / 2]);
     free(per_call);
   }
   fprintf(o, "}\n");

@@ -3,7 +3,7 @@
 
     generate.py --urdf URDF --inputs INPUTS.txt -o DIR
 
-Writes DIR/casadi_gen.c and DIR/casadi_gen.h with ten functions, every one in
+Writes DIR/casadi_gen.c and DIR/casadi_gen.h with fourteen functions, every one in
 kinodyn's joint order and in kinodyn's conventions, arrays row-major:
 
     fk(q) -> (ee_pos[3], ee_rot[9])          casadi_kin_dyn fk
@@ -17,6 +17,18 @@ kinodyn's joint order and in kinodyn's conventions, arrays row-major:
     inverse_dynamics(q, qd, qdd) -> tau[n]   rnea
     nonlinear_effects(q, qd) -> [n]          rnea(q, qd, 0)
     forward_dynamics(q, qd, tau) -> qdd[n]   aba
+
+and the derivatives, by CasADi's AD (`jacobian` of the SX expressions above,
+matrices row-major, entry [row * n + col] = d out_row / d in_col):
+
+    gravity_derivatives(q) -> dg_dq           jacobian(rnea(q, 0, 0), q)
+    inverse_dynamics_derivatives(q, qd, qdd)  jacobian(rnea, q), jacobian(rnea, qd)
+        -> (dtau_dq, dtau_dqd)                (one function: shared subexpressions)
+    inverse_mass_matrix(q) -> Minv            jacobian(aba(q, 0, tau), tau)
+                                              (casadi_kin_dyn has no computeMinverse;
+                                              aba is linear in tau, so no tau is left)
+    forward_dynamics_derivatives(q, qd, tau)  jacobian(aba, q), jacobian(aba, qd),
+        -> (dqdd_dq, dqdd_dqd, dqdd_dtau)     jacobian(aba, tau) in one function
 
 The joint names and the end-effector link are read from the inputs file written
 by `kinodyn-peer-bench export` (first two lines). A continuous joint (Pinocchio
@@ -126,6 +138,12 @@ def main():
 
     rnea = kd.rnea()
     aba = kd.aba()
+    g_expr = from_v(rnea(Q, zero, zero))
+    tau_expr = from_v(rnea(Q, V, to_v(qdd)))
+    qdd_expr = from_v(aba(Q, V, to_v(tau)))
+    minv = cs.jacobian(from_v(aba(Q, zero, to_v(tau))), tau)
+    if cs.depends_on(minv, tau):
+        sys.exit("error: jacobian(aba(q, 0, tau), tau) still depends on tau")
     functions = [
         cs.Function("fk", [q], [pos, rows(rot)], ["q"], ["ee_pos", "ee_rot"]),
         cs.Function("jacobian", [q], [rows(J)], ["q"], ["J"]),
@@ -139,6 +157,14 @@ def main():
         cs.Function("nonlinear_effects", [q, qd], [from_v(rnea(Q, V, zero))], ["q", "qd"], ["nle"]),
         cs.Function("forward_dynamics", [q, qd, tau], [from_v(aba(Q, V, to_v(tau)))],
                     ["q", "qd", "tau"], ["qdd"]),
+        cs.Function("gravity_derivatives", [q], [rows(cs.jacobian(g_expr, q))], ["q"], ["dg_dq"]),
+        cs.Function("inverse_dynamics_derivatives", [q, qd, qdd],
+                    [rows(cs.jacobian(tau_expr, q)), rows(cs.jacobian(tau_expr, qd))],
+                    ["q", "qd", "qdd"], ["dtau_dq", "dtau_dqd"]),
+        cs.Function("inverse_mass_matrix", [q], [rows(minv)], ["q"], ["Minv"]),
+        cs.Function("forward_dynamics_derivatives", [q, qd, tau],
+                    [rows(cs.jacobian(qdd_expr, x)) for x in (q, qd, tau)],
+                    ["q", "qd", "tau"], ["dqdd_dq", "dqdd_dqd", "dqdd_dtau"]),
     ]
     # Dense outputs: structural zeros (e.g. a Jacobian entry) are written too,
     # as the other engines return full arrays.

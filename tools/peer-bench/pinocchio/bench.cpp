@@ -8,16 +8,19 @@
 // joint order works; a continuous joint (nq = 2 in Pinocchio) gets (cos, sin).
 //
 // RESULTS.json: Pinocchio's values on every sample, in `kinodyn eval` output
-// format (kinodyn joint order; H symmetrised from crba's upper triangle) plus
-// "nle", for compare.py. TIMINGS.json: median ns per call of each timed
+// format (kinodyn joint order; H symmetrised from crba's upper triangle, H^-1
+// from computeMinverse's and computeABADerivatives' upper triangles) plus
+// "nle" and "Minv", for compare.py. TIMINGS.json: median ns per call of each timed
 // function, cycling through the samples exactly as the Rust benches do
 // ("-" writes the results only).
+#include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -168,6 +171,10 @@ int main(int argc, char ** argv)
   }
   const VectorXd zero = VectorXd::Zero(model.nv);
   pin::Data::Matrix6x J = pin::Data::Matrix6x::Zero(6, model.nv);
+  // computeGeneralizedGravityDerivatives writes into a caller's matrix
+  // ("must be first initialized with zeros": zeroed once, as Pinocchio's own
+  // benchmarks do; the results below come from a second call on it).
+  MatrixXd dg_dq = MatrixXd::Zero(model.nv, model.nv);
 
   // ---- results, kinodyn order ----
   {
@@ -246,6 +253,32 @@ int main(int argc, char ** argv)
       pin::aba(model, data, Q[k], V[k], T[k]);
       o << ",\"fd_qdd\":";
       put(o, vec(data.ddq));
+
+      // Derivatives, each called twice in a row and the second call's values
+      // written: the timing loop calls them on the state the previous call
+      // left (nothing is zeroed in between), so that state is checked too.
+      for (int twice = 0; twice < 2; twice++)
+        pin::computeGeneralizedGravityDerivatives(model, data, Q[k], dg_dq);
+      o << ",\"dg_dq\":";
+      put(o, mat(dg_dq, false));
+      for (int twice = 0; twice < 2; twice++)
+        pin::computeRNEADerivatives(model, data, Q[k], V[k], A[k]);
+      o << ",\"dtau_dq\":";
+      put(o, mat(data.dtau_dq, false));
+      o << ",\"dtau_dqd\":";
+      put(o, mat(data.dtau_dv, false));
+      for (int twice = 0; twice < 2; twice++)
+        pin::computeMinverse(model, data, Q[k]);
+      o << ",\"Minv\":";
+      put(o, mat(data.Minv, true));
+      for (int twice = 0; twice < 2; twice++)
+        pin::computeABADerivatives(model, data, Q[k], V[k], T[k]);
+      o << ",\"dqdd_dq\":";
+      put(o, mat(data.ddq_dq, false));
+      o << ",\"dqdd_dqd\":";
+      put(o, mat(data.ddq_dv, false));
+      o << ",\"dqdd_dtau\":";
+      put(o, mat(data.Minv, true));
       o << "}";
     }
     o << "]}\n";
@@ -301,6 +334,26 @@ int main(int argc, char ** argv)
      [&](size_t k) { return pin::nonLinearEffects(model, data, Q[k], V[k])[0]; }},
     {"forward_dynamics", "aba",
      [&](size_t k) { return pin::aba(model, data, Q[k], V[k], T[k])[0]; }},
+    {"gravity_derivatives", "computeGeneralizedGravityDerivatives",
+     [&](size_t k)
+     {
+       pin::computeGeneralizedGravityDerivatives(model, data, Q[k], dg_dq);
+       return dg_dq(0, 0);
+     }},
+    {"inverse_dynamics_derivatives", "computeRNEADerivatives (also leaves M's upper triangle)",
+     [&](size_t k)
+     {
+       pin::computeRNEADerivatives(model, data, Q[k], V[k], A[k]);
+       return data.dtau_dq(0, 0) + data.dtau_dv(0, 0);
+     }},
+    {"inverse_mass_matrix", "computeMinverse (upper triangle only)",
+     [&](size_t k) { return pin::computeMinverse(model, data, Q[k])(0, 0); }},
+    {"forward_dynamics_derivatives", "computeABADerivatives (Minv: upper triangle only)",
+     [&](size_t k)
+     {
+       pin::computeABADerivatives(model, data, Q[k], V[k], T[k]);
+       return data.ddq_dq(0, 0) + data.ddq_dv(0, 0) + data.Minv(0, 0);
+     }},
   };
 
   std::ofstream o(argv[4]);
@@ -349,7 +402,7 @@ int main(int argc, char ** argv)
       << ",\"min_ns\":" << per_call.front() << ",\"batches\":" << per_call.size()
       << ",\"calls_per_batch\":" << batch << ",\"what\":\"" << t.what << "\"}";
     first = false;
-    std::fprintf(stderr, "  %-18s %10.1f ns  (%s)\n", t.name, median, t.what);
+    std::fprintf(stderr, "  %-28s %10.1f ns  (%s)\n", t.name, median, t.what);
   }
   o << "}\n";
   return 0;

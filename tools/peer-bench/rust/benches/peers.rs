@@ -11,8 +11,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use generated_example::{panda::Panda, ur5::Ur5};
 use kinodyn::{Reference, Robot};
+use kinodyn_peer_bench::panda::Panda;
+use kinodyn_peer_bench::ur5::Ur5;
 use kinodyn_peer_bench::{KArm, ROBOTS, SAMPLES, check_k, inputs, urdf_path};
 
 /// Times `f` on sample `i`, `i` cycling through the input set.
@@ -131,6 +132,53 @@ macro_rules! robot_benches {
                 black_box(&qd[i]),
                 black_box(&tau[i])
             )[0]);
+
+        // Derivatives: the generated functions return every matrix by value;
+        // the reference writes them into its workspace (`compute_*`, no
+        // allocation) and one entry of each is returned.
+        cycled!(g, "gravity_derivatives/generated", |i| {
+            <$robot>::gravity_derivatives(black_box(&q[i]))
+        });
+        cycled!(g, "gravity_derivatives/reference", |i| r
+            .compute_gravity_derivatives(black_box(&q[i]))[(0, 0)]);
+
+        cycled!(g, "inverse_dynamics_derivatives/generated", |i| {
+            <$robot>::inverse_dynamics_derivatives(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&qdd[i]),
+            )
+        });
+        cycled!(g, "inverse_dynamics_derivatives/reference", |i| {
+            let (dq, dqd) = r.compute_inverse_dynamics_derivatives(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&qdd[i]),
+            );
+            dq[(0, 0)] + dqd[(0, 0)]
+        });
+
+        cycled!(g, "inverse_mass_matrix/generated", |i| {
+            <$robot>::inverse_mass_matrix(black_box(&q[i]))
+        });
+        cycled!(g, "inverse_mass_matrix/reference", |i| r
+            .compute_inverse_mass_matrix(black_box(&q[i]))[(0, 0)]);
+
+        cycled!(g, "forward_dynamics_derivatives/generated", |i| {
+            <$robot>::forward_dynamics_derivatives(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&tau[i]),
+            )
+        });
+        cycled!(g, "forward_dynamics_derivatives/reference", |i| {
+            let (dq, dqd, dtau) = r.compute_forward_dynamics_derivatives(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&tau[i]),
+            );
+            dq[(0, 0)] + dqd[(0, 0)] + dtau[(0, 0)]
+        });
         g.finish();
     }};
 }

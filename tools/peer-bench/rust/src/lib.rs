@@ -1,6 +1,6 @@
-//! Shared pieces of the peer benchmark: the fixed input set, the `k` crate
-//! wrapped at the boundary, the JSON files the C++ harnesses read and are
-//! checked against, and the agreement checks.
+//! Shared pieces of the peer benchmark: the generated robots, the fixed
+//! input set, the `k` crate wrapped at the boundary, the JSON files the C++
+//! harnesses read and are checked against, and the agreement checks.
 //!
 //! Every engine (kinodyn generated, kinodyn reference, `k`, Pinocchio, CasADi)
 //! is timed on the same [`SAMPLES`] configurations, cycled.
@@ -8,6 +8,17 @@
 use std::path::Path;
 
 use kinodyn::{Robot, Samples};
+
+/// The Franka Panda (fingers locked), end effector `panda_hand_tcp`, every
+/// function generated (`build.rs`: `Kind::ALL`, derivatives included).
+pub mod panda {
+    include!(concat!(env!("OUT_DIR"), "/panda.rs"));
+}
+
+/// The Universal Robots UR5, end effector `tool0`, every function generated.
+pub mod ur5 {
+    include!(concat!(env!("OUT_DIR"), "/ur5.rs"));
+}
 
 /// Number of configurations cycled by every timing loop.
 pub const SAMPLES: usize = 64;
@@ -219,7 +230,7 @@ pub fn input_text<R: Robot<N>, const N: usize>(samples: &Samples<N>, ee: &str) -
 }
 
 /// kinodyn's generated results on the input set, in `kinodyn eval` output
-/// format plus `"nle"` (nonlinear effects).
+/// format plus `"nle"` (nonlinear effects) and `"Minv"` (H⁻¹).
 pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serde_json::Value {
     let list: Vec<serde_json::Value> = (0..samples.len())
         .map(|i| {
@@ -231,6 +242,15 @@ pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serd
             );
             let fk = eval::<R, N>("fk", &[q]);
             let one = |name: &str, args: &[&[f64; N]]| json_array(&eval::<R, N>(name, args)[0]);
+            let all = |name: &str, args: &[&[f64; N]]| -> Vec<serde_json::Value> {
+                eval::<R, N>(name, args)
+                    .iter()
+                    .map(|v| json_array(v))
+                    .collect()
+            };
+            // Matrices row-major, entry [row * n + col] = ∂out_row/∂in_col.
+            let id = all("inverse_dynamics_derivatives", &[q, qd, qdd]);
+            let fd = all("forward_dynamics_derivatives", &[q, qd, tau]);
             serde_json::json!({
                 "ee_pos": json_array(&fk[0]),
                 "ee_rot": json_array(&fk[1]),
@@ -242,6 +262,13 @@ pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serd
                 "tau": one("inverse_dynamics", &[q, qd, qdd]),
                 "nle": one("nonlinear_effects", &[q, qd]),
                 "fd_qdd": one("forward_dynamics", &[q, qd, tau]),
+                "dg_dq": one("gravity_derivatives", &[q]),
+                "dtau_dq": id[0].clone(),
+                "dtau_dqd": id[1].clone(),
+                "Minv": one("inverse_mass_matrix", &[q]),
+                "dqdd_dq": fd[0].clone(),
+                "dqdd_dqd": fd[1].clone(),
+                "dqdd_dtau": fd[2].clone(),
             })
         })
         .collect();

@@ -6,8 +6,9 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use generated_example::{panda::Panda, ur5::Ur5};
 use kinodyn::{Robot, Tolerance};
+use kinodyn_peer_bench::panda::Panda;
+use kinodyn_peer_bench::ur5::Ur5;
 use kinodyn_peer_bench::{
     KArm, ROBOTS, check_k, generated_json, input_json, input_text, inputs, urdf_path,
 };
