@@ -172,8 +172,8 @@ int main(int argc, char ** argv)
   const VectorXd zero = VectorXd::Zero(model.nv);
   pin::Data::Matrix6x J = pin::Data::Matrix6x::Zero(6, model.nv);
   // computeGeneralizedGravityDerivatives writes into a caller's matrix
-  // ("must be first initialized with zeros": zeroed once, as Pinocchio's own
-  // benchmarks do; the results below come from a second call on it).
+  // ("must be first initialized with zeros": zeroed once; the results below
+  // come from a second call on it, the state the timing loop sees).
   MatrixXd dg_dq = MatrixXd::Zero(model.nv, model.nv);
 
   // ---- results, kinodyn order ----
