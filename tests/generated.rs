@@ -8,18 +8,7 @@ fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
     let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
     assert!(report.passed(), "{name}\n{report}");
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
-    // Every generated function was compared, not skipped.
-    for f in R::FUNCTIONS {
-        let prefix = format!("{}.", f.name);
-        assert!(
-            report
-                .quantities
-                .iter()
-                .any(|q| q.name == f.name || q.name.starts_with(&prefix)),
-            "{name}: {} was not compared",
-            f.name
-        );
-    }
+    kinodyn_tests::assert_every_function_compared::<R, N>(name, &report);
 }
 
 /// Scalars and nested arrays of them, flattened (row-major, the lane index

@@ -170,3 +170,22 @@ pub mod fixtures {
         out
     }
 }
+
+/// Fails unless every function of `R::FUNCTIONS` has a row in `report`: a
+/// function without a reference would otherwise pass unchecked.
+pub fn assert_every_function_compared<R: kinodyn::Robot<N>, const N: usize>(
+    name: &str,
+    report: &kinodyn::Report,
+) {
+    for f in R::FUNCTIONS {
+        let prefix = format!("{}.", f.name);
+        assert!(
+            report
+                .quantities
+                .iter()
+                .any(|q| q.name == f.name || q.name.starts_with(&prefix)),
+            "{name}: {} was not compared",
+            f.name
+        );
+    }
+}

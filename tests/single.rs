@@ -11,17 +11,7 @@ fn check_single<R: Robot<N>, const N: usize>(name: &str) {
     let samples = Samples::random::<R>(1000, 0x5eed);
     let report = check::<R, N>(&samples, Tolerance(f64::INFINITY));
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
-    for f in R::FUNCTIONS {
-        let prefix = format!("{}.", f.name);
-        assert!(
-            report
-                .quantities
-                .iter()
-                .any(|q| q.name == f.name || q.name.starts_with(&prefix)),
-            "{name}: {} was not compared",
-            f.name
-        );
-    }
+    kinodyn_tests::assert_every_function_compared::<R, N>(name, &report);
     for q in &report.quantities {
         assert!(
             !q.non_finite,
