@@ -190,7 +190,7 @@ pub fn group_parameters(bodies: &mut [Body]) {
         let (rotation, translation, parent) = (b.rotation, b.translation, b.parent);
         if let Some(p) = parent {
             let (m, h, inertia) =
-                crate::dynamics::shift_mass_properties(&mut F64, moved, (&rotation, translation));
+                crate::mass::shift_mass_properties(&mut F64, moved, (&rotation, translation));
             let parent = &mut bodies[p];
             parent.mass += m;
             for k in 0..3 {

@@ -35,6 +35,7 @@ mod differentiate;
 mod dynamics;
 mod kinematics;
 mod lower;
+mod mass;
 mod reuse;
 mod simplify;
 mod solve;
