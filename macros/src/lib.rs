@@ -79,6 +79,10 @@ mod tests;
 ///   flags) and the robot implements `kinodyn::Robot` through `f64 → f32 →
 ///   f64` conversions (so `kinodyn::check` measures its error against the
 ///   `f64` reference), not the nalgebra traits. Control laws are `f64` only.
+/// - **`batch = L`** (1 to 16): every function also as `<function>_batch`,
+///   `L` configurations per call, one per SIMD lane (`kinodyn::batch`):
+///   `q: &[[f64; L]; N]` is `q[joint][lane]`, results get a trailing lane
+///   index; lane `k` is bit-identical to the scalar function. No laws.
 /// - **`task = pose`** or **`task = position`**: the end-effector part of the
 ///   augmented task, m = 6 or 3 rows (default `pose` when any of the
 ///   task-space options is given).

@@ -520,3 +520,43 @@ fn scalar_errors() {
         "{laws:?}"
     );
 }
+
+/// `batch = 4` emits what the Builder's `.batch(4)` emits; 0 lanes is an
+/// error on the literal.
+#[test]
+fn macro_and_builder_agree_on_batch() {
+    let expanded = derive_robot(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            functions = [fk, gravity],
+            batch = 4
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    let built = Builder::new("../robots/ur5.urdf")
+        .name("Ur5")
+        .end_effector("tool0")
+        .functions(&[Kind::Fk, Kind::Gravity])
+        .batch(4)
+        .source()
+        .expect("UR5 generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    assert!(expanded.contains("pub fn gravity_batch(q: &[[f64; 4]; 6]) -> [[f64; 4]; 6]"));
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+    let zero = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", batch = 0),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(zero, ["a batch has 1 to 16 lanes, not 0"]);
+}
