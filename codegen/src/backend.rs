@@ -117,11 +117,11 @@ impl Backend for F32 {
     }
 
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
-        let calls = patterns.chunks(2).zip(angles).map(|(p, a)| {
-            let (s, c) = (&p[0], &p[1]);
-            quote! { let (#s, #c) = ::kinodyn::math::sin_cos_f32(#a); }
-        });
-        quote! { #(#calls)* }
+        per_angle(
+            patterns,
+            angles,
+            |a| quote! { ::kinodyn::math::sin_cos_f32(#a) },
+        )
     }
 
     fn recip(&self, x: TokenStream) -> TokenStream {
@@ -175,11 +175,7 @@ impl Backend for Batch<'_> {
     }
 
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
-        let calls = patterns.chunks(2).zip(angles).map(|(p, a)| {
-            let (s, c) = (&p[0], &p[1]);
-            quote! { let (#s, #c) = #a.sin_cos(); }
-        });
-        quote! { #(#calls)* }
+        per_angle(patterns, angles, |a| quote! { #a.sin_cos() })
     }
 
     fn recip(&self, x: TokenStream) -> TokenStream {
@@ -227,50 +223,57 @@ impl Backend for Batch<'_> {
     }
 }
 
+/// `let (sin, cos) = call(angle);` for each angle of a group, `patterns`
+/// holding `sin, cos` per angle (backends without a grouped kernel).
+fn per_angle(
+    patterns: &[TokenStream],
+    angles: &[TokenStream],
+    call: impl Fn(&TokenStream) -> TokenStream,
+) -> TokenStream {
+    let calls = patterns.chunks(2).zip(angles).map(|(p, a)| {
+        let (s, c, value) = (&p[0], &p[1], call(a));
+        quote! { let (#s, #c) = #value; }
+    });
+    quote! { #(#calls)* }
+}
+
 /// An `f32` literal that round-trips; infinities and NaN as `f32::INFINITY`, … .
 pub fn f32_literal(x: f32) -> TokenStream {
-    if x.is_infinite() {
-        return if x > 0.0 {
-            quote! { f32::INFINITY }
-        } else {
-            quote! { f32::NEG_INFINITY }
-        };
-    }
-    if x.is_nan() {
-        return quote! { f32::NAN };
-    }
-    let text = format!("{:?}", x.abs());
-    let lit: Literal = text
-        .parse()
-        .unwrap_or_else(|_| Literal::f32_unsuffixed(x.abs()));
-    if x < 0.0 {
-        quote! { -#lit }
-    } else {
-        quote! { #lit }
-    }
+    let magnitude = format!("{:?}", x.abs());
+    float_literal(quote! { f32 }, &magnitude, x < 0.0, x.is_nan(), || {
+        Literal::f32_unsuffixed(x.abs())
+    })
 }
 
 /// An `f64` literal that round-trips (`{:?}` prints the shortest exact
 /// form); infinities and NaN as `f64::INFINITY`, … .
 pub fn f64_literal(x: f64) -> TokenStream {
-    if x.is_infinite() {
-        return if x > 0.0 {
-            quote! { f64::INFINITY }
-        } else {
-            quote! { f64::NEG_INFINITY }
-        };
-    }
-    if x.is_nan() {
-        return quote! { f64::NAN };
-    }
-    let text = format!("{:?}", x.abs());
-    let lit: Literal = text
-        .parse()
-        .unwrap_or_else(|_| Literal::f64_unsuffixed(x.abs()));
-    if x < 0.0 {
-        quote! { -#lit }
+    let magnitude = format!("{:?}", x.abs());
+    float_literal(quote! { f64 }, &magnitude, x < 0.0, x.is_nan(), || {
+        Literal::f64_unsuffixed(x.abs())
+    })
+}
+
+/// A float literal of type `ty` from the shortest form of its magnitude
+/// (`inf` and `NaN` as the type's constants; `fallback` should the text not
+/// lex) and whether it is below zero.
+fn float_literal(
+    ty: TokenStream,
+    magnitude: &str,
+    negative: bool,
+    nan: bool,
+    fallback: impl FnOnce() -> Literal,
+) -> TokenStream {
+    let value = match magnitude {
+        _ if nan => return quote! { #ty::NAN },
+        "inf" if negative => return quote! { #ty::NEG_INFINITY },
+        "inf" => return quote! { #ty::INFINITY },
+        text => text.parse::<Literal>().unwrap_or_else(|_| fallback()),
+    };
+    if negative {
+        quote! { -#value }
     } else {
-        quote! { #lit }
+        quote! { #value }
     }
 }
 
