@@ -562,29 +562,34 @@ fn trait_impls(
             } = Call::of(f);
             let conv = quote! { ::kinodyn::robot::convert };
             let fname_str = f.name;
-            if scalar == Scalar::F32 {
-                // f64 in, f32 arithmetic, f64 out: what the check harness compares.
-                let flat = f.outputs.iter().zip(&outs).map(|(o, v)| match o.shape {
-                    Shape::Scalar => quote! { vec![f64::from(#v)] },
-                    Shape::Vector(_) => quote! { #conv::widen(&#v) },
-                    Shape::Matrix(..) => quote! { #conv::flatten(&#v) },
-                });
-                return quote! {
-                    (#fname_str, [#(#args),*]) => {
-                        #(let #args = #conv::narrow(#args);)*
-                        let #pattern = Self::#fname(#(&#args),*);
-                        Some(vec![#(#flat),*])
-                    }
-                };
-            }
-            let flat = f.outputs.iter().zip(&outs).map(|(o, v)| match o.shape {
-                Shape::Scalar => quote! { vec![#v] },
-                Shape::Vector(_) => quote! { #v.to_vec() },
-                Shape::Matrix(..) => quote! { #conv::flatten(&#v) },
+            // In f32: f64 in, f32 arithmetic, f64 out (what the check harness compares).
+            let single = scalar == Scalar::F32;
+            let narrow = args
+                .iter()
+                .filter(|_| single)
+                .map(|a| quote! { let #a = #conv::narrow(#a); });
+            let call = args.iter().map(|a| {
+                if single {
+                    quote! { &#a }
+                } else {
+                    quote! { #a }
+                }
             });
+            let flat = f
+                .outputs
+                .iter()
+                .zip(&outs)
+                .map(|(o, v)| match (&o.shape, single) {
+                    (Shape::Scalar, true) => quote! { vec![f64::from(#v)] },
+                    (Shape::Scalar, false) => quote! { vec![#v] },
+                    (Shape::Vector(_), true) => quote! { #conv::widen(&#v) },
+                    (Shape::Vector(_), false) => quote! { #v.to_vec() },
+                    (Shape::Matrix(..), _) => quote! { #conv::flatten(&#v) },
+                });
             quote! {
                 (#fname_str, [#(#args),*]) => {
-                    let #pattern = Self::#fname(#(#args),*);
+                    #(#narrow)*
+                    let #pattern = Self::#fname(#(#call),*);
                     Some(vec![#(#flat),*])
                 }
             }
