@@ -459,15 +459,20 @@ impl Report {
         }
     }
 
-    /// The roots in [`CONDITIONING_FIELDS`] order.
+    /// The roots in [`CONDITIONING_FIELDS`] order (pinned by a test).
     fn roots(&self) -> Vec<Id> {
-        let by_name = |name: &str| match name {
-            "manipulability" => self.manipulability,
-            "damping" => self.damping,
-            "pivot_ratio" => self.pivot_ratio,
-            _ => self.constraint_conditioning,
-        };
-        CONDITIONING_FIELDS.iter().map(|f| by_name(f)).collect()
+        let Report {
+            manipulability,
+            damping,
+            pivot_ratio,
+            constraint_conditioning,
+        } = *self;
+        vec![
+            manipulability,
+            damping,
+            pivot_ratio,
+            constraint_conditioning,
+        ]
     }
 }
 
@@ -862,4 +867,33 @@ fn joint_inputs(g: &mut Graph, n: usize, base: u16) -> (JointInputs, Arg, Arg) {
     let kp = jg.array(g, "kp", &[], n);
     let kd = jg.array(g, "kd", &[], n);
     (JointInputs { q, qd, qdd, kp, kd }, jt.arg(), jg.arg())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `Report::roots` lists the fields in `CONDITIONING_FIELDS` order, the
+    /// names the emitter gives them.
+    #[test]
+    fn report_roots_follow_the_conditioning_fields() {
+        let mut g = Graph::new();
+        let [a, b, c, d] = [0, 1, 2, 3].map(|i| g.var(Var::Input(i)));
+        let report = Report {
+            manipulability: a,
+            damping: b,
+            pivot_ratio: c,
+            constraint_conditioning: d,
+        };
+        assert_eq!(
+            CONDITIONING_FIELDS,
+            [
+                "manipulability",
+                "damping",
+                "pivot_ratio",
+                "constraint_conditioning"
+            ]
+        );
+        assert_eq!(report.roots(), [a, b, c, d]);
+    }
 }
