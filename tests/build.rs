@@ -95,8 +95,9 @@ const SINGLE: &[&str] = &[
 
 /// The robots also generated with `batch = L` (`<function>_batch`, L
 /// configurations per call), as a second module `<module>_batch` with the
-/// functions listed (batch code takes rustc 10-20x the time of scalar code:
-/// the Panda's Coriolis matrix in 4 lanes alone takes 95 s): `generated.rs`
+/// functions listed (batch code takes rustc longer than scalar code: the
+/// Panda's Coriolis matrix takes 10.9 s, with its 4-lane batch 28.8 s, see
+/// docs/guide.md): `generated.rs`
 /// holds every lane of every batch function to the scalar function's bits.
 const BATCH: &[(&str, usize, &[Kind])] = &[
     (

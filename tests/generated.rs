@@ -3,6 +3,7 @@
 //! random samples, each quantity to 1e-10 (relative above 1).
 
 use kinodyn::{Robot, Samples, Tolerance, check};
+use kinodyn_tests::median_ns;
 
 fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
     let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
@@ -53,21 +54,6 @@ type Pose = ([f64; 3], [[f64; 3]; 3]);
 type Tau<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [f64; N];
 type Mass<const N: usize> = fn(&[f64; N]) -> [[f64; N]; N];
 
-/// Median ns per call of `f` over the samples, in batches.
-fn median_ns(mut f: impl FnMut(usize)) -> f64 {
-    let mut runs: Vec<f64> = (0..15)
-        .map(|_| {
-            let t = std::time::Instant::now();
-            for k in 0..2000 {
-                f(k);
-            }
-            t.elapsed().as_nanos() as f64 / 2000.0
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[7]
-}
-
 /// Prints one row of the run-time scaling table: generated vs reference.
 fn time_robot<R: Robot<N>, const N: usize>(
     name: &str,
@@ -81,24 +67,24 @@ fn time_robot<R: Robot<N>, const N: usize>(
     let ee = model.frame_index(R::END_EFFECTOR).unwrap();
     let mut r = kinodyn::Reference::new(&model);
     let k = |i: usize| i % s.len();
-    let fk_g = median_ns(|i| {
+    let fk_g = median_ns(15, 2000, |i| {
         black_box(fk(black_box(&s.q[k(i)])));
     });
-    let fk_r = median_ns(|i| {
+    let fk_r = median_ns(15, 2000, |i| {
         black_box(r.frame_transform(black_box(&s.q[k(i)]), ee));
     });
-    let tau_g = median_ns(|i| {
+    let tau_g = median_ns(15, 2000, |i| {
         black_box(tau(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
     });
-    let tau_r = median_ns(|i| {
+    let tau_r = median_ns(15, 2000, |i| {
         black_box(r.compute_inverse_dynamics(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
     });
     let h_cells = match h {
         Some(h) => {
-            let g = median_ns(|i| {
+            let g = median_ns(15, 2000, |i| {
                 black_box(h(black_box(&s.q[k(i)])));
             });
-            let rr = median_ns(|i| {
+            let rr = median_ns(15, 2000, |i| {
                 black_box(r.compute_mass_matrix(black_box(&s.q[k(i)])));
             });
             format!("{g:.0} | {rr:.0} | {:.1}x", rr / g)

@@ -189,3 +189,19 @@ pub fn assert_every_function_compared<R: kinodyn::Robot<N>, const N: usize>(
         );
     }
 }
+
+/// Median ns per call of `f(k)` over `runs` runs of `calls` calls each
+/// (`k` = 0, 1, …, `calls` − 1 in every run): the timing tests' measure.
+pub fn median_ns(runs: usize, calls: usize, mut f: impl FnMut(usize)) -> f64 {
+    let mut times: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            for k in 0..calls {
+                f(k);
+            }
+            t.elapsed().as_nanos() as f64 / calls as f64
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[runs / 2]
+}

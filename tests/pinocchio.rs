@@ -22,6 +22,68 @@ fn error(ours: &[f64], truth: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The worst error of each quantity, per fixture and over all fixtures,
+/// and the samples out of tolerance.
+struct Tally<const K: usize> {
+    names: [&'static str; K],
+    worst: [f64; K],
+    fixture: [f64; K],
+    failures: Vec<String>,
+}
+
+impl<const K: usize> Tally<K> {
+    fn new(names: [&'static str; K]) -> Tally<K> {
+        Tally {
+            names,
+            worst: [0.0; K],
+            fixture: [0.0; K],
+            failures: Vec::new(),
+        }
+    }
+
+    /// Compares one sample's quantities, in `names` order.
+    fn sample(&mut self, name: &str, s: usize, ours: &[Vec<f64>], truth: &[&[f64]]) {
+        for (k, quantity) in self.names.iter().enumerate() {
+            let e = error(&ours[k], truth[k]);
+            self.fixture[k] = self.fixture[k].max(e);
+            if e > TOLERANCE {
+                self.failures.push(format!(
+                    "{name} sample {s}: {quantity} error {e:.3e}\n  ours  {:?}\n  truth {:?}",
+                    ours[k], truth[k]
+                ));
+            }
+        }
+    }
+
+    /// Prints the fixture's worst errors and folds them into the overall ones.
+    fn fixture_done(&mut self, name: &str, samples: usize, dof: usize) {
+        eprintln!(
+            "{name} ({samples} samples, {dof} DoF): {}",
+            self.line(&self.fixture)
+        );
+        for (w, e) in self.worst.iter_mut().zip(self.fixture) {
+            *w = w.max(e);
+        }
+        self.fixture = [0.0; K];
+    }
+
+    fn line(&self, values: &[f64; K]) -> String {
+        let parts: Vec<String> = self
+            .names
+            .iter()
+            .zip(values)
+            .map(|(q, e)| format!("{q} {e:.1e}"))
+            .collect();
+        parts.join(", ")
+    }
+
+    /// Prints the worst errors over all fixtures under `label`; the failures.
+    fn finish(self, label: &str) -> Vec<String> {
+        eprintln!("{label}: {}", self.line(&self.worst));
+        self.failures
+    }
+}
+
 /// A model-order n x n matrix (column-major, nalgebra) as fixture-order row-major.
 fn matrix_to_fixture(order: &[usize], m: &kinodyn::nalgebra::DMatrix<f64>) -> Vec<f64> {
     order
@@ -54,8 +116,7 @@ fn reference_derivatives_match_pinocchio() {
         "no fixtures in {}",
         fixtures::dir().display()
     );
-    let mut worst = [0.0f64; DERIVATIVES.len()];
-    let mut failures = Vec::new();
+    let mut tally = Tally::new(DERIVATIVES);
     let mut compared = 0;
     for (name, fixture) in &all {
         let stem = name.trim_end_matches(".json");
@@ -68,7 +129,6 @@ fn reference_derivatives_match_pinocchio() {
             .dof_order(&model)
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         let mut reference = Reference::new(&model);
-        let mut fixture_worst = [0.0f64; DERIVATIVES.len()];
         for (s, sample) in fixture.samples.iter().enumerate() {
             let truth: [&Option<Vec<f64>>; 6] = [
                 &sample.dtau_dq,
@@ -97,42 +157,12 @@ fn reference_derivatives_match_pinocchio() {
                 reference.forward_dynamics_derivatives(&q, &qd, &tau);
             let ours = [dtau_dq, dtau_dqd, dg_dq, dqdd_dq, dqdd_dqd, dqdd_dtau]
                 .map(|m| matrix_to_fixture(&order, &m));
-            for (k, quantity) in DERIVATIVES.iter().enumerate() {
-                let e = error(&ours[k], truth[k]);
-                fixture_worst[k] = fixture_worst[k].max(e);
-                if e > TOLERANCE {
-                    failures.push(format!(
-                        "{name} sample {s}: {quantity} error {e:.3e}\n  ours  {:?}\n  truth {:?}",
-                        ours[k], truth[k]
-                    ));
-                }
-            }
+            tally.sample(name, s, &ours, &truth);
         }
         compared += 1;
-        let line: Vec<String> = DERIVATIVES
-            .iter()
-            .zip(fixture_worst)
-            .map(|(q, e)| format!("{q} {e:.1e}"))
-            .collect();
-        eprintln!(
-            "{name} ({} samples, {} DoF): {}",
-            fixture.samples.len(),
-            model.dof(),
-            line.join(", ")
-        );
-        for (w, e) in worst.iter_mut().zip(fixture_worst) {
-            *w = w.max(e);
-        }
+        tally.fixture_done(name, fixture.samples.len(), model.dof());
     }
-    let line: Vec<String> = DERIVATIVES
-        .iter()
-        .zip(worst)
-        .map(|(q, e)| format!("{q} {e:.1e}"))
-        .collect();
-    eprintln!(
-        "derivatives, worst over {compared} fixtures: {}",
-        line.join(", ")
-    );
+    let failures = tally.finish(&format!("derivatives, worst over {compared} fixtures"));
     assert_eq!(
         compared + WITHOUT_DERIVATIVES.len(),
         all.len(),
@@ -154,8 +184,7 @@ fn reference_matches_pinocchio() {
         "no fixtures in {}",
         fixtures::dir().display()
     );
-    let mut worst = [0.0f64; QUANTITIES.len()];
-    let mut failures = Vec::new();
+    let mut tally = Tally::new(QUANTITIES);
     for (name, fixture) in &all {
         let model = fixture.model().unwrap_or_else(|e| panic!("{name}: {e}"));
         let order = fixture
@@ -166,7 +195,6 @@ fn reference_matches_pinocchio() {
             .frame_index(&fixture.ee_frame)
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         let mut reference = Reference::new(&model);
-        let mut fixture_worst = [0.0f64; QUANTITIES.len()];
         for (s, sample) in fixture.samples.iter().enumerate() {
             let q = vector_to_model(&order, &sample.q);
             let qd = vector_to_model(&order, &sample.qd);
@@ -207,38 +235,11 @@ fn reference_matches_pinocchio() {
                 &sample.tau,
                 &sample.aba_qdd,
             ];
-            for (k, quantity) in QUANTITIES.iter().enumerate() {
-                let e = error(&ours[k], truth[k]);
-                fixture_worst[k] = fixture_worst[k].max(e);
-                if e > TOLERANCE {
-                    failures.push(format!(
-                        "{name} sample {s}: {quantity} error {e:.3e}\n  ours  {:?}\n  truth {:?}",
-                        ours[k], truth[k]
-                    ));
-                }
-            }
+            tally.sample(name, s, &ours, &truth);
         }
-        let line: Vec<String> = QUANTITIES
-            .iter()
-            .zip(fixture_worst)
-            .map(|(q, e)| format!("{q} {e:.1e}"))
-            .collect();
-        eprintln!(
-            "{name} ({} samples, {} DoF): {}",
-            fixture.samples.len(),
-            model.dof(),
-            line.join(", ")
-        );
-        for (w, e) in worst.iter_mut().zip(fixture_worst) {
-            *w = w.max(e);
-        }
+        tally.fixture_done(name, fixture.samples.len(), model.dof());
     }
-    let line: Vec<String> = QUANTITIES
-        .iter()
-        .zip(worst)
-        .map(|(q, e)| format!("{q} {e:.1e}"))
-        .collect();
-    eprintln!("worst over all fixtures: {}", line.join(", "));
+    let failures = tally.finish("worst over all fixtures");
     assert!(
         failures.is_empty(),
         "{} disagreements with Pinocchio:\n{}",

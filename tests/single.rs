@@ -6,6 +6,7 @@
 //! printed).
 
 use kinodyn::{Reference, Robot, Samples, Tolerance, check};
+use kinodyn_tests::median_ns;
 
 fn check_single<R: Robot<N>, const N: usize>(name: &str) {
     let samples = Samples::random::<R>(1000, 0x5eed);
@@ -57,21 +58,6 @@ mod r_panda_f64 {
     include!(concat!(env!("OUT_DIR"), "/r_panda.rs"));
 }
 
-/// Median ns per call of `f` over 64 samples, in batches.
-fn median_ns(mut f: impl FnMut(usize)) -> f64 {
-    let mut runs: Vec<f64> = (0..21)
-        .map(|_| {
-            let t = std::time::Instant::now();
-            for k in 0..4000 {
-                f(k % 64);
-            }
-            t.elapsed().as_nanos() as f64 / 4000.0
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[10]
-}
-
 /// The Panda's functions in `f32` and `f64`, side by side (ns per call):
 /// `cargo test --release -p kinodyn-tests --test single timing -- --ignored --nocapture`.
 #[test]
@@ -89,10 +75,12 @@ fn timing_f32_vs_f64() {
     );
     macro_rules! row {
         ($name:literal, |$k:ident| $f64:expr, $f32:expr) => {{
-            let a = median_ns(|$k| {
+            let a = median_ns(21, 4000, |i| {
+                let $k = i % 64;
                 black_box($f64);
             });
-            let b = median_ns(|$k| {
+            let b = median_ns(21, 4000, |i| {
+                let $k = i % 64;
                 black_box($f32);
             });
             println!(

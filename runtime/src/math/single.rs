@@ -5,7 +5,8 @@
 //! `|x| ≤ 8192`), Cephes' minimax polynomials for `sinf`/`cosf` on
 //! `[−π/4, π/4]`, the quadrant chosen by selects and sign flips. Only `+`,
 //! `−` and `×` on `f32` (Rust never contracts them into FMA), so the bits
-//! are the same on every target and with every build flag. Beyond 8192 rad
+//! do not depend on the build flags; a test pins the bits of four values.
+//! Beyond 8192 rad
 //! it evaluates the `f64` kernel and rounds. NaN and infinite inputs give
 //! NaN.
 
