@@ -1,4 +1,6 @@
 //! The build-script route: Panda and UR5 generated into OUT_DIR.
+use kinodyn_codegen::functions::Kind;
+
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let robots = [
@@ -17,6 +19,27 @@ fn main() {
     if let Err(e) = control {
         eprintln!("error: {e}");
         std::process::exit(1);
+    }
+    // The batch benches' arms: the Panda's functions of the issue's
+    // throughput targets (and forward dynamics, against Pinocchio's parallel
+    // `aba`) in 4 and 8 lanes; only these, batch code compiles slowly.
+    for lanes in [4, 8] {
+        let batch = kinodyn_codegen::Builder::new("../robots/panda.urdf")
+            .name(&format!("PandaBatch{lanes}"))
+            .end_effector("panda_hand_tcp")
+            .functions(&[
+                Kind::FkJacobian,
+                Kind::MassMatrix,
+                Kind::InverseDynamics,
+                Kind::ForwardDynamics,
+            ])
+            .batch(lanes)
+            .file_name(&format!("panda_batch{lanes}.rs"))
+            .write(&out);
+        if let Err(e) = batch {
+            eprintln!("error: {e}");
+            std::process::exit(1);
+        }
     }
     for (urdf, name, ee) in robots {
         if let Err(e) = kinodyn_codegen::Builder::new(urdf)

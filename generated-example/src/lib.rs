@@ -16,6 +16,18 @@ pub mod panda_control {
     include!(concat!(env!("OUT_DIR"), "/panda_control.rs"));
 }
 
+/// The Panda's `fk_jacobian`, `mass_matrix`, `inverse_dynamics` and
+/// `forward_dynamics`, each also as `<function>_batch` over 4 lanes (the
+/// batch benches).
+pub mod panda_batch4 {
+    include!(concat!(env!("OUT_DIR"), "/panda_batch4.rs"));
+}
+
+/// The same functions over 8 lanes.
+pub mod panda_batch8 {
+    include!(concat!(env!("OUT_DIR"), "/panda_batch8.rs"));
+}
+
 /// The same robots through `#[kinodyn::derive_robot]` (paths relative to this file).
 pub mod macro_robots {
     /// The Franka Panda (fingers locked), end effector `panda_hand_tcp`,

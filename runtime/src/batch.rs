@@ -34,6 +34,13 @@
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
+mod slices;
+#[cfg(feature = "std")]
+pub use slices::map;
+pub use slices::{Inputs, Kernel, LaneLayout, LengthMismatch, Output, run};
+#[cfg(feature = "parallel")]
+pub use slices::{PAR_BLOCK, par_map, par_run};
+
 /// `L` numbers of type `T`, one per lane, operated on element by element.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(transparent)]

@@ -1,0 +1,130 @@
+//! Throughput over 4096 configurations of the Panda, one run: the scalar
+//! generated function in a loop, `kinodyn::batch::run` over its 4- and
+//! 8-lane `_batch` versions (one core), and `kinodyn::batch::par_run` of
+//! the 8-lane version on rayon pools of one and two threads. Also the
+//! 8-lane function alone on inputs already in the lane layout (what packing
+//! and unpacking cost). Meant for `RUSTFLAGS="-C target-cpu=native"`
+//! (docs/performance.md).
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use generated_example::panda::Panda;
+use generated_example::panda_batch4::PandaBatch4 as P4;
+use generated_example::panda_batch8::PandaBatch8 as P8;
+use kinodyn::Samples;
+use kinodyn::batch::{pack, par_run, run};
+
+const COUNT: usize = 4096;
+
+/// The rayon pool of `threads` threads.
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a thread pool")
+}
+
+/// The inputs of every eighth sample, in the 8-lane layout.
+fn lanes8(s: &[[f64; 7]]) -> Vec<[[f64; 8]; 7]> {
+    s.chunks(8).map(pack).collect()
+}
+
+/// The inputs of a batch helper: a slice for one argument, a tuple of them
+/// for more.
+macro_rules! inputs {
+    ($one:expr) => {
+        $one
+    };
+    ($($arg:expr),+) => {
+        ($($arg),+)
+    };
+}
+
+/// One group per function: `$scalar` is the per-sample call on
+/// `$args` (sample vectors), `$batch4`/`$batch8` the batch functions.
+macro_rules! group {
+    ($c:expr, $name:literal, $out:expr, [$($arg:ident),+], $scalar:path, $batch4:path, $batch8:path) => {{
+        let s = Samples::<7>::random::<Panda>(COUNT, 20240607);
+        let (one, two) = (pool(1), pool(2));
+        let mut out = vec![$out; COUNT];
+        let mut g = $c.benchmark_group(concat!("panda_batch_4096/", $name));
+        g.throughput(Throughput::Elements(COUNT as u64));
+        g.bench_function("scalar", |b| {
+            b.iter(|| {
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o = $scalar($(black_box(&s.$arg[i])),+);
+                }
+            })
+        });
+        g.bench_function("batch4", |b| {
+            b.iter(|| run($batch4, inputs!($(black_box(&s.$arg[..])),+), &mut out))
+        });
+        g.bench_function("batch8", |b| {
+            b.iter(|| run($batch8, inputs!($(black_box(&s.$arg[..])),+), &mut out))
+        });
+        g.bench_function("batch8_par1", |b| {
+            b.iter(|| one.install(|| par_run($batch8, inputs!($(black_box(&s.$arg[..])),+), &mut out)))
+        });
+        g.bench_function("batch8_par2", |b| {
+            b.iter(|| two.install(|| par_run($batch8, inputs!($(black_box(&s.$arg[..])),+), &mut out)))
+        });
+        $(let $arg = lanes8(&s.$arg);)+
+        let mut lanes_out = vec![$batch8($(&$arg[0]),+); COUNT / 8];
+        g.bench_function("batch8_lanes_only", |b| {
+            b.iter(|| {
+                for (i, o) in lanes_out.iter_mut().enumerate() {
+                    *o = $batch8($(black_box(&$arg[i])),+);
+                }
+            })
+        });
+        g.finish();
+    }};
+}
+
+fn benches(c: &mut Criterion) {
+    group!(
+        c,
+        "inverse_dynamics",
+        [0.0; 7],
+        [q, qd, qdd],
+        Panda::inverse_dynamics,
+        P4::inverse_dynamics_batch,
+        P8::inverse_dynamics_batch
+    );
+    group!(
+        c,
+        "fk_jacobian",
+        ([0.0; 3], [[0.0; 3]; 3], [[0.0; 7]; 6]),
+        [q],
+        Panda::fk_jacobian,
+        P4::fk_jacobian_batch,
+        P8::fk_jacobian_batch
+    );
+    group!(
+        c,
+        "mass_matrix",
+        [[0.0; 7]; 7],
+        [q],
+        Panda::mass_matrix,
+        P4::mass_matrix_batch,
+        P8::mass_matrix_batch
+    );
+    group!(
+        c,
+        "forward_dynamics",
+        [0.0; 7],
+        [q, qd, tau],
+        Panda::forward_dynamics,
+        P4::forward_dynamics_batch,
+        P8::forward_dynamics_batch
+    );
+}
+
+criterion_group! {
+    name = batch;
+    config = Criterion::default()
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(2));
+    targets = benches
+}
+criterion_main!(batch);

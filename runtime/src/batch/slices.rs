@@ -1,0 +1,457 @@
+//! Running a `<function>_batch` over slices of samples of any length, on one
+//! core ([`run`], [`map`]) or on all of them ([`par_run`], [`par_map`],
+//! feature `parallel`).
+//!
+//! The helpers take the generated function itself: its argument and result
+//! types (lane-layout arrays such as `[[f64; 4]; 7]`, and tuples of them)
+//! give the number of lanes and the sample types, so nothing needs
+//! annotating. The inputs are one slice per argument (a tuple of slices for
+//! two or three arguments); the samples are cut into chunks of `L`, each
+//! chunk packed into the lane layout (a short last chunk padded with its last
+//! sample), the function called once per chunk, and the lanes of its result
+//! written out sample by sample. Every output is bit-identical to the scalar
+//! function on that sample.
+
+use core::fmt;
+
+/// A value in the lane layout of a `_batch` function: `[T; L]` of a float
+/// type (one number, `L` lanes), arrays of lane-layout values (the lane index
+/// innermost: `[[f64; L]; N]` is `q[joint][lane]`) and tuples of them (the
+/// results of `fk`, `fk_jacobian`, the derivatives).
+pub trait LaneLayout: Copy {
+    /// The number of lanes `L`.
+    const LANES: usize;
+    /// One sample: the type with the lane index removed (`[f64; N]` for
+    /// `[[f64; L]; N]`).
+    type Sample: Copy + 'static;
+    /// The lanes filled from `sample(k)` for lane `k`.
+    fn gather<'a, G>(sample: G) -> Self
+    where
+        G: Fn(usize) -> &'a Self::Sample + Copy;
+    /// The sample in lane `k` (zeros for a lane past the last).
+    fn lane(&self, k: usize) -> Self::Sample;
+    /// A sample of zeros.
+    fn zero() -> Self::Sample;
+}
+
+/// `[T; L]`: one number in `L` lanes.
+macro_rules! float_lanes {
+    ($t:ty) => {
+        impl<const L: usize> LaneLayout for [$t; L] {
+            const LANES: usize = L;
+            type Sample = $t;
+            #[inline(always)]
+            fn gather<'a, G>(sample: G) -> Self
+            where
+                G: Fn(usize) -> &'a $t + Copy,
+            {
+                core::array::from_fn(|k| *sample(k))
+            }
+            #[inline(always)]
+            fn lane(&self, k: usize) -> $t {
+                match self.get(k) {
+                    Some(&x) => x,
+                    None => 0.0,
+                }
+            }
+            #[inline(always)]
+            fn zero() -> $t {
+                0.0
+            }
+        }
+    };
+}
+
+float_lanes!(f64);
+float_lanes!(f32);
+
+/// An array of lane-layout values (vectors, matrix rows).
+impl<X: LaneLayout, const N: usize> LaneLayout for [X; N] {
+    const LANES: usize = X::LANES;
+    type Sample = [X::Sample; N];
+    #[inline(always)]
+    fn gather<'a, G>(sample: G) -> Self
+    where
+        G: Fn(usize) -> &'a Self::Sample + Copy,
+    {
+        core::array::from_fn(|i| X::gather(move |k| &sample(k)[i]))
+    }
+    #[inline(always)]
+    fn lane(&self, k: usize) -> Self::Sample {
+        core::array::from_fn(|i| self[i].lane(k))
+    }
+    #[inline(always)]
+    fn zero() -> Self::Sample {
+        core::array::from_fn(|_| X::zero())
+    }
+}
+
+/// Tuples of lane-layout values with the same number of lanes (a mismatch
+/// is a compile-time error where the helpers use them).
+macro_rules! tuple_lanes {
+    ($first:ident $(, $rest:ident)*; $($i:tt),+) => {
+        impl<$first: LaneLayout $(, $rest: LaneLayout)*> LaneLayout for ($first, $($rest,)*) {
+            const LANES: usize = {
+                $(assert!($rest::LANES == $first::LANES, "tuple elements with different numbers of lanes");)*
+                $first::LANES
+            };
+            type Sample = ($first::Sample, $($rest::Sample,)*);
+            #[inline(always)]
+            fn gather<'a, G>(sample: G) -> Self
+            where
+                G: Fn(usize) -> &'a Self::Sample + Copy,
+            {
+                ($(LaneLayout::gather(move |k| &sample(k).$i),)+)
+            }
+            #[inline(always)]
+            fn lane(&self, k: usize) -> Self::Sample {
+                ($(self.$i.lane(k),)+)
+            }
+            #[inline(always)]
+            fn zero() -> Self::Sample {
+                ($first::zero(), $($rest::zero(),)*)
+            }
+        }
+    };
+}
+
+tuple_lanes!(A; 0);
+tuple_lanes!(A, B; 0, 1);
+tuple_lanes!(A, B, C; 0, 1, 2);
+tuple_lanes!(A, B, C, D; 0, 1, 2, 3);
+
+/// A `_batch` function of one, two or three lane-layout arguments `Args`
+/// (`(A,)`, `(A, B)`, `(A, B, C)`): every `Fn(&A) -> R`, `Fn(&A, &B) -> R`,
+/// `Fn(&A, &B, &C) -> R` whose arguments and result have the same number of
+/// lanes — a generated `Robot::mass_matrix_batch`, or a closure.
+pub trait Kernel<Args> {
+    /// The result.
+    type Out: LaneLayout;
+    /// The number of lanes (checked at compile time to be the same for
+    /// every argument and the result, and at least one).
+    const LANES: usize;
+    /// Calls the function on one chunk of packed arguments.
+    fn call(&self, args: &Args) -> Self::Out;
+}
+
+/// Slices of samples, one per argument of a [`Kernel`] with arguments
+/// `Args`: a slice (anything `AsRef<[Sample]>`: `&[_]`, `&Vec<_>`, arrays)
+/// for one argument, a tuple of two or three for more.
+pub trait Inputs<Args> {
+    /// The number of samples, or the two lengths that differ.
+    fn samples(&self) -> Result<usize, LengthMismatch>;
+    /// Samples `start .. start + L` packed into the lane layout, an index
+    /// past the end taking the last sample; `None` if a slice is empty.
+    fn gather(&self, start: usize) -> Option<Args>;
+}
+
+/// Slices of different lengths: the first input's and another input's (or
+/// the output's) number of samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LengthMismatch {
+    /// Samples of the first input.
+    pub expected: usize,
+    /// Samples of the input or output that differs.
+    pub found: usize,
+}
+
+impl fmt::Display for LengthMismatch {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "batch: the inputs hold {} samples but another input or the output {}",
+            self.expected, self.found
+        )
+    }
+}
+
+impl core::error::Error for LengthMismatch {}
+
+/// Lanes `start ..` of `s`, each index clamped to the last sample.
+#[inline(always)]
+fn gather_from<A: LaneLayout>(s: &[A::Sample], start: usize) -> Option<A> {
+    let last = s.len().checked_sub(1)?;
+    Some(A::gather(move |k| &s[(start + k).min(last)]))
+}
+
+/// Equal lengths, or the mismatch.
+fn same(expected: usize, found: usize) -> Result<usize, LengthMismatch> {
+    if expected == found {
+        Ok(expected)
+    } else {
+        Err(LengthMismatch { expected, found })
+    }
+}
+
+macro_rules! kernel {
+    ($($a:ident $s:ident $i:tt),+) => {
+        impl<F, R, $($a),+> Kernel<($($a,)+)> for F
+        where
+            F: Fn($(&$a),+) -> R,
+            R: LaneLayout,
+            $($a: LaneLayout),+
+        {
+            type Out = R;
+            const LANES: usize = {
+                $(assert!($a::LANES == R::LANES, "arguments and result with different numbers of lanes");)+
+                assert!(R::LANES > 0, "a batch of zero lanes");
+                R::LANES
+            };
+            #[inline(always)]
+            fn call(&self, args: &($($a,)+)) -> R {
+                self($(&args.$i),+)
+            }
+        }
+    };
+}
+
+kernel!(A SA 0);
+kernel!(A SA 0, B SB 1);
+kernel!(A SA 0, B SB 1, C SC 2);
+
+impl<A: LaneLayout, S: AsRef<[A::Sample]>> Inputs<(A,)> for S {
+    fn samples(&self) -> Result<usize, LengthMismatch> {
+        Ok(self.as_ref().len())
+    }
+    #[inline(always)]
+    fn gather(&self, start: usize) -> Option<(A,)> {
+        Some((gather_from(self.as_ref(), start)?,))
+    }
+}
+
+macro_rules! inputs {
+    ($a0:ident $s0:ident 0 $(, $a:ident $s:ident $i:tt)+) => {
+        impl<$a0: LaneLayout, $s0: AsRef<[$a0::Sample]>, $($a: LaneLayout, $s: AsRef<[$a::Sample]>),+>
+            Inputs<($a0, $($a,)+)> for ($s0, $($s,)+)
+        {
+            fn samples(&self) -> Result<usize, LengthMismatch> {
+                let n = self.0.as_ref().len();
+                $(same(n, self.$i.as_ref().len())?;)+
+                Ok(n)
+            }
+            #[inline(always)]
+            fn gather(&self, start: usize) -> Option<($a0, $($a,)+)> {
+                Some((gather_from(self.0.as_ref(), start)?, $(gather_from(self.$i.as_ref(), start)?,)+))
+            }
+        }
+    };
+}
+
+inputs!(A SA 0, B SB 1);
+inputs!(A SA 0, B SB 1, C SC 2);
+
+/// The sample type of a kernel's result.
+pub type Output<F, Args> = <<F as Kernel<Args>>::Out as LaneLayout>::Sample;
+
+/// Runs `f` on samples `start .. start + out.len()` of `inputs` (in range).
+#[inline(always)]
+fn run_from<Args, F, I>(f: &F, inputs: &I, start: usize, out: &mut [Output<F, Args>])
+where
+    F: Kernel<Args>,
+    I: Inputs<Args>,
+{
+    let lanes = F::LANES;
+    for (c, chunk) in out.chunks_mut(lanes).enumerate() {
+        let Some(args) = inputs.gather(start + c * lanes) else {
+            return;
+        };
+        let result = f.call(&args);
+        for (k, o) in chunk.iter_mut().enumerate() {
+            *o = result.lane(k);
+        }
+    }
+}
+
+/// Runs the batch function `f` over every sample of `inputs`, writing the
+/// result of sample `i` to `out[i]`; no allocation.
+///
+/// `inputs` is a slice of samples for a function of one argument, a tuple of
+/// slices for two or three (`(&q, &qd, &qdd)`). The samples are taken `L` at
+/// a time (a short last chunk padded with its last sample) and `f` is called
+/// once per chunk; `out[i]` is bit-identical to the scalar function on
+/// sample `i`. Slices of different lengths (inputs or `out`) are an error
+/// and nothing is written.
+///
+/// ```
+/// use kinodyn::batch::{Lanes, run};
+/// // A "generated" batch function of two arguments, four lanes.
+/// fn weighted_batch(q: &[[f64; 4]; 2], w: &[[f64; 4]; 2]) -> [f64; 4] {
+///     let ([q0, q1], [w0, w1]) = (q.map(Lanes), w.map(Lanes));
+///     (q0 * w0 + q1 * w1).0
+/// }
+/// let q: Vec<[f64; 2]> = (0..7).map(|i| [i as f64, 1.0]).collect();
+/// let w = vec![[2.0, 0.5]; 7];
+/// let mut out = [0.0; 7];
+/// run(weighted_batch, (&q, &w), &mut out).unwrap();
+/// assert_eq!(out[6], 12.5);
+/// assert!(run(weighted_batch, (&q, &w[..6]), &mut out).is_err());
+/// ```
+pub fn run<Args, F, I>(f: F, inputs: I, out: &mut [Output<F, Args>]) -> Result<(), LengthMismatch>
+where
+    F: Kernel<Args>,
+    I: Inputs<Args>,
+{
+    same(inputs.samples()?, out.len())?;
+    run_from(&f, &inputs, 0, out);
+    Ok(())
+}
+
+/// [`run`] into a new vector: the result of every sample, in order.
+///
+/// ```
+/// use kinodyn::batch::{Lanes, map};
+/// fn square_batch(q: &[[f64; 8]; 1]) -> [[f64; 8]; 1] {
+///     let [x] = q.map(Lanes);
+///     [(x * x).0]
+/// }
+/// let q: Vec<[f64; 1]> = (0..10).map(|i| [i as f64]).collect();
+/// assert_eq!(map(square_batch, &q).unwrap()[9], [81.0]);
+/// ```
+#[cfg(feature = "std")]
+pub fn map<Args, F, I>(f: F, inputs: I) -> Result<Vec<Output<F, Args>>, LengthMismatch>
+where
+    F: Kernel<Args>,
+    I: Inputs<Args>,
+{
+    let mut out = vec![<F::Out as LaneLayout>::zero(); inputs.samples()?];
+    run_from(&f, &inputs, 0, &mut out);
+    Ok(out)
+}
+
+/// Samples per task of the parallel helpers (rounded up to a whole number of
+/// chunks): enough work to outweigh rayon's hand-over, small enough to
+/// balance the cores.
+#[cfg(feature = "parallel")]
+pub const PAR_BLOCK: usize = 256;
+
+/// [`run`] on every core (rayon's pool): blocks of about [`PAR_BLOCK`]
+/// samples, each a whole number of chunks of `L`, run in parallel; the
+/// results are the same as [`run`]'s, bit for bit.
+///
+/// ```
+/// use kinodyn::batch::{Lanes, par_run};
+/// fn square_batch(q: &[[f64; 4]; 1]) -> [[f64; 4]; 1] {
+///     let [x] = q.map(Lanes);
+///     [(x * x).0]
+/// }
+/// let q: Vec<[f64; 1]> = (0..1000).map(|i| [i as f64]).collect();
+/// let mut out = vec![[0.0]; 1000];
+/// par_run(square_batch, &q, &mut out).unwrap();
+/// assert_eq!(out[999], [998001.0]);
+/// ```
+#[cfg(feature = "parallel")]
+pub fn par_run<Args, F, I>(
+    f: F,
+    inputs: I,
+    out: &mut [Output<F, Args>],
+) -> Result<(), LengthMismatch>
+where
+    F: Kernel<Args> + Sync,
+    I: Inputs<Args> + Sync,
+    Output<F, Args>: Send,
+{
+    use rayon::prelude::*;
+    same(inputs.samples()?, out.len())?;
+    let block = PAR_BLOCK.div_ceil(F::LANES) * F::LANES;
+    out.par_chunks_mut(block)
+        .enumerate()
+        .for_each(|(b, out)| run_from(&f, &inputs, b * block, out));
+    Ok(())
+}
+
+/// [`par_run`] into a new vector.
+#[cfg(feature = "parallel")]
+pub fn par_map<Args, F, I>(f: F, inputs: I) -> Result<Vec<Output<F, Args>>, LengthMismatch>
+where
+    F: Kernel<Args> + Sync,
+    I: Inputs<Args> + Sync,
+    Output<F, Args>: Send,
+{
+    let mut out = vec![<F::Out as LaneLayout>::zero(); inputs.samples()?];
+    par_run(f, inputs, &mut out)?;
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::batch::Lanes;
+
+    /// Two inputs, a tuple result (a vector and a matrix), three lanes.
+    fn kernel_batch(a: &[[f64; 3]; 2], b: &[[f64; 3]; 2]) -> ([[f64; 3]; 2], [[[f64; 3]; 2]; 2]) {
+        let ([a0, a1], [b0, b1]) = (a.map(Lanes), b.map(Lanes));
+        (
+            [(a0 + b0).0, (a1 * b1).0],
+            [[(a0 * b0).0, (a0 - b1).0], [(a1 / b0).0, (-a1).0]],
+        )
+    }
+
+    fn kernel(a: &[f64; 2], b: &[f64; 2]) -> ([f64; 2], [[f64; 2]; 2]) {
+        (
+            [a[0] + b[0], a[1] * b[1]],
+            [[a[0] * b[0], a[0] - b[1]], [a[1] / b[0], -a[1]]],
+        )
+    }
+
+    fn samples(n: usize, seed: u64) -> Vec<[f64; 2]> {
+        let mut rng = crate::Rng::new(seed);
+        (0..n)
+            .map(|_| [rng.uniform(-3.0, 3.0), rng.uniform(0.5, 3.0)])
+            .collect()
+    }
+
+    #[test]
+    fn every_length_gives_the_scalar_results() {
+        for n in 0..20 {
+            let (a, b) = (samples(n, 1), samples(n, 2));
+            let want: Vec<_> = a.iter().zip(&b).map(|(a, b)| kernel(a, b)).collect();
+            let mut out = vec![([0.0; 2], [[0.0; 2]; 2]); n];
+            run(kernel_batch, (&a, &b), &mut out).unwrap();
+            assert_eq!(out, want, "{n} samples");
+            #[cfg(feature = "std")]
+            assert_eq!(map(kernel_batch, (&a, &b)).unwrap(), want);
+            #[cfg(feature = "parallel")]
+            assert_eq!(par_map(kernel_batch, (&a, &b)).unwrap(), want);
+        }
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn parallel_blocks_cover_every_sample() {
+        let n = 3 * PAR_BLOCK + 5;
+        let (a, b) = (samples(n, 3), samples(n, 4));
+        let want: Vec<_> = a.iter().zip(&b).map(|(a, b)| kernel(a, b)).collect();
+        let mut out = vec![([0.0; 2], [[0.0; 2]; 2]); n];
+        par_run(kernel_batch, (&a[..], &b[..]), &mut out).unwrap();
+        assert_eq!(out, want);
+    }
+
+    #[test]
+    fn lengths_that_differ_are_an_error_and_nothing_is_written() {
+        let (a, b) = (samples(5, 1), samples(4, 2));
+        let mut out = vec![([7.0; 2], [[7.0; 2]; 2]); 5];
+        let e = run(kernel_batch, (&a, &b), &mut out).unwrap_err();
+        assert_eq!(e, LengthMismatch { expected: 5, found: 4 });
+        assert!(e.to_string().contains("5 samples"));
+        assert_eq!(out[0].0, [7.0; 2]);
+        let mut short = vec![([0.0; 2], [[0.0; 2]; 2]); 4];
+        assert!(run(kernel_batch, (&a, &a), &mut short).is_err());
+        #[cfg(feature = "parallel")]
+        assert!(par_run(kernel_batch, (&a, &b), &mut out).is_err());
+        #[cfg(feature = "std")]
+        assert!(map(kernel_batch, (&b, &a)).is_err());
+    }
+
+    #[test]
+    fn one_argument_closures_and_scalar_results() {
+        let q: Vec<[f32; 1]> = (0..9).map(|i| [i as f32]).collect();
+        let sum = |q: &[[f32; 8]; 1]| -> [f32; 8] { (Lanes(q[0]) + 1.0).0 };
+        let mut out = [0.0f32; 9];
+        run(sum, &q, &mut out).unwrap();
+        assert_eq!(out[8], 9.0);
+        run(sum, q.as_slice(), &mut out).unwrap();
+        run(sum, &[] as &[[f32; 1]], &mut []).unwrap();
+        let lanes: [[f64; 2]; 1] = [[1.0, 2.0]];
+        assert_eq!(lanes.lane(5), [0.0]);
+    }
+}
