@@ -47,32 +47,102 @@ pub use slices::{PAR_BLOCK, par_map, par_run};
 pub struct Lanes<T, const L: usize>(pub [T; L]);
 
 /// Element-wise binary operators between lanes, and between lanes and a
-/// number (a constant of the generated code), both ways.
+/// number (a constant of the generated code), both ways; all three through
+/// [`lanewise`] (a number in every lane where one side is a number).
 macro_rules! binary {
-    ($t:ty, $tr:ident, $f:ident, $op:tt) => {
+    ($t:ident, $tr:ident, $f:ident, $op:tt, $simd:ident) => {
         impl<const L: usize> $tr for Lanes<$t, L> {
             type Output = Lanes<$t, L>;
             #[inline(always)]
             fn $f(self, rhs: Lanes<$t, L>) -> Lanes<$t, L> {
-                let (a, b) = (self.0, rhs.0);
-                Lanes(core::array::from_fn(|k| a[k] $op b[k]))
+                Lanes(lanewise!($t, $simd, self.0, rhs.0, |x, y| x $op y))
             }
         }
         impl<const L: usize> $tr<$t> for Lanes<$t, L> {
             type Output = Lanes<$t, L>;
             #[inline(always)]
             fn $f(self, rhs: $t) -> Lanes<$t, L> {
-                Lanes(self.0.map(|x| x $op rhs))
+                Lanes(lanewise!($t, $simd, self.0, [rhs; L], |x, y| x $op y))
             }
         }
         impl<const L: usize> $tr<Lanes<$t, L>> for $t {
             type Output = Lanes<$t, L>;
             #[inline(always)]
             fn $f(self, rhs: Lanes<$t, L>) -> Lanes<$t, L> {
-                Lanes(rhs.0.map(|x| self $op x))
+                Lanes(lanewise!($t, $simd, [self; L], rhs.0, |x, y| x $op y))
             }
         }
     };
+}
+
+/// `op` lane by lane: for `f64` with AVX enabled at compile time, four lanes
+/// per 256-bit instruction where `L` is 4 or 8 ([`avx`]); otherwise element
+/// by element (LLVM's SLP vectoriser groups those, but gives up on the
+/// longest generated functions, whose basic blocks exceed its scheduling
+/// budget).
+macro_rules! lanewise {
+    (f64, $simd:ident, $a:expr, $b:expr, $op:expr) => {{
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+        {
+            let (a, b) = ($a, $b);
+            match L {
+                // SAFETY (both arms): AVX is enabled for the whole build (the
+                // `cfg` above); `quads` reads and writes lanes 0 .. L.
+                4 | 8 => unsafe { avx::quads(&a, &b, |x, y| core::arch::x86_64::$simd(x, y)) },
+                _ => elementwise(a, b, $op),
+            }
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx")))]
+        {
+            elementwise($a, $b, $op)
+        }
+    }};
+    (f32, $simd:ident, $a:expr, $b:expr, $op:expr) => {
+        elementwise($a, $b, $op)
+    };
+}
+
+/// `op` on each pair of lanes.
+#[inline(always)]
+fn elementwise<T: Copy, const L: usize>(a: [T; L], b: [T; L], op: impl Fn(T, T) -> T) -> [T; L] {
+    let mut out = a;
+    for (x, y) in out.iter_mut().zip(b) {
+        *x = op(*x, y);
+    }
+    out
+}
+
+#[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+mod avx {
+    use core::arch::x86_64::{__m256d, _mm256_loadu_pd, _mm256_storeu_pd};
+
+    /// `simd` on lanes 0 .. 4 and, for `L = 8`, 4 .. 8: IEEE operations, the
+    /// bits of the scalar ones. Straight-line (a loop here, inlined into
+    /// every operation of a long generated function, costs LLVM's loop
+    /// passes seconds).
+    ///
+    /// # Safety
+    ///
+    /// AVX must be available, and `L` 4 or 8.
+    #[inline(always)]
+    pub(super) unsafe fn quads<const L: usize>(
+        a: &[f64; L],
+        b: &[f64; L],
+        simd: impl Fn(__m256d, __m256d) -> __m256d,
+    ) -> [f64; L] {
+        let mut out = [0.0; L];
+        let (a, b, o) = (a.as_ptr(), b.as_ptr(), out.as_mut_ptr());
+        // SAFETY: lanes 0 .. 4, and 4 .. 8 when L = 8, are within the
+        // arrays (the caller's L); AVX by the caller.
+        unsafe {
+            _mm256_storeu_pd(o, simd(_mm256_loadu_pd(a), _mm256_loadu_pd(b)));
+            if L == 8 {
+                let (a, b, o) = (a.add(4), b.add(4), o.add(4));
+                _mm256_storeu_pd(o, simd(_mm256_loadu_pd(a), _mm256_loadu_pd(b)));
+            }
+        }
+        out
+    }
 }
 
 /// The square root of the float type (`kinodyn::math`: std or libm).
@@ -88,10 +158,10 @@ macro_rules! sqrt_of {
 /// Everything lanes of one float type need.
 macro_rules! lanes_of {
     ($t:ident) => {
-        binary!($t, Add, add, +);
-        binary!($t, Sub, sub, -);
-        binary!($t, Mul, mul, *);
-        binary!($t, Div, div, /);
+        binary!($t, Add, add, +, _mm256_add_pd);
+        binary!($t, Sub, sub, -, _mm256_sub_pd);
+        binary!($t, Mul, mul, *, _mm256_mul_pd);
+        binary!($t, Div, div, /, _mm256_div_pd);
 
         impl<const L: usize> Neg for Lanes<$t, L> {
             type Output = Lanes<$t, L>;
@@ -248,6 +318,33 @@ mod tests {
         assert_eq!(Lanes::<f64, 3>::min(0.0, b).0, [0.0, -1.0, 0.0]);
         assert_eq!(Lanes::<f64, 3>::of(7.0), [7.0; 3]);
         assert_eq!(Lanes([4.0f32, 9.0]).sqrt().0, [2.0, 3.0]);
+    }
+
+    /// Every operator gives the scalar operation's bits in every lane, for
+    /// the widths with an AVX path (4, 8; taken with `-C
+    /// target-cpu=native`) and without.
+    #[test]
+    fn operators_are_the_scalar_bits() {
+        fn check<const L: usize>() {
+            let mut rng = crate::Rng::new(100 + L as u64);
+            for _ in 0..200 {
+                let a: [f64; L] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+                let b: [f64; L] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+                let c = rng.uniform(-3.0, 3.0);
+                let (x, y) = (Lanes(a), Lanes(b));
+                let results = [x + y, x - y, x * y, x / y, x * c, c - x, x / c];
+                for (k, (&a, &b)) in a.iter().zip(&b).enumerate() {
+                    let want = [a + b, a - b, a * b, a / b, a * c, c - a, a / c];
+                    for (got, want) in results.iter().zip(want) {
+                        assert_eq!(got.0[k].to_bits(), want.to_bits());
+                    }
+                }
+            }
+        }
+        check::<1>();
+        check::<4>();
+        check::<5>();
+        check::<8>();
     }
 
     /// Every lane of `sin_cos` is the scalar kernel's bits, for every width.

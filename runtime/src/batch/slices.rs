@@ -18,20 +18,27 @@ use core::fmt;
 /// type (one number, `L` lanes), arrays of lane-layout values (the lane index
 /// innermost: `[[f64; L]; N]` is `q[joint][lane]`) and tuples of them (the
 /// results of `fk`, `fk_jacobian`, the derivatives).
+///
+/// The methods fill places given by reference (plain loops, no
+/// `core::array::from_fn`, whose closures LLVM leaves out of line at these
+/// sizes).
 pub trait LaneLayout: Copy {
     /// The number of lanes `L`.
     const LANES: usize;
     /// One sample: the type with the lane index removed (`[f64; N]` for
     /// `[[f64; L]; N]`).
     type Sample: Copy + 'static;
-    /// The lanes filled from `sample(k)` for lane `k`.
-    fn gather<'a, G>(sample: G) -> Self
-    where
-        G: Fn(usize) -> &'a Self::Sample + Copy;
-    /// The sample in lane `k` (zeros for a lane past the last).
-    fn lane(&self, k: usize) -> Self::Sample;
+    /// Zeros in every lane.
+    fn zeros() -> Self;
     /// A sample of zeros.
     fn zero() -> Self::Sample;
+    /// Fills lane `k` from `sample(k)`, for every lane.
+    fn gather<'a, G>(&mut self, sample: G)
+    where
+        G: Fn(usize) -> &'a Self::Sample + Copy;
+    /// Writes the sample in lane `k` to `out` (zeros for a lane past the
+    /// last).
+    fn lane(&self, k: usize, out: &mut Self::Sample);
 }
 
 /// `[T; L]`: one number in `L` lanes.
@@ -41,22 +48,28 @@ macro_rules! float_lanes {
             const LANES: usize = L;
             type Sample = $t;
             #[inline(always)]
-            fn gather<'a, G>(sample: G) -> Self
-            where
-                G: Fn(usize) -> &'a $t + Copy,
-            {
-                core::array::from_fn(|k| *sample(k))
-            }
-            #[inline(always)]
-            fn lane(&self, k: usize) -> $t {
-                match self.get(k) {
-                    Some(&x) => x,
-                    None => 0.0,
-                }
+            fn zeros() -> Self {
+                [0.0; L]
             }
             #[inline(always)]
             fn zero() -> $t {
                 0.0
+            }
+            #[inline(always)]
+            fn gather<'a, G>(&mut self, sample: G)
+            where
+                G: Fn(usize) -> &'a $t + Copy,
+            {
+                for (k, x) in self.iter_mut().enumerate() {
+                    *x = *sample(k);
+                }
+            }
+            #[inline(always)]
+            fn lane(&self, k: usize, out: &mut $t) {
+                *out = match self.get(k) {
+                    Some(&x) => x,
+                    None => 0.0,
+                };
             }
         }
     };
@@ -70,19 +83,27 @@ impl<X: LaneLayout, const N: usize> LaneLayout for [X; N] {
     const LANES: usize = X::LANES;
     type Sample = [X::Sample; N];
     #[inline(always)]
-    fn gather<'a, G>(sample: G) -> Self
-    where
-        G: Fn(usize) -> &'a Self::Sample + Copy,
-    {
-        core::array::from_fn(|i| X::gather(move |k| &sample(k)[i]))
-    }
-    #[inline(always)]
-    fn lane(&self, k: usize) -> Self::Sample {
-        core::array::from_fn(|i| self[i].lane(k))
+    fn zeros() -> Self {
+        [X::zeros(); N]
     }
     #[inline(always)]
     fn zero() -> Self::Sample {
-        core::array::from_fn(|_| X::zero())
+        [X::zero(); N]
+    }
+    #[inline(always)]
+    fn gather<'a, G>(&mut self, sample: G)
+    where
+        G: Fn(usize) -> &'a Self::Sample + Copy,
+    {
+        for (i, x) in self.iter_mut().enumerate() {
+            x.gather(move |k| &sample(k)[i]);
+        }
+    }
+    #[inline(always)]
+    fn lane(&self, k: usize, out: &mut Self::Sample) {
+        for (x, o) in self.iter().zip(out.iter_mut()) {
+            x.lane(k, o);
+        }
     }
 }
 
@@ -97,19 +118,23 @@ macro_rules! tuple_lanes {
             };
             type Sample = ($first::Sample, $($rest::Sample,)*);
             #[inline(always)]
-            fn gather<'a, G>(sample: G) -> Self
-            where
-                G: Fn(usize) -> &'a Self::Sample + Copy,
-            {
-                ($(LaneLayout::gather(move |k| &sample(k).$i),)+)
-            }
-            #[inline(always)]
-            fn lane(&self, k: usize) -> Self::Sample {
-                ($(self.$i.lane(k),)+)
+            fn zeros() -> Self {
+                ($first::zeros(), $($rest::zeros(),)*)
             }
             #[inline(always)]
             fn zero() -> Self::Sample {
                 ($first::zero(), $($rest::zero(),)*)
+            }
+            #[inline(always)]
+            fn gather<'a, G>(&mut self, sample: G)
+            where
+                G: Fn(usize) -> &'a Self::Sample + Copy,
+            {
+                $(self.$i.gather(move |k| &sample(k).$i);)+
+            }
+            #[inline(always)]
+            fn lane(&self, k: usize, out: &mut Self::Sample) {
+                $(self.$i.lane(k, &mut out.$i);)+
             }
         }
     };
@@ -170,8 +195,16 @@ impl core::error::Error for LengthMismatch {}
 /// Lanes `start ..` of `s`, each index clamped to the last sample.
 #[inline(always)]
 fn gather_from<A: LaneLayout>(s: &[A::Sample], start: usize) -> Option<A> {
-    let last = s.len().checked_sub(1)?;
-    Some(A::gather(move |k| &s[(start + k).min(last)]))
+    let mut lanes = A::zeros();
+    match s.get(start..start.saturating_add(A::LANES)) {
+        // A whole chunk: indices known to be in range once unrolled.
+        Some(chunk) => lanes.gather(move |k| &chunk[k]),
+        None => {
+            let last = s.len().checked_sub(1)?;
+            lanes.gather(move |k| &s[(start + k).min(last)]);
+        }
+    }
+    Some(lanes)
 }
 
 /// Equal lengths, or the mismatch.
@@ -256,8 +289,15 @@ where
             return;
         };
         let result = f.call(&args);
-        for (k, o) in chunk.iter_mut().enumerate() {
-            *o = result.lane(k);
+        if chunk.len() == lanes {
+            // A whole chunk: a loop of known length, unrolled.
+            for k in 0..lanes {
+                result.lane(k, &mut chunk[k]);
+            }
+        } else {
+            for (k, o) in chunk.iter_mut().enumerate() {
+                result.lane(k, o);
+            }
         }
     }
 }
@@ -452,6 +492,10 @@ mod tests {
         run(sum, q.as_slice(), &mut out).unwrap();
         run(sum, &[] as &[[f32; 1]], &mut []).unwrap();
         let lanes: [[f64; 2]; 1] = [[1.0, 2.0]];
-        assert_eq!(lanes.lane(5), [0.0]);
+        let mut one = [7.0];
+        lanes.lane(1, &mut one);
+        assert_eq!(one, [2.0]);
+        lanes.lane(5, &mut one);
+        assert_eq!(one, [0.0]);
     }
 }
