@@ -33,21 +33,39 @@ fn every_helper_gives_the_scalar_bits() {
     let mut out = vec![[f64::NAN; 7]; n];
     par_run(P8::inverse_dynamics_batch, args, &mut out).unwrap();
     assert_eq!(bits(&out), bits(&want));
-    assert_eq!(bits(&map(P8::inverse_dynamics_batch, args).unwrap()), bits(&want));
+    assert_eq!(
+        bits(&map(P8::inverse_dynamics_batch, args).unwrap()),
+        bits(&want)
+    );
 
     let want: Vec<_> = s.q.iter().map(Panda::fk_jacobian).collect();
-    assert_eq!(bits(&map(P4::fk_jacobian_batch, &s.q).unwrap()), bits(&want));
-    assert_eq!(bits(&par_map(P8::fk_jacobian_batch, &s.q).unwrap()), bits(&want));
+    assert_eq!(
+        bits(&map(P4::fk_jacobian_batch, &s.q).unwrap()),
+        bits(&want)
+    );
+    assert_eq!(
+        bits(&par_map(P8::fk_jacobian_batch, &s.q).unwrap()),
+        bits(&want)
+    );
 
     let want: Vec<_> = s.q.iter().map(Panda::mass_matrix).collect();
-    assert_eq!(bits(&map(P8::mass_matrix_batch, &s.q).unwrap()), bits(&want));
-    assert_eq!(bits(&par_map(P4::mass_matrix_batch, &s.q).unwrap()), bits(&want));
+    assert_eq!(
+        bits(&map(P8::mass_matrix_batch, &s.q).unwrap()),
+        bits(&want)
+    );
+    assert_eq!(
+        bits(&par_map(P4::mass_matrix_batch, &s.q).unwrap()),
+        bits(&want)
+    );
 
     let want: Vec<_> = (0..n)
         .map(|i| Panda::forward_dynamics(&s.q[i], &s.qd[i], &s.tau[i]))
         .collect();
     let args = (&s.q, &s.qd, &s.tau);
-    assert_eq!(bits(&par_map(P8::forward_dynamics_batch, args).unwrap()), bits(&want));
+    assert_eq!(
+        bits(&par_map(P8::forward_dynamics_batch, args).unwrap()),
+        bits(&want)
+    );
 }
 
 #[test]

@@ -12,25 +12,32 @@
 //! operation for operation, so lane `k` of a batch result is bit-identical to
 //! the scalar call on configuration `k`.
 //!
-//! [`pack`] and [`unpack`] move between a slice of samples and the lane
-//! layout (the last chunk padded with its last sample), so any generated
-//! function runs over a slice of any length:
+//! [`run`] (into a slice, no allocation), [`map`] (a new `Vec`),
+//! [`par_run`] and [`par_map`] (every core, feature `parallel`) run a
+//! `_batch` function over slices of samples of any length: the lane count
+//! and the sample types come from the function's signature, the last chunk
+//! is padded with its last sample, and every result is the scalar
+//! function's on its sample, bit for bit:
 //!
 //! ```
-//! use kinodyn::batch::{Lanes, pack, unpack};
+//! use kinodyn::batch::{Lanes, run};
 //! // A "generated" batch function of one input and one output.
 //! fn double_batch(q: &[[f64; 4]; 2]) -> [[f64; 4]; 2] {
 //!     let [a, b] = q.map(Lanes);
 //!     [(2.0 * a).0, (2.0 * b).0]
 //! }
 //! let samples: Vec<[f64; 2]> = (0..6).map(|i| [i as f64, -(i as f64)]).collect();
-//! let mut out = Vec::new();
-//! for chunk in samples.chunks(4) {
-//!     let lanes = double_batch(&pack(chunk));
-//!     out.extend(unpack(&lanes).into_iter().take(chunk.len()));
-//! }
+//! let mut out = [[0.0; 2]; 6];
+//! run(double_batch, &samples, &mut out).unwrap();
 //! assert_eq!(out[5], [10.0, -10.0]);
 //! ```
+//!
+//! [`pack`] and [`unpack`] move between a slice of samples and the lane
+//! layout by hand (the last chunk padded with its last sample).
+//!
+//! With AVX enabled at compile time (`-C target-cpu=native`), `f64` lanes
+//! of width 4 and 8 add, subtract, multiply and divide in 256-bit
+//! instructions (the same IEEE operations, the same bits).
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 

@@ -7,6 +7,8 @@
 //!   [`sim`], [`synthetic`] robots, [`trajectory`], [`Rng`],
 //!   [`control::reference`], the [`derive_robot`] macro and the re-exports
 //!   of [`nalgebra`] and the [`model`] (`kinodyn-model`).
+//! * `parallel` (default, needs `std`): [`batch::par_run`] and
+//!   [`batch::par_map`], batch functions over every core through `rayon`.
 //!
 //! Without `std` (`kinodyn = { version = "0.1", default-features = false }`)
 //! the crate is `#![no_std]`, needs no allocator and depends on `libm` only.
@@ -18,7 +20,8 @@
 //!   [`sin_cos_4`](math::sin_cos_4), [`sin_cos_f32`](math::sin_cos_f32),
 //!   [`sqrt`](math::sqrt) and [`sqrt_f32`](math::sqrt_f32);
 //! * [`batch`]: [`Lanes`](batch::Lanes) (what `_batch` functions compute on),
-//!   [`pack`](batch::pack), [`unpack`](batch::unpack);
+//!   [`pack`](batch::pack), [`unpack`](batch::unpack), [`run`](batch::run)
+//!   (a batch function over slices of samples, no allocation);
 //! * [`control`]: [`Target`](control::Target), [`Gains`](control::Gains),
 //!   [`JointTarget`](control::JointTarget),
 //!   [`JointGains`](control::JointGains), [`Command`](control::Command),

@@ -471,7 +471,13 @@ mod tests {
         let (a, b) = (samples(5, 1), samples(4, 2));
         let mut out = vec![([7.0; 2], [[7.0; 2]; 2]); 5];
         let e = run(kernel_batch, (&a, &b), &mut out).unwrap_err();
-        assert_eq!(e, LengthMismatch { expected: 5, found: 4 });
+        assert_eq!(
+            e,
+            LengthMismatch {
+                expected: 5,
+                found: 4
+            }
+        );
         assert!(e.to_string().contains("5 samples"));
         assert_eq!(out[0].0, [7.0; 2]);
         let mut short = vec![([0.0; 2], [[0.0; 2]; 2]); 4];
