@@ -9,6 +9,8 @@
 #   tools/peer-bench/batch.sh          # ~3 min a round once built; 3 rounds
 #
 # Environment: BATCH_BENCH_ROUNDS (3), PEER_BENCH_WORK (tools/peer-bench/work),
+# PIN_PYTHON (a Python with pin 4.1 and numpy; default: run.sh's venv-pin,
+# created when missing),
 # RUSTFLAGS (default "-C target-cpu=native"), CARGO_TARGET_DIR (default
 # <workspace>/target/native, so the workspace's target/ keeps its flags).
 # Not run by CI.
@@ -27,11 +29,14 @@ step() { printf '\n== %s\n' "$*" >&2; }
 rm -rf "$OUT"
 mkdir -p "$OUT"
 
-step "Pinocchio 4.1: virtual environment $WORK/venv-pin"
-if [ ! -x "$WORK/venv-pin/bin/python" ]; then
-    "$PYTHON" -m venv "$WORK/venv-pin"
+if [ -z "${PIN_PYTHON:-}" ]; then
+    step "Pinocchio 4.1: virtual environment $WORK/venv-pin"
+    if [ ! -x "$WORK/venv-pin/bin/python" ]; then
+        "$PYTHON" -m venv "$WORK/venv-pin"
+    fi
+    "$WORK/venv-pin/bin/pip" install -q --disable-pip-version-check -r "$HERE/requirements-pin.txt"
+    PIN_PYTHON=$WORK/venv-pin/bin/python
 fi
-"$WORK/venv-pin/bin/pip" install -q --disable-pip-version-check -r "$HERE/requirements-pin.txt"
 
 step "kinodyn: bench batch (RUSTFLAGS=$RUSTFLAGS, CARGO_TARGET_DIR=$CARGO_TARGET_DIR)"
 cargo bench -q --manifest-path "$ROOT/Cargo.toml" -p generated-example --bench batch --no-run
@@ -46,7 +51,7 @@ for round in $(seq 1 "$ROUNDS"); do
     cargo bench -q --manifest-path "$ROOT/Cargo.toml" -p generated-example --bench batch -- --noplot >&2
     mkdir -p "$dir/criterion"
     cp -r "$CARGO_TARGET_DIR"/criterion/panda_batch_4096_* "$dir/criterion/"
-    "$WORK/venv-pin/bin/python" "$HERE/pinocchio/parallel.py" "$ROOT/robots/panda.urdf" "$dir/pinocchio.json" >&2
+    "$PIN_PYTHON" "$HERE/pinocchio/parallel.py" "$ROOT/robots/panda.urdf" "$dir/pinocchio.json" >&2
 done
 loads+=("$(cut -d' ' -f1 /proc/loadavg)")
 
