@@ -1,4 +1,5 @@
-//! Throughput over 4096 configurations of the Panda, one run: the scalar
+//! Throughput over 4096 configurations of the Panda (`$BATCH_BENCH_COUNT`
+//! changes the number), one run: the scalar
 //! generated function in a loop, `kinodyn::batch::run` over its 4- and
 //! 8-lane `_batch` versions (one core), and `kinodyn::batch::par_run` of
 //! the 8-lane version on rayon pools of one and two threads. Also the
@@ -14,7 +15,15 @@ use generated_example::panda_batch8::PandaBatch8 as P8;
 use kinodyn::Samples;
 use kinodyn::batch::{pack, par_run, run};
 
-const COUNT: usize = 4096;
+/// Configurations per iteration: 4096, or `$BATCH_BENCH_COUNT` (a multiple
+/// of 8).
+fn count() -> usize {
+    std::env::var("BATCH_BENCH_COUNT")
+        .ok()
+        .and_then(|c| c.parse().ok())
+        .filter(|c| c % 8 == 0 && *c > 0)
+        .unwrap_or(4096)
+}
 
 /// The rayon pool of `threads` threads.
 fn pool(threads: usize) -> rayon::ThreadPool {
@@ -44,11 +53,12 @@ macro_rules! inputs {
 /// `$args` (sample vectors), `$batch4`/`$batch8` the batch functions.
 macro_rules! group {
     ($c:expr, $name:literal, $out:expr, [$($arg:ident),+], $scalar:path, $batch4:path, $batch8:path) => {{
-        let s = Samples::<7>::random::<Panda>(COUNT, 20240607);
+        let count = count();
+        let s = Samples::<7>::random::<Panda>(count, 20240607);
         let (one, two) = (pool(1), pool(2));
-        let mut out = vec![$out; COUNT];
-        let mut g = $c.benchmark_group(concat!("panda_batch_4096/", $name));
-        g.throughput(Throughput::Elements(COUNT as u64));
+        let mut out = vec![$out; count];
+        let mut g = $c.benchmark_group(format!("panda_batch_{count}/{}", $name));
+        g.throughput(Throughput::Elements(count as u64));
         g.bench_function("scalar", |b| {
             b.iter(|| {
                 for (i, o) in out.iter_mut().enumerate() {
@@ -69,7 +79,7 @@ macro_rules! group {
             b.iter(|| two.install(|| par_run($batch8, inputs!($(black_box(&s.$arg[..])),+), &mut out)))
         });
         $(let $arg = lanes8(&s.$arg);)+
-        let mut lanes_out = vec![$batch8($(&$arg[0]),+); COUNT / 8];
+        let mut lanes_out = vec![$batch8($(&$arg[0]),+); count / 8];
         g.bench_function("batch8_lanes_only", |b| {
             b.iter(|| {
                 for (i, o) in lanes_out.iter_mut().enumerate() {

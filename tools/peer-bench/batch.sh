@@ -47,10 +47,10 @@ for round in $(seq 1 "$ROUNDS"); do
     mkdir -p "$dir"
     loads+=("$(cut -d' ' -f1 /proc/loadavg)")
     step "Round $round/$ROUNDS (load average ${loads[-1]})"
-    rm -rf "$CARGO_TARGET_DIR"/criterion/panda_batch_4096_*
+    rm -rf "$CARGO_TARGET_DIR"/criterion/panda_batch_*
     cargo bench -q --manifest-path "$ROOT/Cargo.toml" -p generated-example --bench batch -- --noplot >&2
     mkdir -p "$dir/criterion"
-    cp -r "$CARGO_TARGET_DIR"/criterion/panda_batch_4096_* "$dir/criterion/"
+    cp -r "$CARGO_TARGET_DIR"/criterion/panda_batch_* "$dir/criterion/"
     "$PIN_PYTHON" "$HERE/pinocchio/parallel.py" "$ROOT/robots/panda.urdf" "$dir/pinocchio.json" >&2
 done
 loads+=("$(cut -d' ' -f1 /proc/loadavg)")

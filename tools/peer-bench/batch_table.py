@@ -31,7 +31,8 @@ def criterion_round(path):
         with open(os.path.join(os.path.dirname(bench), "estimates.json")) as f:
             e = json.load(f)
         function = b["group_id"].rpartition("/")[2]
-        out[(function, b["function_id"])] = e["median"]["point_estimate"] / COUNT
+        count = (b.get("throughput") or {}).get("Elements", COUNT)
+        out[(function, b["function_id"])] = e["median"]["point_estimate"] / count
     return out
 
 

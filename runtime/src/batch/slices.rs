@@ -217,7 +217,7 @@ fn same(expected: usize, found: usize) -> Result<usize, LengthMismatch> {
 }
 
 macro_rules! kernel {
-    ($($a:ident $s:ident $i:tt),+) => {
+    ($($a:ident $i:tt),+) => {
         impl<F, R, $($a),+> Kernel<($($a,)+)> for F
         where
             F: Fn($(&$a),+) -> R,
@@ -238,9 +238,9 @@ macro_rules! kernel {
     };
 }
 
-kernel!(A SA 0);
-kernel!(A SA 0, B SB 1);
-kernel!(A SA 0, B SB 1, C SC 2);
+kernel!(A 0);
+kernel!(A 0, B 1);
+kernel!(A 0, B 1, C 2);
 
 impl<A: LaneLayout, S: AsRef<[A::Sample]>> Inputs<(A,)> for S {
     fn samples(&self) -> Result<usize, LengthMismatch> {
