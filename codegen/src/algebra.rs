@@ -45,12 +45,6 @@ pub trait Algebra {
     fn product(&mut self, items: &[Self::S]) -> Self::S;
     /// `1 / a`.
     fn recip(&mut self, a: Self::S) -> Self::S;
-    /// `a / b`.
-    fn div(&mut self, a: Self::S, b: Self::S) -> Self::S;
-    /// The smaller of `a` and `b`.
-    fn min(&mut self, a: Self::S, b: Self::S) -> Self::S;
-    /// The larger of `a` and `b`.
-    fn max(&mut self, a: Self::S, b: Self::S) -> Self::S;
     /// `√a`.
     #[allow(
         dead_code,
@@ -99,15 +93,6 @@ impl Algebra for Graph {
     }
     fn recip(&mut self, a: Id) -> Id {
         Graph::recip(self, a)
-    }
-    fn div(&mut self, a: Id, b: Id) -> Id {
-        Graph::div(self, a, b)
-    }
-    fn min(&mut self, a: Id, b: Id) -> Id {
-        Graph::min(self, a, b)
-    }
-    fn max(&mut self, a: Id, b: Id) -> Id {
-        Graph::max(self, a, b)
     }
     fn sqrt(&mut self, a: Id) -> Id {
         Graph::sqrt(self, a)
@@ -170,15 +155,6 @@ impl Algebra for F64 {
     }
     fn recip(&mut self, a: f64) -> f64 {
         1.0 / a
-    }
-    fn div(&mut self, a: f64, b: f64) -> f64 {
-        a / b
-    }
-    fn min(&mut self, a: f64, b: f64) -> f64 {
-        a.min(b)
-    }
-    fn max(&mut self, a: f64, b: f64) -> f64 {
-        a.max(b)
     }
     fn sqrt(&mut self, a: f64) -> f64 {
         a.sqrt()

@@ -24,11 +24,30 @@
 //! orientation; branch-free, it drives any error below π to zero), and the
 //! constraint errors `x_c,d − x_c`.
 //!
-//! **Damping.** `J⁺_λ = Jᵀ(J Jᵀ + λ² I)⁻¹` with `λ² = λ_max² · max(0, 1 −
-//! (w/w₀)²)`, `w = √det(J Jᵀ)` the manipulability (Nakamura): exact
-//! pseudoinverse away from singularities, damped as `w` falls below `w₀`.
-//! Every law reports its conditioning (manipulability, damping, pivot ratio of
-//! `J Jᵀ`, and the conditioning of the constraint levels).
+//! **Damping** (on by default, scale-free). Each level a law inverts — the
+//! augmented task for `clik`/`clik2`, the end-effector task and then each
+//! constraint for the prioritised laws — is inverted by damped least squares
+//! on its rows divided by fixed scales `s_i` (the robot's `TASK_SCALES`: the
+//! arm's reach for position rows, 1 for rotation rows, the RMS gradient norm
+//! of each constraint over fixed configurations):
+//! `Ĵ⁺_λ = Ĵᵀ (Ĵ Ĵᵀ + λ² S⁻²)⁻¹`, `S = diag(1/s_i)`, the exact
+//! pseudoinverse when `λ = 0` whatever `S` is. The damping
+//! `λ² = λ_max² · max(0, 1 − (σ̂/σ₀)²)` looks at `σ̂`, the smallest singular
+//! value of `S Ĵ` estimated as `1/√tr((S Ĵ Ĵᵀ S)⁻¹)` (between `σ_min/√k` and
+//! `σ_min`, and tight as `σ_min → 0`): a number without units, the same for a
+//! 30 cm and a 3 m arm and for a constraint in metres or degrees, and exactly
+//! zero away from singularities. With `λ_max ≥ σ₀` the command obeys
+//! `‖q̇‖ ≤ ‖S (ẋ_d + K e)‖ / σ₀` at every configuration. The scales are
+//! constants, not the current row norms: a row that vanishes at a
+//! singularity (the stretched arm's radial direction) must show as a small
+//! `σ̂`, not be scaled back up.
+//!
+//! **Report.** Every law reports the same four numbers (`Conditioning`):
+//! the end-effector task's manipulability `√det(J_e J_eᵀ)` and `σ̂`, the
+//! largest `λ²` it applied, and the conditioning of its constraints (`σ̂` of
+//! the augmented Jacobian for the laws that invert it as one level, the
+//! smallest `‖J_c N‖/s_c` of the projected constraint rows for the
+//! prioritised ones; `+∞` without constraints).
 
 use crate::canonical::Canonical;
 use crate::constraint::Constraint;
@@ -332,80 +351,196 @@ fn task_error(g: &mut Graph, kind: TaskKind, aug: &Augmented, t: &TaskInputs) ->
     e
 }
 
-/// A damped least-squares inverse `J⁺_λ = Jᵀ (J Jᵀ + λ² I)⁻¹` and its conditioning.
+/// Added to the diagonal of the scaled matrix whose smallest singular value
+/// is estimated: an exactly singular level estimates `σ̂ ≈ 1e-6`, not `0/0`.
+const SINGULAR_FLOOR: f64 = 1e-12;
+
+/// Configurations over which a constraint's gradient norm is averaged for
+/// its row scale.
+const SCALE_SAMPLES: usize = 32;
+
+/// The arm's reach: `Σ ‖placement translation‖` of the moving joints from
+/// the root to the end effector's body, plus the end-effector frame's offset
+/// (1 when that sum is 0).
+fn reach(model: &Model, ee: usize) -> f64 {
+    let frame = &model.frames[ee];
+    let mut sum = norm(frame.placement.translation);
+    for j in model.ancestors(frame.body) {
+        sum += norm(model.joints[j].placement.translation);
+    }
+    if sum > 0.0 { sum } else { 1.0 }
+}
+
+fn norm(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+/// The `k`-th of the fixed configurations of the constraint scales: joint
+/// `i` at `lo + (hi − lo) · frac((k + ½) · √pᵢ)` (`pᵢ` the `i`-th prime;
+/// `[−π, π]` for joints without limits).
+pub fn scale_sample(model: &Model, k: usize) -> Vec<f64> {
+    const PRIMES: [f64; 16] = [
+        2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0, 29.0, 31.0, 37.0, 41.0, 43.0, 47.0, 53.0,
+    ];
+    model
+        .dof_limits()
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let (lo, hi) = l.map_or((-std::f64::consts::PI, std::f64::consts::PI), |l| {
+                (l.lower, l.upper)
+            });
+            let step = PRIMES[i % PRIMES.len()].sqrt() + (i / PRIMES.len()) as f64;
+            let x = (k as f64 + 0.5) * step;
+            lo + (hi - lo) * (x - x.floor())
+        })
+        .collect()
+}
+
+/// The row scales of the augmented task: the reach for position rows, 1 for
+/// rotation rows, and per constraint the RMS of `‖∇f_c‖` over
+/// [`SCALE_SAMPLES`] configurations of [`scale_sample`] (1 when that is 0 or
+/// not finite).
+fn task_scales(g: &Graph, model: &Model, ee: usize, aug: &Augmented, m: usize) -> Vec<f64> {
+    let mut scales = vec![reach(model, ee); 3];
+    scales.resize(m, 1.0);
+    for row in &aug.jacobian[m..] {
+        let mut sum = 0.0;
+        for k in 0..SCALE_SAMPLES {
+            let q = scale_sample(model, k);
+            let values = g.eval(row, &|v| match v {
+                Var::Q(i) => q[i as usize],
+                _ => 0.0,
+            });
+            sum += values.iter().map(|x| x * x).sum::<f64>();
+        }
+        let rms = (sum / SCALE_SAMPLES as f64).sqrt();
+        scales.push(if rms.is_finite() && rms > 0.0 {
+            rms
+        } else {
+            1.0
+        });
+    }
+    scales
+}
+
+/// One level's damped least-squares inverse `Ĵ⁺_λ = Ĵᵀ (Ĵ Ĵᵀ + λ² S⁻²)⁻¹`
+/// and its conditioning. `Ĵ` is the level's Jacobian (projected into the
+/// null space of the levels above, for lower priority levels) and
+/// `S = diag(1/s_i)` divides each row by its fixed scale (`TASK_SCALES`), so
+/// that the damping rule is the same for every robot size and every unit of a
+/// constraint: `σ̂`, estimated from `tr((S Ĵ Ĵᵀ S)⁻¹)`, lies between
+/// `σ_min(S Ĵ)/√k` and `σ_min(S Ĵ)`, and
+/// `λ² = λ_max² · max(0, 1 − (σ̂/σ₀)²)` is exactly zero when `σ̂ ≥ σ₀`.
 struct Dls {
     jac: Vec<Vec<Id>>,
     damped: Ldlt<Id>,
-    manipulability: Id,
+    /// `σ̂`, the estimated smallest singular value of `S Ĵ`.
+    singular_value: Id,
     lambda2: Id,
-    pivot_ratio: Id,
 }
 
 impl Dls {
-    fn new(g: &mut Graph, jac: Vec<Vec<Id>>, damping: Id, threshold: Id) -> Dls {
-        let a = solve::mul_transposed(g, &jac, &jac);
-        let plain = Ldlt::new(g, &a);
-        let det = plain.determinant(g);
-        let zero = g.constant(0.0);
-        let det = g.max(det, zero);
-        let w = g.sqrt(det);
-        let pivot_ratio = plain.pivot_ratio(g);
-        // λ² = λ_max² · max(0, 1 − (w/w₀)²)
-        let ratio = g.div(w, threshold);
-        let ratio2 = g.mul(ratio, ratio);
+    /// The damped inverse of `projected`, whose rows have the scales
+    /// `scales`, with `λ_max = damping` and `σ₀ = threshold`.
+    fn new(
+        g: &mut Graph,
+        projected: Vec<Vec<Id>>,
+        scales: &[f64],
+        damping: Id,
+        threshold: Id,
+    ) -> Dls {
+        let a = solve::mul_transposed(g, &projected, &projected);
+        let k = a.len();
+        let scaled: Vec<Vec<Id>> = (0..k)
+            .map(|i| {
+                (0..k)
+                    .map(|j| {
+                        let x = g.scale(1.0 / (scales[i] * scales[j]), a[i][j]);
+                        if i == j {
+                            g.linear(SINGULAR_FLOOR, &[(x, 1.0)])
+                        } else {
+                            x
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let trace = Ldlt::new(g, &scaled).trace_of_inverse(g);
+        // σ̂² = 1 / tr((S Â S + δ I)⁻¹); λ² = λ_max² · max(0, 1 − σ̂²/σ₀²).
+        let sigma2 = g.recip(trace);
+        let singular_value = g.sqrt(sigma2);
+        let threshold2 = g.mul(threshold, threshold);
+        let ratio2 = g.div(sigma2, threshold2);
         let ramp = g.linear(1.0, &[(ratio2, -1.0)]);
+        let zero = g.constant(0.0);
         let ramp = g.max(ramp, zero);
         let lmax2 = g.mul(damping, damping);
         let lambda2 = g.mul(lmax2, ramp);
-        let mut damped_a = a.clone();
+        let mut damped_a = a;
         for (i, row) in damped_a.iter_mut().enumerate() {
-            row[i] = g.add(row[i], lambda2);
+            let d = g.scale(scales[i] * scales[i], lambda2);
+            row[i] = g.add(row[i], d);
         }
         let damped = Ldlt::new(g, &damped_a);
         Dls {
-            jac,
+            jac: projected,
             damped,
-            manipulability: w,
+            singular_value,
             lambda2,
-            pivot_ratio,
         }
     }
 
-    /// `J⁺_λ b`.
+    /// `Ĵ⁺_λ b`.
     fn apply(&self, g: &mut Graph, b: &[Id]) -> Vec<Id> {
         let y = self.damped.solve(g, b);
         solve::mat_t_vec(g, &self.jac, &y)
     }
 }
 
+/// A priority level: its rows, their targets and their scales.
+type Level = (Vec<Vec<Id>>, Vec<Id>, Vec<f64>);
+
+/// What [`prioritized`] returns.
+struct Prioritized {
+    /// The joint solution.
+    solution: Vec<Id>,
+    /// The largest `λ²` of any level.
+    damping: Id,
+    /// The smallest `σ̂` of the levels below the first (`+∞` without).
+    lower: Id,
+    /// The final null-space projector, when asked for.
+    projector: Option<Vec<Vec<Id>>>,
+}
+
 /// Resolves prioritised levels `(J_k, v_k)`: `x₁ = J₁⁺ v₁`,
-/// `x_k = x_{k−1} + (J_k N_{k−1})⁺ (v_k − J_k x_{k−1})`, `N_k = N_{k−1} − (J_k N_{k−1})⁺ (J_k N_{k−1})`.
-/// Returns the solution, the primary level's DLS, the smallest manipulability
-/// of the lower levels (`+∞` when there are none) and the final null-space projector.
+/// `x_k = x_{k−1} + (J_k N_{k−1})⁺ (v_k − J_k x_{k−1})`, `N_k = N_{k−1} − (J_k N_{k−1})⁺ (J_k N_{k−1})`,
+/// the first level damped with the task's gains, the others with the
+/// constraints'.
 fn prioritized(
     g: &mut Graph,
     n: usize,
-    levels: &[(Vec<Vec<Id>>, Vec<Id>)],
+    levels: &[Level],
     t: &TaskInputs,
     want_projector: bool,
-) -> (Vec<Id>, Dls, Id, Option<Vec<Vec<Id>>>) {
+) -> Prioritized {
     let zero = g.constant(0.0);
     let one = g.constant(1.0);
     let mut x = vec![zero; n];
     let mut projector: Option<Vec<Vec<Id>>> = None;
-    let mut primary: Option<Dls> = None;
-    let mut worst = g.constant(f64::INFINITY);
-    for (k, (jk, vk)) in levels.iter().enumerate() {
+    let mut damping: Option<Id> = None;
+    let mut lower: Option<Id> = None;
+    for (k, (jk, vk, scales)) in levels.iter().enumerate() {
         let projected: Vec<Vec<Id>> = match &projector {
             None => jk.clone(),
             Some(p) => jk.iter().map(|row| solve::mat_t_vec(g, p, row)).collect(),
         };
-        let (damping, threshold) = if k == 0 {
+        let (lmax, threshold) = if k == 0 {
             (t.damping, t.threshold)
         } else {
             (t.constraint_damping, t.constraint_threshold)
         };
-        let dls = Dls::new(g, projected.clone(), damping, threshold);
+        let dls = Dls::new(g, projected.clone(), scales, lmax, threshold);
         let jx = solve::mat_vec(g, jk, &x);
         let residual: Vec<Id> = vk.iter().zip(&jx).map(|(&v, &j)| g.sub(v, j)).collect();
         let step = dls.apply(g, &residual);
@@ -428,14 +563,20 @@ fn prioritized(
             }
             projector = Some(next);
         }
-        if k == 0 {
-            primary = Some(dls);
-        } else {
-            worst = g.min(worst, dls.manipulability);
+        let d = dls.lambda2;
+        damping = Some(damping.map_or(d, |m| g.max(m, d)));
+        if k > 0 {
+            let s = dls.singular_value;
+            lower = Some(lower.map_or(s, |l| g.min(l, s)));
         }
     }
-    let primary = primary.expect("at least one level");
-    (x, primary, worst, projector)
+    let lower = lower.unwrap_or_else(|| g.constant(f64::INFINITY));
+    Prioritized {
+        solution: x,
+        damping: damping.expect("at least one level"),
+        lower,
+        projector,
+    }
 }
 
 /// The conditioning report of a command, by field of
@@ -443,34 +584,24 @@ fn prioritized(
 #[derive(Clone, Copy, Debug)]
 struct Report {
     manipulability: Id,
+    singular_value: Id,
     damping: Id,
-    pivot_ratio: Id,
     constraint_conditioning: Id,
 }
 
 impl Report {
-    /// The report of a damped inverse, with the constraint levels' conditioning.
-    fn of(dls: &Dls, constraint_conditioning: Id) -> Report {
-        Report {
-            manipulability: dls.manipulability,
-            damping: dls.lambda2,
-            pivot_ratio: dls.pivot_ratio,
-            constraint_conditioning,
-        }
-    }
-
     /// The roots in [`CONDITIONING_FIELDS`] order (pinned by a test).
     fn roots(&self) -> Vec<Id> {
         let Report {
             manipulability,
+            singular_value,
             damping,
-            pivot_ratio,
             constraint_conditioning,
         } = *self;
         vec![
             manipulability,
+            singular_value,
             damping,
-            pivot_ratio,
             constraint_conditioning,
         ]
     }
@@ -513,29 +644,62 @@ struct LawContext<'a> {
     accel_ref: Vec<Id>,
     /// `J q̇`.
     jqd: Vec<Id>,
-    /// Reported as `constraint_conditioning` by laws that do not prioritise.
-    zero: Id,
+    /// The row scales of the augmented task (`TASK_SCALES`).
+    scales: Vec<f64>,
+    /// `√det(J_e J_eᵀ)` of the end-effector rows (Yoshikawa).
+    manipulability: Id,
+    /// `σ̂` of the end-effector rows with the task's damping gains.
+    task_singular_value: Id,
+    /// `+∞`: the constraint conditioning of laws without constraint levels.
+    infinity: Id,
 }
 
 impl LawContext<'_> {
+    /// The end-effector task rows `J_e`.
+    fn task_rows(&self) -> Vec<Vec<Id>> {
+        self.aug.jacobian[..self.m].to_vec()
+    }
+
     /// The prioritised levels of a target: the task rows, then each constraint.
-    fn levels(&self, target: &[Id]) -> Vec<(Vec<Vec<Id>>, Vec<Id>)> {
-        let (m, rows) = (self.m, &self.aug.jacobian);
-        let mut levels = vec![(rows[..m].to_vec(), target[..m].to_vec())];
-        for c in 0..self.r {
-            levels.push((vec![rows[m + c].clone()], vec![target[m + c]]));
+    fn levels(&self, target: &[Id]) -> Vec<Level> {
+        let (m, rows, s) = (self.m, &self.aug.jacobian, &self.scales);
+        let mut levels = vec![(rows[..m].to_vec(), target[..m].to_vec(), s[..m].to_vec())];
+        for c in m..m + self.r {
+            levels.push((vec![rows[c].clone()], vec![target[c]], vec![s[c]]));
         }
         levels
     }
 
     /// The damped inverse of the augmented Jacobian with the task's damping.
     fn dls(&mut self) -> Dls {
-        Dls::new(
-            self.g,
-            self.aug.jacobian.clone(),
-            self.t.damping,
-            self.t.threshold,
-        )
+        let jac = &self.aug.jacobian;
+        let t = self.t;
+        Dls::new(self.g, jac.clone(), &self.scales, t.damping, t.threshold)
+    }
+
+    /// The report of a law that inverts the augmented Jacobian as one level:
+    /// its `σ̂` is the constraint conditioning (`+∞` without constraints).
+    fn augmented_report(&self, damping: Id, augmented: &Dls) -> Report {
+        Report {
+            manipulability: self.manipulability,
+            singular_value: self.task_singular_value,
+            damping,
+            constraint_conditioning: if self.r == 0 {
+                self.infinity
+            } else {
+                augmented.singular_value
+            },
+        }
+    }
+
+    /// The report of a prioritised solution.
+    fn prioritized_report(&self, p: &Prioritized) -> Report {
+        Report {
+            manipulability: self.manipulability,
+            singular_value: self.task_singular_value,
+            damping: p.damping,
+            constraint_conditioning: p.lower,
+        }
     }
 
     /// `τ` by one Newton–Euler pass at `(q, q̇, q̈)`.
@@ -548,9 +712,10 @@ impl LawContext<'_> {
 fn clik_transpose(cx: &mut LawContext) -> Built {
     let value = solve::mat_t_vec(cx.g, &cx.aug.jacobian, &cx.ke);
     let dls = cx.dls();
+    let zero = cx.g.constant(0.0);
     Built {
         value,
-        report: Some(Report::of(&dls, cx.zero)),
+        report: Some(cx.augmented_report(zero, &dls)),
     }
 }
 
@@ -559,16 +724,16 @@ fn clik(cx: &mut LawContext) -> Built {
     let value = dls.apply(cx.g, &cx.velocity_ref);
     Built {
         value,
-        report: Some(Report::of(&dls, cx.zero)),
+        report: Some(cx.augmented_report(dls.lambda2, &dls)),
     }
 }
 
 fn task_priority(cx: &mut LawContext) -> Built {
     let levels = cx.levels(&cx.velocity_ref);
-    let (value, primary, worst, _) = prioritized(cx.g, cx.n, &levels, cx.t, false);
+    let p = prioritized(cx.g, cx.n, &levels, cx.t, false);
     Built {
-        value,
-        report: Some(Report::of(&primary, worst)),
+        report: Some(cx.prioritized_report(&p)),
+        value: p.solution,
     }
 }
 
@@ -592,7 +757,7 @@ fn clik2(cx: &mut LawContext) -> Built {
         .collect();
     Built {
         value,
-        report: Some(Report::of(&dls, cx.zero)),
+        report: Some(cx.augmented_report(dls.lambda2, &dls)),
     }
 }
 
@@ -615,24 +780,39 @@ fn computed_torque(cx: &mut LawContext) -> Built {
 
 fn decoupling(cx: &mut LawContext) -> Built {
     let levels = cx.levels(&cx.accel_ref);
-    let (y, primary, worst, projector) = prioritized(cx.g, cx.n, &levels, cx.t, true);
-    let projector = projector.expect("prioritized returns the projector when asked");
+    let p = prioritized(cx.g, cx.n, &levels, cx.t, true);
+    let report = cx.prioritized_report(&p);
+    let projector = p
+        .projector
+        .expect("prioritized returns the projector when asked");
     // Null-space damping of any redundancy left: y ← y − N k_n q̇.
     let g = &mut *cx.g;
     let damp: Vec<Id> = cx.qd.iter().map(|&v| g.mul(cx.t.null_space, v)).collect();
     let nd = solve::mat_vec(g, &projector, &damp);
-    let y: Vec<Id> = y.iter().zip(&nd).map(|(&a, &b)| g.sub(a, b)).collect();
+    let y: Vec<Id> = p
+        .solution
+        .iter()
+        .zip(&nd)
+        .map(|(&a, &b)| g.sub(a, b))
+        .collect();
     Built {
         value: cx.torques(&y),
-        report: Some(Report::of(&primary, worst)),
+        report: Some(report),
     }
 }
 
 fn operational_space(cx: &mut LawContext) -> Built {
-    let (m, n, t) = (cx.m, cx.n, cx.t);
-    let je: Vec<Vec<Id>> = cx.aug.jacobian[..m].to_vec();
-    let v: Vec<Id> = cx.accel_ref[..m].to_vec();
-    let kin = Dls::new(cx.g, je.clone(), t.damping, t.threshold);
+    let (n, t) = (cx.n, cx.t);
+    let je = cx.task_rows();
+    let v: Vec<Id> = cx.accel_ref[..cx.m].to_vec();
+    let scales = cx.scales[..cx.m].to_vec();
+    let kin = Dls::new(cx.g, je.clone(), &scales, t.damping, t.threshold);
+    let report = Report {
+        manipulability: cx.manipulability,
+        singular_value: cx.task_singular_value,
+        damping: kin.lambda2,
+        constraint_conditioning: cx.infinity,
+    };
     let g = &mut *cx.g;
     let zeros = vec![g.constant(0.0); n];
     let jv_static = JointValues::new(g, cx.canon, cx.q, &zeros, &zeros);
@@ -640,11 +820,24 @@ fn operational_space(cx: &mut LawContext) -> Built {
     let jv_vel = JointValues::new(g, cx.canon, cx.q, cx.qd, &zeros);
     let nle = dynamics::inverse_dynamics(g, cx.canon, &jv_vel, true);
     let hf = Ldlt::new(g, &h);
-    // A = J H⁻¹ Jᵀ (+ λ² I); Λ = A⁻¹.
+    // A = J H⁻¹ Jᵀ + λ² c S⁻², c = tr(S J H⁻¹ Jᵀ S) / tr(S J Jᵀ S): the
+    // kinematic damping carried into the units of A; Λ = A⁻¹.
     let hinv_jt: Vec<Vec<Id>> = je.iter().map(|row| hf.solve(g, row)).collect(); // rows = columns of H⁻¹Jᵀ
     let mut damped = solve::mul_transposed(g, &je, &hinv_jt);
+    let scaled_trace = |g: &mut Graph, a: &[Vec<Id>]| {
+        let terms: Vec<(Id, f64)> = (0..a.len())
+            .map(|i| (a[i][i], 1.0 / (scales[i] * scales[i])))
+            .collect();
+        g.linear(0.0, &terms)
+    };
+    let dynamic_trace = scaled_trace(g, &damped);
+    let kinematic = solve::mul_transposed(g, &je, &je);
+    let kinematic_trace = scaled_trace(g, &kinematic);
+    let units = g.div(dynamic_trace, kinematic_trace);
+    let lambda2 = g.mul(kin.lambda2, units);
     for (i, row) in damped.iter_mut().enumerate() {
-        row[i] = g.add(row[i], kin.lambda2);
+        let d = g.scale(scales[i] * scales[i], lambda2);
+        row[i] = g.add(row[i], d);
     }
     let af = Ldlt::new(g, &damped);
     let force = af.solve(g, &v);
@@ -676,23 +869,25 @@ fn operational_space(cx: &mut LawContext) -> Built {
         .collect();
     Built {
         value,
-        report: Some(Report::of(&kin, cx.zero)),
+        report: Some(report),
     }
 }
 
-/// Builds the task functions (`task`, `task_jacobian`, `task_jdot_qd`) and the laws.
+/// Builds the task functions (`task`, `task_jacobian`, `task_jdot_qd`) and
+/// the laws; returns them with the row scales of the augmented task.
 pub fn build(
     g: &mut Graph,
     model: &Model,
     canon: &Canonical,
     ee: usize,
     spec: &ControlSpec,
-) -> Vec<Function> {
+) -> (Vec<Function>, Vec<f64>) {
     let n = model.dof();
     let kind = spec.task;
     let r = spec.constraints.len();
     let m = kind.rows();
     let aug = task::augmented(g, model, canon, ee, kind, &spec.constraints);
+    let scales = task_scales(g, model, ee, &aug, m);
     let names: Vec<&str> = spec.constraints.iter().map(|c| c.name.as_str()).collect();
     let mut out = vec![
         Function {
@@ -751,7 +946,7 @@ pub fn build(
     laws.sort();
     laws.dedup();
     if laws.is_empty() {
-        return out;
+        return (out, scales);
     }
     let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
     let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
@@ -783,7 +978,15 @@ pub fn build(
             )
         })
         .collect();
+    // The end-effector rows' measures, shared by every law's report.
+    let je = &aug.jacobian[..m];
+    let a = solve::mul_transposed(g, je, je);
+    let det = Ldlt::new(g, &a).determinant(g);
     let zero = g.constant(0.0);
+    let det = g.max(det, zero);
+    let manipulability = g.sqrt(det);
+    let task = Dls::new(g, je.to_vec(), &scales[..m], t.damping, t.threshold);
+    let infinity = g.constant(f64::INFINITY);
     let mut cx = LawContext {
         g,
         canon,
@@ -799,7 +1002,10 @@ pub fn build(
         velocity_ref,
         accel_ref,
         jqd,
-        zero,
+        scales: scales.clone(),
+        manipulability,
+        task_singular_value: task.singular_value,
+        infinity,
     };
     for law in laws {
         let entry = law.entry();
@@ -853,7 +1059,7 @@ pub fn build(
             ret,
         });
     }
-    out
+    (out, scales)
 }
 
 /// The joint-space reference and gains structs of computed torque.
@@ -881,16 +1087,16 @@ mod tests {
         let [a, b, c, d] = [0, 1, 2, 3].map(|i| g.var(Var::Input(i)));
         let report = Report {
             manipulability: a,
-            damping: b,
-            pivot_ratio: c,
+            singular_value: b,
+            damping: c,
             constraint_conditioning: d,
         };
         assert_eq!(
             CONDITIONING_FIELDS,
             [
                 "manipulability",
+                "singular_value",
                 "damping",
-                "pivot_ratio",
                 "constraint_conditioning"
             ]
         );

@@ -137,8 +137,8 @@ impl From<Param> for Arg {
 /// [`Ret::Command`] function's second output.
 pub const CONDITIONING_FIELDS: [&str; 4] = [
     "manipulability",
+    "singular_value",
     "damping",
-    "pivot_ratio",
     "constraint_conditioning",
 ];
 

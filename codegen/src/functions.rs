@@ -33,6 +33,9 @@ pub struct Functions {
     pub functions: Vec<Function>,
     /// Degrees of freedom.
     pub dof: usize,
+    /// The row scales of the augmented task (`TASK_SCALES`; empty without
+    /// control laws), see [`crate::control`].
+    pub task_scales: Vec<f64>,
 }
 
 impl Functions {
@@ -113,13 +116,17 @@ impl Functions {
                 outputs,
             });
         }
+        let mut task_scales = Vec::new();
         if let Some(spec) = control {
-            functions.extend(crate::control::build(&mut g, model, &canon, frame, spec));
+            let (laws, scales) = crate::control::build(&mut g, model, &canon, frame, spec);
+            functions.extend(laws);
+            task_scales = scales;
         }
         Ok(Functions {
             graph: g,
             functions,
             dof: n,
+            task_scales,
         })
     }
 

@@ -444,6 +444,20 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         UrdfEmbed::Inline(text) => (text::string_literal(text), TokenStream::new()),
     };
     let source_path = text::string_literal(&model.source.path);
+    let task_scales = if functions.task_scales.is_empty() {
+        TokenStream::new()
+    } else {
+        let k = proc_macro2::Literal::usize_unsuffixed(functions.task_scales.len());
+        let scales = functions.task_scales.iter().map(|&x| emit::literal(x));
+        quote! {
+            /// The fixed row scales `s` of the augmented task that the laws'
+            /// damping divides by (`kinodyn_codegen::control`): the reach of
+            /// the arm (m) for the position rows, 1 for the rotation rows, and
+            /// for each constraint the RMS norm of its gradient over 32 fixed
+            /// configurations within the joint limits.
+            pub const TASK_SCALES: [f64; #k] = [#(#scales),*];
+        }
+    };
     let inherent = quote! {
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
@@ -465,6 +479,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             /// Where the URDF was read from.
             pub const URDF_PATH: &'static str = #source_path;
             #tracked
+            #task_scales
             #(#fns)*
         }
     };

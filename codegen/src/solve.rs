@@ -76,18 +76,7 @@ impl<S: Copy> Ldlt<S> {
     pub fn inverse<A: Algebra<S = S>>(&self, g: &mut A) -> Vec<Vec<S>> {
         let n = self.d.len();
         let zero = g.constant(0.0);
-        let one = g.constant(1.0);
-        // M = L⁻¹, unit lower triangular: M[i][j] = −Σ_{j ≤ k < i} L[i][k] M[k][j].
-        let mut m = vec![vec![zero; n]; n];
-        for i in 0..n {
-            m[i][i] = one;
-            for j in 0..i {
-                let terms: Vec<(S, f64)> = (j..i)
-                    .map(|k| (g.mul(self.l[i][k], m[k][j]), -1.0))
-                    .collect();
-                m[i][j] = g.linear(0.0, &terms);
-            }
-        }
+        let m = self.unit_lower_inverse(g);
         let mut inv = vec![vec![zero; n]; n];
         for i in 0..n {
             for j in i..n {
@@ -106,20 +95,45 @@ impl<S: Copy> Ldlt<S> {
         inv
     }
 
+    /// `tr A⁻¹ = Σₖ D⁻¹ₖ Σᵢ M[k][i]²` with `M = L⁻¹`, without forming `A⁻¹`.
+    /// The factorisation of a leading block of `A` shares every node of `M`
+    /// with the factorisation of `A` (the leading block of `L⁻¹` is the
+    /// inverse of the leading block of `L`).
+    pub fn trace_of_inverse<A: Algebra<S = S>>(&self, g: &mut A) -> S {
+        let m = self.unit_lower_inverse(g);
+        let terms: Vec<S> = m
+            .iter()
+            .enumerate()
+            .map(|(k, row)| {
+                let squares: Vec<S> = row[..=k].iter().map(|&x| g.mul(x, x)).collect();
+                let norm2 = g.sum(&squares);
+                g.mul(norm2, self.d_inv[k])
+            })
+            .collect();
+        g.sum(&terms)
+    }
+
+    /// `M = L⁻¹`, unit lower triangular: `M[i][j] = −Σ_{j ≤ k < i} L[i][k] M[k][j]`.
+    fn unit_lower_inverse<A: Algebra<S = S>>(&self, g: &mut A) -> Vec<Vec<S>> {
+        let n = self.d.len();
+        let zero = g.constant(0.0);
+        let one = g.constant(1.0);
+        let mut m = vec![vec![zero; n]; n];
+        for i in 0..n {
+            m[i][i] = one;
+            for j in 0..i {
+                let terms: Vec<(S, f64)> = (j..i)
+                    .map(|k| (g.mul(self.l[i][k], m[k][j]), -1.0))
+                    .collect();
+                m[i][j] = g.linear(0.0, &terms);
+            }
+        }
+        m
+    }
+
     /// `det A = Π dᵢ`.
     pub fn determinant<A: Algebra<S = S>>(&self, g: &mut A) -> S {
         g.product(&self.d)
-    }
-
-    /// `min dᵢ / max dᵢ`: 1 for a well-conditioned matrix, towards 0 as it
-    /// loses rank (a cheap conditioning indicator).
-    pub fn pivot_ratio<A: Algebra<S = S>>(&self, g: &mut A) -> S {
-        let (mut lo, mut hi) = (self.d[0], self.d[0]);
-        for &x in &self.d[1..] {
-            lo = g.min(lo, x);
-            hi = g.max(hi, x);
-        }
-        g.div(lo, hi)
     }
 }
 
@@ -193,16 +207,26 @@ mod tests {
         }
     }
 
-    /// `det A = Π dᵢ`, and the pivot ratio is 1 for a multiple of `I` and in
-    /// (0, 1] otherwise.
+    /// `tr A⁻¹` from the factors equals the trace of the explicit inverse.
     #[test]
-    fn determinant_and_pivot_ratio() {
+    fn trace_of_inverse_on_numbers() {
+        for n in 1..8 {
+            let f = Ldlt::new(&mut F64, &spd(n));
+            let inv = f.inverse(&mut F64);
+            let want: f64 = (0..n).map(|i| inv[i][i]).sum();
+            let got = f.trace_of_inverse(&mut F64);
+            assert!(
+                (got - want).abs() < 1e-12 * want,
+                "n = {n}: {got} vs {want}"
+            );
+        }
+    }
+
+    /// `det A = Π dᵢ`.
+    #[test]
+    fn determinant() {
         let a = vec![vec![4.0, 2.0], vec![2.0, 3.0]];
         let f = Ldlt::new(&mut F64, &a);
         assert!((f.determinant(&mut F64) - 8.0).abs() < 1e-12);
-        let r = f.pivot_ratio(&mut F64);
-        assert!((r - 2.0 / 4.0).abs() < 1e-12, "{r}");
-        let i = Ldlt::new(&mut F64, &[vec![2.0, 0.0], vec![0.0, 2.0]]);
-        assert_eq!(i.pivot_ratio(&mut F64), 1.0);
     }
 }

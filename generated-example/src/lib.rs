@@ -64,5 +64,6 @@ pub fn reference_task(
         jacobian,
         jdot_qd,
         task_rows: 6,
+        scales: P::TASK_SCALES.to_vec(),
     }
 }

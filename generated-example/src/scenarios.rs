@@ -206,6 +206,7 @@ fn kinematic(
                 jacobian: kinodyn::nalgebra::DMatrix::zeros(7, N),
                 jdot_qd: DVector::zeros(7),
                 task_rows: 6,
+                scales: P::TASK_SCALES.to_vec(),
             };
             let e = law::task_error(&s, &target);
             let je = P::task_jacobian(&q);
@@ -247,7 +248,7 @@ fn kinematic(
 pub fn clik_circle() -> Summary {
     let mut ctx = Context::new();
     let elbow = ctx.home_elbow + 0.1;
-    let gains = Gains::uniform(50.0, 0.0).damped(0.05, 0.005);
+    let gains = Gains::uniform(50.0, 0.0);
     kinematic(
         &mut ctx,
         Tracker::new(
@@ -266,9 +267,7 @@ pub fn clik_circle() -> Summary {
 pub fn priority_conflict() -> Summary {
     let mut ctx = Context::new();
     let elbow = ctx.home_elbow + 0.8; // out of reach while the hand tracks the circle
-    let mut gains = Gains::uniform(50.0, 0.0)
-        .damped(0.05, 0.005)
-        .damped_constraints(0.05, 0.05);
+    let mut gains = Gains::uniform(50.0, 0.0);
     gains.kp_constraints = [2.0];
     kinematic(
         &mut ctx,
@@ -292,9 +291,7 @@ pub fn computed_torque() -> Summary {
     let elbow = ctx.home_elbow + 0.1;
     let model = <P as Robot<N>>::model();
     let mut plant = Simulator::<N>::new(&scaled_masses(&model, 1.1), HOME, DT);
-    let clik_gains = Gains::uniform(100.0, 20.0)
-        .damped(0.05, 0.005)
-        .null_space(5.0);
+    let clik_gains = Gains::uniform(100.0, 20.0).null_space(5.0);
     let joint_gains = JointGains {
         kp: [400.0; N],
         kd: [40.0; N],
@@ -354,10 +351,7 @@ pub fn decoupling() -> Summary {
     let elbow = ctx.home_elbow + 0.1;
     let model = <P as Robot<N>>::model();
     let mut plant = Simulator::<N>::new(&model, HOME, DT);
-    let gains = Gains::uniform(100.0, 20.0)
-        .damped(0.05, 0.005)
-        .damped_constraints(0.05, 0.02)
-        .null_space(5.0);
+    let gains = Gains::uniform(100.0, 20.0).null_space(5.0);
     let mut tracker = Tracker::new(
         "d_decoupling",
         "(d) task-space nonlinear decoupling on the augmented task (eq. 23), circle, elbow swung 10 cm sideways",

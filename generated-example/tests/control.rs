@@ -1,10 +1,12 @@
 //! The generated control laws of `PandaControl` (pose task + one constraint
 //! function, every law) against the same laws evaluated numerically on the
-//! reference's quantities, plus the properties the laws promise.
+//! reference's quantities, plus the properties the laws promise with the
+//! default gains: exact away from singularities, convergent in closed loop,
+//! bounded at and near singularities, and the same report from every law.
 
 use generated_example::panda_control::PandaControl as P;
 use kinodyn::control::reference::{self as law, DynamicsState, TaskState};
-use kinodyn::control::{Gains, JointGains, JointTarget, Target};
+use kinodyn::control::{Command, Conditioning, Gains, JointGains, JointTarget, Target};
 use kinodyn::nalgebra::{DVector, Matrix3, Vector3};
 use kinodyn::{Reference, Rng, Robot};
 
@@ -63,10 +65,31 @@ fn gains(rng: &mut Rng) -> Gains<1> {
         kp_constraints: [rng.uniform(1.0, 20.0)],
         kd_constraints: [rng.uniform(1.0, 10.0)],
         null_space: rng.uniform(0.0, 2.0),
-        damping: 0.05,
-        threshold: rng.uniform(0.0, 0.05),
-        constraint_damping: 0.05,
-        constraint_threshold: rng.uniform(0.0, 0.1),
+        damping: rng.uniform(0.0, 0.1),
+        threshold: rng.uniform(0.0, 0.2),
+        constraint_damping: rng.uniform(0.0, 0.1),
+        constraint_threshold: rng.uniform(0.0, 0.3),
+    }
+}
+
+/// Every field of a generated report against the reference's.
+fn assert_report(what: &str, got: &Conditioning, want: &Conditioning, tol: f64) {
+    let fields = [
+        ("manipulability", got.manipulability, want.manipulability),
+        ("singular_value", got.singular_value, want.singular_value),
+        ("damping", got.damping, want.damping),
+        (
+            "constraint_conditioning",
+            got.constraint_conditioning,
+            want.constraint_conditioning,
+        ),
+    ];
+    for (name, g, w) in fields {
+        let e = (g - w).abs() / w.abs().max(1.0);
+        assert!(
+            e <= tol || g == w,
+            "{what}.{name}: generated {g}, reference {w} (error {e:e})"
+        );
     }
 }
 
@@ -94,47 +117,25 @@ fn generated_laws_equal_reference_laws() {
         let d = fx.dynamics(&q, &qd);
         let qdv = DVector::from_column_slice(&qd);
 
-        let want = law::clik_transpose(&s, &t, &g);
-        assert_close(
-            "clik_transpose",
-            &P::clik_transpose(&q, &t, &g).value,
-            want.as_slice(),
-            1e-9,
-        );
+        let (want, c) = law::clik_transpose(&s, &t, &g);
+        let got = P::clik_transpose(&q, &t, &g);
+        assert_close("clik_transpose", &got.value, want.as_slice(), 1e-9);
+        assert_report("clik_transpose", &got.conditioning, &c, 1e-9);
 
         let (want, c) = law::clik(&s, &t, &g);
         let got = P::clik(&q, &t, &g);
         assert_close("clik", &got.value, want.as_slice(), 1e-9);
-        assert_close(
-            "clik.manipulability",
-            &[got.conditioning.manipulability],
-            &[c.manipulability],
-            1e-9,
-        );
-        assert_close(
-            "clik.damping",
-            &[got.conditioning.damping],
-            &[c.damping],
-            1e-9,
-        );
+        assert_report("clik", &got.conditioning, &c, 1e-9);
 
         let (want, c) = law::task_priority(&s, &t, &g);
         let got = P::task_priority(&q, &t, &g);
         assert_close("task_priority", &got.value, want.as_slice(), 1e-8);
-        assert_close(
-            "task_priority.constraint_conditioning",
-            &[got.conditioning.constraint_conditioning],
-            &[c.constraint_conditioning],
-            1e-8,
-        );
+        assert_report("task_priority", &got.conditioning, &c, 1e-8);
 
-        let (want, _) = law::clik2(&s, &qdv, &t, &g);
-        assert_close(
-            "clik2",
-            &P::clik2(&q, &qd, &t, &g).value,
-            want.as_slice(),
-            1e-8,
-        );
+        let (want, c) = law::clik2(&s, &qdv, &t, &g);
+        let got = P::clik2(&q, &qd, &t, &g);
+        assert_close("clik2", &got.value, want.as_slice(), 1e-8);
+        assert_report("clik2", &got.conditioning, &c, 1e-8);
 
         let jt = JointTarget {
             q: random_q(&mut rng),
@@ -155,24 +156,18 @@ fn generated_laws_equal_reference_laws() {
             1e-9,
         );
 
-        let (y, _) = law::decoupling_acceleration(&s, &qdv, &t, &g);
+        let (y, c) = law::decoupling_acceleration(&s, &qdv, &t, &g);
         let want = fx.reference.inverse_dynamics(&q, &qd, y.as_slice());
-        assert_close(
-            "decoupling",
-            &P::decoupling(&q, &qd, &t, &g).value,
-            want.as_slice(),
-            1e-7,
-        );
+        let got = P::decoupling(&q, &qd, &t, &g);
+        assert_close("decoupling", &got.value, want.as_slice(), 1e-7);
+        assert_report("decoupling", &got.conditioning, &c, 1e-8);
 
         let tau0: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
-        let (want, _) =
+        let (want, c) =
             law::operational_space(&s, &d, &qdv, &t, &g, &DVector::from_column_slice(&tau0));
-        assert_close(
-            "operational_space",
-            &P::operational_space(&q, &qd, &t, &g, &tau0).value,
-            want.as_slice(),
-            1e-7,
-        );
+        let got = P::operational_space(&q, &qd, &t, &g, &tau0);
+        assert_close("operational_space", &got.value, want.as_slice(), 1e-7);
+        assert_report("operational_space", &got.conditioning, &c, 1e-8);
     }
 }
 
@@ -209,44 +204,6 @@ fn orientation_error(r: &[[f64; 3]; 3], rd: &[[f64; 3]; 3]) -> f64 {
 }
 
 #[test]
-fn clik_and_task_priority_converge_from_random_starts() {
-    let mut rng = Rng::new(8);
-    for trial in 0..20 {
-        let goal = random_q(&mut rng);
-        let (p, r, c) = P::task(&goal);
-        let t = Target::at(p, r, c);
-        let g = Gains::uniform(10.0, 0.0);
-        for law in ["clik", "task_priority"] {
-            // Start near the goal's configuration so the target is reachable without limits.
-            let mut q: [f64; N] = std::array::from_fn(|i| goal[i] + rng.uniform(-0.3, 0.3));
-            for _ in 0..3000 {
-                let cmd = if law == "clik" {
-                    P::clik(&q, &t, &g)
-                } else {
-                    P::task_priority(&q, &t, &g)
-                };
-                for i in 0..N {
-                    q[i] += 0.002 * cmd.value[i];
-                }
-            }
-            let (pq, rq, cq) = P::task(&q);
-            let ep = (Vector3::from(pq) - Vector3::from(p)).norm();
-            assert!(ep < 1e-6, "trial {trial} {law}: position error {ep}");
-            assert!(
-                orientation_error(&rq, &r) < 1e-6,
-                "trial {trial} {law}: orientation"
-            );
-            assert!(
-                (cq[0] - c[0]).abs() < 1e-6,
-                "trial {trial} {law}: constraint {} vs {}",
-                cq[0],
-                c[0]
-            );
-        }
-    }
-}
-
-#[test]
 fn priority_keeps_the_task_exact_while_the_constraint_gives_way() {
     let mut fx = Fixture::new();
     let mut rng = Rng::new(9);
@@ -256,7 +213,11 @@ fn priority_keeps_the_task_exact_while_the_constraint_gives_way() {
         let mut t = random_target(&mut rng);
         // An elbow position far from anything reachable: the constraint is active and conflicts.
         t.constraints = [3.0];
-        let g = Gains::uniform(5.0, 0.0).damped_constraints(0.05, 0.05);
+        // The task undamped (exact at every configuration), the conflicting
+        // constraint damped.
+        let g = Gains::uniform(5.0, 0.0)
+            .damped(0.0, 0.0)
+            .damped_constraints(0.05, 0.05);
         let qd = P::task_priority(&q, &t, &g).value;
         let e = law::task_error(&s, &t);
         let je = s.jacobian.rows(0, 6);
@@ -275,36 +236,390 @@ fn priority_keeps_the_task_exact_while_the_constraint_gives_way() {
     }
 }
 
+/// Every task-space law's command at one state.
+fn commands(
+    q: &[f64; N],
+    qd: &[f64; N],
+    t: &Tgt,
+    g: &Gains<1>,
+    tau0: &[f64; N],
+) -> [(&'static str, Command<N>); 6] {
+    [
+        ("clik_transpose", P::clik_transpose(q, t, g)),
+        ("clik", P::clik(q, t, g)),
+        ("task_priority", P::task_priority(q, t, g)),
+        ("clik2", P::clik2(q, qd, t, g)),
+        ("decoupling", P::decoupling(q, qd, t, g)),
+        ("operational_space", P::operational_space(q, qd, t, g, tau0)),
+    ]
+}
+
+/// `a ≈ b` relative to `max(|b|, 1)`.
+fn near(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol * b.abs().max(1.0)
+}
+
 #[test]
-fn damped_laws_stay_bounded_at_and_near_singularities() {
+fn every_law_reports_the_same_task_measures() {
+    let mut rng = Rng::new(11);
+    for _ in 0..100 {
+        let q = random_q(&mut rng);
+        let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let t = random_target(&mut rng);
+        let g = Gains::uniform(10.0, 5.0).null_space(1.0);
+        let all = commands(&q, &qd, &t, &g, &[0.0; N]);
+        let first = all[0].1.conditioning;
+        for (name, cmd) in &all {
+            let c = cmd.conditioning;
+            assert!(
+                near(c.manipulability, first.manipulability, 1e-12)
+                    && near(c.singular_value, first.singular_value, 1e-12),
+                "{name}: {c:?} vs clik_transpose {first:?}"
+            );
+        }
+        // The one-level laws report the augmented σ̂, the prioritised ones the
+        // projected constraint row; operational space has no constraint.
+        let by = |n: &str| all.iter().find(|(m, _)| *m == n).unwrap().1.conditioning;
+        assert!(near(
+            by("clik").constraint_conditioning,
+            by("clik2").constraint_conditioning,
+            1e-12
+        ));
+        assert!(near(
+            by("task_priority").constraint_conditioning,
+            by("decoupling").constraint_conditioning,
+            1e-12
+        ));
+        assert_eq!(
+            by("operational_space").constraint_conditioning,
+            f64::INFINITY
+        );
+        assert_eq!(by("clik_transpose").damping, 0.0);
+    }
+}
+
+/// Joint accelerations the generated forward dynamics give under `τ`.
+fn acceleration(q: &[f64; N], qd: &[f64; N], tau: &[f64; N]) -> DVector<f64> {
+    DVector::from_column_slice(&P::forward_dynamics(q, qd, tau))
+}
+
+#[test]
+fn the_default_damping_is_off_away_from_singularities_and_the_laws_exact() {
+    let mut fx = Fixture::new();
+    let mut rng = Rng::new(12);
+    let (mut undamped, trials) = (0, 300);
+    for _ in 0..trials {
+        let q = random_q(&mut rng);
+        let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let t = random_target(&mut rng);
+        let g = Gains::uniform(10.0, 5.0).null_space(1.0);
+        let tau0: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let all = commands(&q, &qd, &t, &g, &tau0);
+        let c = all[1].1.conditioning; // clik: the augmented Jacobian
+        let p = all[2].1.conditioning; // task priority: the projected constraint row
+        let clear = c.singular_value >= g.threshold
+            && c.constraint_conditioning >= g.threshold
+            && p.constraint_conditioning >= g.constraint_threshold;
+        if !clear {
+            continue;
+        }
+        undamped += 1;
+        let s = fx.task(&q, &qd);
+        let e = law::task_error(&s, &t);
+        let jac = &s.jacobian;
+        let qdv = DVector::from_column_slice(&qd);
+        let rows = |a: &[f64; 6], b: f64| DVector::from_iterator(7, a.iter().copied().chain([b]));
+        let kp = rows(&g.kp, g.kp_constraints[0]);
+        let kd = rows(&g.kd, g.kd_constraints[0]);
+        let vel = rows(&t.velocity, t.constraint_velocity[0]);
+        let acc = rows(&t.acceleration, t.constraint_acceleration[0]);
+        let first = &vel + e.component_mul(&kp);
+        let second = &acc + (&vel - jac * &qdv).component_mul(&kd) + e.component_mul(&kp);
+        for (name, cmd) in &all {
+            assert_eq!(cmd.conditioning.damping, 0.0, "{name} damped at {q:?}");
+            let v = DVector::from_column_slice(&cmd.value);
+            // What each law makes exact: the task rows' velocity or acceleration.
+            let (got, want, rows) = match *name {
+                "clik_transpose" => continue,
+                "clik" | "task_priority" => (jac * v, first.clone(), 7),
+                "clik2" => (jac * v + &s.jdot_qd, second.clone(), 7),
+                "decoupling" => (
+                    jac * acceleration(&q, &qd, &cmd.value) + &s.jdot_qd,
+                    second.clone(),
+                    7,
+                ),
+                _ => (
+                    jac * acceleration(&q, &qd, &cmd.value) + &s.jdot_qd,
+                    second.clone(),
+                    6,
+                ),
+            };
+            for r in 0..rows {
+                assert!(
+                    near(got[r], want[r], 1e-7),
+                    "{name} row {r}: {} vs {}",
+                    got[r],
+                    want[r]
+                );
+            }
+        }
+    }
+    // The default thresholds leave most of the workspace undamped (88 % for
+    // the 7 x 7 augmented task, 95 % for the 6 x 7 pose task alone, fewer
+    // with the more damped constraint level of the prioritised laws).
+    assert!(
+        undamped * 10 >= trials * 6,
+        "{undamped} of {trials} undamped"
+    );
+}
+
+/// Task-space error norms `(position, orientation, constraint)` at `q`.
+fn task_errors(q: &[f64; N], t: &Tgt) -> (f64, f64, f64) {
+    let (p, r, c) = P::task(q);
+    let ep = (Vector3::from(p) - Vector3::from(t.position)).norm();
+    (
+        ep,
+        orientation_error(&r, &t.rotation),
+        (c[0] - t.constraints[0]).abs(),
+    )
+}
+
+#[test]
+fn every_law_converges_with_the_default_gains() {
+    let model = <P as Robot<N>>::model();
+    let mut rng = Rng::new(8);
+    for trial in 0..6 {
+        let goal = random_q(&mut rng);
+        let (p, r, c) = P::task(&goal);
+        let t = Target::at(p, r, c);
+        // Start near the goal's configuration so the target is reachable within the limits.
+        let start: [f64; N] = std::array::from_fn(|i| goal[i] + rng.uniform(-0.3, 0.3));
+        let dt = 0.001;
+        for law in [
+            "clik_transpose",
+            "clik",
+            "task_priority",
+            "clik2",
+            "decoupling",
+            "operational_space",
+            "computed_torque",
+        ] {
+            let mut sim = kinodyn::sim::Simulator::<N>::new(&model, start, dt);
+            let first = Gains::uniform(10.0, 0.0);
+            let second = Gains::uniform(100.0, 20.0).null_space(2.0);
+            // The transpose law converges as K σ_min(J)²: give it longer.
+            let steps = if law == "clik_transpose" {
+                200_000
+            } else {
+                5000
+            };
+            for _ in 0..steps {
+                let (q, qd) = (sim.q, sim.qd);
+                match law {
+                    "clik_transpose" => {
+                        let g = Gains::uniform(300.0, 0.0);
+                        sim.step_velocity(&P::clik_transpose(&q, &t, &g).value)
+                    }
+                    "clik" => sim.step_velocity(&P::clik(&q, &t, &first).value),
+                    "task_priority" => sim.step_velocity(&P::task_priority(&q, &t, &first).value),
+                    "clik2" => {
+                        let a = P::clik2(&q, &qd, &t, &second).value;
+                        let v: [f64; N] = std::array::from_fn(|i| qd[i] + dt * a[i]);
+                        sim.step_velocity(&v);
+                    }
+                    "decoupling" => sim.step_torque(&P::decoupling(&q, &qd, &t, &second).value),
+                    "operational_space" => {
+                        let tau = P::operational_space(&q, &qd, &t, &second, &[0.0; N]).value;
+                        sim.step_torque(&tau)
+                    }
+                    _ => {
+                        let reference = JointTarget {
+                            q: goal,
+                            qd: [0.0; N],
+                            qdd: [0.0; N],
+                        };
+                        let gains = JointGains {
+                            kp: [100.0; N],
+                            kd: [20.0; N],
+                        };
+                        sim.step_torque(&P::computed_torque(&q, &qd, &reference, &gains))
+                    }
+                }
+            }
+            let (ep, eo, ec) = task_errors(&sim.q, &t);
+            // Operational space controls the end effector only.
+            let ec = if law == "operational_space" { 0.0 } else { ec };
+            assert!(
+                ep < 1e-6 && eo < 1e-6 && ec < 1e-6,
+                "trial {trial} {law}: errors {ep:e} m, {eo:e} rad, {ec:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_law_stays_bounded_at_and_near_singularities_with_the_default_gains() {
     // Panda stretched straight up (q = 0): joints 1, 3, 5, 7 aligned — singular.
-    let g = Gains::uniform(10.0, 5.0).damped(0.1, 0.05).null_space(1.0);
+    let mut fx = Fixture::new();
+    let g = Gains::uniform(10.0, 5.0).null_space(1.0);
     let mut rng = Rng::new(10);
-    for k in 0..50 {
+    for k in 0..60 {
         let eps = if k == 0 { 0.0 } else { 10f64.powi(-(k % 12)) };
         let q: [f64; N] = std::array::from_fn(|_| eps * rng.uniform(-1.0, 1.0));
         let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-0.5, 0.5));
         let mut t = random_target(&mut rng);
         t.position[0] += 0.5; // far away: large error
-        for (name, v) in [
-            ("clik", P::clik(&q, &t, &g)),
-            ("task_priority", P::task_priority(&q, &t, &g)),
-            ("clik2", P::clik2(&q, &qd, &t, &g)),
-            ("decoupling", P::decoupling(&q, &qd, &t, &g)),
-        ] {
+        for (name, cmd) in commands(&q, &qd, &t, &g, &[0.0; N]) {
             assert!(
-                v.value.iter().all(|x| x.is_finite() && x.abs() < 1e5),
-                "{name} at eps {eps}: {:?}",
-                v.value
+                cmd.value.iter().all(|x| x.is_finite() && x.abs() < 1e5),
+                "{name} at eps {eps}, q {q:?}: {:?} {:?}",
+                cmd.value,
+                cmd.conditioning
             );
-            assert!(v.conditioning.manipulability.is_finite());
+            let c = cmd.conditioning;
+            assert!(c.manipulability.is_finite() && c.singular_value.is_finite());
         }
-        let at_zero = P::clik(&q, &t, &g);
-        if k == 0 {
-            assert!(
-                at_zero.conditioning.damping > 0.0,
-                "damping engages at the singularity"
-            );
-        }
+        // The CLIK bound: ‖q̇‖ ≤ ‖S (ẋ_d + K e)‖ / σ₀, S the row scaling.
+        let s = fx.task(&q, &[0.0; N]);
+        let e = law::task_error(&s, &t);
+        let scaled: f64 = (0..7)
+            .map(|r| {
+                let (v, k) = if r < 6 {
+                    (t.velocity[r], g.kp[r])
+                } else {
+                    (t.constraint_velocity[0], g.kp_constraints[0])
+                };
+                ((v + k * e[r]) / P::TASK_SCALES[r]).powi(2)
+            })
+            .sum::<f64>()
+            .sqrt();
+        let qd = DVector::from_column_slice(&P::clik(&q, &t, &g).value);
+        assert!(
+            qd.norm() <= scaled / g.threshold * (1.0 + 1e-6),
+            "eps {eps}: |q̇| = {} above the bound {}",
+            qd.norm(),
+            scaled / g.threshold
+        );
     }
+    // Why damping is on by default: undamped, the same command at q = 0 explodes.
+    let t = Target::at(
+        [0.6, 0.0, 0.5],
+        [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]],
+        [0.0],
+    );
+    let exact = P::clik(&[0.0; N], &t, &g.undamped()).value;
+    assert!(
+        exact.iter().any(|x| !x.is_finite() || x.abs() > 1e6),
+        "undamped CLIK at the singularity: {exact:?}"
+    );
+    let damped = P::clik(&[0.0; N], &t, &g);
+    assert!(
+        damped.conditioning.damping > 0.0,
+        "damping engages at the singularity"
+    );
+}
+
+/// The damping rule does not depend on the robot: on every bundled 6- and
+/// 7-joint arm (reach 0.9 to 2.2 m), `σ̂` brackets the scaled smallest singular value
+/// (`σ̂ ≤ σ_min ≤ √6 σ̂`) and the default threshold leaves at least 90 % of
+/// random configurations within the limits undamped.
+#[test]
+fn the_damping_rule_is_the_same_on_every_arm() {
+    let arms = [
+        ("panda.urdf", "panda_hand_tcp"),
+        ("ur5.urdf", "tool0"),
+        ("extra/kuka_iiwa.urdf", "lbr_iiwa_link_7"),
+        ("extra/ur10.urdf", "tool0"),
+        ("extra/xarm7.urdf", "link7"),
+        ("extra/z1.urdf", "link06"),
+        ("extra/kinova_j2s6s200.urdf", "j2s6s200_end_effector"),
+    ];
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/");
+    let mut rng = Rng::new(13);
+    for (file, ee) in arms {
+        let model = kinodyn::Model::from_urdf_file(format!("{root}{file}")).unwrap();
+        let frame = model.frame_index(ee).unwrap();
+        let mut reference = Reference::new(&model);
+        let n = model.dof();
+        let trials = 400;
+        let mut clear = 0;
+        for _ in 0..trials {
+            let q: Vec<f64> = model
+                .joints
+                .iter()
+                .filter(|j| !j.is_mimic())
+                .map(|j| match j.limits {
+                    Some(l) => rng.uniform(l.lower, l.upper),
+                    None => rng.uniform(-3.0, 3.0),
+                })
+                .collect();
+            assert_eq!(q.len(), n);
+            let j = reference.compute_jacobian(&q, frame).clone();
+            let s = TaskState {
+                position: Vector3::zeros(),
+                rotation: Matrix3::identity(),
+                constraints: Vec::new(),
+                jacobian: kinodyn::nalgebra::DMatrix::from_fn(6, n, |r, c| j[(r, c)]),
+                jdot_qd: DVector::zeros(6),
+                task_rows: 6,
+                scales: law::end_effector_scales(&model, frame, 6),
+            };
+            let t = Target::<0>::at(
+                [0.0; 3],
+                [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+                [],
+            );
+            let (_, c) = law::clik(&s, &t, &Gains::uniform(1.0, 0.0));
+            let mut scaled = s.jacobian.clone();
+            for (mut row, scale) in scaled.row_iter_mut().zip(&s.scales) {
+                row /= *scale;
+            }
+            let sigma = scaled.singular_values().min();
+            let est = c.singular_value;
+            assert!(
+                est <= sigma * (1.0 + 1e-6) + 1e-6 && sigma <= 6f64.sqrt() * est * (1.0 + 1e-6),
+                "{file}: σ̂ {est} vs σ_min {sigma}"
+            );
+            if c.damping == 0.0 {
+                clear += 1;
+            }
+        }
+        assert!(
+            clear * 10 >= trials * 9,
+            "{file}: {clear} of {trials} undamped"
+        );
+    }
+}
+
+/// `TASK_SCALES`: the reach for the position rows, 1 for the rotation rows,
+/// and the RMS gradient norm of the constraint over the documented fixed
+/// configurations (`lo + (hi − lo) · frac((k + ½) √pᵢ)`, k < 32).
+#[test]
+fn task_scales_are_the_documented_constants() {
+    let model = <P as Robot<N>>::model();
+    let frame = model.frame_index(P::END_EFFECTOR).unwrap();
+    let ee = law::end_effector_scales(&model, frame, 6);
+    for r in 0..6 {
+        assert!(
+            near(P::TASK_SCALES[r], ee[r], 1e-14),
+            "row {r}: {:?} vs {ee:?}",
+            P::TASK_SCALES
+        );
+    }
+    assert!(ee[0] > 1.0 && ee[0] < 2.0, "the Panda reaches {} m", ee[0]);
+    let primes = [2.0_f64, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0];
+    let mut sum = 0.0;
+    for k in 0..32 {
+        let q: [f64; N] = std::array::from_fn(|i| {
+            let x = (k as f64 + 0.5) * primes[i].sqrt();
+            P::LOWER_LIMITS[i] + (P::UPPER_LIMITS[i] - P::LOWER_LIMITS[i]) * x.fract()
+        });
+        sum += P::task_jacobian(&q)[6].iter().map(|x| x * x).sum::<f64>();
+    }
+    let rms = (sum / 32.0).sqrt();
+    assert!(
+        near(P::TASK_SCALES[6], rms, 1e-12),
+        "{} vs {rms}",
+        P::TASK_SCALES[6]
+    );
 }

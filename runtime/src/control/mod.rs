@@ -52,6 +52,23 @@ impl<const R: usize> Target<R> {
 
 /// Gains of the task-space laws. Per-row gains: the six task rows (only the
 /// first three for position tasks) and one per constraint.
+///
+/// Damping is on by default ([`Gains::uniform`]) and has no units: each
+/// level a law inverts is damped by `λ² = λ_max² · max(0, 1 − (σ̂/σ₀)²)`,
+/// where `σ̂` estimates the smallest singular value of the level's Jacobian
+/// with its rows divided by the robot's fixed `TASK_SCALES` (the reach for
+/// position rows; see [`Conditioning::singular_value`]).
+/// Away from singularities (`σ̂ ≥ σ₀`) the laws are exact; with
+/// `λ_max ≥ σ₀` a command never exceeds `‖S (ẋ_d + K e)‖ / σ₀` (`S` the row
+/// scaling), at a singularity too.
+///
+/// ```
+/// use kinodyn::control::Gains;
+/// let g = Gains::<1>::uniform(10.0, 2.0);
+/// assert_eq!((g.damping, g.threshold), (Gains::<1>::DAMPING, Gains::<1>::THRESHOLD));
+/// let exact = g.undamped(); // the plain pseudoinverse: unbounded at singularities
+/// assert_eq!(exact.damping, 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Gains<const R: usize> {
     /// Proportional gains of the task rows (`K` of CLIK, `K_P` of second-order laws).
@@ -64,19 +81,42 @@ pub struct Gains<const R: usize> {
     pub kd_constraints: [f64; R],
     /// Null-space damping `k_n` (second-order and torque laws).
     pub null_space: f64,
-    /// Largest damping `λ_max` of the damped least-squares inverse of the
-    /// (primary) task Jacobian.
+    /// Largest damping `λ_max` of the first level a law inverts (the
+    /// augmented task for `clik`/`clik2`, the end-effector task for the
+    /// others). Without units.
     pub damping: f64,
-    /// Manipulability `w₀` below which that damping rises (`0` disables it).
+    /// `σ₀`: the estimated scaled smallest singular value below which that
+    /// damping rises (`0` disables it). Without units.
     pub threshold: f64,
-    /// Largest damping of the constraint levels of prioritised laws.
+    /// `λ_max` of the constraint levels of the prioritised laws.
     pub constraint_damping: f64,
-    /// Norm of a projected constraint row below which its damping rises.
+    /// `σ₀` of the constraint levels: the projected constraint row's norm
+    /// `‖J_c N‖ / s_c` (`s_c` its `TASK_SCALES` entry) below which its
+    /// damping rises.
     pub constraint_threshold: f64,
 }
 
 impl<const R: usize> Gains<R> {
-    /// The same proportional gain `kp` and derivative gain `kd` on every row.
+    /// The default `λ_max` of every level (`2 σ₀`: at the singularity
+    /// itself the gain is at most `1/(2 λ_max)`).
+    pub const DAMPING: f64 = 0.01;
+    /// The default `σ₀` of every level: a random configuration within the
+    /// limits of the bundled 6- and 7-joint arms has `σ̂ < 0.005` for the
+    /// end-effector pose in 1–5 % of cases (docs/guide.md).
+    pub const THRESHOLD: f64 = 0.005;
+    /// The default `λ_max` of the constraint levels of the prioritised laws:
+    /// larger, because a constraint that conflicts with the task settles
+    /// where its projected row vanishes (an algorithmic singularity) by
+    /// construction; the task above is exact whatever this damping.
+    pub const CONSTRAINT_DAMPING: f64 = 0.05;
+    /// The default `σ₀` of the constraint levels (of `‖J_c N‖ / s_c`).
+    pub const CONSTRAINT_THRESHOLD: f64 = 0.05;
+
+    /// The same proportional gain `kp` and derivative gain `kd` on every row,
+    /// no null-space damping, and the default damped least squares on every
+    /// level ([`Gains::DAMPING`], [`Gains::THRESHOLD`]; for the constraint
+    /// levels of prioritised laws [`Gains::CONSTRAINT_DAMPING`],
+    /// [`Gains::CONSTRAINT_THRESHOLD`]).
     pub fn uniform(kp: f64, kd: f64) -> Gains<R> {
         Gains {
             kp: [kp; 6],
@@ -84,26 +124,31 @@ impl<const R: usize> Gains<R> {
             kp_constraints: [kp; R],
             kd_constraints: [kd; R],
             null_space: 0.0,
-            damping: 0.0,
-            threshold: 0.0,
-            constraint_damping: 0.0,
-            constraint_threshold: 0.0,
+            damping: Self::DAMPING,
+            threshold: Self::THRESHOLD,
+            constraint_damping: Self::CONSTRAINT_DAMPING,
+            constraint_threshold: Self::CONSTRAINT_THRESHOLD,
         }
     }
 
-    /// With damped least squares: `λ_max` and the threshold `w₀`.
+    /// With damped least squares on the first level: `λ_max` and `σ₀`.
     pub fn damped(mut self, damping: f64, threshold: f64) -> Gains<R> {
         self.damping = damping;
         self.threshold = threshold;
         self
     }
 
-    /// With damped constraint levels: `λ_max` and the threshold on the
-    /// projected row norm.
+    /// With damped constraint levels: `λ_max` and `σ₀` of `‖J_c N‖ / s_c`.
     pub fn damped_constraints(mut self, damping: f64, threshold: f64) -> Gains<R> {
         self.constraint_damping = damping;
         self.constraint_threshold = threshold;
         self
+    }
+
+    /// Without damping on any level: the exact pseudoinverses, which are
+    /// unbounded at singularities.
+    pub fn undamped(self) -> Gains<R> {
+        self.damped(0.0, 0.0).damped_constraints(0.0, 0.0)
     }
 
     /// With null-space damping `k_n`.
@@ -133,20 +178,30 @@ pub struct JointGains<const N: usize> {
     pub kd: [f64; N],
 }
 
-/// How well-posed the last command was.
+/// How well-posed the last command was: the same four numbers from every
+/// law, so two laws at the same configuration report the same task measures.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Conditioning {
-    /// `√det(J Jᵀ)` of the (primary) Jacobian: zero at a singularity.
+    /// `√det(J_e J_eᵀ)` of the end-effector task rows (Yoshikawa's
+    /// manipulability; in the units of the Jacobian, so it depends on the
+    /// robot's size): zero at a singularity.
     pub manipulability: f64,
-    /// The damping `λ²` applied (0 away from singularities).
+    /// `σ̂`: the smallest singular value of the end-effector task Jacobian
+    /// with its position rows divided by the arm's reach (`TASK_SCALES`),
+    /// estimated as `1/√tr((S J_e J_eᵀ S)⁻¹)` (between `σ_min/√m` and
+    /// `σ_min`, tight near singularities). Without units: a median of
+    /// 0.05–0.08 over random configurations of the bundled arms, towards `0`
+    /// at a singularity.
+    pub singular_value: f64,
+    /// The largest damping `λ²` any level of the law applied (0 away from
+    /// singularities).
     pub damping: f64,
-    /// `min/max` pivot of the `L D Lᵀ` factorisation of `J Jᵀ`: towards 0 as
-    /// the Jacobian loses rank.
-    pub pivot_ratio: f64,
-    /// For prioritised laws, the smallest norm of a constraint row projected
-    /// into the null space of the levels above: near zero the constraint
-    /// became ill-posed (it conflicts with the task). `inf` without
-    /// constraints, `0` for laws that do not prioritise.
+    /// How well the constraints are posed beside the task, towards 0 as they
+    /// conflict with it or with each other: `σ̂` of the scaled augmented
+    /// Jacobian for the laws that invert it as one level (`clik`, `clik2`,
+    /// `clik_transpose`), the smallest `‖J_c N‖ / s_c` of the projected
+    /// constraint rows for the prioritised laws (`task_priority`,
+    /// `decoupling`); `+∞` without constraints and for `operational_space`.
     pub constraint_conditioning: f64,
 }
 

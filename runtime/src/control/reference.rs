@@ -28,6 +28,9 @@ pub struct TaskState {
     pub jdot_qd: DVector<f64>,
     /// Task rows `m` (3 for position, 6 for pose tasks).
     pub task_rows: usize,
+    /// The fixed row scales `s` of the damping, one per row: the generated
+    /// robot's `TASK_SCALES` (see [`end_effector_scales`] for the task rows).
+    pub scales: Vec<f64>,
 }
 
 /// Joint-space dynamics at one state.
@@ -62,35 +65,70 @@ fn rows<const R: usize>(m: usize, task: &[f64; 6], constraints: &[f64; R]) -> DV
     DVector::from_iterator(m + R, task[..m].iter().chain(constraints.iter()).copied())
 }
 
-/// Damped least squares `J⁺_λ = Jᵀ (J Jᵀ + λ² I)⁻¹`, `λ² = λ_max² max(0, 1 − (w/w₀)²)`.
+/// Added to the diagonal of the scaled matrix whose smallest singular value
+/// is estimated. Part of the definition of the damping, the same as the
+/// generator's.
+pub const SINGULAR_FLOOR: f64 = 1e-12;
+
+/// The row scales of an end-effector task of `task_rows` rows on `model`'s
+/// frame `frame`: the arm's reach for the position rows (the sum of the
+/// placement offsets of the moving joints from the root to the frame's body
+/// and of the frame's own offset; 1 if that is 0), 1 for the rotation rows.
+/// What the generator emits as the first rows of `TASK_SCALES`.
+pub fn end_effector_scales(model: &crate::Model, frame: usize, task_rows: usize) -> Vec<f64> {
+    let f = &model.frames[frame];
+    let length = |t: [f64; 3]| Vector3::from(t).norm();
+    let mut body = f.body;
+    let mut reach = length(f.placement.translation);
+    while let Some(j) = body {
+        reach += length(model.joints[j].placement.translation);
+        body = model.joints[j].parent;
+    }
+    let reach = if reach > 0.0 { reach } else { 1.0 };
+    (0..task_rows)
+        .map(|r| if r < 3 { reach } else { 1.0 })
+        .collect()
+}
+
+/// One level's damped least squares `Ĵ⁺_λ = Ĵᵀ (Ĵ Ĵᵀ + λ² S⁻²)⁻¹` with the
+/// fixed row scales `S = diag(1/s_i)`, `λ² = λ_max² max(0, 1 − (σ̂/σ₀)²)`,
+/// `σ̂² = 1/tr((S Ĵ Ĵᵀ S + δ I)⁻¹)`.
 pub struct DampedInverse {
     jacobian: DMatrix<f64>,
     damped: DMatrix<f64>,
-    /// Manipulability, damping and pivot ratio.
-    pub conditioning: Conditioning,
+    /// `σ̂`.
+    pub singular_value: f64,
+    /// `λ²`.
+    pub damping: f64,
 }
 
 impl DampedInverse {
-    /// The damped inverse of `jacobian` with `λ_max` and `w₀`.
-    pub fn new(jacobian: DMatrix<f64>, damping: f64, threshold: f64) -> DampedInverse {
+    /// The damped inverse of `jacobian` whose rows have the scales `scales`,
+    /// with `λ_max` and `σ₀`.
+    pub fn new(
+        jacobian: DMatrix<f64>,
+        scales: &[f64],
+        damping: f64,
+        threshold: f64,
+    ) -> DampedInverse {
+        let k = jacobian.nrows();
         let a = &jacobian * jacobian.transpose();
-        let det = a.determinant().max(0.0);
-        let w = det.sqrt();
-        let ramp = (1.0 - (w / threshold).powi(2)).max(0.0);
-        let lambda2 = damping * damping * if ramp.is_nan() { 0.0 } else { ramp };
-        let pivots = ldlt_pivots(&a);
-        let lo = pivots.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = pivots.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let damped = &a + DMatrix::identity(a.nrows(), a.nrows()) * lambda2;
+        let scaled = DMatrix::from_fn(k, k, |i, j| a[(i, j)] / (scales[i] * scales[j]))
+            + DMatrix::identity(k, k) * SINGULAR_FLOOR;
+        let trace = match scaled.cholesky() {
+            Some(c) => c.inverse().trace(),
+            None => f64::INFINITY,
+        };
+        let sigma2 = 1.0 / trace;
+        let ramp = (1.0 - sigma2 / (threshold * threshold)).max(0.0);
+        let lambda2 = damping * damping * ramp;
+        let squares = DVector::from_iterator(k, scales.iter().map(|s| s * s * lambda2));
+        let damped = &a + DMatrix::from_diagonal(&squares);
         DampedInverse {
             jacobian,
             damped,
-            conditioning: Conditioning {
-                manipulability: w,
-                damping: lambda2,
-                pivot_ratio: lo / hi,
-                constraint_conditioning: 0.0,
-            },
+            singular_value: sigma2.sqrt(),
+            damping: lambda2,
         }
     }
 
@@ -104,25 +142,53 @@ impl DampedInverse {
     }
 }
 
-/// Pivots `D` of `A = L D Lᵀ` (no pivoting), as the generated code computes them.
-fn ldlt_pivots(a: &DMatrix<f64>) -> Vec<f64> {
-    let n = a.nrows();
-    let mut l = DMatrix::<f64>::identity(n, n);
-    let mut d = vec![0.0; n];
-    for j in 0..n {
-        d[j] = a[(j, j)] - (0..j).map(|k| l[(j, k)] * l[(j, k)] * d[k]).sum::<f64>();
-        for i in j + 1..n {
-            l[(i, j)] =
-                (a[(i, j)] - (0..j).map(|k| l[(i, k)] * l[(j, k)] * d[k]).sum::<f64>()) / d[j];
-        }
+/// The conditioning report with the end-effector task's measures.
+fn report<const R: usize>(
+    s: &TaskState,
+    g: &Gains<R>,
+    damping: f64,
+    constraint_conditioning: f64,
+) -> Conditioning {
+    let je = s.jacobian.rows(0, s.task_rows).into_owned();
+    let det = (&je * je.transpose()).determinant().max(0.0);
+    let task = DampedInverse::new(je, &s.scales[..s.task_rows], g.damping, g.threshold);
+    Conditioning {
+        manipulability: det.sqrt(),
+        singular_value: task.singular_value,
+        damping,
+        constraint_conditioning,
     }
-    d
 }
 
-/// CLIK with the Jacobian transpose: `q̇ = Jᵀ K e`.
-pub fn clik_transpose<const R: usize>(s: &TaskState, t: &Target<R>, g: &Gains<R>) -> DVector<f64> {
+/// The report of a law that inverts the augmented Jacobian as one level.
+fn augmented_report<const R: usize>(
+    s: &TaskState,
+    g: &Gains<R>,
+    damping: f64,
+    inv: &DampedInverse,
+) -> Conditioning {
+    let constraints = if R == 0 {
+        f64::INFINITY
+    } else {
+        inv.singular_value
+    };
+    report(s, g, damping, constraints)
+}
+
+/// The damped inverse of the whole augmented Jacobian with the task's gains.
+fn augmented<const R: usize>(s: &TaskState, g: &Gains<R>) -> DampedInverse {
+    DampedInverse::new(s.jacobian.clone(), &s.scales, g.damping, g.threshold)
+}
+
+/// CLIK with the Jacobian transpose: `q̇ = Jᵀ K e` (no damping to apply).
+pub fn clik_transpose<const R: usize>(
+    s: &TaskState,
+    t: &Target<R>,
+    g: &Gains<R>,
+) -> (DVector<f64>, Conditioning) {
     let k = rows(s.task_rows, &g.kp, &g.kp_constraints);
-    s.jacobian.transpose() * task_error(s, t).component_mul(&k)
+    let value = s.jacobian.transpose() * task_error(s, t).component_mul(&k);
+    (value, augmented_report(s, g, 0.0, &augmented(s, g)))
 }
 
 /// The first-order reference task velocity `ẋ_d + K e`, one entry per
@@ -139,8 +205,8 @@ pub fn clik<const R: usize>(
     g: &Gains<R>,
 ) -> (DVector<f64>, Conditioning) {
     let v = reference_velocity(s, t, g);
-    let inv = DampedInverse::new(s.jacobian.clone(), g.damping, g.threshold);
-    (inv.apply(&v), inv.conditioning)
+    let inv = augmented(s, g);
+    (inv.apply(&v), augmented_report(s, g, inv.damping, &inv))
 }
 
 /// Priority levels: the task rows, then each constraint row.
@@ -151,8 +217,8 @@ fn levels(s: &TaskState) -> Vec<std::ops::Range<usize>> {
 }
 
 /// Recursive priority resolution of `J x = v` level by level; returns the
-/// solution, the primary conditioning (with the smallest lower-level
-/// manipulability) and the final null-space projector.
+/// solution, the report (the largest damping of any level, the smallest `σ̂`
+/// of the constraint levels) and the final null-space projector.
 pub fn prioritized<const R: usize>(
     s: &TaskState,
     v: &DVector<f64>,
@@ -161,17 +227,18 @@ pub fn prioritized<const R: usize>(
     let n = s.jacobian.ncols();
     let mut x = DVector::zeros(n);
     let mut projector = DMatrix::<f64>::identity(n, n);
-    let mut primary = Conditioning::default();
-    let mut worst = f64::INFINITY;
+    let mut damping = 0.0_f64;
+    let mut lower = f64::INFINITY;
     for (k, range) in levels(s).into_iter().enumerate() {
         let jk = s.jacobian.rows(range.start, range.len()).into_owned();
         let projected = &jk * &projector;
-        let (damping, threshold) = if k == 0 {
+        let (lmax, threshold) = if k == 0 {
             (g.damping, g.threshold)
         } else {
             (g.constraint_damping, g.constraint_threshold)
         };
-        let inv = DampedInverse::new(projected.clone(), damping, threshold);
+        let scales = &s.scales[range.clone()];
+        let inv = DampedInverse::new(projected.clone(), scales, lmax, threshold);
         let residual = v.rows(range.start, range.len()) - &jk * &x;
         x += inv.apply(&residual);
         let mut pinv_j = DMatrix::zeros(n, n);
@@ -179,14 +246,12 @@ pub fn prioritized<const R: usize>(
             pinv_j.set_column(j, &inv.apply(&projected.column(j).into_owned()));
         }
         projector -= pinv_j;
-        if k == 0 {
-            primary = inv.conditioning;
-        } else {
-            worst = worst.min(inv.conditioning.manipulability);
+        damping = damping.max(inv.damping);
+        if k > 0 {
+            lower = lower.min(inv.singular_value);
         }
     }
-    primary.constraint_conditioning = worst;
-    (x, primary, projector)
+    (x, report(s, g, damping, lower), projector)
 }
 
 /// Task-priority CLIK.
@@ -225,10 +290,11 @@ pub fn clik2<const R: usize>(
 ) -> (DVector<f64>, Conditioning) {
     let jqd = &s.jacobian * qd;
     let rhs = second_order_reference(s, qd, t, g);
-    let inv = DampedInverse::new(s.jacobian.clone(), g.damping, g.threshold);
+    let inv = augmented(s, g);
     // − (I − J⁺J) k_n q̇
     let null = qd - inv.apply(&jqd);
-    (inv.apply(&rhs) - null * g.null_space, inv.conditioning)
+    let report = augmented_report(s, g, inv.damping, &inv);
+    (inv.apply(&rhs) - null * g.null_space, report)
 }
 
 /// Computed torque, given inverse dynamics: `τ = ID(q, q̇, u)`.
@@ -273,21 +339,31 @@ pub fn operational_space<const R: usize>(
     let vd = DVector::from_column_slice(&t.velocity[..m]);
     let ad = DVector::from_column_slice(&t.acceleration[..m]);
     let v = ad + (vd - &je * qd).component_mul(&kd) + e.component_mul(&kp) - s.jdot_qd.rows(0, m);
-    let kin = DampedInverse::new(je.clone(), g.damping, g.threshold);
+    let scales = &s.scales[..m];
+    let kin = DampedInverse::new(je.clone(), scales, g.damping, g.threshold);
+    let conditioning = report(s, g, kin.damping, f64::INFINITY);
     let n = qd.len();
     let Some(h) = d.mass_matrix.clone().cholesky() else {
-        return (DVector::from_element(n, f64::NAN), kin.conditioning);
+        return (DVector::from_element(n, f64::NAN), conditioning);
     };
     let hinv_jt = h.solve(&je.transpose());
-    let a = &je * &hinv_jt + DMatrix::identity(m, m) * kin.conditioning.damping;
+    let a = &je * &hinv_jt;
+    // The kinematic damping in the units of J H⁻¹ Jᵀ: times
+    // tr(S J H⁻¹ Jᵀ S) / tr(S J Jᵀ S).
+    let kinematic = &je * je.transpose();
+    let scaled_trace =
+        |x: &DMatrix<f64>| -> f64 { (0..m).map(|i| x[(i, i)] / (scales[i] * scales[i])).sum() };
+    let lambda2 = kin.damping * scaled_trace(&a) / scaled_trace(&kinematic);
+    let squares = DVector::from_iterator(m, scales.iter().map(|x| x * x * lambda2));
+    let a = a + DMatrix::from_diagonal(&squares);
     let Some(a) = a.cholesky() else {
-        return (DVector::from_element(n, f64::NAN), kin.conditioning);
+        return (DVector::from_element(n, f64::NAN), conditioning);
     };
     let force = a.solve(&v);
     let tau_n = tau0 - qd * g.null_space;
     let back = je.transpose() * a.solve(&(&je * h.solve(&tau_n)));
     (
         je.transpose() * force + &d.nonlinear_effects + &tau_n - back,
-        kin.conditioning,
+        conditioning,
     )
 }

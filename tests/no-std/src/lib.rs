@@ -83,8 +83,9 @@ impl Pendulum {
     }
 
     /// Damped least-squares CLIK on the position in the plane:
-    /// `q̇ = Jᵀ (J Jᵀ + λ² I)⁻¹ (ẋ_d + K e)`; the damping rises as the
-    /// manipulability `√det(J Jᵀ)` falls below the threshold.
+    /// `q̇ = Jᵀ (J Jᵀ + λ² S⁻²)⁻¹ (ẋ_d + K e)`; the damping rises as the
+    /// smallest singular value of `S J` (rows divided by the reach) falls
+    /// below the threshold.
     #[must_use]
     pub fn clik(q: &[f64; 2], target: &Target<0>, gains: &Gains<0>) -> Command<2> {
         let [q0, q1] = *q;
@@ -102,14 +103,18 @@ impl Pendulum {
         let c = j10 * j10 + j11 * j11;
         let det = a * c - b * b;
         let manipulability = ::kinodyn::math::sqrt(f64::max(0.0, det));
-        let ratio = manipulability / gains.threshold;
-        let damping = gains.damping * gains.damping * f64::max(0.0, 1.0 - ratio * ratio);
-        let damping = if gains.threshold > 0.0 { damping } else { 0.0 };
-        // L D Lᵀ of J Jᵀ + λ² I.
-        let d0 = a + damping;
+        // Rows divided by the reach L1 + L2: σ̂² = 1 / tr((S J Jᵀ S + δ I)⁻¹).
+        let (r0, r1) = ((L1 + L2) * (L1 + L2), (L1 + L2) * (L1 + L2));
+        let s00 = a / r0 + 1e-12;
+        let s11 = c / r1 + 1e-12;
+        let s01 = b / r0;
+        let sigma2 = (s00 * s11 - s01 * s01) / (s00 + s11);
+        let ramp = f64::max(0.0, 1.0 - sigma2 / (gains.threshold * gains.threshold));
+        let damping = gains.damping * gains.damping * ramp;
+        // L D Lᵀ of J Jᵀ + λ² S⁻².
+        let d0 = a + damping * r0;
         let l10 = b / d0;
-        let d1 = c + damping - l10 * b;
-        let pivot_ratio = f64::min(d0, d1) / f64::max(d0, d1);
+        let d1 = c + damping * r1 - l10 * b;
         let e0 = target.velocity[0] + gains.kp[0] * (target.position[0] - x);
         let e1 = target.velocity[1] + gains.kp[1] * (target.position[1] - y);
         let z0 = e0;
@@ -120,9 +125,9 @@ impl Pendulum {
             value: [j00 * w0 + j10 * w1, j01 * w0 + j11 * w1],
             conditioning: Conditioning {
                 manipulability,
+                singular_value: ::kinodyn::math::sqrt(sigma2),
                 damping,
-                pivot_ratio,
-                constraint_conditioning: 0.0,
+                constraint_conditioning: f64::INFINITY,
             },
         }
     }
