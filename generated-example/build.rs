@@ -18,6 +18,20 @@ fn main() {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
+    // The same task in f32 with the laws an embedded controller runs.
+    use kinodyn_codegen::control::Law;
+    let single = kinodyn_codegen::Builder::new("../robots/panda.urdf")
+        .name("PandaControlF32")
+        .end_effector("panda_hand_tcp")
+        .task(kinodyn_codegen::task::TaskKind::Pose)
+        .constraint("elbow_side", r#"pos("panda_link4").y"#)
+        .control(&[Law::Clik, Law::TaskPriority, Law::ComputedTorque])
+        .scalar(kinodyn_codegen::robot::Scalar::F32)
+        .write(&out);
+    if let Err(e) = single {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
     for (urdf, name, ee) in robots {
         if let Err(e) = kinodyn_codegen::Builder::new(urdf)
             .name(name)

@@ -1112,5 +1112,15 @@ fn gen_scalar_f32_is_the_builders_f32_file() {
         "--control",
         "clik",
     ]);
-    assert_one_error(&laws, "the control laws are generated in f64 only");
+    assert!(
+        laws.status.success(),
+        "{}",
+        String::from_utf8_lossy(&laws.stderr)
+    );
+    let text = String::from_utf8_lossy(&laws.stdout);
+    assert!(
+        text.contains("target: &::kinodyn::control::Target<0, f32>")
+            && text.contains("-> ::kinodyn::control::Command<6, f32>"),
+        "the f32 law takes and returns f32 control types"
+    );
 }

@@ -468,12 +468,14 @@ impl Dls {
             .collect();
         let trace = Ldlt::new(g, &scaled).trace_of_inverse(g);
         // σ̂² = 1 / tr((S Â S + δ I)⁻¹); λ² = λ_max² · max(0, 1 − σ̂²/σ₀²).
+        // (≥ 0 also when rounding makes a pivot of a singular level negative.)
         let sigma2 = g.recip(trace);
+        let zero = g.constant(0.0);
+        let sigma2 = g.max(sigma2, zero);
         let singular_value = g.sqrt(sigma2);
         let threshold2 = g.mul(threshold, threshold);
         let ratio2 = g.div(sigma2, threshold2);
         let ramp = g.linear(1.0, &[(ratio2, -1.0)]);
-        let zero = g.constant(0.0);
         let ramp = g.max(ramp, zero);
         let lmax2 = g.mul(damping, damping);
         let lambda2 = g.mul(lmax2, ramp);

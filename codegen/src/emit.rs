@@ -57,7 +57,7 @@ pub fn lowered_with(
                     format_ident!("{}", ty.name),
                     Literal::usize_unsuffixed(ty.size),
                 );
-                params.push(quote! { #name: &::kinodyn::control::#ty_name<#size> });
+                params.push(quote! { #name: &::kinodyn::control::#ty_name<#size, #scalar> });
                 for (slot, field) in fields {
                     let v = Var::Input(*slot);
                     if used_vars.contains(&v) {
@@ -140,7 +140,7 @@ pub fn lowered_with(
                 quote! { #field: #value }
             });
             (
-                quote! { ::kinodyn::control::Command<#n_lit> },
+                quote! { ::kinodyn::control::Command<#n_lit, #scalar> },
                 quote! {
                     ::kinodyn::control::Command {
                         value: #value,

@@ -250,14 +250,6 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
             let e = spec_error(message);
             defects.push(Defect::with_model(Where::Control, message, e));
         }
-        if spec.scalar != Scalar::F64 && !control.laws.is_empty() {
-            let message = format!(
-                "the control laws are generated in f64 only (their `Target`, `Gains` and `Command` types are f64): leave out `control` or use `scalar = f64` (the scalar is {})",
-                spec.scalar.name()
-            );
-            let e = spec_error(&message);
-            defects.push(Defect::with_model(Where::Control, message, e));
-        }
     }
     let heavy = spec
         .functions

@@ -16,6 +16,12 @@ pub mod panda_control {
     include!(concat!(env!("OUT_DIR"), "/panda_control.rs"));
 }
 
+/// [`panda_control::PandaControl`]'s task in `f32` with `clik`,
+/// `task_priority` and `computed_torque` (`scalar = f32`).
+pub mod panda_control_f32 {
+    include!(concat!(env!("OUT_DIR"), "/panda_control_f32.rs"));
+}
+
 /// The same robots through `#[kinodyn::derive_robot]` (paths relative to this file).
 pub mod macro_robots {
     /// The Franka Panda (fingers locked), end effector `panda_hand_tcp`,

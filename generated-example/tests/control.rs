@@ -623,3 +623,73 @@ fn task_scales_are_the_documented_constants() {
         P::TASK_SCALES[6]
     );
 }
+
+/// The `f32` laws (`scalar = f32`, the control types in `f32`) against the
+/// `f64` laws on random states within the limits: joint velocities of CLIK
+/// and task priority relative to `max(1, |q̇|)`, torques relative to
+/// `max(1, |τ|)`, at configurations where the `f64` law is undamped.
+#[test]
+fn f32_laws_track_the_f64_laws() {
+    use generated_example::panda_control_f32::PandaControlF32 as S;
+    let arr = |x: &[f64; N]| -> [f32; N] { x.map(|v| v as f32) };
+    let mut rng = Rng::new(14);
+    let (mut worst_v, mut worst_t) = (0.0_f64, 0.0_f64);
+    for _ in 0..300 {
+        let q = random_q(&mut rng);
+        let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+        let t = random_target(&mut rng);
+        let g = Gains::uniform(10.0, 5.0);
+        let t32 = Target::<1, f32> {
+            position: t.position.map(|x| x as f32),
+            rotation: t.rotation.map(|r| r.map(|x| x as f32)),
+            constraints: [t.constraints[0] as f32],
+            velocity: t.velocity.map(|x| x as f32),
+            constraint_velocity: [t.constraint_velocity[0] as f32],
+            acceleration: t.acceleration.map(|x| x as f32),
+            constraint_acceleration: [t.constraint_acceleration[0] as f32],
+        };
+        let g32 = Gains::<1, f32>::uniform(10.0, 5.0);
+        let (q32, qd32) = (arr(&q), arr(&qd));
+        for (want, got) in [
+            (P::clik(&q, &t, &g), S::clik(&q32, &t32, &g32)),
+            (
+                P::task_priority(&q, &t, &g),
+                S::task_priority(&q32, &t32, &g32),
+            ),
+        ] {
+            if want.conditioning.damping > 0.0 {
+                continue;
+            }
+            let scale = want.value.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+            for i in 0..N {
+                worst_v = worst_v.max((f64::from(got.value[i]) - want.value[i]).abs() / scale);
+            }
+        }
+        let jt = JointTarget {
+            q: random_q(&mut rng),
+            qd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
+            qdd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
+        };
+        let jg = JointGains {
+            kp: [100.0; N],
+            kd: [20.0; N],
+        };
+        let jt32 = JointTarget {
+            q: arr(&jt.q),
+            qd: arr(&jt.qd),
+            qdd: arr(&jt.qdd),
+        };
+        let jg32 = JointGains {
+            kp: [100.0_f32; N],
+            kd: [20.0_f32; N],
+        };
+        let want = P::computed_torque(&q, &qd, &jt, &jg);
+        let got = S::computed_torque(&q32, &qd32, &jt32, &jg32);
+        let scale = want.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+        for i in 0..N {
+            worst_t = worst_t.max((f64::from(got[i]) - want[i]).abs() / scale);
+        }
+    }
+    assert!(worst_t < 1e-5, "computed torque: {worst_t:e}");
+    assert!(worst_v < 1e-3, "CLIK / task priority: {worst_v:e}");
+}

@@ -514,11 +514,7 @@ fn scalar_errors() {
             struct Ur5;
         ),
     );
-    assert_eq!(laws.len(), 1, "{laws:#?}");
-    assert!(
-        laws[0].starts_with("the control laws are generated in f64 only"),
-        "{laws:?}"
-    );
+    assert!(laws.is_empty(), "f32 laws are generated: {laws:#?}");
 }
 
 /// `batch = 4` emits what the Builder's `.batch(4)` emits; 0 lanes is an

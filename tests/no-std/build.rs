@@ -1,9 +1,10 @@
 //! Generates, with `Builder::no_std`, the code this `#![no_std]` crate
 //! compiles: the UR5 in `f64` with every function but the derivatives, the
-//! UR5 in `f32`, and the double pendulum with its derivatives in 4-lane
-//! batches; `lib.rs` includes them.
+//! UR5 in `f32`, both with the computed-torque law, and the double pendulum
+//! with its derivatives in 4-lane batches; `lib.rs` includes them.
 
 use kinodyn_codegen::Builder;
+use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::robot::Scalar;
 
@@ -19,6 +20,7 @@ fn main() {
         Builder::new(&ur5)
             .name("Ur5")
             .end_effector("tool0")
+            .control(&[Law::ComputedTorque])
             .no_std()
             .file_name("ur5.rs"),
     );
@@ -27,6 +29,7 @@ fn main() {
             .name("Ur5Single")
             .end_effector("tool0")
             .scalar(Scalar::F32)
+            .control(&[Law::ComputedTorque])
             .no_std()
             .file_name("ur5_f32.rs"),
     );

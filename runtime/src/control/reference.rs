@@ -119,7 +119,7 @@ impl DampedInverse {
             Some(c) => c.inverse().trace(),
             None => f64::INFINITY,
         };
-        let sigma2 = 1.0 / trace;
+        let sigma2 = (1.0 / trace).max(0.0);
         let ramp = (1.0 - sigma2 / (threshold * threshold)).max(0.0);
         let lambda2 = damping * damping * ramp;
         let squares = DVector::from_iterator(k, scales.iter().map(|s| s * s * lambda2));

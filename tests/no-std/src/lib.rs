@@ -326,5 +326,40 @@ pub mod generated {
             let one = PendulumBatch::mass_matrix(&[0.3, 0.7]);
             assert_eq!(b[0][1][2], one[0][1]);
         }
+
+        /// The `f32` computed-torque law (its own `JointTarget<6, f32>`)
+        /// gives the `f64` law's torques to single precision.
+        #[test]
+        fn computed_torque_in_f32() {
+            use kinodyn::control::{JointGains, JointTarget};
+            let q = [0.1, -0.4, 0.7, 0.2, -0.3, 0.5];
+            let qd = [0.3, 0.1, -0.2, 0.4, 0.0, -0.1];
+            let reference = JointTarget {
+                q: [0.2, -0.3, 0.6, 0.1, -0.2, 0.4],
+                qd: [0.0; 6],
+                qdd: [0.5, -0.5, 0.2, 0.0, 0.1, 0.3],
+            };
+            let gains = JointGains {
+                kp: [100.0; 6],
+                kd: [20.0; 6],
+            };
+            let tau = Ur5::computed_torque(&q, &qd, &reference, &gains);
+            let single = |x: [f64; 6]| x.map(|v| v as f32);
+            let reference_f32 = JointTarget {
+                q: single(reference.q),
+                qd: single(reference.qd),
+                qdd: single(reference.qdd),
+            };
+            let gains_f32 = JointGains {
+                kp: [100.0_f32; 6],
+                kd: [20.0_f32; 6],
+            };
+            let tau32 =
+                Ur5Single::computed_torque(&single(q), &single(qd), &reference_f32, &gains_f32);
+            for i in 0..6 {
+                let e = (f64::from(tau32[i]) - tau[i]).abs() / tau[i].abs().max(1.0);
+                assert!(e < 1e-5, "joint {i}: {} vs {}", tau32[i], tau[i]);
+            }
+        }
     }
 }
