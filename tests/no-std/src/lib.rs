@@ -11,6 +11,35 @@
 #[cfg(test)]
 extern crate std;
 
+/// The firmware's panic handler (generated code never panics; this is what
+/// a `staticlib` without std must provide).
+#[cfg(feature = "panic-handler")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    loop {}
+}
+
+/// An entry point a firmware would call at its control rate: the UR5's
+/// computed torque in `f32`, kept in the `staticlib` (`#[no_mangle]`, C ABI)
+/// so its size can be read off the archive.
+///
+/// # Safety
+///
+/// Every pointer must be valid for the array it points to.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn kinodyn_ur5_computed_torque_f32(
+    q: *const [f32; 6],
+    qd: *const [f32; 6],
+    reference: *const kinodyn::control::JointTarget<6, f32>,
+    gains: *const kinodyn::control::JointGains<6, f32>,
+    tau: *mut [f32; 6],
+) {
+    // SAFETY: the caller passes valid pointers.
+    unsafe {
+        *tau = generated::Ur5Single::computed_torque(&*q, &*qd, &*reference, &*gains);
+    }
+}
+
 use kinodyn::control::{Command, Conditioning, Gains, JointGains, JointTarget, Target};
 
 /// Link lengths and point masses at the link ends.
