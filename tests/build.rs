@@ -326,6 +326,20 @@ fn main() {
         file.display().to_string()
     )
     .unwrap();
+    // `scalar = generic` (tests/generic.rs): the UR5 with every function and
+    // two laws.
+    kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
+        .name("Ur5Generic")
+        .end_effector("tool0")
+        .functions(&Kind::ALL)
+        .control(&[
+            kinodyn_codegen::control::Law::Clik,
+            kinodyn_codegen::control::Law::ComputedTorque,
+        ])
+        .scalar(kinodyn_codegen::robot::Scalar::Generic)
+        .file_name("ur5_generic.rs")
+        .write(&out)
+        .unwrap_or_else(|e| panic!("{e}"));
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
     std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
         .expect("OUT_DIR is writable");

@@ -102,8 +102,9 @@ enum Cmd {
         /// forward_dynamics_derivatives; kinematics, dynamics, energy, derivatives.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
-        /// The number type of every argument, constant, operation and result: f64 or f32
-        /// (f32: constants rounded once, kinodyn::math::sin_cos_f32; no control laws).
+        /// The number type of every argument, constant, operation and result: f64, f32
+        /// (constants rounded once, kinodyn::math::sin_cos_f32) or generic (every function
+        /// generic over T: kinodyn::Real).
         #[arg(long, value_name = "TYPE", default_value = "f64", value_parser = robot::parse_scalar)]
         scalar: kinodyn_codegen::robot::Scalar,
         /// Also every function as <function>_batch, L configurations per call in SIMD lanes

@@ -155,8 +155,12 @@ pub fn parse_functions(text: &str) -> std::result::Result<FunctionList, String> 
 pub fn parse_scalar(text: &str) -> std::result::Result<kinodyn_codegen::robot::Scalar, String> {
     use kinodyn_codegen::robot::Scalar;
     let name = text.trim();
-    Scalar::from_name(name)
-        .ok_or_else(|| format!("unknown scalar type \"{}\" (f64 or f32)", shown_name(name)))
+    Scalar::from_name(name).ok_or_else(|| {
+        format!(
+            "unknown scalar type \"{}\" (f64, f32 or generic)",
+            shown_name(name)
+        )
+    })
 }
 
 /// Every task kind, in the order messages list them.

@@ -1101,7 +1101,25 @@ fn gen_scalar_f32_is_the_builders_f32_file() {
         "gen --scalar f32 and the Builder differ"
     );
     let bad = kinodyn(&["gen", "robots/ur5.urdf", "--ee", "tool0", "--scalar", "f16"]);
-    assert_one_error(&bad, "unknown scalar type \"f16\" (f64 or f32)");
+    assert_one_error(&bad, "unknown scalar type \"f16\" (f64, f32 or generic)");
+    let generic = kinodyn(&[
+        "gen",
+        "robots/ur5.urdf",
+        "--ee",
+        "tool0",
+        "--scalar",
+        "generic",
+    ]);
+    assert!(
+        generic.status.success(),
+        "{}",
+        String::from_utf8_lossy(&generic.stderr)
+    );
+    assert!(
+        String::from_utf8_lossy(&generic.stdout)
+            .contains("pub fn mass_matrix<T: ::kinodyn::Real>(q: &[T; 6]) -> [[T; 6]; 6]"),
+        "gen --scalar generic emits generic functions"
+    );
     let laws = kinodyn(&[
         "gen",
         "robots/ur5.urdf",

@@ -37,6 +37,10 @@ pub trait Backend {
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream;
     /// `min(a, b)`.
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream;
+    /// The function's generic parameters (`<T: ::kinodyn::Real>`), if any.
+    fn generics(&self) -> TokenStream {
+        TokenStream::new()
+    }
     /// What the function's name gets appended (`_batch`).
     fn suffix(&self) -> &'static str {
         ""
@@ -138,6 +142,58 @@ impl Backend for F32 {
 
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
         quote! { f32::min(#a, #b) }
+    }
+}
+
+/// Generic over `T: kinodyn::Real` (`scalar = generic`): every function
+/// `fn f<T: ::kinodyn::Real>(q: &[T; N]) -> …`, constants as
+/// `T::from_f64(c)`, and `sin_cos`, `√`, `max`, `min`, `1/x` through the
+/// trait. Instantiated with `f64` it performs the `f64` backend's operations
+/// in the same order (the grouped `sin_cos_2`/`sin_cos_4` kernels are
+/// bit-identical to `sin_cos` per angle).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Generic;
+
+impl Backend for Generic {
+    fn scalar(&self) -> TokenStream {
+        quote! { T }
+    }
+
+    fn literal(&self, x: f64) -> TokenStream {
+        let x = f64_literal(x);
+        quote! { <T as ::kinodyn::Real>::from_f64(#x) }
+    }
+
+    fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
+        per_angle(
+            patterns,
+            angles,
+            |a| quote! { ::kinodyn::Real::sin_cos(#a) },
+        )
+    }
+
+    fn recip(&self, x: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::recip(#x) }
+    }
+
+    fn sqrt(&self, x: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::sqrt(#x) }
+    }
+
+    fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::max(#a, #b) }
+    }
+
+    fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::min(#a, #b) }
+    }
+
+    fn generics(&self) -> TokenStream {
+        quote! { <T: ::kinodyn::Real> }
+    }
+
+    fn layout_doc(&self) -> String {
+        " Generic over the number type `T: kinodyn::Real` (`f64`, `f32`, the `kinodyn::batch::Lanes` types, or your own).".into()
     }
 }
 

@@ -159,6 +159,7 @@ pub fn lowered_with(
     // A tuple of matrices (the derivatives) is a "very complex type" to clippy.
     let tuple = (f.ret == Ret::Arrays && f.outputs.len() > 1)
         .then(|| quote! { #[allow(clippy::type_complexity)] });
+    let generics = backend.generics();
     let conventions = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`.";
     quote! {
         #[doc = #doc]
@@ -168,7 +169,7 @@ pub fn lowered_with(
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::let_and_return)]
         #tuple
         #[must_use]
-        pub fn #fn_name(#(#params),*) -> #ret_type {
+        pub fn #fn_name #generics(#(#params),*) -> #ret_type {
             #(#bindings)*
             #(#body)*
             #ret

@@ -66,17 +66,22 @@ pub enum Scalar {
     /// the check harness measures its error against the `f64` reference; it
     /// does not implement the nalgebra traits (`Kinematics`, `Dynamics`).
     F32,
+    /// Generic over `T: kinodyn::Real` (`f64`, `f32`, the lane types, or
+    /// the user's own number type, e.g. a dual number): every function takes
+    /// a type parameter; the trait impls use `T = f64`.
+    Generic,
 }
 
 impl Scalar {
     /// Every scalar type.
-    pub const ALL: [Scalar; 2] = [Scalar::F64, Scalar::F32];
+    pub const ALL: [Scalar; 3] = [Scalar::F64, Scalar::F32, Scalar::Generic];
 
     /// The option value and Rust type name (`f64`, `f32`).
     pub fn name(self) -> &'static str {
         match self {
             Scalar::F64 => "f64",
             Scalar::F32 => "f32",
+            Scalar::Generic => "generic",
         }
     }
 
@@ -90,6 +95,7 @@ impl Scalar {
         match self {
             Scalar::F64 => &crate::backend::F64,
             Scalar::F32 => &crate::backend::F32,
+            Scalar::Generic => &crate::backend::Generic,
         }
     }
 }
@@ -240,6 +246,11 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
     {
         let message = format!("a batch has 1 to {MAX_LANES} lanes, not {lanes}");
         let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Batch, message, e));
+    }
+    if spec.batch.is_some() && spec.scalar == Scalar::Generic {
+        let message = "a generic robot has no batch version: instantiate it with `kinodyn::batch::Lanes` instead, or leave out `batch`";
+        let e = spec_error(message);
         defects.push(Defect::with_model(Where::Batch, message, e));
     }
     if let Some(control) = &spec.control {

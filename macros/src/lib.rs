@@ -78,7 +78,11 @@ mod tests;
 ///   from `kinodyn::math::sin_cos_f32` (bit-reproducible across targets and
 ///   flags) and the robot implements `kinodyn::Robot` through `f64 → f32 →
 ///   f64` conversions (so `kinodyn::check` measures its error against the
-///   `f64` reference), not the nalgebra traits. Control laws are `f64` only.
+///   `f64` reference), not the nalgebra traits; the control laws take
+///   `Target<R, f32>` and friends. **`scalar = generic`**: every function
+///   generic over `T: kinodyn::Real` (`f64`, `f32`, `kinodyn::batch::Lanes`,
+///   or your own number type such as a dual number); the trait impls use
+///   `T = f64`, bit for bit the `f64` code.
 /// - **`batch = L`** (1 to 16): every function also as `<function>_batch`,
 ///   `L` configurations per call, one per SIMD lane (`kinodyn::batch`):
 ///   `q: &[[f64; L]; N]` is `q[joint][lane]`, results get a trailing lane

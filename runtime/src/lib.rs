@@ -43,6 +43,7 @@
 pub mod batch;
 pub mod control;
 pub mod math;
+pub mod real;
 
 #[cfg(feature = "std")]
 pub mod check;
@@ -69,6 +70,7 @@ pub use kinodyn_model as model;
 pub use kinodyn_model::Model;
 #[cfg(feature = "std")]
 pub use nalgebra;
+pub use real::Real;
 #[cfg(feature = "std")]
 pub use reference::Reference;
 #[cfg(any(feature = "std", test))]

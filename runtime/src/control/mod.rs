@@ -216,32 +216,5 @@ pub struct Command<const N: usize, T = f64> {
     pub conditioning: Conditioning<T>,
 }
 
-/// The number types of the control structs: `f64` (the default) and `f32`
-/// (robots generated with `scalar = f32`).
-pub trait Real: Copy + PartialEq + core::fmt::Debug + sealed::Sealed {
-    /// `0`.
-    const ZERO: Self;
-    /// `x` rounded to this type.
-    fn from_f64(x: f64) -> Self;
-}
-
-impl Real for f64 {
-    const ZERO: f64 = 0.0;
-    fn from_f64(x: f64) -> f64 {
-        x
-    }
-}
-
-impl Real for f32 {
-    const ZERO: f32 = 0.0;
-    fn from_f64(x: f64) -> f32 {
-        x as f32
-    }
-}
-
-mod sealed {
-    /// Only the number types the generator emits.
-    pub trait Sealed {}
-    impl Sealed for f64 {}
-    impl Sealed for f32 {}
-}
+/// The number types of the control structs (`f64` by default).
+pub use crate::real::Real;

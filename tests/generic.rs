@@ -1,0 +1,269 @@
+//! `scalar = generic`: every function generic over `T: kinodyn::Real`.
+//! Instantiated with `f64` it is bit for bit the `f64` code; with the lane
+//! type, lane `k` is the scalar call on configuration `k`; with a dual
+//! number (defined here, as a user would) it differentiates itself, and
+//! those derivatives equal the generated derivative functions.
+
+use core::ops::{Add, Div, Mul, Neg, Sub};
+
+use kinodyn::Real;
+use kinodyn::Rng;
+use kinodyn::batch::Lanes;
+
+#[allow(dead_code)]
+mod generic {
+    include!(concat!(env!("OUT_DIR"), "/ur5_generic.rs"));
+}
+use generic::Ur5Generic as G;
+
+/// The same robot in plain `f64`.
+#[kinodyn::derive_robot(
+    "../robots/ur5.urdf",
+    ee = "tool0",
+    functions = [kinematics, dynamics, energy, derivatives],
+    control = [clik, computed_torque]
+)]
+pub struct Ur5;
+
+const N: usize = 6;
+
+fn random(rng: &mut Rng, scale: f64) -> [f64; N] {
+    std::array::from_fn(|_| rng.uniform(-scale, scale))
+}
+
+fn same_bits<const A: usize>(what: &str, a: &[f64; A], b: &[f64; A]) {
+    for i in 0..A {
+        assert_eq!(
+            a[i].to_bits(),
+            b[i].to_bits(),
+            "{what}[{i}]: {} vs {}",
+            a[i],
+            b[i]
+        );
+    }
+}
+
+fn same_matrix(what: &str, a: &[[f64; N]; N], b: &[[f64; N]; N]) {
+    for r in 0..N {
+        same_bits(&format!("{what}[{r}]"), &a[r], &b[r]);
+    }
+}
+
+#[test]
+fn generic_in_f64_is_the_f64_code_bit_for_bit() {
+    let mut rng = Rng::new(1);
+    for _ in 0..200 {
+        let (q, qd, qdd) = (
+            random(&mut rng, 3.0),
+            random(&mut rng, 2.0),
+            random(&mut rng, 5.0),
+        );
+        let (p, r) = G::fk(&q);
+        let (p0, r0) = Ur5::fk(&q);
+        same_bits("fk position", &p, &p0);
+        for i in 0..3 {
+            same_bits("fk rotation", &r[i], &r0[i]);
+        }
+        same_matrix("jacobian", &G::jacobian(&q), &Ur5::jacobian(&q));
+        same_bits("jdot_qd", &G::jdot_qd(&q, &qd), &Ur5::jdot_qd(&q, &qd));
+        same_matrix("mass_matrix", &G::mass_matrix(&q), &Ur5::mass_matrix(&q));
+        same_matrix("coriolis", &G::coriolis(&q, &qd), &Ur5::coriolis(&q, &qd));
+        same_bits("gravity", &G::gravity(&q), &Ur5::gravity(&q));
+        same_bits(
+            "inverse_dynamics",
+            &G::inverse_dynamics(&q, &qd, &qdd),
+            &Ur5::inverse_dynamics(&q, &qd, &qdd),
+        );
+        same_bits(
+            "forward_dynamics",
+            &G::forward_dynamics(&q, &qd, &qdd),
+            &Ur5::forward_dynamics(&q, &qd, &qdd),
+        );
+        let (dq, dqd) = G::inverse_dynamics_derivatives(&q, &qd, &qdd);
+        let (dq0, dqd0) = Ur5::inverse_dynamics_derivatives(&q, &qd, &qdd);
+        same_matrix("dtau_dq", &dq, &dq0);
+        same_matrix("dtau_dqd", &dqd, &dqd0);
+        // The laws, on the control structs in `T = f64`.
+        let (p, r, _) = Ur5::task(&random(&mut rng, 3.0));
+        let target = kinodyn::control::Target::at(p, r, []);
+        let gains = kinodyn::control::Gains::uniform(10.0, 2.0);
+        let (a, b) = (G::clik(&q, &target, &gains), Ur5::clik(&q, &target, &gains));
+        same_bits("clik", &a.value, &b.value);
+        assert_eq!(a.conditioning, b.conditioning);
+        let reference = kinodyn::control::JointTarget { q: qd, qd, qdd };
+        let joint = kinodyn::control::JointGains {
+            kp: [100.0; N],
+            kd: [20.0; N],
+        };
+        same_bits(
+            "computed_torque",
+            &G::computed_torque(&q, &qd, &reference, &joint),
+            &Ur5::computed_torque(&q, &qd, &reference, &joint),
+        );
+    }
+}
+
+#[test]
+fn generic_in_lanes_is_the_scalar_code_per_lane() {
+    let mut rng = Rng::new(2);
+    for _ in 0..50 {
+        let qs: [[f64; N]; 4] = std::array::from_fn(|_| random(&mut rng, 3.0));
+        let lanes: [Lanes<f64, 4>; N] =
+            std::array::from_fn(|j| Lanes(std::array::from_fn(|k| qs[k][j])));
+        let h = G::mass_matrix(&lanes);
+        let g = G::gravity(&lanes);
+        for (k, q) in qs.iter().enumerate() {
+            let h0 = Ur5::mass_matrix(q);
+            let g0 = Ur5::gravity(q);
+            for r in 0..N {
+                assert_eq!(
+                    g[r].0[k].to_bits(),
+                    g0[r].to_bits(),
+                    "gravity[{r}] lane {k}"
+                );
+                for c in 0..N {
+                    assert_eq!(
+                        h[r][c].0[k].to_bits(),
+                        h0[r][c].to_bits(),
+                        "H[{r}][{c}] lane {k}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// A forward-mode dual number with `K` tangents, as a user would write one:
+/// `v + Σ d_i ε_i`, `ε_i ε_j = 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Dual<const K: usize> {
+    v: f64,
+    d: [f64; K],
+}
+
+impl<const K: usize> Dual<K> {
+    fn constant(v: f64) -> Dual<K> {
+        Dual { v, d: [0.0; K] }
+    }
+    fn variable(v: f64, i: usize) -> Dual<K> {
+        let mut d = [0.0; K];
+        d[i] = 1.0;
+        Dual { v, d }
+    }
+    /// `f(v)` with derivative `df` at `v`.
+    fn chain(self, v: f64, df: f64) -> Dual<K> {
+        Dual {
+            v,
+            d: self.d.map(|x| df * x),
+        }
+    }
+}
+
+impl<const K: usize> Add for Dual<K> {
+    type Output = Dual<K>;
+    fn add(self, o: Dual<K>) -> Dual<K> {
+        Dual {
+            v: self.v + o.v,
+            d: std::array::from_fn(|i| self.d[i] + o.d[i]),
+        }
+    }
+}
+
+impl<const K: usize> Sub for Dual<K> {
+    type Output = Dual<K>;
+    fn sub(self, o: Dual<K>) -> Dual<K> {
+        self + -o
+    }
+}
+
+impl<const K: usize> Neg for Dual<K> {
+    type Output = Dual<K>;
+    fn neg(self) -> Dual<K> {
+        Dual {
+            v: -self.v,
+            d: self.d.map(|x| -x),
+        }
+    }
+}
+
+// The product and quotient rules use `+` and `−` inside `×` and `÷`.
+#[allow(clippy::suspicious_arithmetic_impl)]
+impl<const K: usize> Mul for Dual<K> {
+    type Output = Dual<K>;
+    fn mul(self, o: Dual<K>) -> Dual<K> {
+        Dual {
+            v: self.v * o.v,
+            d: std::array::from_fn(|i| self.d[i] * o.v + self.v * o.d[i]),
+        }
+    }
+}
+
+#[allow(clippy::suspicious_arithmetic_impl)]
+impl<const K: usize> Div for Dual<K> {
+    type Output = Dual<K>;
+    fn div(self, o: Dual<K>) -> Dual<K> {
+        let v = self.v / o.v;
+        Dual {
+            v,
+            d: std::array::from_fn(|i| (self.d[i] - v * o.d[i]) / o.v),
+        }
+    }
+}
+
+impl<const K: usize> Real for Dual<K> {
+    const ZERO: Dual<K> = Dual {
+        v: 0.0,
+        d: [0.0; K],
+    };
+    fn from_f64(x: f64) -> Dual<K> {
+        Dual::constant(x)
+    }
+    fn sin_cos(self) -> (Dual<K>, Dual<K>) {
+        let (s, c) = self.v.sin_cos();
+        (self.chain(s, c), self.chain(c, -s))
+    }
+    fn sqrt(self) -> Dual<K> {
+        let r = self.v.sqrt();
+        self.chain(r, 0.5 / r)
+    }
+    fn max(self, o: Dual<K>) -> Dual<K> {
+        if o.v > self.v { o } else { self }
+    }
+    fn min(self, o: Dual<K>) -> Dual<K> {
+        if o.v < self.v { o } else { self }
+    }
+}
+
+/// d/dq and d/dq̇ of the generic `inverse_dynamics` in dual numbers equal the
+/// generated `inverse_dynamics_derivatives` (a formulation of its own:
+/// forward-mode differentiation of the graph, then simplification).
+#[test]
+fn dual_numbers_through_the_generic_code_give_the_derivatives() {
+    let mut rng = Rng::new(3);
+    let mut worst = 0.0_f64;
+    for _ in 0..100 {
+        let (q, qd, qdd) = (
+            random(&mut rng, 3.0),
+            random(&mut rng, 2.0),
+            random(&mut rng, 5.0),
+        );
+        let (dq, dqd) = Ur5::inverse_dynamics_derivatives(&q, &qd, &qdd);
+        let c = |x: &[f64; N]| x.map(Dual::<N>::constant);
+        let qv: [Dual<N>; N] = std::array::from_fn(|i| Dual::variable(q[i], i));
+        let qdv: [Dual<N>; N] = std::array::from_fn(|i| Dual::variable(qd[i], i));
+        let by_q = G::inverse_dynamics(&qv, &c(&qd), &c(&qdd));
+        let by_qd = G::inverse_dynamics(&c(&q), &qdv, &c(&qdd));
+        let tau = Ur5::inverse_dynamics(&q, &qd, &qdd);
+        for r in 0..N {
+            assert!((by_q[r].v - tau[r]).abs() <= 1e-12 * tau[r].abs().max(1.0));
+            for j in 0..N {
+                for (got, want) in [(by_q[r].d[j], dq[r][j]), (by_qd[r].d[j], dqd[r][j])] {
+                    let e = (got - want).abs() / want.abs().max(1.0);
+                    worst = worst.max(e);
+                    assert!(e < 1e-10, "[{r}][{j}]: dual {got}, generated {want}");
+                }
+            }
+        }
+    }
+    println!("worst relative difference {worst:e}");
+}
