@@ -340,6 +340,22 @@ fn main() {
         .file_name("ur5_generic.rs")
         .write(&out)
         .unwrap_or_else(|e| panic!("{e}"));
+    // The laws in 4 lanes (`batch = 4` with `control`), tests/generic.rs.
+    kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
+        .name("Ur5LawBatch")
+        .end_effector("tool0")
+        .functions(&[Kind::Fk])
+        .task(kinodyn_codegen::task::TaskKind::Position)
+        .constraint("wrist", "q[4] * 0.5")
+        .control(&[
+            kinodyn_codegen::control::Law::Clik,
+            kinodyn_codegen::control::Law::TaskPriority,
+            kinodyn_codegen::control::Law::ComputedTorque,
+        ])
+        .batch(4)
+        .file_name("ur5_law_batch.rs")
+        .write(&out)
+        .unwrap_or_else(|e| panic!("{e}"));
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
     std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
         .expect("OUT_DIR is writable");

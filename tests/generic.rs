@@ -2,7 +2,8 @@
 //! Instantiated with `f64` it is bit for bit the `f64` code; with the lane
 //! type, lane `k` is the scalar call on configuration `k`; with a dual
 //! number (defined here, as a user would) it differentiates itself, and
-//! those derivatives equal the generated derivative functions.
+//! those derivatives equal the generated derivative functions. And the laws
+//! with `batch = 4`: lane `k` of `<law>_batch` is the scalar law's bits.
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -15,6 +16,11 @@ mod generic {
     include!(concat!(env!("OUT_DIR"), "/ur5_generic.rs"));
 }
 use generic::Ur5Generic as G;
+
+#[allow(dead_code)]
+mod law_batch {
+    include!(concat!(env!("OUT_DIR"), "/ur5_law_batch.rs"));
+}
 
 /// The same robot in plain `f64`.
 #[kinodyn::derive_robot(
@@ -266,4 +272,117 @@ fn dual_numbers_through_the_generic_code_give_the_derivatives() {
         }
     }
     println!("worst relative difference {worst:e}");
+}
+
+/// `<law>_batch` on the control structs in lanes (`Target<1, [f64; 4]>`,
+/// `Command<6, [f64; 4]>`): every lane is the scalar law, bit for bit.
+#[test]
+fn batch_laws_are_the_scalar_laws_per_lane() {
+    use kinodyn::control::{Command, Gains, JointGains, JointTarget, Target};
+    use law_batch::Ur5LawBatch as B;
+    let mut rng = Rng::new(4);
+    let lanes = |x: [[f64; N]; 4]| -> [[f64; 4]; N] {
+        std::array::from_fn(|j| std::array::from_fn(|k| x[k][j]))
+    };
+    for _ in 0..50 {
+        let qs: [[f64; N]; 4] = std::array::from_fn(|_| random(&mut rng, 3.0));
+        let qds: [[f64; N]; 4] = std::array::from_fn(|_| random(&mut rng, 1.0));
+        let targets: [Target<1>; 4] = std::array::from_fn(|_| {
+            let (p, r, c) = B::task(&random(&mut rng, 3.0));
+            let mut t = Target::at(p, r, c);
+            t.velocity = std::array::from_fn(|_| rng.uniform(-0.2, 0.2));
+            t
+        });
+        let gains: [Gains<1>; 4] = std::array::from_fn(|k| Gains::uniform(5.0 + k as f64, 1.0));
+        let split = |f: &dyn Fn(usize) -> f64| -> [f64; 4] { std::array::from_fn(f) };
+        let t = Target::<1, [f64; 4]> {
+            position: std::array::from_fn(|i| split(&|k| targets[k].position[i])),
+            rotation: std::array::from_fn(|i| {
+                std::array::from_fn(|j| split(&|k| targets[k].rotation[i][j]))
+            }),
+            constraints: [split(&|k| targets[k].constraints[0])],
+            velocity: std::array::from_fn(|i| split(&|k| targets[k].velocity[i])),
+            constraint_velocity: [split(&|k| targets[k].constraint_velocity[0])],
+            acceleration: std::array::from_fn(|i| split(&|k| targets[k].acceleration[i])),
+            constraint_acceleration: [split(&|k| targets[k].constraint_acceleration[0])],
+        };
+        let g = Gains::<1, [f64; 4]> {
+            kp: std::array::from_fn(|i| split(&|k| gains[k].kp[i])),
+            kd: std::array::from_fn(|i| split(&|k| gains[k].kd[i])),
+            kp_constraints: [split(&|k| gains[k].kp_constraints[0])],
+            kd_constraints: [split(&|k| gains[k].kd_constraints[0])],
+            null_space: split(&|k| gains[k].null_space),
+            damping: split(&|k| gains[k].damping),
+            threshold: split(&|k| gains[k].threshold),
+            constraint_damping: split(&|k| gains[k].constraint_damping),
+            constraint_threshold: split(&|k| gains[k].constraint_threshold),
+        };
+        let q = lanes(qs);
+        let check = |name: &str, batch: Command<N, [f64; 4]>, k: usize, one: Command<N>| {
+            for i in 0..N {
+                assert_eq!(
+                    batch.value[i][k].to_bits(),
+                    one.value[i].to_bits(),
+                    "{name}[{i}] lane {k}"
+                );
+            }
+            let c = batch.conditioning;
+            let got = [
+                c.manipulability[k],
+                c.singular_value[k],
+                c.damping[k],
+                c.constraint_conditioning[k],
+            ];
+            let o = one.conditioning;
+            let want = [
+                o.manipulability,
+                o.singular_value,
+                o.damping,
+                o.constraint_conditioning,
+            ];
+            assert_eq!(
+                got.map(f64::to_bits),
+                want.map(f64::to_bits),
+                "{name} report lane {k}"
+            );
+        };
+        let clik = B::clik_batch(&q, &t, &g);
+        let priority = B::task_priority_batch(&q, &t, &g);
+        let reference = JointTarget::<N, [f64; 4]> {
+            q: lanes(qds),
+            qd: lanes(qds),
+            qdd: q,
+        };
+        let joint = JointGains::<N, [f64; 4]> {
+            kp: [[100.0; 4]; N],
+            kd: [[20.0; 4]; N],
+        };
+        let tau = B::computed_torque_batch(&q, &lanes(qds), &reference, &joint);
+        for k in 0..4 {
+            check("clik", clik, k, B::clik(&qs[k], &targets[k], &gains[k]));
+            check(
+                "task_priority",
+                priority,
+                k,
+                B::task_priority(&qs[k], &targets[k], &gains[k]),
+            );
+            let one = JointTarget {
+                q: qds[k],
+                qd: qds[k],
+                qdd: qs[k],
+            };
+            let joint1 = JointGains {
+                kp: [100.0; N],
+                kd: [20.0; N],
+            };
+            let want = B::computed_torque(&qs[k], &qds[k], &one, &joint1);
+            for i in 0..N {
+                assert_eq!(
+                    tau[i][k].to_bits(),
+                    want[i].to_bits(),
+                    "computed_torque[{i}] lane {k}"
+                );
+            }
+        }
+    }
 }

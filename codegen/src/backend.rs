@@ -53,6 +53,10 @@ pub trait Backend {
     fn input_array(&self, name: TokenStream) -> TokenStream {
         quote! { *#name }
     }
+    /// A scalar field of a struct argument (`target.position[0]`) as bound.
+    fn input_scalar(&self, field: TokenStream) -> TokenStream {
+        field
+    }
     /// An output value as returned: a literal, a name, or a negated name.
     fn output(&self, value: TokenStream, kind: OutputKind) -> TokenStream {
         let _ = kind;
@@ -265,6 +269,10 @@ impl Backend for Batch<'_> {
 
     fn input_array(&self, name: TokenStream) -> TokenStream {
         quote! { #name.map(::kinodyn::batch::Lanes) }
+    }
+
+    fn input_scalar(&self, field: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::batch::Lanes(#field) }
     }
 
     fn output(&self, value: TokenStream, kind: OutputKind) -> TokenStream {

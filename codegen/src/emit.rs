@@ -64,7 +64,8 @@ pub fn lowered_with(
                         let id = names.var(v);
                         let f = format_ident!("{}", field.name);
                         let index = field.index.iter().map(|&i| Literal::usize_unsuffixed(i));
-                        bindings.push(quote! { let #id = #name.#f #([#index])*; });
+                        let field = backend.input_scalar(quote! { #name.#f #([#index])* });
+                        bindings.push(quote! { let #id = #field; });
                     }
                 }
             }
@@ -92,14 +93,7 @@ pub fn lowered_with(
     for o in &f.outputs {
         let scalars: Vec<TokenStream> = program.outputs[start..start + o.roots.len()]
             .iter()
-            .map(|r| {
-                let kind = match (r.value, r.negated) {
-                    (Value::Const(_), _) => OutputKind::Literal,
-                    (_, false) => OutputKind::Name,
-                    (_, true) => OutputKind::Negated,
-                };
-                backend.output(names.operand(r), kind)
-            })
+            .map(|r| backend.output(names.operand(r), output_kind(r)))
             .collect();
         start += o.roots.len();
         match o.shape {
@@ -136,7 +130,8 @@ pub fn lowered_with(
             let start = f.outputs[0].roots.len();
             let fields = CONDITIONING_FIELDS.iter().enumerate().map(|(i, field)| {
                 let field = Ident::new(field, Span::call_site());
-                let value = names.operand(&program.outputs[start + i]);
+                let r = &program.outputs[start + i];
+                let value = backend.output(names.operand(r), output_kind(r));
                 quote! { #field: #value }
             });
             (
@@ -174,6 +169,15 @@ pub fn lowered_with(
             #(#body)*
             #ret
         }
+    }
+}
+
+/// What an output operand is, for [`Backend::output`].
+fn output_kind(r: &Operand) -> OutputKind {
+    match (r.value, r.negated) {
+        (Value::Const(_), _) => OutputKind::Literal,
+        (_, false) => OutputKind::Name,
+        (_, true) => OutputKind::Negated,
     }
 }
 

@@ -255,12 +255,6 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
     }
     if let Some(control) = &spec.control {
         defects.extend(fit(model.dof(), control, |message| spec_error(message)));
-        if spec.batch.is_some() && !control.laws.is_empty() {
-            let message =
-                "the control laws have no batch version yet: leave out `control` or `batch`";
-            let e = spec_error(message);
-            defects.push(Defect::with_model(Where::Control, message, e));
-        }
     }
     let heavy = spec
         .functions
@@ -417,7 +411,6 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
                 .functions
                 .iter()
                 .zip(&programs)
-                .filter(|(f, _)| f.args.iter().all(Arg::is_array))
                 .map(|(f, program)| emit::lowered_with(&batch, program, f, n)),
         );
     }
