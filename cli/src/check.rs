@@ -30,6 +30,8 @@ pub struct Options<'a> {
     pub seed: u64,
     /// Largest error allowed per quantity.
     pub tolerance: f64,
+    /// `--joint-order`, when given.
+    pub joint_order: Option<&'a robot::JointOrderArg>,
     /// Show cargo's output on failures.
     pub verbose: bool,
 }
@@ -46,7 +48,7 @@ pub fn run(opts: &Options) -> Result<bool> {
     if samples > MAX_SAMPLES {
         crate::fail!("--samples {samples} is more than the maximum, {MAX_SAMPLES}");
     }
-    let loaded = robot::load(opts.urdf)?;
+    let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
     robot::end_effector(&loaded.model, opts.ee)?;
     let model = &loaded.model;
     // The harness keeps q, q̇, q̈ and τ of every sample: 4 · n f64.

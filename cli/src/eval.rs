@@ -114,6 +114,8 @@ pub struct Options<'a> {
     pub input: &'a Path,
     /// Which engine.
     pub engine: Engine,
+    /// `--joint-order`, when given.
+    pub joint_order: Option<&'a robot::JointOrderArg>,
     /// Show cargo's output on failures, and the scratch crate used.
     pub verbose: bool,
 }
@@ -124,7 +126,7 @@ pub struct Options<'a> {
 /// (the generated program runs once per chunk of at most
 /// [`CHUNK_VALUES`] output values), so memory stays bounded by a chunk.
 pub fn run(opts: &Options) -> Result<()> {
-    let loaded = robot::load(opts.urdf)?;
+    let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
     let mut model = loaded.model;
     let limits = crate::limits();
     if model.dof() > limits.max_dof {

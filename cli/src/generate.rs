@@ -41,6 +41,8 @@ pub struct Options<'a> {
     pub laws: &'a [Law],
     /// The largest operation count of one function.
     pub max_ops: usize,
+    /// `--joint-order`, when given.
+    pub joint_order: Option<&'a robot::JointOrderArg>,
     /// Output file; stdout when `None` or `-`.
     pub output: Option<&'a Path>,
 }
@@ -51,7 +53,7 @@ pub fn run(opts: &Options) -> Result<()> {
     if let Some(p) = output {
         fsio::refuse_input_as_output(p, &[opts.urdf])?;
     }
-    let loaded = robot::load(opts.urdf)?;
+    let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
     robot::end_effector(&loaded.model, opts.ee)?;
     let name = match opts.name {
         Some(n) => n.to_string(),

@@ -80,6 +80,11 @@ enum Cmd {
         /// compiled (cached per robot and gravity).
         #[arg(long, value_enum, default_value = "reference")]
         engine: eval::Engine,
+        /// The order of the DoFs, of every vector and matrix index: document (the URDF's:
+        /// depth-first, children in <joint> order; the default), pinocchio (depth-first,
+        /// children by joint name), or every DoF's name once, comma-separated.
+        #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
+        joint_order: Option<robot::JointOrderArg>,
     },
     /// Write the generated Rust source of a robot: a standalone file for any crate that
     /// depends on `kinodyn`.
@@ -133,6 +138,12 @@ enum Cmd {
         /// (rustc needs about a millisecond per operation).
         #[arg(long, value_name = "N", default_value_t = kinodyn_codegen::robot::DEFAULT_MAX_OPS)]
         max_ops: usize,
+        /// The order of the DoFs, of every vector and matrix index: document (the URDF's:
+        /// depth-first, children in <joint> order; the default), pinocchio (depth-first,
+        /// children by joint name), or every DoF's name once, comma-separated.
+        #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
+        joint_order: Option<robot::JointOrderArg>,
+
         /// Output file; stdout when absent or `-`.
         #[arg(short, long, value_name = "FILE.rs")]
         output: Option<PathBuf>,
@@ -154,6 +165,11 @@ enum Cmd {
         /// Largest error per quantity: |generated − reference| / max(1, |reference|).
         #[arg(long, default_value_t = 1e-10)]
         tolerance: f64,
+        /// The order of the DoFs, of every vector and matrix index: document (the URDF's:
+        /// depth-first, children in <joint> order; the default), pinocchio (depth-first,
+        /// children by joint name), or every DoF's name once, comma-separated.
+        #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
+        joint_order: Option<robot::JointOrderArg>,
     },
     /// Operation counts (add, mul, div, sqrt, sin_cos) and emitted lines of each generated
     /// function, and the generation time.
@@ -292,11 +308,13 @@ fn run(cli: Cli) -> Result<ExitCode> {
             ee,
             input,
             engine,
+            joint_order,
         } => eval::run(&eval::Options {
             urdf,
             ee,
             input,
             engine: *engine,
+            joint_order: joint_order.as_ref(),
             verbose,
         })?,
         Cmd::Gen {
@@ -312,6 +330,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             constraints,
             control,
             max_ops,
+            joint_order,
             output,
         } => generate::run(&generate::Options {
             urdf,
@@ -326,6 +345,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             constraints,
             laws: control.as_ref().map_or(&[], |l| l.0.as_slice()),
             max_ops: *max_ops,
+            joint_order: joint_order.as_ref(),
             output: output.as_deref(),
         })?,
         Cmd::Check {
@@ -334,6 +354,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             samples,
             seed,
             tolerance,
+            joint_order,
         } => {
             let passed = check::run(&check::Options {
                 urdf,
@@ -341,6 +362,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 samples: *samples,
                 seed: *seed,
                 tolerance: *tolerance,
+                joint_order: joint_order.as_ref(),
                 verbose,
             })?;
             if !passed {

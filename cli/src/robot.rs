@@ -6,7 +6,7 @@ use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::task::TaskKind;
 use kinodyn_model::urdf::MAX_MAGNITUDE;
-use kinodyn_model::{ErrorKind, Model};
+use kinodyn_model::{ErrorKind, JointOrder, Model};
 
 use crate::error::Result;
 use crate::fail;
@@ -24,6 +24,12 @@ pub struct Loaded {
 /// those bytes, which are the text embedded in generated code (errors are
 /// the model's one-line messages).
 pub fn load(path: &Path) -> Result<Loaded> {
+    load_ordered(path, None)
+}
+
+/// As [`load`], the DoFs in the order of `--joint-order` when given (a list
+/// that does not fit the robot is reported as a bad value of the flag).
+pub fn load_ordered(path: &Path, order: Option<&JointOrderArg>) -> Result<Loaded> {
     let shown = path.display().to_string();
     let limit = crate::limits().max_input_bytes;
     let text = match fsio::read_text(path, limit) {
@@ -34,8 +40,50 @@ pub fn load(path: &Path) -> Result<Loaded> {
             return Err(kinodyn_model::Error::file(shown, ErrorKind::Io { message }).into());
         }
     };
-    let model = Model::from_urdf_str(&text, &shown)?;
+    let Some(order) = order else {
+        let model = Model::from_urdf_str(&text, &shown)?;
+        return Ok(Loaded { model, text });
+    };
+    let model =
+        Model::from_urdf_str_ordered(&text, &shown, &order.order).map_err(|e| match e.kind {
+            ErrorKind::BadJointOrder { .. } => crate::error::CliError::new(format!(
+                "invalid value '{}' for '--joint-order <ORDER>': {e}",
+                shown_name(&order.given)
+            )),
+            _ => e.into(),
+        })?;
     Ok(Loaded { model, text })
+}
+
+/// A `--joint-order` value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointOrderArg {
+    /// The order.
+    pub order: JointOrder,
+    /// The value as given on the command line (for messages).
+    pub given: String,
+}
+
+/// `pinocchio`, `document` or `joint1,joint2,…` → a joint order (clap value
+/// parser); whether the names are the robot's DoFs is checked with the model.
+pub fn parse_joint_order(text: &str) -> std::result::Result<JointOrderArg, String> {
+    let order = match text.trim() {
+        "pinocchio" => JointOrder::Pinocchio,
+        "document" => JointOrder::Document,
+        _ => {
+            let names: Vec<&str> = text.split(',').map(str::trim).collect();
+            if let Some(k) = names.iter().position(|n| n.is_empty()) {
+                return Err(format!(
+                    "entry {k} is empty: expected pinocchio, document, or the DoF names separated by commas (joint1,joint2,...)"
+                ));
+            }
+            JointOrder::names(&names)
+        }
+    };
+    Ok(JointOrderArg {
+        order,
+        given: text.to_string(),
+    })
 }
 
 /// The frame index of the end-effector link (the error lists the closest names).

@@ -20,7 +20,7 @@
 
 use std::path::{Path, PathBuf};
 
-use kinodyn_model::Model;
+use kinodyn_model::{JointOrder, Model};
 
 use crate::control::Law;
 use crate::error::{Defect, Error, Where};
@@ -41,6 +41,7 @@ use crate::text;
 pub struct Builder {
     urdf: PathBuf,
     options: Options,
+    joint_order: JointOrder,
     file_name: Option<String>,
 }
 
@@ -56,6 +57,7 @@ impl Builder {
         Builder {
             urdf,
             options: Options::new(RobotSpec::new(&type_name(&stem), "")),
+            joint_order: JointOrder::Document,
             file_name: None,
         }
     }
@@ -135,6 +137,16 @@ impl Builder {
         self
     }
 
+    /// The order of the DoFs, of every vector and matrix index and of
+    /// `JOINT_NAMES` (default: the URDF's document order): e.g.
+    /// [`JointOrder::Pinocchio`], or [`JointOrder::names`] of every DoF
+    /// once (checked when generating; `q[i]` in a constraint counts in this
+    /// order too).
+    pub fn joint_order(mut self, order: JointOrder) -> Builder {
+        self.joint_order = order;
+        self
+    }
+
     /// The output file name in the directory (default: the name in snake case + `.rs`).
     pub fn file_name(mut self, name: &str) -> Builder {
         self.file_name = Some(name.to_string());
@@ -165,7 +177,7 @@ impl Builder {
         let shown = path.display().to_string();
         // Read once: the text validated is the text embedded.
         let text = kinodyn_model::read_urdf(&path, kinodyn_model::MAX_URDF_BYTES)?;
-        let model = Model::from_urdf_str(&text, &shown)?;
+        let model = Model::from_urdf_str_ordered(&text, &shown, &self.joint_order)?;
         let spec = resolve(&model, &shown, &self.options)?;
         let embed = UrdfEmbed::Tracked { path: shown, text };
         Ok(generate(&model, &spec, &embed)?.to_file())

@@ -44,3 +44,5 @@ mod vec3;
 pub use builder::Builder;
 pub use error::Error;
 pub use expr::{Graph, Id, Node, Var};
+/// The order of the generalised coordinates ([`Builder::joint_order`]).
+pub use kinodyn_model::JointOrder;

@@ -6,6 +6,8 @@
 //! option   := 'ee'         '=' string
 //!           | 'gravity'    '=' '[' number ( ',' number )* ','? ']'
 //!           | 'functions'  '=' '[' ident  ( ',' ident  )* ','? ']'
+//!           | 'joint_order' '=' ( ident | '[' string ( ',' string )* ','? ']' )
+//!                                                            (pinocchio | document)
 //!           | 'task'       '=' ident                          (pose | position)
 //!           | 'constraint' '(' ident '=' expr ','? ')'        (repeatable)
 //!           | 'control'    '=' ( '[' ident ( ',' ident )* ','? ']' | 'all' )
@@ -34,7 +36,8 @@ use syn::{Expr, Ident, LitFloat, LitInt, LitStr, Token, bracketed, parenthesized
 
 use crate::ctxt::Ctxt;
 use crate::symbol::{
-    self, ALL, BATCH, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, OPTIONS, SCALAR, Symbol, TASK,
+    self, ALL, BATCH, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, JOINT_ORDER, OPTIONS, SCALAR,
+    Symbol, TASK,
 };
 
 /// The attribute as written.
@@ -68,6 +71,8 @@ pub enum Value {
     Scalar(Ident),
     /// `batch = 4`, the count unchecked.
     Batch(LitInt),
+    /// `joint_order = pinocchio` or `joint_order = ["a", "b"]`, unchecked.
+    JointOrder(JointOrder),
     /// `task = pose`, the name unchecked.
     Task(Ident),
     /// `constraint(name = expr)`, the expression unresolved.
@@ -84,6 +89,14 @@ pub struct Declared {
     pub name: Ident,
     /// Its expression, in the constraint language.
     pub expr: Expr,
+}
+
+/// The value of `joint_order`.
+pub enum JointOrder {
+    /// A word: `pinocchio`, `document` (checked later).
+    Rule(Ident),
+    /// `["a", "b", …]`: the DoF names.
+    List(List<LitStr>),
 }
 
 /// The value of `control`.
@@ -184,6 +197,7 @@ fn parse_option(input: ParseStream, cx: &Ctxt) -> Option<Opt> {
         FUNCTIONS => option_value(input, &key, symbol, parse_functions).map(Value::Functions),
         SCALAR => option_value(input, &key, symbol, parse_word).map(Value::Scalar),
         BATCH => option_value(input, &key, symbol, parse_lanes).map(Value::Batch),
+        JOINT_ORDER => option_value(input, &key, symbol, parse_joint_order).map(Value::JointOrder),
         TASK => option_value(input, &key, symbol, parse_word).map(Value::Task),
         CONSTRAINT => parse_constraint(input, &key).map(Value::Constraint),
         CONTROL => option_value(input, &key, symbol, parse_control).map(Value::Control),
@@ -235,6 +249,7 @@ fn example(symbol: Symbol) -> &'static str {
         FUNCTIONS => "`functions = [fk, jacobian, dynamics]`",
         SCALAR => "`scalar = f32` or `scalar = f64`",
         BATCH => "`batch = 4`",
+        JOINT_ORDER => "`joint_order = pinocchio` or `joint_order = [\"joint1\", \"joint2\"]`",
         TASK => "`task = pose` or `task = position`",
         CONSTRAINT => "`constraint(elbow_height = pos(\"link4\").z)`",
         CONTROL => "`control = [clik, task_priority]` or `control = all`",
@@ -368,6 +383,34 @@ fn parse_word(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
         value,
         format!("expected the {what}: {}", example(symbol)),
     ))
+}
+
+fn parse_joint_order(input: ParseStream, symbol: Symbol) -> syn::Result<JointOrder> {
+    if input.peek(Ident::peek_any) {
+        return input.call(Ident::parse_any).map(JointOrder::Rule);
+    }
+    if input.peek(LitStr) {
+        let lit: LitStr = input.parse()?;
+        return Err(syn::Error::new(
+            lit.span(),
+            format!(
+                "the joint names are a list in brackets, `joint_order = [\"{}\", …]`, or a rule \
+                 word: {}",
+                lit.value(),
+                example(symbol)
+            ),
+        ));
+    }
+    parse_list(input, symbol, |content| {
+        if content.peek(LitStr) {
+            content.parse()
+        } else {
+            Err(content.error(
+                "expected a joint name, a string literal: `joint_order = [\"joint1\", \"joint2\"]`",
+            ))
+        }
+    })
+    .map(JointOrder::List)
 }
 
 fn parse_control(input: ParseStream, symbol: Symbol) -> syn::Result<Laws> {

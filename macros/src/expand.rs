@@ -5,6 +5,7 @@
 use kinodyn_codegen::error::{Defect, Where};
 use kinodyn_codegen::options::{self, Declared, Options, Written};
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
+use kinodyn_model::{ErrorKind, JointOrder, Model};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 use syn::LitStr;
@@ -29,6 +30,12 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     let name = valid::item(&item, &cx);
     let Some(urdf) = checked.urdf.as_ref().and_then(|lit| urdf::load(lit, &cx)) else {
         return fallback(cx, item);
+    };
+    // A bad order is reported: the other options are still checked, in the
+    // document order.
+    let model = match &checked.joint_order {
+        Some(order) => ordered(&urdf, order, &cx).unwrap_or_else(|| urdf.model.clone()),
+        None => urdf.model.clone(),
     };
     // A bad item is reported already: its options are still checked, under
     // a stand-in name.
@@ -57,7 +64,7 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
             .collect();
         options.laws = control.laws.clone();
     }
-    let spec = match options::resolve_spanned(&urdf.model, &urdf.written, &options) {
+    let spec = match options::resolve_spanned(&model, &urdf.written, &options) {
         Ok(spec) => Some(spec),
         Err(spanned) => {
             for (defect, span) in spanned.error.defects.iter().zip(spanned.spans) {
@@ -74,7 +81,7 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
         return fallback(cx, item);
     };
     match generate(
-        &urdf.model,
+        &model,
         &spec,
         &UrdfEmbed::Tracked {
             path: urdf.absolute,
@@ -99,6 +106,36 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
             fallback(cx, item)
         }
     }
+}
+
+/// The model in the order asked for, or `None` with every defect of the
+/// order reported: a listed name that is not a DoF, or a repeated one, on
+/// its literal; DoFs left out on the list.
+fn ordered(urdf: &urdf::Urdf, order: &valid::JointOrder, cx: &Ctxt) -> Option<Model> {
+    let names = match &order.order {
+        JointOrder::Names(names) => names,
+        rule => {
+            return Model::from_urdf_str_ordered(&urdf.text, &urdf.absolute, rule)
+                .map_err(|mut e| {
+                    e.file = urdf.written.clone();
+                    cx.error(order.span, e);
+                })
+                .ok();
+        }
+    };
+    let defects = urdf.model.joint_order_defects(names);
+    if defects.is_empty() {
+        return urdf.model.with_joint_order(names).ok();
+    }
+    for mut e in defects {
+        e.file = urdf.written.clone();
+        let span = match e.kind {
+            ErrorKind::BadJointOrder { entry: Some(k), .. } => order.entries.get(k).copied(),
+            _ => None,
+        };
+        cx.error(span.unwrap_or(order.span), e);
+    }
+    None
 }
 
 /// Reports `defect` on the token it is about (`span`: where in a constraint

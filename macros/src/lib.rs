@@ -45,7 +45,8 @@ mod tests;
 ///
 /// ```text
 /// #[derive_robot("path/to/robot.urdf", ee = "link", gravity = [x, y, z], functions = [name, …],
-///                scalar = f32, task = pose, constraint(name = <expr>), …, control = [law, …])]
+///                scalar = f32, joint_order = pinocchio, task = pose, constraint(name = <expr>), …,
+///                control = [law, …])]
 /// ```
 ///
 /// - **the URDF path** (first, a string literal, required). A relative path
@@ -83,6 +84,15 @@ mod tests;
 ///   `L` configurations per call, one per SIMD lane (`kinodyn::batch`):
 ///   `q: &[[f64; L]; N]` is `q[joint][lane]`, results get a trailing lane
 ///   index; lane `k` is bit-identical to the scalar function. No laws.
+/// - **`joint_order = pinocchio`**, **`joint_order = ["j1", "j2", …]`** or
+///   **`joint_order = document`** (default): the order of the DoFs, of
+///   every vector and matrix index and of `JOINT_NAMES`. `document` is
+///   depth-first from the root link with the children of a link in the
+///   order of their `<joint>` elements; `pinocchio` is Pinocchio's order
+///   (depth-first, the children of a link sorted by joint name); a list
+///   names every DoF (moving joint that is not a `<mimic>`) exactly once, in
+///   any order (`kinodyn_model::order`). `q[i]` in a constraint counts in
+///   this order.
 /// - **`task = pose`** or **`task = position`**: the end-effector part of the
 ///   augmented task, m = 6 or 3 rows (default `pose` when any of the
 ///   task-space options is given).
@@ -129,7 +139,9 @@ mod tests;
 /// unknown, duplicate or missing option, a bad value, an unknown link or
 /// joint in a constraint (on its string literal, with the closest names), a
 /// constraint expression outside the language (on the offending part), an
-/// unknown law or task, a repeated constraint name, more constraints than
+/// unknown law or task, a repeated constraint name, a joint order that
+/// names an unknown, fixed or mimic joint or repeats one (on its literal,
+/// with the closest names) or leaves a DoF out (on the list), more constraints than
 /// the robot has room for (on the first that does not fit), or an item that
 /// is not a unit struct. The struct itself is still emitted, so the rest of the
 /// crate does not add errors about a missing type.

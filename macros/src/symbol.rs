@@ -34,9 +34,21 @@ pub const CONSTRAINT: Symbol = Symbol("constraint");
 /// `control = [clik, …]` or `control = all`: the control laws to emit.
 pub const CONTROL: Symbol = Symbol("control");
 
+/// `joint_order = pinocchio` or `joint_order = ["j1", "j2", …]`: the order
+/// of the DoFs (default: the URDF's document order).
+pub const JOINT_ORDER: Symbol = Symbol("joint_order");
+
 /// Every option, in the order the documentation and messages list them.
 pub const OPTIONS: &[Symbol] = &[
-    EE, GRAVITY, FUNCTIONS, SCALAR, BATCH, TASK, CONSTRAINT, CONTROL,
+    EE,
+    GRAVITY,
+    FUNCTIONS,
+    SCALAR,
+    BATCH,
+    JOINT_ORDER,
+    TASK,
+    CONSTRAINT,
+    CONTROL,
 ];
 
 /// The options that may be given more than once (exempt from the
@@ -49,6 +61,11 @@ pub const CONTROL_OPTIONS: &[Symbol] = &[TASK, CONSTRAINT, CONTROL];
 
 /// `control = all`: every law.
 pub const ALL: Symbol = Symbol("all");
+
+/// `joint_order = pinocchio`: Pinocchio's order.
+pub const PINOCCHIO: Symbol = Symbol("pinocchio");
+/// `joint_order = document`: the URDF's document order (the default).
+pub const DOCUMENT: Symbol = Symbol("document");
 
 impl Symbol {
     /// The option `ident` names, if it is one.

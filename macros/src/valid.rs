@@ -16,9 +16,11 @@ use quote::quote;
 use syn::ext::IdentExt;
 use syn::{Fields, Item, LitStr};
 
-use crate::attr::{Attr, Declared, Laws, List, Number, Value};
+use crate::attr::{self, Attr, Declared, Laws, List, Number, Value};
 use crate::ctxt::Ctxt;
-use crate::symbol::{self, CONTROL_OPTIONS, EE, Symbol, function_names, law_names};
+use crate::symbol::{
+    self, CONTROL_OPTIONS, DOCUMENT, EE, PINOCCHIO, Symbol, function_names, law_names,
+};
 
 /// The options, checked; defaults filled in.
 pub struct Options {
@@ -34,8 +36,21 @@ pub struct Options {
     pub scalar: Scalar,
     /// The lane count and its literal, when given (the range is codegen's check).
     pub batch: Option<(usize, Span)>,
+    /// The joint order, when given.
+    pub joint_order: Option<JointOrder>,
     /// The task-space part, when any of `task`, `constraint`, `control` is given.
     pub control: Option<Control>,
+}
+
+/// `joint_order`, checked as far as possible without the model (whether the
+/// names are the robot's DoFs is the model's check, reported in `expand`).
+pub struct JointOrder {
+    /// The order.
+    pub order: kinodyn_model::JointOrder,
+    /// The span of each listed name (empty for a rule).
+    pub entries: Vec<Span>,
+    /// The whole value.
+    pub span: Span,
 }
 
 /// `task`, `constraint(…)` and `control`, checked as far as possible
@@ -64,6 +79,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         functions: Kind::defaults(),
         scalar: Scalar::F64,
         batch: None,
+        joint_order: None,
         control: None,
     };
     if let Some(urdf) = &options.urdf
@@ -120,6 +136,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
                     format!("`batch` takes a lane count, 1 to {MAX_LANES} (e.g. `batch = 4`)"),
                 ),
             },
+            Some(Value::JointOrder(value)) => options.joint_order = joint_order(&value, cx),
             Some(Value::Task(ident)) => {
                 let control = options.control.as_mut().expect("created above");
                 control.task = task(&ident, cx).map(|kind| (kind, ident.span()));
@@ -242,6 +259,50 @@ fn scalar(ident: &Ident, cx: &Ctxt) -> Option<Scalar> {
     };
     cx.error(ident.span(), message);
     None
+}
+
+fn joint_order(value: &attr::JointOrder, cx: &Ctxt) -> Option<JointOrder> {
+    use kinodyn_model::JointOrder as Order;
+    match value {
+        attr::JointOrder::Rule(ident) => {
+            let name = ident.unraw().to_string();
+            let rules = [(PINOCCHIO, Order::Pinocchio), (DOCUMENT, Order::Document)];
+            if let Some((_, order)) = rules.iter().find(|(s, _)| name == s.0) {
+                return Some(JointOrder {
+                    order: order.clone(),
+                    entries: Vec::new(),
+                    span: ident.span(),
+                });
+            }
+            let close = kinodyn_model::model::closest(&name, rules.iter().map(|(s, _)| s.0));
+            let accepted = "`pinocchio` (depth-first, the children of a link by joint name), \
+                            `document` (the URDF's order, the default) or a list of joint names \
+                            `[\"joint1\", \"joint2\", …]`";
+            let message = match close.first() {
+                Some(best) => format!(
+                    "unknown joint order `{name}`; did you mean `{best}`? The order is {accepted}"
+                ),
+                None => format!("unknown joint order `{name}`; the order is {accepted}"),
+            };
+            cx.error(ident.span(), message);
+            None
+        }
+        attr::JointOrder::List(list) => {
+            if list.items.is_empty() {
+                cx.error(
+                    list.span,
+                    "`joint_order` is empty: name every DoF once, write `joint_order = pinocchio`, \
+                     or leave the option out for the URDF's order",
+                );
+                return None;
+            }
+            Some(JointOrder {
+                order: Order::Names(list.items.iter().map(LitStr::value).collect()),
+                entries: list.items.iter().map(LitStr::span).collect(),
+                span: list.span,
+            })
+        }
+    }
 }
 
 fn task(ident: &Ident, cx: &Ctxt) -> Option<TaskKind> {

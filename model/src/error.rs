@@ -184,6 +184,15 @@ pub enum ErrorKind {
         /// The closest existing DoF names, best first.
         suggestions: Vec<String>,
     },
+    /// A joint order (a list of DoF names) that does not name every DoF
+    /// exactly once ([`crate::Model::with_joint_order`]).
+    BadJointOrder {
+        /// The position in the list of the entry at fault (from 0); `None`
+        /// when the list as a whole is (it leaves DoFs out).
+        entry: Option<usize>,
+        /// What is wrong.
+        reason: String,
+    },
     /// Generation options that do not fit the model (e.g. more constraints
     /// than redundant degrees of freedom).
     Spec {
@@ -330,6 +339,14 @@ impl fmt::Display for ErrorKind {
                 write!(f, "no moving joint named \"{name}\"")?;
                 did_you_mean(f, suggestions)
             }
+            ErrorKind::BadJointOrder {
+                entry: Some(k),
+                reason,
+            } => write!(f, "joint order, entry {k}: {reason}"),
+            ErrorKind::BadJointOrder {
+                entry: None,
+                reason,
+            } => write!(f, "joint order: {reason}"),
             ErrorKind::Spec { message } => f.write_str(message),
             ErrorKind::TooLarge { what } => write!(f, "model too large: {what}"),
         }

@@ -8,7 +8,8 @@
 //!
 //! [`urdf`] reads the XML into plain element records (with line numbers) and
 //! checks every number; [`tree`] checks the topology, orders the joints
-//! depth-first, merges fixed joints and resolves `<mimic>`. Nothing here
+//! depth-first, merges fixed joints and resolves `<mimic>`; [`order`] puts
+//! the DoFs in another order (Pinocchio's, or a list of names). Nothing here
 //! panics on user input: every defect is an [`Error`] naming the file, the
 //! element and what is wrong.
 //!
@@ -32,6 +33,7 @@
 
 pub mod error;
 pub mod model;
+pub mod order;
 pub mod pose;
 pub mod text;
 pub mod tree;
@@ -39,13 +41,37 @@ pub mod urdf;
 
 pub use error::{Error, ErrorKind};
 pub use model::{Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source};
+pub use order::JointOrder;
 pub use pose::{Mat3, Pose, Vec3};
 
 impl Model {
-    /// Parses and validates URDF text; `path` is only used in messages and headers.
+    /// Parses and validates URDF text; `path` is only used in messages and
+    /// headers. The DoFs are in document order ([`JointOrder::Document`]).
     pub fn from_urdf_str(text: &str, path: &str) -> Result<Model, Error> {
+        Model::from_urdf_str_ordered(text, path, &JointOrder::Document)
+    }
+
+    /// As [`Model::from_urdf_str`], the DoFs in `order`.
+    pub fn from_urdf_str_ordered(
+        text: &str,
+        path: &str,
+        order: &JointOrder,
+    ) -> Result<Model, Error> {
         let document = urdf::parse(text, path)?;
-        tree::build(&document, path, fnv1a64(text.as_bytes()))
+        Model::from_document(&document, path, fnv1a64(text.as_bytes()), order)
+    }
+
+    /// Validates element records ([`tree::build`]) and puts the DoFs in
+    /// `order`; `path` and `hash` (of the bytes the records were read from)
+    /// go into [`Source`].
+    pub fn from_document(
+        document: &urdf::Document,
+        path: &str,
+        hash: u64,
+        order: &JointOrder,
+    ) -> Result<Model, Error> {
+        let model = tree::build(document, path, hash)?;
+        order.apply(model, document)
     }
 
     /// Reads, parses and validates a URDF file of at most [`MAX_URDF_BYTES`].

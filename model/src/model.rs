@@ -8,7 +8,9 @@
 //! Conventions (see docs/DESIGN.md): SI units; body `i` is the child link of
 //! moving joint `i` and its frame is that joint's frame; joints are numbered
 //! depth-first from the root, children in document order, so
-//! `joints[i].parent < i`.
+//! `joints[i].parent < i`. The DoFs are the non-mimic joints in that order
+//! unless [`Model::with_joint_order`] put them in another
+//! ([`crate::order`]).
 
 use crate::error::{Error, ErrorKind};
 use crate::pose::{Mat3, Pose, Vec3, add, mat_add, parallel_axis, rotate_tensor, scale, sub};
@@ -193,7 +195,9 @@ pub struct Model {
     pub root_link: String,
     /// Moving joints, depth-first from the root; `joints[i].parent < Some(i)`.
     pub joints: Vec<Joint>,
-    /// Generalised coordinates in order (mimic joints have none).
+    /// Generalised coordinates in order (mimic joints have none): the
+    /// non-mimic joints in joint order, or as [`Model::with_joint_order`]
+    /// put them.
     pub dofs: Vec<Dof>,
     /// Every link as a frame, in depth-first order (the root link first).
     pub frames: Vec<Frame>,

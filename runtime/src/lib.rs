@@ -4,6 +4,7 @@
 //!
 //! * `std` (default): everything — the [`Robot`], [`Kinematics`] and
 //!   [`Dynamics`] traits, the numeric [`Reference`], the [`check`](mod@check) harness,
+//!   [`JointMap`] (another tool's joint order ↔ the robot's),
 //!   [`sim`], [`synthetic`] robots, [`trajectory`], [`Rng`],
 //!   [`control::reference`], the [`derive_robot`] macro and the re-exports
 //!   of [`nalgebra`] and the [`model`] (`kinodyn-model`).
@@ -47,6 +48,8 @@ pub mod math;
 #[cfg(feature = "std")]
 pub mod check;
 #[cfg(feature = "std")]
+pub mod joints;
+#[cfg(feature = "std")]
 pub mod reference;
 #[cfg(any(feature = "std", test))]
 pub mod rng;
@@ -61,6 +64,8 @@ pub mod trajectory;
 
 #[cfg(feature = "std")]
 pub use check::{Report, Samples, Tolerance, check};
+#[cfg(feature = "std")]
+pub use joints::JointMap;
 #[cfg(feature = "std")]
 pub use kinodyn_macros::derive_robot;
 #[cfg(feature = "std")]
