@@ -1114,3 +1114,153 @@ fn gen_scalar_f32_is_the_builders_f32_file() {
     ]);
     assert_one_error(&laws, "the control laws are generated in f64 only");
 }
+
+// ------------------------------------------------------------ joint order
+
+/// `--joint-order pinocchio` makes Pinocchio's order the model order: the
+/// fixture's arrays go in as they are (no `joint_names` in the input).
+#[test]
+fn eval_in_pinocchio_order_takes_the_fixture_as_it_is() {
+    let (fx, _) = fixture("order_tree");
+    let identity: Vec<usize> = (0..fx.joint_names.len()).collect();
+    let mut input: Value = serde_json::from_str(&input_for(&fx, &identity)).unwrap();
+    input.as_object_mut().unwrap().remove("joint_names");
+    let args = |order: &'static str| {
+        [
+            "eval",
+            "robots/extra/order_tree.urdf",
+            "--ee",
+            "tip",
+            "--input",
+            "-",
+            "--joint-order",
+            order,
+        ]
+    };
+    let out = json_of(&args("pinocchio"), &input.to_string());
+    compare("order_tree", &fx, &identity, &out);
+    // The same list written out.
+    let names = fx.joint_names.join(",");
+    let listed = [
+        "eval",
+        "robots/extra/order_tree.urdf",
+        "--ee",
+        "tip",
+        "--input",
+        "-",
+        "--joint-order",
+        &names,
+    ];
+    assert_eq!(json_of(&listed, &input.to_string()), out);
+    // In document order the same arrays mean other joints.
+    let document = json_of(&args("document"), &input.to_string());
+    assert_ne!(document["joint_names"], out["joint_names"]);
+}
+
+#[test]
+fn gen_in_pinocchio_order() {
+    let generate = |extra: &[&str]| {
+        let mut args = vec![
+            "gen",
+            "robots/extra/order_tree.urdf",
+            "--ee",
+            "tip",
+            "--functions",
+            "fk",
+        ];
+        args.extend_from_slice(extra);
+        let out = kinodyn(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        stdout(&out)
+    };
+    let pinocchio = generate(&["--joint-order", "pinocchio"]);
+    assert!(
+        pinocchio.contains(
+            r#"pub const JOINT_NAMES: [&'static str; 9] = [
+        "A_tool",
+        "a10","#
+        ),
+        "{pinocchio}"
+    );
+    assert!(pinocchio.contains("// Joint order: JOINT_NAMES, not the URDF's document order."));
+    assert!(pinocchio.contains(".and_then(|model| model.with_joint_order(&"));
+    let document = generate(&[]);
+    assert!(!document.contains("with_joint_order") && !document.contains("Joint order"));
+    assert_eq!(generate(&["--joint-order", "document"]), document);
+}
+
+#[test]
+fn a_bad_joint_order_is_one_error_line() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &[
+                "gen",
+                "robots/ur5.urdf",
+                "--ee",
+                "tool0",
+                "--joint-order",
+                "shoulder_pan_joint,elbow",
+            ],
+            "error: invalid value 'shoulder_pan_joint,elbow' for '--joint-order <ORDER>': robots/ur5.urdf: joint order, entry 1: no moving joint named \"elbow\"; did you mean \"elbow_joint\"?",
+        ),
+        (
+            &[
+                "eval",
+                "robots/ur5.urdf",
+                "--ee",
+                "tool0",
+                "--input",
+                "-",
+                "--joint-order",
+                "shoulder_pan_joint",
+            ],
+            "robots/ur5.urdf: joint order: it lacks \"shoulder_lift_joint\", \"elbow_joint\", \"wrist_1_joint\", \"wrist_2_joint\", \"wrist_3_joint\": name each of the robot's 6 DoFs once",
+        ),
+        (
+            &[
+                "check",
+                "robots/panda_fingers.urdf",
+                "--ee",
+                "panda_hand",
+                "--joint-order",
+                "pinocchio,panda_finger_joint2",
+            ],
+            "entry 0: no moving joint named \"pinocchio\"",
+        ),
+        (
+            &[
+                "check",
+                "robots/ur5.urdf",
+                "--ee",
+                "tool0",
+                "--joint-order",
+                "a,,b",
+            ],
+            "error: invalid value 'a,,b' for '--joint-order <ORDER>': entry 1 is empty",
+        ),
+    ];
+    for (args, part) in cases {
+        let out = kinodyn_with(args, &ur5_input(None, false));
+        assert!(out.stdout.is_empty(), "{args:?}");
+        assert_one_error(&out, part);
+    }
+}
+
+/// The compiled check in an order where the child comes first: the
+/// generated `Robot::model()` is in the same order, or this would fail.
+#[test]
+fn check_in_another_order_passes() {
+    let out = kinodyn(&[
+        "check",
+        "robots/double_pendulum_continuous.urdf",
+        "--ee",
+        "link2",
+        "--samples",
+        "200",
+        "--joint-order",
+        "joint2,joint1",
+    ]);
+    let text = stdout(&out);
+    assert_eq!(out.status.code(), Some(0), "{text}{}", stderr(&out));
+    assert!(text.trim_end().ends_with("passed"), "{text}");
+}

@@ -385,6 +385,7 @@ fn parse_word(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
     ))
 }
 
+/// A word (`pinocchio`, `document`) or a list of string literals.
 fn parse_joint_order(input: ParseStream, symbol: Symbol) -> syn::Result<JointOrder> {
     if input.peek(Ident::peek_any) {
         return input.call(Ident::parse_any).map(JointOrder::Rule);
@@ -394,10 +395,9 @@ fn parse_joint_order(input: ParseStream, symbol: Symbol) -> syn::Result<JointOrd
         return Err(syn::Error::new(
             lit.span(),
             format!(
-                "the joint names are a list in brackets, `joint_order = [\"{}\", …]`, or a rule \
-                 word: {}",
-                lit.value(),
-                example(symbol)
+                "the joint names are a list in brackets, `joint_order = [\"{}\", …]` (or a rule: \
+                 `joint_order = pinocchio`)",
+                lit.value()
             ),
         ));
     }

@@ -71,7 +71,7 @@ pub use kinodyn_macros::derive_robot;
 #[cfg(feature = "std")]
 pub use kinodyn_model as model;
 #[cfg(feature = "std")]
-pub use kinodyn_model::Model;
+pub use kinodyn_model::{JointOrder, Model};
 #[cfg(feature = "std")]
 pub use nalgebra;
 #[cfg(feature = "std")]
