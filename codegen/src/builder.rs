@@ -40,6 +40,10 @@ use crate::text;
 #[derive(Clone, Debug)]
 pub struct Builder {
     urdf: PathBuf,
+    /// The URDF text when it does not come from the file `urdf` (a
+    /// urdf-rs robot rendered by the model crate), or why it could not be
+    /// rendered.
+    text: Option<Result<String, kinodyn_model::Error>>,
     options: Options,
     joint_order: JointOrder,
     file_name: Option<String>,
@@ -56,10 +60,27 @@ impl Builder {
             .unwrap_or_else(|| "robot".into());
         Builder {
             urdf,
+            text: None,
             options: Options::new(RobotSpec::new(&type_name(&stem), "")),
             joint_order: JointOrder::Document,
             file_name: None,
         }
+    }
+
+    /// A builder for a robot urdf-rs has read (feature `urdf-rs`; the type
+    /// the `k` and openrr crates pass around); `name` stands for it in
+    /// messages and the header. The robot is validated as text is
+    /// ([`kinodyn_model::urdf_rs`], which also lists what urdf-rs hides) and
+    /// the code is the one its URDF text gives, embedding kinodyn's rendering
+    /// of its records ([`kinodyn_model::urdf_rs::to_urdf_text`]). The default
+    /// struct name is the robot's name in CamelCase; [`Builder::write`]
+    /// watches no file.
+    #[cfg(feature = "urdf-rs")]
+    pub fn from_urdf_rs(robot: &urdf_rs::Robot, name: &str) -> Builder {
+        let mut builder = Builder::new(name);
+        builder.options.spec.name = type_name(&robot.name);
+        builder.text = Some(kinodyn_model::urdf_rs::to_urdf_text(robot, name));
+        builder
     }
 
     /// The struct's name (default: the URDF file stem in CamelCase).
@@ -159,8 +180,11 @@ impl Builder {
         &self.options.spec
     }
 
-    /// The URDF path, resolved.
+    /// The URDF path, resolved (for `Builder::from_urdf_rs`: the name given).
     pub fn resolved_urdf(&self) -> PathBuf {
+        if self.text.is_some() {
+            return self.urdf.clone();
+        }
         match std::env::var_os("CARGO_MANIFEST_DIR") {
             Some(dir) if self.urdf.is_relative() => Path::new(&dir).join(&self.urdf),
             _ => self.urdf.clone(),
@@ -170,6 +194,13 @@ impl Builder {
     /// Generates the source text (without writing it); every defect of the
     /// options at once when they do not fit the URDF.
     pub fn source(&self) -> Result<String, Error> {
+        if let Some(text) = &self.text {
+            let text = text.clone()?;
+            let shown = self.urdf.display().to_string();
+            let model = Model::from_urdf_str_ordered(&text, &shown, &self.joint_order)?;
+            let spec = resolve(&model, &shown, &self.options)?;
+            return Ok(generate(&model, &spec, &UrdfEmbed::Inline(text))?.to_file());
+        }
         let path = self.resolved_urdf();
         // Canonical, as `#[derive_robot]` reads it: `URDF_PATH` and the
         // `include_bytes!` path then match the macro's for the same file.
@@ -192,9 +223,10 @@ impl Builder {
     /// refused, and so is a URDF path with a line break, which cargo could
     /// not be told to watch (it would read the rest as another directive).
     pub fn write(&self, dir: impl AsRef<Path>) -> Result<PathBuf, Error> {
+        let from_file = self.text.is_none();
         let urdf = self.resolved_urdf();
         let shown = urdf.display().to_string();
-        if shown.contains(['\n', '\r']) {
+        if from_file && shown.contains(['\n', '\r']) {
             return Err(Error::new(
                 text::comment(&shown),
                 vec![Defect::new(
@@ -222,13 +254,15 @@ impl Builder {
                 )],
             )
         };
-        if same_file(&out, &urdf) {
+        if from_file && same_file(&out, &urdf) {
             return Err(io(std::io::Error::other(
                 "the output would replace the URDF it is generated from",
             )));
         }
         write_atomic(&out, text.as_bytes()).map_err(io)?;
-        println!("cargo::rerun-if-changed={shown}");
+        if from_file {
+            println!("cargo::rerun-if-changed={shown}");
+        }
         Ok(out)
     }
 }

@@ -38,6 +38,8 @@ pub mod pose;
 pub mod text;
 pub mod tree;
 pub mod urdf;
+#[cfg(feature = "urdf-rs")]
+pub mod urdf_rs;
 
 pub use error::{Error, ErrorKind};
 pub use model::{Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source};

@@ -59,7 +59,8 @@ enum Kind {
 pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
     let at = |line: u32, element: String, kind: ErrorKind| Error {
         file: path.to_string(),
-        line: Some(line),
+        // 0: records without lines (converted from urdf-rs).
+        line: (line > 0).then_some(line),
         element: Some(element),
         kind,
     };

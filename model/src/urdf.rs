@@ -24,6 +24,10 @@ use crate::error::{Error, ErrorKind};
 use crate::pose::Vec3;
 
 /// The records of one URDF document, in document order.
+///
+/// Line numbers are 1-based; `0` means not known (records converted from
+/// another parser's types: `kinodyn_model::urdf_rs`, feature `urdf-rs`),
+/// and errors then name no line.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Document {
     /// The `<robot name="...">` attribute.
@@ -34,6 +38,102 @@ pub struct Document {
     pub links: Vec<Link>,
     /// The `<joint>` elements, in document order.
     pub joints: Vec<Joint>,
+}
+
+impl Document {
+    /// The records as URDF text that [`parse`] reads back to the same
+    /// records (line numbers aside): only `<link>` with its `<inertial>` and
+    /// `<joint>` with `<origin>`, `<parent>`, `<child>`, `<axis>`, `<limit>`
+    /// (when present) and `<mimic>`; every number in Rust's shortest
+    /// round-trip form, every name escaped for XML. It is what generated
+    /// code embeds for a robot that came from urdf-rs (`kinodyn_model::urdf_rs`).
+    ///
+    /// A name holding a character XML 1.0 cannot carry (a control character
+    /// other than tab, line feed and carriage return) gives text that
+    /// [`parse`] refuses; `kinodyn_model::urdf_rs::document` refuses such names
+    /// first.
+    pub fn to_urdf(&self) -> String {
+        use std::fmt::Write as _;
+        let num = |x: f64| format!("{x:?}");
+        let vec = |v: Vec3| format!("{} {} {}", num(v[0]), num(v[1]), num(v[2]));
+        let mut out = String::new();
+        let _ = writeln!(out, "<robot name=\"{}\">", xml_escape(&self.name));
+        for link in &self.links {
+            let name = xml_escape(&link.name);
+            let Some(inertial) = &link.inertial else {
+                let _ = writeln!(out, "  <link name=\"{name}\"/>");
+                continue;
+            };
+            let [ixx, ixy, ixz, iyy, iyz, izz] = inertial.inertia.map(num);
+            let _ = writeln!(
+                out,
+                "  <link name=\"{name}\">\n    <inertial>\n      <origin xyz=\"{}\" rpy=\"{}\"/>\n      <mass value=\"{}\"/>\n      <inertia ixx=\"{ixx}\" ixy=\"{ixy}\" ixz=\"{ixz}\" iyy=\"{iyy}\" iyz=\"{iyz}\" izz=\"{izz}\"/>\n    </inertial>\n  </link>",
+                vec(inertial.origin.xyz),
+                vec(inertial.origin.rpy),
+                num(inertial.mass),
+            );
+        }
+        for joint in &self.joints {
+            let _ = writeln!(
+                out,
+                "  <joint name=\"{}\" type=\"{}\">\n    <origin xyz=\"{}\" rpy=\"{}\"/>\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    <axis xyz=\"{}\"/>",
+                xml_escape(&joint.name),
+                xml_escape(&joint.kind),
+                vec(joint.origin.xyz),
+                vec(joint.origin.rpy),
+                xml_escape(&joint.parent),
+                xml_escape(&joint.child),
+                vec(joint.axis),
+            );
+            if let Some(l) = &joint.limit {
+                let _ = writeln!(
+                    out,
+                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
+                    num(l.lower),
+                    num(l.upper),
+                    num(l.effort),
+                    num(l.velocity)
+                );
+            }
+            if let Some(m) = &joint.mimic {
+                let _ = writeln!(
+                    out,
+                    "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
+                    xml_escape(&m.joint),
+                    num(m.multiplier),
+                    num(m.offset)
+                );
+            }
+            out.push_str("  </joint>\n");
+        }
+        out.push_str("</robot>\n");
+        out
+    }
+}
+
+/// `text` as an XML attribute value in double quotes: markup characters as
+/// entities, tab and line breaks as character references (a literal one
+/// would be read back as a space).
+fn xml_escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\t' | '\n' | '\r' => out.push_str(&format!("&#{};", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+#[cfg_attr(not(feature = "urdf-rs"), allow(dead_code))]
+/// True when XML 1.0 can hold `c` (in text or, as a character reference, in
+/// an attribute).
+pub(crate) fn is_xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r') || (c >= ' ' && !matches!(c, '\u{fffe}' | '\u{ffff}'))
 }
 
 /// A `<link>` element.
@@ -358,17 +458,8 @@ impl Reader<'_> {
                 },
             )
         })?;
-        if value.len() > MAX_NAME_BYTES {
-            return Err(self.error(
-                self.line(node),
-                Some(element),
-                ErrorKind::NameTooLong {
-                    attribute: attribute.to_string(),
-                    length: value.len(),
-                    limit: MAX_NAME_BYTES,
-                },
-            ));
-        }
+        check_name(value, attribute)
+            .map_err(|kind| self.error(self.line(node), Some(element), kind))?;
         Ok(value)
     }
 
@@ -436,26 +527,45 @@ impl Reader<'_> {
             };
         };
         parse_numbers::<N>(text, range).map_err(|defect| {
-            let value = shown(text);
-            let kind = match defect {
-                Defect::Bad => ErrorKind::BadNumber {
-                    attribute: attribute.to_string(),
-                    value,
-                    expected: N,
-                },
-                Defect::NonFinite => ErrorKind::NonFinite {
-                    attribute: attribute.to_string(),
-                    value,
-                },
-                Defect::TooLarge => ErrorKind::OutOfRange {
-                    attribute: attribute.to_string(),
-                    value,
-                    limit: MAX_MAGNITUDE,
-                },
-            };
+            let kind = number_error(defect, attribute, shown(text), N);
             self.error(self.line(node), Some(element), kind)
         })
     }
+}
+
+/// The error of a number list with `defect`; `value` is its text as shown.
+pub(crate) fn number_error(
+    defect: Defect,
+    attribute: &str,
+    value: String,
+    expected: usize,
+) -> ErrorKind {
+    let attribute = attribute.to_string();
+    match defect {
+        Defect::Bad => ErrorKind::BadNumber {
+            attribute,
+            value,
+            expected,
+        },
+        Defect::NonFinite => ErrorKind::NonFinite { attribute, value },
+        Defect::TooLarge => ErrorKind::OutOfRange {
+            attribute,
+            value,
+            limit: MAX_MAGNITUDE,
+        },
+    }
+}
+
+/// A name (or other string attribute) of at most [`MAX_NAME_BYTES`].
+pub(crate) fn check_name(value: &str, attribute: &str) -> Result<(), ErrorKind> {
+    if value.len() > MAX_NAME_BYTES {
+        return Err(ErrorKind::NameTooLong {
+            attribute: attribute.to_string(),
+            length: value.len(),
+            limit: MAX_NAME_BYTES,
+        });
+    }
+    Ok(())
 }
 
 /// The longest name (and joint type, link reference, …) accepted, in bytes.
@@ -473,7 +583,7 @@ pub const MAX_MAGNITUDE: f64 = 1e50;
 
 /// Which values an attribute may hold.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Range {
+pub(crate) enum Range {
     /// Any finite number (angles, axis directions, limits).
     Any,
     /// A length, mass, inertia or scale factor: `|x| <= MAX_MAGNITUDE`.
@@ -482,7 +592,7 @@ enum Range {
 
 /// Why a number list was rejected.
 #[derive(Debug, PartialEq)]
-enum Defect {
+pub(crate) enum Defect {
     /// A token is not a number, or the count is wrong.
     Bad,
     /// Every token is a number but one is NaN or infinite.
@@ -509,13 +619,24 @@ fn parse_numbers<const N: usize>(text: &str, range: Range) -> Result<[f64; N], D
         count += 1;
     }
     if count != N {
-        Err(Defect::Bad)
-    } else if non_finite {
+        return Err(Defect::Bad);
+    }
+    if non_finite {
+        return Err(Defect::NonFinite);
+    }
+    check_range(&out, range)?;
+    Ok(out)
+}
+
+/// Numbers read by other means (urdf-rs) held to the same rules: finite,
+/// and within [`MAX_MAGNITUDE`] where the range is [`Range::Physical`].
+pub(crate) fn check_range(values: &[f64], range: Range) -> Result<(), Defect> {
+    if values.iter().any(|x| !x.is_finite()) {
         Err(Defect::NonFinite)
-    } else if range == Range::Physical && out.iter().any(|x| x.abs() > MAX_MAGNITUDE) {
+    } else if range == Range::Physical && values.iter().any(|x| x.abs() > MAX_MAGNITUDE) {
         Err(Defect::TooLarge)
     } else {
-        Ok(out)
+        Ok(())
     }
 }
 

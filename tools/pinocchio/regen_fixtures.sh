@@ -113,6 +113,13 @@ if want tiago_pro; then
   urdf_copy tiago_pro
 fi
 
+if want order_tree; then
+  "$PY" tools/pinocchio/order_tree.py -o "$EXTRA/order_tree.urdf"
+  $MK --urdf "$EXTRA/order_tree.urdf" --ee tip --mimic --seed 1405202614 --name order_tree \
+    --note "Branched tree made by tools/pinocchio/order_tree.py whose DoF orders differ: kinodyn's default (document order) is Ω_spin, z_shoulder, elbow_b, elbow_a, y_wrist, finger_1, A_tool, a10, a9; Pinocchio's (children by joint name, byte-wise) is A_tool, a10, a9, y_wrist, finger_1, z_shoulder, elbow_a, elbow_b, Ω_spin. The fixed joint m_mount places y_wrist by its own name; finger_2 is a <mimic> of finger_1 (multiplier -0.5, offset 0.1) before it in the document; elbow_a prismatic, y_wrist continuous. EE tip: behind a fixed joint on the mimic finger." \
+    -o "$OUT/order_tree.json"
+fi
+
 # Not committed (license): tiago_description/robots/tiago_no_hand.urdf carries the header
 # "licensed under the Creative Commons Attribution-NonCommercial-NoDerivs 3.0 Unported
 # License" (example-robot-data lists it as Apache-2.0), and the fixture needs a modified
