@@ -1,4 +1,5 @@
-//! `kinodyn check URDF --ee LINK [--samples N] [--seed S] [--tolerance T]`:
+//! `kinodyn check URDF --ee LINK [--samples N] [--seed S] [--tolerance T]
+//! [--joint-order ORDER]`:
 //! the generated code, compiled, against the reference on random samples.
 //!
 //! The comparison runs inside the compiled scratch program

@@ -1,4 +1,5 @@
-//! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]`.
+//! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]
+//! [--joint-order ORDER]`.
 //!
 //! Both engines compute, per sample and in model order, the pose, Jacobian,
 //! J̇q̇, H, C, g, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q and (when τ is given) forward

@@ -1,5 +1,5 @@
 //! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--batch L] [--no-std] [--task
-//! position|pose] [--constraint NAME=EXPR]... [--control LIST] [--max-ops N] [-o FILE.rs]`.
+//! position|pose] [--constraint NAME=EXPR]... [--control LIST] [--max-ops N] [--joint-order ORDER] [-o FILE.rs]`.
 
 use std::path::Path;
 
