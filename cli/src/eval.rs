@@ -1,4 +1,5 @@
-//! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]`.
+//! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]
+//! [--joint-order ORDER]`.
 //!
 //! Both engines compute, per sample and in model order, the pose, Jacobian,
 //! J̇q̇, H, C, g, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q and (when τ is given) forward
@@ -114,6 +115,8 @@ pub struct Options<'a> {
     pub input: &'a Path,
     /// Which engine.
     pub engine: Engine,
+    /// `--joint-order`, when given.
+    pub joint_order: Option<&'a robot::JointOrderArg>,
     /// Show cargo's output on failures, and the scratch crate used.
     pub verbose: bool,
 }
@@ -124,7 +127,7 @@ pub struct Options<'a> {
 /// (the generated program runs once per chunk of at most
 /// [`CHUNK_VALUES`] output values), so memory stays bounded by a chunk.
 pub fn run(opts: &Options) -> Result<()> {
-    let loaded = robot::load(opts.urdf)?;
+    let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
     let mut model = loaded.model;
     let limits = crate::limits();
     if model.dof() > limits.max_dof {
