@@ -44,3 +44,8 @@ mod vec3;
 pub use builder::Builder;
 pub use error::Error;
 pub use expr::{Graph, Id, Node, Var};
+
+/// The README's build-script example, compiled as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -38,8 +38,8 @@ mod tests;
 /// let (p, r) = Panda::fk(&q);
 /// ```
 ///
-/// (A compiled version of this example is the `kinodyn-tests` UI test
-/// `tests/ui/pass/readme-newcomer.rs`.)
+/// (The same example, compiled and run as a doctest, opens the documentation
+/// of the `kinodyn` crate and the README.)
 ///
 /// # Arguments
 ///

@@ -1,4 +1,28 @@
-//! kinodyn runtime: what a crate with a generated robot depends on.
+//! Robot kinematics and dynamics generated from a URDF at compile time, as
+//! unrolled, straight-line Rust on plain arrays; this crate is what the
+//! generated code depends on.
+//!
+//! ```
+//! // src/main.rs; the URDF is robots/panda.urdf beside src/ (the path is
+//! // relative to this file, like include_str!)
+//! #[kinodyn::derive_robot("../robots/panda.urdf", ee = "panda_hand_tcp")]
+//! pub struct Panda;
+//!
+//! fn main() {
+//!     let q = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8];
+//!     let h: [[f64; 7]; 7] = Panda::mass_matrix(&q);
+//!     let (p, r) = Panda::fk(&q);
+//!     println!("H[0][0] = {}, p = {p:?}, R = {r:?}", h[0][0]);
+//! }
+//! ```
+//!
+//! [`derive_robot`] lists every option (functions, gravity, `f32`, batches,
+//! a task with constraint functions, control laws); `kinodyn_codegen::Builder`
+//! emits the same code from a build script, and the `kinodyn` command
+//! (crate `kinodyn-cli`) as a standalone file. Besides the plain-array
+//! functions, a generated robot implements [`Robot`] (and [`Kinematics`],
+//! [`Dynamics`] with nalgebra types), which [`check()`] compares against the
+//! independent numeric [`Reference`] built from the same URDF.
 //!
 //! # Features
 //!
@@ -75,3 +99,48 @@ pub use reference::Reference;
 pub use rng::Rng;
 #[cfg(feature = "std")]
 pub use robot::{Dynamics, Kinematics, Robot};
+
+/// The README's examples as doctests (`README.md` here is a link to the
+/// repository's, so the packaged crate carries it). The build script's
+/// `src/lib.rs` block is `ignore`d: its `env!("OUT_DIR")` needs a build
+/// script, which this crate does not have (`generated-example` compiles the
+/// same lines).
+#[cfg(all(doctest, feature = "std"))]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
+
+#[cfg(test)]
+mod tests {
+    /// The first block fenced as Rust (` ``` ` or ` ```rust `) of a Markdown
+    /// text, `//! ` prefixes removed.
+    fn first_rust_block(text: &str) -> String {
+        let mut lines = text.lines().map(|l| {
+            l.strip_prefix("//!")
+                .map_or(l, |l| l.strip_prefix(' ').unwrap_or(l))
+                .trim_end()
+        });
+        while let Some(line) = lines.next() {
+            let Some(info) = line.strip_prefix("```") else {
+                continue;
+            };
+            let body: Vec<&str> = lines.by_ref().take_while(|l| *l != "```").collect();
+            if info.is_empty() || info == "rust" {
+                return body.join("\n");
+            }
+        }
+        panic!("no Rust block")
+    }
+
+    #[test]
+    fn the_front_page_starts_with_the_readme_example() {
+        let front = first_rust_block(include_str!("lib.rs"));
+        let readme = include_str!("../README.md");
+        let routes = readme
+            .split("## Three ways")
+            .nth(1)
+            .expect("the README's routes");
+        let readme = first_rust_block(routes);
+        assert!(front.contains("derive_robot"), "{front}");
+        assert_eq!(front, readme);
+    }
+}
