@@ -82,6 +82,75 @@ pub enum CExpr {
     Cos(Box<CExpr>),
 }
 
+impl CExpr {
+    /// The expression in the constraint language, the same whichever route
+    /// and spelling it came from (the docs of generated code show it): links
+    /// and joints by name (`q[3]` as `joint("…")`), names as Rust string
+    /// literals (quotes, backslashes and control characters escaped, so the
+    /// text stays one line), numbers in shortest round-trip form,
+    /// parentheses only where precedence needs them.
+    pub fn to_source(&self, model: &Model) -> String {
+        self.shown(model).0
+    }
+
+    /// The text and its precedence: 1 sums, 2 products, 3 negations, 4
+    /// postfix (methods, fields, indices), 5 atoms.
+    fn shown(&self, model: &Model) -> (String, u8) {
+        let frame = |f: usize| format!("{:?}", model.frames[f].name);
+        // At least `min` binds tighter than what it is an operand of.
+        let operand = |e: &CExpr, min: u8| {
+            let (text, prec) = e.shown(model);
+            if prec >= min {
+                text
+            } else {
+                format!("({text})")
+            }
+        };
+        let method = |e: &CExpr, call: &str| (format!("{}.{call}", operand(e, 4)), 4);
+        match self {
+            CExpr::Num(x) if x.is_sign_negative() => (format!("{x:?}"), 3),
+            CExpr::Num(x) => (format!("{x:?}"), 5),
+            CExpr::Joint(i) => (
+                format!(
+                    "joint({:?})",
+                    model.dof_names().get(*i).copied().unwrap_or("?")
+                ),
+                5,
+            ),
+            CExpr::Position(f, axis) => {
+                (format!("pos({}).{}", frame(*f), ["x", "y", "z"][*axis]), 4)
+            }
+            CExpr::Rotation(f, r, c) => (format!("rot({})[{r}][{c}]", frame(*f)), 4),
+            CExpr::Distance(f, [x, y, z]) => {
+                (format!("distance({}, [{x:?}, {y:?}, {z:?}])", frame(*f)), 5)
+            }
+            CExpr::JointLimits => ("joint_limits()".into(), 5),
+            CExpr::Manipulability => ("manipulability()".into(), 5),
+            CExpr::Neg(e) => {
+                let inner = operand(e, 3);
+                if inner.starts_with('-') {
+                    (format!("-({inner})"), 3)
+                } else {
+                    (format!("-{inner}"), 3)
+                }
+            }
+            CExpr::Binary(op, a, b) => {
+                let prec = if matches!(op, '+' | '-') { 1 } else { 2 };
+                // Left-associative: the right operand of `a - (b - c)` keeps
+                // its parentheses (and so does that of `+`, as written).
+                (
+                    format!("{} {op} {}", operand(a, prec), operand(b, prec + 1)),
+                    prec,
+                )
+            }
+            CExpr::Powi(e, k) => method(e, &format!("powi({k})")),
+            CExpr::Sqrt(e) => method(e, "sqrt()"),
+            CExpr::Sin(e) => method(e, "sin()"),
+            CExpr::Cos(e) => method(e, "cos()"),
+        }
+    }
+}
+
 /// A constraint that does not parse or names something the model lacks.
 #[derive(Clone, Debug)]
 pub struct ConstraintError {
@@ -348,5 +417,97 @@ fn powi(x: &Expr, n: &Expr, model: &Model) -> Result<CExpr, ConstraintError> {
             n.span(),
             "powi takes an integer exponent between -64 and 64",
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two revolute joints, `shoulder` and `elbow`, links `base`, `upper`, `tip`.
+    fn arm() -> Model {
+        let inertial = r#"<inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>"#;
+        let urdf = format!(
+            r#"<robot name="arm"><link name="base"/><link name="upper">{inertial}</link><link name="tip">{inertial}</link>
+            <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+            <joint name="elbow" type="revolute"><parent link="upper"/><child link="tip"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/><limit lower="-2" upper="2" effort="1" velocity="1"/></joint></robot>"#
+        );
+        Model::from_urdf_str(&urdf, "arm.urdf").unwrap()
+    }
+
+    #[test]
+    fn the_source_form_is_canonical() {
+        let model = arm();
+        let cases = [
+            (r#"pos("tip").z"#, r#"pos("tip").z"#),
+            ("q[1]", r#"joint("elbow")"#),
+            (r#"joint ( "shoulder" )"#, r#"joint("shoulder")"#),
+            (r#"rot("upper")[2][0]"#, r#"rot("upper")[2][0]"#),
+            (
+                r#"distance("tip", [0.5, 0, -1e-3])"#,
+                r#"distance("tip", [0.5, 0.0, -0.001])"#,
+            ),
+            (
+                "joint_limits() + 2 * manipulability()",
+                "joint_limits() + 2.0 * manipulability()",
+            ),
+            (
+                "(q[0] + q[1]) * 3",
+                r#"(joint("shoulder") + joint("elbow")) * 3.0"#,
+            ),
+            (
+                "q[0] + (q[1] + 3)",
+                r#"joint("shoulder") + (joint("elbow") + 3.0)"#,
+            ),
+            (
+                "q[0] - q[1] - 3",
+                r#"joint("shoulder") - joint("elbow") - 3.0"#,
+            ),
+            (
+                "q[0] / (q[1] * 3)",
+                r#"joint("shoulder") / (joint("elbow") * 3.0)"#,
+            ),
+            ("-(q[0] + 1)", r#"-(joint("shoulder") + 1.0)"#),
+            ("-(-2)", "2.0"),
+            ("-(-q[0])", r#"-(-joint("shoulder"))"#),
+            ("q[0] * -2", r#"joint("shoulder") * -2.0"#),
+            ("(-q[0]).powi(2)", r#"(-joint("shoulder")).powi(2)"#),
+            ("-q[0].powi(2)", r#"-joint("shoulder").powi(2)"#),
+            (
+                "powi(q[0] + 1, -3)",
+                r#"(joint("shoulder") + 1.0).powi(-3)"#,
+            ),
+            (
+                r#"sqrt(pos("tip").x.powi(2)).sin().cos()"#,
+                r#"pos("tip").x.powi(2).sqrt().sin().cos()"#,
+            ),
+        ];
+        for (written, shown) in cases {
+            let c = Constraint::parse_str("c", written, &model).unwrap();
+            assert_eq!(c.expr.to_source(&model), shown, "{written}");
+            // The shown form means what was written.
+            let again = Constraint::parse_str("c", shown, &model).unwrap();
+            assert_eq!(again.expr, c.expr, "{shown}");
+        }
+    }
+
+    /// A hostile link name stays one line, inside its string literal.
+    #[test]
+    fn names_are_escaped_literals() {
+        let mut model = arm();
+        for f in &mut model.frames {
+            if f.name == "tip" {
+                f.name = "t\"ip\n```\n<script>\u{202e}".into();
+            }
+        }
+        let e = CExpr::Position(
+            model.frame_index("t\"ip\n```\n<script>\u{202e}").unwrap(),
+            0,
+        );
+        let shown = e.to_source(&model);
+        assert_eq!(shown, r#"pos("t\"ip\n```\n<script>\u{202e}").x"#);
+        assert!(!shown.contains('\n') && !shown.contains('\u{202e}'));
+        let parsed = Constraint::parse_str("c", &shown, &model).unwrap();
+        assert_eq!(parsed.expr, e);
     }
 }

@@ -680,6 +680,30 @@ fn operational_space(cx: &mut LawContext) -> Built {
     }
 }
 
+/// The doc lines that show each constraint's expression, in priority order
+/// (none without constraints). The expressions are
+/// [`CExpr::to_source`](crate::constraint::CExpr::to_source): one line each,
+/// names as escaped string literals, in a fenced block, so no name can end
+/// the block or put Markdown or HTML into the docs.
+fn constraint_notes(model: &Model, constraints: &[Constraint]) -> Vec<String> {
+    if constraints.is_empty() {
+        return Vec::new();
+    }
+    let mut notes = vec![
+        String::new(),
+        "The constraint functions `x_c`, in priority order (their rows follow the end-effector task's):".to_string(),
+        String::new(),
+        "```text".to_string(),
+    ];
+    notes.extend(
+        constraints
+            .iter()
+            .map(|c| format!("{} = {}", c.name, c.expr.to_source(model))),
+    );
+    notes.push("```".to_string());
+    notes
+}
+
 /// Builds the task functions (`task`, `task_jacobian`, `task_jdot_qd`) and the laws.
 pub fn build(
     g: &mut Graph,
@@ -694,12 +718,14 @@ pub fn build(
     let m = kind.rows();
     let aug = task::augmented(g, model, canon, ee, kind, &spec.constraints);
     let names: Vec<&str> = spec.constraints.iter().map(|c| c.name.as_str()).collect();
+    let notes = constraint_notes(model, &spec.constraints);
     let mut out = vec![
         Function {
             name: "task",
             doc: format!(
                 "The augmented task `x = [x_e; x_c]`: end-effector position, rotation (root ← ee) and the constraint values {names:?}."
             ),
+            notes: notes.clone(),
             args: vec![Arg::Q],
             outputs: vec![
                 Output {
@@ -727,6 +753,7 @@ pub fn build(
                 m + r,
                 kind.name()
             ),
+            notes: notes.clone(),
             args: vec![Arg::Q],
             outputs: vec![Output {
                 name: "jacobian",
@@ -738,6 +765,7 @@ pub fn build(
         Function {
             name: "task_jdot_qd",
             doc: "The augmented drift `J̇ q̇` (task rows, then constraint rows `q̇ᵀ ∇²f_c q̇`).".into(),
+            notes: notes.clone(),
             args: vec![Arg::Q, Arg::Qd],
             outputs: vec![Output {
                 name: "jdot_qd",
@@ -848,6 +876,12 @@ pub fn build(
         out.push(Function {
             name: entry.name,
             doc: entry.doc.into(),
+            // The constraints are rows of the target's task.
+            notes: if entry.args.contains(&LawArg::Target) {
+                notes.clone()
+            } else {
+                Vec::new()
+            },
             args,
             outputs,
             ret,

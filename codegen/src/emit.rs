@@ -19,7 +19,7 @@ use crate::backend::{self, Backend, OutputKind};
 use crate::cost;
 use crate::expr::Var;
 use crate::function::CONDITIONING_FIELDS;
-use crate::functions::{Arg, Function, Ret, Shape};
+use crate::functions::{Arg, Function, Kind, Ret, Shape};
 use crate::lower::{Op, Operand, Program, Stmt, Value};
 use crate::stats::OpCount;
 
@@ -102,15 +102,13 @@ pub fn lowered_with(
             })
             .collect();
         start += o.roots.len();
+        types.push(value_type(&scalar, &o.shape));
         match o.shape {
             Shape::Scalar => {
                 outputs.push(scalars[0].clone());
-                types.push(scalar.clone());
             }
-            Shape::Vector(len) => {
-                let len = Literal::usize_unsuffixed(len);
+            Shape::Vector(_) => {
                 outputs.push(quote! { [#(#scalars),*] });
-                types.push(quote! { [#scalar; #len] });
             }
             Shape::Matrix(rows, cols) => {
                 let row_tokens: Vec<TokenStream> = if cols == 0 {
@@ -121,12 +119,7 @@ pub fn lowered_with(
                         .map(|row| quote! { [#(#row),*] })
                         .collect()
                 };
-                let (rows, cols) = (
-                    Literal::usize_unsuffixed(rows),
-                    Literal::usize_unsuffixed(cols),
-                );
                 outputs.push(quote! { [#(#row_tokens),*] });
-                types.push(quote! { [[#scalar; #cols]; #rows] });
             }
         }
     }
@@ -160,8 +153,10 @@ pub fn lowered_with(
     let tuple = (f.ret == Ret::Arrays && f.outputs.len() > 1)
         .then(|| quote! { #[allow(clippy::type_complexity)] });
     let conventions = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`.";
+    let notes = f.notes.iter().map(|line| doc_line(line));
     quote! {
         #[doc = #doc]
+        #(#[doc = #notes])*
         #[doc = ""]
         #[doc = #conventions]
         #[doc = #count]
@@ -172,6 +167,78 @@ pub fn lowered_with(
             #(#bindings)*
             #(#body)*
             #ret
+        }
+    }
+}
+
+/// A doc line from generated text (a name may be in it): one line, no hazard.
+fn doc_line(line: &str) -> String {
+    if line.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", crate::text::comment(line))
+    }
+}
+
+/// The Rust type of one output: the scalar, `[scalar; len]` or
+/// `[[scalar; cols]; rows]`.
+fn value_type(scalar: &TokenStream, shape: &Shape) -> TokenStream {
+    match shape {
+        Shape::Scalar => scalar.clone(),
+        Shape::Vector(len) => {
+            let len = Literal::usize_unsuffixed(*len);
+            quote! { [#scalar; #len] }
+        }
+        Shape::Matrix(rows, cols) => {
+            let (rows, cols) = (
+                Literal::usize_unsuffixed(*rows),
+                Literal::usize_unsuffixed(*cols),
+            );
+            quote! { [[#scalar; #cols]; #rows] }
+        }
+    }
+}
+
+/// The placeholder of a registered function the `functions` option left
+/// out: its name, arguments and result types, the first argument bound by
+/// `kinodyn::left_out::LeftOut`, which no type implements, so calling it is
+/// a compile error whose message names the option (instead of rustc's "no
+/// function or associated item named …"). Hidden from the docs; its body
+/// is the trait's uncallable method.
+pub fn left_out(backend: &dyn Backend, kind: Kind, n: usize) -> TokenStream {
+    let entry = kind.entry();
+    let scalar = backend.scalar();
+    let n_lit = Literal::usize_unsuffixed(n);
+    let fn_name = format_ident!("{}", entry.name);
+    let Some((first, rest)) = entry.params.split_first() else {
+        return TokenStream::new();
+    };
+    let first = format_ident!("{}", first.name());
+    let rest = rest.iter().map(|p| {
+        let name = format_ident!("_{}", p.name());
+        quote! { #name: &[#scalar; #n_lit] }
+    });
+    let mut types: Vec<TokenStream> = entry
+        .outputs
+        .iter()
+        .map(|(_, dims)| value_type(&scalar, &dims.shape(n)))
+        .collect();
+    // A tuple of matrices is a "very complex type" to clippy.
+    let (ret, tuple) = if types.len() == 1 {
+        (types.remove(0), TokenStream::new())
+    } else {
+        (
+            quote! { (#(#types),*) },
+            quote! { #[allow(clippy::type_complexity)] },
+        )
+    };
+    let doc = " Not generated (left out by the `functions` option): calling it is a compile error that names the option.";
+    quote! {
+        #[doc = #doc]
+        #[doc(hidden)]
+        #tuple
+        pub fn #fn_name<Q: ::kinodyn::left_out::LeftOut>(#first: Q, #(#rest),*) -> #ret {
+            ::kinodyn::left_out::LeftOut::unreachable(#first)
         }
     }
 }

@@ -198,6 +198,9 @@ pub struct Function {
     pub name: &'static str,
     /// One-line description for the doc comment.
     pub doc: String,
+    /// Further doc lines after it (Markdown; each written on its own line
+    /// through `text::comment`, so none can hold a line break).
+    pub notes: Vec<String>,
     /// Arguments, in order.
     pub args: Vec<Arg>,
     /// Returned values (a tuple when more than one).

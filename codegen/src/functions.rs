@@ -24,6 +24,17 @@ impl Kind {
     }
 }
 
+impl Dims {
+    /// The shape for `n` DoF.
+    pub fn shape(self, n: usize) -> Shape {
+        match self {
+            Dims::Scalar => Shape::Scalar,
+            Dims::Vector(len) => Shape::Vector(len.of(n)),
+            Dims::Matrix(r, c) => Shape::Matrix(r.of(n), c.of(n)),
+        }
+    }
+}
+
 /// Every generated function of a robot, on one graph.
 #[derive(Clone, Debug)]
 pub struct Functions {
@@ -96,11 +107,7 @@ impl Functions {
                 .iter()
                 .zip(roots)
                 .map(|(&(name, dims), roots)| {
-                    let shape = match dims {
-                        Dims::Scalar => Shape::Scalar,
-                        Dims::Vector(len) => Shape::Vector(len.of(n)),
-                        Dims::Matrix(r, c) => Shape::Matrix(r.of(n), c.of(n)),
-                    };
+                    let shape = dims.shape(n);
                     debug_assert_eq!(shape.len(), roots.len(), "{name}");
                     Output { name, shape, roots }
                 })
@@ -109,6 +116,7 @@ impl Functions {
                 ret: Ret::Arrays,
                 name: entry.name,
                 doc: entry.doc_for(ee, n),
+                notes: Vec::new(),
                 args: entry.params.iter().map(|&p| Arg::from(p)).collect(),
                 outputs,
             });

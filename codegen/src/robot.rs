@@ -418,6 +418,14 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
                 .map(|(f, program)| emit::lowered_with(&batch, program, f, n)),
         );
     }
+    // Placeholders of the registered functions left out: calling one is a
+    // compile error naming the option (plain functions only, no `_batch`).
+    fns.extend(
+        Kind::ALL
+            .into_iter()
+            .filter(|k| !spec.functions.contains(k))
+            .map(|k| emit::left_out(spec.scalar.backend(), k, n)),
+    );
     let joint_names = model.dof_names().into_iter().map(text::string_literal);
     let limits = model.dof_limits();
     let lower = limits

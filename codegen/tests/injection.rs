@@ -117,3 +117,158 @@ fn refused_names_give_no_file() {
     assert!(names.usable());
     assert_eq!(audit(&names), Ok(false));
 }
+
+/// The docs of the task functions and laws show each constraint's
+/// expression (`CExpr::to_source`): a hostile link or joint name in it stays
+/// inside one line of a fenced block, as an escaped string literal, and puts
+/// nothing into the file.
+#[test]
+fn constraint_expressions_in_docs() {
+    use kinodyn_codegen::constraint::Constraint;
+    use kinodyn_codegen::control::{ControlSpec, Law};
+    use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
+    use kinodyn_codegen::task::TaskKind;
+    use kinodyn_model::Model;
+    use kinodyn_model::text::is_hazard;
+
+    /// Every character but ASCII letters and digits as a character reference.
+    fn attr(text: &str) -> String {
+        text.chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() {
+                    c.to_string()
+                } else {
+                    format!("&#x{:x};", c as u32)
+                }
+            })
+            .collect()
+    }
+
+    /// A four-joint chain (room for a position task and one constraint)
+    /// whose second link is `link` and whose second joint is `joint`.
+    fn urdf(link: &str, joint: &str) -> String {
+        let inertial = r#"<inertial><origin xyz="0 0 0.2"/><mass value="1.5"/><inertia ixx="0.02" iyy="0.02" izz="0.004" ixy="0" ixz="0" iyz="0"/></inertial>"#;
+        let links = ["base", link, "l2", "l3", "tip"].map(attr);
+        let joints = ["j0", joint, "j2", "j3"].map(attr);
+        let mut text = String::from("<robot name=\"arm\">\n<link name=\"base\"/>\n");
+        for i in 0..4 {
+            let axis = ["0 0 1", "0 1 0", "0 1 0", "1 0 0"][i];
+            text.push_str(&format!(
+                "<link name=\"{}\">{inertial}</link>\n<joint name=\"{}\" type=\"revolute\"><parent link=\"{}\"/><child link=\"{}\"/><origin xyz=\"0 0 0.3\"/><axis xyz=\"{axis}\"/><limit lower=\"-2\" upper=\"2\" effort=\"10\" velocity=\"2\"/></joint>\n",
+                links[i + 1], joints[i], links[i], links[i + 1]
+            ));
+        }
+        text.push_str("</robot>\n");
+        text
+    }
+
+    fn written(link: &str, joint: &str) -> String {
+        format!("pos({link:?}).z + joint({joint:?})")
+    }
+
+    /// The model, the generated file and the doc lines of its `fn task`.
+    fn generated(link: &str, joint: &str) -> (Model, syn::File, Vec<String>) {
+        let text = urdf(link, joint);
+        let model = Model::from_urdf_str(&text, "arm.urdf").unwrap();
+        let constraint = Constraint::parse_str("elbow", &written(link, joint), &model).unwrap();
+        let spec = RobotSpec {
+            control: Some(ControlSpec {
+                task: TaskKind::Position,
+                constraints: vec![constraint],
+                laws: vec![Law::Clik],
+            }),
+            ..RobotSpec::new("Arm", "tip")
+        };
+        let file = generate(&model, &spec, &UrdfEmbed::Inline(text))
+            .unwrap()
+            .to_file();
+        if let Some(c) = file.chars().find(|&c| c != '\n' && is_hazard(c)) {
+            panic!("raw {c:?} in the generated file");
+        }
+        let parsed = syn::parse_file(&file).expect("the file parses");
+        let docs = parsed
+            .items
+            .iter()
+            .find_map(|item| match item {
+                syn::Item::Impl(i) if i.trait_.is_none() => {
+                    i.items.iter().find_map(|it| match it {
+                        syn::ImplItem::Fn(f) if f.sig.ident == "task" => Some(
+                            f.attrs
+                                .iter()
+                                .filter_map(|a| match &a.meta {
+                                    syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => {
+                                        match &nv.value {
+                                            syn::Expr::Lit(syn::ExprLit {
+                                                lit: syn::Lit::Str(s),
+                                                ..
+                                            }) => Some(s.value()),
+                                            _ => None,
+                                        }
+                                    }
+                                    _ => None,
+                                })
+                                .collect::<Vec<String>>(),
+                        ),
+                        _ => None,
+                    })
+                }
+                _ => None,
+            })
+            .expect("fn task");
+        (model, parsed, docs)
+    }
+
+    /// Items, and per impl its items' names.
+    fn shape(file: &syn::File) -> Vec<Vec<String>> {
+        file.items
+            .iter()
+            .map(|item| match item {
+                syn::Item::Impl(i) => i
+                    .items
+                    .iter()
+                    .map(|it| match it {
+                        syn::ImplItem::Fn(f) => f.sig.ident.to_string(),
+                        syn::ImplItem::Const(c) => c.ident.to_string(),
+                        _ => "other".to_string(),
+                    })
+                    .collect(),
+                syn::Item::Struct(s) => vec![s.ident.to_string()],
+                _ => vec!["unexpected item".to_string()],
+            })
+            .collect()
+    }
+
+    let (_, plain, plain_docs) = generated("upper", "elbow");
+    assert!(
+        plain_docs
+            .iter()
+            .any(|l| l == r#" elbow = pos("upper").z + joint("elbow")"#),
+        "{plain_docs:?}"
+    );
+    for payload in PAYLOADS {
+        let (link, joint) = (format!("upper{payload}"), format!("elbow{payload}"));
+        let (model, parsed, docs) = generated(&link, &joint);
+        assert_eq!(shape(&parsed), shape(&plain), "{payload:?}");
+        assert_eq!(docs.len(), plain_docs.len(), "{payload:?}: {docs:?}");
+        let fence = docs
+            .iter()
+            .position(|l| l.trim() == "```text")
+            .unwrap_or_else(|| panic!("no fenced block in {docs:?}"));
+        assert_eq!(docs[fence + 2].trim(), "```", "{payload:?}: {docs:?}");
+        assert_eq!(
+            docs.iter()
+                .filter(|l| l.trim_start().starts_with("```"))
+                .count(),
+            2,
+            "{payload:?}: {docs:?}"
+        );
+        // The line is the expression, and means what was written.
+        let line = docs[fence + 1]
+            .strip_prefix(" elbow = ")
+            .unwrap_or_else(|| panic!("{:?}", docs[fence + 1]));
+        let shown = Constraint::parse_str("elbow", line, &model)
+            .unwrap_or_else(|e| panic!("{payload:?}: {line:?} does not parse: {e}"));
+        let written = Constraint::parse_str("elbow", &written(&link, &joint), &model).unwrap();
+        assert_eq!(shown.expr, written.expr, "{payload:?}");
+    }
+}

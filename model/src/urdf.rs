@@ -133,7 +133,7 @@ pub struct Mimic {
 
 /// Reads URDF text into element records; `path` is only used in errors.
 pub fn parse(text: &str, path: &str) -> Result<Document, Error> {
-    let xml = roxmltree::Document::parse(text).map_err(|e| xml_error(path, &e))?;
+    let xml = roxmltree::Document::parse(text).map_err(|e| xml_error(path, text, &e))?;
     let reader = Reader {
         path,
         lines: LineIndex::new(text),
@@ -534,8 +534,47 @@ fn shown(text: &str) -> String {
     s
 }
 
-fn xml_error(path: &str, e: &roxmltree::Error) -> Error {
+/// The error for malformed XML. An element left open (closed by another
+/// element's end tag, or open at the end of the text) is reported at its
+/// own start tag, which roxmltree does not say: the line of the error is the
+/// `<link>` that lacks its `</link>`, not the `</robot>` or the end of the
+/// file where the parser noticed.
+fn xml_error(path: &str, text: &str, e: &roxmltree::Error) -> Error {
     use roxmltree::Error as X;
+    let unclosed = match e {
+        X::UnexpectedCloseTag(expected, actual, pos) => match first_unclosed(text) {
+            Some((open, Some(close))) if open.name == expected && close.name == actual => {
+                Some((open, format!("found </{}> at {pos}", shown(actual))))
+            }
+            _ => None,
+        },
+        X::UnclosedRootNode | X::UnexpectedEndOfStream => match first_unclosed(text) {
+            Some((open, None)) => Some((open, "not closed before the end of the file".into())),
+            _ => None,
+        },
+        _ => None,
+    };
+    if let Some((open, problem)) = unclosed {
+        let lines = LineIndex::new(text);
+        let (line, column) = lines.position(text, open.offset);
+        let message = if problem.starts_with("found") {
+            format!(
+                "<{name}> opened at {line}:{column} is not closed: {problem}, expected </{name}>",
+                name = shown(open.name)
+            )
+        } else {
+            format!(
+                "<{}> opened at {line}:{column} is {problem}",
+                shown(open.name)
+            )
+        };
+        return Error {
+            file: path.to_string(),
+            line: Some(line),
+            element: None,
+            kind: ErrorKind::Xml { message },
+        };
+    }
     let positioned = !matches!(
         e,
         X::NoRootNode
@@ -568,6 +607,93 @@ fn xml_error(path: &str, e: &roxmltree::Error) -> Error {
     }
 }
 
+/// A start tag: the element's name (with its prefix) and the byte offset of
+/// its `<`.
+#[derive(Debug, PartialEq)]
+struct Tag<'t> {
+    name: &'t str,
+    offset: usize,
+}
+
+/// The first element of `text` that is not closed, by one linear scan of
+/// its tags (comments, CDATA, processing instructions and declarations
+/// skipped, `>` inside quoted attribute values ignored): the open element
+/// and the end tag of another element that came instead, or `None` with it
+/// when the text ends first (also inside its start tag). `None` when every
+/// element is closed, or the text goes wrong otherwise first (an end tag
+/// without a start, a comment cut off): then roxmltree's own message stands.
+fn first_unclosed(text: &str) -> Option<(Tag<'_>, Option<Tag<'_>>)> {
+    fn name(after: &str) -> &str {
+        let end = after
+            .find(|c: char| c.is_whitespace() || c == '/' || c == '>')
+            .unwrap_or(after.len());
+        &after[..end]
+    }
+    let bytes = text.as_bytes();
+    let mut open: Vec<Tag> = Vec::new();
+    let mut i = 0;
+    while let Some(found) = text[i..].find('<') {
+        let start = i + found;
+        let rest = &text[start..];
+        let skip = [
+            ("<!--", "-->"),
+            ("<![CDATA[", "]]>"),
+            ("<?", "?>"),
+            ("<!", ">"),
+        ]
+        .into_iter()
+        .find(|(opening, _)| rest.starts_with(opening));
+        if let Some((opening, closing)) = skip {
+            i = start + opening.len() + rest[opening.len()..].find(closing)? + closing.len();
+            continue;
+        }
+        if let Some(after) = rest.strip_prefix("</") {
+            let tag = Tag {
+                name: name(after),
+                offset: start,
+            };
+            let Some(end) = rest.find('>') else {
+                // An end tag cut off by the end of the text.
+                return open.pop().map(|o| (o, None));
+            };
+            match open.pop() {
+                Some(o) if o.name == tag.name => {}
+                Some(o) => return Some((o, Some(tag))),
+                None => return None,
+            }
+            i = start + end + 1;
+            continue;
+        }
+        let tag = Tag {
+            name: name(&rest[1..]),
+            offset: start,
+        };
+        // The start tag's `>`, outside quoted attribute values.
+        let mut quote = None;
+        let mut end = None;
+        for (j, &b) in bytes[start + 1..].iter().enumerate() {
+            match (quote, b) {
+                (Some(q), _) if b == q => quote = None,
+                (Some(_), _) => {}
+                (None, b'"' | b'\'') => quote = Some(b),
+                (None, b'>') => {
+                    end = Some(start + 1 + j);
+                    break;
+                }
+                _ => {}
+            }
+        }
+        let Some(end) = end else {
+            return Some((tag, None));
+        };
+        if bytes[end - 1] != b'/' {
+            open.push(tag);
+        }
+        i = end + 1;
+    }
+    open.pop().map(|o| (o, None))
+}
+
 /// Byte offset → 1-based line, in `O(log n)` (roxmltree's `text_pos_at`
 /// rescans the text from the start, quadratic over a large document).
 struct LineIndex {
@@ -589,6 +715,24 @@ impl LineIndex {
     fn line(&self, offset: usize) -> u32 {
         let before = self.newlines.partition_point(|&n| n < offset);
         u32::try_from(before + 1).unwrap_or(u32::MAX)
+    }
+
+    /// 1-based line and column (in characters, as roxmltree counts them) of
+    /// the byte `offset` of `text`.
+    fn position(&self, text: &str, offset: usize) -> (u32, u32) {
+        let before = self.newlines.partition_point(|&n| n < offset);
+        let line_start = if before == 0 {
+            0
+        } else {
+            self.newlines[before - 1] + 1
+        };
+        let column = text
+            .get(line_start..offset)
+            .map_or(0, |s| s.chars().count());
+        (
+            u32::try_from(before + 1).unwrap_or(u32::MAX),
+            u32::try_from(column + 1).unwrap_or(u32::MAX),
+        )
     }
 }
 
@@ -639,6 +783,79 @@ mod tests {
             Err(Defect::NonFinite)
         );
         assert_eq!(parse_numbers::<3>("nan nan", Range::Any), Err(Defect::Bad));
+    }
+
+    fn xml(text: &str) -> String {
+        parse(text, "r.urdf").unwrap_err().to_string()
+    }
+
+    /// An element left open is reported at its start tag, not where the
+    /// parser noticed (the parent's end tag, the end of the file).
+    #[test]
+    fn an_unclosed_element_is_reported_where_it_opens() {
+        assert_eq!(
+            xml("<robot name=\"r\">\n  <link name=\"a\">\n</robot>"),
+            "r.urdf:2: malformed XML: <link> opened at 2:3 is not closed: found </robot> at 3:1, expected </link>"
+        );
+        assert_eq!(
+            xml("<robot name=\"r\">\n<link name=\"a\"><inertial></link></robot>"),
+            "r.urdf:2: malformed XML: <inertial> opened at 2:16 is not closed: found </link> at 2:26, expected </inertial>"
+        );
+        // At the end of the file: the innermost open element, also one whose
+        // start tag is cut off, or whose parent's end tag is.
+        let eof = [
+            ("<robot name=\"r\">", "1:1", "robot"),
+            ("<robot name=\"r\">\n<link name=\"a\">\n", "2:1", "link"),
+            ("<robot name=\"r\">\n<link name=\"a\"", "2:1", "link"),
+            (
+                "<robot name=\"r\">\n<link name=\"a\"></link>\n</robo",
+                "1:1",
+                "robot",
+            ),
+            (
+                "<?xml version=\"1.0\"?>\n<!-- <a> -->\n<robot name=\"r\"><link name=\"a>\"/>\n  <joint name=\"j\">",
+                "4:3",
+                "joint",
+            ),
+        ];
+        for (text, at, name) in eof {
+            let line = at.split(':').next().unwrap();
+            assert_eq!(
+                xml(text),
+                format!(
+                    "r.urdf:{line}: malformed XML: <{name}> opened at {at} is not closed before the end of the file"
+                ),
+                "{text:?}"
+            );
+        }
+        // Columns count characters, as roxmltree's do.
+        assert_eq!(
+            xml("<robot name=\"r\"><link name=\"ä\"/>\u{e9}<joint name=\"j\"></robot>"),
+            "r.urdf:1: malformed XML: <joint> opened at 1:34 is not closed: found </robot> at 1:50, expected </joint>"
+        );
+        // Other defects keep roxmltree's message and position.
+        assert_eq!(
+            xml("<robot name=\"r\">\n<link name=\"a\"/>\n<!-- x"),
+            "r.urdf:3: malformed XML: expected '-->' at 3:7"
+        );
+    }
+
+    #[test]
+    fn the_scan_finds_the_first_unclosed_element() {
+        let tag = |name, offset| Tag { name, offset };
+        assert_eq!(first_unclosed("<a><b/><c x='>' y=\"/>\"></c></a>"), None);
+        assert_eq!(
+            first_unclosed("<a><![CDATA[</a>]]><b></a>"),
+            Some((tag("b", 19), Some(tag("a", 22))))
+        );
+        assert_eq!(first_unclosed("</a>"), None);
+        assert_eq!(first_unclosed("<a><!-- </a>"), None);
+        // Linear: deep nesting costs no more than its length.
+        let deep = "<g>".repeat(200_000);
+        assert_eq!(
+            first_unclosed(&deep),
+            Some((tag("g", deep.len() - 3), None))
+        );
     }
 
     #[test]

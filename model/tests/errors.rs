@@ -44,11 +44,11 @@ fn xml() {
     );
     assert_eq!(
         err("<robot name=\"r\">\n<link name=\"a\">\n</robot>"),
-        "r.urdf:3: malformed XML: expected 'link' tag, not 'robot' at 3:1"
+        "r.urdf:2: malformed XML: <link> opened at 2:1 is not closed: found </robot> at 3:1, expected </link>"
     );
     assert_eq!(
         err("<robot name=\"r\">"),
-        "r.urdf: malformed XML: the root node was opened but never closed"
+        "r.urdf:1: malformed XML: <robot> opened at 1:1 is not closed before the end of the file"
     );
 }
 

@@ -1,20 +1,25 @@
 //! Robot kinematics and dynamics generated from a URDF at compile time, as
 //! unrolled, straight-line Rust on plain arrays; this crate is what the
 //! generated code depends on.
-//!
-//! ```
-//! // src/main.rs; the URDF is robots/panda.urdf beside src/ (the path is
-//! // relative to this file, like include_str!)
-//! #[kinodyn::derive_robot("../robots/panda.urdf", ee = "panda_hand_tcp")]
-//! pub struct Panda;
-//!
-//! fn main() {
-//!     let q = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8];
-//!     let h: [[f64; 7]; 7] = Panda::mass_matrix(&q);
-//!     let (p, r) = Panda::fk(&q);
-//!     println!("H[0][0] = {}, p = {p:?}, R = {r:?}", h[0][0]);
-//! }
-//! ```
+// The example needs the macro (`std`): without it, no doctest to fail.
+#![cfg_attr(
+    feature = "std",
+    doc = r#"
+```
+// src/main.rs; the URDF is robots/panda.urdf beside src/ (the path is
+// relative to this file, like include_str!)
+#[kinodyn::derive_robot("../robots/panda.urdf", ee = "panda_hand_tcp")]
+pub struct Panda;
+
+fn main() {
+    let q = [0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.8];
+    let h: [[f64; 7]; 7] = Panda::mass_matrix(&q);
+    let (p, r) = Panda::fk(&q);
+    println!("H[0][0] = {}, p = {p:?}, R = {r:?}", h[0][0]);
+}
+```
+"#
+)]
 //!
 //! [`derive_robot`] lists every option (functions, gravity, `f32`, batches,
 //! a task with constraint functions, control laws); `kinodyn_codegen::Builder`
@@ -46,7 +51,9 @@
 //! * [`control`]: [`Target`](control::Target), [`Gains`](control::Gains),
 //!   [`JointTarget`](control::JointTarget),
 //!   [`JointGains`](control::JointGains), [`Command`](control::Command),
-//!   [`Conditioning`](control::Conditioning) and their constructors.
+//!   [`Conditioning`](control::Conditioning) and their constructors;
+//! * [`left_out`]: the bound that makes calling a function the `functions`
+//!   option left out a compile error naming the option.
 //!
 //! The trait impls a generator emits next to the inherent functions
 //! (`Robot`, `Kinematics`, `Dynamics`) need `std`.
@@ -66,6 +73,7 @@
 
 pub mod batch;
 pub mod control;
+pub mod left_out;
 pub mod math;
 
 #[cfg(feature = "std")]

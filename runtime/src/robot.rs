@@ -28,6 +28,10 @@ pub struct Signature {
 }
 
 /// A generated robot: its description and a by-name evaluator.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is not a kinodyn robot with this number of degrees of freedom",
+    note = "`#[derive_robot]`, `kinodyn_codegen::Builder` and `kinodyn gen` implement `kinodyn::Robot<N>` for the robot type, `N` its DoF (`Name::DOF`); not with `Builder::no_std()`"
+)]
 pub trait Robot<const N: usize> {
     /// Joint names, in the order of every vector and matrix index.
     const JOINT_NAMES: [&'static str; N];
@@ -54,6 +58,10 @@ pub trait Robot<const N: usize> {
 }
 
 /// The end-effector kinematics with nalgebra types.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` does not implement `kinodyn::Kinematics`: not all of its kinematics functions were generated",
+    note = "a generated robot implements `Kinematics<N>` (`N` its DoF) when `fk`, `jacobian`, `fk_jacobian` and `jdot_qd` are all generated, in `f64`: add them or the group `kinematics` to `functions = [...]` (`Builder::functions`, `kinodyn gen --functions`); not with `scalar = f32` or `Builder::no_std()`"
+)]
 pub trait Kinematics<const N: usize>: Robot<N> {
     /// Pose of the end effector in the root frame (root ← ee).
     fn fk(q: &SVector<f64, N>) -> Isometry3<f64>;
@@ -66,6 +74,10 @@ pub trait Kinematics<const N: usize>: Robot<N> {
 }
 
 /// The joint-space dynamics with nalgebra types.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` does not implement `kinodyn::Dynamics`: not all of its dynamics functions were generated",
+    note = "a generated robot implements `Dynamics<N>` (`N` its DoF) when `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`, `nonlinear_effects` and `forward_dynamics` are all generated, in `f64`: add them or the group `dynamics` to `functions = [...]` (`Builder::functions`, `kinodyn gen --functions`); not with `scalar = f32` or `Builder::no_std()`"
+)]
 pub trait Dynamics<const N: usize>: Robot<N> {
     /// Mass matrix `H(q)`.
     fn mass_matrix(q: &SVector<f64, N>) -> SMatrix<f64, N, N>;
