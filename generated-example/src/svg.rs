@@ -1,4 +1,12 @@
 //! A minimal SVG line plot (log-scale y) for the demo's error curves.
+//!
+//! Hand-written on purpose: plotters 0.3.7 with only its SVG backend and
+//! line series gives the same plot in about half the lines, but adds three
+//! crates (plotters, plotters-backend, plotters-svg; 16 Cargo.lock entries
+//! with its wasm-only ones) and about 5 s of CPU to a clean release build,
+//! and matches this output only by working around its log axis (labels on
+//! every other decade) and in-plot legend, with text sized by an estimate
+//! (no font crate).
 
 use std::fmt::Write as _;
 
