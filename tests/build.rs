@@ -331,7 +331,8 @@ fn main() {
     kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
         .name("Ur5Generic")
         .end_effector("tool0")
-        .functions(&Kind::ALL)
+        // All but one: the left-out placeholder is generic too.
+        .functions(&Kind::ALL[..Kind::ALL.len() - 1])
         .control(&[
             kinodyn_codegen::control::Law::Clik,
             kinodyn_codegen::control::Law::ComputedTorque,

@@ -37,9 +37,9 @@ pub trait Backend {
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream;
     /// `min(a, b)`.
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream;
-    /// The function's generic parameters (`<T: ::kinodyn::Real>`), if any.
-    fn generics(&self) -> TokenStream {
-        TokenStream::new()
+    /// The function's type parameter (`T: ::kinodyn::Real`), if any.
+    fn type_param(&self) -> Option<TokenStream> {
+        None
     }
     /// What the function's name gets appended (`_batch`).
     fn suffix(&self) -> &'static str {
@@ -192,8 +192,8 @@ impl Backend for Generic {
         quote! { ::kinodyn::Real::min(#a, #b) }
     }
 
-    fn generics(&self) -> TokenStream {
-        quote! { <T: ::kinodyn::Real> }
+    fn type_param(&self) -> Option<TokenStream> {
+        Some(quote! { T: ::kinodyn::Real })
     }
 
     fn layout_doc(&self) -> String {

@@ -46,3 +46,8 @@ pub use error::Error;
 pub use expr::{Graph, Id, Node, Var};
 /// The order of the generalised coordinates ([`Builder::joint_order`]).
 pub use kinodyn_model::JointOrder;
+
+/// The README's build-script example, compiled as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
