@@ -326,6 +326,37 @@ fn main() {
         file.display().to_string()
     )
     .unwrap();
+    // `scalar = generic` (tests/generic.rs): the UR5 with every function and
+    // two laws.
+    kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
+        .name("Ur5Generic")
+        .end_effector("tool0")
+        // All but one: the left-out placeholder is generic too.
+        .functions(&Kind::ALL[..Kind::ALL.len() - 1])
+        .control(&[
+            kinodyn_codegen::control::Law::Clik,
+            kinodyn_codegen::control::Law::ComputedTorque,
+        ])
+        .scalar(kinodyn_codegen::robot::Scalar::Generic)
+        .file_name("ur5_generic.rs")
+        .write(&out)
+        .unwrap_or_else(|e| panic!("{e}"));
+    // The laws in 4 lanes (`batch = 4` with `control`), tests/generic.rs.
+    kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
+        .name("Ur5LawBatch")
+        .end_effector("tool0")
+        .functions(&[Kind::Fk])
+        .task(kinodyn_codegen::task::TaskKind::Position)
+        .constraint("wrist", "q[4] * 0.5")
+        .control(&[
+            kinodyn_codegen::control::Law::Clik,
+            kinodyn_codegen::control::Law::TaskPriority,
+            kinodyn_codegen::control::Law::ComputedTorque,
+        ])
+        .batch(4)
+        .file_name("ur5_law_batch.rs")
+        .write(&out)
+        .unwrap_or_else(|e| panic!("{e}"));
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
     std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
         .expect("OUT_DIR is writable");

@@ -37,6 +37,10 @@ pub trait Backend {
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream;
     /// `min(a, b)`.
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream;
+    /// The function's type parameter (`T: ::kinodyn::Real`), if any.
+    fn type_param(&self) -> Option<TokenStream> {
+        None
+    }
     /// What the function's name gets appended (`_batch`).
     fn suffix(&self) -> &'static str {
         ""
@@ -48,6 +52,10 @@ pub trait Backend {
     /// The array of scalars an array argument `name` (`&[_; N]`) binds.
     fn input_array(&self, name: TokenStream) -> TokenStream {
         quote! { *#name }
+    }
+    /// A scalar field of a struct argument (`target.position[0]`) as bound.
+    fn input_scalar(&self, field: TokenStream) -> TokenStream {
+        field
     }
     /// An output value as returned: a literal, a name, or a negated name.
     fn output(&self, value: TokenStream, kind: OutputKind) -> TokenStream {
@@ -141,6 +149,58 @@ impl Backend for F32 {
     }
 }
 
+/// Generic over `T: kinodyn::Real` (`scalar = generic`): every function
+/// `fn f<T: ::kinodyn::Real>(q: &[T; N]) -> …`, constants as
+/// `T::from_f64(c)`, and `sin_cos`, `√`, `max`, `min`, `1/x` through the
+/// trait. Instantiated with `f64` it performs the `f64` backend's operations
+/// in the same order (the grouped `sin_cos_2`/`sin_cos_4` kernels are
+/// bit-identical to `sin_cos` per angle).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Generic;
+
+impl Backend for Generic {
+    fn scalar(&self) -> TokenStream {
+        quote! { T }
+    }
+
+    fn literal(&self, x: f64) -> TokenStream {
+        let x = f64_literal(x);
+        quote! { <T as ::kinodyn::Real>::from_f64(#x) }
+    }
+
+    fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
+        per_angle(
+            patterns,
+            angles,
+            |a| quote! { ::kinodyn::Real::sin_cos(#a) },
+        )
+    }
+
+    fn recip(&self, x: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::recip(#x) }
+    }
+
+    fn sqrt(&self, x: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::sqrt(#x) }
+    }
+
+    fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::max(#a, #b) }
+    }
+
+    fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::Real::min(#a, #b) }
+    }
+
+    fn type_param(&self) -> Option<TokenStream> {
+        Some(quote! { T: ::kinodyn::Real })
+    }
+
+    fn layout_doc(&self) -> String {
+        " Generic over the number type `T: kinodyn::Real` (`f64`, `f32`, the `kinodyn::batch::Lanes` types, or your own).".into()
+    }
+}
+
 /// `L` configurations at once: every scalar a `kinodyn::batch::Lanes<T, L>`
 /// of the inner backend's type `T` (`f64` or `f32`), arguments and results
 /// with a trailing lane index (`q: &[[T; L]; N]`). The arithmetic is the
@@ -209,6 +269,10 @@ impl Backend for Batch<'_> {
 
     fn input_array(&self, name: TokenStream) -> TokenStream {
         quote! { #name.map(::kinodyn::batch::Lanes) }
+    }
+
+    fn input_scalar(&self, field: TokenStream) -> TokenStream {
+        quote! { ::kinodyn::batch::Lanes(#field) }
     }
 
     fn output(&self, value: TokenStream, kind: OutputKind) -> TokenStream {

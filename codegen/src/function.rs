@@ -137,8 +137,8 @@ impl From<Param> for Arg {
 /// [`Ret::Command`] function's second output.
 pub const CONDITIONING_FIELDS: [&str; 4] = [
     "manipulability",
+    "singular_value",
     "damping",
-    "pivot_ratio",
     "constraint_conditioning",
 ];
 
@@ -198,6 +198,9 @@ pub struct Function {
     pub name: &'static str,
     /// One-line description for the doc comment.
     pub doc: String,
+    /// Further doc lines after it (Markdown; each written on its own line
+    /// through `text::comment`, so none can hold a line break).
+    pub notes: Vec<String>,
     /// Arguments, in order.
     pub args: Vec<Arg>,
     /// Returned values (a tuple when more than one).

@@ -24,6 +24,17 @@ impl Kind {
     }
 }
 
+impl Dims {
+    /// The shape for `n` DoF.
+    pub fn shape(self, n: usize) -> Shape {
+        match self {
+            Dims::Scalar => Shape::Scalar,
+            Dims::Vector(len) => Shape::Vector(len.of(n)),
+            Dims::Matrix(r, c) => Shape::Matrix(r.of(n), c.of(n)),
+        }
+    }
+}
+
 /// Every generated function of a robot, on one graph.
 #[derive(Clone, Debug)]
 pub struct Functions {
@@ -33,6 +44,9 @@ pub struct Functions {
     pub functions: Vec<Function>,
     /// Degrees of freedom.
     pub dof: usize,
+    /// The row scales of the augmented task (`TASK_SCALES`; empty without
+    /// control laws), see [`crate::control`].
+    pub task_scales: Vec<f64>,
 }
 
 impl Functions {
@@ -96,11 +110,7 @@ impl Functions {
                 .iter()
                 .zip(roots)
                 .map(|(&(name, dims), roots)| {
-                    let shape = match dims {
-                        Dims::Scalar => Shape::Scalar,
-                        Dims::Vector(len) => Shape::Vector(len.of(n)),
-                        Dims::Matrix(r, c) => Shape::Matrix(r.of(n), c.of(n)),
-                    };
+                    let shape = dims.shape(n);
                     debug_assert_eq!(shape.len(), roots.len(), "{name}");
                     Output { name, shape, roots }
                 })
@@ -109,17 +119,22 @@ impl Functions {
                 ret: Ret::Arrays,
                 name: entry.name,
                 doc: entry.doc_for(ee, n),
+                notes: Vec::new(),
                 args: entry.params.iter().map(|&p| Arg::from(p)).collect(),
                 outputs,
             });
         }
+        let mut task_scales = Vec::new();
         if let Some(spec) = control {
-            functions.extend(crate::control::build(&mut g, model, &canon, frame, spec));
+            let (laws, scales) = crate::control::build(&mut g, model, &canon, frame, spec);
+            functions.extend(laws);
+            task_scales = scales;
         }
         Ok(Functions {
             graph: g,
             functions,
             dof: n,
+            task_scales,
         })
     }
 

@@ -66,17 +66,22 @@ pub enum Scalar {
     /// the check harness measures its error against the `f64` reference; it
     /// does not implement the nalgebra traits (`Kinematics`, `Dynamics`).
     F32,
+    /// Generic over `T: kinodyn::Real` (`f64`, `f32`, the lane types, or
+    /// the user's own number type, e.g. a dual number): every function takes
+    /// a type parameter; the trait impls use `T = f64`.
+    Generic,
 }
 
 impl Scalar {
     /// Every scalar type.
-    pub const ALL: [Scalar; 2] = [Scalar::F64, Scalar::F32];
+    pub const ALL: [Scalar; 3] = [Scalar::F64, Scalar::F32, Scalar::Generic];
 
     /// The option value and Rust type name (`f64`, `f32`).
     pub fn name(self) -> &'static str {
         match self {
             Scalar::F64 => "f64",
             Scalar::F32 => "f32",
+            Scalar::Generic => "generic",
         }
     }
 
@@ -90,6 +95,7 @@ impl Scalar {
         match self {
             Scalar::F64 => &crate::backend::F64,
             Scalar::F32 => &crate::backend::F32,
+            Scalar::Generic => &crate::backend::Generic,
         }
     }
 }
@@ -242,22 +248,13 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         let e = spec_error(&message);
         defects.push(Defect::with_model(Where::Batch, message, e));
     }
+    if spec.batch.is_some() && spec.scalar == Scalar::Generic {
+        let message = "a generic robot has no batch version: instantiate it with `kinodyn::batch::Lanes` instead, or leave out `batch`";
+        let e = spec_error(message);
+        defects.push(Defect::with_model(Where::Batch, message, e));
+    }
     if let Some(control) = &spec.control {
         defects.extend(fit(model.dof(), control, |message| spec_error(message)));
-        if spec.batch.is_some() && !control.laws.is_empty() {
-            let message =
-                "the control laws have no batch version yet: leave out `control` or `batch`";
-            let e = spec_error(message);
-            defects.push(Defect::with_model(Where::Control, message, e));
-        }
-        if spec.scalar != Scalar::F64 && !control.laws.is_empty() {
-            let message = format!(
-                "the control laws are generated in f64 only (their `Target`, `Gains` and `Command` types are f64): leave out `control` or use `scalar = f64` (the scalar is {})",
-                spec.scalar.name()
-            );
-            let e = spec_error(&message);
-            defects.push(Defect::with_model(Where::Control, message, e));
-        }
     }
     let heavy = spec
         .functions
@@ -414,10 +411,17 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
                 .functions
                 .iter()
                 .zip(&programs)
-                .filter(|(f, _)| f.args.iter().all(Arg::is_array))
                 .map(|(f, program)| emit::lowered_with(&batch, program, f, n)),
         );
     }
+    // Placeholders of the registered functions left out: calling one is a
+    // compile error naming the option (plain functions only, no `_batch`).
+    fns.extend(
+        Kind::ALL
+            .into_iter()
+            .filter(|k| !spec.functions.contains(k))
+            .map(|k| emit::left_out(spec.scalar.backend(), k, n)),
+    );
     let joint_names = model.dof_names().into_iter().map(text::string_literal);
     let limits = model.dof_limits();
     let lower = limits
@@ -444,6 +448,20 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         UrdfEmbed::Inline(text) => (text::string_literal(text), TokenStream::new()),
     };
     let source_path = text::string_literal(&model.source.path);
+    let task_scales = if functions.task_scales.is_empty() {
+        TokenStream::new()
+    } else {
+        let k = proc_macro2::Literal::usize_unsuffixed(functions.task_scales.len());
+        let scales = functions.task_scales.iter().map(|&x| emit::literal(x));
+        quote! {
+            /// The fixed row scales `s` of the augmented task that the laws'
+            /// damping divides by (`kinodyn_codegen::control`): the reach of
+            /// the arm (m) for the position rows, 1 for the rotation rows, and
+            /// for each constraint the RMS norm of its gradient over 32 fixed
+            /// configurations within the joint limits.
+            pub const TASK_SCALES: [f64; #k] = [#(#scales),*];
+        }
+    };
     let inherent = quote! {
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
@@ -465,13 +483,20 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             /// Where the URDF was read from.
             pub const URDF_PATH: &'static str = #source_path;
             #tracked
+            #task_scales
             #(#fns)*
         }
     };
     let traits = if spec.no_std {
         TokenStream::new()
     } else {
-        trait_impls(&name, n, &functions, spec.scalar)
+        trait_impls(
+            &name,
+            n,
+            &functions,
+            spec.scalar,
+            !model.is_document_order(),
+        )
     };
     let mut header = vec![
         format!("Generated by kinodyn-codegen {VERSION}; do not edit."),
@@ -481,6 +506,9 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         ),
         format!("Gravity: {:?} m/s².", model.gravity),
     ];
+    if !model.is_document_order() {
+        header.push("Joint order: JOINT_NAMES, not the URDF's document order.".to_string());
+    }
     if spec.scalar != Scalar::F64 {
         header.push(format!(
             "Scalar: {} (arguments, arithmetic and results).",
@@ -536,12 +564,15 @@ impl RobotCode {
 }
 
 /// The `kinodyn::Robot` impl and, for each registry group whose functions
-/// were all generated, its runtime trait with nalgebra types.
+/// were all generated, its runtime trait with nalgebra types; `reordered`:
+/// the DoFs are not in document order, so `model()` puts them in
+/// `JOINT_NAMES` order.
 fn trait_impls(
     name: &proc_macro2::Ident,
     n: usize,
     functions: &Functions,
     scalar: Scalar,
+    reordered: bool,
 ) -> TokenStream {
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let signatures = functions.functions.iter().map(|f| {
@@ -594,6 +625,11 @@ fn trait_impls(
                 }
             }
         });
+    let reorder = if reordered {
+        quote! { .and_then(|model| model.with_joint_order(&#name::JOINT_NAMES)) }
+    } else {
+        TokenStream::new()
+    };
     let robot = quote! {
         impl ::kinodyn::Robot<#n_lit> for #name {
             const JOINT_NAMES: [&'static str; #n_lit] = #name::JOINT_NAMES;
@@ -605,6 +641,7 @@ fn trait_impls(
 
             fn model() -> ::kinodyn::Model {
                 let mut model = ::kinodyn::Model::from_urdf_str(#name::URDF, #name::URDF_PATH)
+                    #reorder
                     .expect("the URDF was validated when this code was generated");
                 model.gravity = #name::GRAVITY;
                 model

@@ -16,6 +16,12 @@ pub mod panda_control {
     include!(concat!(env!("OUT_DIR"), "/panda_control.rs"));
 }
 
+/// [`panda_control::PandaControl`]'s task in `f32` with `clik`,
+/// `task_priority` and `computed_torque` (`scalar = f32`).
+pub mod panda_control_f32 {
+    include!(concat!(env!("OUT_DIR"), "/panda_control_f32.rs"));
+}
+
 /// The Panda's `fk_jacobian`, `mass_matrix`, `inverse_dynamics` and
 /// `forward_dynamics`, each also as `<function>_batch` over 4 lanes (the
 /// batch benches).
@@ -76,5 +82,6 @@ pub fn reference_task(
         jacobian,
         jdot_qd,
         task_rows: 6,
+        scales: P::TASK_SCALES.to_vec(),
     }
 }

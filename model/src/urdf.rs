@@ -24,6 +24,10 @@ use crate::error::{Error, ErrorKind};
 use crate::pose::Vec3;
 
 /// The records of one URDF document, in document order.
+///
+/// Line numbers are 1-based; `0` means not known (records converted from
+/// another parser's types: `kinodyn_model::urdf_rs`, feature `urdf-rs`),
+/// and errors then name no line.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Document {
     /// The `<robot name="...">` attribute.
@@ -34,6 +38,102 @@ pub struct Document {
     pub links: Vec<Link>,
     /// The `<joint>` elements, in document order.
     pub joints: Vec<Joint>,
+}
+
+impl Document {
+    /// The records as URDF text that [`parse`] reads back to the same
+    /// records (line numbers aside): only `<link>` with its `<inertial>` and
+    /// `<joint>` with `<origin>`, `<parent>`, `<child>`, `<axis>`, `<limit>`
+    /// (when present) and `<mimic>`; every number in Rust's shortest
+    /// round-trip form, every name escaped for XML. It is what generated
+    /// code embeds for a robot that came from urdf-rs (`kinodyn_model::urdf_rs`).
+    ///
+    /// A name holding a character XML 1.0 cannot carry (a control character
+    /// other than tab, line feed and carriage return) gives text that
+    /// [`parse`] refuses; `kinodyn_model::urdf_rs::document` refuses such names
+    /// first.
+    pub fn to_urdf(&self) -> String {
+        use std::fmt::Write as _;
+        let num = |x: f64| format!("{x:?}");
+        let vec = |v: Vec3| format!("{} {} {}", num(v[0]), num(v[1]), num(v[2]));
+        let mut out = String::new();
+        let _ = writeln!(out, "<robot name=\"{}\">", xml_escape(&self.name));
+        for link in &self.links {
+            let name = xml_escape(&link.name);
+            let Some(inertial) = &link.inertial else {
+                let _ = writeln!(out, "  <link name=\"{name}\"/>");
+                continue;
+            };
+            let [ixx, ixy, ixz, iyy, iyz, izz] = inertial.inertia.map(num);
+            let _ = writeln!(
+                out,
+                "  <link name=\"{name}\">\n    <inertial>\n      <origin xyz=\"{}\" rpy=\"{}\"/>\n      <mass value=\"{}\"/>\n      <inertia ixx=\"{ixx}\" ixy=\"{ixy}\" ixz=\"{ixz}\" iyy=\"{iyy}\" iyz=\"{iyz}\" izz=\"{izz}\"/>\n    </inertial>\n  </link>",
+                vec(inertial.origin.xyz),
+                vec(inertial.origin.rpy),
+                num(inertial.mass),
+            );
+        }
+        for joint in &self.joints {
+            let _ = writeln!(
+                out,
+                "  <joint name=\"{}\" type=\"{}\">\n    <origin xyz=\"{}\" rpy=\"{}\"/>\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    <axis xyz=\"{}\"/>",
+                xml_escape(&joint.name),
+                xml_escape(&joint.kind),
+                vec(joint.origin.xyz),
+                vec(joint.origin.rpy),
+                xml_escape(&joint.parent),
+                xml_escape(&joint.child),
+                vec(joint.axis),
+            );
+            if let Some(l) = &joint.limit {
+                let _ = writeln!(
+                    out,
+                    "    <limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"{}\"/>",
+                    num(l.lower),
+                    num(l.upper),
+                    num(l.effort),
+                    num(l.velocity)
+                );
+            }
+            if let Some(m) = &joint.mimic {
+                let _ = writeln!(
+                    out,
+                    "    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
+                    xml_escape(&m.joint),
+                    num(m.multiplier),
+                    num(m.offset)
+                );
+            }
+            out.push_str("  </joint>\n");
+        }
+        out.push_str("</robot>\n");
+        out
+    }
+}
+
+/// `text` as an XML attribute value in double quotes: markup characters as
+/// entities, tab and line breaks as character references (a literal one
+/// would be read back as a space).
+fn xml_escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\t' | '\n' | '\r' => out.push_str(&format!("&#{};", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+#[cfg_attr(not(feature = "urdf-rs"), allow(dead_code))]
+/// True when XML 1.0 can hold `c` (in text or, as a character reference, in
+/// an attribute).
+pub(crate) fn is_xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r') || (c >= ' ' && !matches!(c, '\u{fffe}' | '\u{ffff}'))
 }
 
 /// A `<link>` element.
@@ -133,7 +233,7 @@ pub struct Mimic {
 
 /// Reads URDF text into element records; `path` is only used in errors.
 pub fn parse(text: &str, path: &str) -> Result<Document, Error> {
-    let xml = roxmltree::Document::parse(text).map_err(|e| xml_error(path, &e))?;
+    let xml = roxmltree::Document::parse(text).map_err(|e| xml_error(path, text, &e))?;
     let reader = Reader {
         path,
         lines: LineIndex::new(text),
@@ -358,17 +458,8 @@ impl Reader<'_> {
                 },
             )
         })?;
-        if value.len() > MAX_NAME_BYTES {
-            return Err(self.error(
-                self.line(node),
-                Some(element),
-                ErrorKind::NameTooLong {
-                    attribute: attribute.to_string(),
-                    length: value.len(),
-                    limit: MAX_NAME_BYTES,
-                },
-            ));
-        }
+        check_name(value, attribute)
+            .map_err(|kind| self.error(self.line(node), Some(element), kind))?;
         Ok(value)
     }
 
@@ -436,26 +527,45 @@ impl Reader<'_> {
             };
         };
         parse_numbers::<N>(text, range).map_err(|defect| {
-            let value = shown(text);
-            let kind = match defect {
-                Defect::Bad => ErrorKind::BadNumber {
-                    attribute: attribute.to_string(),
-                    value,
-                    expected: N,
-                },
-                Defect::NonFinite => ErrorKind::NonFinite {
-                    attribute: attribute.to_string(),
-                    value,
-                },
-                Defect::TooLarge => ErrorKind::OutOfRange {
-                    attribute: attribute.to_string(),
-                    value,
-                    limit: MAX_MAGNITUDE,
-                },
-            };
+            let kind = number_error(defect, attribute, shown(text), N);
             self.error(self.line(node), Some(element), kind)
         })
     }
+}
+
+/// The error of a number list with `defect`; `value` is its text as shown.
+pub(crate) fn number_error(
+    defect: Defect,
+    attribute: &str,
+    value: String,
+    expected: usize,
+) -> ErrorKind {
+    let attribute = attribute.to_string();
+    match defect {
+        Defect::Bad => ErrorKind::BadNumber {
+            attribute,
+            value,
+            expected,
+        },
+        Defect::NonFinite => ErrorKind::NonFinite { attribute, value },
+        Defect::TooLarge => ErrorKind::OutOfRange {
+            attribute,
+            value,
+            limit: MAX_MAGNITUDE,
+        },
+    }
+}
+
+/// A name (or other string attribute) of at most [`MAX_NAME_BYTES`].
+pub(crate) fn check_name(value: &str, attribute: &str) -> Result<(), ErrorKind> {
+    if value.len() > MAX_NAME_BYTES {
+        return Err(ErrorKind::NameTooLong {
+            attribute: attribute.to_string(),
+            length: value.len(),
+            limit: MAX_NAME_BYTES,
+        });
+    }
+    Ok(())
 }
 
 /// The longest name (and joint type, link reference, …) accepted, in bytes.
@@ -473,7 +583,7 @@ pub const MAX_MAGNITUDE: f64 = 1e50;
 
 /// Which values an attribute may hold.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Range {
+pub(crate) enum Range {
     /// Any finite number (angles, axis directions, limits).
     Any,
     /// A length, mass, inertia or scale factor: `|x| <= MAX_MAGNITUDE`.
@@ -482,7 +592,7 @@ enum Range {
 
 /// Why a number list was rejected.
 #[derive(Debug, PartialEq)]
-enum Defect {
+pub(crate) enum Defect {
     /// A token is not a number, or the count is wrong.
     Bad,
     /// Every token is a number but one is NaN or infinite.
@@ -509,13 +619,24 @@ fn parse_numbers<const N: usize>(text: &str, range: Range) -> Result<[f64; N], D
         count += 1;
     }
     if count != N {
-        Err(Defect::Bad)
-    } else if non_finite {
+        return Err(Defect::Bad);
+    }
+    if non_finite {
+        return Err(Defect::NonFinite);
+    }
+    check_range(&out, range)?;
+    Ok(out)
+}
+
+/// Numbers read by other means (urdf-rs) held to the same rules: finite,
+/// and within [`MAX_MAGNITUDE`] where the range is [`Range::Physical`].
+pub(crate) fn check_range(values: &[f64], range: Range) -> Result<(), Defect> {
+    if values.iter().any(|x| !x.is_finite()) {
         Err(Defect::NonFinite)
-    } else if range == Range::Physical && out.iter().any(|x| x.abs() > MAX_MAGNITUDE) {
+    } else if range == Range::Physical && values.iter().any(|x| x.abs() > MAX_MAGNITUDE) {
         Err(Defect::TooLarge)
     } else {
-        Ok(out)
+        Ok(())
     }
 }
 
@@ -534,8 +655,47 @@ fn shown(text: &str) -> String {
     s
 }
 
-fn xml_error(path: &str, e: &roxmltree::Error) -> Error {
+/// The error for malformed XML. An element left open (closed by another
+/// element's end tag, or open at the end of the text) is reported at its
+/// own start tag, which roxmltree does not say: the line of the error is the
+/// `<link>` that lacks its `</link>`, not the `</robot>` or the end of the
+/// file where the parser noticed.
+fn xml_error(path: &str, text: &str, e: &roxmltree::Error) -> Error {
     use roxmltree::Error as X;
+    let unclosed = match e {
+        X::UnexpectedCloseTag(expected, actual, pos) => match first_unclosed(text) {
+            Some((open, Some(close))) if open.name == expected && close.name == actual => {
+                Some((open, format!("found </{}> at {pos}", shown(actual))))
+            }
+            _ => None,
+        },
+        X::UnclosedRootNode | X::UnexpectedEndOfStream => match first_unclosed(text) {
+            Some((open, None)) => Some((open, "not closed before the end of the file".into())),
+            _ => None,
+        },
+        _ => None,
+    };
+    if let Some((open, problem)) = unclosed {
+        let lines = LineIndex::new(text);
+        let (line, column) = lines.position(text, open.offset);
+        let message = if problem.starts_with("found") {
+            format!(
+                "<{name}> opened at {line}:{column} is not closed: {problem}, expected </{name}>",
+                name = shown(open.name)
+            )
+        } else {
+            format!(
+                "<{}> opened at {line}:{column} is {problem}",
+                shown(open.name)
+            )
+        };
+        return Error {
+            file: path.to_string(),
+            line: Some(line),
+            element: None,
+            kind: ErrorKind::Xml { message },
+        };
+    }
     let positioned = !matches!(
         e,
         X::NoRootNode
@@ -568,6 +728,93 @@ fn xml_error(path: &str, e: &roxmltree::Error) -> Error {
     }
 }
 
+/// A start tag: the element's name (with its prefix) and the byte offset of
+/// its `<`.
+#[derive(Debug, PartialEq)]
+struct Tag<'t> {
+    name: &'t str,
+    offset: usize,
+}
+
+/// The first element of `text` that is not closed, by one linear scan of
+/// its tags (comments, CDATA, processing instructions and declarations
+/// skipped, `>` inside quoted attribute values ignored): the open element
+/// and the end tag of another element that came instead, or `None` with it
+/// when the text ends first (also inside its start tag). `None` when every
+/// element is closed, or the text goes wrong otherwise first (an end tag
+/// without a start, a comment cut off): then roxmltree's own message stands.
+fn first_unclosed(text: &str) -> Option<(Tag<'_>, Option<Tag<'_>>)> {
+    fn name(after: &str) -> &str {
+        let end = after
+            .find(|c: char| c.is_whitespace() || c == '/' || c == '>')
+            .unwrap_or(after.len());
+        &after[..end]
+    }
+    let bytes = text.as_bytes();
+    let mut open: Vec<Tag> = Vec::new();
+    let mut i = 0;
+    while let Some(found) = text[i..].find('<') {
+        let start = i + found;
+        let rest = &text[start..];
+        let skip = [
+            ("<!--", "-->"),
+            ("<![CDATA[", "]]>"),
+            ("<?", "?>"),
+            ("<!", ">"),
+        ]
+        .into_iter()
+        .find(|(opening, _)| rest.starts_with(opening));
+        if let Some((opening, closing)) = skip {
+            i = start + opening.len() + rest[opening.len()..].find(closing)? + closing.len();
+            continue;
+        }
+        if let Some(after) = rest.strip_prefix("</") {
+            let tag = Tag {
+                name: name(after),
+                offset: start,
+            };
+            let Some(end) = rest.find('>') else {
+                // An end tag cut off by the end of the text.
+                return open.pop().map(|o| (o, None));
+            };
+            match open.pop() {
+                Some(o) if o.name == tag.name => {}
+                Some(o) => return Some((o, Some(tag))),
+                None => return None,
+            }
+            i = start + end + 1;
+            continue;
+        }
+        let tag = Tag {
+            name: name(&rest[1..]),
+            offset: start,
+        };
+        // The start tag's `>`, outside quoted attribute values.
+        let mut quote = None;
+        let mut end = None;
+        for (j, &b) in bytes[start + 1..].iter().enumerate() {
+            match (quote, b) {
+                (Some(q), _) if b == q => quote = None,
+                (Some(_), _) => {}
+                (None, b'"' | b'\'') => quote = Some(b),
+                (None, b'>') => {
+                    end = Some(start + 1 + j);
+                    break;
+                }
+                _ => {}
+            }
+        }
+        let Some(end) = end else {
+            return Some((tag, None));
+        };
+        if bytes[end - 1] != b'/' {
+            open.push(tag);
+        }
+        i = end + 1;
+    }
+    open.pop().map(|o| (o, None))
+}
+
 /// Byte offset → 1-based line, in `O(log n)` (roxmltree's `text_pos_at`
 /// rescans the text from the start, quadratic over a large document).
 struct LineIndex {
@@ -589,6 +836,24 @@ impl LineIndex {
     fn line(&self, offset: usize) -> u32 {
         let before = self.newlines.partition_point(|&n| n < offset);
         u32::try_from(before + 1).unwrap_or(u32::MAX)
+    }
+
+    /// 1-based line and column (in characters, as roxmltree counts them) of
+    /// the byte `offset` of `text`.
+    fn position(&self, text: &str, offset: usize) -> (u32, u32) {
+        let before = self.newlines.partition_point(|&n| n < offset);
+        let line_start = if before == 0 {
+            0
+        } else {
+            self.newlines[before - 1] + 1
+        };
+        let column = text
+            .get(line_start..offset)
+            .map_or(0, |s| s.chars().count());
+        (
+            u32::try_from(before + 1).unwrap_or(u32::MAX),
+            u32::try_from(column + 1).unwrap_or(u32::MAX),
+        )
     }
 }
 
@@ -639,6 +904,79 @@ mod tests {
             Err(Defect::NonFinite)
         );
         assert_eq!(parse_numbers::<3>("nan nan", Range::Any), Err(Defect::Bad));
+    }
+
+    fn xml(text: &str) -> String {
+        parse(text, "r.urdf").unwrap_err().to_string()
+    }
+
+    /// An element left open is reported at its start tag, not where the
+    /// parser noticed (the parent's end tag, the end of the file).
+    #[test]
+    fn an_unclosed_element_is_reported_where_it_opens() {
+        assert_eq!(
+            xml("<robot name=\"r\">\n  <link name=\"a\">\n</robot>"),
+            "r.urdf:2: malformed XML: <link> opened at 2:3 is not closed: found </robot> at 3:1, expected </link>"
+        );
+        assert_eq!(
+            xml("<robot name=\"r\">\n<link name=\"a\"><inertial></link></robot>"),
+            "r.urdf:2: malformed XML: <inertial> opened at 2:16 is not closed: found </link> at 2:26, expected </inertial>"
+        );
+        // At the end of the file: the innermost open element, also one whose
+        // start tag is cut off, or whose parent's end tag is.
+        let eof = [
+            ("<robot name=\"r\">", "1:1", "robot"),
+            ("<robot name=\"r\">\n<link name=\"a\">\n", "2:1", "link"),
+            ("<robot name=\"r\">\n<link name=\"a\"", "2:1", "link"),
+            (
+                "<robot name=\"r\">\n<link name=\"a\"></link>\n</robo",
+                "1:1",
+                "robot",
+            ),
+            (
+                "<?xml version=\"1.0\"?>\n<!-- <a> -->\n<robot name=\"r\"><link name=\"a>\"/>\n  <joint name=\"j\">",
+                "4:3",
+                "joint",
+            ),
+        ];
+        for (text, at, name) in eof {
+            let line = at.split(':').next().unwrap();
+            assert_eq!(
+                xml(text),
+                format!(
+                    "r.urdf:{line}: malformed XML: <{name}> opened at {at} is not closed before the end of the file"
+                ),
+                "{text:?}"
+            );
+        }
+        // Columns count characters, as roxmltree's do.
+        assert_eq!(
+            xml("<robot name=\"r\"><link name=\"ä\"/>\u{e9}<joint name=\"j\"></robot>"),
+            "r.urdf:1: malformed XML: <joint> opened at 1:34 is not closed: found </robot> at 1:50, expected </joint>"
+        );
+        // Other defects keep roxmltree's message and position.
+        assert_eq!(
+            xml("<robot name=\"r\">\n<link name=\"a\"/>\n<!-- x"),
+            "r.urdf:3: malformed XML: expected '-->' at 3:7"
+        );
+    }
+
+    #[test]
+    fn the_scan_finds_the_first_unclosed_element() {
+        let tag = |name, offset| Tag { name, offset };
+        assert_eq!(first_unclosed("<a><b/><c x='>' y=\"/>\"></c></a>"), None);
+        assert_eq!(
+            first_unclosed("<a><![CDATA[</a>]]><b></a>"),
+            Some((tag("b", 19), Some(tag("a", 22))))
+        );
+        assert_eq!(first_unclosed("</a>"), None);
+        assert_eq!(first_unclosed("<a><!-- </a>"), None);
+        // Linear: deep nesting costs no more than its length.
+        let deep = "<g>".repeat(200_000);
+        assert_eq!(
+            first_unclosed(&deep),
+            Some((tag("g", deep.len() - 3), None))
+        );
     }
 
     #[test]

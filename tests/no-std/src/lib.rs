@@ -11,6 +11,35 @@
 #[cfg(test)]
 extern crate std;
 
+/// The firmware's panic handler (generated code never panics; this is what
+/// a `staticlib` without std must provide).
+#[cfg(feature = "panic-handler")]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    loop {}
+}
+
+/// An entry point a firmware would call at its control rate: the UR5's
+/// computed torque in `f32`, kept in the `staticlib` (`#[no_mangle]`, C ABI)
+/// so its size can be read off the archive.
+///
+/// # Safety
+///
+/// Every pointer must be valid for the array it points to.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn kinodyn_ur5_computed_torque_f32(
+    q: *const [f32; 6],
+    qd: *const [f32; 6],
+    reference: *const kinodyn::control::JointTarget<6, f32>,
+    gains: *const kinodyn::control::JointGains<6, f32>,
+    tau: *mut [f32; 6],
+) {
+    // SAFETY: the caller passes valid pointers.
+    unsafe {
+        *tau = generated::Ur5Single::computed_torque(&*q, &*qd, &*reference, &*gains);
+    }
+}
+
 use kinodyn::control::{Command, Conditioning, Gains, JointGains, JointTarget, Target};
 
 /// Link lengths and point masses at the link ends.
@@ -83,8 +112,9 @@ impl Pendulum {
     }
 
     /// Damped least-squares CLIK on the position in the plane:
-    /// `q̇ = Jᵀ (J Jᵀ + λ² I)⁻¹ (ẋ_d + K e)`; the damping rises as the
-    /// manipulability `√det(J Jᵀ)` falls below the threshold.
+    /// `q̇ = Jᵀ (J Jᵀ + λ² S⁻²)⁻¹ (ẋ_d + K e)`; the damping rises as the
+    /// smallest singular value of `S J` (rows divided by the reach) falls
+    /// below the threshold.
     #[must_use]
     pub fn clik(q: &[f64; 2], target: &Target<0>, gains: &Gains<0>) -> Command<2> {
         let [q0, q1] = *q;
@@ -102,14 +132,18 @@ impl Pendulum {
         let c = j10 * j10 + j11 * j11;
         let det = a * c - b * b;
         let manipulability = ::kinodyn::math::sqrt(f64::max(0.0, det));
-        let ratio = manipulability / gains.threshold;
-        let damping = gains.damping * gains.damping * f64::max(0.0, 1.0 - ratio * ratio);
-        let damping = if gains.threshold > 0.0 { damping } else { 0.0 };
-        // L D Lᵀ of J Jᵀ + λ² I.
-        let d0 = a + damping;
+        // Rows divided by the reach L1 + L2: σ̂² = 1 / tr((S J Jᵀ S + δ I)⁻¹).
+        let (r0, r1) = ((L1 + L2) * (L1 + L2), (L1 + L2) * (L1 + L2));
+        let s00 = a / r0 + 1e-12;
+        let s11 = c / r1 + 1e-12;
+        let s01 = b / r0;
+        let sigma2 = (s00 * s11 - s01 * s01) / (s00 + s11);
+        let ramp = f64::max(0.0, 1.0 - sigma2 / (gains.threshold * gains.threshold));
+        let damping = gains.damping * gains.damping * ramp;
+        // L D Lᵀ of J Jᵀ + λ² S⁻².
+        let d0 = a + damping * r0;
         let l10 = b / d0;
-        let d1 = c + damping - l10 * b;
-        let pivot_ratio = f64::min(d0, d1) / f64::max(d0, d1);
+        let d1 = c + damping * r1 - l10 * b;
         let e0 = target.velocity[0] + gains.kp[0] * (target.position[0] - x);
         let e1 = target.velocity[1] + gains.kp[1] * (target.position[1] - y);
         let z0 = e0;
@@ -120,9 +154,9 @@ impl Pendulum {
             value: [j00 * w0 + j10 * w1, j01 * w0 + j11 * w1],
             conditioning: Conditioning {
                 manipulability,
+                singular_value: ::kinodyn::math::sqrt(sigma2),
                 damping,
-                pivot_ratio,
-                constraint_conditioning: 0.0,
+                constraint_conditioning: f64::INFINITY,
             },
         }
     }
@@ -320,6 +354,41 @@ pub mod generated {
             let b = PendulumBatch::mass_matrix_batch(&lanes);
             let one = PendulumBatch::mass_matrix(&[0.3, 0.7]);
             assert_eq!(b[0][1][2], one[0][1]);
+        }
+
+        /// The `f32` computed-torque law (its own `JointTarget<6, f32>`)
+        /// gives the `f64` law's torques to single precision.
+        #[test]
+        fn computed_torque_in_f32() {
+            use kinodyn::control::{JointGains, JointTarget};
+            let q = [0.1, -0.4, 0.7, 0.2, -0.3, 0.5];
+            let qd = [0.3, 0.1, -0.2, 0.4, 0.0, -0.1];
+            let reference = JointTarget {
+                q: [0.2, -0.3, 0.6, 0.1, -0.2, 0.4],
+                qd: [0.0; 6],
+                qdd: [0.5, -0.5, 0.2, 0.0, 0.1, 0.3],
+            };
+            let gains = JointGains {
+                kp: [100.0; 6],
+                kd: [20.0; 6],
+            };
+            let tau = Ur5::computed_torque(&q, &qd, &reference, &gains);
+            let single = |x: [f64; 6]| x.map(|v| v as f32);
+            let reference_f32 = JointTarget {
+                q: single(reference.q),
+                qd: single(reference.qd),
+                qdd: single(reference.qdd),
+            };
+            let gains_f32 = JointGains {
+                kp: [100.0_f32; 6],
+                kd: [20.0_f32; 6],
+            };
+            let tau32 =
+                Ur5Single::computed_torque(&single(q), &single(qd), &reference_f32, &gains_f32);
+            for i in 0..6 {
+                let e = (f64::from(tau32[i]) - tau[i]).abs() / tau[i].abs().max(1.0);
+                assert!(e < 1e-5, "joint {i}: {} vs {}", tau32[i], tau[i]);
+            }
         }
     }
 }
