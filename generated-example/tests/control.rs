@@ -58,6 +58,20 @@ fn random_target(rng: &mut Rng) -> Tgt {
     t
 }
 
+/// A random joint-space reference and the joint gains of computed torque.
+fn random_joint_reference(rng: &mut Rng) -> (JointTarget<N>, JointGains<N>) {
+    let reference = JointTarget {
+        q: random_q(rng),
+        qd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
+        qdd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
+    };
+    let gains = JointGains {
+        kp: [100.0; N],
+        kd: [20.0; N],
+    };
+    (reference, gains)
+}
+
 fn gains(rng: &mut Rng) -> Gains<1> {
     Gains {
         kp: std::array::from_fn(|_| rng.uniform(1.0, 20.0)),
@@ -137,15 +151,7 @@ fn generated_laws_equal_reference_laws() {
         assert_close("clik2", &got.value, want.as_slice(), 1e-8);
         assert_report("clik2", &got.conditioning, &c, 1e-8);
 
-        let jt = JointTarget {
-            q: random_q(&mut rng),
-            qd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
-            qdd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
-        };
-        let jg = JointGains {
-            kp: [100.0; N],
-            kd: [20.0; N],
-        };
+        let (jt, jg) = random_joint_reference(&mut rng);
         let want = law::computed_torque(&q, &qd, &jt, &jg, |u| {
             fx.reference.inverse_dynamics(&q, &qd, u)
         });
@@ -665,15 +671,7 @@ fn f32_laws_track_the_f64_laws() {
                 worst_v = worst_v.max((f64::from(got.value[i]) - want.value[i]).abs() / scale);
             }
         }
-        let jt = JointTarget {
-            q: random_q(&mut rng),
-            qd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
-            qdd: std::array::from_fn(|_| rng.uniform(-1.0, 1.0)),
-        };
-        let jg = JointGains {
-            kp: [100.0; N],
-            kd: [20.0; N],
-        };
+        let (jt, jg) = random_joint_reference(&mut rng);
         let jt32 = JointTarget {
             q: arr(&jt.q),
             qd: arr(&jt.qd),
