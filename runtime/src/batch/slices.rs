@@ -78,6 +78,40 @@ macro_rules! float_lanes {
 float_lanes!(f64);
 float_lanes!(f32);
 
+/// [`Lanes`](crate::batch::Lanes): one number in `L` lanes, as `[T; L]` (the
+/// arguments and results of a `scalar = generic` function instantiated
+/// with `T = Lanes<f64, L>`).
+macro_rules! lanes_lanes {
+    ($t:ty) => {
+        impl<const L: usize> LaneLayout for crate::batch::Lanes<$t, L> {
+            const LANES: usize = L;
+            type Sample = $t;
+            #[inline(always)]
+            fn zeros() -> Self {
+                crate::batch::Lanes([0.0; L])
+            }
+            #[inline(always)]
+            fn zero() -> $t {
+                0.0
+            }
+            #[inline(always)]
+            fn gather<'a, G>(&mut self, sample: G)
+            where
+                G: Fn(usize) -> &'a $t + Copy,
+            {
+                <[$t; L] as LaneLayout>::gather(&mut self.0, sample);
+            }
+            #[inline(always)]
+            fn lane(&self, k: usize, out: &mut $t) {
+                <[$t; L] as LaneLayout>::lane(&self.0, k, out);
+            }
+        }
+    };
+}
+
+lanes_lanes!(f64);
+lanes_lanes!(f32);
+
 /// An array of lane-layout values (vectors, matrix rows).
 impl<X: LaneLayout, const N: usize> LaneLayout for [X; N] {
     const LANES: usize = X::LANES;
@@ -486,6 +520,21 @@ mod tests {
         assert!(par_run(kernel_batch, (&a, &b), &mut out).is_err());
         #[cfg(feature = "std")]
         assert!(map(kernel_batch, (&b, &a)).is_err());
+    }
+
+    /// A `scalar = generic` function instantiated with `Lanes`.
+    #[test]
+    fn generic_functions_over_lanes() {
+        fn norm2<T: crate::Real>(q: &[T; 2]) -> [T; 2] {
+            [q[0] * q[0] + q[1] * q[1], q[0] / q[1]]
+        }
+        let q = samples(11, 5);
+        let want: Vec<[f64; 2]> = q.iter().map(norm2).collect();
+        let mut out = vec![[0.0; 2]; 11];
+        run(norm2::<Lanes<f64, 4>>, &q, &mut out).unwrap();
+        assert_eq!(out, want);
+        run(norm2::<Lanes<f64, 3>>, &q, &mut out).unwrap();
+        assert_eq!(out, want);
     }
 
     #[test]
