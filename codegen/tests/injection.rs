@@ -8,7 +8,7 @@
 #[path = "support/hostile.rs"]
 mod hostile;
 
-use hostile::{Names, audit};
+use hostile::{Names, attr, audit};
 
 /// What an attacker writes into a name.
 const PAYLOADS: &[&str] = &[
@@ -130,19 +130,6 @@ fn constraint_expressions_in_docs() {
     use kinodyn_codegen::task::TaskKind;
     use kinodyn_model::Model;
     use kinodyn_model::text::is_hazard;
-
-    /// Every character but ASCII letters and digits as a character reference.
-    fn attr(text: &str) -> String {
-        text.chars()
-            .map(|c| {
-                if c.is_ascii_alphanumeric() {
-                    c.to_string()
-                } else {
-                    format!("&#x{:x};", c as u32)
-                }
-            })
-            .collect()
-    }
 
     /// A four-joint chain (room for a position task and one constraint)
     /// whose second link is `link` and whose second joint is `joint`.

@@ -57,7 +57,7 @@ impl Names {
 
 /// `text` as an XML attribute value: every character but ASCII letters and
 /// digits as a character reference, so the parser hands back `text` exactly.
-fn attr(text: &str) -> String {
+pub fn attr(text: &str) -> String {
     text.chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() {
