@@ -134,6 +134,12 @@ impl Canonical {
         }
     }
 
+    /// The constant rotation `A` (URDF body frame ← canonical frame) of
+    /// body `i`: `A·e_z` is the joint axis.
+    pub fn axis_frame_of(&self, i: usize) -> Mat3 {
+        self.axis_frames[i]
+    }
+
     /// Where the link frame `frame` of `model` sits, in canonical coordinates.
     pub fn frame(&self, model: &Model, frame: usize) -> FramePlacement {
         let f = &model.frames[frame];

@@ -212,6 +212,13 @@ pub struct ControlSpec {
     pub laws: Vec<Law>,
 }
 
+impl ControlSpec {
+    /// True when a law needs the inertial parameters and the base set.
+    pub fn needs_identification(&self) -> bool {
+        false
+    }
+}
+
 /// Allocates input slots for a struct argument.
 struct Layout {
     name: &'static str,

@@ -24,7 +24,7 @@ use crate::vec3::{self, M3, Transform, V3};
 use kinodyn_model::JointKind;
 
 /// A spatial force `(f, n)`: force and moment about a body's origin.
-type Force<S = Id> = (V3<S>, V3<S>);
+pub type Force<S = Id> = (V3<S>, V3<S>);
 
 /// A body's constant mass properties as graph constants.
 #[derive(Clone, Copy)]
@@ -180,6 +180,47 @@ fn forward_forces(
     local: &[(M3, V3)],
     pass: &Pass,
 ) -> Vec<(V3, V3)> {
+    forward_pass(g, canon, local, pass, &mut |g, i, m| {
+        let mp = match pass.mass {
+            Some(mass) => mass[i],
+            None => MassProperties::new(g, &canon.bodies[i]),
+        };
+        body_force(g, &mp, m.wu, m.ww, m.al, m.a, (&m.u, &m.p))
+    })
+}
+
+/// The motion of one body in a forward pass, in its own frame: the angular
+/// velocities of the two fields `ωᵘ`, `ωʷ` (equal with one field), the
+/// angular acceleration `α`, the origin's acceleration `a`, and the
+/// acceleration field `U` with the symmetric velocity products `p` it was
+/// formed from (see [`spin_matrix`]).
+#[derive(Clone, Copy)]
+pub struct Motion {
+    /// `ωᵘ`.
+    pub wu: V3,
+    /// `ωʷ`.
+    pub ww: V3,
+    /// `α`.
+    pub al: V3,
+    /// `a`.
+    pub a: V3,
+    /// `U`.
+    pub u: M3,
+    /// `p`.
+    pub p: M3,
+}
+
+/// The forward pass of Newton–Euler, root to leaves, calling `body` on each
+/// body's [`Motion`] as the pass reaches it and collecting what it returns:
+/// the body forces for [`forward_forces`], the body regressors for
+/// `crate::regressor`.
+fn forward_pass<R>(
+    g: &mut Graph,
+    canon: &Canonical,
+    local: &[(M3, V3)],
+    pass: &Pass,
+    body_out: &mut dyn FnMut(&mut Graph, usize, &Motion) -> R,
+) -> Vec<R> {
     let n = canon.bodies.len();
     // (ωʷ, α, a, U) per body, body frame; the base accelerates at −g.
     let mut motion: Vec<(V3, V3, V3, M3)> = Vec::with_capacity(n);
@@ -245,11 +286,15 @@ fn forward_forces(
         };
         let (u, p) = spin_matrix(g, al, wu, ww);
         motion.push((ww, al, a, u));
-        let mp = match pass.mass {
-            Some(mass) => mass[i],
-            None => MassProperties::new(g, body),
+        let m = Motion {
+            wu,
+            ww,
+            al,
+            a,
+            u,
+            p,
         };
-        forces.push(body_force(g, &mp, wu, ww, al, a, (&u, &p)));
+        forces.push(body_out(g, i, &m));
     }
     forces
 }
@@ -351,22 +396,7 @@ fn body_force(
 /// each entry once at the end.
 pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
     let local = transforms(g, canon, jv);
-    let n = canon.bodies.len();
-    // Angular velocity of every body for u = q̇, body frame.
-    let zero = g.v_zero();
-    let mut wu: Vec<V3> = Vec::with_capacity(n);
-    for (i, body) in canon.bodies.iter().enumerate() {
-        let (r, _) = local[i];
-        let w_p = body.parent.map_or(zero, |p| wu[p]);
-        let rw = g.mt_v(&r, w_p);
-        wu.push(match body.kind {
-            JointKind::Prismatic => rw,
-            _ => {
-                let spin = along_z(g, jv.vel[i]);
-                g.v_add(rw, spin)
-            }
-        });
-    }
+    let wu = angular_velocities(g, canon, &local, &jv.vel);
     let mass: Vec<MassProperties> = canon
         .bodies
         .iter()
@@ -395,6 +425,133 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
             doubled.into_iter().map(|x| g.scale(0.5, x)).collect()
         })
         .collect()
+}
+
+/// The angular velocity of every body (body frame) at the joint rates `rate`.
+fn angular_velocities(
+    g: &mut Graph,
+    canon: &Canonical,
+    local: &[(M3, V3)],
+    rate: &[Id],
+) -> Vec<V3> {
+    let zero = g.v_zero();
+    let mut w: Vec<V3> = Vec::with_capacity(canon.bodies.len());
+    for (i, body) in canon.bodies.iter().enumerate() {
+        let (r, _) = local[i];
+        let w_p = body.parent.map_or(zero, |p| w[p]);
+        let rw = g.mt_v(&r, w_p);
+        w.push(match body.kind {
+            JointKind::Prismatic => rw,
+            _ => {
+                let spin = along_z(g, rate[i]);
+                g.v_add(rw, spin)
+            }
+        });
+    }
+    w
+}
+
+/// The number of inertial parameters of a body: `m`, `m c` (3) and the
+/// rotational inertia about the origin (6), in [`BODY_PARAMETERS`] order.
+pub const PARAMETERS_PER_BODY: usize = 10;
+
+/// The inertial parameters of a body in Pinocchio's order (inertia about
+/// the body origin, packed lower-triangular).
+pub const BODY_PARAMETERS: [&str; PARAMETERS_PER_BODY] = [
+    "m", "mc_x", "mc_y", "mc_z", "I_xx", "I_xy", "I_yy", "I_xz", "I_yz", "I_zz",
+];
+
+/// The index pairs of the packed inertia parameters `I_xx, I_xy, I_yy,
+/// I_xz, I_yz, I_zz` (parameters 4..10).
+pub const INERTIA_PACKING: [(usize, usize); 6] = [(0, 0), (0, 1), (1, 1), (0, 2), (1, 2), (2, 2)];
+
+/// The mass properties `(m, h, I)` of the unit parameter `k` (see
+/// [`BODY_PARAMETERS`]): all zero but that one (both entries of an
+/// off-diagonal inertia).
+pub fn unit_parameter(k: usize) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+    let mut m = 0.0;
+    let mut h = [0.0; 3];
+    let mut inertia = [[0.0; 3]; 3];
+    match k {
+        0 => m = 1.0,
+        1..=3 => h[k - 1] = 1.0,
+        _ => {
+            let (a, b) = INERTIA_PACKING[k - 4];
+            inertia[a][b] = 1.0;
+            inertia[b][a] = 1.0;
+        }
+    }
+    (m, h, inertia)
+}
+
+/// What a regressor pass runs on: the joint values, and for the Slotine–Li
+/// regressor the rates of the second velocity field.
+pub enum RegressorPass<'a> {
+    /// `Y(q, q̇, q̈)`: Newton–Euler at `jv` with gravity, `τ = Y π`.
+    Plain(&'a JointValues),
+    /// `Y(q, q̇, q̇_r, q̈_r)` with `Y π = H q̈_r + C(q, q̇) q̇_r + g` (`C` the
+    /// Christoffel-consistent Coriolis matrix): `jv` holds `q`, `q̇_r`, `q̈_r`
+    /// and `rate` the per-body joint rates of `q̇`.
+    Adaptive {
+        /// `q`, `q̇_r`, `q̈_r` per body.
+        jv: &'a JointValues,
+        /// `q̇` per body.
+        rate: &'a [Id],
+    },
+}
+
+/// The body regressors of a Newton–Euler pass: per body, the spatial force
+/// `(f, n)` (body frame, about the origin) of each unit inertial parameter
+/// ([`unit_parameter`], canonical body frame), with the local transforms
+/// the forces are moved to the root by.
+///
+/// The Slotine–Li pass is the Coriolis pass of [`coriolis_columns`] with
+/// `u = q̇/2`, `w = q̇_r`: its symmetrised products `xᵘyʷ + xʷyᵘ` are then
+/// exactly the polarisation `Γ(q̇, q̇_r) = C(q, q̇) q̇_r`.
+pub fn body_regressors(
+    g: &mut Graph,
+    canon: &Canonical,
+    pass: &RegressorPass,
+) -> (Vec<(M3, V3)>, Vec<[Force; PARAMETERS_PER_BODY]>) {
+    let jv = match pass {
+        RegressorPass::Plain(jv) | RegressorPass::Adaptive { jv, .. } => *jv,
+    };
+    let local = transforms(g, canon, jv);
+    let half: Vec<Id>;
+    let omega: Vec<V3>;
+    let fields = match pass {
+        RegressorPass::Plain(jv) => Fields::One(&jv.vel),
+        RegressorPass::Adaptive { jv, rate } => {
+            half = rate.iter().map(|&x| g.scale(0.5, x)).collect();
+            omega = angular_velocities(g, canon, &local, &half);
+            Fields::Two {
+                u_rate: &half,
+                u_omega: &omega,
+                w_rate: &jv.vel,
+            }
+        }
+    };
+    let pass = Pass {
+        fields,
+        gravity: true,
+        joint_acc: Some(&jv.acc),
+        mass: None,
+    };
+    let units: Vec<MassProperties> = (0..PARAMETERS_PER_BODY)
+        .map(|k| {
+            let (m, h, inertia) = unit_parameter(k);
+            MassProperties {
+                mass: g.constant(m),
+                first_moment: g.v_const(h),
+                inertia: inertia.map(|row| row.map(|x| g.constant(x))),
+                inertia_values: inertia,
+            }
+        })
+        .collect();
+    let columns = forward_pass(g, canon, &local, &pass, &mut |g, _, m| {
+        std::array::from_fn(|k| body_force(g, &units[k], m.wu, m.ww, m.al, m.a, (&m.u, &m.p)))
+    });
+    (local, columns)
 }
 
 /// The joint-space mass matrix by the composite-rigid-body algorithm

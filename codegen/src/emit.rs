@@ -213,8 +213,13 @@ fn value_type(scalar: &TokenStream, shape: &Shape) -> TokenStream {
 /// a compile error whose message names the option (instead of rustc's "no
 /// function or associated item named …"). Hidden from the docs; its body
 /// is the trait's uncallable method.
-pub fn left_out(backend: &dyn Backend, kind: Kind, n: usize) -> TokenStream {
+pub fn left_out(backend: &dyn Backend, kind: Kind, sizes: &crate::registry::Sizes) -> TokenStream {
     let entry = kind.entry();
+    let n = sizes.dof;
+    if sizes.base_parameters.is_none() && entry.outputs.iter().any(|(_, d)| d.needs_base()) {
+        // The base set is found only for robots that use it.
+        return TokenStream::new();
+    }
     let scalar = backend.scalar();
     let n_lit = Literal::usize_unsuffixed(n);
     let fn_name = format_ident!("{}", entry.name);
@@ -229,7 +234,7 @@ pub fn left_out(backend: &dyn Backend, kind: Kind, n: usize) -> TokenStream {
     let mut types: Vec<TokenStream> = entry
         .outputs
         .iter()
-        .map(|(_, dims)| value_type(&scalar, &dims.shape(n)))
+        .map(|(_, dims)| value_type(&scalar, &dims.shape(sizes)))
         .collect();
     // A tuple of matrices is a "very complex type" to clippy.
     let (ret, tuple) = if types.len() == 1 {

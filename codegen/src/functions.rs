@@ -7,7 +7,8 @@ use crate::canonical::Canonical;
 use crate::expr::{Graph, Id, Var};
 pub use crate::function::{Arg, Function, MAX_DOF, Output, Ret, Shape};
 use crate::kinematics::{self, JointValues};
-use crate::registry::{Context, Dims};
+use crate::registry::{Context, Dim, Dims, Sizes};
+use crate::regressor::Identification;
 use kinodyn_model::{Error, Model};
 
 pub use crate::registry::Kind;
@@ -25,12 +26,21 @@ impl Kind {
 }
 
 impl Dims {
-    /// The shape for `n` DoF.
-    pub fn shape(self, n: usize) -> Shape {
+    /// The shape for these sizes.
+    pub fn shape(self, sizes: &Sizes) -> Shape {
         match self {
             Dims::Scalar => Shape::Scalar,
-            Dims::Vector(len) => Shape::Vector(len.of(n)),
-            Dims::Matrix(r, c) => Shape::Matrix(r.of(n), c.of(n)),
+            Dims::Vector(len) => Shape::Vector(len.of(sizes)),
+            Dims::Matrix(r, c) => Shape::Matrix(r.of(sizes), c.of(sizes)),
+        }
+    }
+
+    /// True when the shape needs the base-parameter count.
+    pub fn needs_base(self) -> bool {
+        match self {
+            Dims::Scalar => false,
+            Dims::Vector(d) => d == Dim::BaseParameters,
+            Dims::Matrix(r, c) => r == Dim::BaseParameters || c == Dim::BaseParameters,
         }
     }
 }
@@ -47,6 +57,10 @@ pub struct Functions {
     /// The row scales of the augmented task (`TASK_SCALES`; empty without
     /// control laws), see [`crate::control`].
     pub task_scales: Vec<f64>,
+    /// The inertial parameters and the base set, when a function uses them.
+    pub identification: Option<Identification>,
+    /// The sizes of the outputs.
+    pub sizes: Sizes,
 }
 
 impl Functions {
@@ -91,6 +105,13 @@ impl Functions {
         kinds.sort();
         kinds.dedup();
         let ee = &model.frames[frame].name;
+        let needs_identification = kinds
+            .iter()
+            .any(|k| k.entry().outputs.iter().any(|(_, d)| d.needs_base()))
+            || control.is_some_and(|c| c.needs_identification());
+        let identification = needs_identification.then(|| Identification::analyse(model, &canon));
+        let mut sizes = Sizes::new(n, canon.bodies.len());
+        sizes.base_parameters = identification.as_ref().map(|i| i.base.columns.len());
         let mut functions = Vec::new();
         for kind in kinds {
             let entry = kind.entry();
@@ -103,6 +124,7 @@ impl Functions {
                 full: &jv,
                 velocity: &jv_velocity,
                 position: &jv_static,
+                identification: identification.as_ref(),
             };
             let roots = (entry.build)(&mut cx);
             let outputs = entry
@@ -110,7 +132,7 @@ impl Functions {
                 .iter()
                 .zip(roots)
                 .map(|(&(name, dims), roots)| {
-                    let shape = dims.shape(n);
+                    let shape = dims.shape(&sizes);
                     debug_assert_eq!(shape.len(), roots.len(), "{name}");
                     Output { name, shape, roots }
                 })
@@ -135,6 +157,8 @@ impl Functions {
             functions,
             dof: n,
             task_scales,
+            identification,
+            sizes,
         })
     }
 

@@ -10,6 +10,7 @@
 #![warn(missing_docs)]
 
 // The interface.
+pub mod base;
 pub mod builder;
 pub mod constraint;
 pub mod control;
@@ -21,6 +22,7 @@ pub mod functions;
 pub mod options;
 pub mod output;
 pub mod registry;
+pub mod regressor;
 pub mod robot;
 pub mod stats;
 pub mod task;

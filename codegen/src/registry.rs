@@ -37,15 +37,19 @@ pub enum Group {
     /// Derivatives of the dynamics and the inverse mass matrix (no trait;
     /// not generated unless asked for: they are the largest functions).
     Derivatives,
+    /// The dynamics regressor and the base regressor (no trait; not
+    /// generated unless asked for).
+    Identification,
 }
 
 impl Group {
     /// Every group.
-    pub const ALL: [Group; 4] = [
+    pub const ALL: [Group; 5] = [
         Group::Kinematics,
         Group::Dynamics,
         Group::Energy,
         Group::Derivatives,
+        Group::Identification,
     ];
 
     /// The option name (`functions = [kinematics]`).
@@ -55,12 +59,13 @@ impl Group {
             Group::Dynamics => "dynamics",
             Group::Energy => "energy",
             Group::Derivatives => "derivatives",
+            Group::Identification => "identification",
         }
     }
 
     /// Whether its functions are generated when no `functions` option is given.
     pub fn by_default(self) -> bool {
-        self != Group::Derivatives
+        !matches!(self, Group::Derivatives | Group::Identification)
     }
 
     /// The runtime trait the group's functions implement together, if any.
@@ -68,7 +73,7 @@ impl Group {
         match self {
             Group::Kinematics => Some("Kinematics"),
             Group::Dynamics => Some("Dynamics"),
-            Group::Energy | Group::Derivatives => None,
+            Group::Energy | Group::Derivatives | Group::Identification => None,
         }
     }
 
@@ -111,21 +116,53 @@ impl Param {
     }
 }
 
-/// One size of an output: a fixed number or the robot's DoF.
+/// One size of an output: a fixed number, the robot's DoF or a number of
+/// inertial parameters.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Dim {
     /// This many.
     Fixed(usize),
     /// `N`, the degrees of freedom.
     Dof,
+    /// The inertial parameters, ten per moving body
+    /// ([`crate::regressor`]).
+    Parameters,
+    /// The base parameters ([`crate::base`]).
+    BaseParameters,
+}
+
+/// The sizes a [`Dim`] stands for, for one robot.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Sizes {
+    /// Degrees of freedom.
+    pub dof: usize,
+    /// Inertial parameters, `10·B`.
+    pub parameters: usize,
+    /// Base parameters, when the set was computed (it is found numerically,
+    /// only for robots that generate a function using it).
+    pub base_parameters: Option<usize>,
+}
+
+impl Sizes {
+    /// The sizes of a robot of `n` DoF and `bodies` moving bodies, without
+    /// a base set.
+    pub fn new(n: usize, bodies: usize) -> Sizes {
+        Sizes {
+            dof: n,
+            parameters: crate::dynamics::PARAMETERS_PER_BODY * bodies,
+            base_parameters: None,
+        }
+    }
 }
 
 impl Dim {
-    /// The size for `n` DoF.
-    pub fn of(self, n: usize) -> usize {
+    /// The size for these sizes (0 for an uncomputed base set).
+    pub fn of(self, sizes: &Sizes) -> usize {
         match self {
             Dim::Fixed(k) => k,
-            Dim::Dof => n,
+            Dim::Dof => sizes.dof,
+            Dim::Parameters => sizes.parameters,
+            Dim::BaseParameters => sizes.base_parameters.unwrap_or(0),
         }
     }
 }
@@ -182,6 +219,9 @@ pub struct Context<'a> {
     pub velocity: &'a JointValues,
     /// Joint values at `(q, 0, 0)`.
     pub position: &'a JointValues,
+    /// The parameters and base set, when a function of the
+    /// [`Group::Identification`] (or the adaptive law) is generated.
+    pub identification: Option<&'a crate::regressor::Identification>,
 }
 
 impl Context<'_> {
@@ -256,6 +296,12 @@ fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
     (dq, dqd)
 }
 
+/// The regressor `Y(q, q̇, q̈)` at the full joint values, row-major.
+fn regressor(cx: &mut Context) -> Vec<Id> {
+    let pass = crate::dynamics::RegressorPass::Plain(cx.full);
+    crate::regressor::regressor(cx.graph, cx.canon, cx.model, &pass)
+}
+
 /// Everything the registry knows of one function.
 #[derive(Clone, Copy, Debug)]
 pub struct Entry {
@@ -306,7 +352,7 @@ macro_rules! registry {
     };
 }
 
-use Dim::{Dof, Fixed};
+use Dim::{BaseParameters, Dof, Fixed, Parameters};
 use Dims::{Matrix, Scalar, Vector};
 use Param::{Q, Qd, Qdd, Tau};
 
@@ -529,6 +575,32 @@ registry! {
             let dqdd_dqd = solve_columns(&at[n * n..]);
             let hinv = factors.inverse(cx.graph).concat();
             vec![dqdd_dq, dqdd_dqd, hinv]
+        },
+    },
+    /// The dynamics regressor `Y(q, q̇, q̈)`.
+    Regressor => Entry {
+        name: "regressor",
+        size: Size::Quadratic,
+        group: Group::Identification,
+        params: &[Q, Qd, Qdd],
+        outputs: &[("regressor", Matrix(Dof, Parameters))],
+        doc: "Dynamics regressor `Y(q, q̇, q̈)` with `τ = Y π` ({n} rows; ten columns per body in `PARAMETER_NAMES` order: `m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz`, inertia about the body origin in the joint's URDF link frame, as Pinocchio's `computeJointTorqueRegressor`); `π` of the URDF is `DYNAMIC_PARAMETERS`.",
+        build: |cx| vec![regressor(cx)],
+    },
+    /// The base regressor.
+    BaseRegressor => Entry {
+        name: "base_regressor",
+        size: Size::Quadratic,
+        group: Group::Identification,
+        params: &[Q, Qd, Qdd],
+        outputs: &[("base_regressor", Matrix(Dof, BaseParameters))],
+        doc: "Base regressor `Y_b(q, q̇, q̈)` with `τ = Y_b π_b`: the independent columns `BASE_COLUMNS` of the regressor, for the base parameters `π_b` (`BASE_PARAMETERS` of the URDF; each a combination of the full parameters, `BASE_COMBINATIONS`).",
+        build: |cx| {
+            let y = regressor(cx);
+            let columns = cx.identification.map_or(&[][..], |i| &i.base.columns[..]);
+            let p = y.len() / cx.canon.dof.max(1);
+            let rows = (0..cx.canon.dof).flat_map(|r| columns.iter().map(move |&c| r * p + c));
+            vec![rows.map(|k| y[k]).collect()]
         },
     },
 }

@@ -5,7 +5,7 @@
 //! tokens of an inherent `impl` block (for the macro) and a formatted source
 //! file (for `kinodyn gen` and build scripts).
 
-use proc_macro2::TokenStream;
+use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::control::ControlSpec;
@@ -420,7 +420,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         Kind::ALL
             .into_iter()
             .filter(|k| !spec.functions.contains(k))
-            .map(|k| emit::left_out(spec.scalar.backend(), k, n)),
+            .map(|k| emit::left_out(spec.scalar.backend(), k, &functions.sizes)),
     );
     let joint_names = model.dof_names().into_iter().map(text::string_literal);
     let limits = model.dof_limits();
@@ -462,6 +462,10 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             pub const TASK_SCALES: [f64; #k] = [#(#scales),*];
         }
     };
+    let identification = functions
+        .identification
+        .as_ref()
+        .map_or_else(TokenStream::new, identification_constants);
     let inherent = quote! {
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
@@ -484,6 +488,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             pub const URDF_PATH: &'static str = #source_path;
             #tracked
             #task_scales
+            #identification
             #(#fns)*
         }
     };
@@ -535,6 +540,59 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         traits,
         header,
     })
+}
+
+/// The inertial parameters, their names and the base set, as constants
+/// (with the regressor functions or the adaptive law).
+fn identification_constants(id: &crate::regressor::Identification) -> TokenStream {
+    let p = Literal::usize_unsuffixed(id.parameters.len());
+    let pb = Literal::usize_unsuffixed(id.base.columns.len());
+    let values = id.parameters.iter().map(|&x| emit::literal(x));
+    let names = id.names.iter().map(|name| text::string_literal(name));
+    let columns = id
+        .base
+        .columns
+        .iter()
+        .map(|&c| Literal::usize_unsuffixed(c));
+    let base = id.base_values().into_iter().map(emit::literal);
+    let combinations = id.base.combinations.iter().map(|terms| {
+        let terms = terms.iter().map(|&(k, c)| {
+            let k = Literal::usize_unsuffixed(k);
+            let c = emit::literal(c);
+            quote! { (#k, #c) }
+        });
+        quote! { &[#(#terms),*] }
+    });
+    quote! {
+        /// Number of inertial parameters: ten per moving body.
+        pub const PARAMETERS: usize = #p;
+        /// The inertial parameters `π` of the URDF, in the regressor's column
+        /// order (`PARAMETER_NAMES`).
+        pub const DYNAMIC_PARAMETERS: [f64; #p] = [#(#values),*];
+        /// The name of each inertial parameter: `m`, `mc_x`, `mc_y`, `mc_z`,
+        /// `I_xx`, `I_xy`, `I_yy`, `I_xz`, `I_yz`, `I_zz` of a body (inertia
+        /// about its origin, in its joint's URDF link frame), with the link.
+        pub const PARAMETER_NAMES: [&'static str; #p] = [#(#names),*];
+        /// Number of base parameters (the rank of the regressor).
+        pub const BASE_PARAMETER_COUNT: usize = #pb;
+        /// The regressor columns that make the base regressor.
+        pub const BASE_COLUMNS: [usize; #pb] = [#(#columns),*];
+        /// The base parameters of the URDF: `τ = Y_b π_b`.
+        pub const BASE_PARAMETERS: [f64; #pb] = [#(#base),*];
+        /// Each base parameter as `Σ coefficient · π[index]` over the full
+        /// parameters: its own column's parameter and those grouped into it.
+        pub const BASE_COMBINATIONS: [&'static [(usize, f64)]; #pb] = [#(#combinations),*];
+
+        /// The inertial parameters `π` of the URDF (`DYNAMIC_PARAMETERS`).
+        pub const fn dynamic_parameters() -> [f64; #p] {
+            Self::DYNAMIC_PARAMETERS
+        }
+
+        /// The base parameters of the URDF (`BASE_PARAMETERS`).
+        pub const fn base_parameters() -> [f64; #pb] {
+            Self::BASE_PARAMETERS
+        }
+    }
 }
 
 impl RobotCode {
