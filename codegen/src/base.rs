@@ -95,7 +95,7 @@ pub fn find(columns: &[Vec<f64>], order: &[usize]) -> BaseParameters {
         }
         for (i, b) in beta.into_iter().enumerate() {
             if b.abs() >= 1e-10 {
-                combinations[i].push((c, b));
+                combinations[i].push((c, tidy(b)));
             }
         }
     }
@@ -109,6 +109,15 @@ pub fn find(columns: &[Vec<f64>], order: &[usize]) -> BaseParameters {
         columns,
         combinations,
     }
+}
+
+/// `x`, or the number of at most ten significant digits within 8 ulps of
+/// it (`0.31599999999999995` → `0.316`): the coefficients are products of
+/// link lengths found by least squares, and the short form reads better.
+fn tidy(x: f64) -> f64 {
+    let short: f64 = format!("{x:.9e}").parse().unwrap_or(x);
+    let ulp = f64::EPSILON * x.abs();
+    if (short - x).abs() <= 8.0 * ulp { short } else { x }
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -149,6 +158,13 @@ mod tests {
         assert!(close(&set.combinations[1], &[(1, 1.0), (2, -1.0)]));
         assert!(close(&set.combinations[2], &[(4, 1.0)]));
         assert_eq!(set.of(&[1.0, 2.0, 3.0, 4.0, 5.0]), vec![7.0, -1.0, 5.0]);
+    }
+
+    #[test]
+    fn coefficients_a_few_ulps_from_a_short_decimal_are_tidied() {
+        assert_eq!(tidy(0.31599999999999995), 0.316);
+        assert_eq!(tidy(0.9999999999999998), 1.0);
+        assert_eq!(tidy(std::f64::consts::FRAC_1_SQRT_2), std::f64::consts::FRAC_1_SQRT_2);
     }
 
     #[test]

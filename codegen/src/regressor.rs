@@ -50,6 +50,12 @@ pub struct Identification {
 }
 
 impl Identification {
+    /// The parameters, names and base set of `model` (what the generated
+    /// `DYNAMIC_PARAMETERS`, `PARAMETER_NAMES` and `BASE_*` constants hold).
+    pub fn of(model: &Model) -> Identification {
+        Identification::analyse(model, &Canonical::new(model))
+    }
+
     /// The URDF's base parameters `π_b`.
     pub fn base_values(&self) -> Vec<f64> {
         self.base.of(&self.parameters)
