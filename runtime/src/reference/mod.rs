@@ -22,6 +22,8 @@
 //! | ∂g/∂q | [`Reference::gravity_derivatives`] | tangent RNEA at q̇ = q̈ = 0 | `derivatives.rs` |
 //! | H⁻¹ | [`Reference::inverse_mass_matrix`] | Cholesky of H (CRBA) | `derivatives.rs` |
 //! | ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ | [`Reference::forward_dynamics_derivatives`] | −H⁻¹ ∂τ/∂(q, q̇) at q̈ = FD(q, q̇, τ); H⁻¹ | `derivatives.rs` |
+//! | regressor Y, τ = Y π | [`Reference::regressor`], [`Reference::dynamic_parameters`] | body regressors carried to the root (Pinocchio's layout) | `regressor.rs` |
+//! | Slotine–Li Y, Y π = H q̈_r + C q̇_r + g | [`Reference::adaptive_regressor`] | the same with the velocity terms polarised | `regressor.rs` |
 //!
 //! # Frames and conventions
 //!
@@ -93,12 +95,17 @@ mod crba;
 mod derivatives;
 mod energy;
 mod kinematics;
+mod regressor;
 mod rnea;
 pub mod spatial;
 
 use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3, Vector6};
 
 use crate::model::{JointKind, Model};
+pub use regressor::{
+    BODY_PARAMETER_NAMES, PARAMETERS_PER_BODY, inertia_parameters, parameter_bodies,
+    parameter_names,
+};
 pub use spatial::{Force, Motion, SpatialInertia, Transform};
 
 /// How a joint moves its body relative to its placement.
