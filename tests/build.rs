@@ -58,8 +58,9 @@ const SCALE_FUNCTIONS: &[Kind] = &[
     Kind::InverseDynamics,
 ];
 
-/// The robots whose dynamics derivatives (group `derivatives`, off by
-/// default) are compiled and checked too: revolute, prismatic and mimic
+/// The robots whose dynamics derivatives and regressors (groups
+/// `derivatives` and `identification`, off by default) are compiled and
+/// checked too: revolute, prismatic and mimic
 /// joints, chains and trees, within a few seconds of rustc each. Every
 /// Pinocchio fixture robot is checked through the graph interpreter in
 /// `codegen/tests/pinocchio_interpreted.rs`.

@@ -69,6 +69,10 @@ pub struct Outputs {
     /// `∂q̈/∂τ = H⁻¹` (given with τ, like the other forward-dynamics fields).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dqdd_dtau: Option<Vec<f64>>,
+    /// The dynamics regressor `Y(q, q̇, q̈)` with `τ = Y π`, n × 10·B
+    /// (ten parameters per moving body: the DoFs' bodies in joint order,
+    /// then mimic joints' bodies).
+    pub regressor: Vec<f64>,
 }
 
 impl Outputs {
@@ -101,7 +105,24 @@ impl Outputs {
             dqdd_dq: self.dqdd_dq.as_deref().map(square),
             dqdd_dqd: self.dqdd_dqd.as_deref().map(square),
             dqdd_dtau: self.dqdd_dtau.as_deref().map(square),
+            regressor: self.reordered_regressor(order),
         }
+    }
+
+    /// The regressor with rows and the DoFs' column blocks in `order` (the
+    /// mimic bodies' blocks after them, as they are).
+    fn reordered_regressor(&self, order: &[usize]) -> Vec<f64> {
+        let n = order.len();
+        let cols = self.regressor.len() / n.max(1);
+        let blocks: Vec<usize> = order.iter().copied().chain(n..cols / 10).collect();
+        order
+            .iter()
+            .flat_map(|&r| {
+                blocks
+                    .iter()
+                    .flat_map(move |&b| (0..10).map(move |k| self.regressor[r * cols + b * 10 + k]))
+            })
+            .collect()
     }
 }
 
@@ -142,7 +163,7 @@ pub fn run(opts: &Options) -> Result<()> {
     let (text, source) = input::read(opts.input)?;
     let input = input::parse(&text, &source, &model)?;
     drop(text);
-    let per_sample = scratch::values_per_sample(model.dof());
+    let per_sample = scratch::values_per_sample(model.dof(), model.joints.len());
     let total = (input.samples.len() as u64).saturating_mul(per_sample);
     if total > limits.max_output_values {
         crate::fail!(
@@ -223,6 +244,7 @@ pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
         dqdd_dq: fd_derivatives.as_ref().map(|d| row_major(&d.0)),
         dqdd_dqd: fd_derivatives.as_ref().map(|d| row_major(&d.1)),
         dqdd_dtau: fd_derivatives.as_ref().map(|d| row_major(&d.2)),
+        regressor: row_major(&r.regressor(&s.q, &s.qd, &s.qdd)),
     }
 }
 
@@ -259,6 +281,7 @@ pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<V
                 dqdd_dq: with_tau(s, || take(r, "forward_dynamics_derivatives", 0))?,
                 dqdd_dqd: with_tau(s, || take(r, "forward_dynamics_derivatives", 1))?,
                 dqdd_dtau: with_tau(s, || take(r, "forward_dynamics_derivatives", 2))?,
+                regressor: take(r, "regressor", 0)?,
             })
         })
         .collect()

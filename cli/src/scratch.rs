@@ -50,7 +50,7 @@ pub const TYPE_NAME: &str = "ScratchRobot";
 const MAIN_RS: &str = include_str!("../scratch/main.rs");
 
 /// The functions `eval` asks for.
-const EVAL_FUNCTIONS: [&str; 12] = [
+const EVAL_FUNCTIONS: [&str; 13] = [
     "fk",
     "jacobian",
     "jdot_qd",
@@ -63,6 +63,7 @@ const EVAL_FUNCTIONS: [&str; 12] = [
     "inverse_dynamics_derivatives",
     "forward_dynamics_derivatives",
     "inverse_mass_matrix",
+    "regressor",
 ];
 
 /// Outputs of the generated functions for one sample: function name → its
@@ -78,6 +79,9 @@ pub struct Program {
     robot_rs: String,
     /// Show progress and cargo's output.
     verbose: bool,
+    /// Moving bodies of the robot (the regressor's column blocks), for the
+    /// bound on the program's output.
+    bodies: usize,
 }
 
 /// Number of crate directories kept in the scratch root; after a successful
@@ -101,27 +105,33 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
     Ok(code.to_file())
 }
 
-/// Values one sample's `eval` outputs hold for `n` DoFs (pose, Jacobian,
-/// J̇q̇, H, C, g, τ, forward dynamics, and the six derivative matrices).
-pub fn values_per_sample(n: usize) -> u64 {
-    let n = n as u64;
-    3 + 9 + 6 * n + 6 + 8 * n * n + 3 * n
+/// Values one sample's `eval` outputs hold for `n` DoFs and `bodies`
+/// moving bodies (pose, Jacobian, J̇q̇, H, C, g, τ, forward dynamics, the six
+/// derivative matrices and the n × 10·bodies regressor).
+pub fn values_per_sample(n: usize, bodies: usize) -> u64 {
+    let (n, b) = (n as u64, bodies as u64);
+    3 + 9 + 6 * n + 6 + 8 * n * n + 3 * n + 10 * n * b
 }
 
 impl Program {
     /// Generates the code for `model` (its gravity baked in) and compiles it,
     /// or finds the cached build.
     pub fn build(model: &Model, urdf_text: &str, ee: &str, verbose: bool) -> Result<Program> {
-        Program::from_source(&source(model, urdf_text, ee)?, verbose)
+        let mut program = Program::from_source(&source(model, urdf_text, ee)?, verbose)?;
+        program.bodies = model.joints.len();
+        Ok(program)
     }
 
-    /// Compiles `robot_rs` (a file defining [`TYPE_NAME`]) or finds the cached build.
+    /// Compiles `robot_rs` (a file defining [`TYPE_NAME`]) or finds the
+    /// cached build (a robot without regressor, as far as the bound on its
+    /// output goes: [`Program::build`] sets it).
     pub fn from_source(robot_rs: &str, verbose: bool) -> Result<Program> {
         let exe = compile(robot_rs, verbose)?;
         Ok(Program {
             exe,
             robot_rs: robot_rs.to_string(),
             verbose,
+            bodies: 0,
         })
     }
 
@@ -150,7 +160,11 @@ impl Program {
         // take well under 512 bytes a sample.
         let n = samples.first().map_or(0, |s| s.q.len());
         let max_stdout = (samples.len() as u64)
-            .saturating_mul(values_per_sample(n).saturating_mul(21).saturating_add(512))
+            .saturating_mul(
+                values_per_sample(n, self.bodies)
+                    .saturating_mul(21)
+                    .saturating_add(512),
+            )
             .saturating_add(1024);
         let max_stdout = usize::try_from(max_stdout).unwrap_or(usize::MAX);
         let stdout = self.run(&["eval"], input.into_bytes(), &[0], max_stdout)?.1;

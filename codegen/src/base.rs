@@ -13,7 +13,8 @@
 //! order and each body's parameters in layout order, against the span of
 //! those kept so far (Gram–Schmidt, twice, on `Y` stacked over
 //! [`SAMPLES`] fixed pseudo-random states): a column is kept when what the
-//! span misses is more than [`TOLERANCE`] of its norm. The parent's
+//! span misses is more than [`TOLERANCE`] of its norm (a column below
+//! [`ZERO`] of the largest is zero). The parent's
 //! parameters are therefore kept and the child's grouped into them, the
 //! order of Khalil & Kleinfinger's grouping rules; `β` is the least-squares
 //! solution on the same samples, with entries below 1e-10 set to zero.
@@ -25,6 +26,10 @@ pub const SAMPLES: usize = 32;
 
 /// Relative residual below which a column counts as dependent.
 pub const TOLERANCE: f64 = 1e-8;
+
+/// Norm, relative to the largest column's, below which a column counts as
+/// zero (a parameter the joints do not feel, up to rounding).
+pub const ZERO: f64 = 1e-10;
 
 /// A base-parameter set of a regressor with `P` columns.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,9 +60,14 @@ pub fn find(columns: &[Vec<f64>], order: &[usize]) -> BaseParameters {
     let mut kept: Vec<usize> = Vec::new();
     let mut r: Vec<Vec<f64>> = Vec::new();
     let mut dependent: Vec<(usize, Vec<f64>)> = Vec::new();
+    // Columns this small next to the largest are zero up to rounding.
+    let largest = columns.iter().map(|c| dot(c, c).sqrt()).fold(0.0, f64::max);
     for &c in order {
         let column = &columns[c];
         let norm = dot(column, column).sqrt();
+        if norm <= ZERO * largest {
+            continue;
+        }
         let mut v = column.clone();
         let mut coefficients = vec![0.0; basis.len()];
         for _ in 0..2 {
@@ -117,7 +127,11 @@ pub fn find(columns: &[Vec<f64>], order: &[usize]) -> BaseParameters {
 fn tidy(x: f64) -> f64 {
     let short: f64 = format!("{x:.9e}").parse().unwrap_or(x);
     let ulp = f64::EPSILON * x.abs();
-    if (short - x).abs() <= 8.0 * ulp { short } else { x }
+    if (short - x).abs() <= 8.0 * ulp {
+        short
+    } else {
+        x
+    }
 }
 
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -164,7 +178,10 @@ mod tests {
     fn coefficients_a_few_ulps_from_a_short_decimal_are_tidied() {
         assert_eq!(tidy(0.31599999999999995), 0.316);
         assert_eq!(tidy(0.9999999999999998), 1.0);
-        assert_eq!(tidy(std::f64::consts::FRAC_1_SQRT_2), std::f64::consts::FRAC_1_SQRT_2);
+        assert_eq!(
+            tidy(std::f64::consts::FRAC_1_SQRT_2),
+            std::f64::consts::FRAC_1_SQRT_2
+        );
     }
 
     #[test]

@@ -41,6 +41,12 @@ pub const MAX_DOF: usize = 4096;
 /// array (`tau`, `first = 0`) can take.
 pub const FIRST_STRUCT_INPUT: u16 = MAX_DOF as u16;
 
+/// The first input slot of a function's second joint-space array argument
+/// (`qdd_r` of the Slotine–Li regressor; the first, `tau` or `qd_r`,
+/// starts at 0): half of [`MAX_DOF`], far above the DoF of any function
+/// with two such arguments (the size guard refuses them long before).
+pub const SECOND_INPUT_ARRAY: u16 = (MAX_DOF / 2) as u16;
+
 /// A control type of the runtime, `::kinodyn::control::<name><size>`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ControlType {
@@ -129,6 +135,14 @@ impl From<Param> for Arg {
             Param::Qd => Arg::Qd,
             Param::Qdd => Arg::Qdd,
             Param::Tau => Arg::TAU,
+            Param::QdR => Arg::Inputs {
+                name: "qd_r",
+                first: 0,
+            },
+            Param::QddR => Arg::Inputs {
+                name: "qdd_r",
+                first: SECOND_INPUT_ARRAY,
+            },
         }
     }
 }

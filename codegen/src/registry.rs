@@ -102,6 +102,10 @@ pub enum Param {
     Qdd,
     /// Joint torques `tau`.
     Tau,
+    /// The reference velocities `qd_r` of the Slotine–Li regressor.
+    QdR,
+    /// The reference accelerations `qdd_r` of the Slotine–Li regressor.
+    QddR,
 }
 
 impl Param {
@@ -112,6 +116,8 @@ impl Param {
             Param::Qd => "qd",
             Param::Qdd => "qdd",
             Param::Tau => "tau",
+            Param::QdR => "qd_r",
+            Param::QddR => "qdd_r",
         }
     }
 }
@@ -354,7 +360,7 @@ macro_rules! registry {
 
 use Dim::{BaseParameters, Dof, Fixed, Parameters};
 use Dims::{Matrix, Scalar, Vector};
-use Param::{Q, Qd, Qdd, Tau};
+use Param::{Q, Qd, QdR, Qdd, QddR, Tau};
 
 registry! {
     /// End-effector pose `(p, R)`.
@@ -600,6 +606,36 @@ registry! {
             let columns = cx.identification.map_or(&[][..], |i| &i.base.columns[..]);
             let p = y.len() / cx.canon.dof.max(1);
             let rows = (0..cx.canon.dof).flat_map(|r| columns.iter().map(move |&c| r * p + c));
+            vec![rows.map(|k| y[k]).collect()]
+        },
+    },
+    /// The Slotine–Li regressor on the base parameters.
+    AdaptiveRegressor => Entry {
+        name: "adaptive_regressor",
+        size: Size::Quadratic,
+        group: Group::Identification,
+        params: &[Q, Qd, QdR, QddR],
+        outputs: &[("adaptive_regressor", Matrix(Dof, BaseParameters))],
+        doc: "Slotine–Li regressor on the base parameters, `Y(q, q̇, q̇_r, q̈_r) π_b = H(q) q̈_r + C(q, q̇) q̇_r + g(q)` with the Christoffel-consistent `C` of `coriolis` (so that `Ḣ − 2C` is skew-symmetric, as the adaptive law's proof needs); columns `BASE_COLUMNS`. With `q̇_r = q̇`, `q̈_r = q̈` it is `base_regressor`.",
+        build: |cx| {
+            let n = cx.canon.dof;
+            let q: Vec<Id> = (0..n).map(|i| cx.graph.var(Var::Q(i as u16))).collect();
+            let qd: Vec<Id> = (0..n).map(|i| cx.graph.var(Var::Qd(i as u16))).collect();
+            let input = |g: &mut Graph, first: u16| -> Vec<Id> {
+                (0..n).map(|i| g.var(Var::Input(first + i as u16))).collect()
+            };
+            let qd_r = input(cx.graph, 0);
+            let qdd_r = input(cx.graph, crate::function::SECOND_INPUT_ARRAY);
+            let reference = JointValues::new(cx.graph, cx.canon, &q, &qd_r, &qdd_r);
+            let actual = JointValues::new(cx.graph, cx.canon, &q, &qd, &qdd_r);
+            let pass = crate::dynamics::RegressorPass::Adaptive {
+                jv: &reference,
+                rate: &actual.vel,
+            };
+            let y = crate::regressor::regressor(cx.graph, cx.canon, cx.model, &pass);
+            let columns = cx.identification.map_or(&[][..], |i| &i.base.columns[..]);
+            let p = y.len() / n.max(1);
+            let rows = (0..n).flat_map(|r| columns.iter().map(move |&c| r * p + c));
             vec![rows.map(|k| y[k]).collect()]
         },
     },

@@ -340,6 +340,48 @@ mod tests {
     }
 
     #[test]
+    fn the_adaptive_regressor_is_h_qdd_r_plus_c_qd_r_plus_g() {
+        for (model, ee) in robots() {
+            let kinds = [
+                Kind::MassMatrix,
+                Kind::Coriolis,
+                Kind::Gravity,
+                Kind::BaseRegressor,
+                Kind::AdaptiveRegressor,
+            ];
+            let f = Functions::build(&model, ee, &kinds).expect("builds");
+            let base = f
+                .identification
+                .as_ref()
+                .expect("identification")
+                .base_values();
+            let n = model.dof();
+            for s in 0..4 {
+                let [q, qd, qd_r, qdd_r] = state(n, 10 + s);
+                let h = &f.eval(f.get("mass_matrix").expect("H"), &[&q])[0];
+                let c = &f.eval(f.get("coriolis").expect("C"), &[&q, &qd])[0];
+                let g = &f.eval(f.get("gravity").expect("g"), &[&q])[0];
+                let want: Vec<f64> = (0..n)
+                    .map(|r| {
+                        g[r] + (0..n)
+                            .map(|k| h[r * n + k] * qdd_r[k] + c[r * n + k] * qd_r[k])
+                            .sum::<f64>()
+                    })
+                    .collect();
+                let args: [&[f64]; 4] = [&q, &qd, &qd_r, &qdd_r];
+                let y = &f.eval(f.get("adaptive_regressor").expect("Y"), &args)[0];
+                close(&times(y, &base), &want, 1e-10);
+                // At q̇_r = q̇ it is the base regressor at q̈ = q̈_r.
+                let same: [&[f64]; 4] = [&q, &qd, &qd, &qdd_r];
+                let y = &f.eval(f.get("adaptive_regressor").expect("Y"), &same)[0];
+                let plain: [&[f64]; 3] = [&q, &qd, &qdd_r];
+                let yb = &f.eval(f.get("base_regressor").expect("Yb"), &plain)[0];
+                close(y, yb, 1e-12);
+            }
+        }
+    }
+
+    #[test]
     fn each_column_is_the_torque_of_its_parameter_alone() {
         // Column k of Y is τ of a model whose only parameter is π_k, against
         // a finite difference of the URDF's π: Y π is linear, so perturbing

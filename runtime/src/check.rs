@@ -18,6 +18,7 @@
 
 use std::fmt;
 
+use crate::identification::BaseSet;
 use crate::robot::Signature;
 use crate::{Reference, Rng, Robot};
 
@@ -190,8 +191,27 @@ impl fmt::Display for Report {
 
 /// The reference values of the generated function `name` at sample `k`, as
 /// `(output name, flattened row-major values)`; `None` for an unknown name.
+///
+/// `base_regressor` needs the reference's own base set
+/// ([`BaseSet`]), found here on every call: [`check`] keeps one with
+/// [`reference_outputs_with`].
 pub fn reference_outputs<const N: usize>(
     reference: &mut Reference,
+    frame: usize,
+    name: &str,
+    args: &[&[f64; N]],
+) -> Option<Vec<(&'static str, Vec<f64>)>> {
+    reference_outputs_with(reference, &mut None, frame, name, args)
+}
+
+/// States and seed of the base set the check compares `base_regressor` with.
+const BASE_SET_SAMPLES: (usize, u64) = (32, 0x6261_7365);
+
+/// [`reference_outputs`] with a base set kept between calls (found at the
+/// first `base_regressor`).
+pub fn reference_outputs_with<const N: usize>(
+    reference: &mut Reference,
+    base_set: &mut Option<BaseSet>,
     frame: usize,
     name: &str,
     args: &[&[f64; N]],
@@ -293,6 +313,21 @@ pub fn reference_outputs<const N: usize>(
         ("potential_energy", [q]) => {
             vec![("potential_energy", vec![reference.potential_energy(*q)])]
         }
+        ("regressor", [q, qd, qdd]) => {
+            vec![("regressor", row_major(&reference.regressor(*q, *qd, *qdd)))]
+        }
+        ("base_regressor", [q, qd, qdd]) => {
+            let (samples, seed) = BASE_SET_SAMPLES;
+            let set = base_set.get_or_insert_with(|| BaseSet::of(reference, samples, seed));
+            let y = reference.regressor(*q, *qd, *qdd);
+            vec![("base_regressor", row_major(&set.base_regressor(&y)))]
+        }
+        ("adaptive_regressor", [q, qd, qd_r, qdd_r]) => {
+            let (samples, seed) = BASE_SET_SAMPLES;
+            let set = base_set.get_or_insert_with(|| BaseSet::of(reference, samples, seed));
+            let y = reference.adaptive_regressor(*q, *qd, *qd_r, *qdd_r);
+            vec![("adaptive_regressor", row_major(&set.base_regressor(&y)))]
+        }
         _ => return None,
     })
 }
@@ -313,6 +348,10 @@ fn arguments<'a, const N: usize>(
             "qd" => Some(&s.qd[k]),
             "qdd" => Some(&s.qdd[k]),
             "tau" => Some(&s.tau[k]),
+            // The Slotine–Li regressor's references: any values will do,
+            // the samples' q̈ and τ stand in for them.
+            "qd_r" => Some(&s.qdd[k]),
+            "qdd_r" => Some(&s.tau[k]),
             _ => None,
         })
         .collect()
@@ -390,6 +429,7 @@ pub fn check_with<const N: usize>(
         return report;
     };
     let mut reference = Reference::new(&model);
+    let mut base_set = None;
     let rows = &mut report.quantities;
     for signature in functions {
         let name = signature.name;
@@ -400,7 +440,7 @@ pub fn check_with<const N: usize>(
             };
             let (Some(generated), Some(expected)) = (
                 evaluate(name, &args),
-                reference_outputs(&mut reference, frame, name, &args),
+                reference_outputs_with(&mut reference, &mut base_set, frame, name, &args),
             ) else {
                 break;
             };

@@ -84,6 +84,8 @@ pub mod real;
 #[cfg(feature = "std")]
 pub mod check;
 #[cfg(feature = "std")]
+pub mod identification;
+#[cfg(feature = "std")]
 pub mod joints;
 #[cfg(feature = "std")]
 pub mod reference;
