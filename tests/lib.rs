@@ -70,6 +70,12 @@ pub mod fixtures {
         /// ∂q̈/∂τ = H⁻¹ at q.
         #[serde(default)]
         pub dqdd_dtau: Option<Vec<f64>>,
+        /// The joint torque regressor at (q, qd, qdd), n x 10·(blocks),
+        /// row-major, column block `b` = the body of
+        /// [`Fixture::regressor_joints`]`[b]` (absent from fixtures made
+        /// before the regressor fields existed).
+        #[serde(default)]
+        pub regressor: Option<Vec<f64>>,
     }
 
     /// A fixture file.
@@ -85,6 +91,15 @@ pub mod fixtures {
         pub joint_names: Vec<String>,
         /// Gravity in the root frame.
         pub gravity: [f64; 3],
+        /// The joint of each column block of [`Sample::regressor`], in
+        /// Pinocchio's joint order (mimic joints included).
+        #[serde(default)]
+        pub regressor_joints: Option<Vec<String>>,
+        /// Pinocchio's `toDynamicParameters` of each of those joints' bodies,
+        /// concatenated: `m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz,
+        /// I_yz, I_zz` (inertia about the joint frame origin).
+        #[serde(default)]
+        pub dynamic_parameters: Option<Vec<f64>>,
         /// Joints of `urdf.content` held fixed at these values in the fixture's model.
         #[serde(default)]
         pub locked_joints: std::collections::BTreeMap<String, f64>,

@@ -1,7 +1,9 @@
 //! The generic numeric reference against Pinocchio, on every fixture in
 //! `tests/fixtures/pinocchio/`: pose, Jacobian, J̇q̇, H, C, g, τ and forward
 //! dynamics, and the derivatives ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q, ∂q̈/∂q, ∂q̈/∂q̇,
-//! ∂q̈/∂τ = H⁻¹, sample by sample, to 1e-9 (absolute, relative above 1).
+//! ∂q̈/∂τ = H⁻¹, the dynamics regressor Y and the inertial parameters π
+//! (rows and column blocks mapped by joint name), sample by sample, to 1e-9
+//! (absolute, relative above 1).
 
 use kinodyn::Reference;
 use kinodyn_tests::fixtures::{self, vector_to_fixture, vector_to_model};
@@ -171,6 +173,153 @@ fn reference_derivatives_match_pinocchio() {
     assert!(
         failures.is_empty(),
         "{} derivative disagreements with Pinocchio:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+/// Regressor quantities compared, in report order: π and Y against
+/// Pinocchio's; Y π = τ with ours and with Pinocchio's; the adaptive
+/// regressor (at q̇_r = the sample's q̈, q̈_r = its q̇) times π against
+/// H q̈_r + C q̇_r + g from Pinocchio's H, C and g.
+const REGRESSOR: [&str; 5] = [
+    "dynamic_parameters",
+    "regressor",
+    "Y_pi_vs_tau",
+    "pinocchio_Y_pi_vs_tau",
+    "adaptive_Y_pi_vs_HCg",
+];
+
+/// Fixtures that may lack the regressor fields, with the reason. Empty:
+/// every fixture has them (Pinocchio 4.1's `computeJointTorqueRegressor`
+/// refuses mimic joints, so the four mimic fixtures hold the full model's
+/// regressor projected by the mimic map; `tools/pinocchio/README.md`).
+const WITHOUT_REGRESSOR: &[(&str, &str)] = &[];
+
+/// `y · x` for a row-major `rows x x.len()` matrix.
+fn row_major_times(y: &[f64], x: &[f64]) -> Vec<f64> {
+    y.chunks(x.len())
+        .map(|row| row.iter().zip(x).map(|(a, b)| a * b).sum())
+        .collect()
+}
+
+#[test]
+fn reference_regressor_matches_pinocchio() {
+    let all = fixtures::load_all();
+    assert!(
+        !all.is_empty(),
+        "no fixtures in {}",
+        fixtures::dir().display()
+    );
+    let mut tally = Tally::new(REGRESSOR);
+    let mut compared = 0;
+    for (name, fixture) in &all {
+        let stem = name.trim_end_matches(".json");
+        if let Some((_, reason)) = WITHOUT_REGRESSOR.iter().find(|(f, _)| *f == stem) {
+            eprintln!("{name}: regressor skipped: {reason}");
+            continue;
+        }
+        let missing = || {
+            format!(
+                "{name}: no regressor fields; regenerate with tools/pinocchio/check_against_ref.py \
+                 --update, or list the fixture in WITHOUT_REGRESSOR with a reason"
+            )
+        };
+        let joints = fixture
+            .regressor_joints
+            .as_ref()
+            .unwrap_or_else(|| panic!("{}", missing()));
+        let pi_truth = fixture
+            .dynamic_parameters
+            .as_ref()
+            .unwrap_or_else(|| panic!("{}", missing()));
+        let model = fixture.model().unwrap_or_else(|e| panic!("{name}: {e}"));
+        let order = fixture
+            .dof_order(&model)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mut reference = Reference::new(&model);
+        // blocks[b] = our block holding the body of the fixture's block b.
+        let ours = reference.parameter_bodies();
+        let blocks: Vec<usize> = joints
+            .iter()
+            .map(|joint| {
+                ours.iter()
+                    .position(|&j| model.joints[j].name == *joint)
+                    .unwrap_or_else(|| {
+                        panic!("{name}: regressor joint {joint} is not a moving joint of the model")
+                    })
+            })
+            .collect();
+        let mut sorted = blocks.clone();
+        sorted.sort_unstable();
+        assert_eq!(
+            sorted,
+            (0..ours.len()).collect::<Vec<_>>(),
+            "{name}: regressor blocks vs moving joints"
+        );
+        let width = 10 * blocks.len();
+        assert_eq!(pi_truth.len(), width, "{name}: dynamic_parameters length");
+        let pi = reference.dynamic_parameters();
+        let pi_fixture: Vec<f64> = blocks
+            .iter()
+            .flat_map(|&k| pi.rows(10 * k, 10).iter().copied().collect::<Vec<_>>())
+            .collect();
+        let n = order.len();
+        for (s, sample) in fixture.samples.iter().enumerate() {
+            let y_truth = sample
+                .regressor
+                .as_deref()
+                .unwrap_or_else(|| panic!("{} (sample {s})", missing()));
+            assert_eq!(
+                y_truth.len(),
+                n * width,
+                "{name} sample {s}: regressor size"
+            );
+            let q = vector_to_model(&order, &sample.q);
+            let qd = vector_to_model(&order, &sample.qd);
+            let qdd = vector_to_model(&order, &sample.qdd);
+            let y = reference.regressor(&q, &qd, &qdd);
+            let y_fixture: Vec<f64> = order
+                .iter()
+                .flat_map(|&row| {
+                    blocks
+                        .iter()
+                        .flat_map(move |&k| (10 * k..10 * k + 10).map(move |c| (row, c)))
+                })
+                .map(|(r, c)| y[(r, c)])
+                .collect();
+            let y_pi = vector_to_fixture(&order, (&y * &pi).as_slice());
+            // The adaptive regressor at q̇_r = q̈, q̈_r = q̇, against Pinocchio's H, C, g.
+            let adaptive = reference.adaptive_regressor(&q, &qd, &qdd, &qd);
+            let adaptive_pi = vector_to_fixture(&order, (&adaptive * &pi).as_slice());
+            let hcg: Vec<f64> = row_major_times(&sample.h, &sample.qd)
+                .iter()
+                .zip(row_major_times(&sample.c, &sample.qdd))
+                .zip(&sample.g)
+                .map(|((h, c), g)| h + c + g)
+                .collect();
+            let ours = [
+                pi_fixture.clone(),
+                y_fixture,
+                y_pi,
+                row_major_times(y_truth, pi_truth),
+                adaptive_pi,
+            ];
+            let truth: [&[f64]; 5] = [pi_truth, y_truth, &sample.tau, &sample.tau, &hcg];
+            tally.sample(name, s, &ours, &truth);
+        }
+        compared += 1;
+        tally.fixture_done(name, fixture.samples.len(), model.dof());
+    }
+    let failures = tally.finish(&format!("regressor, worst over {compared} fixtures"));
+    assert_eq!(
+        compared + WITHOUT_REGRESSOR.len(),
+        all.len(),
+        "a fixture listed in WITHOUT_REGRESSOR is missing"
+    );
+    assert!(
+        failures.is_empty(),
+        "{} regressor disagreements with Pinocchio:\n{}",
         failures.len(),
         failures.join("\n")
     );

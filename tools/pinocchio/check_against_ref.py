@@ -11,9 +11,10 @@ when they are). checks_max_abs_error is only reported (finite-difference errors
 depend on the step and were not part of the reference's stated format).
 Exit status 1 when any fixture does not reproduce.
 
-A stored fixture without the derivative fields (make_fixture.DERIVATIVE_FIELDS, added to
-the script later) does not reproduce. With --update such a file is rewritten with the
-regenerated fixture, but only when the regenerated fixture with those fields (and their
+A stored fixture without the fields added to the script later (ADDITIONS: the derivative
+fields make_fixture.DERIVATIVE_FIELDS, then the regressor fields make_fixture.REGRESSOR_*)
+does not reproduce. With --update such a file is rewritten with the regenerated fixture,
+but only when the regenerated fixture with the additions the file lacks (their fields,
 conventions and checks) removed is byte for byte the stored file: every earlier value
 stays exactly as it was.
 """
@@ -54,15 +55,31 @@ def regenerate(ref):
     return json.loads(make_fixture.dumps(fx))
 
 
-def strip_derivatives(fx):
-    """fx without what make_fixture added for the derivatives."""
+# What make_fixture gained after the first fixtures, in order: (name, per-sample fields,
+# top-level fields, checks). The conventions of the fields are part of each addition.
+ADDITIONS = (
+    ("derivative", make_fixture.DERIVATIVE_FIELDS, (), make_fixture.DERIVATIVE_CHECKS),
+    ("regressor", make_fixture.REGRESSOR_FIELDS, make_fixture.REGRESSOR_FIXTURE_FIELDS,
+     make_fixture.REGRESSOR_CHECKS),
+)
+
+
+def missing_additions(ref):
+    """The additions a stored fixture lacks (judged by its first per-sample field)."""
+    return [a for a in ADDITIONS if a[1][0] not in ref["samples"][0]]
+
+
+def strip(fx, additions):
+    """fx without what make_fixture added for these additions."""
     fx = copy.deepcopy(fx)
-    for k in make_fixture.DERIVATIVE_FIELDS:
-        fx["conventions"].pop(k, None)
-        for s in fx["samples"]:
-            s.pop(k, None)
-    for k in make_fixture.DERIVATIVE_CHECKS:
-        fx["checks_max_abs_error"].pop(k, None)
+    for _, sample_fields, top_fields, checks in additions:
+        for k in sample_fields + top_fields:
+            fx["conventions"].pop(k, None)
+            fx.pop(k, None)
+            for s in fx["samples"]:
+                s.pop(k, None)
+        for k in checks:
+            fx["checks_max_abs_error"].pop(k, None)
     return fx
 
 
@@ -102,15 +119,16 @@ def compare(ref, new):
     return problems, worst, n_exact, n_total
 
 
-def update(path, text, new):
-    """Rewrites path with new when only the derivative fields are new; True if written."""
-    if make_fixture.dumps(strip_derivatives(new)) != text:
-        print("    not updated: without the derivative fields the regenerated fixture is "
-              "not byte for byte the stored file")
+def update(path, text, new, additions):
+    """Rewrites path with new when only these additions are new; True if written."""
+    names = " and ".join(a[0] for a in additions)
+    if make_fixture.dumps(strip(new, additions)) != text:
+        print("    not updated: without the %s fields the regenerated fixture is not byte for "
+              "byte the stored file" % names)
         return False
     with open(path, "w", encoding="utf-8") as f:
         f.write(make_fixture.dumps(new))
-    print("    updated: derivative fields added, the stored text otherwise byte-identical")
+    print("    updated: %s fields added, the stored text otherwise byte-identical" % names)
     return True
 
 
@@ -123,7 +141,8 @@ def main(args):
             text = f.read()
         ref = json.loads(text)
         new = regenerate(ref)
-        if do_update and "dtau_dq" not in ref["samples"][0] and update(p, text, new):
+        missing = missing_additions(ref)
+        if do_update and missing and update(p, text, new, missing):
             ref = new
         problems, worst, n_exact, n_total = compare(ref, new)
         status = "OK" if not problems else "MISMATCH"

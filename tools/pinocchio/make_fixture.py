@@ -51,6 +51,8 @@ CONVENTIONS = {
     "dqdd_dq": "pin.computeABADerivatives(q, qd, tau)[0]: d qdd / d q of forward dynamics at the sample's tau, row-major",
     "dqdd_dqd": "pin.computeABADerivatives(q, qd, tau)[1]: d qdd / d qd, row-major",
     "dqdd_dtau": "pin.computeABADerivatives(q, qd, tau)[2] = Minv = H^-1 (Pinocchio fills the upper triangle; symmetrised from it), row-major",
+    "regressor": "pin.computeJointTorqueRegressor(q, qd, qdd) (gravity included): row-major nv x 10*len(regressor_joints), rows in joint_names order, column block b (columns 10b .. 10b+9) = the parameters of the body of joint regressor_joints[b], in the layout of dynamic_parameters; regressor @ dynamic_parameters = tau (checked, and every column against pin.rnea of the model whose only inertia is that column's parameter)",
+    "dynamic_parameters": "concatenated model.inertias[j].toDynamicParameters() for j = 1 .. njoints-1 (the joints of regressor_joints, Pinocchio's joint order, mimic joints included): m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz per body, c the centre of mass and I the rotational inertia about the joint frame origin, both in the joint frame (= the URDF child link frame of the joint, fixed links merged in)",
 }
 # Per-sample fields added after the first fixtures were made (the three original fixtures
 # got them later, every earlier field unchanged): check_against_ref.py --update.
@@ -67,6 +69,23 @@ MIMIC_DERIVATIVES_CONVENTION = (
     "on every fixture without mimic joints: aba_derivatives_vs_minus_Minv_rnea_derivatives). "
     "All are checked against central differences of the mimic model's own pin.rnea, "
     "computeGeneralizedGravity and solve(H, tau - nle)"
+)
+# Fields added after the derivatives (check_against_ref.py --update again): per sample, per
+# fixture (top level), their conventions and checks.
+REGRESSOR_FIELDS = ("regressor",)
+REGRESSOR_FIXTURE_FIELDS = ("regressor_joints", "dynamic_parameters")
+REGRESSOR_CHECKS = ("regressor_times_dynamic_parameters_vs_rnea",
+                    "regressor_columns_vs_unit_parameter_rnea",
+                    "dynamic_parameters_mimic_vs_full_model")
+MIMIC_REGRESSOR_CONVENTION = (
+    "Pinocchio 4.1's computeJointTorqueRegressor refuses mimic joints, so this is G^T Y_full "
+    "with Y_full = computeJointTorqueRegressor of the same URDF built with mimic=False at "
+    "q_full = G q + offset, qd_full = G qd, qdd_full = G qdd (G the constant mimic map); the "
+    "full model has the same joints in the same order (checked), so the column blocks are "
+    "regressor_joints as for any fixture: rows in joint_names order, block b = the body of "
+    "regressor_joints[b] (layout of dynamic_parameters, which are the mimic model's own inertias, "
+    "checked against the full model's); regressor @ dynamic_parameters = tau (checked), and every "
+    "column against pin.rnea of the mimic model itself with only that column's parameter"
 )
 ABA_MIMIC_CONVENTION = (
     "pin.aba does not support mimic joints (Pinocchio 4.1), so this is "
@@ -450,6 +469,56 @@ def derivative_checks(ck, model, data, qp, qd, qdd, tau, out, mimic):
            TOL_EXACT)
 
 
+def dynamic_parameters(model):
+    """(joint names, concatenated toDynamicParameters) of joints 1 .. njoints-1."""
+    names = [model.names[j] for j in range(1, model.njoints)]
+    params = np.concatenate([model.inertias[j].toDynamicParameters()
+                             for j in range(1, model.njoints)])
+    return names, params
+
+
+def regressor(model, data, qp, qd, qdd, mimic_projection=None):
+    """The joint torque regressor; through the full model for a mimic model.
+
+    mimic_projection = (full, fdata, fids, G, offs, q): Pinocchio 4.1 refuses mimic joints in
+    computeJointTorqueRegressor (MIMIC_REGRESSOR_CONVENTION)."""
+    if mimic_projection is None:
+        return pin.computeJointTorqueRegressor(model, data, qp, qd, qdd).copy()
+    full, fdata, fids, G, offs, q = mimic_projection
+    qpf = q_to_pin(full, fids, G @ q + offs)
+    return G.T @ pin.computeJointTorqueRegressor(full, fdata, qpf, G @ qd, G @ qdd)
+
+
+# Inertia a perturbed parameter is added to in the column check: 1 kg at the origin with
+# unit inertia (FromDynamicParameters divides by the mass, so a unit parameter vector with
+# zero mass cannot be built).
+COLUMN_CHECK_BASE = np.array([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0])
+
+
+def regressor_checks(ck, model, qp, qd, qdd, out, params):
+    """regressor @ dynamic_parameters vs tau, and every column against pin.rnea of a copy of
+    the model (the mimic model itself for mimic fixtures) whose only inertia is in that
+    column's body: rnea(base + e_k) - rnea(base), rnea being linear in the parameters."""
+    Y = out["regressor"]
+    ck.add("regressor_times_dynamic_parameters_vs_rnea", amax(Y @ params - out["tau"]),
+           amax(out["tau"]), TOL_EXACT)
+    single = pin.Model(model)
+    sdata = single.createData()
+    zero = pin.Inertia.Zero()
+    cols = np.zeros_like(Y)
+    for b, j in enumerate(range(1, model.njoints)):
+        for i in range(1, single.njoints):
+            single.inertias[i] = zero
+        single.inertias[j] = pin.Inertia.FromDynamicParameters(COLUMN_CHECK_BASE)
+        base = pin.rnea(single, sdata, qp, qd, qdd).copy()
+        for k in range(10):
+            p = COLUMN_CHECK_BASE.copy()
+            p[k] += 1.0
+            single.inertias[j] = pin.Inertia.FromDynamicParameters(p)
+            cols[:, 10 * b + k] = pin.rnea(single, sdata, qp, qd, qdd) - base
+    ck.add("regressor_columns_vs_unit_parameter_rnea", amax(Y - cols), amax(Y), TOL_EXACT)
+
+
 # ---------------------------------------------------------------------------- checks
 
 
@@ -735,6 +804,14 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
 
     tree = numpy_ne.UrdfTree(model_content, mimic)
     ck = Checks()
+    regressor_joints, params = dynamic_parameters(model)
+    if mimic_full is not None:
+        full_joints, full_params = dynamic_parameters(mimic_full)
+        if full_joints != regressor_joints:
+            raise SystemExit("error: the mimic=False model orders its joints differently: %r vs %r"
+                             % (full_joints, regressor_joints))
+        ck.add("dynamic_parameters_mimic_vs_full_model", amax(params - full_params),
+               amax(params), TOL_EXACT)
     rng = np.random.default_rng(seed)
     lo, hi = np.array(lo), np.array(hi)
     samples = []
@@ -779,13 +856,17 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
         else:
             out.update(derivatives(model, data, qp, qd, qdd, tau_sample))
         derivative_checks(ck, model, data, qp, qd, qdd, tau_sample, out, mimic)
+        out["regressor"] = regressor(
+            model, data, qp, qd, qdd,
+            None if mimic_full is None else (mimic_full, mfdata, mf_ids, G, offs, q))
+        regressor_checks(ck, model, qp, qd, qdd, out, params)
         s = collections.OrderedDict()
         s["q"] = q.tolist()
         s["q_pinocchio"] = qp.tolist()
         s["qd"] = qd.tolist()
         s["qdd"] = qdd.tolist()
         for k in ["ee_pos", "ee_rot", "jacobian", "jdot_qd", "H", "C", "g", "tau", "aba_qdd",
-                  *DERIVATIVE_FIELDS]:
+                  *DERIVATIVE_FIELDS, *REGRESSOR_FIELDS]:
             s[k] = np.asarray(out[k]).reshape(-1).tolist()  # row-major
         samples.append(s)
 
@@ -799,6 +880,7 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
         conventions["C"] = MIMIC_C_CONVENTION
         for k in DERIVATIVE_FIELDS:
             conventions[k] = MIMIC_DERIVATIVES_CONVENTION
+        conventions["regressor"] = MIMIC_REGRESSOR_CONVENTION
     if mimic and mimics:
         txt = "; ".join("%s = %s * %s + %s" % (n, m.get("multiplier", "1"), m.get("joint"),
                                                 m.get("offset", "0"))
@@ -827,6 +909,8 @@ def make_fixture(urdf, ee, locks, n_samples, seed, name, mimic=False, note="", p
     fixture["nq"] = model.nq
     fixture["nv"] = nv
     fixture["gravity"] = list(GRAVITY)
+    fixture["regressor_joints"] = regressor_joints
+    fixture["dynamic_parameters"] = params.tolist()
     fixture["note"] = note
     fixture["urdf_corner_cases"] = corner_cases(content)
     fixture["degenerate_limit_joints_sampled_in_pm_pi"] = degenerate

@@ -15,12 +15,13 @@
 //! holds the body of the joint owning DoF `k` (`model.dofs[k].joint`, so a
 //! permuted joint order permutes the blocks with the DoFs); then one block
 //! for each joint that owns no DoF (the `<mimic>` joints), in
-//! [`crate::model::Model::joints`] order. Y is n × 10 (number of moving joints).
+//! [`crate::model::Model::joints`] order. Y is n × 10·(number of moving joints).
 //!
 //! # Algorithm
 //!
-//! One forward pass (Pinocchio's `computeJointTorqueRegressor` structure),
-//! all in body frames:
+//! Pinocchio's `computeJointTorqueRegressor`, in one pass over the bodies,
+//! root first (a body's ancestors are done when it is reached), all in body
+//! frames:
 //!
 //! * body velocities for two velocity vectors u and w,
 //!   `vᵢ(u) = ⁱX_parent v_parent(u) + Sᵢ u[dᵢ]`, and the acceleration
