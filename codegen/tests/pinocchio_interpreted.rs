@@ -79,6 +79,44 @@ fn interpreted_graph_matches_pinocchio() {
             }
             out
         };
+        // Regressor column blocks: ours (DoF bodies, then mimic bodies) → the fixture's, by joint name.
+        let block_joints: Vec<&str> = fx["regressor_joints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_str().unwrap())
+            .collect();
+        let blocks: Vec<usize> = kinodyn_codegen::regressor::blocks(&model)
+            .into_iter()
+            .map(|b| {
+                let name = &model.joints[b].name;
+                block_joints.iter().position(|x| x == name).unwrap()
+            })
+            .collect();
+        let p = 10 * blocks.len();
+        let params_to_model = |v: &[f64]| -> Vec<f64> {
+            blocks
+                .iter()
+                .flat_map(|&b| (0..10).map(move |k| v[b * 10 + k]))
+                .collect()
+        };
+        let regressor_to_model = |v: &[f64]| -> Vec<f64> {
+            (0..n)
+                .flat_map(|r| {
+                    let row = &v[perm[r] * p..(perm[r] + 1) * p];
+                    params_to_model(row)
+                })
+                .collect()
+        };
+        let identification = f.identification.as_ref().unwrap();
+        assert!(
+            worst(
+                &identification.parameters,
+                &params_to_model(&floats(&fx["dynamic_parameters"]))
+            ) < 1e-12,
+            "{name}: dynamic parameters"
+        );
+        let base = identification.base_values();
         let mut errs = std::collections::BTreeMap::<&str, f64>::new();
         for s in fx["samples"].as_array().unwrap() {
             let q = to_model(&floats(&s["q"]));
@@ -127,6 +165,18 @@ fn interpreted_graph_matches_pinocchio() {
             check("dqdd_dq", &dfd[0], m("dqdd_dq"));
             check("dqdd_dqd", &dfd[1], m("dqdd_dqd"));
             check("dqdd_dtau", &dfd[2], m("dqdd_dtau"));
+            let y = f.eval(f.get("regressor").unwrap(), &[&q, &qd, &qdd]);
+            check(
+                "regressor",
+                &y[0],
+                regressor_to_model(&floats(&s["regressor"])),
+            );
+            let yb = f.eval(f.get("base_regressor").unwrap(), &[&q, &qd, &qdd]);
+            let pb = base.len();
+            let yb_pi: Vec<f64> = (0..n)
+                .map(|r| (0..pb).map(|c| yb[0][r * pb + c] * base[c]).sum())
+                .collect();
+            check("base_regressor_times_base_parameters", &yb_pi, tau.clone());
         }
         eprintln!("{name}: {errs:?}");
         for (what, e) in errs {
