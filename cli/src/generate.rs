@@ -24,7 +24,7 @@ pub struct Options<'a> {
     pub name: Option<&'a str>,
     /// Gravity baked into the dynamics (default: the model's, 0, 0, −9.81).
     pub gravity: Option<[f64; 3]>,
-    /// The functions (default: `Kind::defaults()`, all but the derivatives).
+    /// The functions (default: `Kind::defaults()`, all but the derivatives and the regressors).
     pub functions: Option<&'a [Kind]>,
     /// The number type of the generated code.
     pub scalar: Scalar,

@@ -100,11 +100,12 @@ enum Cmd {
         /// Gravity in the root frame, baked into the dynamics [default: 0,0,-9.81].
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = robot::parse_gravity)]
         gravity: Option<[f64; 3]>,
-        /// Comma-separated functions or groups [default: all but the derivatives]: fk,
-        /// jacobian, fk_jacobian, jdot_qd, mass_matrix, coriolis, gravity, inverse_dynamics,
-        /// nonlinear_effects, forward_dynamics, kinetic_energy, potential_energy,
-        /// gravity_derivatives, inverse_dynamics_derivatives, inverse_mass_matrix,
-        /// forward_dynamics_derivatives; kinematics, dynamics, energy, derivatives.
+        /// Comma-separated functions or groups [default: all but the derivatives and the
+        /// regressors]: fk, jacobian, fk_jacobian, jdot_qd, mass_matrix, coriolis, gravity,
+        /// inverse_dynamics, nonlinear_effects, forward_dynamics, kinetic_energy,
+        /// potential_energy, gravity_derivatives, inverse_dynamics_derivatives,
+        /// inverse_mass_matrix, forward_dynamics_derivatives, regressor, base_regressor,
+        /// adaptive_regressor; kinematics, dynamics, energy, derivatives, identification.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// The number type of every argument, constant, operation and result: f64, f32
@@ -183,7 +184,7 @@ enum Cmd {
         /// Gravity in the root frame [default: 0,0,-9.81].
         #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, value_parser = robot::parse_gravity)]
         gravity: Option<[f64; 3]>,
-        /// Comma-separated functions or groups [default: all but the derivatives] (as for `gen`).
+        /// Comma-separated functions or groups [default: all but the derivatives and the regressors] (as for `gen`).
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// Print JSON instead of a table.

@@ -19,7 +19,7 @@ pub struct Options<'a> {
     pub ee: &'a str,
     /// Gravity baked into the dynamics (default: the model's).
     pub gravity: Option<[f64; 3]>,
-    /// The functions (default: `Kind::defaults()`, all but the derivatives).
+    /// The functions (default: `Kind::defaults()`, all but the derivatives and the regressors).
     pub functions: Option<&'a [Kind]>,
     /// JSON instead of a table.
     pub json: bool,

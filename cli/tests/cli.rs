@@ -961,7 +961,7 @@ fn generated_engine_compiles_exactly_the_gen_output() {
         "--name",
         "ScratchRobot",
         "--functions",
-        "kinematics,dynamics,energy,derivatives",
+        "kinematics,dynamics,energy,derivatives,identification",
     ]);
     assert_eq!(stdout(&generated), compiled);
     // A second run uses the cached build.
