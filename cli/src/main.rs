@@ -10,6 +10,8 @@ mod error;
 mod eval;
 mod fsio;
 mod generate;
+mod identify;
+mod inertial;
 mod info;
 mod input;
 mod output;
@@ -189,6 +191,28 @@ enum Cmd {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+    },
+    /// Identify the base inertial parameters by least squares from measured torques; print
+    /// JSON (estimates, standard deviations, residual, condition number).
+    Identify {
+        /// The robot description.
+        urdf: PathBuf,
+        /// The end-effector link (the generator needs one; it does not change the result).
+        #[arg(long, value_name = "LINK")]
+        ee: String,
+        /// {"joint_names": [...] (optional), "gravity": [x, y, z] (optional), "samples":
+        /// [{"q", "qd", "qdd", "tau"}]}, tau the measured joint torques; `-` reads stdin.
+        #[arg(long, value_name = "FILE")]
+        input: PathBuf,
+        /// Also write the URDF with the inertial of every body whose 10 parameters the base
+        /// parameters determine replaced by the estimate (never the URDF or the input).
+        #[arg(short, long, value_name = "FILE.urdf")]
+        output: Option<PathBuf>,
+        /// The order of the DoFs, of every vector and matrix index: document (the URDF's:
+        /// depth-first, children in <joint> order; the default), pinocchio (depth-first,
+        /// children by joint name), or every DoF's name once, comma-separated.
+        #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
+        joint_order: Option<robot::JointOrderArg>,
     },
     /// The cache of compiled generated code (the scratch crates).
     Cache {
@@ -383,6 +407,19 @@ fn run(cli: Cli) -> Result<ExitCode> {
             functions: functions.as_ref().map(|f| f.0.as_slice()),
             json: *json,
         })?,
+        Cmd::Identify {
+            urdf,
+            ee,
+            input,
+            output,
+            joint_order,
+        } => identify::run(&identify::Options {
+            urdf,
+            ee,
+            input,
+            output: output.as_deref(),
+            joint_order: joint_order.as_ref(),
+        })?,
         Cmd::Cache {
             action: CacheCmd::Clean,
         } => output::write(scratch::clean()?.as_bytes())?,
@@ -400,7 +437,7 @@ fn usage_error(e: &clap::Error) -> ExitCode {
         }
         ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             eprintln!(
-                "error: a command is required: info, eval, gen, check, stats or cache (see 'kinodyn --help')"
+                "error: a command is required: info, eval, gen, check, stats, identify or cache (see 'kinodyn --help')"
             );
             return ExitCode::from(EXIT_ERROR);
         }
