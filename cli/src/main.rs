@@ -42,7 +42,8 @@ struct Cli {
     /// The largest URDF or JSON input read, in bytes (a larger one is refused unread).
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_INPUT_BYTES)]
     max_input_bytes: u64,
-    /// The most DoFs `eval` accepts (the reference engine builds n × n matrices).
+    /// The most DoFs `eval` accepts (the reference engine builds n × n matrices); `identify`
+    /// takes at most 64 and this.
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_DOF)]
     max_dof: usize,
     /// The most numbers `eval` prints: samples × (8n² + 9n + 18) for n DoFs.
