@@ -174,7 +174,7 @@ pub(crate) fn regressor(
     let bodies = canon.bodies.len();
     let (local, forces) = dynamics::body_regressors(g, canon, pass);
     // terms[row][body][canonical parameter]
-    let mut terms: Vec<Vec<[Vec<(Id, f64)>; PARAMETERS_PER_BODY]>> = (0..n)
+    let mut terms: Vec<Vec<BodyTerms>> = (0..n)
         .map(|_| (0..bodies).map(|_| Default::default()).collect())
         .collect();
     let zero = g.constant(0.0);
@@ -220,6 +220,9 @@ pub(crate) fn regressor(
     }
     y
 }
+
+/// The terms of one (row, body) block of `Y`, per canonical parameter.
+type BodyTerms = [Vec<(Id, f64)>; PARAMETERS_PER_BODY];
 
 /// `T` with `π_canonical = T π_urdf` for a body whose canonical frame is
 /// `A` (URDF ← canonical): `h_c = Aᵀ h`, `I_c = Aᵀ I A`; `T[c][k]` is
