@@ -90,6 +90,8 @@
 //! ```
 
 mod aba;
+#[cfg(test)]
+mod bundled;
 mod coriolis;
 mod crba;
 mod derivatives;
