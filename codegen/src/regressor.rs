@@ -12,7 +12,7 @@
 //!
 //! **Algorithm.** Each body's *body regressor* — the spatial force of each
 //! unit parameter, from the body's Newton–Euler motion
-//! ([`dynamics::body_regressors`]) — is projected on every ancestor joint
+//! (`dynamics::body_regressors`) — is projected on every ancestor joint
 //! through that joint's axis seen from the body: the force probe
 //! `(ℓ, d)` with `τⱼ = ℓ·f + d·n`, which starts at the joint as `(0, e_z)`
 //! (revolute) or `(e_z, 0)` (prismatic), times the mimic multiplier, and
@@ -21,7 +21,7 @@
 //! whole 6 × 10 body regressor.
 //!
 //! The generator's canonical body frames differ from the URDF frames by the
-//! constant axis rotation `A` ([`Canonical::axis_frame_of`]); the columns
+//! constant axis rotation `A` (`Canonical::axis_frame_of`); the columns
 //! are turned back once, `Y_urdf = Y_canonical · T` with `π_canonical = T
 //! π_urdf` (free for axis-aligned joints, where `A` is a signed permutation).
 
