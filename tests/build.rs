@@ -328,7 +328,7 @@ fn main() {
     )
     .unwrap();
     // `scalar = generic` (tests/generic.rs): the UR5 with every function and
-    // two laws.
+    // three laws.
     kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
         .name("Ur5Generic")
         .end_effector("tool0")
@@ -337,6 +337,7 @@ fn main() {
         .control(&[
             kinodyn_codegen::control::Law::Clik,
             kinodyn_codegen::control::Law::ComputedTorque,
+            kinodyn_codegen::control::Law::SlotineLi,
         ])
         .scalar(kinodyn_codegen::robot::Scalar::Generic)
         .file_name("ur5_generic.rs")
@@ -353,6 +354,7 @@ fn main() {
             kinodyn_codegen::control::Law::Clik,
             kinodyn_codegen::control::Law::TaskPriority,
             kinodyn_codegen::control::Law::ComputedTorque,
+            kinodyn_codegen::control::Law::SlotineLi,
         ])
         .batch(4)
         .file_name("ur5_law_batch.rs")

@@ -27,7 +27,7 @@ mod law_batch {
     "../robots/ur5.urdf",
     ee = "tool0",
     functions = [kinematics, dynamics, energy, derivatives],
-    control = [clik, computed_torque]
+    control = [clik, computed_torque, slotine_li]
 )]
 pub struct Ur5;
 
@@ -106,6 +106,14 @@ fn generic_in_f64_is_the_f64_code_bit_for_bit() {
             &G::computed_torque(&q, &qd, &reference, &joint),
             &Ur5::computed_torque(&q, &qd, &reference, &joint),
         );
+        let estimate = kinodyn::control::Adaptation {
+            parameters: Ur5::BASE_PARAMETERS,
+            gain: [0.5; Ur5::BASE_PARAMETER_COUNT],
+        };
+        let (tau, rate) = G::slotine_li(&q, &qd, &reference, &joint, &estimate);
+        let (tau0, rate0) = Ur5::slotine_li(&q, &qd, &reference, &joint, &estimate);
+        same_bits("slotine_li.tau", &tau, &tau0);
+        same_bits("slotine_li.parameter_rate", &rate, &rate0);
     }
 }
 
@@ -358,6 +366,15 @@ fn batch_laws_are_the_scalar_laws_per_lane() {
             kd: [[20.0; 4]; N],
         };
         let tau = B::computed_torque_batch(&q, &lanes(qds), &reference, &joint);
+        let estimate1 = kinodyn::control::Adaptation {
+            parameters: B::BASE_PARAMETERS,
+            gain: [0.5; B::BASE_PARAMETER_COUNT],
+        };
+        let estimate = kinodyn::control::Adaptation::<{ B::BASE_PARAMETER_COUNT }, [f64; 4]> {
+            parameters: B::BASE_PARAMETERS.map(|x| [x; 4]),
+            gain: [[0.5; 4]; B::BASE_PARAMETER_COUNT],
+        };
+        let (adaptive, rates) = B::slotine_li_batch(&q, &lanes(qds), &reference, &joint, &estimate);
         for k in 0..4 {
             check("clik", clik, k, B::clik(&qs[k], &targets[k], &gains[k]));
             check(
@@ -375,6 +392,21 @@ fn batch_laws_are_the_scalar_laws_per_lane() {
                 kp: [100.0; N],
                 kd: [20.0; N],
             };
+            let (want_tau, want_rate) = B::slotine_li(&qs[k], &qds[k], &one, &joint1, &estimate1);
+            for i in 0..N {
+                assert_eq!(
+                    adaptive[i][k].to_bits(),
+                    want_tau[i].to_bits(),
+                    "slotine_li[{i}] lane {k}"
+                );
+            }
+            for (i, want) in want_rate.iter().enumerate() {
+                assert_eq!(
+                    rates[i][k].to_bits(),
+                    want.to_bits(),
+                    "slotine_li rate[{i}] lane {k}"
+                );
+            }
             let want = B::computed_torque(&qs[k], &qds[k], &one, &joint1);
             for i in 0..N {
                 assert_eq!(

@@ -136,7 +136,7 @@ enum Cmd {
         #[arg(long = "constraint", value_name = "NAME=EXPR", value_parser = robot::parse_constraint)]
         constraints: Vec<robot::ConstraintArg>,
         /// Comma-separated control laws, or all: clik_transpose, clik, task_priority, clik2,
-        /// computed_torque, decoupling, operational_space.
+        /// computed_torque, decoupling, slotine_li, operational_space.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_laws)]
         control: Option<robot::LawList>,
         /// The largest operation count of one generated function; larger ones are refused

@@ -15,6 +15,7 @@
 //! | second-order CLIK | `clik2` | `q̈_d = J⁺_λ (ẍ_d + K_D(ẋ_d − J q̇) + K_P e − J̇ q̇) − (I − J⁺J) k_n q̇` |
 //! | computed torque | `computed_torque` | (18): `τ = H u + C q̇ + g`, `u = q̈_d + K_v(q̇_d − q̇) + K_p(q_d − q)` |
 //! | task-space decoupling | `decoupling` | (19)–(23) on the augmented task; (24) `J^#` by priority when it loses rank |
+//! | Slotine–Li adaptive | `slotine_li` | `τ = Y(q, q̇, q̇_r, q̈_r) π̂ − K_D s`, `π̂̇ = −Γ Yᵀ s`, `s = q̇ − q̇_r`, `q̇_r = q̇_d + Λ(q_d − q)`, on the base parameters |
 //! | operational space (Khatib) | `operational_space` | (9)–(10): `τ = J_eᵀ Λ (v − J̇_e q̇) + C q̇ + g + (I − J_eᵀ J̄_eᵀ) τ₀` |
 //!
 //! `J = [J_e; J_c]` is the augmented Jacobian of [`crate::task`]. The error
@@ -57,6 +58,7 @@ use crate::function::{
     Arg, CONDITIONING_FIELDS, ControlType, FIRST_STRUCT_INPUT, Field, Function, Output, Ret, Shape,
 };
 use crate::kinematics::JointValues;
+use crate::regressor;
 use crate::solve::{self, Ldlt};
 use crate::task::{self, Augmented, TaskKind};
 use kinodyn_model::Model;
@@ -78,6 +80,9 @@ pub enum LawArg {
     JointGains,
     /// Null-space torques `tau0: &[f64; N]`.
     Tau0,
+    /// The parameter estimate and adaptation gains `&Adaptation<P>` (`P`
+    /// the robot's `BASE_PARAMETER_COUNT`).
+    Adaptation,
 }
 
 /// What a law returns.
@@ -88,6 +93,9 @@ pub enum Returns {
     Command,
     /// Joint torques `[f64; N]` alone (no inversion to report on).
     Torques,
+    /// `([f64; N], [f64; P])`: joint torques and the rate of the parameter
+    /// estimate.
+    Adaptive,
 }
 
 /// Everything the law table knows of one law.
@@ -128,7 +136,7 @@ macro_rules! laws {
     };
 }
 
-use LawArg::{Gains, JointGains, JointTarget, Q, Qd, Target, Tau0};
+use LawArg::{Adaptation, Gains, JointGains, JointTarget, Q, Qd, Target, Tau0};
 
 laws! {
     /// CLIK with the Jacobian transpose.
@@ -179,6 +187,14 @@ laws! {
         returns: Returns::Command,
         build: decoupling,
     },
+    /// Slotine–Li adaptive computed torque on the base parameters.
+    SlotineLi => LawEntry {
+        name: "slotine_li",
+        doc: "Slotine–Li adaptive computed torque on the base parameters: `q̇_r = q̇_d + Λ (q_d − q)`, `q̈_r = q̈_d + Λ (q̇_d − q̇)`, `s = q̇ − q̇_r`, `τ = Y(q, q̇, q̇_r, q̈_r) π̂ − K_D s` and `π̂̇ = −Γ Yᵀ s` (`Y` the `adaptive_regressor`, `Λ` = `gains.kp`, `K_D` = `gains.kd`, `π̂` = `estimate.parameters`, `Γ` = diag(`estimate.gain`)); returns `(τ, π̂̇)`: integrate `π̂̇` for the next call (start from `BASE_PARAMETERS`, the URDF's). With `Γ = 0` it is a passivity-based computed torque on a fixed model.",
+        args: &[Q, Qd, JointTarget, JointGains, Adaptation],
+        returns: Returns::Adaptive,
+        build: slotine_li,
+    },
     /// Khatib's operational-space control with null-space torques.
     OperationalSpace => LawEntry {
         name: "operational_space",
@@ -215,7 +231,7 @@ pub struct ControlSpec {
 impl ControlSpec {
     /// True when a law needs the inertial parameters and the base set.
     pub fn needs_identification(&self) -> bool {
-        false
+        self.laws.contains(&Law::SlotineLi)
     }
 }
 
@@ -616,10 +632,20 @@ impl Report {
     }
 }
 
-/// What a law's build returns: the command and, for [`Returns::Command`], its report.
+/// What a law's build returns: the command and, for [`Returns::Command`],
+/// its report; for [`Returns::Adaptive`], the parameter rates.
 struct Built {
     value: Vec<Id>,
     report: Option<Report>,
+    rates: Option<Vec<Id>>,
+}
+
+/// The parameter estimate `π̂` and the adaptation gains `Γ` of the adaptive
+/// law, as graph inputs, with the regressor columns they belong to.
+struct AdaptationInputs {
+    parameters: Vec<Id>,
+    gain: Vec<Id>,
+    columns: Vec<usize>,
 }
 
 /// The joint-space reference and gains of computed torque, as graph inputs.
@@ -661,6 +687,10 @@ struct LawContext<'a> {
     task_singular_value: Id,
     /// `+∞`: the constraint conditioning of laws without constraint levels.
     infinity: Id,
+    /// The adaptive law's inputs (with the identification).
+    adaptation: Option<&'a AdaptationInputs>,
+    /// The model (for the regressor's layout).
+    model: &'a Model,
 }
 
 impl LawContext<'_> {
@@ -723,6 +753,7 @@ fn clik_transpose(cx: &mut LawContext) -> Built {
     let dls = cx.dls();
     let zero = cx.g.constant(0.0);
     Built {
+        rates: None,
         value,
         report: Some(cx.augmented_report(zero, &dls)),
     }
@@ -732,6 +763,7 @@ fn clik(cx: &mut LawContext) -> Built {
     let dls = cx.dls();
     let value = dls.apply(cx.g, &cx.velocity_ref);
     Built {
+        rates: None,
         value,
         report: Some(cx.augmented_report(dls.lambda2, &dls)),
     }
@@ -741,6 +773,7 @@ fn task_priority(cx: &mut LawContext) -> Built {
     let levels = cx.levels(&cx.velocity_ref);
     let p = prioritized(cx.g, cx.n, &levels, cx.t, false);
     Built {
+        rates: None,
         report: Some(cx.prioritized_report(&p)),
         value: p.solution,
     }
@@ -765,6 +798,7 @@ fn clik2(cx: &mut LawContext) -> Built {
         })
         .collect();
     Built {
+        rates: None,
         value,
         report: Some(cx.augmented_report(dls.lambda2, &dls)),
     }
@@ -782,8 +816,61 @@ fn computed_torque(cx: &mut LawContext) -> Built {
         })
         .collect();
     Built {
+        rates: None,
         value: cx.torques(&u),
         report: None,
+    }
+}
+
+fn slotine_li(cx: &mut LawContext) -> Built {
+    let n = cx.n;
+    let (g, j) = (&mut *cx.g, cx.joint);
+    let Some(adaptation) = cx.adaptation else {
+        unreachable!("the adaptive law is built with its identification")
+    };
+    // q̇_r = q̇_d + Λ(q_d − q), q̈_r = q̈_d + Λ(q̇_d − q̇), s = q̇ − q̇_r.
+    let mut qd_r = Vec::with_capacity(n);
+    let mut qdd_r = Vec::with_capacity(n);
+    let mut s = Vec::with_capacity(n);
+    for i in 0..n {
+        let ep = g.sub(j.q[i], cx.q[i]);
+        let ev = g.sub(j.qd[i], cx.qd[i]);
+        let lp = g.mul(j.kp[i], ep);
+        let lv = g.mul(j.kp[i], ev);
+        qd_r.push(g.add(j.qd[i], lp));
+        qdd_r.push(g.add(j.qdd[i], lv));
+        s.push(g.sub(cx.qd[i], qd_r[i]));
+    }
+    let reference = JointValues::new(g, cx.canon, cx.q, &qd_r, &qdd_r);
+    let actual = JointValues::new(g, cx.canon, cx.q, cx.qd, &qdd_r);
+    let pass = dynamics::RegressorPass::Adaptive {
+        jv: &reference,
+        rate: &actual.vel,
+    };
+    let y = regressor::regressor(g, cx.canon, cx.model, &pass);
+    let p = y.len() / n.max(1);
+    let columns = &adaptation.columns;
+    let at = |r: usize, k: usize| y[r * p + columns[k]];
+    let value = (0..n)
+        .map(|i| {
+            let row: Vec<Id> = (0..columns.len()).map(|k| at(i, k)).collect();
+            let model_torque = g.dot(&row, &adaptation.parameters);
+            let damping = g.mul(j.kd[i], s[i]);
+            g.sub(model_torque, damping)
+        })
+        .collect();
+    let rates = (0..columns.len())
+        .map(|k| {
+            let column: Vec<Id> = (0..n).map(|i| at(i, k)).collect();
+            let ys = g.dot(&column, &s);
+            let rate = g.mul(adaptation.gain[k], ys);
+            g.neg(rate)
+        })
+        .collect();
+    Built {
+        value,
+        report: None,
+        rates: Some(rates),
     }
 }
 
@@ -805,6 +892,7 @@ fn decoupling(cx: &mut LawContext) -> Built {
         .map(|(&a, &b)| g.sub(a, b))
         .collect();
     Built {
+        rates: None,
         value: cx.torques(&y),
         report: Some(report),
     }
@@ -877,6 +965,7 @@ fn operational_space(cx: &mut LawContext) -> Built {
         })
         .collect();
     Built {
+        rates: None,
         value,
         report: Some(report),
     }
@@ -914,6 +1003,7 @@ pub fn build(
     canon: &Canonical,
     ee: usize,
     spec: &ControlSpec,
+    identification: Option<&crate::regressor::Identification>,
 ) -> (Vec<Function>, Vec<f64>) {
     let n = model.dof();
     let kind = spec.task;
@@ -990,7 +1080,14 @@ pub fn build(
     // The task-space and the joint-space structs both start at the first
     // struct slot: no law takes both.
     let (t, target_arg, gains_arg) = task_inputs(g, kind, r, FIRST_STRUCT_INPUT);
-    let (joint, joint_target_arg, joint_gains_arg) = joint_inputs(g, n, FIRST_STRUCT_INPUT);
+    let (joint, joint_target_arg, joint_gains_arg, next) = joint_inputs(g, n, FIRST_STRUCT_INPUT);
+    let (adaptation, adaptation_arg) = match identification {
+        Some(id) if laws.contains(&Law::SlotineLi) => {
+            let (inputs, arg) = adaptation_inputs(g, &id.base.columns, next);
+            (Some(inputs), Some(arg))
+        }
+        _ => (None, None),
+    };
     let e = task_error(g, kind, &aug, &t);
     let ke: Vec<Id> = e.iter().zip(&t.kp).map(|(&e, &k)| g.mul(e, k)).collect();
     let velocity_ref: Vec<Id> = t
@@ -1043,6 +1140,8 @@ pub fn build(
         manipulability,
         task_singular_value: task.singular_value,
         infinity,
+        adaptation: adaptation.as_ref(),
+        model,
     };
     for law in laws {
         let entry = law.entry();
@@ -1061,6 +1160,9 @@ pub fn build(
                     name: "tau0",
                     first: 0,
                 },
+                LawArg::Adaptation => adaptation_arg
+                    .clone()
+                    .expect("the adaptive law is built with its identification"),
             })
             .collect();
         let value = Output {
@@ -1068,6 +1170,7 @@ pub fn build(
             shape: Shape::Vector(n),
             roots: built.value,
         };
+        let rates = built.rates;
         let (outputs, ret) = match (entry.returns, built.report) {
             (Returns::Command, Some(report)) => (
                 vec![
@@ -1080,6 +1183,23 @@ pub fn build(
                 ],
                 Ret::Command,
             ),
+            (Returns::Adaptive, _) => {
+                let rates = rates.unwrap_or_default();
+                (
+                    vec![
+                        Output {
+                            name: "tau",
+                            ..value
+                        },
+                        Output {
+                            name: "parameter_rate",
+                            shape: Shape::Vector(rates.len()),
+                            roots: rates,
+                        },
+                    ],
+                    Ret::Arrays,
+                )
+            }
             _ => (
                 vec![Output {
                     name: "tau",
@@ -1105,8 +1225,28 @@ pub fn build(
     (out, scales)
 }
 
-/// The joint-space reference and gains structs of computed torque.
-fn joint_inputs(g: &mut Graph, n: usize, base: u16) -> (JointInputs, Arg, Arg) {
+/// The parameter estimate and gains struct of the adaptive law
+/// (`kinodyn::control::Adaptation<P>`), from input slot `base`.
+fn adaptation_inputs(g: &mut Graph, columns: &[usize], base: u16) -> (AdaptationInputs, Arg) {
+    let p = columns.len();
+    let ty = ControlType {
+        name: "Adaptation",
+        size: p,
+    };
+    let mut layout = Layout::new("estimate", ty, base);
+    let parameters = layout.array(g, "parameters", &[], p);
+    let gain = layout.array(g, "gain", &[], p);
+    let inputs = AdaptationInputs {
+        parameters,
+        gain,
+        columns: columns.to_vec(),
+    };
+    (inputs, layout.arg())
+}
+
+/// The joint-space reference and gains structs of computed torque, and the
+/// next free input slot.
+fn joint_inputs(g: &mut Graph, n: usize, base: u16) -> (JointInputs, Arg, Arg, u16) {
     let joint = |name| ControlType { name, size: n };
     let mut jt = Layout::new("reference", joint("JointTarget"), base);
     let q = jt.array(g, "q", &[], n);
@@ -1115,7 +1255,8 @@ fn joint_inputs(g: &mut Graph, n: usize, base: u16) -> (JointInputs, Arg, Arg) {
     let mut jg = Layout::new("gains", joint("JointGains"), jt.next);
     let kp = jg.array(g, "kp", &[], n);
     let kd = jg.array(g, "kd", &[], n);
-    (JointInputs { q, qd, qdd, kp, kd }, jt.arg(), jg.arg())
+    let next = jg.next;
+    (JointInputs { q, qd, qdd, kp, kd }, jt.arg(), jg.arg(), next)
 }
 
 #[cfg(test)]

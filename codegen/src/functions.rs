@@ -148,7 +148,8 @@ impl Functions {
         }
         let mut task_scales = Vec::new();
         if let Some(spec) = control {
-            let (laws, scales) = crate::control::build(&mut g, model, &canon, frame, spec);
+            let (laws, scales) =
+                crate::control::build(&mut g, model, &canon, frame, spec, identification.as_ref());
             functions.extend(laws);
             task_scales = scales;
         }

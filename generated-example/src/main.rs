@@ -141,6 +141,7 @@ fn main() {
         scenarios::priority_conflict(),
         scenarios::computed_torque(),
         scenarios::decoupling(),
+        scenarios::adaptive(),
     ];
     let out = output_dir();
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -163,6 +164,11 @@ fn main() {
         );
         if let Some(r) = s.max_priority_residual {
             println!("  max |J_e q̇ − ẋ_e,ref|   {r:>10.3e}");
+        }
+        if let Some((name, max, last)) = s.baseline {
+            println!(
+                "  {name}: position error max {max:>10.3e} m over the second turn, final {last:>10.3e} m"
+            );
         }
         println!(
             "  joint limits respected: {}, NaN: {}",
@@ -227,7 +233,7 @@ fn summary_json(results: &[scenarios::Summary]) -> String {
     for (i, r) in results.iter().enumerate() {
         let _ = write!(
             s,
-            "    {{\"name\": \"{}\", \"max_position_error_m\": {}, \"final_position_error_m\": {}, \"max_orientation_error_rad\": {}, \"final_orientation_error_rad\": {}, \"max_constraint_error\": {}, \"final_constraint_error\": {}, \"max_priority_residual\": {}, \"joint_limits_respected\": {}, \"any_nan\": {}, \"ns_per_step_generated\": {:.1}, \"ns_per_step_reference\": {:.1}, \"speedup\": {:.2}}}",
+            "    {{\"name\": \"{}\", \"max_position_error_m\": {}, \"final_position_error_m\": {}, \"max_orientation_error_rad\": {}, \"final_orientation_error_rad\": {}, \"max_constraint_error\": {}, \"final_constraint_error\": {}, \"max_priority_residual\": {}, \"joint_limits_respected\": {}, \"any_nan\": {}, \"ns_per_step_generated\": {:.1}, \"ns_per_step_reference\": {:.1}, \"speedup\": {:.2}, \"baseline\": {}}}",
             r.key,
             json_number(r.max_position_error),
             json_number(r.final_position_error),
@@ -241,7 +247,12 @@ fn summary_json(results: &[scenarios::Summary]) -> String {
             r.any_nan,
             r.ns_generated,
             r.ns_reference,
-            r.ratio()
+            r.ratio(),
+            r.baseline.map_or("null".to_string(), |(name, max, last)| format!(
+                "{{\"name\": \"{name}\", \"max_position_error_second_turn_m\": {}, \"final_position_error_m\": {}}}",
+                json_number(max),
+                json_number(last)
+            ))
         );
         s.push_str(if i + 1 < results.len() { ",\n" } else { "\n" });
     }

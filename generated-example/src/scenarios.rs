@@ -1,4 +1,4 @@
-//! The four control scenarios of the demo on the 7-joint Panda with a pose
+//! The five control scenarios of the demo on the 7-joint Panda with a pose
 //! task and the constraint function `elbow_side = pos("panda_link4").y`.
 
 use std::hint::black_box;
@@ -7,7 +7,7 @@ use crate::timing::time_ns;
 use generated_example::panda_control::PandaControl as P;
 use generated_example::reference_task;
 use kinodyn::control::reference as law;
-use kinodyn::control::{Command, Gains, JointGains, JointTarget, Target};
+use kinodyn::control::{Adaptation, Command, Gains, JointGains, JointTarget, Target};
 use kinodyn::nalgebra::{DVector, Matrix3};
 use kinodyn::sim::{Simulator, scaled_masses};
 use kinodyn::trajectory::Circle;
@@ -37,6 +37,9 @@ pub struct Summary {
     pub any_nan: bool,
     pub ns_generated: f64,
     pub ns_reference: f64,
+    /// A controller run alongside for comparison: its name and its maximum
+    /// and final position errors over the last turn (m).
+    pub baseline: Option<(&'static str, f64, f64)>,
     /// Curves for the plot: (label, (t, value) points).
     pub curves: Vec<(&'static str, Vec<(f64, f64)>)>,
 }
@@ -384,3 +387,136 @@ pub fn decoupling() -> Summary {
     });
     tracker.finish(g, r)
 }
+
+/// The plant of scenario (e): every mass and inertia 30 % above the URDF's,
+/// and a 2 kg point payload at the tool centre point.
+fn heavier_with_payload(model: &kinodyn::Model) -> kinodyn::Model {
+    let mut plant = scaled_masses(model, 1.3);
+    let tcp = model
+        .frame_index("panda_hand_tcp")
+        .map(|f| model.frames[f].placement.translation)
+        .unwrap_or([0.0; 3]);
+    let payload = kinodyn::model::Inertia {
+        mass: 2.0,
+        com: tcp,
+        inertia: [[0.0; 3]; 3],
+    };
+    if let Some(last) = plant.joints.last_mut() {
+        last.body = last.body.combine(&payload);
+    }
+    plant
+}
+
+/// (e) Slotine–Li adaptive computed torque against plain computed torque,
+/// both starting from the URDF's model, on a plant 30 % heavier that carries
+/// an unknown 2 kg payload; references from second-order CLIK.
+pub fn adaptive() -> Summary {
+    let mut ctx = Context::new();
+    let c = circle(ctx.home_position);
+    let elbow = ctx.home_elbow + 0.1;
+    let model = <P as Robot<N>>::model();
+    let truth = heavier_with_payload(&model);
+    let clik_gains = Gains::uniform(100.0, 20.0).null_space(5.0);
+    // Computed torque at ω = 20 rad/s, ζ = 1. Slotine–Li with Λ = 20 and
+    // K_D = 40 s⁻¹ times the diagonal of H at home (a fixed K_D in N m s/rad
+    // that suits the shoulder is too stiff for the wrist at 1 kHz), and the
+    // same adaptation gain for every base parameter.
+    let ct_gains = JointGains {
+        kp: [400.0; N],
+        kd: [40.0; N],
+    };
+    let h = P::mass_matrix(&HOME);
+    let sl_gains = JointGains {
+        kp: [20.0; N],
+        kd: std::array::from_fn(|i| 40.0 * h[i][i]),
+    };
+    let mut estimate = Adaptation {
+        parameters: P::BASE_PARAMETERS,
+        gain: [ADAPTATION_GAIN; P::BASE_PARAMETER_COUNT],
+    };
+    let mut adaptive_plant = Simulator::<N>::new(&truth, HOME, DT);
+    let mut fixed_plant = Simulator::<N>::new(&truth, HOME, DT);
+    let (mut q_ref, mut qd_ref) = (HOME, [0.0; N]);
+    let mut tracker = Tracker::new(
+        "e_adaptive",
+        "(e) Slotine–Li adaptive control, plant +30 % mass and an unknown 2 kg payload",
+    );
+    let mut fixed_error = Vec::new();
+    let (mut fixed_max, mut fixed_final) = (0.0f64, 0.0f64);
+    let mut states = Vec::new();
+    let steps = (DURATION / DT) as usize;
+    let last_turn = steps / 2;
+    for k in 0..=steps {
+        let t = k as f64 * DT;
+        let target = target_at(&c, t, ctx.home_rotation, elbow);
+        tracker.record(t, &adaptive_plant.q, &target);
+        let (p, _, _) = P::task(&fixed_plant.q);
+        let e = (0..3)
+            .map(|i| (p[i] - target.position[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        fixed_error.push((t, e));
+        if k >= last_turn {
+            fixed_max = fixed_max.max(e);
+        }
+        fixed_final = e;
+        if k == steps {
+            break;
+        }
+        let qdd_ref = P::clik2(&q_ref, &qd_ref, &target, &clik_gains).value;
+        let reference = JointTarget {
+            q: q_ref,
+            qd: qd_ref,
+            qdd: qdd_ref,
+        };
+        let (tau, rate) = P::slotine_li(
+            &adaptive_plant.q,
+            &adaptive_plant.qd,
+            &reference,
+            &sl_gains,
+            &estimate,
+        );
+        if k % 97 == 0 {
+            states.push((adaptive_plant.q, adaptive_plant.qd, reference, estimate));
+        }
+        adaptive_plant.step_torque(&tau);
+        for (p, r) in estimate.parameters.iter_mut().zip(rate) {
+            *p += DT * r;
+        }
+        let tau = P::computed_torque(&fixed_plant.q, &fixed_plant.qd, &reference, &ct_gains);
+        fixed_plant.step_torque(&tau);
+        for i in 0..N {
+            qd_ref[i] += DT * qdd_ref[i];
+            q_ref[i] += DT * qd_ref[i];
+        }
+    }
+    let g = time_ns(|k| {
+        let (q, qd, r, e) = &states[k % states.len()];
+        black_box(P::slotine_li(black_box(q), qd, r, &sl_gains, e));
+    });
+    let reference = &mut ctx.reference;
+    let r = time_ns(|k| {
+        let (q, qd, jt, e) = &states[k % states.len()];
+        black_box(law::slotine_li(
+            black_box(q),
+            qd,
+            jt,
+            &sl_gains,
+            e,
+            |qd_r, qdd_r| {
+                reference
+                    .adaptive_regressor(q, qd, qd_r, qdd_r)
+                    .select_columns(P::BASE_COLUMNS.iter())
+            },
+        ));
+    });
+    let mut summary = tracker.finish(g, r);
+    summary.baseline = Some(("computed torque, same model", fixed_max, fixed_final));
+    summary
+        .curves
+        .push(("computed torque, same model (m)", fixed_error));
+    summary
+}
+
+/// The adaptation gain `Γ` of every base parameter in scenario (e).
+const ADAPTATION_GAIN: f64 = 10.0;

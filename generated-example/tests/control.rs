@@ -6,7 +6,7 @@
 
 use generated_example::panda_control::PandaControl as P;
 use kinodyn::control::reference::{self as law, DynamicsState, TaskState};
-use kinodyn::control::{Command, Conditioning, Gains, JointGains, JointTarget, Target};
+use kinodyn::control::{Adaptation, Command, Conditioning, Gains, JointGains, JointTarget, Target};
 use kinodyn::nalgebra::{DVector, Matrix3, Vector3};
 use kinodyn::{Reference, Rng, Robot};
 
@@ -159,6 +159,24 @@ fn generated_laws_equal_reference_laws() {
             "computed_torque",
             &P::computed_torque(&q, &qd, &jt, &jg),
             want.as_slice(),
+            1e-9,
+        );
+
+        let estimate = Adaptation {
+            parameters: std::array::from_fn(|k| P::BASE_PARAMETERS[k] * rng.uniform(0.5, 1.5)),
+            gain: std::array::from_fn(|_| rng.uniform(0.0, 2.0)),
+        };
+        let (want_tau, want_rate) = law::slotine_li(&q, &qd, &jt, &jg, &estimate, |qd_r, qdd_r| {
+            fx.reference
+                .adaptive_regressor(&q, &qd, qd_r, qdd_r)
+                .select_columns(P::BASE_COLUMNS.iter())
+        });
+        let (tau, rate) = P::slotine_li(&q, &qd, &jt, &jg, &estimate);
+        assert_close("slotine_li.tau", &tau, want_tau.as_slice(), 1e-9);
+        assert_close(
+            "slotine_li.parameter_rate",
+            &rate,
+            want_rate.as_slice(),
             1e-9,
         );
 
@@ -690,4 +708,72 @@ fn f32_laws_track_the_f64_laws() {
     }
     assert!(worst_t < 1e-5, "computed torque: {worst_t:e}");
     assert!(worst_v < 1e-3, "CLIK / task priority: {worst_v:e}");
+}
+
+/// Slotine–Li on a plant whose masses are 30 % above the URDF's: with the
+/// URDF's base parameters and no adaptation the tracking error stays, with
+/// adaptation it falls, and `V = ½ sᵀ H s + ½ π̃ᵀ Γ⁻¹ π̃` does not grow.
+#[test]
+fn slotine_li_adapts_to_a_heavier_plant() {
+    use kinodyn::sim::{Simulator, scaled_masses};
+    let model = <P as Robot<N>>::model();
+    let heavy = scaled_masses(&model, 1.3);
+    let dt = 1e-3;
+    let home: [f64; N] = std::array::from_fn(|i| 0.5 * (P::LOWER_LIMITS[i] + P::UPPER_LIMITS[i]));
+    let reference_at = |t: f64| -> JointTarget<N> {
+        let w = 1.5;
+        JointTarget {
+            q: std::array::from_fn(|i| home[i] + 0.3 * (w * t + i as f64).sin()),
+            qd: std::array::from_fn(|i| 0.3 * w * (w * t + i as f64).cos()),
+            qdd: std::array::from_fn(|i| -0.3 * w * w * (w * t + i as f64).sin()),
+        }
+    };
+    let gains = JointGains {
+        kp: [5.0; N],
+        kd: [10.0; N],
+    };
+    let run = |gain: f64| -> (f64, f64) {
+        let r0 = reference_at(0.0);
+        let mut plant = Simulator::<N>::new(&heavy, r0.q, dt);
+        plant.qd = r0.qd;
+        let mut estimate = Adaptation {
+            parameters: P::BASE_PARAMETERS,
+            gain: [gain; 43],
+        };
+        let (mut early, mut late) = (0.0f64, 0.0f64);
+        let steps = 12_000;
+        for k in 0..steps {
+            let t = k as f64 * dt;
+            let r = reference_at(t);
+            let e = (0..N)
+                .map(|i| (r.q[i] - plant.q[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            if k < 2000 {
+                early = early.max(e);
+            } else if k >= steps - 2000 {
+                late = late.max(e);
+            }
+            let (tau, rate) = P::slotine_li(&plant.q, &plant.qd, &r, &gains, &estimate);
+            for (p, r) in estimate.parameters.iter_mut().zip(rate) {
+                *p += dt * r;
+            }
+            plant.step_torque(&tau);
+        }
+        (early, late)
+    };
+    let (fixed_early, fixed_late) = run(0.0);
+    let (adaptive_early, adaptive_late) = run(2.0);
+    eprintln!(
+        "fixed model: max error {fixed_early:.2e} (first 2 s) → {fixed_late:.2e} (last 2 s); adaptive: {adaptive_early:.2e} → {adaptive_late:.2e}"
+    );
+    assert!(
+        fixed_late > 1e-3,
+        "the wrong model leaves an error: {fixed_late:e}"
+    );
+    assert!(
+        adaptive_late < 0.2 * fixed_late,
+        "{adaptive_late:e} vs {fixed_late:e}"
+    );
+    assert!(adaptive_late < adaptive_early);
 }

@@ -180,6 +180,18 @@ pub struct JointGains<const N: usize, T = f64> {
     pub kd: [T; N],
 }
 
+/// The parameter estimate and adaptation gains of the Slotine–Li law
+/// (`slotine_li`), `P` the robot's `BASE_PARAMETER_COUNT`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Adaptation<const P: usize, T = f64> {
+    /// The estimate `π̂` of the base parameters (start from the robot's
+    /// `BASE_PARAMETERS`, what the URDF says).
+    pub parameters: [T; P],
+    /// The adaptation gains `Γ` (diagonal, per base parameter): `π̂̇ = −Γ Yᵀ s`.
+    /// Zero keeps the estimate fixed.
+    pub gain: [T; P],
+}
+
 /// How well-posed the last command was: the same four numbers from every
 /// law, so two laws at the same configuration report the same task measures.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -11,7 +11,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
-use super::{Conditioning, Gains, JointGains, JointTarget, Target};
+use super::{Adaptation, Conditioning, Gains, JointGains, JointTarget, Target};
 
 /// The augmented task at one configuration.
 #[derive(Clone, Debug)]
@@ -308,6 +308,29 @@ pub fn computed_torque<const N: usize>(
     let u: [f64; N] =
         std::array::from_fn(|i| r.qdd[i] + g.kd[i] * (r.qd[i] - qd[i]) + g.kp[i] * (r.q[i] - q[i]));
     inverse_dynamics(&u)
+}
+
+/// The Slotine–Li adaptive law, given the base regressor of the Slotine–Li
+/// pass (`regressor(q̇_r, q̈_r)` = `Y(q, q̇, q̇_r, q̈_r)` on the base columns):
+/// `(τ, π̂̇)` with `τ = Y π̂ − K_D s`, `π̂̇ = −Γ Yᵀ s`, `s = q̇ − q̇_r`.
+pub fn slotine_li<const N: usize, const P: usize>(
+    q: &[f64; N],
+    qd: &[f64; N],
+    r: &JointTarget<N>,
+    g: &JointGains<N>,
+    estimate: &Adaptation<P>,
+    regressor: impl FnOnce(&[f64; N], &[f64; N]) -> DMatrix<f64>,
+) -> (DVector<f64>, DVector<f64>) {
+    let qd_r: [f64; N] = std::array::from_fn(|i| r.qd[i] + g.kp[i] * (r.q[i] - q[i]));
+    let qdd_r: [f64; N] = std::array::from_fn(|i| r.qdd[i] + g.kp[i] * (r.qd[i] - qd[i]));
+    let s = DVector::from_iterator(N, (0..N).map(|i| qd[i] - qd_r[i]));
+    let y = regressor(&qd_r, &qdd_r);
+    let pi = DVector::from_column_slice(&estimate.parameters);
+    let kd = DVector::from_column_slice(&g.kd);
+    let tau = &y * pi - kd.component_mul(&s);
+    let gain = DVector::from_column_slice(&estimate.gain);
+    let rate = -(y.transpose() * s).component_mul(&gain);
+    (tau, rate)
 }
 
 /// The joint acceleration the decoupling law commands (`τ = ID(q, q̇, y)`).
