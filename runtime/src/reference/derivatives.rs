@@ -279,7 +279,7 @@ mod tests {
     use nalgebra::{DMatrix, DVector};
 
     use crate::model::{Dof, Frame, Inertia, Joint, JointKind, Model, Pose, Source};
-    use crate::synthetic::{SyntheticSpec, random_model};
+    use crate::synthetic::SyntheticSpec;
     use crate::{Reference, Rng};
 
     /// Step along q.
@@ -290,51 +290,16 @@ mod tests {
     const LONG_STEP: f64 = 1e-3;
     const TOLERANCE: f64 = 1e-6;
 
-    use crate::reference::bundled::URDFS;
+    use crate::reference::bundled::{URDFS, bundled_models, synthetic};
 
-    /// Synthetic robots without massless links (so that H is invertible):
-    /// chains and trees, with prismatic and continuous joints, some with
-    /// mimic joints.
-    fn synthetic() -> Vec<(String, Model)> {
-        let mut out = Vec::new();
-        for seed in 0..24u64 {
-            let mut rng = Rng::new(1000 + seed);
-            let base = if seed % 2 == 0 {
-                SyntheticSpec::chain(2 + (seed as usize % 9))
-            } else {
-                SyntheticSpec::tree(3 + (seed as usize % 10))
-            };
-            let spec = SyntheticSpec {
-                prismatic: 0.3,
-                continuous: 0.2,
-                mimic: if seed % 3 == 2 { 0.4 } else { 0.0 },
-                massless: 0.0,
-                ..base
-            };
-            out.push((format!("synthetic {seed}"), random_model(&mut rng, &spec)));
-        }
-        assert!(
-            out.iter()
-                .any(|(_, m)| m.joints.iter().any(|j| j.is_mimic()))
-        );
-        assert!(
-            out.iter()
-                .any(|(_, m)| m.joints.iter().any(|j| j.kind == JointKind::Prismatic))
-        );
-        out
-    }
-
-    /// Every test model.
+    /// Every test model: the bundled robots and synthetic ones without
+    /// massless links (so that H is invertible).
     fn models() -> Vec<(String, Model)> {
-        let mut out: Vec<(String, Model)> = URDFS
-            .iter()
-            .map(|(name, text)| {
-                let model =
-                    Model::from_urdf_str(text, name).unwrap_or_else(|e| panic!("{name}: {e}"));
-                (name.to_string(), model)
-            })
-            .collect();
-        out.extend(synthetic());
+        let mut out = bundled_models();
+        out.extend(synthetic(1000, 24, (9, 10), |spec| SyntheticSpec {
+            massless: 0.0,
+            ..spec
+        }));
         out
     }
 

@@ -266,54 +266,18 @@ mod tests {
         BODY_PARAMETER_NAMES, PARAMETERS_PER_BODY, inertia_parameters, momentum_matrix,
         parameter_bodies,
     };
-    use crate::model::{JointKind, Model};
+    use crate::model::Model;
     use crate::reference::spatial::{Motion, SpatialInertia};
-    use crate::synthetic::{SyntheticSpec, random_model};
     use crate::{Reference, Rng};
 
-    use crate::reference::bundled::URDFS;
+    use crate::reference::bundled::{URDFS, bundled_models, synthetic};
 
-    /// Synthetic chains and trees with prismatic and continuous joints,
-    /// massless links, some with mimic joints, one with a permuted DoF order.
-    fn synthetic() -> Vec<(String, Model)> {
-        let mut out = Vec::new();
-        for seed in 0..16u64 {
-            let mut rng = Rng::new(2000 + seed);
-            let base = if seed % 2 == 0 {
-                SyntheticSpec::chain(2 + (seed as usize % 7))
-            } else {
-                SyntheticSpec::tree(3 + (seed as usize % 8))
-            };
-            let spec = SyntheticSpec {
-                prismatic: 0.3,
-                continuous: 0.2,
-                mimic: if seed % 3 == 2 { 0.4 } else { 0.0 },
-                ..base
-            };
-            out.push((format!("synthetic {seed}"), random_model(&mut rng, &spec)));
-        }
-        assert!(
-            out.iter()
-                .any(|(_, m)| m.joints.iter().any(|j| j.is_mimic()))
-        );
-        assert!(
-            out.iter()
-                .any(|(_, m)| m.joints.iter().any(|j| j.kind == JointKind::Prismatic))
-        );
-        out
-    }
-
-    /// Every test model, plus one with the DoFs in reverse order.
+    /// Every test model: the bundled robots, synthetic chains and trees with
+    /// prismatic, continuous, massless and mimic joints, and the Panda with
+    /// its DoFs in reverse order.
     fn models() -> Vec<(String, Model)> {
-        let mut out: Vec<(String, Model)> = URDFS
-            .iter()
-            .map(|(name, text)| {
-                let model =
-                    Model::from_urdf_str(text, name).unwrap_or_else(|e| panic!("{name}: {e}"));
-                (name.to_string(), model)
-            })
-            .collect();
-        out.extend(synthetic());
+        let mut out = bundled_models();
+        out.extend(synthetic(2000, 16, (7, 8), |spec| spec));
         out.push(("panda reversed".into(), reversed(&out[0].1)));
         out
     }
