@@ -27,7 +27,12 @@ fn main() {
         .end_effector("panda_hand_tcp")
         .task(kinodyn_codegen::task::TaskKind::Pose)
         .constraint("elbow_side", r#"pos("panda_link4").y"#)
-        .control(&[Law::Clik, Law::TaskPriority, Law::ComputedTorque])
+        .control(&[
+            Law::Clik,
+            Law::TaskPriority,
+            Law::ComputedTorque,
+            Law::SlotineLi,
+        ])
         .scalar(kinodyn_codegen::robot::Scalar::F32)
         .write(&out);
     if let Err(e) = single {

@@ -657,7 +657,7 @@ fn f32_laws_track_the_f64_laws() {
     use generated_example::panda_control_f32::PandaControlF32 as S;
     let arr = |x: &[f64; N]| -> [f32; N] { x.map(|v| v as f32) };
     let mut rng = Rng::new(14);
-    let (mut worst_v, mut worst_t) = (0.0_f64, 0.0_f64);
+    let (mut worst_v, mut worst_t, mut worst_a) = (0.0_f64, 0.0_f64, 0.0_f64);
     for _ in 0..300 {
         let q = random_q(&mut rng);
         let qd: [f64; N] = std::array::from_fn(|_| rng.uniform(-1.0, 1.0));
@@ -705,14 +705,36 @@ fn f32_laws_track_the_f64_laws() {
         for i in 0..N {
             worst_t = worst_t.max((f64::from(got[i]) - want[i]).abs() / scale);
         }
+        let estimate = Adaptation {
+            parameters: P::BASE_PARAMETERS,
+            gain: [0.5; P::BASE_PARAMETER_COUNT],
+        };
+        let estimate32 = Adaptation {
+            parameters: S::BASE_PARAMETERS.map(|x| x as f32),
+            gain: [0.5_f32; S::BASE_PARAMETER_COUNT],
+        };
+        let (want, want_rate) = P::slotine_li(&q, &qd, &jt, &jg, &estimate);
+        let (got, got_rate) = S::slotine_li(&q32, &qd32, &jt32, &jg32, &estimate32);
+        let scale = want.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+        for i in 0..N {
+            worst_a = worst_a.max((f64::from(got[i]) - want[i]).abs() / scale);
+        }
+        let scale = want_rate.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+        for (g, w) in got_rate.iter().zip(&want_rate) {
+            worst_a = worst_a.max((f64::from(*g) - w).abs() / scale);
+        }
     }
+    eprintln!(
+        "f32 against f64: computed torque {worst_t:.1e}, slotine_li {worst_a:.1e}, CLIK / task priority {worst_v:.1e}"
+    );
     assert!(worst_t < 1e-5, "computed torque: {worst_t:e}");
+    assert!(worst_a < 1e-5, "slotine_li: {worst_a:e}");
     assert!(worst_v < 1e-3, "CLIK / task priority: {worst_v:e}");
 }
 
 /// Slotine–Li on a plant whose masses are 30 % above the URDF's: with the
 /// URDF's base parameters and no adaptation the tracking error stays, with
-/// adaptation it falls, and `V = ½ sᵀ H s + ½ π̃ᵀ Γ⁻¹ π̃` does not grow.
+/// adaptation it falls to a fifth or less of it.
 #[test]
 fn slotine_li_adapts_to_a_heavier_plant() {
     use kinodyn::sim::{Simulator, scaled_masses};
