@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
-"""Compare two result files in `kinodyn eval` output format (plus optional "nle", "Minv").
+"""Compare two result files in `kinodyn eval` output format (plus optional "nle", "Minv", "Y").
 
-    compare.py KINODYN.json PEER.json [--tol 1e-9] [--label NAME]
+    compare.py KINODYN.json PEER.json [--tol 1e-9] [--label NAME] [--require Y ...]
 
 Joint order is mapped by the files' joint_names. Error per scalar:
 |peer - kinodyn| / max(1, |kinodyn|) (absolute up to 1, relative above).
 Prints the worst error per quantity; exits 1 when one exceeds --tol or is
 missing in one file but not the other (quantities missing in both are skipped,
-and so are "nle" and "Minv" when only one file has them).
+and so are "nle" "Minv" and "Y" when only one file has them, unless named by --require).
 Standard library only.
 """
 import argparse
@@ -34,9 +34,13 @@ QUANTITIES = {
     "dqdd_dq": "mat",
     "dqdd_dqd": "mat",
     "dqdd_dtau": "mat",
+    # The regressor Y (tau = Y pi): n rows, ten columns per body, the blocks in
+    # joint order; reordering permutes the rows and the blocks.
+    "Y": "regressor",
 }
 # Not in the `kinodyn eval` contract: compared when both files have it.
-OPTIONAL = {"nle", "Minv"}
+OPTIONAL = {"nle", "Minv", "Y"}
+PER_BODY = 10
 
 
 def reorder(values, kind, perm, n):
@@ -47,6 +51,9 @@ def reorder(values, kind, perm, n):
         return [values[perm[i]] for i in range(n)]
     if kind == "rows6":
         return [values[r * n + perm[i]] for r in range(6) for i in range(n)]
+    if kind == "regressor":
+        return [values[(perm[i] * n + perm[b]) * PER_BODY + p]
+                for i in range(n) for b in range(n) for p in range(PER_BODY)]
     return [values[perm[i] * n + perm[j]] for i in range(n) for j in range(n)]
 
 
@@ -56,6 +63,8 @@ def main():
     ap.add_argument("peer")
     ap.add_argument("--tol", type=float, default=1e-9)
     ap.add_argument("--label", default=None)
+    ap.add_argument("--require", action="append", default=[],
+                    help="an optional quantity that both files must have")
     args = ap.parse_args()
     with open(args.kinodyn) as f:
         a = json.load(f)
@@ -78,7 +87,7 @@ def main():
         have_b = all(q in s for s in b["samples"])
         if not have_a and not have_b:
             continue
-        if have_a != have_b and q in OPTIONAL:
+        if have_a != have_b and q in OPTIONAL and q not in args.require:
             parts.append(f"{q} not in both")
             continue
         if have_a != have_b:

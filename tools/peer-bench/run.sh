@@ -13,6 +13,9 @@
 #   PEER_BENCH_ROUNDS=N       timing rounds (default 1); the table shows each
 #                             number's best round and the spread over rounds
 #   PEER_BENCH_MEASURE_MS=MS  measuring time per function and engine (default 1500)
+#   PEER_BENCH_ONLY=f,g,...   time only these functions (e.g.
+#                             regressor,base_regressor,adaptive_regressor);
+#                             every cross-check still runs, the table shows their rows
 #   PEER_BENCH_CASADI=0       skip the CasADi column (second venv, pin 2.6.20)
 #   PEER_BENCH_CLI=0          skip the `kinodyn eval` cross-check
 #   PEER_BENCH_WORK=DIR       work folder (default tools/peer-bench/work)
@@ -27,6 +30,13 @@ ROUNDS=${PEER_BENCH_ROUNDS:-1}
 MEASURE_MS=${PEER_BENCH_MEASURE_MS:-1500}
 CASADI=${PEER_BENCH_CASADI:-1}
 CLI=${PEER_BENCH_CLI:-1}
+ONLY=${PEER_BENCH_ONLY:-}
+export PEER_BENCH_ONLY=$ONLY   # read by the C/C++ harnesses
+# The criterion filter for PEER_BENCH_ONLY: ids are <robot>/<function>/<engine>.
+CRITERION_FILTER=()
+if [ -n "$ONLY" ]; then
+    CRITERION_FILTER=("^[^/]+/(${ONLY//,/|})/")
+fi
 PYTHON=${PYTHON:-python3}
 export RUSTFLAGS=${RUSTFLAGS:--C target-cpu=native}
 OUT=$WORK/out
@@ -107,12 +117,12 @@ fi
 # ---------------------------------------------------------------- cross-checks
 step "Cross-checks against kinodyn generated (|a-b|/max(1,|b|) <= 1e-9 per scalar)"
 check_failed=0
-check() { "$PYTHON" "$HERE/compare.py" "$OUT/kinodyn_$2.json" "$1" --label "$3" || check_failed=1; }
+check() { "$PYTHON" "$HERE/compare.py" "$OUT/kinodyn_$2.json" "$1" --label "$3" "${@:4}" || check_failed=1; }
 for robot in "${ROBOTS[@]}"; do
     "$BUILD/pinocchio_bench" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio_${robot}_results.json" -
     "$BUILD/pinocchio_bench_lib" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio-lib_${robot}_results.json" -
-    check "$OUT/pinocchio_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION"
-    check "$OUT/pinocchio-lib_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION (wheel .so)"
+    check "$OUT/pinocchio_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION" --require Y
+    check "$OUT/pinocchio-lib_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION (wheel .so)" --require Y
     if [ "$CASADI" = 1 ]; then
         "$BUILD/casadi/$robot/casadi_bench" "$OUT/inputs_$robot.txt" "$OUT/casadi_${robot}_results.json" -
         check "$OUT/casadi_${robot}_results.json" "$robot" "$robot: CasADi $CAS_VERSION C"
@@ -164,7 +174,8 @@ for round in $(seq 1 "$ROUNDS"); do
     done
     echo "Rust: kinodyn generated, reference, k (criterion)" >&2
     rm -rf "$HERE/rust/target/criterion"
-    PEER_BENCH_MEASURE_MS=$MEASURE_MS cargo bench -q --manifest-path "$MANIFEST" --bench peers -- --noplot >&2
+    PEER_BENCH_MEASURE_MS=$MEASURE_MS cargo bench -q --manifest-path "$MANIFEST" --bench peers -- --noplot \
+        "${CRITERION_FILTER[@]}" >&2
     cp -r "$HERE/rust/target/criterion" "$dir/criterion"
 done
 loads+=("$(cut -d' ' -f1 /proc/loadavg)")
@@ -185,6 +196,7 @@ env = {
     "cores": "$(nproc)",
     "date": "$(date -u '+%Y-%m-%d %H:%M UTC')",
     "load": "${loads[*]}",
+    "only": "$ONLY",
     "rustc": "$(rustc -V)",
     "rustflags": "$RUSTFLAGS",
     "gxx": "$(g++ --version | head -1)",

@@ -34,6 +34,9 @@ FUNCTIONS = [
     "inverse_dynamics_derivatives",
     "inverse_mass_matrix",
     "forward_dynamics_derivatives",
+    "regressor",
+    "base_regressor",
+    "adaptive_regressor",
 ]
 # engine key -> column title
 ENGINES = [
@@ -141,6 +144,8 @@ def main():
         lines.append("| " + " | ".join(head) + " |")
         lines.append("|" + "|".join(["---"] + ["---:"] * (len(head) - 1)) + "|")
         for fn in FUNCTIONS:
+            if not any((robot, fn, e) in best for e, _ in present):
+                continue  # not timed in this run (PEER_BENCH_ONLY)
             row = [f"`{fn}`"]
             for e, _ in present:
                 row.append(fmt_ns(best.get((robot, fn, e))))
@@ -170,6 +175,8 @@ def main():
         compact.append("|" + "|".join(["---"] + ["---:"] * (len(head) - 1)) + "|")
         for fn in FUNCTIONS:
             g = best.get((robot, fn, "generated"))
+            if g is None:
+                continue  # not timed in this run (PEER_BENCH_ONLY)
             row = [f"`{fn}`", fmt_ns(g)]
             for e in cols:
                 p = best.get((robot, fn, e))
@@ -189,6 +196,8 @@ def main():
         notes.append(f"Compilers: {env.get('rustc', '?')}, RUSTFLAGS=\"{env.get('rustflags', '')}\"; "
                      f"{env.get('gxx', '?')} and {env.get('gcc', '?')}, -O3 -march=native")
         notes.append(f"Versions: {env.get('versions', '?')}")
+        if env.get("only"):
+            notes.append(f"Functions timed (PEER_BENCH_ONLY): {env['only']}")
     if spread:
         worst = max(spread.items(), key=lambda kv: kv[1])
         typical = sorted(spread.values())[len(spread) // 2]

@@ -5,6 +5,7 @@
  * Same input file, output formats and timing method as ../pinocchio/bench.cpp:
  * cycling through the samples, batches of ~2 ms after 300 ms of warm-up, the
  * median of the per-call means of the batches. Work arrays are allocated once.
+ * PEER_BENCH_ONLY=name,name,... times only those functions (results: all).
  */
 #include <math.h>
 #include <stdio.h>
@@ -132,8 +133,20 @@ int main(int argc, char **argv) {
   if (strcmp(argv[3], "-") == 0) return 0; /* results only */
   o = fopen(argv[3], "w");
   fprintf(o, "{");
+  const char *only = getenv("PEER_BENCH_ONLY");
+  int written = 0;
   for (int f = 0; f < nf; f++) {
     struct Fn *fn = &fns[f];
+    if (only && *only) {
+      char key[300];
+      snprintf(key, sizeof key, ",%s,", fn->name);
+      size_t len = strlen(only) + 3;
+      char *list = malloc(len);
+      snprintf(list, len, ",%s,", only);
+      int wanted = strstr(list, key) != NULL;
+      free(list);
+      if (!wanted) continue;
+    }
     int k = 0;
     long batch = 16;
     for (;;) {
@@ -155,7 +168,7 @@ int main(int argc, char **argv) {
     }
     qsort(per_call, m, sizeof(double), cmp);
     fprintf(o, "%s\"%s\":{\"median_ns\":%g,\"min_ns\":%g,\"batches\":%d,\"calls_per_batch\":%ld}",
-            f ? "," : "", fn->name, per_call[m / 2], per_call[0], m, batch);
+            written++ ? "," : "", fn->name, per_call[m / 2], per_call[0], m, batch);
     fprintf(stderr, "  %-28s %10.1f ns\n", fn->name, per_call[m / 2]);
     free(per_call);
   }

@@ -10,9 +10,12 @@
 // RESULTS.json: Pinocchio's values on every sample, in `kinodyn eval` output
 // format (kinodyn joint order; H symmetrised from crba's upper triangle, H^-1
 // from computeMinverse's and computeABADerivatives' upper triangles) plus
-// "nle" and "Minv", for compare.py. TIMINGS.json: median ns per call of each timed
-// function, cycling through the samples exactly as the Rust benches do
-// ("-" writes the results only).
+// "nle", "Minv" and "Y" (computeJointTorqueRegressor: rows in kinodyn joint
+// order, ten columns per body, the bodies' blocks in kinodyn joint order, each
+// mapped by joint name from Pinocchio's joint order), for compare.py.
+// TIMINGS.json: median ns per call of each timed function, cycling through the
+// samples exactly as the Rust benches do ("-" writes the results only).
+// PEER_BENCH_ONLY=name,name,... times only those functions (results: all).
 #include <pinocchio/algorithm/aba-derivatives.hpp>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
@@ -20,6 +23,7 @@
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/regressor.hpp>
 #include <pinocchio/algorithm/rnea-derivatives.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/multibody.hpp>
@@ -29,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -93,6 +98,7 @@ static Inputs read_inputs(const std::string & path)
 struct Map
 {
   std::vector<int> idx_q, idx_v, nq;
+  std::vector<int> joint; // Pinocchio JointIndex (regressor block joint - 1)
 };
 
 static void put(std::ostream & o, const std::vector<double> & v)
@@ -144,6 +150,25 @@ int main(int argc, char ** argv)
     map.idx_q.push_back(model.idx_qs[j]);
     map.idx_v.push_back(model.idx_vs[j]);
     map.nq.push_back(model.nqs[j]);
+    map.joint.push_back((int)j);
+  }
+  // The regressor has one block of ten columns per Pinocchio joint (universe
+  // excluded), in Pinocchio's joint order; kinodyn's blocks follow its DoFs.
+  if ((size_t)model.njoints - 1 != n)
+  {
+    std::cerr << "error: Pinocchio has " << model.njoints - 1 << " joints, kinodyn " << n
+              << " DoFs: the regressor blocks cannot be mapped one to one\n";
+    return 2;
+  }
+  {
+    bool same = true;
+    for (size_t i = 0; i < n; i++)
+      same &= map.joint[i] == (int)i + 1 && map.idx_v[i] == (int)i;
+    std::cerr << "  Pinocchio joint order " << (same ? "= kinodyn's" : "differs from kinodyn's (mapped by name)")
+              << ":";
+    for (pin::JointIndex j = 1; j < (pin::JointIndex)model.njoints; j++)
+      std::cerr << " " << model.names[j];
+    std::cerr << "\n";
   }
 
   // Inputs in Pinocchio's layout, built once (not timed).
@@ -203,6 +228,7 @@ int main(int argc, char ** argv)
         }
       return out;
     };
+    double worst_y_pi = 0.0;
     for (size_t k = 0; k < count; k++)
     {
       o << (k ? "," : "") << "{";
@@ -279,9 +305,30 @@ int main(int argc, char ** argv)
       put(o, mat(data.ddq_dv, false));
       o << ",\"dqdd_dtau\":";
       put(o, mat(data.Minv, true));
+
+      // Joint torque regressor, n x 10n, rows and blocks in kinodyn order.
+      const MatrixXd & Y = pin::computeJointTorqueRegressor(model, data, Q[k], V[k], A[k]);
+      std::vector<double> y(n * 10 * n);
+      for (size_t i = 0; i < n; i++)
+        for (size_t b = 0; b < n; b++)
+          for (int p = 0; p < 10; p++)
+            y[(i * n + b) * 10 + p] = Y(map.idx_v[i], 10 * (map.joint[b] - 1) + p);
+      o << ",\"Y\":";
+      put(o, y);
+      // Self-check: Y pi = rnea (pi from model.inertias[j].toDynamicParameters()).
+      {
+        VectorXd pi(10 * (model.njoints - 1));
+        for (pin::JointIndex j = 1; j < (pin::JointIndex)model.njoints; j++)
+          pi.segment<10>(10 * (j - 1)) = model.inertias[j].toDynamicParameters();
+        const VectorXd t = Y * pi;
+        pin::rnea(model, data, Q[k], V[k], A[k]);
+        worst_y_pi = std::max(worst_y_pi, (t - data.tau).cwiseAbs().maxCoeff() /
+                                            std::max(1.0, data.tau.cwiseAbs().maxCoeff()));
+      }
       o << "}";
     }
     o << "]}\n";
+    std::fprintf(stderr, "  Pinocchio: Y(q, v, a) pi vs rnea, worst over the samples: %.1e\n", worst_y_pi);
   }
 
   // ---- timings ("-" for TIMINGS.json: results only) ----
@@ -354,7 +401,19 @@ int main(int argc, char ** argv)
        pin::computeABADerivatives(model, data, Q[k], V[k], T[k]);
        return data.ddq_dq(0, 0) + data.ddq_dv(0, 0) + data.Minv(0, 0);
      }},
+    {"regressor", "computeJointTorqueRegressor",
+     [&](size_t k)
+     { return pin::computeJointTorqueRegressor(model, data, Q[k], V[k], A[k])(0, 0); }},
   };
+  // PEER_BENCH_ONLY: a comma-separated list of the functions to time.
+  if (const char * only = std::getenv("PEER_BENCH_ONLY"); only && *only)
+  {
+    const std::string list = std::string(",") + only + ",";
+    fns.erase(std::remove_if(fns.begin(), fns.end(),
+                             [&](const Timed & t)
+                             { return list.find(std::string(",") + t.name + ",") == std::string::npos; }),
+              fns.end());
+  }
 
   std::ofstream o(argv[4]);
   o << "{";

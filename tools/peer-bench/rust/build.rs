@@ -1,6 +1,6 @@
 //! The Panda and the UR5 generated into OUT_DIR with every function
-//! (`Kind::ALL`: the default groups plus `derivatives`), as `generated-example`
-//! generates them but for the functions selected.
+//! (`Kind::ALL`: the default groups plus `derivatives` and `identification`),
+//! as `generated-example` generates them but for the functions selected.
 fn main() {
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let robots = [

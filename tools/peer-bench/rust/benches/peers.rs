@@ -179,6 +179,31 @@ macro_rules! robot_benches {
             );
             dq[(0, 0)] + dqd[(0, 0)] + dtau[(0, 0)]
         });
+
+        // Identification: the generated regressors return n × 10·B (base:
+        // n × base parameters) arrays by value; the reference's `regressor`
+        // allocates its DMatrix on every call (it has no `compute_*` form).
+        cycled!(g, "regressor/generated", |i| {
+            <$robot>::regressor(black_box(&q[i]), black_box(&qd[i]), black_box(&qdd[i]))
+        });
+        cycled!(g, "regressor/reference", |i| r.regressor(
+            black_box(&q[i][..]),
+            black_box(&qd[i][..]),
+            black_box(&qdd[i][..])
+        )[(0, 0)]);
+        cycled!(g, "base_regressor/generated", |i| {
+            <$robot>::base_regressor(black_box(&q[i]), black_box(&qd[i]), black_box(&qdd[i]))
+        });
+        // q̇_r, q̈_r: the next sample's q̇ and q̈ (any values: straight-line code).
+        cycled!(g, "adaptive_regressor/generated", |i| {
+            let j = (i + 1) % SAMPLES;
+            <$robot>::adaptive_regressor(
+                black_box(&q[i]),
+                black_box(&qd[i]),
+                black_box(&qd[j]),
+                black_box(&qdd[j]),
+            )
+        });
         g.finish();
     }};
 }

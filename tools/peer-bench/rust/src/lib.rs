@@ -230,7 +230,8 @@ pub fn input_text<R: Robot<N>, const N: usize>(samples: &Samples<N>, ee: &str) -
 }
 
 /// kinodyn's generated results on the input set, in `kinodyn eval` output
-/// format plus `"nle"` (nonlinear effects) and `"Minv"` (H⁻¹).
+/// format plus `"nle"` (nonlinear effects), `"Minv"` (H⁻¹) and `"Y"` (the
+/// regressor, n × 10·n row-major: ten columns per body, blocks in joint order).
 pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serde_json::Value {
     let list: Vec<serde_json::Value> = (0..samples.len())
         .map(|i| {
@@ -269,6 +270,7 @@ pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serd
                 "dqdd_dq": fd[0].clone(),
                 "dqdd_dqd": fd[1].clone(),
                 "dqdd_dtau": fd[2].clone(),
+                "Y": one("regressor", &[q, qd, qdd]),
             })
         })
         .collect();

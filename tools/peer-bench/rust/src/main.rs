@@ -29,6 +29,13 @@ fn export<R: Robot<N>, const N: usize>(dir: &Path, robot: &str) -> Result<(), St
         "{robot}: generated vs reference on the {} inputs: worst {worst:.1e}",
         samples.len()
     );
+    let regressors: Vec<String> = report
+        .quantities
+        .iter()
+        .filter(|q| q.name.contains("regressor"))
+        .map(|q| format!("{} {:.1e}", q.name, q.worst))
+        .collect();
+    println!("{robot}: of which {}", regressors.join(", "));
     if !report.passed() {
         return Err(format!(
             "{robot}: generated disagrees with the reference\n{report}"
