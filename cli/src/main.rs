@@ -46,7 +46,7 @@ struct Cli {
     /// takes at most 64 and this.
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_DOF)]
     max_dof: usize,
-    /// The most numbers `eval` prints: samples × (8n² + 9n + 18) for n DoFs.
+    /// The most numbers `eval` prints: samples × (8n² + 9n + 18 + 10nB) for n DoFs and B moving bodies (the regressor).
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_OUTPUT_VALUES)]
     max_output_values: u64,
     /// Seconds the cargo build of generated code may take before it is stopped.

@@ -222,7 +222,8 @@ fn eval_bounds_the_dofs_and_the_output() {
         r#"{"samples": []}"#,
     );
     assert!(out.status.success(), "{}", stderr(&out));
-    // The output budget: samples x (8n² + 9n + 18) values.
+    // The output budget: samples x (8n² + 9n + 18 + 10nB) values (B moving
+    // bodies: the regressor).
     let sample = json!({"q": [0.1, 0.2], "qd": [0.0, 0.0], "qdd": [0.0, 0.0]});
     let input = json!({"samples": [sample, sample]}).to_string();
     let pendulum = [
@@ -233,17 +234,17 @@ fn eval_bounds_the_dofs_and_the_output() {
         "--input",
         "-",
     ];
-    // n = 2: 68 values a sample, 136 for two.
+    // n = B = 2: 108 values a sample, 216 for two.
     let out = kinodyn_with(
-        &[&pendulum[..], &["--max-output-values", "135"]].concat(),
+        &[&pendulum[..], &["--max-output-values", "215"]].concat(),
         &input,
     );
     assert_one_error(
         &out,
-        "<stdin>: 2 samples of a 2-DoF robot are 136 output values, more than the limit of 135 (--max-output-values raises it)",
+        "<stdin>: 2 samples of a 2-DoF robot are 216 output values, more than the limit of 215 (--max-output-values raises it)",
     );
     let out = kinodyn_with(
-        &[&pendulum[..], &["--max-output-values", "136"]].concat(),
+        &[&pendulum[..], &["--max-output-values", "216"]].concat(),
         &input,
     );
     assert!(out.status.success(), "{}", stderr(&out));
