@@ -41,11 +41,10 @@ pub const MAX_DOF: usize = 4096;
 /// array (`tau`, `first = 0`) can take.
 pub const FIRST_STRUCT_INPUT: u16 = MAX_DOF as u16;
 
-/// The first input slot of a function's second joint-space array argument
-/// (`qdd_r` of the Slotine–Li regressor; the first, `tau` or `qd_r`,
-/// starts at 0): half of [`MAX_DOF`], far above the DoF of any function
-/// with two such arguments (the size guard refuses them long before).
-pub const SECOND_INPUT_ARRAY: u16 = (MAX_DOF / 2) as u16;
+pub use crate::registry::SECOND_INPUT_ARRAY;
+
+// The second joint-space array starts at half of the slots the arrays share.
+const _: () = assert!(SECOND_INPUT_ARRAY as usize == MAX_DOF / 2);
 
 /// A control type of the runtime, `::kinodyn::control::<name><size>`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -122,6 +122,13 @@ impl Param {
     }
 }
 
+/// The first input slot of a function's second joint-space array argument
+/// (`qdd_r` of the Slotine–Li regressor; the first, `tau` or `qd_r`,
+/// starts at 0): half of `function::MAX_DOF` (asserted there), far above
+/// the DoF of any function with two such arguments (the size guard refuses
+/// them long before).
+pub const SECOND_INPUT_ARRAY: u16 = 2048;
+
 /// One size of an output: a fixed number, the robot's DoF or a number of
 /// inertial parameters.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -625,7 +632,7 @@ registry! {
                 (0..n).map(|i| g.var(Var::Input(first + i as u16))).collect()
             };
             let qd_r = input(cx.graph, 0);
-            let qdd_r = input(cx.graph, crate::function::SECOND_INPUT_ARRAY);
+            let qdd_r = input(cx.graph, SECOND_INPUT_ARRAY);
             let reference = JointValues::new(cx.graph, cx.canon, &q, &qd_r, &qdd_r);
             let actual = JointValues::new(cx.graph, cx.canon, &q, &qd, &qdd_r);
             let pass = crate::dynamics::RegressorPass::Adaptive {
