@@ -63,16 +63,18 @@ mod tests;
 /// - **`gravity = [x, y, z]`**: gravity in the root frame, m/s² (default
 ///   `[0, 0, -9.81]`). Integer and negative literals are fine.
 /// - **`functions = [..]`**: which functions to emit (default: all but the
-///   derivatives; fewer compile faster). Names: `fk`, `jacobian`,
-///   `fk_jacobian`, `jdot_qd`, `mass_matrix`, `coriolis`, `gravity`,
-///   `inverse_dynamics`, `nonlinear_effects`, `forward_dynamics`,
+///   derivatives and the regressors; fewer compile faster). Names: `fk`,
+///   `jacobian`, `fk_jacobian`, `jdot_qd`, `mass_matrix`, `coriolis`,
+///   `gravity`, `inverse_dynamics`, `nonlinear_effects`, `forward_dynamics`,
 ///   `kinetic_energy`, `potential_energy`, `gravity_derivatives`,
 ///   `inverse_dynamics_derivatives`, `inverse_mass_matrix`,
-///   `forward_dynamics_derivatives`, and the groups `kinematics` (`fk` to
-///   `jdot_qd`), `dynamics` (`mass_matrix` to `forward_dynamics`), `energy`
-///   (`kinetic_energy`, `potential_energy`) and `derivatives` (the last
-///   four: `∂g/∂q`, `(∂τ/∂q, ∂τ/∂q̇)`, `H⁻¹`, `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)`;
-///   not in the default, since they are the largest functions).
+///   `forward_dynamics_derivatives`, `regressor`, `base_regressor`,
+///   `adaptive_regressor`, and the groups `kinematics` (`fk` to `jdot_qd`),
+///   `dynamics` (`mass_matrix` to `forward_dynamics`), `energy`
+///   (`kinetic_energy`, `potential_energy`), `derivatives` (`∂g/∂q`,
+///   `(∂τ/∂q, ∂τ/∂q̇)`, `H⁻¹`, `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)`) and
+///   `identification` (the three regressors); the last two are not in the
+///   default, since they are the largest functions.
 /// - **`scalar = f32`** or **`scalar = f64`** (default): the number type of
 ///   every generated function's arguments, constants, arithmetic and
 ///   results. With `f32` the constants are rounded once, `sin`/`cos` come
@@ -110,7 +112,7 @@ mod tests;
 /// - **`control = [law, …]`** or **`control = all`**: the control laws to
 ///   emit, named as `kinodyn_codegen::control::Law::name`: `clik_transpose`,
 ///   `clik`, `task_priority`, `clik2`, `computed_torque`, `decoupling`,
-///   `operational_space`. Order and repeats do not matter.
+///   `slotine_li`, `operational_space`. Order and repeats do not matter.
 ///
 /// Any of `task`, `constraint` and `control` adds the task functions `task`,
 /// `task_jacobian` and `task_jdot_qd` of `x = [x_e; x_c]`; constraints
