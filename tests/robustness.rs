@@ -31,6 +31,7 @@ mod robots {
 use kinodyn::check::reference_outputs;
 use kinodyn::{Reference, Rng, Robot};
 use kinodyn_codegen::expr::{Node, Var};
+use kinodyn_codegen::function::SECOND_INPUT_ARRAY;
 use kinodyn_codegen::functions::{Functions, Kind};
 use kinodyn_model::JointKind;
 use robots::*;
@@ -62,7 +63,9 @@ impl<const N: usize> Input<N> {
             .map(|name| match name {
                 "q" => &self.q,
                 "qd" => &self.qd,
-                "qdd" => &self.qdd,
+                // The Slotine–Li regressor's references, as the check
+                // harness feeds them: q̈ and τ stand in for q̇_r and q̈_r.
+                "qdd" | "qd_r" => &self.qdd,
                 _ => &self.tau,
             })
             .collect()
@@ -411,6 +414,8 @@ fn non_finite_inputs<R: Robot<N>, const N: usize>() -> (usize, usize) {
                         "q" => (&mut input.q, Var::Q(i as u16)),
                         "qd" => (&mut input.qd, Var::Qd(i as u16)),
                         "qdd" => (&mut input.qdd, Var::Qdd(i as u16)),
+                        "qd_r" => (&mut input.qdd, Var::Input(i as u16)),
+                        "qdd_r" => (&mut input.tau, Var::Input(SECOND_INPUT_ARRAY + i as u16)),
                         _ => (&mut input.tau, Var::Input(i as u16)),
                     };
                     slot[i] = bad;
