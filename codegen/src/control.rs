@@ -841,29 +841,23 @@ fn slotine_li(cx: &mut LawContext) -> Built {
         qdd_r.push(g.add(j.qdd[i], lv));
         s.push(g.sub(cx.qd[i], qd_r[i]));
     }
-    let reference = JointValues::new(g, cx.canon, cx.q, &qd_r, &qdd_r);
-    let actual = JointValues::new(g, cx.canon, cx.q, cx.qd, &qdd_r);
-    let pass = dynamics::RegressorPass::Adaptive {
-        jv: &reference,
-        rate: &actual.vel,
-    };
-    let y = regressor::regressor(g, cx.canon, cx.model, &pass);
-    let p = y.len() / n.max(1);
-    let columns = &adaptation.columns;
-    let at = |r: usize, k: usize| y[r * p + columns[k]];
+    let y = regressor::adaptive(g, cx.canon, cx.model, (cx.q, cx.qd), (&qd_r, &qdd_r));
+    let k = adaptation.columns.len();
+    let y = regressor::pick_columns(&y, n, &adaptation.columns);
+    let at = |r: usize, c: usize| y[r * k + c];
     let value = (0..n)
         .map(|i| {
-            let row: Vec<Id> = (0..columns.len()).map(|k| at(i, k)).collect();
+            let row: Vec<Id> = (0..k).map(|c| at(i, c)).collect();
             let model_torque = g.dot(&row, &adaptation.parameters);
             let damping = g.mul(j.kd[i], s[i]);
             g.sub(model_torque, damping)
         })
         .collect();
-    let rates = (0..columns.len())
-        .map(|k| {
-            let column: Vec<Id> = (0..n).map(|i| at(i, k)).collect();
+    let rates = (0..k)
+        .map(|c| {
+            let column: Vec<Id> = (0..n).map(|i| at(i, c)).collect();
             let ys = g.dot(&column, &s);
-            let rate = g.mul(adaptation.gain[k], ys);
+            let rate = g.mul(adaptation.gain[c], ys);
             g.neg(rate)
         })
         .collect();

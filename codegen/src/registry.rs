@@ -315,6 +315,12 @@ fn regressor(cx: &mut Context) -> Vec<Id> {
     crate::regressor::regressor(cx.graph, cx.canon, cx.model, &pass)
 }
 
+/// The base set's columns (none when it was not computed: no function
+/// needing it is built then).
+fn base_columns<'a>(cx: &Context<'a>) -> &'a [usize] {
+    cx.identification.map_or(&[], |i| &i.base.columns)
+}
+
 /// Everything the registry knows of one function.
 #[derive(Clone, Copy, Debug)]
 pub struct Entry {
@@ -610,10 +616,7 @@ registry! {
         doc: "Base regressor `Y_b(q, q̇, q̈)` with `τ = Y_b π_b`: the independent columns `BASE_COLUMNS` of the regressor, for the base parameters `π_b` (`BASE_PARAMETERS` of the URDF; each a combination of the full parameters, `BASE_COMBINATIONS`).",
         build: |cx| {
             let y = regressor(cx);
-            let columns = cx.identification.map_or(&[][..], |i| &i.base.columns[..]);
-            let p = y.len() / cx.canon.dof.max(1);
-            let rows = (0..cx.canon.dof).flat_map(|r| columns.iter().map(move |&c| r * p + c));
-            vec![rows.map(|k| y[k]).collect()]
+            vec![crate::regressor::pick_columns(&y, cx.canon.dof, base_columns(cx))]
         },
     },
     /// The Slotine–Li regressor on the base parameters.
@@ -626,24 +629,16 @@ registry! {
         doc: "Slotine–Li regressor on the base parameters, `Y(q, q̇, q̇_r, q̈_r) π_b = H(q) q̈_r + C(q, q̇) q̇_r + g(q)` with the Christoffel-consistent `C` of `coriolis` (so that `Ḣ − 2C` is skew-symmetric, as the adaptive law's proof needs); columns `BASE_COLUMNS`. With `q̇_r = q̇`, `q̈_r = q̈` it is `base_regressor`.",
         build: |cx| {
             let n = cx.canon.dof;
-            let q: Vec<Id> = (0..n).map(|i| cx.graph.var(Var::Q(i as u16))).collect();
-            let qd: Vec<Id> = (0..n).map(|i| cx.graph.var(Var::Qd(i as u16))).collect();
-            let input = |g: &mut Graph, first: u16| -> Vec<Id> {
-                (0..n).map(|i| g.var(Var::Input(first + i as u16))).collect()
+            let g = &mut *cx.graph;
+            let vars = |g: &mut Graph, v: &dyn Fn(u16) -> Var| -> Vec<Id> {
+                (0..n).map(|i| g.var(v(i as u16))).collect()
             };
-            let qd_r = input(cx.graph, 0);
-            let qdd_r = input(cx.graph, SECOND_INPUT_ARRAY);
-            let reference = JointValues::new(cx.graph, cx.canon, &q, &qd_r, &qdd_r);
-            let actual = JointValues::new(cx.graph, cx.canon, &q, &qd, &qdd_r);
-            let pass = crate::dynamics::RegressorPass::Adaptive {
-                jv: &reference,
-                rate: &actual.vel,
-            };
-            let y = crate::regressor::regressor(cx.graph, cx.canon, cx.model, &pass);
-            let columns = cx.identification.map_or(&[][..], |i| &i.base.columns[..]);
-            let p = y.len() / n.max(1);
-            let rows = (0..n).flat_map(|r| columns.iter().map(move |&c| r * p + c));
-            vec![rows.map(|k| y[k]).collect()]
+            let q = vars(g, &Var::Q);
+            let qd = vars(g, &Var::Qd);
+            let qd_r = vars(g, &Var::Input);
+            let qdd_r = vars(g, &|i| Var::Input(SECOND_INPUT_ARRAY + i));
+            let y = crate::regressor::adaptive(g, cx.canon, cx.model, (&q, &qd), (&qd_r, &qdd_r));
+            vec![crate::regressor::pick_columns(&y, n, base_columns(cx))]
         },
     },
 }

@@ -178,9 +178,8 @@ pub(crate) fn regressor(
         .map(|_| (0..bodies).map(|_| Default::default()).collect())
         .collect();
     let zero = g.constant(0.0);
-    let mult = |g: &mut Graph, x: f64| g.constant(x);
     for (j, joint) in canon.bodies.iter().enumerate() {
-        let axis = mult(g, joint.multiplier);
+        let axis = g.constant(joint.multiplier);
         let start: (V3, V3) = match joint.kind {
             JointKind::Prismatic => ([zero, zero, axis], [zero; 3]),
             _ => ([zero; 3], [zero, zero, axis]),
@@ -221,13 +220,41 @@ pub(crate) fn regressor(
     y
 }
 
+/// The Slotine–Li regressor `Y(q, q̇, q̇_r, q̈_r)` (all columns, row-major)
+/// from the per-DoF graph values: the Coriolis pass at `u = q̇/2`, `w = q̇_r`
+/// with `q̈_r` and gravity ([`RegressorPass::Adaptive`]).
+pub(crate) fn adaptive(
+    g: &mut Graph,
+    canon: &Canonical,
+    model: &Model,
+    (q, qd): (&[Id], &[Id]),
+    (qd_r, qdd_r): (&[Id], &[Id]),
+) -> Vec<Id> {
+    let reference = JointValues::new(g, canon, q, qd_r, qdd_r);
+    // Per-body rates of q̇ (with the mimic multipliers).
+    let actual = JointValues::new(g, canon, q, qd, qdd_r);
+    let pass = RegressorPass::Adaptive {
+        jv: &reference,
+        rate: &actual.vel,
+    };
+    regressor(g, canon, model, &pass)
+}
+
+/// The columns `columns` of the row-major `n`-row matrix `y`, row-major.
+pub(crate) fn pick_columns(y: &[Id], n: usize, columns: &[usize]) -> Vec<Id> {
+    let p = y.len() / n.max(1);
+    (0..n)
+        .flat_map(|r| columns.iter().map(move |&c| y[r * p + c]))
+        .collect()
+}
+
 /// The terms of one (row, body) block of `Y`, per canonical parameter.
 type BodyTerms = [Vec<(Id, f64)>; PARAMETERS_PER_BODY];
 
 /// `T` with `π_canonical = T π_urdf` for a body whose canonical frame is
 /// `A` (URDF ← canonical): `h_c = Aᵀ h`, `I_c = Aᵀ I A`; `T[c][k]` is
-/// canonical parameter `c` of URDF unit parameter `k`. Entries within
-/// 1e-15 of 0 or ±1 are snapped.
+/// canonical parameter `c` of URDF unit parameter `k`. Entries within a
+/// few ulps of 0 or ±1 are snapped (`simplify::snap_unit`).
 fn to_canonical(a: &[[f64; 3]; 3]) -> [[f64; PARAMETERS_PER_BODY]; PARAMETERS_PER_BODY] {
     let mut t = [[0.0; PARAMETERS_PER_BODY]; PARAMETERS_PER_BODY];
     for k in 0..PARAMETERS_PER_BODY {
@@ -242,17 +269,8 @@ fn to_canonical(a: &[[f64; 3]; 3]) -> [[f64; PARAMETERS_PER_BODY]; PARAMETERS_PE
         let mut column = vec![m, hc[0], hc[1], hc[2]];
         column.extend(INERTIA_PACKING.iter().map(|&(r, c)| ic(r, c)));
         for (c, x) in column.into_iter().enumerate() {
-            t[c][k] = snap(x);
+            t[c][k] = crate::simplify::snap_unit(x);
         }
     }
     t
-}
-
-fn snap(x: f64) -> f64 {
-    for target in [0.0, 1.0, -1.0, 2.0, -2.0] {
-        if (x - target).abs() < 1e-15 {
-            return target;
-        }
-    }
-    x
 }

@@ -207,6 +207,12 @@ pub fn reference_outputs<const N: usize>(
 /// States and seed of the base set the check compares `base_regressor` with.
 const BASE_SET_SAMPLES: (usize, u64) = (32, 0x6261_7365);
 
+/// The kept base set, found at the first call.
+fn base_set_of<'a>(reference: &mut Reference, kept: &'a mut Option<BaseSet>) -> &'a BaseSet {
+    let (samples, seed) = BASE_SET_SAMPLES;
+    kept.get_or_insert_with(|| BaseSet::of(reference, samples, seed))
+}
+
 /// [`reference_outputs`] with a base set kept between calls (found at the
 /// first `base_regressor`).
 pub fn reference_outputs_with<const N: usize>(
@@ -317,14 +323,12 @@ pub fn reference_outputs_with<const N: usize>(
             vec![("regressor", row_major(&reference.regressor(*q, *qd, *qdd)))]
         }
         ("base_regressor", [q, qd, qdd]) => {
-            let (samples, seed) = BASE_SET_SAMPLES;
-            let set = base_set.get_or_insert_with(|| BaseSet::of(reference, samples, seed));
+            let set = base_set_of(reference, base_set);
             let y = reference.regressor(*q, *qd, *qdd);
             vec![("base_regressor", row_major(&set.base_regressor(&y)))]
         }
         ("adaptive_regressor", [q, qd, qd_r, qdd_r]) => {
-            let (samples, seed) = BASE_SET_SAMPLES;
-            let set = base_set.get_or_insert_with(|| BaseSet::of(reference, samples, seed));
+            let set = base_set_of(reference, base_set);
             let y = reference.adaptive_regressor(*q, *qd, *qd_r, *qdd_r);
             vec![("adaptive_regressor", row_major(&set.base_regressor(&y)))]
         }
