@@ -1,11 +1,13 @@
 //! `kinodyn stats URDF --ee LINK [--json]`: operation counts of each
-//! generated function, emitted lines and generation time.
+//! generated function, its multiply–adds and critical path, emitted lines
+//! and generation time.
 
 use std::path::Path;
 use std::time::Instant;
 
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::robot::{RobotSpec, UrdfEmbed, generate};
+use kinodyn_codegen::stats::Schedule;
 use serde::Serialize;
 
 use crate::error::Result;
@@ -48,6 +50,14 @@ struct FunctionStats {
     sqrt: usize,
     sin_cos: usize,
     total: usize,
+    /// Multiply–adds written as one `mul_add` (fused with FMA; each also
+    /// one of `add` and one of `mul`).
+    mul_add: usize,
+    /// Critical path in cycles of the latency model (add, mul 4; div 14;
+    /// sqrt 18; sin_cos 80), without FMA.
+    critical_path: u32,
+    /// The same with FMA (a `mul_add` one operation of 4).
+    critical_path_fma: u32,
     /// Lines of the function in the emitted file (doc comment included).
     lines: usize,
 }
@@ -74,7 +84,8 @@ pub fn run(opts: &Options) -> Result<()> {
         .functions
         .iter()
         .zip(&code.counts)
-        .map(|(f, c)| FunctionStats {
+        .map(|(f, c)| (f, c, Schedule::of(&code.functions.graph, &f.roots())))
+        .map(|(f, c, s)| FunctionStats {
             name: f.name,
             add: c.add,
             mul: c.mul,
@@ -82,6 +93,9 @@ pub fn run(opts: &Options) -> Result<()> {
             sqrt: c.sqrt,
             sin_cos: c.sin_cos,
             total: c.total(),
+            mul_add: s.mul_add,
+            critical_path: s.path,
+            critical_path_fma: s.path_fma,
             lines: function_lines(&file, f.name),
         })
         .collect();
@@ -110,13 +124,33 @@ pub fn run(opts: &Options) -> Result<()> {
         stats.generation_seconds, stats.format_seconds, stats.lines
     ));
     out.line(format!(
-        "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7}",
-        "function", "add", "mul", "div", "sqrt", "sin_cos", "total", "lines"
+        "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}",
+        "function",
+        "add",
+        "mul",
+        "div",
+        "sqrt",
+        "sin_cos",
+        "total",
+        "mul_add",
+        "path",
+        "path_fma",
+        "lines"
     ));
     for f in &stats.functions {
         out.line(format!(
-            "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7}",
-            f.name, f.add, f.mul, f.div, f.sqrt, f.sin_cos, f.total, f.lines
+            "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}",
+            f.name,
+            f.add,
+            f.mul,
+            f.div,
+            f.sqrt,
+            f.sin_cos,
+            f.total,
+            f.mul_add,
+            f.critical_path,
+            f.critical_path_fma,
+            f.lines
         ));
     }
     out.flush()

@@ -899,6 +899,11 @@ fn stats_counts_every_function() {
             .sum();
         assert_eq!(f["total"].as_u64(), Some(sum));
         assert!(sum > 0 && f["lines"].as_u64().unwrap() > 0, "{f}");
+        // Each mul_add is one add and one mul; FMA shortens the path.
+        let get = |k: &str| f[k].as_u64().unwrap();
+        assert!(get("mul_add") <= get("add").min(get("mul")), "{f}");
+        assert!(get("critical_path_fma") <= get("critical_path"), "{f}");
+        assert!(get("critical_path") > 0, "{f}");
     }
     assert!(stats["lines"].as_u64().unwrap() > 100);
     assert!(stats["generation_seconds"].as_f64().unwrap() >= 0.0);

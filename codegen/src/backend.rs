@@ -37,6 +37,15 @@ pub trait Backend {
     fn max(&self, a: TokenStream, b: TokenStream) -> TokenStream;
     /// `min(a, b)`.
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream;
+    /// `a · b + c` in one fused operation where the build enables FMA, and
+    /// `a * b + c` (the same bits as the expression) where it does not: a
+    /// call of `kinodyn::math::mul_add` or its counterpart for the type.
+    fn mul_add(&self, a: TokenStream, b: TokenStream, c: TokenStream) -> TokenStream;
+    /// What a function body that calls [`Backend::mul_add`] starts with (an
+    /// import that keeps the calls short).
+    fn mul_add_prelude(&self) -> TokenStream {
+        TokenStream::new()
+    }
     /// The function's type parameter (`T: ::kinodyn::Real`), if any.
     fn type_param(&self) -> Option<TokenStream> {
         None
@@ -107,6 +116,14 @@ impl Backend for F64 {
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
         quote! { f64::min(#a, #b) }
     }
+
+    fn mul_add(&self, a: TokenStream, b: TokenStream, c: TokenStream) -> TokenStream {
+        quote! { mul_add(#a, #b, #c) }
+    }
+
+    fn mul_add_prelude(&self) -> TokenStream {
+        quote! { use ::kinodyn::math::mul_add; }
+    }
 }
 
 /// Plain `f32`: constants rounded once to the nearest `f32`, one
@@ -146,6 +163,14 @@ impl Backend for F32 {
 
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
         quote! { f32::min(#a, #b) }
+    }
+
+    fn mul_add(&self, a: TokenStream, b: TokenStream, c: TokenStream) -> TokenStream {
+        quote! { mul_add(#a, #b, #c) }
+    }
+
+    fn mul_add_prelude(&self) -> TokenStream {
+        quote! { use ::kinodyn::math::mul_add_f32 as mul_add; }
     }
 }
 
@@ -190,6 +215,10 @@ impl Backend for Generic {
 
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
         quote! { ::kinodyn::Real::min(#a, #b) }
+    }
+
+    fn mul_add(&self, a: TokenStream, b: TokenStream, c: TokenStream) -> TokenStream {
+        quote! { T::mul_add(#a, #b, #c) }
     }
 
     fn type_param(&self) -> Option<TokenStream> {
@@ -254,6 +283,16 @@ impl Backend for Batch<'_> {
     fn min(&self, a: TokenStream, b: TokenStream) -> TokenStream {
         let t = self.lanes_type();
         quote! { #t::min(#a, #b) }
+    }
+
+    fn mul_add(&self, a: TokenStream, b: TokenStream, c: TokenStream) -> TokenStream {
+        quote! { Lanes::mul_add(#a, #b, #c) }
+    }
+
+    fn mul_add_prelude(&self) -> TokenStream {
+        let t = self.inner.scalar();
+        let l = Literal::usize_unsuffixed(self.lanes);
+        quote! { type Lanes = ::kinodyn::batch::Lanes<#t, #l>; }
     }
 
     fn suffix(&self) -> &'static str {

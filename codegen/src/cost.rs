@@ -10,6 +10,9 @@
 //! [`crate::reuse`] weighs its rewrites with these rules, [`crate::lower`]
 //! decides the emitted form of a sum with [`common_coefficient`], and
 //! [`crate::stats`] sums them over a lowered program.
+//!
+//! [`LATENCY`] weighs each operation for the critical path
+//! (`crate::lower::Program::critical_path`).
 
 use std::fmt;
 use std::ops::AddAssign;
@@ -119,3 +122,38 @@ pub fn sin_cos(angles: usize) -> OpCount {
         ..OpCount::default()
     }
 }
+
+/// Latency, in cycles, of each operation on the critical path: a model, not
+/// one CPU's figures (x86 cores since Haswell: 3–5 for add, multiply and
+/// FMA, 13–15 for a division, 15–20 for a square root).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Latency {
+    /// An addition or subtraction.
+    pub add: u32,
+    /// A multiplication.
+    pub mul: u32,
+    /// A fused multiply–add.
+    pub fma: u32,
+    /// A division (`1 / x`).
+    pub div: u32,
+    /// A square root.
+    pub sqrt: u32,
+    /// `max` or `min`.
+    pub max_min: u32,
+    /// One `sin_cos` call (one to four angles in parallel lanes): the chain
+    /// of `kinodyn::math::sin_cos` — 18 dependent adds and multiplies
+    /// through the reduction and the longer (cosine) polynomial, 72 — plus
+    /// 8 for the lanes' packing, the quadrant select and sign flips.
+    pub sin_cos: u32,
+}
+
+/// The latencies of the critical path.
+pub const LATENCY: Latency = Latency {
+    add: 4,
+    mul: 4,
+    fma: 4,
+    div: 14,
+    sqrt: 18,
+    max_min: 4,
+    sin_cos: 80,
+};

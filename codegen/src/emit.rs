@@ -16,11 +16,10 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::backend::{self, Backend, OutputKind};
-use crate::cost;
 use crate::expr::Var;
 use crate::function::CONDITIONING_FIELDS;
 use crate::functions::{Arg, Function, Kind, Ret, Shape};
-use crate::lower::{Op, Operand, Program, Stmt, Value};
+use crate::lower::{Operand, Program, Stmt, Tree, Value};
 use crate::stats::OpCount;
 
 /// Tokens of one generated function (an associated `pub fn`) from its
@@ -141,6 +140,11 @@ pub fn lowered_with(
         Ret::Arrays => (quote! { (#(#types),*) }, quote! { (#(#outputs),*) }),
     };
     let body = names.body(program);
+    let prelude = if program.mul_adds() > 0 {
+        backend.mul_add_prelude()
+    } else {
+        TokenStream::new()
+    };
     // Docs name the end-effector link: text from the URDF.
     let doc = format!(" {}{}", crate::text::comment(&f.doc), backend.layout_doc());
     let count = format!(" Cost: {}.", OpCount::of_program(program));
@@ -163,6 +167,7 @@ pub fn lowered_with(
         #tuple
         #[must_use]
         pub fn #fn_name #generics(#(#params),*) -> #ret_type {
+            #prelude
             #(#bindings)*
             #(#body)*
             #ret
@@ -380,10 +385,8 @@ impl<'b> Names<'b> {
     /// `let (t7, t9) = { let t0 = …; …; (t7, t9) };`. The arithmetic is
     /// unchanged.
     fn body(&self, program: &Program) -> Vec<TokenStream> {
-        let stmts: Vec<TokenStream> = program
-            .stmts
-            .iter()
-            .map(|s| self.stmt(s, program))
+        let stmts: Vec<TokenStream> = (0..program.stmts.len())
+            .map(|k| self.stmt(k, program))
             .collect();
         if program.blocks.is_empty() {
             return stmts;
@@ -403,11 +406,13 @@ impl<'b> Names<'b> {
             .collect()
     }
 
-    fn stmt(&self, s: &Stmt, program: &Program) -> TokenStream {
-        match s {
-            Stmt::Let { temp, op } => {
+    fn stmt(&self, k: usize, program: &Program) -> TokenStream {
+        match &program.stmts[k] {
+            // Written where its one reader adds it.
+            Stmt::Let { .. } if program.is_inlined(k) => TokenStream::new(),
+            Stmt::Let { temp, .. } => {
                 let name = format_ident!("t{}", temp);
-                let value = self.op(op);
+                let value = self.tree(&program.tree(k).expect("a let has a tree"));
                 quote! { let #name = #value; }
             }
             Stmt::SinCos(range) => {
@@ -431,66 +436,48 @@ impl<'b> Names<'b> {
         }
     }
 
-    /// The right-hand side of one `let`.
-    fn op(&self, op: &Op) -> TokenStream {
-        match op {
-            Op::Scale(x, c) => {
-                let x = self.operand(x);
-                if *c == -1.0 {
-                    quote! { -#x }
+    /// An evaluation tree as an expression: left-leaning sums and products
+    /// without parentheses (Rust's order), a right operand that is itself a
+    /// sum or a product in parentheses.
+    fn tree(&self, t: &Tree) -> TokenStream {
+        match t {
+            Tree::Leaf(x) => self.operand(x),
+            Tree::Mul(a, b) => {
+                let a = match **a {
+                    Tree::Add(..) => self.parenthesized(a),
+                    _ => self.tree(a),
+                };
+                let b = match **b {
+                    Tree::Add(..) | Tree::Mul(..) => self.parenthesized(b),
+                    _ => self.tree(b),
+                };
+                quote! { #a * #b }
+            }
+            Tree::Add(a, b, sub) => {
+                let a = self.tree(a);
+                let b = match **b {
+                    Tree::Add(..) => self.parenthesized(b),
+                    _ => self.tree(b),
+                };
+                if *sub {
+                    quote! { #a - #b }
                 } else {
-                    let lit = self.backend.literal(*c);
-                    quote! { #lit * #x }
+                    quote! { #a + #b }
                 }
             }
-            Op::Sum { terms, constant } => {
-                let coefficients: Vec<f64> = terms.iter().map(|t| t.1).collect();
-                let common = cost::common_coefficient(&coefficients);
-                let mut out = TokenStream::new();
-                for (k, (t, c)) in terms.iter().enumerate() {
-                    let x = self.operand(t);
-                    let magnitude = c.abs();
-                    let term = if common.is_some() || magnitude == 1.0 {
-                        x
-                    } else {
-                        let lit = self.backend.literal(magnitude);
-                        quote! { #lit * #x }
-                    };
-                    out.extend(match (k, *c < 0.0) {
-                        (0, false) => term,
-                        (0, true) => quote! { -#term },
-                        (_, false) => quote! { + #term },
-                        (_, true) => quote! { - #term },
-                    });
-                }
-                if let Some(m) = common {
-                    let lit = self.backend.literal(m);
-                    out = quote! { #lit * (#out) };
-                }
-                if *constant > 0.0 {
-                    let lit = self.backend.literal(*constant);
-                    out.extend(quote! { + #lit });
-                } else if *constant < 0.0 {
-                    let lit = self.backend.literal(-constant);
-                    out.extend(quote! { - #lit });
-                }
-                out
-            }
-            Op::Prod(factors) => {
-                let mut out = TokenStream::new();
-                for (k, f) in factors.iter().enumerate() {
-                    if k > 0 {
-                        out.extend(quote! { * });
-                    }
-                    out.extend(self.operand(f));
-                }
-                out
-            }
-            Op::Recip(x) => self.backend.recip(self.operand(x)),
-            Op::Sqrt(x) => self.backend.sqrt(self.operand(x)),
-            Op::Max(a, b) => self.backend.max(self.operand(a), self.operand(b)),
-            Op::Min(a, b) => self.backend.min(self.operand(a), self.operand(b)),
+            Tree::MulAdd(a, b, c) => self
+                .backend
+                .mul_add(self.tree(a), self.tree(b), self.tree(c)),
+            Tree::Recip(x) => self.backend.recip(self.operand(x)),
+            Tree::Sqrt(x) => self.backend.sqrt(self.operand(x)),
+            Tree::Max(a, b) => self.backend.max(self.operand(a), self.operand(b)),
+            Tree::Min(a, b) => self.backend.min(self.operand(a), self.operand(b)),
         }
+    }
+
+    fn parenthesized(&self, t: &Tree) -> TokenStream {
+        let inner = self.tree(t);
+        quote! { (#inner) }
     }
 }
 

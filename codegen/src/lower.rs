@@ -10,6 +10,15 @@
 //! angle, possibly negated: negations are written where they are used, never
 //! bound. [`crate::emit`] prints a program; [`crate::stats`] counts it with
 //! [`Stmt::cost`].
+//!
+//! Multiply–adds are contracted ([`Program::tree`]): a product added into a
+//! sum is written `mul_add(a, b, acc)` at the place where the sum adds it —
+//! a term `c·x` with a coefficient, and a product or scaled temporary that
+//! only this sum reads, which is then not bound by a `let` of its own
+//! ([`Program::inline`]). `kinodyn::math::mul_add` is one fused instruction
+//! where the build enables FMA and `a * b + acc` otherwise, so without FMA
+//! every operation and its order (and so every bit) is what the sum written
+//! out would give.
 
 use std::collections::{BTreeSet, HashMap};
 use std::ops::Range;
@@ -132,19 +141,157 @@ impl Stmt {
             },
         }
     }
+}
 
-    /// The operands the statement reads.
-    fn reads(&self, angles: &[Angle], out: &mut Vec<Operand>) {
+/// A statement's right-hand side as it is evaluated, operation by operation
+/// (Rust evaluates `a + b - c` as `(a + b) - c`): what [`crate::emit`] prints
+/// and what [`Program::critical_path`] measures. Negations stay on the
+/// operands (exact, and folded into the operations by the compiler).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Tree {
+    /// An operand.
+    Leaf(Operand),
+    /// `a * b`.
+    Mul(Box<Tree>, Box<Tree>),
+    /// `a + b`, or `a - b` when the flag is set.
+    Add(Box<Tree>, Box<Tree>, bool),
+    /// `a · b + c` through `mul_add`: one fused operation where the target
+    /// has FMA, `a * b + c` otherwise.
+    MulAdd(Box<Tree>, Box<Tree>, Box<Tree>),
+    /// `1 / x`.
+    Recip(Operand),
+    /// `√x`.
+    Sqrt(Operand),
+    /// `max(a, b)`.
+    Max(Operand, Operand),
+    /// `min(a, b)`.
+    Min(Operand, Operand),
+}
+
+impl Tree {
+    fn leaf(x: Operand) -> Tree {
+        Tree::Leaf(x)
+    }
+
+    /// `-self`, as the sign of its first factor (exact: `(-a)·b = -(a·b)`).
+    fn neg(self) -> Tree {
         match self {
-            Stmt::SinCos(range) => out.extend(angles[range.clone()].iter().map(|a| a.arg)),
-            Stmt::Let { op, .. } => match op {
-                Op::Scale(x, _) | Op::Recip(x) | Op::Sqrt(x) => out.push(*x),
-                Op::Sum { terms, .. } => out.extend(terms.iter().map(|t| t.0)),
-                Op::Prod(factors) => out.extend(factors.iter().copied()),
-                Op::Max(a, b) | Op::Min(a, b) => out.extend([*a, *b]),
-            },
+            Tree::Leaf(x) => Tree::Leaf(x.neg()),
+            Tree::Mul(a, b) => Tree::Mul(Box::new(a.neg()), b),
+            other => unreachable!("only factors are negated, not {other:?}"),
         }
     }
+
+    /// The operands read, left to right.
+    pub fn leaves(&self, out: &mut Vec<Operand>) {
+        match self {
+            Tree::Leaf(x) | Tree::Recip(x) | Tree::Sqrt(x) => out.push(*x),
+            Tree::Max(a, b) | Tree::Min(a, b) => out.extend([*a, *b]),
+            Tree::Mul(a, b) | Tree::Add(a, b, _) => {
+                a.leaves(out);
+                b.leaves(out);
+            }
+            Tree::MulAdd(a, b, c) => {
+                a.leaves(out);
+                b.leaves(out);
+                c.leaves(out);
+            }
+        }
+    }
+
+    /// The number of `mul_add`s.
+    pub fn mul_adds(&self) -> usize {
+        match self {
+            Tree::Leaf(_) | Tree::Recip(_) | Tree::Sqrt(_) | Tree::Max(..) | Tree::Min(..) => 0,
+            Tree::Mul(a, b) | Tree::Add(a, b, _) => a.mul_adds() + b.mul_adds(),
+            Tree::MulAdd(a, b, c) => 1 + a.mul_adds() + b.mul_adds() + c.mul_adds(),
+        }
+    }
+
+    /// When the value is ready, latency-weighted ([`cost::LATENCY`]), given
+    /// when each operand is; `fused`: a `mul_add` is one operation.
+    fn ready(&self, fused: bool, at: &impl Fn(Operand) -> u32) -> u32 {
+        let l = &cost::LATENCY;
+        match self {
+            Tree::Leaf(x) => at(*x),
+            Tree::Mul(a, b) => a.ready(fused, at).max(b.ready(fused, at)) + l.mul,
+            Tree::Add(a, b, _) => a.ready(fused, at).max(b.ready(fused, at)) + l.add,
+            Tree::MulAdd(a, b, c) => {
+                let product = a.ready(fused, at).max(b.ready(fused, at));
+                let c = c.ready(fused, at);
+                if fused {
+                    product.max(c) + l.fma
+                } else {
+                    (product + l.mul).max(c) + l.add
+                }
+            }
+            Tree::Recip(x) => at(*x) + l.div,
+            Tree::Sqrt(x) => at(*x) + l.sqrt,
+            Tree::Max(a, b) | Tree::Min(a, b) => at(*a).max(at(*b)) + l.max_min,
+        }
+    }
+}
+
+/// One term of a sum on its way into a [`Tree`]: an operand added or
+/// subtracted as it is, or a product `a · b` (its sign in `a`) added by a
+/// `mul_add`.
+enum Part {
+    Plain(Operand, bool),
+    Product(Tree, Operand),
+}
+
+impl Part {
+    /// The term's value on its own (the first of a sum).
+    fn value(self) -> Tree {
+        match self {
+            Part::Plain(x, false) => Tree::Leaf(x),
+            Part::Plain(x, true) => Tree::Leaf(x.neg()),
+            Part::Product(a, b) => Tree::Mul(Box::new(a), Box::new(Tree::Leaf(b))),
+        }
+    }
+}
+
+/// `p₀ ± p₁ ± …` left to right, each product added by a `mul_add` into what
+/// is summed before it (the first two: into the other one).
+fn fold(parts: Vec<Part>) -> Tree {
+    let mut parts = parts.into_iter();
+    let first = parts.next().expect("a sum has a term");
+    let Some(second) = parts.next() else {
+        return first.value();
+    };
+    let mut acc = match (first, second) {
+        (first, Part::Product(a, b)) => Tree::MulAdd(
+            Box::new(a),
+            Box::new(Tree::Leaf(b)),
+            Box::new(first.value()),
+        ),
+        (Part::Product(a, b), second) => Tree::MulAdd(
+            Box::new(a),
+            Box::new(Tree::Leaf(b)),
+            Box::new(second.value()),
+        ),
+        (first, Part::Plain(x, sub)) => {
+            Tree::Add(Box::new(first.value()), Box::new(Tree::Leaf(x)), sub)
+        }
+    };
+    for p in parts {
+        acc = match p {
+            Part::Product(a, b) => {
+                Tree::MulAdd(Box::new(a), Box::new(Tree::Leaf(b)), Box::new(acc))
+            }
+            Part::Plain(x, sub) => Tree::Add(Box::new(acc), Box::new(Tree::Leaf(x)), sub),
+        };
+    }
+    acc
+}
+
+/// `f₀ · f₁ · …` left to right.
+fn product_tree(factors: &[Operand]) -> Tree {
+    let mut t = Tree::leaf(factors[0]);
+    for &f in &factors[1..] {
+        t = Tree::Mul(Box::new(t), Box::new(Tree::Leaf(f)));
+    }
+    t
 }
 
 /// A group of statements emitted as one block, binding the values later
@@ -170,6 +317,14 @@ pub struct Program {
     pub outputs: Vec<Operand>,
     /// The blocks of a long body (empty when the body is short: see [`LONG_BODY`]).
     pub blocks: Vec<Block>,
+    /// Per temporary: written inside the one sum that reads it, as the
+    /// product of a `mul_add`, instead of bound by its own `let` (a product
+    /// or a scaled value that only that sum reads, added at ±1 or inside the
+    /// parentheses of a common coefficient). Its statement stays in
+    /// [`Program::stmts`] (and in the counts) but is not emitted.
+    pub inline: Vec<bool>,
+    /// The statement binding each temporary.
+    defs: Vec<usize>,
 }
 
 /// Above this many statements in one body, they are grouped into blocks.
@@ -241,6 +396,8 @@ impl Program {
                 stmts: Vec::new(),
                 outputs: Vec::new(),
                 blocks: Vec::new(),
+                inline: Vec::new(),
+                defs: Vec::new(),
             },
             trig_nodes,
             temps: 0,
@@ -391,8 +548,214 @@ impl Program {
             .iter()
             .map(|r| lowering.refs[r.index()].expect("a root is evaluated"))
             .collect();
+        program.contract();
         program.blocks = program.split();
         program
+    }
+
+    /// Marks the temporaries written inside the sum that reads them
+    /// ([`Program::inline`]).
+    fn contract(&mut self) {
+        self.defs = Vec::with_capacity(self.stmts.len());
+        for (k, s) in self.stmts.iter().enumerate() {
+            if let Stmt::Let { temp, .. } = s {
+                debug_assert_eq!(*temp, self.defs.len(), "temporaries in statement order");
+                self.defs.push(k);
+            }
+        }
+        self.inline = vec![false; self.defs.len()];
+        // Reads of each temporary (an output counts as two: always bound).
+        let mut reads = vec![0u32; self.defs.len()];
+        let mut leaves = Vec::new();
+        for k in 0..self.stmts.len() {
+            leaves.clear();
+            self.reads(k, &mut leaves);
+            for o in &leaves {
+                if let Value::Temp(t) = o.value {
+                    reads[t] += 1;
+                }
+            }
+        }
+        for o in &self.outputs {
+            if let Value::Temp(t) = o.value {
+                reads[t] += 2;
+            }
+        }
+        let mut inline = vec![false; self.defs.len()];
+        for s in &self.stmts {
+            let Stmt::Let {
+                op: Op::Sum { terms, .. },
+                ..
+            } = s
+            else {
+                continue;
+            };
+            let coefficients: Vec<f64> = terms.iter().map(|t| t.1).collect();
+            let common = cost::common_coefficient(&coefficients).is_some();
+            for (x, c) in terms {
+                let Value::Temp(t) = x.value else { continue };
+                let product = match &self.stmts[self.defs[t]] {
+                    Stmt::Let {
+                        op: Op::Prod(f), ..
+                    } => f.len() >= 2,
+                    Stmt::Let {
+                        op: Op::Scale(_, c),
+                        ..
+                    } => *c != -1.0,
+                    _ => false,
+                };
+                if product && reads[t] == 1 && (common || c.abs() == 1.0) {
+                    inline[t] = true;
+                }
+            }
+        }
+        self.inline = inline;
+    }
+
+    /// How statement `k` is evaluated (`None`: a `sin_cos` call).
+    pub fn tree(&self, k: usize) -> Option<Tree> {
+        let Stmt::Let { op, .. } = &self.stmts[k] else {
+            return None;
+        };
+        Some(match op {
+            Op::Scale(x, c) if *c == -1.0 => Tree::Leaf(x.neg()),
+            Op::Scale(x, c) => Tree::Mul(
+                Box::new(Tree::Leaf(Operand::of(Value::Const(*c)))),
+                Box::new(Tree::Leaf(*x)),
+            ),
+            Op::Prod(factors) => product_tree(factors),
+            Op::Recip(x) => Tree::Recip(*x),
+            Op::Sqrt(x) => Tree::Sqrt(*x),
+            Op::Max(a, b) => Tree::Max(*a, *b),
+            Op::Min(a, b) => Tree::Min(*a, *b),
+            Op::Sum { terms, constant } => {
+                let coefficients: Vec<f64> = terms.iter().map(|t| t.1).collect();
+                let common = cost::common_coefficient(&coefficients);
+                let parts: Vec<Part> = terms
+                    .iter()
+                    .map(|&(x, c)| {
+                        let sub = c < 0.0;
+                        match self.inlined(x) {
+                            Some((a, b)) => Part::Product(if sub { a.neg() } else { a }, b),
+                            None if common.is_none() && c.abs() != 1.0 => {
+                                Part::Product(Tree::Leaf(Operand::of(Value::Const(c))), x)
+                            }
+                            None => Part::Plain(x, sub),
+                        }
+                    })
+                    .collect();
+                let number = |x: f64| Operand::of(Value::Const(x));
+                match common {
+                    // `m · (±x ± y …) + constant`.
+                    Some(m) => {
+                        let m = Box::new(Tree::Leaf(number(m)));
+                        let inner = Box::new(fold(parts));
+                        if *constant == 0.0 {
+                            Tree::Mul(m, inner)
+                        } else {
+                            Tree::MulAdd(m, inner, Box::new(Tree::Leaf(number(*constant))))
+                        }
+                    }
+                    // `±c₀·x₀ ± … ± |constant|`.
+                    None => {
+                        let mut parts = parts;
+                        if *constant != 0.0 {
+                            parts.push(Part::Plain(number(constant.abs()), *constant < 0.0));
+                        }
+                        fold(parts)
+                    }
+                }
+            }
+        })
+    }
+
+    /// The product `a · b` (sign included) an inlined temporary read as `x`
+    /// stands for.
+    fn inlined(&self, x: Operand) -> Option<(Tree, Operand)> {
+        let Value::Temp(t) = x.value else {
+            return None;
+        };
+        if !self.inline[t] {
+            return None;
+        }
+        let (a, b) = match &self.stmts[self.defs[t]] {
+            Stmt::Let {
+                op: Op::Prod(f), ..
+            } => (product_tree(&f[..f.len() - 1]), f[f.len() - 1]),
+            Stmt::Let {
+                op: Op::Scale(y, c),
+                ..
+            } => (Tree::Leaf(Operand::of(Value::Const(*c))), *y),
+            _ => unreachable!("only products and scaled values are inlined"),
+        };
+        Some((if x.negated { a.neg() } else { a }, b))
+    }
+
+    /// The operands statement `k` reads as emitted (an inlined statement
+    /// reads nothing: its reader reads its factors).
+    fn reads(&self, k: usize, out: &mut Vec<Operand>) {
+        match &self.stmts[k] {
+            Stmt::SinCos(range) => out.extend(self.angles[range.clone()].iter().map(|a| a.arg)),
+            Stmt::Let { temp, .. } if self.inline.get(*temp) == Some(&true) => {}
+            Stmt::Let { .. } => {
+                if let Some(t) = self.tree(k) {
+                    t.leaves(out);
+                }
+            }
+        }
+    }
+
+    /// The number of `mul_add`s as emitted.
+    pub fn mul_adds(&self) -> usize {
+        (0..self.stmts.len())
+            .filter(|&k| !self.is_inlined(k))
+            .filter_map(|k| self.tree(k))
+            .map(|t| t.mul_adds())
+            .sum()
+    }
+
+    /// Statement `k` is an inlined temporary's (not emitted).
+    pub fn is_inlined(&self, k: usize) -> bool {
+        matches!(self.stmts[k], Stmt::Let { temp, .. } if self.inline[temp])
+    }
+
+    /// The critical path: the longest chain of dependent operations from
+    /// the inputs to an output, each weighted by its latency
+    /// ([`cost::LATENCY`]), as emitted; `fused`: each `mul_add` one
+    /// operation (a build with FMA) rather than a multiplication and an
+    /// addition.
+    pub fn critical_path(&self, fused: bool) -> u32 {
+        let mut temp_ready = vec![0u32; self.defs.len()];
+        let mut angle_ready = vec![0u32; self.angles.len()];
+        let at = |temp_ready: &[u32], angle_ready: &[u32], o: Operand| match o.value {
+            Value::Var(_) | Value::Const(_) => 0,
+            Value::Temp(t) => temp_ready[t],
+            Value::Sin(a) | Value::Cos(a) => angle_ready[a],
+        };
+        for (k, s) in self.stmts.iter().enumerate() {
+            match s {
+                Stmt::SinCos(range) => {
+                    let start = self.angles[range.clone()]
+                        .iter()
+                        .map(|a| at(&temp_ready, &angle_ready, a.arg))
+                        .max()
+                        .unwrap_or(0);
+                    for a in range.clone() {
+                        angle_ready[a] = start + cost::LATENCY.sin_cos;
+                    }
+                }
+                Stmt::Let { temp, .. } if self.inline[*temp] => {}
+                Stmt::Let { temp, .. } => {
+                    let tree = self.tree(k).expect("a let has a tree");
+                    temp_ready[*temp] = tree.ready(fused, &|o| at(&temp_ready, &angle_ready, o));
+                }
+            }
+        }
+        self.outputs
+            .iter()
+            .map(|&o| at(&temp_ready, &angle_ready, o))
+            .max()
+            .unwrap_or(0)
     }
 
     /// The operation counts of the whole program.
@@ -429,9 +792,9 @@ impl Program {
             *slot = Some(slot.map_or(k, |l: usize| l.max(k)));
         };
         let mut reads = Vec::new();
-        for (k, s) in self.stmts.iter().enumerate() {
+        for k in 0..self.stmts.len() {
             reads.clear();
-            s.reads(&self.angles, &mut reads);
+            self.reads(k, &mut reads);
             for o in &reads {
                 note(o, k);
             }
@@ -447,6 +810,7 @@ impl Program {
             let mut live_out = Vec::new();
             for s in &self.stmts[range.clone()] {
                 match s {
+                    Stmt::Let { temp, .. } if self.inline[*temp] => {}
                     Stmt::Let { temp, .. } => {
                         if read_after(temp_last[*temp], end) {
                             live_out.push(Value::Temp(*temp));
@@ -542,9 +906,9 @@ mod tests {
                 .expect("a bound value")
         };
         let mut read_later = BTreeSet::new();
-        for (k, st) in p.stmts.iter().enumerate() {
+        for k in 0..p.stmts.len() {
             let mut reads = Vec::new();
-            st.reads(&p.angles, &mut reads);
+            p.reads(k, &mut reads);
             for o in reads {
                 if !matches!(o.value, Value::Var(_) | Value::Const(_))
                     && defined_in(o.value) / BLOCK != k / BLOCK
@@ -624,6 +988,186 @@ mod tests {
         let p = Program::new(&g, &roots);
         // a·b, (a·b)·c, then one multiplication each.
         assert_eq!(p.cost().mul, 5);
+    }
+
+    /// Evaluates a program's statements as written before contraction:
+    /// each `let` on its own, a sum `±|c₀|·x₀ ± |c₁|·x₁ … ± |constant|` left
+    /// to right (or `m · (±x₀ ± x₁ …) + constant`).
+    fn run_ops(p: &Program, var: &impl Fn(Var) -> f64) -> Vec<f64> {
+        let mut temps = vec![0.0; p.defs.len()];
+        let mut angles = vec![(0.0, 0.0); p.angles.len()];
+        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| {
+            let v = match o.value {
+                Value::Var(v) => var(v),
+                Value::Const(c) => c,
+                Value::Temp(t) => temps[t],
+                Value::Sin(a) => angles[a].0,
+                Value::Cos(a) => angles[a].1,
+            };
+            if o.negated { -v } else { v }
+        };
+        for s in &p.stmts {
+            match s {
+                Stmt::SinCos(range) => {
+                    for a in range.clone() {
+                        angles[a] = val(&temps, &angles, &p.angles[a].arg).sin_cos();
+                    }
+                }
+                Stmt::Let { temp, op } => {
+                    let v = |o: &Operand| val(&temps, &angles, o);
+                    temps[*temp] = match op {
+                        Op::Scale(x, c) if *c == -1.0 => -v(x),
+                        Op::Scale(x, c) => c * v(x),
+                        Op::Prod(f) => f[1..].iter().fold(v(&f[0]), |acc, x| acc * v(x)),
+                        Op::Recip(x) => 1.0 / v(x),
+                        Op::Sqrt(x) => v(x).sqrt(),
+                        Op::Max(a, b) => f64::max(v(a), v(b)),
+                        Op::Min(a, b) => f64::min(v(a), v(b)),
+                        Op::Sum { terms, constant } => {
+                            let cs: Vec<f64> = terms.iter().map(|t| t.1).collect();
+                            let common = cost::common_coefficient(&cs);
+                            let term = |(x, c): &(Operand, f64)| match common {
+                                Some(_) => v(x),
+                                None if c.abs() == 1.0 => v(x),
+                                None => c.abs() * v(x),
+                            };
+                            let mut acc = term(&terms[0]);
+                            if terms[0].1 < 0.0 {
+                                acc = -acc;
+                            }
+                            for t in &terms[1..] {
+                                acc = if t.1 < 0.0 {
+                                    acc - term(t)
+                                } else {
+                                    acc + term(t)
+                                };
+                            }
+                            if let Some(m) = common {
+                                acc *= m;
+                            }
+                            if *constant > 0.0 {
+                                acc + constant
+                            } else if *constant < 0.0 {
+                                acc - (-constant)
+                            } else {
+                                acc
+                            }
+                        }
+                    };
+                }
+            }
+        }
+        p.outputs.iter().map(|o| val(&temps, &angles, o)).collect()
+    }
+
+    /// Evaluates a program as emitted: the trees, inlined statements skipped,
+    /// `mul_add` fused or as `a * b + c`.
+    fn run_trees(p: &Program, var: &impl Fn(Var) -> f64, fused: bool) -> Vec<f64> {
+        fn eval(t: &Tree, v: &impl Fn(&Operand) -> f64, fused: bool) -> f64 {
+            match t {
+                Tree::Leaf(x) => v(x),
+                Tree::Mul(a, b) => eval(a, v, fused) * eval(b, v, fused),
+                Tree::Add(a, b, false) => eval(a, v, fused) + eval(b, v, fused),
+                Tree::Add(a, b, true) => eval(a, v, fused) - eval(b, v, fused),
+                Tree::MulAdd(a, b, c) => {
+                    let (a, b, c) = (eval(a, v, fused), eval(b, v, fused), eval(c, v, fused));
+                    if fused { a.mul_add(b, c) } else { a * b + c }
+                }
+                Tree::Recip(x) => 1.0 / v(x),
+                Tree::Sqrt(x) => v(x).sqrt(),
+                Tree::Max(a, b) => f64::max(v(a), v(b)),
+                Tree::Min(a, b) => f64::min(v(a), v(b)),
+            }
+        }
+        let mut temps = vec![f64::NAN; p.defs.len()];
+        let mut angles = vec![(0.0, 0.0); p.angles.len()];
+        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| {
+            let v = match o.value {
+                Value::Var(v) => var(v),
+                Value::Const(c) => c,
+                Value::Temp(t) => temps[t],
+                Value::Sin(a) => angles[a].0,
+                Value::Cos(a) => angles[a].1,
+            };
+            if o.negated { -v } else { v }
+        };
+        for k in 0..p.stmts.len() {
+            match &p.stmts[k] {
+                Stmt::SinCos(range) => {
+                    for a in range.clone() {
+                        angles[a] = val(&temps, &angles, &p.angles[a].arg).sin_cos();
+                    }
+                }
+                Stmt::Let { .. } if p.is_inlined(k) => {}
+                Stmt::Let { temp, .. } => {
+                    let tree = p.tree(k).unwrap();
+                    temps[*temp] = eval(&tree, &|o| val(&temps, &angles, o), fused);
+                }
+            }
+        }
+        p.outputs.iter().map(|o| val(&temps, &angles, o)).collect()
+    }
+
+    /// Contraction changes no bit without FMA: every function of the UR5
+    /// (derivatives included) evaluated as emitted, each `mul_add` as
+    /// `a * b + c`, gives the bits of its statements evaluated one by one;
+    /// fused, the results stay within 1e-12 of them. Inlined temporaries
+    /// are read once, by a sum, and never are an output; counts and
+    /// `mul_add`s agree.
+    #[test]
+    fn contraction_keeps_the_bits_without_fma() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/ur5.urdf");
+        let model = kinodyn_model::Model::from_urdf_file(path).unwrap();
+        let functions =
+            crate::functions::Functions::build(&model, "tool0", &crate::functions::Kind::ALL)
+                .unwrap();
+        let mut rng = 0x2545_f491_4f6c_dd1d_u64;
+        let mut inlined = 0;
+        for f in &functions.functions {
+            let p = Program::new(&functions.graph, &f.roots());
+            inlined += p.inline.iter().filter(|&&i| i).count();
+            for o in &p.outputs {
+                if let Value::Temp(t) = o.value {
+                    assert!(!p.inline[t], "{}: an output is inlined", f.name);
+                }
+            }
+            let count: usize = (0..p.stmts.len())
+                .filter(|&k| !p.is_inlined(k))
+                .filter_map(|k| p.tree(k))
+                .map(|t| {
+                    fn ops(t: &Tree) -> usize {
+                        match t {
+                            Tree::Leaf(_) => 0,
+                            Tree::Mul(a, b) | Tree::Add(a, b, _) => 1 + ops(a) + ops(b),
+                            Tree::MulAdd(a, b, c) => 2 + ops(a) + ops(b) + ops(c),
+                            _ => 1,
+                        }
+                    }
+                    ops(&t)
+                })
+                .sum();
+            let c = p.cost();
+            assert_eq!(count, c.add + c.mul + c.div + c.sqrt, "{}", f.name);
+            assert!(p.mul_adds() <= c.add.min(c.mul), "{}", f.name);
+            for _ in 0..20 {
+                let mut values = std::collections::BTreeMap::new();
+                for v in &p.inputs {
+                    rng ^= rng << 13;
+                    rng ^= rng >> 7;
+                    rng ^= rng << 17;
+                    values.insert(*v, (rng >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0);
+                }
+                let var = |v: Var| values[&v];
+                let want = run_ops(&p, &var);
+                let got = run_trees(&p, &var, false);
+                let fused = run_trees(&p, &var, true);
+                for ((w, g), fu) in want.iter().zip(&got).zip(&fused) {
+                    assert_eq!(w.to_bits(), g.to_bits(), "{}", f.name);
+                    assert!((w - fu).abs() <= 1e-12 * w.abs().max(1.0), "{}", f.name);
+                }
+            }
+        }
+        assert!(inlined > 100, "{inlined} temporaries inlined");
     }
 
     /// `2a − 2b + c` and `3a − 3b + d` share `a − b`: one addition for it,

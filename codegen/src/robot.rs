@@ -505,6 +505,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             model.source.path, model.source.hash, model.name, n, spec.ee
         ),
         format!("Gravity: {:?} m/s².", model.gravity),
+        "Multiply–adds through `mul_add`: fused where the build enables FMA (`-C target-cpu=native`), `a * b + c` otherwise; the two builds' results differ in the last bits.".to_string(),
     ];
     if !model.is_document_order() {
         header.push("Joint order: JOINT_NAMES, not the URDF's document order.".to_string());

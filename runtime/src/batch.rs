@@ -150,6 +150,35 @@ mod avx {
         }
         out
     }
+
+    /// `a · b + c` fused, on lanes 0 .. 4 and, for `L = 8`, 4 .. 8: the bits
+    /// of the scalar `f64::mul_add`.
+    ///
+    /// # Safety
+    ///
+    /// AVX and FMA must be available, and `L` 4 or 8.
+    #[cfg(target_feature = "fma")]
+    #[inline(always)]
+    pub(super) unsafe fn quads3<const L: usize>(
+        a: &[f64; L],
+        b: &[f64; L],
+        c: &[f64; L],
+    ) -> [f64; L] {
+        use core::arch::x86_64::_mm256_fmadd_pd;
+        let mut out = [0.0; L];
+        let (a, b, c, o) = (a.as_ptr(), b.as_ptr(), c.as_ptr(), out.as_mut_ptr());
+        // SAFETY: lanes 0 .. 4, and 4 .. 8 when L = 8, are within the
+        // arrays (the caller's L); AVX and FMA by the caller.
+        unsafe {
+            let load = |p: *const f64| _mm256_loadu_pd(p);
+            _mm256_storeu_pd(o, _mm256_fmadd_pd(load(a), load(b), load(c)));
+            if L == 8 {
+                let (a, b, c, o) = (a.add(4), b.add(4), c.add(4), o.add(4));
+                _mm256_storeu_pd(o, _mm256_fmadd_pd(load(a), load(b), load(c)));
+            }
+        }
+        out
+    }
 }
 
 /// The square root of the float type (`kinodyn::math`: std or libm).
@@ -160,6 +189,47 @@ macro_rules! sqrt_of {
     (f32) => {
         crate::math::sqrt_f32
     };
+}
+
+/// `a · b + c` lane by lane, as [`crate::math::mul_add`] (fused where the
+/// build enables FMA): for `f64` with AVX and FMA enabled at compile time,
+/// four lanes per 256-bit `vfmadd` where `L` is 4 or 8; otherwise element by
+/// element.
+macro_rules! mul_add_lanes {
+    (f64, $a:expr, $b:expr, $c:expr) => {{
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))]
+        {
+            let (a, b, c) = ($a, $b, $c);
+            match L {
+                // SAFETY: AVX and FMA are enabled for the whole build (the
+                // `cfg` above); `quads3` reads and writes lanes 0 .. L.
+                4 | 8 => unsafe { avx::quads3(&a, &b, &c) },
+                _ => mul_add_elementwise(a, b, c, crate::math::mul_add),
+            }
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma")))]
+        {
+            mul_add_elementwise($a, $b, $c, crate::math::mul_add)
+        }
+    }};
+    (f32, $a:expr, $b:expr, $c:expr) => {
+        mul_add_elementwise($a, $b, $c, crate::math::mul_add_f32)
+    };
+}
+
+/// `op` on each triple of lanes.
+#[inline(always)]
+fn mul_add_elementwise<T: Copy, const L: usize>(
+    a: [T; L],
+    b: [T; L],
+    c: [T; L],
+    op: impl Fn(T, T, T) -> T,
+) -> [T; L] {
+    let mut out = a;
+    for ((x, y), z) in out.iter_mut().zip(b).zip(c) {
+        *x = op(*x, y, z);
+    }
+    out
 }
 
 /// Everything lanes of one float type need.
@@ -211,6 +281,17 @@ macro_rules! lanes_of {
                     *x = $t::min(*x, y);
                 }
                 a
+            }
+
+            /// Lane-wise `a · b + c`, fused into one FMA where the build
+            /// enables FMA, the bits of [`crate::math::mul_add`] in every lane.
+            #[inline(always)]
+            pub fn mul_add(
+                a: impl Into<Lanes<$t, L>>,
+                b: impl Into<Lanes<$t, L>>,
+                c: impl Into<Lanes<$t, L>>,
+            ) -> Lanes<$t, L> {
+                Lanes(mul_add_lanes!($t, a.into().0, b.into().0, c.into().0))
             }
 
             /// The lanes of a result: a number (a constant output) in every
@@ -345,6 +426,41 @@ mod tests {
                     for (got, want) in results.iter().zip(want) {
                         assert_eq!(got.0[k].to_bits(), want.to_bits());
                     }
+                }
+            }
+        }
+        check::<1>();
+        check::<4>();
+        check::<5>();
+        check::<8>();
+    }
+
+    /// `mul_add` gives the scalar `math::mul_add`'s bits in every lane (fused
+    /// or not, as the build), for every width and with numbers on any side.
+    #[test]
+    fn mul_add_is_the_scalar_bits() {
+        fn check<const L: usize>() {
+            let mut rng = crate::Rng::new(300 + L as u64);
+            for _ in 0..200 {
+                let v = |rng: &mut crate::Rng| -> [f64; L] {
+                    core::array::from_fn(|_| rng.uniform(-10.0, 10.0))
+                };
+                let (a, b, c) = (v(&mut rng), v(&mut rng), v(&mut rng));
+                let k = rng.uniform(-3.0, 3.0);
+                let full = Lanes::<f64, L>::mul_add(Lanes(a), Lanes(b), Lanes(c));
+                let scaled = Lanes::<f64, L>::mul_add(k, Lanes(b), Lanes(c));
+                let single = Lanes::<f32, L>::mul_add(
+                    Lanes(a.map(|x| x as f32)),
+                    k as f32,
+                    Lanes(c.map(|x| x as f32)),
+                );
+                for i in 0..L {
+                    let want = crate::math::mul_add(a[i], b[i], c[i]);
+                    assert_eq!(full.0[i].to_bits(), want.to_bits());
+                    let want = crate::math::mul_add(k, b[i], c[i]);
+                    assert_eq!(scaled.0[i].to_bits(), want.to_bits());
+                    let want = crate::math::mul_add_f32(a[i] as f32, k as f32, c[i] as f32);
+                    assert_eq!(single.0[i].to_bits(), want.to_bits());
                 }
             }
         }

@@ -15,6 +15,10 @@
 //! a generated function gives the same bits with or without
 //! `-C target-cpu=native`.
 //!
+//! [`mul_add`] and [`mul_add_f32`] are `a · b + c`, fused into one FMA
+//! instruction where the build enables FMA and `a * b + c` otherwise: generated
+//! code writes its multiply–adds through them.
+//!
 //! [`sqrt`] and [`sqrt_f32`] are the correctly rounded square roots
 //! (`f64::sqrt` with `std`, `libm` without: the same bits), so that generated
 //! code compiles in `#![no_std]` crates.
@@ -137,6 +141,80 @@ pub fn sqrt(x: f64) -> f64 {
     #[cfg(not(feature = "std"))]
     {
         libm::sqrt(x)
+    }
+}
+
+/// `a · b + c` for generated code: one fused multiply–add (a single
+/// rounding) where the build enables FMA (`-C target-cpu=native` on any x86-64
+/// CPU since 2013, or `-C target-feature=+fma`), otherwise `a * b + c`
+/// exactly as written (two roundings: the bits of the expression without the
+/// call).
+///
+/// Without hardware FMA, `f64::mul_add` is a library call that computes the
+/// fused result in software (tens of nanoseconds), which is why generated code
+/// calls this instead. Results therefore differ between a build with FMA and
+/// one without, in the last bits of an operation (within the generated code's
+/// tolerance against the reference); each build is deterministic.
+///
+/// ```
+/// let x = kinodyn::math::mul_add(2.0, 3.0, 1.0);
+/// assert_eq!(x, 7.0);
+/// ```
+#[inline(always)]
+pub fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(all(target_feature = "fma", feature = "std"))]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(all(target_feature = "fma", not(feature = "std"), target_arch = "x86_64"))]
+    {
+        use core::arch::x86_64::{_mm_cvtsd_f64, _mm_fmadd_sd, _mm_set_sd};
+        // SAFETY: FMA (and with it SSE2) is enabled for the whole build (the
+        // `cfg` above); the intrinsics compute on registers only.
+        unsafe { _mm_cvtsd_f64(_mm_fmadd_sd(_mm_set_sd(a), _mm_set_sd(b), _mm_set_sd(c))) }
+    }
+    #[cfg(all(
+        target_feature = "fma",
+        not(feature = "std"),
+        not(target_arch = "x86_64")
+    ))]
+    {
+        libm::fma(a, b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        a * b + c
+    }
+}
+
+/// [`mul_add`] in `f32`: fused where the build enables FMA, else `a * b + c`.
+///
+/// ```
+/// assert_eq!(kinodyn::math::mul_add_f32(2.0, 3.0, 1.0), 7.0);
+/// ```
+#[inline(always)]
+pub fn mul_add_f32(a: f32, b: f32, c: f32) -> f32 {
+    #[cfg(all(target_feature = "fma", feature = "std"))]
+    {
+        a.mul_add(b, c)
+    }
+    #[cfg(all(target_feature = "fma", not(feature = "std"), target_arch = "x86_64"))]
+    {
+        use core::arch::x86_64::{_mm_cvtss_f32, _mm_fmadd_ss, _mm_set_ss};
+        // SAFETY: as in `mul_add`.
+        unsafe { _mm_cvtss_f32(_mm_fmadd_ss(_mm_set_ss(a), _mm_set_ss(b), _mm_set_ss(c))) }
+    }
+    #[cfg(all(
+        target_feature = "fma",
+        not(feature = "std"),
+        not(target_arch = "x86_64")
+    ))]
+    {
+        libm::fmaf(a, b, c)
+    }
+    #[cfg(not(target_feature = "fma"))]
+    {
+        a * b + c
     }
 }
 
@@ -369,6 +447,35 @@ fn kernel(r: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::sin_cos;
+
+    /// `mul_add` is the fused operation exactly where the build enables FMA
+    /// and the two-rounding expression elsewhere; `0.1 · 10 − 1` tells them
+    /// apart (5.55e-17 fused, 0 rounded twice).
+    #[test]
+    fn mul_add_is_fused_exactly_with_fma() {
+        let (fused, fused_f32) = (
+            super::mul_add(0.1, 10.0, -1.0),
+            super::mul_add_f32(0.1, 10.0, -1.0),
+        );
+        if cfg!(target_feature = "fma") {
+            assert_eq!(fused, 5.551115123125783e-17);
+            assert_eq!(fused_f32.to_bits(), 0.1f32.mul_add(10.0, -1.0).to_bits());
+            assert_ne!(fused_f32, 0.0);
+        } else {
+            assert_eq!(fused, 0.0);
+            assert_eq!(fused_f32.to_bits(), (0.1f32 * 10.0 - 1.0).to_bits());
+        }
+        let mut rng = crate::Rng::new(5);
+        for _ in 0..1000 {
+            let [a, b, c] = [(); 3].map(|_| rng.uniform(-10.0, 10.0));
+            let want = if cfg!(target_feature = "fma") {
+                a.mul_add(b, c)
+            } else {
+                a * b + c
+            };
+            assert_eq!(super::mul_add(a, b, c).to_bits(), want.to_bits());
+        }
+    }
 
     fn ulps(a: f64, b: f64) -> u64 {
         if a == b {

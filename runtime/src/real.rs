@@ -50,6 +50,14 @@ pub trait Real:
     fn recip(self) -> Self {
         Self::from_f64(1.0) / self
     }
+    /// `self · a + b`: generated code writes its multiply–adds through it.
+    /// The default is `self * a + b`; `f64`, `f32` and the lane types fuse it
+    /// into one FMA instruction where the build enables FMA
+    /// ([`crate::math::mul_add`]), so that generic code instantiated with
+    /// them gives the bits of the `f64`, `f32` and batch code.
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
 }
 
 impl Real for f64 {
@@ -74,6 +82,10 @@ impl Real for f64 {
     fn min(self, other: f64) -> f64 {
         f64::min(self, other)
     }
+    #[inline(always)]
+    fn mul_add(self, a: f64, b: f64) -> f64 {
+        crate::math::mul_add(self, a, b)
+    }
 }
 
 impl Real for f32 {
@@ -97,6 +109,10 @@ impl Real for f32 {
     #[inline(always)]
     fn min(self, other: f32) -> f32 {
         f32::min(self, other)
+    }
+    #[inline(always)]
+    fn mul_add(self, a: f32, b: f32) -> f32 {
+        crate::math::mul_add_f32(self, a, b)
     }
 }
 
@@ -124,6 +140,10 @@ macro_rules! lanes {
             #[inline(always)]
             fn min(self, other: Lanes<$t, L>) -> Lanes<$t, L> {
                 Lanes::<$t, L>::min(self, other)
+            }
+            #[inline(always)]
+            fn mul_add(self, a: Lanes<$t, L>, b: Lanes<$t, L>) -> Lanes<$t, L> {
+                Lanes::<$t, L>::mul_add(self, a, b)
             }
         }
     };
