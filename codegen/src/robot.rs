@@ -253,6 +253,15 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         let e = spec_error(message);
         defects.push(Defect::with_model(Where::Batch, message, e));
     }
+    if model.base.kind.is_moving() {
+        let message = format!(
+            "the model has a {} base (joint \"{}\"); the generator does not emit code for moving bases yet",
+            model.base.kind.name(),
+            model.base.joint.as_deref().unwrap_or("root_joint")
+        );
+        let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Urdf, message, e));
+    }
     if let Some(control) = &spec.control {
         defects.extend(fit(model.dof(), control, |message| spec_error(message)));
     }

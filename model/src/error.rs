@@ -131,6 +131,28 @@ pub enum ErrorKind {
         /// The parentless links.
         roots: Vec<String>,
     },
+    /// A `floating` or `planar` joint whose parent is not the root link,
+    /// or a root link with other joints besides it.
+    BaseJointNotAtRoot {
+        /// `floating` or `planar`.
+        kind: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A `planar` base joint whose axis is not `0 0 1`.
+    PlanarAxis {
+        /// The axis as written (normalised).
+        axis: [f64; 3],
+    },
+    /// A base option on a model whose URDF has a floating or planar root.
+    BaseAlreadyMoving {
+        /// The URDF's base joint.
+        joint: String,
+        /// Its type.
+        kind: String,
+        /// The base option given.
+        option: String,
+    },
     /// The joint type is not revolute, continuous, prismatic or fixed.
     UnsupportedJoint {
         /// The type as written.
@@ -310,9 +332,26 @@ impl fmt::Display for ErrorKind {
                 "the links form several trees, with roots {}; a robot needs exactly one",
                 quoted_list(roots)
             ),
+            ErrorKind::BaseJointNotAtRoot { kind, reason } => write!(
+                f,
+                "a {kind} joint must join the root link to the base (kinodyn supports one floating or planar base joint, at the root): {reason}"
+            ),
+            ErrorKind::PlanarAxis { axis } => write!(
+                f,
+                "the planar base joint's axis is {} {} {}; kinodyn's planar base moves in the x-y plane (axis 0 0 1)",
+                axis[0], axis[1], axis[2]
+            ),
+            ErrorKind::BaseAlreadyMoving {
+                joint,
+                kind,
+                option,
+            } => write!(
+                f,
+                "base {option} given, but the URDF's root joint \"{joint}\" is already {kind}; drop the base option"
+            ),
             ErrorKind::UnsupportedJoint { kind } => write!(
                 f,
-                "joint type \"{kind}\" is not supported (kinodyn handles fixed-base robots with revolute, continuous, prismatic and fixed joints)"
+                "joint type \"{kind}\" is not supported (kinodyn handles revolute, continuous, prismatic and fixed joints, and one floating or planar joint at the root)"
             ),
             ErrorKind::ZeroAxis => write!(f, "the joint axis is zero"),
             ErrorKind::BadLimits { lower, upper } => {

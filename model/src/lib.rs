@@ -42,7 +42,9 @@ pub mod urdf;
 pub mod urdf_rs;
 
 pub use error::{Error, ErrorKind};
-pub use model::{Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source};
+pub use model::{
+    Base, BaseKind, Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source,
+};
 pub use order::JointOrder;
 pub use pose::{Mat3, Pose, Vec3};
 

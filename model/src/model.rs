@@ -55,6 +55,105 @@ pub struct Limits {
     pub velocity: f64,
 }
 
+/// How the root body of a model moves.
+///
+/// The configuration `q` and the velocity `v` start with the base's
+/// coordinates (Pinocchio's `root_joint` conventions), then the joints'
+/// DoFs: so `q` has [`Model::nq`] entries and `v`, `v̇`, `τ` have
+/// [`Model::nv`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum BaseKind {
+    /// Bolted to the world: no base coordinates (the default).
+    #[default]
+    Fixed,
+    /// A free flyer: `q = [x, y, z, qx, qy, qz, qw, joints…]` (position of
+    /// the base origin in the world, then the unit quaternion world ← base),
+    /// `v = [vx, vy, vz, ωx, ωy, ωz, joints…]`, the linear velocity of the
+    /// base origin and the angular velocity, both in the base frame.
+    Floating,
+    /// Moving in the world's `x`–`y` plane: `q = [x, y, θ, joints…]` (`θ`
+    /// about the world `z` axis), `v = [vx, vy, ω, joints…]` in the base
+    /// frame. Pinocchio's `JointModelPlanar` stores `θ` as `(cos θ, sin θ)`.
+    Planar,
+}
+
+impl BaseKind {
+    /// Every kind.
+    pub const ALL: [BaseKind; 3] = [BaseKind::Fixed, BaseKind::Floating, BaseKind::Planar];
+
+    /// The option value (`fixed`, `floating`, `planar`).
+    pub fn name(self) -> &'static str {
+        match self {
+            BaseKind::Fixed => "fixed",
+            BaseKind::Floating => "floating",
+            BaseKind::Planar => "planar",
+        }
+    }
+
+    /// The kind called `name`.
+    pub fn from_name(name: &str) -> Option<BaseKind> {
+        BaseKind::ALL.into_iter().find(|k| k.name() == name)
+    }
+
+    /// Configuration coordinates of the base: 0, 7 or 3.
+    pub fn nq(self) -> usize {
+        self.configuration_names().len()
+    }
+
+    /// Velocity coordinates of the base: 0, 6 or 3.
+    pub fn nv(self) -> usize {
+        self.velocity_names().len()
+    }
+
+    /// Names of the base's configuration coordinates, in `q` order.
+    pub fn configuration_names(self) -> &'static [&'static str] {
+        match self {
+            BaseKind::Fixed => &[],
+            BaseKind::Floating => &["x", "y", "z", "qx", "qy", "qz", "qw"],
+            BaseKind::Planar => &["x", "y", "theta"],
+        }
+    }
+
+    /// Names of the base's velocity coordinates, in `v` order.
+    pub fn velocity_names(self) -> &'static [&'static str] {
+        match self {
+            BaseKind::Fixed => &[],
+            BaseKind::Floating => &["vx", "vy", "vz", "wx", "wy", "wz"],
+            BaseKind::Planar => &["vx", "vy", "wz"],
+        }
+    }
+
+    /// True unless fixed.
+    pub fn is_moving(self) -> bool {
+        self != BaseKind::Fixed
+    }
+}
+
+/// The root body's joint to the world.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Base {
+    /// Fixed, floating or planar.
+    pub kind: BaseKind,
+    /// The URDF joint (`floating` or `planar`, parent the world link) it
+    /// came from; `None` for a fixed base and for one given as an option.
+    pub joint: Option<String>,
+    /// The world link of that joint, dropped from the model.
+    pub world_link: Option<String>,
+    /// Pose of the base frame in the world at the identity configuration
+    /// (the joint's `<origin>`; the identity for a base given as an option).
+    pub placement: Pose,
+}
+
+impl Base {
+    /// A fixed base.
+    pub const FIXED: Base = Base {
+        kind: BaseKind::Fixed,
+        joint: None,
+        world_link: None,
+        placement: Pose::IDENTITY,
+    };
+}
+
 /// Mass properties of a rigid body, expressed in the body's frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inertia {
@@ -184,7 +283,7 @@ pub struct Source {
     pub hash: u64,
 }
 
-/// A validated fixed-base kinematic tree.
+/// A validated kinematic tree on a fixed, floating or planar base.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
     /// The `<robot name="...">` attribute.
@@ -203,8 +302,12 @@ pub struct Model {
     pub frames: Vec<Frame>,
     /// Names of the fixed joints that were merged, depth-first.
     pub fixed_joints: Vec<String>,
-    /// Mass properties lumped on the fixed base (no effect on the dynamics).
+    /// Mass properties lumped on the base body (the root link and the links
+    /// fixed to it): no effect on the dynamics of a fixed base.
     pub base_inertia: Inertia,
+    /// How the base moves; [`Base::FIXED`] unless the URDF's root joint is
+    /// `floating` or `planar` or [`Model::with_base`] made it so.
+    pub base: Base,
     /// Gravity in the root frame (m/s²); `(0, 0, -9.81)` unless changed.
     pub gravity: Vec3,
 }
@@ -216,6 +319,59 @@ impl Model {
     /// Number of degrees of freedom (generalised coordinates).
     pub fn dof(&self) -> usize {
         self.dofs.len()
+    }
+
+    /// Entries of the configuration `q`: the base's ([`BaseKind::nq`]) and
+    /// the DoFs.
+    pub fn nq(&self) -> usize {
+        self.base.kind.nq() + self.dof()
+    }
+
+    /// Entries of the velocity `v` (and of `v̇`, `τ`, each side of `H`): the
+    /// base's ([`BaseKind::nv`]) and the DoFs.
+    pub fn nv(&self) -> usize {
+        self.base.kind.nv() + self.dof()
+    }
+
+    /// The same robot on a `kind` base, the root link becoming the base body
+    /// (Pinocchio's `buildModel(urdf, root_joint)`). `BaseKind::Fixed` on a
+    /// fixed model is the model itself; a model whose URDF already has a
+    /// floating or planar root joint is refused (the error names it).
+    pub fn with_base(&self, kind: BaseKind) -> Result<Model, Error> {
+        if let Some(joint) = &self.base.joint {
+            return Err(self.error(ErrorKind::BaseAlreadyMoving {
+                joint: joint.clone(),
+                kind: self.base.kind.name().to_string(),
+                option: kind.name().to_string(),
+            }));
+        }
+        let mut model = self.clone();
+        model.base = Base {
+            kind,
+            ..Base::FIXED
+        };
+        Ok(model)
+    }
+
+    /// Names of the entries of `q`: the base's coordinates, prefixed with
+    /// the base joint's name (`root_joint` for a base given as an option;
+    /// `root_joint.qw`), then the DoF names.
+    pub fn configuration_names(&self) -> Vec<String> {
+        self.base_prefixed(self.base.kind.configuration_names())
+    }
+
+    /// Names of the entries of `v`, as [`Model::configuration_names`].
+    pub fn velocity_names(&self) -> Vec<String> {
+        self.base_prefixed(self.base.kind.velocity_names())
+    }
+
+    fn base_prefixed(&self, names: &[&str]) -> Vec<String> {
+        let joint = self.base.joint.as_deref().unwrap_or("root_joint");
+        names
+            .iter()
+            .map(|n| format!("{joint}.{n}"))
+            .chain(self.dofs.iter().map(|d| d.name.clone()))
+            .collect()
     }
 
     /// The DoF names in model order: the order of every vector and matrix index.

@@ -4,8 +4,8 @@
 //!
 //! 1. names: no two links, no two joints share a name;
 //! 2. each joint on its own: a supported type (revolute, continuous,
-//!    prismatic, fixed; floating and planar are not, kinodyn models are
-//!    fixed-base), a non-zero axis on a moving joint, `lower <= upper`;
+//!    prismatic, fixed, and floating or planar for the base), a non-zero
+//!    axis on a moving joint, `lower <= upper`;
 //! 3. each link on its own: mass `>= 0`, an inertia tensor that is positive
 //!    semi-definite (eigenvalues `>= -PSD_TOLERANCE · largest`) and whose
 //!    principal moments satisfy the triangle inequality
@@ -14,7 +14,11 @@
 //!    no cycle, exactly one root. A robot without links is
 //!    [`ErrorKind::NoLinks`]; when every link has a parent the links must
 //!    form a cycle, and that [`ErrorKind::Cycle`] is reported (it names them);
-//! 5. `<mimic>` (on moving joints; on a fixed joint it is ignored): the
+//! 5. the base: a `floating` or `planar` joint must have the root link as
+//!    parent and be its only joint; it becomes the model's [`Base`] (its
+//!    child the root link, its origin [`Base::placement`]) and the world
+//!    link is dropped; a planar joint's axis must be `0 0 1`;
+//! 6. `<mimic>` (on moving joints; on a fixed joint it is ignored): the
 //!    followed joint exists, is not fixed, and following does not loop.
 //!    A mimic joint gets the DoF of the non-mimic joint at the end of its
 //!    chain, with `multiplier` and `offset` composed along the chain.
@@ -33,7 +37,7 @@ use std::collections::HashMap;
 
 use crate::error::{Error, ErrorKind};
 use crate::model::{
-    Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source,
+    Base, BaseKind, Dof, Frame, Inertia, Joint, JointKind, Limits, Model, STANDARD_GRAVITY, Source,
 };
 use crate::pose::{Mat3, Pose, Vec3, rpy_to_matrix, symmetric_eigenvalues};
 use crate::urdf::{self, Document};
@@ -53,6 +57,7 @@ pub const TRIANGLE_TOLERANCE: f64 = 1e-6;
 enum Kind {
     Moving(JointKind),
     Fixed,
+    Base(BaseKind),
 }
 
 /// Checks the records and builds the model; `path` and `hash` go into [`Source`].
@@ -102,6 +107,8 @@ pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
             "continuous" => Kind::Moving(JointKind::Continuous),
             "prismatic" => Kind::Moving(JointKind::Prismatic),
             "fixed" => Kind::Fixed,
+            "floating" => Kind::Base(BaseKind::Floating),
+            "planar" => Kind::Base(BaseKind::Planar),
             other => {
                 let kind = other.to_string();
                 return Err(at(
@@ -112,8 +119,8 @@ pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
             }
         };
         let axis = match kind {
-            Kind::Fixed => [1.0, 0.0, 0.0],
-            Kind::Moving(_) => normalised(joint.axis)
+            Kind::Fixed | Kind::Base(BaseKind::Floating | BaseKind::Fixed) => [1.0, 0.0, 0.0],
+            Kind::Moving(_) | Kind::Base(BaseKind::Planar) => normalised(joint.axis)
                 .ok_or_else(|| at(joint.axis_line, joint_label(joint), ErrorKind::ZeroAxis))?,
         };
         let limit = match (kind, joint.limit) {
@@ -222,7 +229,60 @@ pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
         }
     };
 
-    // 5. Mimic, resolved to (followed non-mimic joint, multiplier, offset).
+    // The base: a floating or planar joint joins the root (the world link)
+    // to the base link, which becomes the root of the model.
+    let mut base = Base::FIXED;
+    let mut root = root;
+    for (j, joint) in doc.joints.iter().enumerate() {
+        let Kind::Base(kind) = kinds[j] else { continue };
+        let not_at_root = |reason: String| {
+            at(
+                joint.line,
+                joint_label(joint),
+                ErrorKind::BaseJointNotAtRoot {
+                    kind: kind.name().to_string(),
+                    reason,
+                },
+            )
+        };
+        if base.kind.is_moving() {
+            let first = base.joint.clone().unwrap_or_default();
+            return Err(not_at_root(format!(
+                "joint \"{first}\" is the base joint already"
+            )));
+        }
+        let (parent, child) = ends[j];
+        if parent != root {
+            let parent = &doc.links[parent].name;
+            let root = &doc.links[root].name;
+            return Err(not_at_root(format!(
+                "its parent link \"{parent}\" is not the root link \"{root}\""
+            )));
+        }
+        if let Some(&other) = children[root].iter().find(|&&k| k != j) {
+            let other = &doc.joints[other].name;
+            return Err(not_at_root(format!(
+                "the root link \"{}\" also has joint \"{other}\"",
+                doc.links[root].name
+            )));
+        }
+        if kind == BaseKind::Planar && axes[j] != [0.0, 0.0, 1.0] {
+            return Err(at(
+                joint.axis_line,
+                joint_label(joint),
+                ErrorKind::PlanarAxis { axis: axes[j] },
+            ));
+        }
+        base = Base {
+            kind,
+            joint: Some(joint.name.clone()),
+            world_link: Some(doc.links[root].name.clone()),
+            placement: Pose::from_xyz_rpy(joint.origin.xyz, joint.origin.rpy),
+        };
+        root = child;
+    }
+
+    // 6. Mimic, resolved to (followed non-mimic joint, multiplier, offset).
     let drivers = resolve_mimics(doc, &kinds, &joint_index)
         .map_err(|(j, line, kind)| at(line, joint_label(&doc.joints[j]), kind))?;
 
@@ -244,7 +304,9 @@ pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
                 let origin = Pose::from_xyz_rpy(joint.origin.xyz, joint.origin.rpy);
                 let placed = parent_pose.compose(&origin);
                 match kinds[j] {
-                    Kind::Fixed => {
+                    // Only the base joint is of this kind, and the walk
+                    // starts below it.
+                    Kind::Fixed | Kind::Base(_) => {
                         fixed_joints.push(joint.name.clone());
                         (parent_body, placed)
                     }
@@ -328,6 +390,7 @@ pub fn build(doc: &Document, path: &str, hash: u64) -> Result<Model, Error> {
         frames,
         fixed_joints,
         base_inertia,
+        base,
         gravity: STANDARD_GRAVITY,
     })
 }
@@ -494,6 +557,10 @@ fn resolve_mimics(
                 let target = mimic.joint.clone();
                 return Err((j, mimic.line, ErrorKind::MimicUnknownJoint { target }));
             };
+            if let Some(Kind::Base(kind)) = kinds.get(target) {
+                let reason = format!("joint \"{}\" is the {} base", mimic.joint, kind.name());
+                return Err((j, mimic.line, ErrorKind::BadMimic { reason }));
+            }
             if kinds.get(target) == Some(&Kind::Fixed) {
                 let reason = format!("joint \"{}\" is fixed", mimic.joint);
                 return Err((j, mimic.line, ErrorKind::BadMimic { reason }));

@@ -305,7 +305,7 @@ fn roots() {
 
 #[test]
 fn unsupported_joints() {
-    for kind in ["floating", "planar", "spherical", "Revolute", ""] {
+    for kind in ["spherical", "Revolute", ""] {
         assert_eq!(
             err(&robot(&[
                 "<link name=\"a\"/>",
@@ -313,10 +313,68 @@ fn unsupported_joints() {
                 &joint("j", kind, "a", "b", "")
             ])),
             format!(
-                "r.urdf:4: joint \"j\": joint type \"{kind}\" is not supported (kinodyn handles fixed-base robots with revolute, continuous, prismatic and fixed joints)"
+                "r.urdf:4: joint \"j\": joint type \"{kind}\" is not supported (kinodyn handles revolute, continuous, prismatic and fixed joints, and one floating or planar joint at the root)"
             )
         );
     }
+}
+
+#[test]
+fn base_joints_only_at_the_root() {
+    let chain = |kind: &str| {
+        robot(&[
+            "<link name=\"world\"/>",
+            "<link name=\"a\"/>",
+            "<link name=\"b\"/>",
+            &joint("j0", "revolute", "world", "a", "<axis xyz=\"0 0 1\"/>"),
+            &joint("j1", kind, "a", "b", ""),
+        ])
+    };
+    for kind in ["floating", "planar"] {
+        assert_eq!(
+            err(&chain(kind)),
+            format!(
+                "r.urdf:6: joint \"j1\": a {kind} joint must join the root link to the base (kinodyn supports one floating or planar base joint, at the root): its parent link \"a\" is not the root link \"world\""
+            )
+        );
+    }
+    let sibling = robot(&[
+        "<link name=\"world\"/>",
+        "<link name=\"a\"/>",
+        "<link name=\"camera\"/>",
+        &joint("base", "floating", "world", "a", ""),
+        &joint("mount", "fixed", "world", "camera", ""),
+    ]);
+    assert_eq!(
+        err(&sibling),
+        "r.urdf:5: joint \"base\": a floating joint must join the root link to the base (kinodyn supports one floating or planar base joint, at the root): the root link \"world\" also has joint \"mount\""
+    );
+    let tilted = robot(&[
+        "<link name=\"world\"/>",
+        "<link name=\"a\"/>",
+        &joint("base", "planar", "world", "a", "<axis xyz=\"1 0 0\"/>"),
+    ]);
+    assert_eq!(
+        err(&tilted),
+        "r.urdf:4: joint \"base\": the planar base joint's axis is 1 0 0; kinodyn's planar base moves in the x-y plane (axis 0 0 1)"
+    );
+}
+
+#[test]
+fn a_base_option_on_a_floating_urdf() {
+    let text = robot(&[
+        "<link name=\"world\"/>",
+        "<link name=\"a\"/>",
+        &joint("root", "floating", "world", "a", ""),
+    ]);
+    let model = Model::from_urdf_str(&text, "r.urdf").expect("loads");
+    let e = model
+        .with_base(kinodyn_model::BaseKind::Planar)
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "r.urdf: base planar given, but the URDF's root joint \"root\" is already floating; drop the base option"
+    );
 }
 
 #[test]

@@ -341,3 +341,55 @@ fn a_100000_link_chain_does_not_overflow_the_stack() {
         &e.to_string()[..200]
     );
 }
+
+#[test]
+fn a_floating_root_joint_becomes_the_base() {
+    let urdf = r#"<robot name="r">
+      <link name="world"/>
+      <link name="trunk"><inertial><mass value="4"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+      <link name="leg"/>
+      <joint name="root" type="floating"><parent link="world"/><child link="trunk"/><origin xyz="0 0 0.5"/></joint>
+      <joint name="hip" type="revolute"><parent link="trunk"/><child link="leg"/><axis xyz="0 1 0"/>
+        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    let m = Model::from_urdf_str(urdf, "r.urdf").unwrap();
+    assert_eq!(m.base.kind, kinodyn_model::BaseKind::Floating);
+    assert_eq!(m.base.joint.as_deref(), Some("root"));
+    assert_eq!(m.base.world_link.as_deref(), Some("world"));
+    assert_eq!(m.base.placement.translation, [0.0, 0.0, 0.5]);
+    assert_eq!(m.root_link, "trunk");
+    assert_eq!((m.dof(), m.nq(), m.nv()), (1, 8, 7));
+    assert_eq!(m.base_inertia.mass, 4.0);
+    // The world link is gone; the base link is the root frame.
+    assert!(m.frame_index("world").is_err());
+    assert_eq!(m.frames[0].name, "trunk");
+    assert_eq!(m.frames[0].body, None);
+    assert_eq!(
+        m.configuration_names(),
+        [
+            "root.x", "root.y", "root.z", "root.qx", "root.qy", "root.qz", "root.qw", "hip"
+        ]
+    );
+    assert_eq!(
+        m.velocity_names(),
+        [
+            "root.vx", "root.vy", "root.vz", "root.wx", "root.wy", "root.wz", "hip"
+        ]
+    );
+}
+
+#[test]
+fn a_base_option_makes_the_root_link_the_base() {
+    let urdf = r#"<robot name="r"><link name="a"/><link name="b"/>
+      <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint></robot>"#;
+    let fixed = Model::from_urdf_str(urdf, "r.urdf").unwrap();
+    assert_eq!((fixed.nq(), fixed.nv()), (1, 1));
+    let planar = fixed.with_base(kinodyn_model::BaseKind::Planar).unwrap();
+    assert_eq!((planar.nq(), planar.nv()), (4, 4));
+    assert_eq!(planar.root_link, "a");
+    assert_eq!(
+        planar.configuration_names(),
+        ["root_joint.x", "root_joint.y", "root_joint.theta", "j"]
+    );
+    assert_eq!(planar.base.joint, None);
+}

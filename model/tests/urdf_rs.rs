@@ -101,8 +101,8 @@ fn the_text_parsers_checks_hold_without_line_numbers() {
         )
     };
     assert_eq!(
-        err(&joint("floating", "")),
-        "t.urdf: joint \"j\": joint type \"floating\" is not supported (kinodyn handles fixed-base robots with revolute, continuous, prismatic and fixed joints)"
+        err(&joint("spherical", "")),
+        "t.urdf: joint \"j\": joint type \"spherical\" is not supported (kinodyn handles revolute, continuous, prismatic and fixed joints, and one floating or planar joint at the root)"
     );
     assert_eq!(
         err(&joint("revolute", r#"<axis xyz="0 0 0"/>"#)),

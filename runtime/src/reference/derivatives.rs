@@ -484,6 +484,7 @@ mod tests {
             ],
             fixed_joints: vec![],
             base_inertia: Inertia::ZERO,
+            base: crate::model::Base::FIXED,
             gravity: [0.0, 0.0, -9.81],
         }
     }

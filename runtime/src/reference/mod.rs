@@ -80,7 +80,8 @@
 //!         Frame { name: "base".into(), body: None, placement: Pose::IDENTITY },
 //!         Frame { name: "arm".into(), body: Some(0), placement: Pose::IDENTITY },
 //!     ],
-//!     fixed_joints: vec![], base_inertia: Inertia::ZERO, gravity: [0.0, 0.0, -9.81],
+//!     fixed_joints: vec![], base_inertia: Inertia::ZERO, base: kinodyn::model::Base::FIXED,
+//!     gravity: [0.0, 0.0, -9.81],
 //! };
 //! let mut reference = Reference::new(&model);
 //! let q = [0.3];

@@ -166,6 +166,7 @@ pub fn random_model(rng: &mut Rng, shape: Shape) -> Model {
         frames,
         fixed_joints: vec![],
         base_inertia: Inertia::ZERO,
+        base: kinodyn::model::Base::FIXED,
         gravity: STANDARD_GRAVITY,
     }
 }
