@@ -14,7 +14,7 @@
 use crate::algebra::F64;
 use crate::vec3::cross;
 use kinodyn_model::pose::{Mat3, Vec3, mat_mul, mat_vec, scale, transpose};
-use kinodyn_model::{JointKind, Model};
+use kinodyn_model::{BaseKind, JointKind, Model};
 
 /// One moving body, in its canonical frame.
 #[derive(Clone, Debug)]
@@ -61,13 +61,35 @@ pub struct FramePlacement {
     pub translation: Vec3,
 }
 
+/// The base body's mass properties, in the root link's frame (which is
+/// its canonical frame): the root link, the links fixed to it and, after
+/// [`group_parameters`], what the joints below it cannot feel. Only a
+/// moving base (see [`crate::root`]) makes them matter.
+#[derive(Clone, Copy, Debug)]
+pub struct RootBody {
+    /// Mass (kg), grouped.
+    pub mass: f64,
+    /// First moment `m·c` (kg m), grouped.
+    pub first_moment: Vec3,
+    /// Rotational inertia about the root origin (kg m²), grouped.
+    pub inertia: Mat3,
+    /// The root link's own mass (and its fixed links'), before grouping.
+    pub own_mass: f64,
+    /// Its own first moment, before grouping.
+    pub own_first_moment: Vec3,
+}
+
 /// The whole tree in canonical frames.
 #[derive(Clone, Debug)]
 pub struct Canonical {
     /// Bodies in model order (`parent < index`).
     pub bodies: Vec<Body>,
-    /// Number of DoFs.
+    /// Number of joint DoFs (the base's coordinates not counted).
     pub dof: usize,
+    /// How the base moves.
+    pub base: BaseKind,
+    /// The base body.
+    pub root: RootBody,
     /// Gravity in the root frame.
     pub gravity: Vec3,
     axis_frames: Vec<Mat3>,
@@ -89,19 +111,7 @@ impl Canonical {
                 let m = j.body.mass;
                 let c = mat_vec(&at, j.body.com);
                 let ic = mat_mul(&mat_mul(&at, &j.body.inertia), &a);
-                let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-                let mut io = ic;
-                for (r, row) in io.iter_mut().enumerate() {
-                    for (k, x) in row.iter_mut().enumerate() {
-                        let delta = if r == k { cc } else { 0.0 };
-                        *x += m * (delta - c[r] * c[k]);
-                    }
-                }
-                for (r, k) in [(0, 1), (0, 2), (1, 2)] {
-                    let mean = 0.5 * (io[r][k] + io[k][r]);
-                    io[r][k] = mean;
-                    io[k][r] = mean;
-                }
+                let (_, io) = shifted_to_origin(m, c, ic);
                 Body {
                     joint: j.name.clone(),
                     parent: j.parent,
@@ -125,10 +135,28 @@ impl Canonical {
                 bodies[p].children.push(i);
             }
         }
-        group_parameters(&mut bodies);
+        let b = &model.base_inertia;
+        let own = shifted_to_origin(b.mass, b.com, b.inertia);
+        let mut root = RootBody {
+            mass: b.mass,
+            first_moment: own.0,
+            inertia: own.1,
+            own_mass: b.mass,
+            own_first_moment: own.0,
+        };
+        let (m, h, inertia) = group_parameters(&mut bodies);
+        root.mass += m;
+        for k in 0..3 {
+            root.first_moment[k] += h[k];
+            for l in 0..3 {
+                root.inertia[k][l] += inertia[k][l];
+            }
+        }
         Canonical {
             bodies,
             dof: model.dof(),
+            base: model.base.kind,
+            root,
             gravity: model.gravity,
             axis_frames,
         }
@@ -154,6 +182,26 @@ impl Canonical {
 
 const IDENTITY: Mat3 = kinodyn_model::pose::IDENTITY3;
 
+/// The first moment `m·c` and the rotational inertia about the origin of a
+/// body of mass `m`, centre of mass `c` and inertia `ic` about `c`
+/// (parallel-axis theorem, made exactly symmetric).
+fn shifted_to_origin(m: f64, c: Vec3, ic: Mat3) -> (Vec3, Mat3) {
+    let cc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    let mut io = ic;
+    for (r, row) in io.iter_mut().enumerate() {
+        for (k, x) in row.iter_mut().enumerate() {
+            let delta = if r == k { cc } else { 0.0 };
+            *x += m * (delta - c[r] * c[k]);
+        }
+    }
+    for (r, k) in [(0, 1), (0, 2), (1, 2)] {
+        let mean = 0.5 * (io[r][k] + io[k][r]);
+        io[r][k] = mean;
+        io[k][r] = mean;
+    }
+    (scale(m, c), io)
+}
+
 /// Moves, leaf to root, the part of each body's inertial parameters that
 /// its joint cannot feel into the parent body (the *grouping* of inertial
 /// parameters into base parameters, Khalil & Kleinfinger 1987, in general
@@ -168,8 +216,10 @@ const IDENTITY: Mat3 = kinodyn_model::pose::IDENTITY3;
 /// * Along a translation, the whole rotational inertia about the origin moves
 ///   with the parent's orientation: it goes to the parent.
 ///
-/// What reaches the fixed base has no effect and is dropped.
-pub fn group_parameters(bodies: &mut [Body]) {
+/// What reaches the base is returned, as `(m, h, I)` in the root frame:
+/// a fixed base drops it (it has no effect), a moving one carries it.
+pub fn group_parameters(bodies: &mut [Body]) -> (f64, Vec3, Mat3) {
+    let mut at_root = (0.0, [0.0; 3], [[0.0; 3]; 3]);
     for i in (0..bodies.len()).rev() {
         let b = &mut bodies[i];
         let moved = match b.kind {
@@ -194,19 +244,28 @@ pub fn group_parameters(bodies: &mut [Body]) {
             }
         };
         let (rotation, translation, parent) = (b.rotation, b.translation, b.parent);
-        if let Some(p) = parent {
-            let (m, h, inertia) =
-                crate::mass::shift_mass_properties(&mut F64, moved, (&rotation, translation));
-            let parent = &mut bodies[p];
-            parent.mass += m;
-            for k in 0..3 {
-                parent.first_moment[k] += h[k];
-                for l in 0..3 {
-                    parent.inertia[k][l] += inertia[k][l];
-                }
+        let (m, h, inertia) =
+            crate::mass::shift_mass_properties(&mut F64, moved, (&rotation, translation));
+        let (mass, first_moment, rotational) = match parent {
+            Some(p) => {
+                let parent = &mut bodies[p];
+                (
+                    &mut parent.mass,
+                    &mut parent.first_moment,
+                    &mut parent.inertia,
+                )
+            }
+            None => (&mut at_root.0, &mut at_root.1, &mut at_root.2),
+        };
+        *mass += m;
+        for k in 0..3 {
+            first_moment[k] += h[k];
+            for l in 0..3 {
+                rotational[k][l] += inertia[k][l];
             }
         }
     }
+    at_root
 }
 
 /// A rotation `A` with `A·e_z = axis`: a signed permutation when the axis is

@@ -36,6 +36,16 @@ struct MassProperties {
 }
 
 impl MassProperties {
+    fn of_root(g: &mut Graph, canon: &Canonical) -> MassProperties {
+        let r = &canon.root;
+        MassProperties {
+            mass: g.constant(r.mass),
+            first_moment: g.v_const(r.first_moment),
+            inertia: r.inertia.map(|row| row.map(|x| g.constant(x))),
+            inertia_values: r.inertia,
+        }
+    }
+
     fn new(g: &mut Graph, body: &Body) -> MassProperties {
         MassProperties {
             mass: g.constant(body.mass),
@@ -75,9 +85,22 @@ fn project_forces<A: Algebra>(
     g: &mut A,
     canon: &Canonical,
     local: &[Transform<A::S>],
-    mut forces: Vec<Force<A::S>>,
+    forces: Vec<Force<A::S>>,
 ) -> Vec<A::S> {
+    project_forces_to_root(g, canon, local, forces, false).0
+}
+
+/// [`project_forces`], and with `to_root` the sum of the root bodies'
+/// forces moved to the base (root frame, about its origin; zero without).
+fn project_forces_to_root<A: Algebra>(
+    g: &mut A,
+    canon: &Canonical,
+    local: &[Transform<A::S>],
+    mut forces: Vec<Force<A::S>>,
+    to_root: bool,
+) -> (Vec<A::S>, Force<A::S>) {
     let zero = g.constant(0.0);
+    let mut root = ([zero; 3], [zero; 3]);
     let mut tau = vec![zero; canon.dof];
     for i in (0..canon.bodies.len()).rev() {
         let body = &canon.bodies[i];
@@ -91,9 +114,12 @@ fn project_forces<A: Algebra>(
             let (fp, np) = force_to_parent(g, local[i], (f, n));
             let (pf, pn) = forces[p];
             forces[p] = (vec3::v_add(g, pf, fp), vec3::v_add(g, pn, np));
+        } else if to_root {
+            let (fp, np) = force_to_parent(g, local[i], (f, n));
+            root = (vec3::v_add(g, root.0, fp), vec3::v_add(g, root.1, np));
         }
     }
-    tau
+    (tau, root)
 }
 
 /// A spatial force `(f, n)` about a body's origin, expressed in the parent
@@ -124,9 +150,61 @@ pub fn inverse_dynamics(
         gravity: with_gravity,
         joint_acc: Some(&jv.acc),
         mass: None,
+        root: None,
     };
     let forces = forward_forces(g, canon, &local, &pass);
     project_forces(g, canon, &local, forces)
+}
+
+/// The motion of a moving base in a Newton–Euler pass, in its own frame:
+/// the angular velocities of the two fields (equal with one), its angular
+/// acceleration and its origin's classical acceleration, gravity included
+/// (`a − Rᵀg`).
+#[derive(Clone, Copy, Debug)]
+pub struct RootMotion {
+    /// `ωᵘ`.
+    pub wu: V3,
+    /// `ωʷ`.
+    pub ww: V3,
+    /// `α`.
+    pub al: V3,
+    /// `a`.
+    pub a: V3,
+}
+
+/// Inverse dynamics on a moving base: the joint torques and the wrench
+/// `(f, n)` the base needs (base frame, about its origin), with the base in
+/// the motion `root` and the joints at `jv`.
+pub fn inverse_dynamics_on(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    root: &RootMotion,
+) -> (Vec<Id>, Force) {
+    let local = transforms(g, canon, jv);
+    let pass = Pass {
+        fields: Fields::One(&jv.vel),
+        gravity: false,
+        joint_acc: Some(&jv.acc),
+        mass: None,
+        root: Some(root),
+    };
+    let forces = forward_forces(g, canon, &local, &pass);
+    let (tau, children) = project_forces_to_root(g, canon, &local, forces, true);
+    let own = root_force(g, canon, root);
+    (tau, add_forces(g, children, own))
+}
+
+/// `a + b`.
+fn add_forces(g: &mut Graph, a: Force, b: Force) -> Force {
+    (g.v_add(a.0, b.0), g.v_add(a.1, b.1))
+}
+
+/// The base body's own Newton–Euler force in the motion `root`.
+fn root_force(g: &mut Graph, canon: &Canonical, root: &RootMotion) -> Force {
+    let mp = MassProperties::of_root(g, canon);
+    let (u, p) = spin_matrix(g, root.al, root.wu, root.ww);
+    body_force(g, &mp, root.wu, root.ww, root.al, root.a, (&u, &p))
 }
 
 /// The velocity fields of a Newton–Euler forward pass.
@@ -155,6 +233,9 @@ struct Pass<'a> {
     /// Mass properties already on the graph (`None`: each body's are built
     /// when the pass reaches it).
     mass: Option<&'a [MassProperties]>,
+    /// The motion of a moving base (`None`: the base is at rest, or
+    /// accelerates at `−g` with `gravity`).
+    root: Option<&'a RootMotion>,
 }
 
 /// The Coriolis term of a joint's rate in the body frame:
@@ -232,12 +313,17 @@ fn forward_pass<R>(
         zero
     };
     let two = matches!(pass.fields, Fields::Two { .. });
+    let (root_state, root_wu) = match pass.root {
+        None => ((zero, zero, base_acc, zero_m), zero),
+        Some(root) => {
+            let (u, _) = spin_matrix(g, root.al, root.wu, root.ww);
+            ((root.ww, root.al, root.a, u), root.wu)
+        }
+    };
     let mut forces = Vec::with_capacity(n);
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, t) = local[i];
-        let (ww_p, al_p, a_p, u_p) = body
-            .parent
-            .map_or((zero, zero, base_acc, zero_m), |p| motion[p]);
+        let (ww_p, al_p, a_p, u_p) = body.parent.map_or(root_state, |p| motion[p]);
         let (wu_p, rates) = match pass.fields {
             Fields::One(rate) => (ww_p, (rate[i], rate[i])),
             Fields::Two {
@@ -245,7 +331,7 @@ fn forward_pass<R>(
                 u_omega,
                 w_rate,
             } => (
-                body.parent.map_or(zero, |p| u_omega[p]),
+                body.parent.map_or(root_wu, |p| u_omega[p]),
                 (u_rate[i], w_rate[i]),
             ),
         };
@@ -419,10 +505,85 @@ pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> V
                 gravity: false,
                 joint_acc: None,
                 mass: Some(&mass),
+                root: None,
             };
             let forces = forward_forces(g, canon, &local, &pass);
             let doubled = project_forces(g, canon, &local, forces);
             doubled.into_iter().map(|x| g.scale(0.5, x)).collect()
+        })
+        .collect()
+}
+
+/// The Christoffel-consistent Coriolis columns on a moving base turning at
+/// `nu = (v, ω)` (base frame): for each velocity coordinate `k` — first
+/// the base's, `base_columns[k] = (linear, angular)` its unit twist, then
+/// the DoFs — the joint rows and the base wrench `(f, n)` of the
+/// polarisation `Γ(v, e_k)` (halved, as [`coriolis_columns`]). The base's
+/// part of the velocity products is the term `ω × v` of its origin's
+/// acceleration, symmetrised like the rest.
+pub fn coriolis_columns_on(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    nu: (V3, V3),
+    base_columns: &[([f64; 3], [f64; 3])],
+) -> Vec<(Vec<Id>, Force)> {
+    let local = transforms(g, canon, jv);
+    let wu = angular_velocities_from(g, canon, &local, &jv.vel, nu.1);
+    let mass: Vec<MassProperties> = canon
+        .bodies
+        .iter()
+        .map(|b| MassProperties::new(g, b))
+        .collect();
+    let zero = g.constant(0.0);
+    let zero_v = [zero; 3];
+    let columns = base_columns.len() + canon.dof;
+    (0..columns)
+        .map(|k| {
+            let (base_w, rate): ((V3, V3), Vec<Id>) = match base_columns.get(k) {
+                Some(&(lin, ang)) => (
+                    (g.v_const(lin), g.v_const(ang)),
+                    vec![zero; canon.bodies.len()],
+                ),
+                None => {
+                    let dof = k - base_columns.len();
+                    let rate = canon
+                        .bodies
+                        .iter()
+                        .map(|b| g.constant(if b.dof == dof { b.multiplier } else { 0.0 }))
+                        .collect();
+                    ((zero_v, zero_v), rate)
+                }
+            };
+            let x = g.cross(nu.1, base_w.0);
+            let y = g.cross(base_w.1, nu.0);
+            let root = RootMotion {
+                wu: nu.1,
+                ww: base_w.1,
+                al: zero_v,
+                a: g.v_add(x, y),
+            };
+            let pass = Pass {
+                fields: Fields::Two {
+                    u_rate: &jv.vel,
+                    u_omega: &wu,
+                    w_rate: &rate,
+                },
+                gravity: false,
+                joint_acc: None,
+                mass: Some(&mass),
+                root: Some(&root),
+            };
+            let forces = forward_forces(g, canon, &local, &pass);
+            let (doubled, children) = project_forces_to_root(g, canon, &local, forces, true);
+            let own = root_force(g, canon, &root);
+            let (f, n) = add_forces(g, children, own);
+            let half = |g: &mut Graph, v: V3| g.v_scale(0.5, v);
+            let wrench = (half(g, f), half(g, n));
+            (
+                doubled.into_iter().map(|x| g.scale(0.5, x)).collect(),
+                wrench,
+            )
         })
         .collect()
 }
@@ -435,6 +596,18 @@ fn angular_velocities(
     rate: &[Id],
 ) -> Vec<V3> {
     let zero = g.v_zero();
+    angular_velocities_from(g, canon, local, rate, zero)
+}
+
+/// [`angular_velocities`] with the base turning at `root` (its frame).
+fn angular_velocities_from(
+    g: &mut Graph,
+    canon: &Canonical,
+    local: &[(M3, V3)],
+    rate: &[Id],
+    root: V3,
+) -> Vec<V3> {
+    let zero = root;
     let mut w: Vec<V3> = Vec::with_capacity(canon.bodies.len());
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, _) = local[i];
@@ -536,6 +709,7 @@ pub fn body_regressors(
         gravity: true,
         joint_acc: Some(&jv.acc),
         mass: None,
+        root: None,
     };
     let units: Vec<MassProperties> = (0..PARAMETERS_PER_BODY)
         .map(|k| {
@@ -557,6 +731,26 @@ pub fn body_regressors(
 /// The joint-space mass matrix by the composite-rigid-body algorithm
 /// (full symmetric, row-major by DoF).
 pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
+    crba(g, canon, jv, false).joints
+}
+
+/// What the composite-rigid-body algorithm gives: the joint block of `H`
+/// and, for a moving base, the base's side of it.
+pub struct Crba {
+    /// `H` between the joint DoFs.
+    pub joints: Vec<Vec<Id>>,
+    /// Per DoF, the spatial momentum `(f, n)` at the base (root frame, about
+    /// its origin) of the whole tree at a unit rate of that DoF: the base
+    /// rows of `H`'s column, before the base's subspace selects them.
+    pub root_columns: Vec<Force>,
+    /// The composite mass properties `(m, h, I)` of everything, the base
+    /// body included, in the root frame.
+    pub total: (Id, V3, M3),
+}
+
+/// The composite-rigid-body algorithm; with `to_root`, also the base's side
+/// ([`Crba::root_columns`], [`Crba::total`]; zero without).
+pub fn crba(g: &mut Graph, canon: &Canonical, jv: &JointValues, to_root: bool) -> Crba {
     let local = transforms(g, canon, jv);
     let n = canon.bodies.len();
     // Composite (m, h, I) of each subtree in its root body's frame.
@@ -581,6 +775,23 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
     }
     let zero = g.constant(0.0);
     let one = g.constant(1.0);
+    let zero_v = [zero; 3];
+    let mut total = (zero, zero_v, [zero_v; 3]);
+    if to_root {
+        let r = MassProperties::of_root(g, canon);
+        total = (r.mass, r.first_moment, r.inertia);
+        for i in 0..n {
+            if canon.bodies[i].parent.is_none() {
+                let (r, t) = local[i];
+                let moved = mass::shift_mass_properties(g, composite[i], (&r, t));
+                let m = g.add(total.0, moved.0);
+                let h = g.v_add(total.1, moved.1);
+                let inertia = mass::symmetric_matrix(|r, c| g.add(total.2[r][c], moved.2[r][c]));
+                total = (m, h, inertia);
+            }
+        }
+    }
+    let mut root_columns = vec![(zero_v, zero_v); canon.dof];
     let mut h = vec![vec![zero; canon.dof]; canon.dof];
     for i in 0..n {
         let body = &canon.bodies[i];
@@ -614,11 +825,24 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
                 (f, nm) = force_to_parent(g, local[k], (f, nm));
                 j = Some(p);
             } else {
+                if to_root {
+                    let (fr, nr) = force_to_parent(g, local[k], (f, nm));
+                    let (fr, nr) = (
+                        g.v_scale(body.multiplier, fr),
+                        g.v_scale(body.multiplier, nr),
+                    );
+                    let (cf, cn) = root_columns[body.dof];
+                    root_columns[body.dof] = (g.v_add(cf, fr), g.v_add(cn, nr));
+                }
                 j = None;
             }
         }
     }
-    h
+    Crba {
+        joints: h,
+        root_columns,
+        total,
+    }
 }
 
 /// Kinetic energy `T = Σᵢ ½ mᵢ vᵢ·vᵢ + vᵢ·(ωᵢ × hᵢ) + ½ ωᵢᵀ Iᵢ ωᵢ` from
@@ -627,13 +851,29 @@ pub fn mass_matrix(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Ve
 /// parameters leave `T` unchanged: what grouping moves has the same kinetic
 /// energy on the parent, and what reaches the base does not move.
 pub fn kinetic_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Id {
+    kinetic_energy_from(g, canon, jv, None)
+}
+
+/// [`kinetic_energy`] on a base moving at `root = (ω, v)` (its frame; `v`
+/// the velocity of its origin), the base body's own energy included.
+pub fn kinetic_energy_from(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    root: Option<(V3, V3)>,
+) -> Id {
     let local = transforms(g, canon, jv);
     let zero = g.v_zero();
     let mut velocity: Vec<(V3, V3)> = Vec::with_capacity(canon.bodies.len());
     let mut terms = Vec::new();
+    let start = root.unwrap_or((zero, zero));
+    if let Some((w, v)) = root {
+        let mp = MassProperties::of_root(g, canon);
+        body_energy(g, &mp, (w, v), &mut terms);
+    }
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, t) = local[i];
-        let (w_p, v_p) = body.parent.map_or((zero, zero), |p| velocity[p]);
+        let (w_p, v_p) = body.parent.map_or(start, |p| velocity[p]);
         let lever = g.cross(w_p, t);
         let at_origin = g.v_add(v_p, lever);
         let mut w = g.mt_v(&r, w_p);
@@ -645,14 +885,19 @@ pub fn kinetic_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Id 
         }
         velocity.push((w, v));
         let mp = MassProperties::new(g, body);
-        let vv = g.v_dot(v, v);
-        terms.push((g.mul(mp.mass, vv), 0.5));
-        let wh = g.cross(w, mp.first_moment);
-        terms.push((g.v_dot(v, wh), 1.0));
-        let iw = g.m_v(&mp.inertia, w);
-        terms.push((g.v_dot(w, iw), 0.5));
+        body_energy(g, &mp, (w, v), &mut terms);
     }
     g.linear(0.0, &terms)
+}
+
+/// The terms of `½ m v·v + v·(ω × h) + ½ ωᵀ I ω`, pushed onto `terms`.
+fn body_energy(g: &mut Graph, mp: &MassProperties, (w, v): (V3, V3), terms: &mut Vec<(Id, f64)>) {
+    let vv = g.v_dot(v, v);
+    terms.push((g.mul(mp.mass, vv), 0.5));
+    let wh = g.cross(w, mp.first_moment);
+    terms.push((g.v_dot(v, wh), 1.0));
+    let iw = g.m_v(&mp.inertia, w);
+    terms.push((g.v_dot(w, iw), 0.5));
 }
 
 /// Potential energy `U = −Σ gᵀ (mᵢ pᵢ + Rᵢ hᵢ)` of every body's own mass

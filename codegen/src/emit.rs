@@ -26,15 +26,17 @@ use crate::stats::OpCount;
 /// lowered program (`program` is `Program::new(graph, &f.roots())`), in
 /// plain `f64`.
 pub fn lowered(program: &Program, f: &Function, n: usize) -> TokenStream {
-    lowered_with(&backend::F64, program, f, n)
+    lowered_with(&backend::F64, program, f, n, n)
 }
 
-/// [`lowered`] through `backend`.
+/// [`lowered`] through `backend`; `q` has `nq` entries, every other
+/// joint-space array `n` (they differ on a floating base).
 pub fn lowered_with(
     backend: &dyn Backend,
     program: &Program,
     f: &Function,
     n: usize,
+    nq: usize,
 ) -> TokenStream {
     let names = Names::new(backend, &f.args, n, program);
     let scalar = backend.scalar();
@@ -69,9 +71,11 @@ pub fn lowered_with(
                 }
             }
             _ => {
-                params.push(quote! { #name: &[#scalar; #n_lit] });
+                let len = if matches!(a, Arg::Q) { nq } else { n };
+                let len_lit = Literal::usize_unsuffixed(len);
+                params.push(quote! { #name: &[#scalar; #len_lit] });
                 if used {
-                    let elements = (0..n).map(|i| {
+                    let elements = (0..len).map(|i| {
                         let v = array_var(a, i);
                         if used_vars.contains(&v) {
                             let id = names.var(v);

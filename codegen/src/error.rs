@@ -55,6 +55,8 @@ pub enum Where {
     Control,
     /// The lane count (`batch = L`, `Builder::batch`).
     Batch,
+    /// The base option (`base = floating`, `Builder::base`).
+    Base,
     /// The output file (`Builder::write`).
     Output,
 }

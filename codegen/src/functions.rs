@@ -9,6 +9,7 @@ pub use crate::function::{Arg, Function, MAX_DOF, Output, Ret, Shape};
 use crate::kinematics::{self, JointValues};
 use crate::registry::{Context, Dim, Dims, Sizes};
 use crate::regressor::Identification;
+use crate::root::Root;
 use kinodyn_model::{Error, Model};
 
 pub use crate::registry::Kind;
@@ -87,17 +88,22 @@ impl Functions {
         }
         let canon = Canonical::new(model);
         let n = model.dof();
+        let (nq, nv) = (model.nq(), model.nv());
+        let (bq, bv) = (model.base.kind.nq(), model.base.kind.nv());
         let mut g = Graph::new();
-        let dof_vars = |g: &mut Graph, v: fn(u16) -> Var| -> Vec<Id> {
-            (0..n).map(|i| g.var(v(i as u16))).collect()
+        let vars = |g: &mut Graph, len: usize, v: fn(u16) -> Var| -> Vec<Id> {
+            (0..len).map(|i| g.var(v(i as u16))).collect()
         };
-        let q = dof_vars(&mut g, Var::Q);
-        let qd = dof_vars(&mut g, Var::Qd);
-        let qdd = dof_vars(&mut g, Var::Qdd);
+        // The base's coordinates first, then the DoFs' (docs/conventions.md).
+        let q = vars(&mut g, nq, Var::Q);
+        let qd = vars(&mut g, nv, Var::Qd);
+        let qdd = vars(&mut g, nv, Var::Qdd);
+        let root = Root::new(&mut g, model, &q[..bq], &qd[..bv], &qdd[..bv]);
+        let (q, qd, qdd) = (&q[bq..], &qd[bv..], &qdd[bv..]);
         let zeros = vec![g.constant(0.0); n];
-        let jv = JointValues::new(&mut g, &canon, &q, &qd, &qdd);
-        let jv_velocity = JointValues::new(&mut g, &canon, &q, &qd, &zeros);
-        let jv_static = JointValues::new(&mut g, &canon, &q, &zeros, &zeros);
+        let jv = JointValues::new(&mut g, &canon, q, qd, qdd);
+        let jv_velocity = JointValues::new(&mut g, &canon, q, qd, &zeros);
+        let jv_static = JointValues::new(&mut g, &canon, q, &zeros, &zeros);
 
         let placement = canon.frame(model, frame);
         let on_path = kinematics::path_to_root(&canon, placement.body);
@@ -110,7 +116,8 @@ impl Functions {
             .any(|k| k.entry().outputs.iter().any(|(_, d)| d.needs_base()))
             || control.is_some_and(|c| c.needs_identification());
         let identification = needs_identification.then(|| Identification::analyse(model, &canon));
-        let mut sizes = Sizes::new(n, canon.bodies.len());
+        let mut sizes = Sizes::new(nv, canon.bodies.len());
+        sizes.nq = nq;
         sizes.base_parameters = identification.as_ref().map(|i| i.base.columns.len());
         let mut functions = Vec::new();
         for kind in kinds {
@@ -125,6 +132,7 @@ impl Functions {
                 velocity: &jv_velocity,
                 position: &jv_static,
                 identification: identification.as_ref(),
+                root: root.as_ref(),
             };
             let roots = (entry.build)(&mut cx);
             let outputs = entry
@@ -140,7 +148,7 @@ impl Functions {
             functions.push(Function {
                 ret: Ret::Arrays,
                 name: entry.name,
-                doc: entry.doc_for(ee, n),
+                doc: entry.doc_for(ee, nv),
                 notes: Vec::new(),
                 args: entry.params.iter().map(|&p| Arg::from(p)).collect(),
                 outputs,

@@ -203,6 +203,30 @@ pub fn jdot_qd(
     frame_origin: V3,
     frame_body: Option<usize>,
 ) -> [Id; 6] {
+    let zero = g.v_zero();
+    jdot_qd_from(
+        g,
+        canon,
+        jv,
+        poses,
+        frame_origin,
+        frame_body,
+        (zero, zero, zero),
+    )
+}
+
+/// [`jdot_qd`] with the root moving: `root = (ω, α, a)` of the root origin
+/// in the coordinates of `poses` (a moving base's frame, see
+/// [`crate::root`]); the fixed base is at rest.
+pub fn jdot_qd_from(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    poses: &[Option<(M3, V3)>],
+    frame_origin: V3,
+    frame_body: Option<usize>,
+    root: (V3, V3, V3),
+) -> [Id; 6] {
     let on = path_to_root(canon, frame_body);
     let n = canon.bodies.len();
     // (ω, α, a) of each body origin on the path, world coordinates.
@@ -216,7 +240,7 @@ pub fn jdot_qd(
         let (_, origin) = poses[i].expect("pose on the path");
         let zero = g.v_zero();
         let (w_p, al_p, a_p, o_p) = match body.parent {
-            None => (zero, zero, zero, zero),
+            None => (root.0, root.1, root.2, zero),
             Some(p) => {
                 let (w, al, a) = state[p].expect("parent state");
                 let (_, o) = poses[p].expect("parent pose");
@@ -241,8 +265,8 @@ pub fn jdot_qd(
     }
     let (a, al) = match frame_body.and_then(|b| state[b].map(|s| (b, s))) {
         None => {
-            let z = g.v_zero();
-            (z, z)
+            let (w, al, a) = root;
+            (point_acceleration(g, a, al, w, frame_origin), al)
         }
         Some((b, (w, al, a))) => {
             let (_, o) = poses[b].expect("frame body pose");

@@ -39,6 +39,7 @@ mod kinematics;
 mod lower;
 mod mass;
 mod reuse;
+mod root;
 mod simplify;
 mod solve;
 mod vec3;

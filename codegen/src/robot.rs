@@ -49,6 +49,10 @@ pub struct RobotSpec {
     /// With `Some(L)`, every function also as `<function>_batch`, `L`
     /// configurations per call in SIMD lanes (`1 ≤ L ≤` [`MAX_LANES`]).
     pub batch: Option<usize>,
+    /// The base, when given as an option (Pinocchio's `root_joint`): the
+    /// root link becomes a floating or planar base body. `None` keeps the
+    /// URDF's (fixed, or its floating/planar root joint).
+    pub base: Option<kinodyn_model::BaseKind>,
 }
 
 /// The most lanes of a batch.
@@ -157,6 +161,7 @@ impl RobotSpec {
             scalar: Scalar::F64,
             no_std: false,
             batch: None,
+            base: None,
         }
     }
 }
@@ -253,14 +258,20 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         let e = spec_error(message);
         defects.push(Defect::with_model(Where::Batch, message, e));
     }
-    if model.base.kind.is_moving() {
-        let message = format!(
-            "the model has a {} base (joint \"{}\"); the generator does not emit code for moving bases yet",
-            model.base.kind.name(),
-            model.base.joint.as_deref().unwrap_or("root_joint")
-        );
-        let e = spec_error(&message);
-        defects.push(Defect::with_model(Where::Urdf, message, e));
+    let based = match spec.base {
+        None => Ok(std::borrow::Cow::Borrowed(model)),
+        Some(kind) => model.with_base(kind).map(std::borrow::Cow::Owned),
+    };
+    match &based {
+        Err(e) => defects.push(Defect::with_model(
+            Where::Base,
+            e.kind.to_string(),
+            e.clone(),
+        )),
+        Ok(model) if model.base.kind.is_moving() => {
+            defects.extend(moving_base_defects(model, spec, &spec_error));
+        }
+        Ok(_) => {}
     }
     if let Some(control) = &spec.control {
         defects.extend(fit(model.dof(), control, |message| spec_error(message)));
@@ -287,6 +298,40 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         );
         let e = model.error(ErrorKind::TooLarge { what: what.clone() });
         defects.push(Defect::with_model(at, e.kind.to_string(), e));
+    }
+    defects
+}
+
+/// What a floating or planar base cannot serve yet: the functions whose
+/// registry entry is not built for it (derivatives, regressors) and the
+/// control laws.
+fn moving_base_defects(
+    model: &Model,
+    spec: &RobotSpec,
+    spec_error: &dyn Fn(&str) -> Error,
+) -> Vec<Defect> {
+    let kind = model.base.kind.name();
+    let mut defects = Vec::new();
+    let unserved: Vec<&str> = spec
+        .functions
+        .iter()
+        .filter(|k| !k.entry().moving_base)
+        .map(|k| k.name())
+        .collect();
+    if !unserved.is_empty() {
+        let message = format!(
+            "{} not generated on a {kind} base yet; leave them out of `functions` (a {kind} base serves the kinematics, dynamics, energy and centroidal groups)",
+            unserved.join(", ")
+        );
+        let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Functions, message, e));
+    }
+    if spec.control.is_some() {
+        let message = format!(
+            "control laws are not generated on a {kind} base yet; leave out `task`, `constraint` and `control`"
+        );
+        let e = spec_error(&message);
+        defects.push(Defect::with_model(Where::Control, message, e));
     }
     defects
 }
@@ -377,12 +422,20 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     }
     let name = text::ident(&spec.name, "Rust type name")
         .map_err(|message| model.error(kinodyn_model::ErrorKind::Spec { message }))?;
-    let mut model = model.clone();
+    let mut model = match spec.base {
+        None => model.clone(),
+        Some(kind) => model.with_base(kind)?,
+    };
     if let Some(g) = spec.gravity {
         model.gravity = g;
     }
-    let functions =
-        Functions::build_with(&model, &spec.ee, &spec.functions, spec.control.as_ref())?;
+    // The default list on a moving base adds the centroidal group.
+    let kinds = if spec.functions == Kind::defaults() {
+        Kind::defaults_for(model.base.kind)
+    } else {
+        spec.functions.clone()
+    };
+    let functions = Functions::build_with(&model, &spec.ee, &kinds, spec.control.as_ref())?;
     // Each function lowered once: its count guards the size, heads the
     // file and is what emission prints.
     let programs: Vec<Program> = functions
@@ -404,11 +457,12 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     }
     let n = model.dof();
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
+    let (nq, nv) = (model.nq(), model.nv());
     let mut fns: Vec<TokenStream> = functions
         .functions
         .iter()
         .zip(&programs)
-        .map(|(f, program)| emit::lowered_with(spec.scalar.backend(), program, f, n))
+        .map(|(f, program)| emit::lowered_with(spec.scalar.backend(), program, f, nv, nq))
         .collect();
     if let Some(lanes) = spec.batch {
         let batch = crate::backend::Batch {
@@ -420,7 +474,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
                 .functions
                 .iter()
                 .zip(&programs)
-                .map(|(f, program)| emit::lowered_with(&batch, program, f, n)),
+                .map(|(f, program)| emit::lowered_with(&batch, program, f, nv, nq)),
         );
     }
     // Placeholders of the registered functions left out: calling one is a
@@ -428,7 +482,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     fns.extend(
         Kind::ALL
             .into_iter()
-            .filter(|k| !spec.functions.contains(k))
+            .filter(|k| !kinds.contains(k))
             .map(|k| emit::left_out(spec.scalar.backend(), k, &functions.sizes)),
     );
     let joint_names = model.dof_names().into_iter().map(text::string_literal);
@@ -475,10 +529,33 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .identification
         .as_ref()
         .map_or_else(TokenStream::new, identification_constants);
+    let base = if model.base.kind.is_moving() {
+        let (nq_lit, nv_lit) = (Literal::usize_unsuffixed(nq), Literal::usize_unsuffixed(nv));
+        let kind = text::string_literal(model.base.kind.name());
+        let q_names = model.configuration_names();
+        let v_names = model.velocity_names();
+        let q_names = q_names.iter().map(|n| text::string_literal(n));
+        let v_names = v_names.iter().map(|n| text::string_literal(n));
+        quote! {
+            /// The base: `floating` or `planar`.
+            pub const BASE: &'static str = #kind;
+            /// Entries of the configuration `q`: the base's, then `DOF`.
+            pub const NQ: usize = #nq_lit;
+            /// Entries of the velocity `v` (and of `v̇`, `τ`, each side of `H`).
+            pub const NV: usize = #nv_lit;
+            /// Names of the entries of `q`.
+            pub const CONFIGURATION_NAMES: [&'static str; #nq_lit] = [#(#q_names),*];
+            /// Names of the entries of `v`.
+            pub const VELOCITY_NAMES: [&'static str; #nv_lit] = [#(#v_names),*];
+        }
+    } else {
+        TokenStream::new()
+    };
     let inherent = quote! {
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
-            /// Degrees of freedom.
+            #base
+            /// Degrees of freedom of the joints (the base's not counted).
             pub const DOF: usize = #n_lit;
             /// Joint names, in the order of every vector and matrix index.
             pub const JOINT_NAMES: [&'static str; #n_lit] = [#(#joint_names),*];
@@ -501,7 +578,8 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             #(#fns)*
         }
     };
-    let traits = if spec.no_std {
+    // The runtime traits take one size for `q` and `v`: not on a moving base yet.
+    let traits = if spec.no_std || model.base.kind.is_moving() {
         TokenStream::new()
     } else {
         trait_impls(
@@ -519,8 +597,15 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             model.source.path, model.source.hash, model.name, n, spec.ee
         ),
         format!("Gravity: {:?} m/s².", model.gravity),
+
         "Multiply–adds through `mul_add`: fused where the build enables FMA (`-C target-cpu=native`), `a * b + c` otherwise; the two builds' results differ in the last bits.".to_string(),
     ];
+    if model.base.kind.is_moving() {
+        header.push(format!(
+            "Base: {} (q: {nq} entries, v: {nv}; the base's coordinates first).",
+            model.base.kind.name()
+        ));
+    }
     if !model.is_document_order() {
         header.push("Joint order: JOINT_NAMES, not the URDF's document order.".to_string());
     }
