@@ -30,6 +30,8 @@ pub struct Options<'a> {
     pub scalar: Scalar,
     /// Lanes of the `_batch` functions, if any.
     pub batch: Option<usize>,
+    /// `--base`, when given.
+    pub base: Option<kinodyn_codegen::model::BaseKind>,
     /// Without the trait impls, for a `#![no_std]` crate.
     pub no_std: bool,
     /// The end-effector task of the control laws (`None`: pose when any
@@ -64,6 +66,7 @@ pub fn run(opts: &Options) -> Result<()> {
     spec.max_ops = opts.max_ops;
     spec.scalar = opts.scalar;
     spec.batch = opts.batch;
+    spec.base = opts.base;
     spec.no_std = opts.no_std;
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();

@@ -120,6 +120,11 @@ enum Cmd {
         /// (1 to 16; arguments and results get a trailing lane index).
         #[arg(long, value_name = "L")]
         batch: Option<usize>,
+        /// The base, as Pinocchio's root_joint: fixed, floating (q = [x, y, z, qx, qy, qz, qw,
+        /// joints], v = [v, ω, joints] in the base frame) or planar (q = [x, y, θ, joints])
+        /// [default: the URDF's].
+        #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
+        base: Option<kinodyn_codegen::model::BaseKind>,
         /// Code for a #![no_std] crate (kinodyn without its std feature): the inherent
         /// functions and constants only, no kinodyn::Robot impl.
         #[arg(long)]
@@ -352,6 +357,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             functions,
             scalar,
             batch,
+            base,
             no_std,
             task,
             constraints,
@@ -367,6 +373,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             functions: functions.as_ref().map(|f| f.0.as_slice()),
             scalar: *scalar,
             batch: *batch,
+            base: *base,
             no_std: *no_std,
             task: *task,
             constraints,

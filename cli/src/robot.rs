@@ -211,6 +211,18 @@ pub fn parse_scalar(text: &str) -> std::result::Result<kinodyn_codegen::robot::S
     })
 }
 
+/// `fixed`, `floating` or `planar` → the base (clap value parser), the
+/// macro's `base = …`.
+pub fn parse_base(text: &str) -> std::result::Result<kinodyn_codegen::model::BaseKind, String> {
+    let name = text.trim();
+    kinodyn_codegen::model::BaseKind::from_name(name).ok_or_else(|| {
+        format!(
+            "unknown base \"{}\" (fixed, floating or planar)",
+            shown_name(name)
+        )
+    })
+}
+
 /// Every task kind, in the order messages list them.
 pub const TASKS: [TaskKind; 2] = [TaskKind::Position, TaskKind::Pose];
 

@@ -132,6 +132,15 @@ impl Builder {
         self
     }
 
+    /// The base (Pinocchio's `root_joint`): the root link becomes a
+    /// floating or planar base body, `q` and `v` start with its
+    /// coordinates (`NQ`, `NV`; docs/conventions.md). Refused on a URDF
+    /// whose root joint is already floating or planar.
+    pub fn base(mut self, kind: kinodyn_model::BaseKind) -> Builder {
+        self.options.spec.base = Some(kind);
+        self
+    }
+
     /// The largest operation count of one generated function (default
     /// [`crate::robot::DEFAULT_MAX_OPS`]).
     pub fn max_ops(mut self, ops: usize) -> Builder {

@@ -47,6 +47,8 @@ mod vec3;
 pub use builder::Builder;
 pub use error::Error;
 pub use expr::{Graph, Id, Node, Var};
+/// The model stage (re-exported for the base option: `model::BaseKind`).
+pub use kinodyn_model as model;
 /// The order of the generalised coordinates ([`Builder::joint_order`]).
 pub use kinodyn_model::JointOrder;
 
