@@ -14,6 +14,15 @@
 //!   `a' = ⁱX_parent a_parent + cᵢ`, `q̈[dᵢ] = (uᵢ − Uᵢᵀ a') / Dᵢ`,
 //!   `aᵢ = a' + Sᵢ q̈[dᵢ]`.
 //!
+//! A moving base is the root of the articulated tree, a joint with
+//! several columns `S_B` (constant in the base frame): pass 1 starts with
+//! its velocity, inertia `IA_B = I_B` and bias `pA_B = v_B ×* I_B v_B`; pass 2
+//! ends with the whole robot articulated at the base; pass 3 starts by
+//! solving the base's `D v̇_B = u − Uᵀ a'` with `U = IA_B S_B`, `D = S_Bᵀ U`,
+//! `u = τ_B − S_Bᵀ pA_B` and `a' = ᴮX_world a₀` (by Cholesky of `D`, 6 x 6 for
+//! a free flyer, 3 x 3 planar), and `a_B = a' + S_B v̇_B` is the root bodies'
+//! parent acceleration.
+//!
 //! ABA gives each joint its own acceleration; a mimic joint shares its DoF's,
 //! a constraint ABA cannot express. Then H (CRBA) and C q̇ + g (RNEA) are
 //! computed and `H q̈ = τ − C q̇ − g` is solved by an in-place Cholesky
@@ -21,9 +30,43 @@
 
 use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 
-use super::kinematics::{kinematics_step, velocity_step};
+use super::kinematics::{base_kinematics_step, base_velocity_step, kinematics_step, velocity_step};
 use super::spatial::{Force, Motion};
-use super::{Data, Reference, SpatialModel, check_len};
+use super::{Data, Reference, SpatialModel};
+
+/// Pass 1 for a moving base.
+fn base_velocity_pass_step(model: &SpatialModel, data: &mut Data, q: &[f64], qd: &[f64]) {
+    base_kinematics_step(model, data, q);
+    base_velocity_step(model, data, qd);
+    let inertia = &model.base.inertia;
+    data.base.articulated = inertia.matrix();
+    data.base.articulated_bias = data.base.v.cross_force(&inertia.apply(&data.base.v));
+}
+
+/// Pass 3 for a moving base: `v̇_B` into `qdd`, `a_B` into `data.base.a`.
+fn base_acceleration_step(model: &SpatialModel, data: &mut Data, tau: &[f64], qdd: &mut [f64]) {
+    let base = &mut data.base;
+    let gravity = Motion::new(-model.gravity, Vector3::zeros());
+    let a = base.world_from_base.inv_act_motion(&gravity);
+    let columns = &model.base.subspace;
+    for (k, sk) in columns.iter().enumerate() {
+        let u = Force::from_vector(&(base.articulated * sk.to_vector()));
+        for (r, sr) in columns.iter().enumerate() {
+            base.aba_d[(r, k)] = sr.dot(&u);
+        }
+        base.aba_u[k] = tau[k] - sk.dot(&base.articulated_bias) - a.dot(&u);
+    }
+    base.a = a;
+    if cholesky_factor(&base.aba_d, &mut base.aba_factor) {
+        cholesky_substitute(&base.aba_factor, base.aba_u.as_mut_slice());
+    } else {
+        base.aba_u.fill(f64::NAN);
+    }
+    for (k, sk) in columns.iter().enumerate() {
+        qdd[k] = base.aba_u[k];
+        base.a += *sk * base.aba_u[k];
+    }
+}
 
 /// Pass 1 for body `i`.
 fn velocity_pass_step(model: &SpatialModel, data: &mut Data, i: usize, q: &[f64], qd: &[f64]) {
@@ -46,23 +89,38 @@ fn articulated_inertia_step(model: &SpatialModel, data: &mut Data, i: usize, tau
     data.aba_u[i] = u_vec;
     data.aba_d[i] = d;
     data.aba_tau[i] = u;
-    if let Some(p) = body.parent {
-        let passed: Matrix6<f64> = inertia - u_vec * u_vec.transpose() / d;
-        let bias = data.articulated_bias[i].to_vector()
-            + passed * data.velocity_product[i].to_vector()
-            + u_vec * (u / d);
-        let x = &data.parent_from_body[i];
-        let xf = x.force_matrix();
-        data.articulated[p] += xf * passed * xf.transpose();
-        let carried = x.act_force(&Force::from_vector(&bias));
-        data.articulated_bias[p] += carried;
+    // The root bodies of a fixed base pass nothing on.
+    if body.parent.is_none() && !model.base.is_moving() {
+        return;
+    }
+    let passed: Matrix6<f64> = inertia - u_vec * u_vec.transpose() / d;
+    let bias = data.articulated_bias[i].to_vector()
+        + passed * data.velocity_product[i].to_vector()
+        + u_vec * (u / d);
+    let x = &data.parent_from_body[i];
+    let xf = x.force_matrix();
+    let carried_inertia = xf * passed * xf.transpose();
+    let carried = x.act_force(&Force::from_vector(&bias));
+    match body.parent {
+        Some(p) => {
+            data.articulated[p] += carried_inertia;
+            data.articulated_bias[p] += carried;
+        }
+        None => {
+            data.base.articulated += carried_inertia;
+            data.base.articulated_bias += carried;
+        }
     }
 }
 
 /// Pass 3 for body `i`.
 fn acceleration_step(model: &SpatialModel, data: &mut Data, i: usize, qdd: &mut DVector<f64>) {
     let body = &model.bodies[i];
-    let base = Motion::new(-model.gravity, Vector3::zeros());
+    let base = if model.base.is_moving() {
+        data.base.a
+    } else {
+        Motion::new(-model.gravity, Vector3::zeros())
+    };
     let parent_acceleration = body.parent.map_or(base, |p| data.a[p]);
     let a =
         data.parent_from_body[i].inv_act_motion(&parent_acceleration) + data.velocity_product[i];
@@ -141,17 +199,16 @@ impl Reference {
     /// `mass_matrix`, `nonlinear_effects`, `tau` (with τ − C q̇ − g) and `cholesky`.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not [`Reference::nv`].
     pub fn compute_forward_dynamics(
         &mut self,
         q: &[f64],
         qd: &[f64],
         tau: &[f64],
     ) -> &DVector<f64> {
-        let n = self.spatial.dof;
-        check_len("q", q, n);
-        check_len("qd", qd, n);
-        check_len("tau", tau, n);
+        self.spatial.check_q(q);
+        self.spatial.check_v("qd", qd);
+        self.spatial.check_v("tau", tau);
         if self.spatial.has_mimic {
             self.compute_mass_matrix(q);
             self.compute_nonlinear_effects(q, qd);
@@ -173,6 +230,10 @@ impl Reference {
         }
         let Reference { spatial, data, .. } = self;
         let nb = spatial.bodies.len();
+        let moving = spatial.base.is_moving();
+        if moving {
+            base_velocity_pass_step(spatial, data, q, qd);
+        }
         for i in 0..nb {
             velocity_pass_step(spatial, data, i, q, qd);
         }
@@ -180,6 +241,9 @@ impl Reference {
             articulated_inertia_step(spatial, data, i, tau);
         }
         let mut qdd = std::mem::take(&mut data.qdd);
+        if moving {
+            base_acceleration_step(spatial, data, tau, qdd.as_mut_slice());
+        }
         for i in 0..nb {
             acceleration_step(spatial, data, i, &mut qdd);
         }

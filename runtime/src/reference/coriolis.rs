@@ -31,12 +31,48 @@
 //! * **Backward pass**, body `k` from the leaves (its composites are
 //!   complete): the entries above for every ancestor `a`, then `Ic` and `Bc`
 //!   added into the parent's.
+//!
+//! A moving base is a joint with several columns `S_B` (constant in the
+//! base frame, so `Ṡ_B = v_B × S_B` in the world) that is an ancestor of
+//! every body: each body's step also pairs its joint with every base
+//! column, and last the base block pairs the base columns with each other,
+//! `C[a][k] = S_aᵀ (Ic_B Ṡ_k + Bc_B S_k)` for every pair of base columns,
+//! `Ic_B`, `Bc_B` the composites of the whole robot.
 
 use nalgebra::DMatrix;
 
-use super::kinematics::{kinematics_step, velocity_step};
-use super::spatial::{Force, Motion};
-use super::{Data, Reference, SpatialModel, check_len};
+use nalgebra::Matrix6;
+
+use super::kinematics::{base_kinematics_step, base_velocity_step, kinematics_step, velocity_step};
+use super::spatial::{Force, Motion, SpatialInertia};
+use super::{Data, Reference, SpatialModel};
+
+/// The body Coriolis matrix `B = ½ (v ×* I − I v×) + ½ (I v)×̄` of a body
+/// with world-frame inertia `inertia` and velocity `v`.
+fn body_coriolis(inertia: &SpatialInertia, v: &Motion) -> Matrix6<f64> {
+    let momentum = inertia.apply(v);
+    let inertia_matrix = inertia.matrix();
+    let inertia_rate = v.cross_force_matrix() * inertia_matrix - inertia_matrix * v.cross_matrix();
+    (inertia_rate + momentum.cross_bar_matrix()) * 0.5
+}
+
+/// Forward step of a moving base: its world-frame velocity, subspace
+/// columns, their derivatives, inertia and body Coriolis matrix.
+fn base_forward_step(model: &SpatialModel, data: &mut Data, q: &[f64], qd: &[f64]) {
+    base_kinematics_step(model, data, q);
+    base_velocity_step(model, data, qd);
+    let world = data.base.world_from_base;
+    let v = world.act_motion(&data.base.v);
+    for (k, s) in model.base.subspace.iter().enumerate() {
+        let s = world.act_motion(s);
+        data.base.world_subspace[k] = s;
+        data.base.world_subspace_dot[k] = v.cross(&s);
+    }
+    let inertia = world.act_inertia(&model.base.inertia);
+    data.base.world_v = v;
+    data.base.world_composite = inertia;
+    data.base.world_coriolis = body_coriolis(&inertia, &v);
+}
 
 /// Forward step of body `i`: its world-frame velocity, subspace, subspace
 /// derivative, inertia and body Coriolis matrix.
@@ -48,14 +84,11 @@ fn forward_step(model: &SpatialModel, data: &mut Data, i: usize, q: &[f64], qd: 
     let v = world.act_motion(&data.v[i]);
     let s = world.act_motion(&body.subspace);
     let inertia = world.act_inertia(&body.inertia);
-    let momentum = inertia.apply(&v);
-    let inertia_matrix = inertia.matrix();
-    let inertia_rate = v.cross_force_matrix() * inertia_matrix - inertia_matrix * v.cross_matrix();
     data.world_v[i] = v;
     data.world_subspace[i] = s;
     data.world_subspace_dot[i] = v.cross(&s);
     data.world_composite[i] = inertia;
-    data.world_coriolis[i] = (inertia_rate + momentum.cross_bar_matrix()) * 0.5;
+    data.world_coriolis[i] = body_coriolis(&inertia, &v);
 }
 
 /// Backward step of body `k`: the entries of C pairing joint `k` with itself
@@ -79,10 +112,46 @@ fn backward_step(model: &SpatialModel, data: &mut Data, k: usize, c: &mut DMatri
             c[(dk, da)] += data.world_subspace_dot[a].dot(&momentum) + s_a.dot(&b_transpose_s);
         }
     }
-    if let Some(p) = body.parent {
-        data.world_composite[p] += composite;
-        let bc = data.world_coriolis[k];
-        data.world_coriolis[p] += bc;
+    if model.base.is_moving() {
+        for (a, (s_a, s_a_dot)) in data
+            .base
+            .world_subspace
+            .iter()
+            .zip(&data.base.world_subspace_dot)
+            .enumerate()
+        {
+            c[(a, dk)] += s_a.dot(&column_force);
+            c[(dk, a)] += s_a_dot.dot(&momentum) + s_a.dot(&b_transpose_s);
+        }
+    }
+    let bc = data.world_coriolis[k];
+    match body.parent {
+        Some(p) => {
+            data.world_composite[p] += composite;
+            data.world_coriolis[p] += bc;
+        }
+        None if model.base.is_moving() => {
+            data.base.world_composite += composite;
+            data.base.world_coriolis += bc;
+        }
+        None => {}
+    }
+}
+
+/// The base block: every pair of base columns (after every body's backward step).
+fn base_backward_step(data: &Data, c: &mut DMatrix<f64>) {
+    let base = &data.base;
+    for (k, (s_k, s_k_dot)) in base
+        .world_subspace
+        .iter()
+        .zip(&base.world_subspace_dot)
+        .enumerate()
+    {
+        let column_force = base.world_composite.apply(s_k_dot)
+            + Force::from_vector(&(base.world_coriolis * s_k.to_vector()));
+        for (a, s_a) in base.world_subspace.iter().enumerate() {
+            c[(a, k)] = s_a.dot(&column_force);
+        }
     }
 }
 
@@ -90,12 +159,14 @@ impl Reference {
     /// The Coriolis matrix C(q, q̇), left in [`super::Data::coriolis`].
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or `qd.len()` not [`Reference::nv`].
     pub fn compute_coriolis(&mut self, q: &[f64], qd: &[f64]) -> &DMatrix<f64> {
-        let n = self.spatial.dof;
-        check_len("q", q, n);
-        check_len("qd", qd, n);
+        self.spatial.check_q(q);
+        self.spatial.check_v("qd", qd);
         let Reference { spatial, data, .. } = self;
+        if spatial.base.is_moving() {
+            base_forward_step(spatial, data, q, qd);
+        }
         for i in 0..spatial.bodies.len() {
             forward_step(spatial, data, i, q, qd);
         }
@@ -104,6 +175,7 @@ impl Reference {
         for k in (0..spatial.bodies.len()).rev() {
             backward_step(spatial, data, k, &mut c);
         }
+        base_backward_step(data, &mut c);
         data.coriolis = c;
         &data.coriolis
     }

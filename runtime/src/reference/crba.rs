@@ -9,14 +9,19 @@
 //!   frame on the way) `H[dᵢ][dⱼ]` and `H[dⱼ][dᵢ]` receive `Sⱼᵀ F`. Finally
 //!   `Ic_parent += ᵖXᵢ Icᵢ`.
 //!
+//! A moving base is the last ancestor of every body: `F` moved into the base
+//! frame gives `H[B][dᵢ] = S_Bᵀ F`, and once every body has passed its
+//! composite to the base, the base block is `H[B][B] = S_Bᵀ Ic_B S_B` with
+//! `Ic_B` the inertia of the whole robot in the base frame.
+//!
 //! Joints in different branches do not couple. Mimic joints add every
 //! joint pair's product into their DoFs' entries (so a DoF driving joints
 //! `i` and ancestor `j` gets both `(i, j)` and `(j, i)` on its diagonal).
 
 use nalgebra::DMatrix;
 
-use super::kinematics::kinematics_step;
-use super::{Data, Reference, SpatialModel, check_len};
+use super::kinematics::{base_kinematics_step, kinematics_step};
+use super::{Data, Reference, SpatialModel};
 
 /// Backward step of body `i`: its column of H, then its composite inertia
 /// into the parent's.
@@ -34,9 +39,35 @@ fn backward_step(model: &SpatialModel, data: &mut Data, i: usize, h: &mut DMatri
         h[(di, dj)] += entry;
         h[(dj, di)] += entry;
     }
-    if let Some(p) = body.parent {
-        let carried = data.parent_from_body[i].act_inertia(&data.composite[i]);
-        data.composite[p] += carried;
+    if model.base.is_moving() {
+        // `j` is the root body of `i`'s branch: into the base frame.
+        force = data.parent_from_body[j].act_force(&force);
+        for (k, s) in model.base.subspace.iter().enumerate() {
+            let entry = s.dot(&force);
+            h[(di, k)] += entry;
+            h[(k, di)] += entry;
+        }
+    }
+    match body.parent {
+        Some(p) => {
+            let carried = data.parent_from_body[i].act_inertia(&data.composite[i]);
+            data.composite[p] += carried;
+        }
+        None if model.base.is_moving() => {
+            let carried = data.parent_from_body[i].act_inertia(&data.composite[i]);
+            data.base.composite += carried;
+        }
+        None => {}
+    }
+}
+
+/// The base block `H[B][B] = S_Bᵀ Ic_B S_B` (after every body's backward step).
+fn base_step(model: &SpatialModel, data: &Data, h: &mut DMatrix<f64>) {
+    for (k, sk) in model.base.subspace.iter().enumerate() {
+        let force = data.base.composite.apply(sk);
+        for (a, sa) in model.base.subspace.iter().enumerate() {
+            h[(a, k)] = sa.dot(&force);
+        }
     }
 }
 
@@ -44,10 +75,12 @@ impl Reference {
     /// The mass matrix H(q) by CRBA, left in [`super::Data::mass_matrix`].
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn compute_mass_matrix(&mut self, q: &[f64]) -> &DMatrix<f64> {
-        check_len("q", q, self.spatial.dof);
+        self.spatial.check_q(q);
         let Reference { spatial, data, .. } = self;
+        base_kinematics_step(spatial, data, q);
+        data.base.composite = spatial.base.inertia;
         for i in 0..spatial.bodies.len() {
             kinematics_step(spatial, data, i, q);
             data.composite[i] = spatial.bodies[i].inertia;
@@ -57,6 +90,7 @@ impl Reference {
         for i in (0..spatial.bodies.len()).rev() {
             backward_step(spatial, data, i, &mut h);
         }
+        base_step(spatial, data, &mut h);
         data.mass_matrix = h;
         &data.mass_matrix
     }

@@ -161,13 +161,16 @@ impl Reference {
     /// overwrites `tau`, the RNEA and tangent workspaces).
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or a
+    /// slice's length is not the number of DoFs.
     pub fn compute_inverse_dynamics_derivatives(
         &mut self,
         q: &[f64],
         qd: &[f64],
         qdd: &[f64],
     ) -> (&DMatrix<f64>, &DMatrix<f64>) {
+        self.spatial
+            .check_fixed_base("compute_inverse_dynamics_derivatives");
         let n = self.spatial.dof;
         check_len("q", q, n);
         check_len("qd", qd, n);
@@ -191,8 +194,10 @@ impl Reference {
     /// workspaces).
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or
+    /// `q.len()` is not the number of DoFs.
     pub fn compute_gravity_derivatives(&mut self, q: &[f64]) -> &DMatrix<f64> {
+        self.spatial.check_fixed_base("compute_gravity_derivatives");
         check_len("q", q, self.spatial.dof);
         self.newton_euler(Inputs {
             q,
@@ -210,7 +215,7 @@ impl Reference {
     /// and `cholesky`).
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn compute_inverse_mass_matrix(&mut self, q: &[f64]) -> &DMatrix<f64> {
         self.compute_mass_matrix(q);
         let data = &mut self.data;
@@ -246,13 +251,16 @@ impl Reference {
     /// [`Reference::compute_inverse_mass_matrix`] overwrite.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or a
+    /// slice's length is not the number of DoFs.
     pub fn compute_forward_dynamics_derivatives(
         &mut self,
         q: &[f64],
         qd: &[f64],
         tau: &[f64],
     ) -> (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>) {
+        self.spatial
+            .check_fixed_base("compute_forward_dynamics_derivatives");
         self.compute_forward_dynamics(q, qd, tau);
         let qdd = std::mem::take(&mut self.data.qdd);
         self.compute_inverse_dynamics_derivatives(q, qd, qdd.as_slice());

@@ -93,6 +93,7 @@
 mod aba;
 #[cfg(test)]
 mod bundled;
+mod centroidal;
 mod coriolis;
 mod crba;
 mod derivatives;
@@ -102,9 +103,9 @@ mod regressor;
 mod rnea;
 pub mod spatial;
 
-use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Matrix6xX, Vector3, Vector6};
 
-use crate::model::{JointKind, Model};
+use crate::model::{BaseKind, JointKind, Model};
 pub use regressor::{
     BODY_PARAMETER_NAMES, PARAMETERS_PER_BODY, inertia_parameters, parameter_bodies,
     parameter_names,
@@ -123,11 +124,15 @@ pub enum JointMotion {
 /// One moving joint and its body, converted to spatial quantities once.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Body {
-    /// Parent body, `None` for the fixed base.
+    /// Parent body, `None` for the base body (fixed or moving).
     pub parent: Option<usize>,
-    /// The DoF that drives the joint.
+    /// The entry of the velocity `v` (and of `v̇`, `τ`) that drives the
+    /// joint: the model DoF after the base's [`BaseKind::nv`] entries.
     pub dof: usize,
-    /// Joint value = `multiplier * q[dof] + offset`.
+    /// The entry of the configuration `q` that drives the joint: the model
+    /// DoF after the base's [`BaseKind::nq`] entries (`dof` for a fixed base).
+    pub coordinate: usize,
+    /// Joint value = `multiplier * q[coordinate] + offset`.
     pub multiplier: f64,
     /// See [`Body::multiplier`].
     pub offset: f64,
@@ -145,7 +150,7 @@ pub struct Body {
 impl Body {
     /// The joint's transform `parent ← body` for generalised coordinates `q`.
     pub fn parent_from_body(&self, q: &[f64]) -> Transform {
-        let value = self.multiplier * q[self.dof] + self.offset;
+        let value = self.multiplier * q[self.coordinate] + self.offset;
         let joint = match self.motion {
             JointMotion::Rotation(axis) => Transform::rotation_about(&axis, value),
             JointMotion::Translation(axis) => Transform::translation_by(axis * value),
@@ -154,10 +159,93 @@ impl Body {
     }
 }
 
+/// The base body (the root link and the links fixed to it) and its joint to
+/// the world, in spatial form.
+///
+/// Its velocity is `Σₖ subspace[k] v[k]` over the first [`BaseKind::nv`]
+/// entries of `v`, expressed in the base frame; its joint adds no
+/// velocity-product acceleration (`v_B × S v = v_B × v_B = 0`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BaseBody {
+    /// Fixed, floating or planar.
+    pub kind: BaseKind,
+    /// `world ← base` at the identity configuration ([`crate::model::Base::placement`]).
+    pub placement: Transform,
+    /// The motion subspace, one column per base velocity entry, base frame:
+    /// the six unit motions for a free flyer (`v = [linear; angular]`), the
+    /// linear `x`, `y` and angular `z` ones for a planar base, none for a fixed one.
+    pub subspace: Vec<Motion>,
+    /// Spatial inertia of the base body in its frame ([`Model::base_inertia`];
+    /// left out of the dynamics of a fixed base).
+    pub inertia: SpatialInertia,
+}
+
+impl BaseBody {
+    /// True for a floating or planar base.
+    pub fn is_moving(&self) -> bool {
+        self.kind.is_moving()
+    }
+
+    /// The base pose `world ← base` = placement · (joint motion) for the
+    /// configuration `q` (its first [`BaseKind::nq`] entries):
+    ///
+    /// * floating: `q = [x, y, z, qx, qy, qz, qw, …]`, the joint motion is
+    ///   the rotation of the **normalised** quaternion and the translation
+    ///   `(x, y, z)`: `R = Q / |q|²` with `Q` the homogeneous quadratic form
+    ///   (`Q₀₀ = w² + x² − y² − z²`, `Q₀₁ = 2(xy − wz)`, …), so that any
+    ///   non-zero quaternion gives a rotation; the zero quaternion gives NaN;
+    /// * planar: `q = [x, y, θ, …]`, rotation `θ` about `z` and translation `(x, y, 0)`;
+    /// * fixed: the placement.
+    pub fn world_from_base(&self, q: &[f64]) -> Transform {
+        let joint = match self.kind {
+            BaseKind::Fixed => return self.placement,
+            BaseKind::Floating => Transform {
+                rotation: quaternion_rotation(q[3], q[4], q[5], q[6]),
+                translation: Vector3::new(q[0], q[1], q[2]),
+            },
+            BaseKind::Planar => {
+                let (s, c) = q[2].sin_cos();
+                Transform {
+                    rotation: Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+                    translation: Vector3::new(q[0], q[1], 0.0),
+                }
+            }
+        };
+        self.placement.compose(&joint)
+    }
+
+    /// The base velocity `Σₖ subspace[k] v[k]` (base frame).
+    pub fn velocity(&self, v: &[f64]) -> Motion {
+        let mut sum = Motion::zero();
+        for (k, s) in self.subspace.iter().enumerate() {
+            sum += *s * v[k];
+        }
+        sum
+    }
+}
+
+/// The rotation of the quaternion `(x, y, z, w)` (Hamilton, `w` the scalar
+/// part), normalised: the homogeneous quadratic form divided by `|q|²`.
+pub fn quaternion_rotation(x: f64, y: f64, z: f64, w: f64) -> Matrix3<f64> {
+    let n = x * x + y * y + z * z + w * w;
+    let s = 2.0 / n;
+    Matrix3::new(
+        (w * w + x * x - y * y - z * z) / n,
+        s * (x * y - w * z),
+        s * (x * z + w * y),
+        s * (x * y + w * z),
+        (w * w - x * x + y * y - z * z) / n,
+        s * (y * z - w * x),
+        s * (x * z - w * y),
+        s * (y * z + w * x),
+        (w * w - x * x - y * y + z * z) / n,
+    )
+}
+
 /// A frame (link) attached to a body, in spatial form.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FrameAttachment {
-    /// The body carrying the frame, `None` for the fixed base.
+    /// The body carrying the frame, `None` for the base body.
     pub body: Option<usize>,
     /// The frame in the body frame (`body ← frame`).
     pub placement: Transform,
@@ -170,8 +258,14 @@ pub struct SpatialModel {
     pub bodies: Vec<Body>,
     /// Every frame of [`Model::frames`], same indices.
     pub frames: Vec<FrameAttachment>,
-    /// Number of DoFs.
+    /// The base body and how it moves.
+    pub base: BaseBody,
+    /// Number of DoFs of the joints ([`Model::dof`]).
     pub dof: usize,
+    /// Entries of the configuration `q` ([`Model::nq`]): the base's, then the DoFs.
+    pub nq: usize,
+    /// Entries of the velocity `v`, of `v̇` and of `τ` ([`Model::nv`]).
+    pub nv: usize,
     /// Gravity in the world frame.
     pub gravity: Vector3<f64>,
     /// True when some DoF drives more than one joint (a `<mimic>`).
@@ -181,6 +275,7 @@ pub struct SpatialModel {
 impl SpatialModel {
     /// Converts a model.
     pub fn new(model: &Model) -> SpatialModel {
+        let (base_nq, base_nv) = (model.base.kind.nq(), model.base.kind.nv());
         let bodies = model
             .joints
             .iter()
@@ -198,7 +293,8 @@ impl SpatialModel {
                 };
                 Body {
                     parent: joint.parent,
-                    dof: joint.dof,
+                    dof: base_nv + joint.dof,
+                    coordinate: base_nq + joint.dof,
                     multiplier: joint.multiplier,
                     offset: joint.offset,
                     placement: Transform::from_pose(&joint.placement),
@@ -222,10 +318,39 @@ impl SpatialModel {
                 *count += 1;
             }
         }
+        let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
+        let zero = Vector3::zeros();
+        let subspace = match model.base.kind {
+            BaseKind::Fixed => vec![],
+            BaseKind::Floating => [
+                (x, zero),
+                (y, zero),
+                (z, zero),
+                (zero, x),
+                (zero, y),
+                (zero, z),
+            ]
+            .map(|(l, a)| Motion::new(l, a))
+            .to_vec(),
+            BaseKind::Planar => vec![
+                Motion::new(x, zero),
+                Motion::new(y, zero),
+                Motion::new(zero, z),
+            ],
+        };
+        let base = BaseBody {
+            kind: model.base.kind,
+            placement: Transform::from_pose(&model.base.placement),
+            subspace,
+            inertia: SpatialInertia::from_model(&model.base_inertia),
+        };
         SpatialModel {
             bodies,
             frames,
+            base,
             dof: model.dof(),
+            nq: model.nq(),
+            nv: model.nv(),
             gravity: Vector3::from(model.gravity),
             has_mimic: drivers.iter().any(|&c| c > 1) || model.joints.iter().any(|j| j.is_mimic()),
         }
@@ -234,6 +359,39 @@ impl SpatialModel {
     /// The moving bodies from `body` up to the root, `body` first.
     pub fn ancestors(&self, body: Option<usize>) -> impl Iterator<Item = usize> + '_ {
         std::iter::successors(body, move |&b| self.bodies[b].parent)
+    }
+
+    /// Checks `q` against [`SpatialModel::nq`] (see [`check_len`]).
+    fn check_q(&self, q: &[f64]) {
+        self.check_entries("q", q, self.nq, "nq");
+    }
+
+    /// Checks a velocity-sized argument against [`SpatialModel::nv`].
+    fn check_v(&self, what: &str, values: &[f64]) {
+        self.check_entries(what, values, self.nv, "nv");
+    }
+
+    fn check_entries(&self, what: &str, values: &[f64], expected: usize, size: &str) {
+        if !self.base.is_moving() {
+            return check_len(what, values, self.dof);
+        }
+        assert!(
+            values.len() == expected,
+            "kinodyn::Reference: {what} has {} entries, the model has {size} = {expected} \
+             (a {} base and {} DoFs)",
+            values.len(),
+            self.base.kind.name(),
+            self.dof
+        );
+    }
+
+    /// Refuses an algorithm that is implemented for fixed bases only.
+    fn check_fixed_base(&self, what: &str) {
+        assert!(
+            !self.base.is_moving(),
+            "kinodyn::Reference: {what} is not implemented for a {} base (only for fixed bases)",
+            self.base.kind.name()
+        );
     }
 }
 
@@ -244,6 +402,9 @@ impl SpatialModel {
 /// body (= joint) number.
 #[derive(Clone, Debug)]
 pub struct Data {
+    /// The base body's share of the workspace (unused for a fixed base,
+    /// except `world_from_base`, the placement).
+    pub base: BaseData,
     /// Joint transforms `parent ← body` (Pinocchio `liMi`).
     pub parent_from_body: Vec<Transform>,
     /// Body poses `world ← body` (Pinocchio `oMi`); every algorithm's forward
@@ -296,6 +457,11 @@ pub struct Data {
     pub jacobian: Matrix6xX<f64>,
     /// Frame drift J̇q̇ (classical acceleration at q̈ = 0, world axes).
     pub jdot_qd: Vector6<f64>,
+    /// Centre of mass of the robot, world frame.
+    pub com: Vector3<f64>,
+    /// Centroidal momentum map A_g, 6 x nv (linear momentum, then angular
+    /// momentum about the centre of mass, world axes).
+    pub centroidal_map: Matrix6xX<f64>,
     /// Cholesky factor workspace (forward dynamics with mimic joints, H⁻¹).
     pub cholesky: DMatrix<f64>,
     /// Derivatives: tangent (derivative along one input) of each body's
@@ -319,12 +485,72 @@ pub struct Data {
     pub dqdd_dqd: DMatrix<f64>,
 }
 
+/// The base body's part of [`Data`]: its pose, motion, forces and composites.
+#[derive(Clone, Debug)]
+pub struct BaseData {
+    /// `world ← base` (the placement for a fixed base).
+    pub world_from_base: Transform,
+    /// Base velocity, base frame.
+    pub v: Motion,
+    /// Base acceleration, base frame (RNEA and ABA include −g).
+    pub a: Motion,
+    /// RNEA: net force on the base body and everything it carries, base frame.
+    pub f: Force,
+    /// CRBA: composite inertia of the whole robot, base frame.
+    pub composite: SpatialInertia,
+    /// ABA: articulated-body inertia of the whole robot at the base, base frame.
+    pub articulated: Matrix6<f64>,
+    /// ABA: its bias force.
+    pub articulated_bias: Force,
+    /// ABA: `D = Sᵀ IA S` of the base joint (`nv_B x nv_B`).
+    pub aba_d: DMatrix<f64>,
+    /// ABA: Cholesky factor workspace of `D`.
+    pub aba_factor: DMatrix<f64>,
+    /// ABA: `u = τ_B − Sᵀ pA − (IA S)ᵀ a'`, overwritten with `v̇_B`.
+    pub aba_u: DVector<f64>,
+    /// Coriolis and centroidal map: base velocity, world frame.
+    pub world_v: Motion,
+    /// Coriolis and centroidal map: base subspace columns, world frame.
+    pub world_subspace: Vec<Motion>,
+    /// Coriolis: their time derivatives `v × S`, world frame.
+    pub world_subspace_dot: Vec<Motion>,
+    /// Coriolis and centroidal map: composite inertia of the whole robot, world frame.
+    pub world_composite: SpatialInertia,
+    /// Coriolis: composite body Coriolis matrix of the whole robot, world frame.
+    pub world_coriolis: Matrix6<f64>,
+}
+
+impl BaseData {
+    /// A workspace for `base`.
+    pub fn new(base: &BaseBody) -> BaseData {
+        let k = base.subspace.len();
+        BaseData {
+            world_from_base: base.placement,
+            v: Motion::zero(),
+            a: Motion::zero(),
+            f: Force::zero(),
+            composite: SpatialInertia::zero(),
+            articulated: Matrix6::zeros(),
+            articulated_bias: Force::zero(),
+            aba_d: DMatrix::zeros(k, k),
+            aba_factor: DMatrix::zeros(k, k),
+            aba_u: DVector::zeros(k),
+            world_v: Motion::zero(),
+            world_subspace: vec![Motion::zero(); k],
+            world_subspace_dot: vec![Motion::zero(); k],
+            world_composite: SpatialInertia::zero(),
+            world_coriolis: Matrix6::zeros(),
+        }
+    }
+}
+
 impl Data {
     /// A workspace for `model`.
     pub fn new(model: &SpatialModel) -> Data {
         let nb = model.bodies.len();
-        let n = model.dof;
+        let n = model.nv;
         Data {
+            base: BaseData::new(&model.base),
             parent_from_body: vec![Transform::identity(); nb],
             world_from_body: vec![Transform::identity(); nb],
             v: vec![Motion::zero(); nb],
@@ -350,6 +576,8 @@ impl Data {
             qdd: DVector::zeros(n),
             jacobian: Matrix6xX::zeros(n),
             jdot_qd: Vector6::zeros(),
+            com: Vector3::zeros(),
+            centroidal_map: Matrix6xX::zeros(n),
             cholesky: DMatrix::zeros(n, n),
             tangent_v: vec![Motion::zero(); nb],
             tangent_a: vec![Motion::zero(); nb],
@@ -411,9 +639,27 @@ impl Reference {
         &self.data
     }
 
-    /// Number of degrees of freedom.
+    /// Number of degrees of freedom of the joints ([`Model::dof`]; the
+    /// base's are not counted: see [`Reference::nv`]).
     pub fn dof(&self) -> usize {
         self.spatial.dof
+    }
+
+    /// Entries of the configuration `q` ([`Model::nq`]): 7 + n for a
+    /// floating base, 3 + n for a planar one, n for a fixed one.
+    pub fn nq(&self) -> usize {
+        self.spatial.nq
+    }
+
+    /// Entries of the velocity `v` and of `v̇`, `τ`, each side of H and the
+    /// Jacobian's columns ([`Model::nv`]): 6 + n, 3 + n or n.
+    pub fn nv(&self) -> usize {
+        self.spatial.nv
+    }
+
+    /// How the base moves.
+    pub fn base_kind(&self) -> BaseKind {
+        self.spatial.base.kind
     }
 
     /// Changes the gravity vector (world frame) used by every later call.
@@ -422,18 +668,20 @@ impl Reference {
         self.spatial.gravity = Vector3::from(g);
     }
 
-    /// Inverse dynamics τ(q, q̇, q̈) by RNEA, with the model's gravity.
+    /// Inverse dynamics τ(q, q̇, q̈) by RNEA, with the model's gravity. With a
+    /// moving base, `qd`, `qdd` are v and v̇ and τ starts with the base
+    /// wrench (base frame, about its origin; see [`BaseBody`]).
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not [`Reference::nv`].
     pub fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
         self.compute_inverse_dynamics(q, qd, qdd).clone()
     }
 
-    /// The joint-space mass matrix H(q) by CRBA (full, symmetric).
+    /// The joint-space mass matrix H(q) by CRBA (full, symmetric, nv x nv).
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn mass_matrix(&mut self, q: &[f64]) -> DMatrix<f64> {
         self.compute_mass_matrix(q).clone()
     }
@@ -441,15 +689,16 @@ impl Reference {
     /// The Christoffel-consistent Coriolis matrix C(q, q̇) (Ḣ − 2C skew-symmetric).
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or `qd.len()` not [`Reference::nv`].
     pub fn coriolis(&mut self, q: &[f64], qd: &[f64]) -> DMatrix<f64> {
         self.compute_coriolis(q, qd).clone()
     }
 
-    /// Gravity torques g(q).
+    /// Gravity torques g(q) (for a floating base, its first six entries are
+    /// the wrench that holds the robot up: minus its weight, in the base frame).
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn gravity(&mut self, q: &[f64]) -> DVector<f64> {
         self.compute_gravity(q).clone()
     }
@@ -457,18 +706,20 @@ impl Reference {
     /// Nonlinear effects C(q, q̇) q̇ + g(q), by RNEA at q̈ = 0.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or `qd.len()` not [`Reference::nv`].
     pub fn nonlinear_effects(&mut self, q: &[f64], qd: &[f64]) -> DVector<f64> {
         self.compute_nonlinear_effects(q, qd).clone()
     }
 
-    /// Forward dynamics q̈(q, q̇, τ): ABA, or Cholesky of H for models with mimic joints.
+    /// Forward dynamics q̈(q, q̇, τ) (v̇ for a moving base): ABA (with the
+    /// floating or planar base as its root), or Cholesky of H for models with
+    /// mimic joints.
     ///
     /// When H is singular (e.g. massless bodies at the end of a chain) the
     /// result is not finite.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not [`Reference::nv`].
     pub fn forward_dynamics(&mut self, q: &[f64], qd: &[f64], tau: &[f64]) -> DVector<f64> {
         self.compute_forward_dynamics(q, qd, tau).clone()
     }
@@ -480,7 +731,9 @@ impl Reference {
     /// multipliers).
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If the base is not fixed (the derivatives of moving bases are not
+    /// implemented: [`Reference::base_kind`] tells beforehand) or a slice's
+    /// length is not the number of DoFs.
     pub fn inverse_dynamics_derivatives(
         &mut self,
         q: &[f64],
@@ -495,16 +748,17 @@ impl Reference {
     /// (Pinocchio `computeGeneralizedGravityDerivatives`).
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or
+    /// `q.len()` is not the number of DoFs.
     pub fn gravity_derivatives(&mut self, q: &[f64]) -> DMatrix<f64> {
         self.compute_gravity_derivatives(q).clone()
     }
 
-    /// The inverse mass matrix H(q)⁻¹ (symmetric), from the Cholesky factor
-    /// of H. Not finite when H is singular.
+    /// The inverse mass matrix H(q)⁻¹ (symmetric, nv x nv), from the Cholesky
+    /// factor of H. Not finite when H is singular.
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn inverse_mass_matrix(&mut self, q: &[f64]) -> DMatrix<f64> {
         self.compute_inverse_mass_matrix(q).clone()
     }
@@ -515,7 +769,8 @@ impl Reference {
     /// (Pinocchio `computeABADerivatives`). Not finite when H is singular.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or a
+    /// slice's length is not the number of DoFs.
     pub fn forward_dynamics_derivatives(
         &mut self,
         q: &[f64],
@@ -529,7 +784,7 @@ impl Reference {
     /// Pose `world ← frame` of a frame as an isometry.
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs or `frame` is not a frame index.
+    /// If `q.len()` is not [`Reference::nq`] or `frame` is not a frame index.
     pub fn frame_pose(&mut self, q: &[f64], frame: usize) -> nalgebra::Isometry3<f64> {
         let x = self.frame_transform(q, frame);
         let rotation = nalgebra::Rotation3::from_matrix_unchecked(x.rotation);
@@ -539,20 +794,22 @@ impl Reference {
         )
     }
 
-    /// The frame Jacobian, 6 x n: linear velocity of the frame origin, then
+    /// The frame Jacobian, 6 x nv: linear velocity of the frame origin, then
     /// angular velocity, both in world axes (Pinocchio `LOCAL_WORLD_ALIGNED`).
     ///
     /// # Panics
-    /// If `q.len()` is not the number of DoFs or `frame` is not a frame index.
+    /// If `q.len()` is not [`Reference::nq`] or `frame` is not a frame index.
     pub fn jacobian(&mut self, q: &[f64], frame: usize) -> Matrix6xX<f64> {
         self.compute_jacobian(q, frame).clone()
     }
 
     /// The drift J̇ q̇: classical acceleration `[p̈; ω̇]` of the frame at q̈ = 0,
     /// world axes (Pinocchio `getFrameClassicalAcceleration`, `LOCAL_WORLD_ALIGNED`).
+    /// With a moving base it is not zero on the base frame: `R (ω × v)` at its origin.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs or `frame` is not a frame index.
+    /// If `q.len()` is not [`Reference::nq`], `qd.len()` not [`Reference::nv`]
+    /// or `frame` is not a frame index.
     pub fn jdot_qd(&mut self, q: &[f64], qd: &[f64], frame: usize) -> Vector6<f64> {
         *self.compute_jdot_qd(q, qd, frame)
     }

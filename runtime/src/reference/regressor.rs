@@ -136,8 +136,10 @@ impl Reference {
     /// Allocates the result.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or a
+    /// slice's length is not the number of DoFs.
     pub fn regressor(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DMatrix<f64> {
+        self.spatial.check_fixed_base("regressor");
         let n = self.spatial.dof;
         check_len("q", q, n);
         check_len("qd", qd, n);
@@ -152,7 +154,8 @@ impl Reference {
     /// the result.
     ///
     /// # Panics
-    /// If a slice's length is not the number of DoFs.
+    /// If the base is not fixed (not implemented for moving bases) or a
+    /// slice's length is not the number of DoFs.
     pub fn adaptive_regressor(
         &mut self,
         q: &[f64],
@@ -160,6 +163,7 @@ impl Reference {
         qd_r: &[f64],
         qdd_r: &[f64],
     ) -> DMatrix<f64> {
+        self.spatial.check_fixed_base("adaptive_regressor");
         let n = self.spatial.dof;
         check_len("q", q, n);
         check_len("qd", qd, n);
