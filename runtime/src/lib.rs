@@ -57,7 +57,12 @@ fn main() {
 //!   [`JointGains`](control::JointGains), [`Command`](control::Command),
 //!   [`Conditioning`](control::Conditioning) and their constructors;
 //! * [`left_out`]: the bound that makes calling a function the `functions`
-//!   option left out a compile error naming the option.
+//!   option left out a compile error naming the option;
+//! * [`configuration`]: [`integrate`](configuration::integrate),
+//!   [`difference`](configuration::difference) and
+//!   [`normalize`](configuration::normalize) of floating- and planar-base
+//!   configurations, and the [`BaseKind`](configuration::BaseKind) they take
+//!   (the model crate's with `std`, the same enum defined there without).
 //!
 //! The trait impls a generator emits next to the inherent functions
 //! (`Robot`, `Kinematics`, `Dynamics`) need `std`.
@@ -76,6 +81,7 @@ fn main() {
 #![warn(missing_docs)]
 
 pub mod batch;
+pub mod configuration;
 pub mod control;
 pub mod left_out;
 pub mod math;
