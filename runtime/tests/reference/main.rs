@@ -11,4 +11,5 @@ mod coriolis;
 mod crba;
 mod kinematics;
 mod mimic;
+mod pinocchio_base;
 mod rnea;
