@@ -772,7 +772,7 @@ registry! {
         group: Group::Centroidal,
         params: &[Q],
         outputs: &[("com", Vector(Fixed(3)))],
-        doc: "Centre of mass of the whole robot (every link, the base's included), world frame.",
+        doc: "Centre of mass, world frame: of every link on a floating or planar base, of the moving links on a fixed one (Pinocchio's `centerOfMass`).",
         build: |cx| vec![root::center_of_mass(cx.graph, cx.canon, cx.root, cx.position)],
     },
     /// The centroidal momentum matrix `A_g`.

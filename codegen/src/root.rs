@@ -379,8 +379,24 @@ pub fn coriolis(g: &mut Graph, canon: &Canonical, root: &Root, jv: &JointValues)
         .collect()
 }
 
-/// The centre of mass of the whole robot (world) and the total mass
-/// properties `(m, h, I)` (base frame) it comes from.
+/// The mass and first moment (base frame) of what moves: everything on a
+/// moving base; on a fixed one, all but the base link and the links fixed
+/// to it (as Pinocchio's universe, which `centerOfMass` does not count).
+fn moving_mass(
+    g: &mut Graph,
+    canon: &Canonical,
+    root: Option<&Root>,
+    crba: &dynamics::Crba,
+) -> (Id, V3) {
+    let (m, h, _) = crba.total;
+    if root.is_some() {
+        return (m, h);
+    }
+    let own = g.v_const(canon.root.own_first_moment);
+    (g.linear(-canon.root.own_mass, &[(m, 1.0)]), g.v_sub(h, own))
+}
+
+/// The centre of mass of what moves (world) and the CRBA it comes from.
 fn centre(
     g: &mut Graph,
     canon: &Canonical,
@@ -388,7 +404,7 @@ fn centre(
     jv: &JointValues,
 ) -> (V3, dynamics::Crba) {
     let crba = dynamics::crba(g, canon, jv, true);
-    let (m, h, _) = crba.total;
+    let (m, h) = moving_mass(g, canon, root, &crba);
     let inv = g.recip(m);
     let c = g.v_mul(inv, h);
     let world = match root {
@@ -401,7 +417,8 @@ fn centre(
     (world, crba)
 }
 
-/// The centre of mass in the world (every link, the base's included).
+/// The centre of mass in the world (every link on a moving base; on a fixed
+/// one the links that move, as Pinocchio's `centerOfMass`).
 pub fn center_of_mass(
     g: &mut Graph,
     canon: &Canonical,
@@ -421,7 +438,7 @@ pub fn centroidal_map(
     jv: &JointValues,
 ) -> Vec<Id> {
     let (_, crba) = centre(g, canon, root, jv);
-    let (m, h, _) = crba.total;
+    let (m, h) = moving_mass(g, canon, root, &crba);
     let inv = g.recip(m);
     let c = g.v_mul(inv, h);
     let kind = root.map_or(BaseKind::Fixed, |r| r.kind);
