@@ -159,7 +159,7 @@ fn generated_functions_match_pinocchio_on_moving_bases() {
         let line: Vec<String> = worst.iter().map(|(w, e)| format!("{w} {e:.1e}")).collect();
         println!("{name}: {}", line.join(", "));
         for (w, e) in worst {
-            if !(*e <= TOLERANCE) {
+            if e.is_nan() || *e > TOLERANCE {
                 failures.push(format!("{name} {w}: {e:e}"));
             }
         }

@@ -69,12 +69,16 @@ mod tests;
 ///   `kinetic_energy`, `potential_energy`, `gravity_derivatives`,
 ///   `inverse_dynamics_derivatives`, `inverse_mass_matrix`,
 ///   `forward_dynamics_derivatives`, `regressor`, `base_regressor`,
-///   `adaptive_regressor`, and the groups `kinematics` (`fk` to `jdot_qd`),
-///   `dynamics` (`mass_matrix` to `forward_dynamics`), `energy`
-///   (`kinetic_energy`, `potential_energy`), `derivatives` (`∂g/∂q`,
-///   `(∂τ/∂q, ∂τ/∂q̇)`, `H⁻¹`, `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)`) and
-///   `identification` (the three regressors); the last two are not in the
-///   default, since they are the largest functions.
+///   `adaptive_regressor`, `center_of_mass`, `centroidal_map`, and the
+///   groups `kinematics` (`fk` to `jdot_qd`), `dynamics` (`mass_matrix` to
+///   `forward_dynamics`), `energy` (`kinetic_energy`, `potential_energy`),
+///   `derivatives` (`∂g/∂q`, `(∂τ/∂q, ∂τ/∂q̇)`, `H⁻¹`,
+///   `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)`), `identification` (the three regressors)
+///   and `centroidal` (`center_of_mass`, `centroidal_map`); derivatives and
+///   identification are not in the default, since they are the largest
+///   functions, nor is `centroidal` on a fixed base (it is on a floating or
+///   planar one: a URDF whose root joint is `floating` or `planar` gets
+///   `q` and `v` of `NQ` and `NV` entries, the base's first).
 /// - **`scalar = f32`** or **`scalar = f64`** (default): the number type of
 ///   every generated function's arguments, constants, arithmetic and
 ///   results. With `f32` the constants are rounded once, `sin`/`cos` come
