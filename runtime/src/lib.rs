@@ -58,7 +58,7 @@ fn main() {
 //!   [`Conditioning`](control::Conditioning) and their constructors;
 //! * [`left_out`]: the bound that makes calling a function the `functions`
 //!   option left out a compile error naming the option;
-//! * [`configuration`]: [`integrate`](configuration::integrate),
+//! * [`configuration`](mod@configuration): [`integrate`](configuration::integrate),
 //!   [`difference`](configuration::difference) and
 //!   [`normalize`](configuration::normalize) of floating- and planar-base
 //!   configurations, and the [`BaseKind`](configuration::BaseKind) they take

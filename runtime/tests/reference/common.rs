@@ -19,7 +19,7 @@ pub struct Shape {
     pub mimics: usize,
 }
 
-fn random_rotation(rng: &mut Rng) -> Mat3 {
+pub fn random_rotation(rng: &mut Rng) -> Mat3 {
     let pi = std::f64::consts::PI;
     rpy_to_matrix([
         rng.uniform(-pi, pi),
@@ -28,7 +28,7 @@ fn random_rotation(rng: &mut Rng) -> Mat3 {
     ])
 }
 
-fn random_pose(rng: &mut Rng) -> Pose {
+pub fn random_pose(rng: &mut Rng) -> Pose {
     Pose {
         rotation: random_rotation(rng),
         translation: [0, 1, 2].map(|_| rng.uniform(-0.5, 0.5)),
@@ -47,7 +47,7 @@ fn random_axis(rng: &mut Rng) -> [f64; 3] {
 
 /// A physically valid random inertia: principal moments of a box-like
 /// body (they satisfy the triangle inequalities), randomly rotated.
-fn random_inertia(rng: &mut Rng) -> Inertia {
+pub fn random_inertia(rng: &mut Rng) -> Inertia {
     let mass = rng.uniform(0.2, 3.0);
     let [a, b, c] = [0, 1, 2].map(|_| rng.uniform(0.005, 0.1) * mass);
     let r = Matrix3::from_fn(|i, j| random_rotation(rng)[i][j]);

@@ -7,6 +7,7 @@
 mod common;
 
 mod aba;
+mod base;
 mod coriolis;
 mod crba;
 mod kinematics;
