@@ -45,8 +45,8 @@ impl Reference {
     }
 
     /// Potential energy `U(q)` in the model's gravity (J), zero for masses
-    /// at the world origin: `g(q) = ∂U/∂q` (for a moving base, along the
-    /// base's velocity coordinates: `g_B = S_Bᵀ` of the base's weight wrench, negated).
+    /// at the world origin: `g(q) = ∂U/∂q` (for a moving base, the base part
+    /// of g is the derivative along its velocity directions, `q ⊕ ε eₖ`).
     ///
     /// # Panics
     /// If `q.len()` is not [`Reference::nq`].

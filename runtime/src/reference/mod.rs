@@ -16,14 +16,21 @@
 //! | g, C q̇ + g | [`Reference::gravity`], [`Reference::nonlinear_effects`] | RNEA | `rnea.rs` |
 //! | H | [`Reference::mass_matrix`] | composite rigid body (CRBA) | `crba.rs` |
 //! | C | [`Reference::coriolis`] | Christoffel-consistent recursion | `coriolis.rs` |
-//! | q̈ | [`Reference::forward_dynamics`] | articulated body (ABA); Cholesky of H with mimic joints | `aba.rs` |
+//! | q̈ | [`Reference::forward_dynamics`] | articulated body (ABA, a moving base as its root); Cholesky of H with mimic joints | `aba.rs` |
 //! | T, U | [`Reference::kinetic_energy`], [`Reference::potential_energy`] | body velocities and world centres of mass | `energy.rs` |
-//! | ∂τ/∂q, ∂τ/∂q̇ | [`Reference::inverse_dynamics_derivatives`] | forward-mode (tangent) RNEA, one pass per DoF | `derivatives.rs` |
-//! | ∂g/∂q | [`Reference::gravity_derivatives`] | tangent RNEA at q̇ = q̈ = 0 | `derivatives.rs` |
+//! | centre of mass c | [`Reference::center_of_mass`] | world centres of mass | `centroidal.rs` |
+//! | centroidal map A_g | [`Reference::centroidal_map`] | world-frame composites of the subtrees, moments about c | `centroidal.rs` |
+//! | ∂τ/∂q, ∂τ/∂q̇ | [`Reference::inverse_dynamics_derivatives`] | forward-mode (tangent) RNEA, one pass per DoF (fixed bases) | `derivatives.rs` |
+//! | ∂g/∂q | [`Reference::gravity_derivatives`] | tangent RNEA at q̇ = q̈ = 0 (fixed bases) | `derivatives.rs` |
 //! | H⁻¹ | [`Reference::inverse_mass_matrix`] | Cholesky of H (CRBA) | `derivatives.rs` |
-//! | ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ | [`Reference::forward_dynamics_derivatives`] | −H⁻¹ ∂τ/∂(q, q̇) at q̈ = FD(q, q̇, τ); H⁻¹ | `derivatives.rs` |
-//! | regressor Y, τ = Y π | [`Reference::regressor`], [`Reference::dynamic_parameters`] | body regressors carried to the root (Pinocchio's layout) | `regressor.rs` |
-//! | Slotine–Li Y, Y π = H q̈_r + C q̇_r + g | [`Reference::adaptive_regressor`] | the same with the velocity terms polarised | `regressor.rs` |
+//! | ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ | [`Reference::forward_dynamics_derivatives`] | −H⁻¹ ∂τ/∂(q, q̇) at q̈ = FD(q, q̇, τ); H⁻¹ (fixed bases) | `derivatives.rs` |
+//! | regressor Y, τ = Y π | [`Reference::regressor`], [`Reference::dynamic_parameters`] | body regressors carried to the root (Pinocchio's layout; fixed bases) | `regressor.rs` |
+//! | Slotine–Li Y, Y π = H q̈_r + C q̇_r + g | [`Reference::adaptive_regressor`] | the same with the velocity terms polarised (fixed bases) | `regressor.rs` |
+//!
+//! Every quantity but the derivatives and the regressors works on a fixed,
+//! floating or planar base ([`Model::base`]); those refuse a moving base
+//! (a panic with a message saying so, like a slice of the wrong length:
+//! [`Reference::base_kind`] tells beforehand).
 //!
 //! # Frames and conventions
 //!
@@ -38,7 +45,33 @@
 //!   velocity/acceleration, both in world axes (Pinocchio's
 //!   `LOCAL_WORLD_ALIGNED`); J̇q̇ is the *classical* acceleration (p̈, ω̇) at
 //!   q̈ = 0; gravity is `Model::gravity` in the world frame, applied as a
-//!   fictitious upward acceleration of the base (a₀ = −g).
+//!   fictitious upward acceleration of the world (a₀ = −g).
+//!
+//! # Floating and planar bases
+//!
+//! With a moving base ([`Model::base`], Pinocchio's `root_joint`
+//! conventions) the **base body** — the root link and the links fixed to
+//! it, with [`Model::base_inertia`] — is one more body at the root: the
+//! parent of every body whose joint has no parent, and the body of every
+//! frame with `body: None`. The world frame is then the world, not the
+//! root link: `world ← base` = [`crate::model::Base::placement`] · (joint
+//! motion) ([`BaseBody::world_from_base`]).
+//!
+//! * `q` has [`Reference::nq`] entries: `[x, y, z, qx, qy, qz, qw, joints…]`
+//!   for a free flyer (a non-unit quaternion stands for the rotation of
+//!   the normalised one: [`quaternion_rotation`]), `[x, y, θ, joints…]`
+//!   for a planar base (not Pinocchio's `cos θ, sin θ`).
+//! * `v`, `v̇`, `τ` have [`Reference::nv`] entries: `[vx, vy, vz, ωx, ωy, ωz,
+//!   joints…]` (linear velocity of the base origin and angular velocity,
+//!   both in base axes) or `[vx, vy, ω, joints…]`. The base part of τ is the
+//!   wrench on the base in base axes about its origin, `[force; moment]`
+//!   (planar `[f_x, f_y, n_z]`). H, C are nv x nv, J and A_g 6 x nv.
+//! * The base joint's subspace `S_B` is constant in the base frame (the
+//!   unit motions of its velocity entries), so it adds no velocity-product
+//!   acceleration: at v̇ = 0 the base's spatial acceleration is zero and
+//!   the classical acceleration of its origin is `R (ω × v)`.
+//! * A fixed base's own inertia has no effect (it is not moved); it is left
+//!   out of the energies, the centre of mass and A_g, as Pinocchio's universe.
 //!
 //! # Joints and mimic joints
 //!
