@@ -327,6 +327,52 @@ fn main() {
         file.display().to_string()
     )
     .unwrap();
+    // Floating and planar bases (issue 16): every function they serve,
+    // checked with `check_nq` (q of NQ entries, v of NV). Solo12 and the
+    // planar UR5 take the base as an option; the G1 legs have a floating
+    // URDF root joint at a non-identity origin.
+    let based: [(&str, &str, Option<kinodyn_model::BaseKind>); 3] = [
+        (
+            "robots/extra/base/solo12.urdf",
+            "FR_FOOT",
+            Some(kinodyn_model::BaseKind::Floating),
+        ),
+        (
+            "robots/ur5.urdf",
+            "tool0",
+            Some(kinodyn_model::BaseKind::Planar),
+        ),
+        ("robots/extra/base/g1_legs.urdf", "left_ankle_roll_link", None),
+    ];
+    for (rel, ee, base) in based {
+        let path = root.join(rel);
+        let mut model = kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        if let Some(kind) = base {
+            model = model.with_base(kind).unwrap_or_else(|e| panic!("{e}"));
+        }
+        let kind = model.base.kind.name();
+        let stem = path.file_stem().unwrap().to_string_lossy().to_lowercase();
+        let module = format!("r_{stem}_{kind}");
+        let mut builder = kinodyn_codegen::Builder::new(&path)
+            .name("Robot")
+            .end_effector(ee)
+            .functions(&kinodyn_codegen::functions::Kind::defaults_for(model.base.kind));
+        if let Some(kind) = base {
+            builder = builder.base(kind);
+        }
+        let file = builder
+            .file_name(&format!("{module}.rs"))
+            .write(&out)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let (nv, nq) = (model.nv(), model.nq());
+        writeln!(
+            index,
+            "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
+             #[test] fn {module}_matches_reference() {{ check_robot_nq::<{module}::Robot, {nv}, {nq}>({rel:?}); }}",
+            file.display().to_string()
+        )
+        .unwrap();
+    }
     // `scalar = generic` (tests/generic.rs): the UR5 with every function and
     // three laws.
     kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))

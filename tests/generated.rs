@@ -2,14 +2,22 @@
 //! of 1–12 joints — compiled and checked against the reference on 1000
 //! random samples, each quantity to 1e-10 (relative above 1).
 
-use kinodyn::{Robot, Samples, Tolerance, check};
+use kinodyn::{Robot, Samples, Tolerance, check, check_nq};
 use kinodyn_tests::median_ns;
 
 fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
     let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
     assert!(report.passed(), "{name}\n{report}");
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
-    kinodyn_tests::assert_every_function_compared::<R, N>(name, &report);
+    kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
+}
+
+/// [`check_robot`] on a floating or planar base: `q` of `NQ` entries (the
+/// samples' quaternions are not of unit length: both sides normalise).
+fn check_robot_nq<R: Robot<N, NQ>, const N: usize, const NQ: usize>(name: &str) {
+    let report = check_nq::<R, N, NQ>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
+    assert!(report.passed(), "{name}\n{report}");
+    kinodyn_tests::assert_every_function_compared::<R, N, NQ>(name, &report);
 }
 
 /// Scalars and nested arrays of them, flattened (row-major, the lane index

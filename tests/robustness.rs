@@ -57,16 +57,16 @@ impl<const N: usize> Input<N> {
 
     /// The arguments of the standard function `name`.
     /// The arguments named `names` (a function's argument names).
-    fn args<'a>(&self, names: impl IntoIterator<Item = &'a str>) -> Vec<&[f64; N]> {
+    fn args<'a>(&self, names: impl IntoIterator<Item = &'a str>) -> Vec<&[f64]> {
         names
             .into_iter()
             .map(|name| match name {
-                "q" => &self.q,
-                "qd" => &self.qd,
+                "q" => &self.q[..],
+                "qd" => &self.qd[..],
                 // The Slotine–Li regressor's references, as the check
                 // harness feeds them: q̈ and τ stand in for q̇_r and q̈_r.
-                "qdd" | "qd_r" => &self.qdd,
-                _ => &self.tau,
+                "qdd" | "qd_r" => &self.qdd[..],
+                _ => &self.tau[..],
             })
             .collect()
     }

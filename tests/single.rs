@@ -12,7 +12,7 @@ fn check_single<R: Robot<N>, const N: usize>(name: &str) {
     let samples = Samples::random::<R>(1000, 0x5eed);
     let report = check::<R, N>(&samples, Tolerance(f64::INFINITY));
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
-    kinodyn_tests::assert_every_function_compared::<R, N>(name, &report);
+    kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
     for q in &report.quantities {
         assert!(
             !q.non_finite,
@@ -29,7 +29,7 @@ fn check_single<R: Robot<N>, const N: usize>(name: &str) {
     let mut worst_ratio = 0.0f64;
     for k in 0..samples.q.len() {
         let (q, qd, tau) = (&samples.q[k], &samples.qd[k], &samples.tau[k]);
-        let Some(got) = R::evaluate("forward_dynamics", &[q, qd, tau]) else {
+        let Some(got) = R::evaluate("forward_dynamics", &[&q[..], &qd[..], &tau[..]]) else {
             continue;
         };
         let want = reference.forward_dynamics(q, qd, tau);

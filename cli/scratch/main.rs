@@ -104,14 +104,14 @@ fn eval() -> Result<i32, String> {
                 .iter()
                 .find(|sig| sig.name == f)
                 .ok_or_else(|| format!("unknown function {f}"))?;
-            let mut args: Vec<&[f64; N]> = Vec::new();
+            let mut args: Vec<&[f64]> = Vec::new();
             for &arg in signature.args {
                 args.push(match arg {
-                    "q" => &q,
-                    "qd" => &qd,
-                    "qdd" => &qdd,
+                    "q" => &q[..],
+                    "qd" => &qd[..],
+                    "qdd" => &qdd[..],
                     "tau" => match &tau {
-                        Some(tau) => tau,
+                        Some(tau) => &tau[..],
                         None => break,
                     },
                     other => return Err(format!("{f}: no sample array for argument {other}")),

@@ -578,16 +578,15 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             #(#fns)*
         }
     };
-    // The runtime traits take one size for `q` and `v`: not on a moving base yet.
-    let traits = if spec.no_std || model.base.kind.is_moving() {
+    let traits = if spec.no_std {
         TokenStream::new()
     } else {
         trait_impls(
             &name,
-            n,
+            (nv, nq),
             &functions,
             spec.scalar,
-            !model.is_document_order(),
+            (!model.is_document_order(), spec.base),
         )
     };
     let mut header = vec![
@@ -722,12 +721,15 @@ impl RobotCode {
 /// `JOINT_NAMES` order.
 fn trait_impls(
     name: &proc_macro2::Ident,
-    n: usize,
+    (n, nq): (usize, usize),
     functions: &Functions,
     scalar: Scalar,
-    reordered: bool,
+    (reordered, base): (bool, Option<kinodyn_model::BaseKind>),
 ) -> TokenStream {
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
+    let nq_lit = proc_macro2::Literal::usize_unsuffixed(nq);
+    // On a moving base: `Robot<NV, NQ>`, the velocity names, the limits of q.
+    let moving = functions.sizes.dof != functions.dof;
     let signatures = functions.functions.iter().map(|f| {
         let fname = f.name;
         let args = f.args.iter().map(Arg::name);
@@ -748,6 +750,11 @@ fn trait_impls(
             let fname_str = f.name;
             // In f32: f64 in, f32 arithmetic, f64 out (what the check harness compares).
             let single = scalar == Scalar::F32;
+            // Slices to arrays: a wrong length is `None`.
+            let sized = f.args.iter().zip(&args).map(|(arg, a)| {
+                let len = if matches!(arg, Arg::Q) { &nq_lit } else { &n_lit };
+                quote! { let #a: &[f64; #len] = (*#a).try_into().ok()?; }
+            });
             let narrow = args
                 .iter()
                 .filter(|_| single)
@@ -772,22 +779,63 @@ fn trait_impls(
                 });
             quote! {
                 (#fname_str, [#(#args),*]) => {
+                    #(#sized)*
                     #(#narrow)*
                     let #pattern = Self::#fname(#(#call),*);
                     Some(vec![#(#flat),*])
                 }
             }
         });
-    let reorder = if reordered {
+    let mut reorder = if reordered {
         quote! { .and_then(|model| model.with_joint_order(&#name::JOINT_NAMES)) }
     } else {
         TokenStream::new()
     };
+    // A base given as an option, as the generation applied it.
+    if let Some(kind) = base {
+        let variant = format_ident!("{}", format!("{kind:?}"));
+        reorder.extend(quote! {
+            .and_then(|model| model.with_base(::kinodyn::model::BaseKind::#variant))
+        });
+    }
+    let (sizes, names, lower, upper) = if moving {
+        let lower = quote! {{
+            let mut limits = [f64::NEG_INFINITY; #nq_lit];
+            let mut k = 0;
+            while k < #name::DOF {
+                limits[#nq_lit - #name::DOF + k] = #name::LOWER_LIMITS[k];
+                k += 1;
+            }
+            limits
+        }};
+        let upper = quote! {{
+            let mut limits = [f64::INFINITY; #nq_lit];
+            let mut k = 0;
+            while k < #name::DOF {
+                limits[#nq_lit - #name::DOF + k] = #name::UPPER_LIMITS[k];
+                k += 1;
+            }
+            limits
+        }};
+        (
+            quote! { #n_lit, #nq_lit },
+            quote! { #name::VELOCITY_NAMES },
+            lower,
+            upper,
+        )
+    } else {
+        (
+            quote! { #n_lit },
+            quote! { #name::JOINT_NAMES },
+            quote! { #name::LOWER_LIMITS },
+            quote! { #name::UPPER_LIMITS },
+        )
+    };
     let robot = quote! {
-        impl ::kinodyn::Robot<#n_lit> for #name {
-            const JOINT_NAMES: [&'static str; #n_lit] = #name::JOINT_NAMES;
-            const LOWER_LIMITS: [f64; #n_lit] = #name::LOWER_LIMITS;
-            const UPPER_LIMITS: [f64; #n_lit] = #name::UPPER_LIMITS;
+        impl ::kinodyn::Robot<#sizes> for #name {
+            const JOINT_NAMES: [&'static str; #n_lit] = #names;
+            const LOWER_LIMITS: [f64; #nq_lit] = #lower;
+            const UPPER_LIMITS: [f64; #nq_lit] = #upper;
             const END_EFFECTOR: &'static str = #name::END_EFFECTOR;
             const GRAVITY: [f64; 3] = #name::GRAVITY;
             const FUNCTIONS: &'static [::kinodyn::robot::Signature] = &[#(#signatures),*];
@@ -800,7 +848,7 @@ fn trait_impls(
                 model
             }
 
-            fn evaluate(name: &str, args: &[&[f64; #n_lit]]) -> Option<Vec<Vec<f64>>> {
+            fn evaluate(name: &str, args: &[&[f64]]) -> Option<Vec<Vec<f64>>> {
                 match (name, args) {
                     #(#arms)*
                     _ => None,
@@ -809,8 +857,8 @@ fn trait_impls(
         }
     };
     let groups = Group::ALL.into_iter().filter_map(|group| {
-        if scalar != Scalar::F64 {
-            return None; // the nalgebra traits are in f64
+        if scalar != Scalar::F64 || moving {
+            return None; // the nalgebra traits are in f64, one size for q and v
         }
         let path = format_ident!("{}", group.runtime_trait()?);
         let members: Vec<&Function> = group

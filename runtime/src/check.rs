@@ -22,11 +22,12 @@ use crate::identification::BaseSet;
 use crate::robot::Signature;
 use crate::{Reference, Rng, Robot};
 
-/// Joint-space samples to evaluate at.
+/// Joint-space samples to evaluate at: `q` of `NQ` entries, the rest of
+/// `N` (`NQ = N` unless the robot has a floating or planar base).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Samples<const N: usize> {
-    /// Positions.
-    pub q: Vec<[f64; N]>,
+pub struct Samples<const N: usize, const NQ: usize = N> {
+    /// Positions (configurations).
+    pub q: Vec<[f64; NQ]>,
     /// Velocities.
     pub qd: Vec<[f64; N]>,
     /// Accelerations.
@@ -35,21 +36,23 @@ pub struct Samples<const N: usize> {
     pub tau: Vec<[f64; N]>,
 }
 
-impl<const N: usize> Samples<N> {
+impl<const N: usize, const NQ: usize> Samples<N, NQ> {
     /// `count` seeded random samples: `q` uniform within the joint limits
-    /// (`[−π, π]` where a joint has none or they are degenerate), `q̇`, `q̈`
+    /// (`[−π, π]` where a joint has none or they are degenerate, the base's
+    /// coordinates too: a quaternion drawn so is not of unit length, which
+    /// generated code and the reference both normalise), `q̇`, `q̈`
     /// uniform in `[−2, 2]`, `τ` uniform in `[−10, 10]`.
-    pub fn random<R: Robot<N>>(count: usize, seed: u64) -> Samples<N> {
+    pub fn random<R: Robot<N, NQ>>(count: usize, seed: u64) -> Samples<N, NQ> {
         Samples::random_within(&R::LOWER_LIMITS, &R::UPPER_LIMITS, count, seed)
     }
 
     /// As [`Samples::random`], with explicit limits.
     pub fn random_within(
-        lower: &[f64; N],
-        upper: &[f64; N],
+        lower: &[f64; NQ],
+        upper: &[f64; NQ],
         count: usize,
         seed: u64,
-    ) -> Samples<N> {
+    ) -> Samples<N, NQ> {
         let mut rng = Rng::new(seed);
         let mut s = Samples {
             q: Vec::with_capacity(count),
@@ -195,11 +198,11 @@ impl fmt::Display for Report {
 /// `base_regressor` needs the reference's own base set
 /// ([`BaseSet`]), found here on every call: [`check`] keeps one with
 /// [`reference_outputs_with`].
-pub fn reference_outputs<const N: usize>(
+pub fn reference_outputs(
     reference: &mut Reference,
     frame: usize,
     name: &str,
-    args: &[&[f64; N]],
+    args: &[&[f64]],
 ) -> Option<Vec<(&'static str, Vec<f64>)>> {
     reference_outputs_with(reference, &mut None, frame, name, args)
 }
@@ -215,12 +218,12 @@ fn base_set_of<'a>(reference: &mut Reference, kept: &'a mut Option<BaseSet>) -> 
 
 /// [`reference_outputs`] with a base set kept between calls (found at the
 /// first `base_regressor`).
-pub fn reference_outputs_with<const N: usize>(
+pub fn reference_outputs_with(
     reference: &mut Reference,
     base_set: &mut Option<BaseSet>,
     frame: usize,
     name: &str,
-    args: &[&[f64; N]],
+    args: &[&[f64]],
 ) -> Option<Vec<(&'static str, Vec<f64>)>> {
     let row_major =
         |m: &nalgebra::DMatrix<f64>| -> Vec<f64> { m.transpose().iter().copied().collect() };
@@ -319,6 +322,14 @@ pub fn reference_outputs_with<const N: usize>(
         ("potential_energy", [q]) => {
             vec![("potential_energy", vec![reference.potential_energy(*q)])]
         }
+        ("center_of_mass", [q]) => {
+            let c = reference.center_of_mass(q);
+            vec![("com", c.iter().copied().collect())]
+        }
+        ("centroidal_map", [q]) => {
+            let a = reference.centroidal_map(q);
+            vec![("centroidal_map", a.transpose().iter().copied().collect())]
+        }
         ("regressor", [q, qd, qdd]) => {
             vec![("regressor", row_major(&reference.regressor(*q, *qd, *qdd)))]
         }
@@ -339,34 +350,44 @@ pub fn reference_outputs_with<const N: usize>(
 /// The arguments of a function at sample `k`, by their names in its
 /// [`Signature`]; `None` for an argument the samples do not hold (a
 /// control law's target).
-fn arguments<'a, const N: usize>(
+fn arguments<'a, const N: usize, const NQ: usize>(
     signature: &Signature,
-    s: &'a Samples<N>,
+    s: &'a Samples<N, NQ>,
     k: usize,
-) -> Option<Vec<&'a [f64; N]>> {
+) -> Option<Vec<&'a [f64]>> {
     signature
         .args
         .iter()
         .map(|&arg| match arg {
-            "q" => Some(&s.q[k]),
-            "qd" => Some(&s.qd[k]),
-            "qdd" => Some(&s.qdd[k]),
-            "tau" => Some(&s.tau[k]),
+            "q" => Some(&s.q[k][..]),
+            "qd" => Some(&s.qd[k][..]),
+            "qdd" => Some(&s.qdd[k][..]),
+            "tau" => Some(&s.tau[k][..]),
             // The Slotine–Li regressor's references: any values will do,
             // the samples' q̈ and τ stand in for them.
-            "qd_r" => Some(&s.qdd[k]),
-            "qdd_r" => Some(&s.tau[k]),
+            "qd_r" => Some(&s.qdd[k][..]),
+            "qdd_r" => Some(&s.tau[k][..]),
             _ => None,
         })
         .collect()
 }
 
 /// A by-name evaluator of generated functions, as [`Robot::evaluate`].
-pub type Evaluator<'a, const N: usize> = &'a dyn Fn(&str, &[&[f64; N]]) -> Option<Vec<Vec<f64>>>;
+pub type Evaluator<'a> = &'a dyn Fn(&str, &[&[f64]]) -> Option<Vec<Vec<f64>>>;
 
 /// Checks every generated function of `R` against the reference built from
-/// `R::model()`.
+/// `R::model()` (`N` its DoF; [`check_nq`] for a floating or planar base).
 pub fn check<R: Robot<N>, const N: usize>(samples: &Samples<N>, tolerance: Tolerance) -> Report {
+    check_nq::<R, N, N>(samples, tolerance)
+}
+
+/// [`check`] for a robot whose configuration has `NQ` entries and whose
+/// velocity `N` (a floating or planar base: `Name::NQ`, `Name::NV`):
+/// `kinodyn::check_nq::<Solo, 18, 19>(&Samples::random::<Solo>(1000, 1), …)`.
+pub fn check_nq<R: Robot<N, NQ>, const N: usize, const NQ: usize>(
+    samples: &Samples<N, NQ>,
+    tolerance: Tolerance,
+) -> Report {
     check_with(
         R::model(),
         R::END_EFFECTOR,
@@ -383,12 +404,12 @@ pub fn check<R: Robot<N>, const N: usize>(samples: &Samples<N>, tolerance: Toler
 /// Never panics on a mismatched robot: an unknown `end_effector`, a model
 /// whose DoF is not `N` or samples of unequal lengths are reported in
 /// [`Report::problems`] and nothing is compared.
-pub fn check_with<const N: usize>(
+pub fn check_with<const N: usize, const NQ: usize>(
     model: crate::Model,
     end_effector: &str,
     functions: &[Signature],
-    evaluate: Evaluator<'_, N>,
-    samples: &Samples<N>,
+    evaluate: Evaluator<'_>,
+    samples: &Samples<N, NQ>,
     tolerance: Tolerance,
 ) -> Report {
     let mut report = Report {
@@ -407,12 +428,21 @@ pub fn check_with<const N: usize>(
             None
         }
     };
-    if model.dof() != N {
-        report.problems.push(format!(
-            "the model \"{}\" has {} DoF, the robot {N}",
-            model.name,
-            model.dof()
-        ));
+    if (model.nv(), model.nq()) != (N, NQ) {
+        report.problems.push(if N == NQ && model.nq() == model.nv() {
+            format!(
+                "the model \"{}\" has {} DoF, the robot {N}",
+                model.name,
+                model.nv()
+            )
+        } else {
+            format!(
+                "the model \"{}\" has nv = {}, nq = {}, the robot {N} and {NQ}",
+                model.name,
+                model.nv(),
+                model.nq()
+            )
+        });
     }
     let lengths = [
         samples.q.len(),
@@ -603,7 +633,7 @@ mod tests {
 
     /// The outputs of the reference, standing in for generated code, with
     /// `bias` added to every value of `mass_matrix`.
-    fn evaluate_arm(ee: &str, bias: f64, name: &str, args: &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> {
+    fn evaluate_arm(ee: &str, bias: f64, name: &str, args: &[&[f64]]) -> Option<Vec<Vec<f64>>> {
         let model = Model::from_urdf_str(ARM, "arm.urdf").ok()?;
         let frame = model.frame_index(ee).ok()?;
         let mut reference = Reference::new(&model);
@@ -636,8 +666,8 @@ mod tests {
                 fn model() -> Model {
                     Model::from_urdf_str(ARM, "arm.urdf").expect("valid")
                 }
-                fn evaluate(name: &str, args: &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> {
-                    let evaluate: fn(&str, &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> = $evaluate;
+                fn evaluate(name: &str, args: &[&[f64]]) -> Option<Vec<Vec<f64>>> {
+                    let evaluate: fn(&str, &[&[f64]]) -> Option<Vec<Vec<f64>>> = $evaluate;
                     evaluate(name, args)
                 }
             }
@@ -922,7 +952,7 @@ mod tests {
     fn a_model_of_another_dof_fails_without_panicking() {
         let samples = Samples::<3>::random_within(&[-1.0; 3], &[1.0; 3], 5, 1);
         let model = Model::from_urdf_str(ARM, "arm.urdf").unwrap();
-        let report = check_with::<3>(
+        let report = check_with::<3, 3>(
             model,
             "tool",
             STANDARD,

@@ -107,7 +107,7 @@ pub mod synthetic;
 pub mod trajectory;
 
 #[cfg(feature = "std")]
-pub use check::{Report, Samples, Tolerance, check};
+pub use check::{Report, Samples, Tolerance, check, check_nq};
 #[cfg(feature = "std")]
 pub use joints::JointMap;
 #[cfg(feature = "std")]

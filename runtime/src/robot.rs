@@ -10,7 +10,9 @@
 //! * [`Kinematics`] and [`Dynamics`]: the same functions with nalgebra types,
 //!   implemented when all of a group's functions were generated.
 //!
-//! `N` is the number of degrees of freedom.
+//! `N` is the number of degrees of freedom: of velocity coordinates `nv`,
+//! the base's included on a floating or planar base; `NQ` (`N` unless said)
+//! the number of configuration coordinates `nq` (floating: `7 + n`).
 
 use nalgebra::{Isometry3, SMatrix, SVector, Vector6};
 
@@ -30,15 +32,19 @@ pub struct Signature {
 /// A generated robot: its description and a by-name evaluator.
 #[diagnostic::on_unimplemented(
     message = "`{Self}` is not a kinodyn robot with this number of degrees of freedom",
-    note = "`#[derive_robot]`, `kinodyn_codegen::Builder` and `kinodyn gen` implement `kinodyn::Robot<N>` for the robot type, `N` its DoF (`Name::DOF`); not with `Builder::no_std()`"
+    note = "`#[derive_robot]`, `kinodyn_codegen::Builder` and `kinodyn gen` implement `kinodyn::Robot<N>` for the robot type, `N` its DoF (`Name::DOF`), and `kinodyn::Robot<NV, NQ>` on a floating or planar base (`Name::NV`, `Name::NQ`); not with `Builder::no_std()`"
 )]
-pub trait Robot<const N: usize> {
-    /// Joint names, in the order of every vector and matrix index.
+pub trait Robot<const N: usize, const NQ: usize = N> {
+    /// Names of the velocity coordinates, in the order of every vector and
+    /// matrix index: the joint names on a fixed base, the base's
+    /// coordinates first on a moving one (`root_joint.vx`, …).
     const JOINT_NAMES: [&'static str; N];
-    /// Lower position limits (`-inf` for joints without limits).
-    const LOWER_LIMITS: [f64; N];
-    /// Upper position limits (`inf` for joints without limits).
-    const UPPER_LIMITS: [f64; N];
+    /// Lower limits of the configuration `q` (`-inf` for joints without
+    /// limits and the base's coordinates).
+    const LOWER_LIMITS: [f64; NQ];
+    /// Upper limits of the configuration `q` (`inf` for joints without
+    /// limits and the base's coordinates).
+    const UPPER_LIMITS: [f64; NQ];
     /// The end-effector link the kinematic functions refer to.
     const END_EFFECTOR: &'static str;
     /// Gravity in the root frame, baked into the dynamics.
@@ -51,10 +57,11 @@ pub trait Robot<const N: usize> {
     fn model() -> Model;
 
     /// Evaluates the generated function `name` on `args` (in the function's
-    /// argument order: `q`, then `qd`, `qdd` or `tau` as it takes them);
-    /// returns its outputs, each flattened row-major, or `None` when no such
-    /// function was generated.
-    fn evaluate(name: &str, args: &[&[f64; N]]) -> Option<Vec<Vec<f64>>>;
+    /// argument order: `q` of `NQ` entries, then `qd`, `qdd` or `tau` of `N`
+    /// as it takes them); returns its outputs, each flattened row-major, or
+    /// `None` when no such function was generated or an argument has the
+    /// wrong length.
+    fn evaluate(name: &str, args: &[&[f64]]) -> Option<Vec<Vec<f64>>>;
 }
 
 /// The end-effector kinematics with nalgebra types.

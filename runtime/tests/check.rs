@@ -22,7 +22,7 @@ impl Robot<2> for Misnamed {
         <Pendulum as Robot<2>>::model()
     }
 
-    fn evaluate(name: &str, args: &[&[f64; 2]]) -> Option<Vec<Vec<f64>>> {
+    fn evaluate(name: &str, args: &[&[f64]]) -> Option<Vec<Vec<f64>>> {
         <Pendulum as Robot<2>>::evaluate(name, args)
     }
 }

@@ -150,7 +150,8 @@ pub fn worst(a: &[f64], b: &[f64]) -> f64 {
 
 /// One generated function evaluated through [`Robot::evaluate`] (exact arrays).
 pub fn eval<R: Robot<N>, const N: usize>(name: &str, args: &[&[f64; N]]) -> Vec<Vec<f64>> {
-    R::evaluate(name, args).unwrap_or_else(|| panic!("no generated function {name}"))
+    let args: Vec<&[f64]> = args.iter().map(|a| &a[..]).collect();
+    R::evaluate(name, &args).unwrap_or_else(|| panic!("no generated function {name}"))
 }
 
 /// Checks `k` against kinodyn's generated FK and Jacobian on the input set;
