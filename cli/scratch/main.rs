@@ -22,7 +22,10 @@ use kinodyn::Robot;
 use serde_json::{Map, Value};
 
 type R = robot::ScratchRobot;
-const N: usize = robot::ScratchRobot::DOF;
+/// Velocity coordinates (the DoF on a fixed base).
+const N: usize = robot::ScratchRobot::NV;
+/// Configuration coordinates.
+const NQ: usize = robot::ScratchRobot::NQ;
 
 fn main() {
     // One line naming the panic, which the parent reports (not the default
@@ -60,22 +63,22 @@ fn main() {
     }
 }
 
-/// An optional `[f64; N]` given as bits.
-fn vector(v: Option<&Value>, what: &str) -> Result<Option<[f64; N]>, String> {
+/// An optional `[f64; L]` given as bits.
+fn vector<const L: usize>(v: Option<&Value>, what: &str) -> Result<Option<[f64; L]>, String> {
     match v {
         None | Some(Value::Null) => Ok(None),
-        Some(Value::Array(items)) if items.len() == N => {
-            let mut out = [0.0; N];
+        Some(Value::Array(items)) if items.len() == L => {
+            let mut out = [0.0; L];
             for (o, x) in out.iter_mut().zip(items) {
                 *o = f64::from_bits(x.as_u64().ok_or_else(|| format!("{what}: not f64 bits"))?);
             }
             Ok(Some(out))
         }
-        Some(_) => Err(format!("{what}: expected {N} numbers")),
+        Some(_) => Err(format!("{what}: expected {L} numbers")),
     }
 }
 
-fn required(v: Option<&Value>, what: &str) -> Result<[f64; N], String> {
+fn required<const L: usize>(v: Option<&Value>, what: &str) -> Result<[f64; L], String> {
     vector(v, what)?.ok_or_else(|| format!("{what} is missing"))
 }
 
@@ -94,13 +97,13 @@ fn eval() -> Result<i32, String> {
     let samples = input["samples"].as_array().ok_or("\"samples\" is missing")?;
     let mut rows = Vec::with_capacity(samples.len());
     for s in samples {
-        let q = required(s.get("q"), "q")?;
-        let qd = required(s.get("qd"), "qd")?;
-        let qdd = required(s.get("qdd"), "qdd")?;
-        let tau = vector(s.get("tau"), "tau")?;
+        let q: [f64; NQ] = required(s.get("q"), "q")?;
+        let qd: [f64; N] = required(s.get("qd"), "qd")?;
+        let qdd: [f64; N] = required(s.get("qdd"), "qdd")?;
+        let tau: Option<[f64; N]> = vector(s.get("tau"), "tau")?;
         let mut row = Map::new();
         for &f in &functions {
-            let signature = <R as Robot<N>>::FUNCTIONS
+            let signature = <R as Robot<N, NQ>>::FUNCTIONS
                 .iter()
                 .find(|sig| sig.name == f)
                 .ok_or_else(|| format!("unknown function {f}"))?;
@@ -120,7 +123,7 @@ fn eval() -> Result<i32, String> {
             if args.len() != signature.args.len() {
                 continue; // a function of τ, and the sample has none
             }
-            if let Some(outputs) = <R as Robot<N>>::evaluate(f, &args) {
+            if let Some(outputs) = <R as Robot<N, NQ>>::evaluate(f, &args) {
                 let outputs = outputs
                     .iter()
                     .map(|o| Value::Array(o.iter().map(|x| Value::from(x.to_bits())).collect()))
@@ -145,8 +148,8 @@ fn check(samples: &str, seed: &str, tolerance: &str) -> Result<i32, String> {
     let samples: usize = samples.parse().map_err(|e| format!("SAMPLES: {e}"))?;
     let seed: u64 = seed.parse().map_err(|e| format!("SEED: {e}"))?;
     let tolerance: f64 = tolerance.parse().map_err(|e| format!("TOLERANCE: {e}"))?;
-    let samples = kinodyn::Samples::<N>::random::<R>(samples, seed);
-    let report = kinodyn::check::<R, N>(&samples, kinodyn::Tolerance(tolerance));
+    let samples = kinodyn::Samples::<N, NQ>::random::<R>(samples, seed);
+    let report = kinodyn::check_nq::<R, N, NQ>(&samples, kinodyn::Tolerance(tolerance));
     let mut stdout = std::io::stdout().lock();
     write!(stdout, "{report}")
         .and_then(|()| stdout.flush())

@@ -549,7 +549,12 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             pub const VELOCITY_NAMES: [&'static str; #nv_lit] = [#(#v_names),*];
         }
     } else {
-        TokenStream::new()
+        quote! {
+            /// Entries of the configuration `q` (`DOF` on a fixed base).
+            pub const NQ: usize = #n_lit;
+            /// Entries of the velocity `v` (`DOF` on a fixed base).
+            pub const NV: usize = #n_lit;
+        }
     };
     let inherent = quote! {
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
@@ -752,7 +757,11 @@ fn trait_impls(
             let single = scalar == Scalar::F32;
             // Slices to arrays: a wrong length is `None`.
             let sized = f.args.iter().zip(&args).map(|(arg, a)| {
-                let len = if matches!(arg, Arg::Q) { &nq_lit } else { &n_lit };
+                let len = if matches!(arg, Arg::Q) {
+                    &nq_lit
+                } else {
+                    &n_lit
+                };
                 quote! { let #a: &[f64; #len] = (*#a).try_into().ok()?; }
             });
             let narrow = args
