@@ -6,6 +6,9 @@
 //! option   := 'ee'         '=' string
 //!           | 'gravity'    '=' '[' number ( ',' number )* ','? ']'
 //!           | 'functions'  '=' '[' ident  ( ',' ident  )* ','? ']'
+//!           | 'scalar'     '=' ident                          (f64 | f32 | generic)
+//!           | 'batch'      '=' integer
+//!           | 'base'       '=' ident                          (fixed | floating | planar)
 //!           | 'joint_order' '=' ( ident | '[' string ( ',' string )* ','? ']' )
 //!                                                            (pinocchio | document)
 //!           | 'task'       '=' ident                          (pose | position)
@@ -36,8 +39,8 @@ use syn::{Expr, Ident, LitFloat, LitInt, LitStr, Token, bracketed, parenthesized
 
 use crate::ctxt::Ctxt;
 use crate::symbol::{
-    self, ALL, BATCH, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, JOINT_ORDER, OPTIONS, SCALAR,
-    Symbol, TASK,
+    self, ALL, BASE, BATCH, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, JOINT_ORDER, OPTIONS,
+    SCALAR, Symbol, TASK,
 };
 
 /// The attribute as written.
@@ -71,6 +74,8 @@ pub enum Value {
     Scalar(Ident),
     /// `batch = 4`, the count unchecked.
     Batch(LitInt),
+    /// `base = floating`, the name unchecked.
+    Base(Ident),
     /// `joint_order = pinocchio` or `joint_order = ["a", "b"]`, unchecked.
     JointOrder(JointOrder),
     /// `task = pose`, the name unchecked.
@@ -197,6 +202,7 @@ fn parse_option(input: ParseStream, cx: &Ctxt) -> Option<Opt> {
         FUNCTIONS => option_value(input, &key, symbol, parse_functions).map(Value::Functions),
         SCALAR => option_value(input, &key, symbol, parse_word).map(Value::Scalar),
         BATCH => option_value(input, &key, symbol, parse_lanes).map(Value::Batch),
+        BASE => option_value(input, &key, symbol, parse_word).map(Value::Base),
         JOINT_ORDER => option_value(input, &key, symbol, parse_joint_order).map(Value::JointOrder),
         TASK => option_value(input, &key, symbol, parse_word).map(Value::Task),
         CONSTRAINT => parse_constraint(input, &key).map(Value::Constraint),
@@ -249,6 +255,7 @@ fn example(symbol: Symbol) -> &'static str {
         FUNCTIONS => "`functions = [fk, jacobian, dynamics]`",
         SCALAR => "`scalar = f32` or `scalar = f64`",
         BATCH => "`batch = 4`",
+        BASE => "`base = floating`, `base = planar` or `base = fixed`",
         JOINT_ORDER => "`joint_order = pinocchio` or `joint_order = [\"joint1\", \"joint2\"]`",
         TASK => "`task = pose` or `task = position`",
         CONSTRAINT => "`constraint(elbow_height = pos(\"link4\").z)`",
@@ -358,12 +365,12 @@ fn parse_lanes(input: ParseStream, symbol: Symbol) -> syn::Result<LitInt> {
     ))
 }
 
-/// A one-word value (`task = pose`, `scalar = f32`).
+/// A one-word value (`task = pose`, `scalar = f32`, `base = floating`).
 fn parse_word(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
-    let what = if symbol == SCALAR {
-        "scalar type"
-    } else {
-        "task"
+    let what = match symbol {
+        SCALAR => "scalar type",
+        BASE => "base",
+        _ => "task",
     };
     if input.peek(Ident::peek_any) {
         return input.call(Ident::parse_any);

@@ -46,6 +46,7 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     spec.functions = checked.functions.clone();
     spec.scalar = checked.scalar;
     spec.batch = checked.batch.map(|(lanes, _)| lanes);
+    spec.base = checked.base.as_ref().map(|(kind, _)| *kind);
     let mut options = Options::new(spec);
     if let Some(control) = &checked.control {
         // `task` alone asks for the task-space part: pose unless given.
@@ -155,12 +156,17 @@ fn report(cx: &Ctxt, defect: &Defect, span: Option<Span>, checked: &Checked, nam
                 _ => cx.error_spanned_by(&d.expr, message),
             };
         }
+        Where::Base if checked.base.is_some() => {
+            let (_, tokens) = checked.base.as_ref().expect("checked");
+            return cx.error_spanned_by(tokens, message);
+        }
         Where::ConstraintName(i) => declared(i).map(|d| d.name.span()),
         Where::Name => name.map(Ident::span),
         Where::EndEffector => checked.ee.as_ref().map(LitStr::span),
         Where::Task => control.map(|c| c.task.map_or(c.first, |(_, span)| span)),
         Where::Control => control.map(|c| c.first),
         Where::Batch => checked.batch.map(|(_, span)| span),
+        Where::Functions => checked.functions_span,
         _ => None,
     };
     let urdf = checked.urdf.as_ref().map(LitStr::span);

@@ -45,7 +45,8 @@ mod tests;
 ///
 /// ```text
 /// #[derive_robot("path/to/robot.urdf", ee = "link", gravity = [x, y, z], functions = [name, …],
-///                scalar = f32, joint_order = pinocchio, task = pose, constraint(name = <expr>), …,
+///                scalar = f32, base = floating, joint_order = pinocchio, task = pose,
+///                constraint(name = <expr>), …,
 ///                control = [law, …])]
 /// ```
 ///
@@ -94,6 +95,17 @@ mod tests;
 ///   `L` configurations per call, one per SIMD lane (`kinodyn::batch`):
 ///   `q: &[[f64; L]; N]` is `q[joint][lane]`, results get a trailing lane
 ///   index; lane `k` is bit-identical to the scalar function. No laws.
+/// - **`base = floating`**, **`base = planar`** or **`base = fixed`**
+///   (default: the URDF's own base): the root link becomes a floating or
+///   planar base body (Pinocchio's `root_joint`, what
+///   `kinodyn_codegen::Builder::base` does); refused on a URDF whose root
+///   joint is already floating or planar. `q = [x, y, z, qx, qy, qz, qw,
+///   joints…]` with `v` in the base frame (`[vx, vy, vz, wx, wy, wz,
+///   joints…]`), planar `q = [x, y, θ, joints…]`, sized by the constants
+///   `NQ`, `NV`, with `BASE`, `CONFIGURATION_NAMES` and `VELOCITY_NAMES`
+///   (docs/conventions.md, Bases). A moving base serves the `kinematics`,
+///   `dynamics`, `energy` and `centroidal` groups (the default adds
+///   `centroidal`), no derivatives, regressors or laws, and no trait impls.
 /// - **`joint_order = pinocchio`**, **`joint_order = ["j1", "j2", …]`** or
 ///   **`joint_order = document`** (default): the order of the DoFs, of
 ///   every vector and matrix index and of `JOINT_NAMES`. `document` is

@@ -27,6 +27,10 @@ pub const SCALAR: Symbol = Symbol("scalar");
 /// `batch = L`: every function also in `L` SIMD lanes.
 pub const BATCH: Symbol = Symbol("batch");
 
+/// `base = fixed | floating | planar`: the base the root link is on
+/// (default: the URDF's own).
+pub const BASE: Symbol = Symbol("base");
+
 /// `task = pose | position`: the end-effector part of the augmented task.
 pub const TASK: Symbol = Symbol("task");
 /// `constraint(name = <expr>)`: one declared constraint function (repeatable).
@@ -45,6 +49,7 @@ pub const OPTIONS: &[Symbol] = &[
     FUNCTIONS,
     SCALAR,
     BATCH,
+    BASE,
     JOINT_ORDER,
     TASK,
     CONSTRAINT,

@@ -556,3 +556,113 @@ fn macro_and_builder_agree_on_batch() {
     );
     assert_eq!(zero, ["a batch has 1 to 16 lanes, not 0"]);
 }
+
+/// `base = floating` emits what the Builder's `.base(BaseKind::Floating)`
+/// emits: `q` of 13 entries (the base's 7 first), `v` of 12.
+#[test]
+fn macro_and_builder_agree_on_base_floating() {
+    use kinodyn_codegen::model::BaseKind;
+    let expanded = derive_robot(
+        quote!("../robots/ur5.urdf", ee = "tool0", base = floating),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    let built = Builder::new("../robots/ur5.urdf")
+        .name("Ur5")
+        .end_effector("tool0")
+        .base(BaseKind::Floating)
+        .source()
+        .expect("UR5 generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    assert!(expanded.contains("pub const NQ: usize = 13;"));
+    assert!(expanded.contains("pub const BASE: &'static str = \"floating\";"));
+    // The signature is broken over lines by the formatter: compare it on one.
+    let one_line = expanded
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .replace("( ", "(")
+        .replace(", )", ")");
+    assert!(
+        one_line.contains(
+            "pub fn inverse_dynamics(q: &[f64; 13], qd: &[f64; 12], qdd: &[f64; 12]) -> [f64; 12]"
+        ),
+        "the floating-base signature"
+    );
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+}
+
+/// An unknown base, a string for it, a base on a URDF whose root joint is
+/// already floating, and functions a moving base does not serve are errors.
+#[test]
+fn base_errors() {
+    let unknown = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", base = floaty),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(unknown.len(), 1, "{unknown:#?}");
+    assert!(
+        unknown[0].starts_with("unknown base `floaty`; did you mean `floating`?"),
+        "{unknown:?}"
+    );
+    for name in ["`fixed`", "`floating`", "`planar`"] {
+        assert!(unknown[0].contains(name), "{unknown:?} lacks {name}");
+    }
+    let quoted = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", base = "planar"),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(
+        quoted,
+        ["the base is a word, not a string literal: `base = planar`"]
+    );
+    let twice = errors(
+        quote!(
+            "../robots/extra/base/g1_legs.urdf",
+            ee = "left_ankle_roll_link",
+            base = planar
+        ),
+        quote!(
+            struct G1;
+        ),
+    );
+    assert_eq!(twice.len(), 1, "{twice:#?}");
+    assert!(
+        twice[0].contains("already floating; drop the base option"),
+        "{twice:?}"
+    );
+    let unserved = errors(
+        quote!(
+            "../robots/ur5.urdf",
+            ee = "tool0",
+            base = floating,
+            functions = [fk, derivatives]
+        ),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(unserved.len(), 1, "{unserved:#?}");
+    assert!(
+        unserved[0].contains("not generated on a floating base yet"),
+        "{unserved:?}"
+    );
+    let fixed = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", base = fixed),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert!(fixed.is_empty(), "{fixed:#?}");
+}

@@ -8,6 +8,7 @@
 
 use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
+use kinodyn_codegen::model::BaseKind;
 use kinodyn_codegen::registry::Group;
 use kinodyn_codegen::robot::{MAX_LANES, Scalar};
 use kinodyn_codegen::task::TaskKind;
@@ -32,10 +33,15 @@ pub struct Options {
     pub gravity: Option<[f64; 3]>,
     /// The functions to emit, in [`Kind`] order, without repeats.
     pub functions: Vec<Kind>,
+    /// The span of the `functions = […]` list, when given.
+    pub functions_span: Option<Span>,
     /// The number type (default `f64`).
     pub scalar: Scalar,
     /// The lane count and its literal, when given (the range is codegen's check).
     pub batch: Option<(usize, Span)>,
+    /// The base and its option's tokens (`base = floating`, for spans),
+    /// when given (whether the URDF allows it is codegen's check).
+    pub base: Option<(BaseKind, TokenStream)>,
     /// The joint order, when given.
     pub joint_order: Option<JointOrder>,
     /// The task-space part, when any of `task`, `constraint`, `control` is given.
@@ -77,8 +83,10 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         ee: None,
         gravity: None,
         functions: Kind::defaults(),
+        functions_span: None,
         scalar: Scalar::F64,
         batch: None,
+        base: None,
         joint_order: None,
         control: None,
     };
@@ -122,6 +130,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
             Some(Value::Functions(list)) => {
                 if let Some(kinds) = functions(&list, cx) {
                     options.functions = kinds;
+                    options.functions_span = Some(list.span);
                 }
             }
             Some(Value::Scalar(ident)) => {
@@ -136,6 +145,12 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
                     format!("`batch` takes a lane count, 1 to {MAX_LANES} (e.g. `batch = 4`)"),
                 ),
             },
+            Some(Value::Base(ident)) => {
+                if let Some(kind) = base(&ident, cx) {
+                    let key = &opt.key;
+                    options.base = Some((kind, quote!(#key = #ident)));
+                }
+            }
             Some(Value::JointOrder(value)) => options.joint_order = joint_order(&value, cx),
             Some(Value::Task(ident)) => {
                 let control = options.control.as_mut().expect("created above");
@@ -256,6 +271,24 @@ fn scalar(ident: &Ident, cx: &Ctxt) -> Option<Scalar> {
             format!("unknown scalar type `{name}`; did you mean `{best}`? The scalar is {scalars}")
         }
         None => format!("unknown scalar type `{name}`; the scalar is {scalars}"),
+    };
+    cx.error(ident.span(), message);
+    None
+}
+
+fn base(ident: &Ident, cx: &Ctxt) -> Option<BaseKind> {
+    let name = ident.unraw().to_string();
+    if let Some(kind) = BaseKind::from_name(&name) {
+        return Some(kind);
+    }
+    let close = kinodyn_model::model::closest(&name, BaseKind::ALL.iter().map(|k| k.name()));
+    let bases = "`fixed`, `floating` (q = [x, y, z, qx, qy, qz, qw, joints…]) or `planar` \
+                 (q = [x, y, θ, joints…]); leave the option out for the URDF's own base";
+    let message = match close.first() {
+        Some(best) => {
+            format!("unknown base `{name}`; did you mean `{best}`? The base is {bases}")
+        }
+        None => format!("unknown base `{name}`; the base is {bases}"),
     };
     cx.error(ident.span(), message);
     None
