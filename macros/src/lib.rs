@@ -164,8 +164,11 @@ mod tests;
 /// unknown law or task, a repeated constraint name, a joint order that
 /// names an unknown, fixed or mimic joint or repeats one (on its literal,
 /// with the closest names) or leaves a DoF out (on the list), more constraints than
-/// the robot has room for (on the first that does not fit), or an item that
-/// is not a unit struct. The struct itself is still emitted, so the rest of the
+/// the robot has room for (on the first that does not fit), an unknown base
+/// (on its value, with the closest name), a base option on a URDF whose root
+/// joint is already floating or planar (on `base = …`), functions or laws a
+/// moving base does not serve yet (on the `functions` list, on the first
+/// task-space option), or an item that is not a unit struct. The struct itself is still emitted, so the rest of the
 /// crate does not add errors about a missing type.
 #[proc_macro_attribute]
 pub fn derive_robot(
