@@ -108,7 +108,8 @@ enum Cmd {
         /// inverse_dynamics, nonlinear_effects, forward_dynamics, kinetic_energy,
         /// potential_energy, gravity_derivatives, inverse_dynamics_derivatives,
         /// inverse_mass_matrix, forward_dynamics_derivatives, regressor, base_regressor,
-        /// adaptive_regressor; kinematics, dynamics, energy, derivatives, identification.
+        /// adaptive_regressor, center_of_mass, centroidal_map; kinematics, dynamics, energy,
+        /// derivatives, identification, centroidal.
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// The number type of every argument, constant, operation and result: f64, f32
