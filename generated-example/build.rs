@@ -20,6 +20,27 @@ fn main() {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
+    // Scenario (f): the Panda on a planar base (n = 10, a mobile
+    // manipulator), the hand's pose first, then the base heading and the
+    // joints' distance from their range middles.
+    let mobile = kinodyn_codegen::Builder::new("../robots/panda.urdf")
+        .name("PandaMobile")
+        .end_effector("panda_hand_tcp")
+        .base(kinodyn_codegen::model::BaseKind::Planar)
+        .functions(&[Kind::Fk, Kind::Jacobian, Kind::CenterOfMass])
+        .task(kinodyn_codegen::task::TaskKind::Pose)
+        .constraint("heading", "q[2]")
+        .constraint("centring", "joint_limits()")
+        .control(&[
+            kinodyn_codegen::control::Law::Clik,
+            kinodyn_codegen::control::Law::TaskPriority,
+        ])
+        .file_name("panda_mobile.rs")
+        .write(&out);
+    if let Err(e) = mobile {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
     // The same task in f32 with the laws an embedded controller runs.
     use kinodyn_codegen::control::Law;
     let single = kinodyn_codegen::Builder::new("../robots/panda.urdf")

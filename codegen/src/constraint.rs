@@ -390,7 +390,8 @@ fn resolve(e: &Expr, model: &Model) -> Result<CExpr, ConstraintError> {
 fn index_joint(ix: &syn::ExprIndex, model: &Model) -> Result<CExpr, ConstraintError> {
     match &*ix.expr {
         Expr::Path(p) if p.path.is_ident("q") => {
-            let i = small_index(&ix.index, model.dof())?;
+            // q as the functions take it: the base's coordinates first.
+            let i = small_index(&ix.index, model.nq())?;
             Ok(CExpr::Joint(i))
         }
         _ => error(

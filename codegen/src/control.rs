@@ -405,7 +405,12 @@ pub fn scale_sample(model: &Model, k: usize) -> Vec<f64> {
     const PRIMES: [f64; 16] = [
         2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0, 23.0, 29.0, 31.0, 37.0, 41.0, 43.0, 47.0, 53.0,
     ];
-    model
+    // A moving base at the world origin, unturned.
+    let mut base = vec![0.0; model.base.kind.nq()];
+    if let Some(w) = base.get_mut(6) {
+        *w = 1.0;
+    }
+    let joints: Vec<f64> = model
         .dof_limits()
         .iter()
         .enumerate()
@@ -417,7 +422,9 @@ pub fn scale_sample(model: &Model, k: usize) -> Vec<f64> {
             let x = (k as f64 + 0.5) * step;
             lo + (hi - lo) * (x - x.floor())
         })
-        .collect()
+        .collect();
+    base.extend(joints);
+    base
 }
 
 /// The row scales of the augmented task: the reach for position rows, 1 for
@@ -999,7 +1006,9 @@ pub fn build(
     spec: &ControlSpec,
     identification: Option<&crate::regressor::Identification>,
 ) -> (Vec<Function>, Vec<f64>) {
-    let n = model.dof();
+    // Velocity coordinates: the DoFs, and the base's on a moving base.
+    let n = model.nv();
+    let nq = model.nq();
     let kind = spec.task;
     let r = spec.constraints.len();
     let m = kind.rows();
@@ -1069,7 +1078,7 @@ pub fn build(
     if laws.is_empty() {
         return (out, scales);
     }
-    let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
+    let q: Vec<Id> = (0..nq).map(|i| g.var(Var::Q(i as u16))).collect();
     let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
     // The task-space and the joint-space structs both start at the first
     // struct slot: no law takes both.

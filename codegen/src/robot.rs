@@ -274,7 +274,8 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         Ok(_) => {}
     }
     if let Some(control) = &spec.control {
-        defects.extend(fit(model.dof(), control, |message| spec_error(message)));
+        let nv = based.as_ref().map_or(model.nv(), |m| m.nv());
+        defects.extend(fit(nv, control, |message| spec_error(message)));
     }
     let heavy = spec
         .functions
@@ -302,6 +303,16 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
     defects
 }
 
+/// The laws generated on a floating or planar base: those of the task
+/// Jacobian alone, which the base's columns join (the others take joint
+/// references in `q` or the joint-space dynamics).
+pub const MOVING_BASE_LAWS: [crate::control::Law; 4] = [
+    crate::control::Law::ClikTranspose,
+    crate::control::Law::Clik,
+    crate::control::Law::TaskPriority,
+    crate::control::Law::Clik2,
+];
+
 /// What a floating or planar base cannot serve yet: the functions whose
 /// registry entry is not built for it (derivatives, regressors) and the
 /// control laws.
@@ -326,12 +337,23 @@ fn moving_base_defects(
         let e = spec_error(&message);
         defects.push(Defect::with_model(Where::Functions, message, e));
     }
-    if spec.control.is_some() {
-        let message = format!(
-            "control laws are not generated on a {kind} base yet; leave out `task`, `constraint` and `control`"
-        );
-        let e = spec_error(&message);
-        defects.push(Defect::with_model(Where::Control, message, e));
+    if let Some(control) = &spec.control {
+        use crate::control::Law;
+        let unserved: Vec<&str> = control
+            .laws
+            .iter()
+            .filter(|l| !MOVING_BASE_LAWS.contains(l))
+            .map(|l| l.name())
+            .collect();
+        if !unserved.is_empty() {
+            let message = format!(
+                "{} not generated on a {kind} base yet: the task-space velocity and acceleration laws ({}) are",
+                unserved.join(", "),
+                MOVING_BASE_LAWS.map(Law::name).join(", ")
+            );
+            let e = spec_error(&message);
+            defects.push(Defect::with_model(Where::Control, message, e));
+        }
     }
     defects
 }

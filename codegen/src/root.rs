@@ -505,3 +505,54 @@ pub fn potential_energy(g: &mut Graph, canon: &Canonical, root: &Root, jv: &Join
     }
     g.linear(0.0, &terms)
 }
+
+/// `q̇ = T(q) v`: the rate of each entry of `q` (`nq`) at the velocity
+/// `v` (`nv`), as rows of coefficients on the graph. Floating:
+/// `ṗ = R v`, `(q̇_xyz, q̇_w) = ½ (w ω + q_xyz × ω, −q_xyz · ω)`; planar:
+/// `ẋ, ẏ = R(θ) (vx, vy)`, `θ̇ = ω`; the joints' rows are the identity.
+pub fn tangent_matrix(g: &mut Graph, kind: BaseKind, q: &[Id], dof: usize) -> Vec<Vec<Id>> {
+    let (bq, bv) = (kind.nq(), kind.nv());
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    let mut t = vec![vec![zero; bv + dof]; bq + dof];
+    for j in 0..dof {
+        t[bq + j][bv + j] = one;
+    }
+    match kind {
+        BaseKind::Fixed => {}
+        BaseKind::Floating => {
+            let r = quaternion_rotation(g, [q[3], q[4], q[5], q[6]]);
+            for i in 0..3 {
+                for k in 0..3 {
+                    t[i][k] = r[i][k];
+                }
+            }
+            let [x, y, z, w] = [q[3], q[4], q[5], q[6]];
+            let half = |g: &mut Graph, a: Id| g.scale(0.5, a);
+            // ½ (w ω + v × ω): column k is ½ (w e_k + v × e_k).
+            let v = [x, y, z];
+            for k in 0..3 {
+                let mut e = [zero; 3];
+                e[k] = one;
+                let cross = g.cross(v, e);
+                for i in 0..3 {
+                    let we = g.mul(w, e[i]);
+                    let sum = g.add(we, cross[i]);
+                    t[3 + i][3 + k] = half(g, sum);
+                }
+                let dot = g.scale(-0.5, v[k]);
+                t[6][3 + k] = dot;
+            }
+        }
+        BaseKind::Planar => {
+            let r = vec3::rot_z(g, q[2]);
+            for i in 0..2 {
+                for k in 0..2 {
+                    t[i][k] = r[i][k];
+                }
+            }
+            t[2][2] = one;
+        }
+    }
+    t
+}

@@ -10,6 +10,7 @@ use crate::canonical::Canonical;
 use crate::constraint::{CExpr, Constraint};
 use crate::expr::{Graph, Id, Var};
 use crate::kinematics::{self, JointValues};
+use crate::root::{self, Root};
 use crate::vec3::{M3, V3};
 use kinodyn_model::Model;
 
@@ -55,6 +56,17 @@ pub struct Augmented {
     pub jdot_qd: Vec<Id>,
 }
 
+/// What a constraint is evaluated on: the joint values, `q` (the base's
+/// coordinates first on a moving base) and the base.
+pub struct At<'a> {
+    /// Joint values at `q` (and `q̇`).
+    pub jv: &'a JointValues,
+    /// Every entry of `q`.
+    pub q: &'a [Id],
+    /// The moving base, if any.
+    pub root: Option<&'a Root>,
+}
+
 /// World poses of every body (needed by constraints on arbitrary links).
 fn all_poses(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Option<(M3, V3)>> {
     let all = vec![true; canon.bodies.len()];
@@ -66,19 +78,21 @@ pub fn build_constraint(
     g: &mut Graph,
     model: &Model,
     canon: &Canonical,
-    jv: &JointValues,
-    q: &[Id],
+    at: &At,
     ee: usize,
     expr: &CExpr,
 ) -> Id {
-    let rec = |g: &mut Graph, e: &CExpr| build_constraint(g, model, canon, jv, q, ee, e);
+    let rec = |g: &mut Graph, e: &CExpr| build_constraint(g, model, canon, at, ee, e);
+    let (jv, q) = (at.jv, at.q);
+    // The joints' entries of q come after the base's.
+    let first_joint = canon.base.nq();
     match expr {
         CExpr::Num(x) => g.constant(*x),
         CExpr::Joint(i) => q[*i],
-        CExpr::Position(f, axis) => frame_world(g, model, canon, jv, *f).1[*axis],
-        CExpr::Rotation(f, r, c) => frame_world(g, model, canon, jv, *f).0[*r][*c],
+        CExpr::Position(f, axis) => frame_world(g, model, canon, at, *f).1[*axis],
+        CExpr::Rotation(f, r, c) => frame_world(g, model, canon, at, *f).0[*r][*c],
         CExpr::Distance(f, point) => {
-            let p = frame_world(g, model, canon, jv, *f).1;
+            let p = frame_world(g, model, canon, at, *f).1;
             let target = g.v_const(*point);
             let d = g.v_sub(p, target);
             let dd = g.v_dot(d, d);
@@ -99,7 +113,7 @@ pub fn build_constraint(
                     ))
                 })
                 .map(|(i, mid, range)| {
-                    let d = g.linear(-mid / range, &[(q[i], 1.0 / range)]);
+                    let d = g.linear(-mid / range, &[(q[first_joint + i], 1.0 / range)]);
                     (g.mul(d, d), 1.0)
                 })
                 .collect();
@@ -111,7 +125,16 @@ pub fn build_constraint(
             let poses = all_poses(g, canon, jv);
             let placement = canon.frame(model, ee);
             let (_, p) = kinematics::frame_pose(g, &placement, &poses);
-            let cols = kinematics::jacobian(g, canon, &poses, p, placement.body);
+            let mut cols = kinematics::jacobian(g, canon, &poses, p, placement.body);
+            if let Some(root) = at.root {
+                // The base's columns too (the rows are turned into world axes:
+                // J_p J_pᵀ is the same up to the rotation, its determinant too).
+                let rows = root::jacobian(g, root, p, &cols);
+                let nv = rows.len() / 6;
+                cols = (0..nv)
+                    .map(|c| std::array::from_fn(|r| rows[r * nv + c]))
+                    .collect();
+            }
             // A = J_p J_pᵀ (3 x 3, symmetric), det by cofactors.
             let mut a = [[g.constant(0.0); 3]; 3];
             for r in 0..3 {
@@ -160,17 +183,15 @@ pub fn build_constraint(
     }
 }
 
-fn frame_world(
-    g: &mut Graph,
-    model: &Model,
-    canon: &Canonical,
-    jv: &JointValues,
-    f: usize,
-) -> (M3, V3) {
+fn frame_world(g: &mut Graph, model: &Model, canon: &Canonical, at: &At, f: usize) -> (M3, V3) {
     let placement = canon.frame(model, f);
     let needed = kinematics::path_to_root(canon, placement.body);
-    let poses = kinematics::body_poses(g, canon, jv, &needed);
-    kinematics::frame_pose(g, &placement, &poses)
+    let poses = kinematics::body_poses(g, canon, at.jv, &needed);
+    let local = kinematics::frame_pose(g, &placement, &poses);
+    match at.root {
+        None => local,
+        Some(root) => root.to_world(g, local),
+    }
 }
 
 /// The determinant of a symbolic 3 x 3 matrix.
@@ -199,30 +220,70 @@ pub fn augmented(
     constraints: &[Constraint],
 ) -> Augmented {
     let n = model.dof();
-    let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i as u16))).collect();
-    let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i as u16))).collect();
-    let zeros = vec![g.constant(0.0); n];
-    let jv = JointValues::new(g, canon, &q, &qd, &zeros);
+    let (nq, nv) = (model.nq(), model.nv());
+    let (bq, bv) = (model.base.kind.nq(), model.base.kind.nv());
+    let q: Vec<Id> = (0..nq).map(|i| g.var(Var::Q(i as u16))).collect();
+    let qd: Vec<Id> = (0..nv).map(|i| g.var(Var::Qd(i as u16))).collect();
+    let zeros = vec![g.constant(0.0); nv];
+    let root = Root::new(g, model, &q[..bq], &qd[..bv], &zeros[..bv]);
+    let jv = JointValues::new(g, canon, &q[bq..], &qd[bv..], &zeros[..n]);
     let placement = canon.frame(model, ee);
     let needed = kinematics::path_to_root(canon, placement.body);
     let poses = kinematics::body_poses(g, canon, &jv, &needed);
-    let (rotation, position) = kinematics::frame_pose(g, &placement, &poses);
-    let cols = kinematics::jacobian(g, canon, &poses, position, placement.body);
-    let acc = kinematics::jdot_qd(g, canon, &jv, &poses, position, placement.body);
+    let local = kinematics::frame_pose(g, &placement, &poses);
+    let cols = kinematics::jacobian(g, canon, &poses, local.1, placement.body);
     let rows = kind.rows();
-    let mut jacobian: Vec<Vec<Id>> = (0..rows)
-        .map(|r| cols.iter().map(|c| c[r]).collect())
-        .collect();
-    let mut jdot_qd: Vec<Id> = acc[..rows].to_vec();
+    let ((rotation, position), mut jacobian, mut jdot_qd) = match &root {
+        None => {
+            let acc = kinematics::jdot_qd(g, canon, &jv, &poses, local.1, placement.body);
+            let jacobian: Vec<Vec<Id>> = (0..rows)
+                .map(|r| cols.iter().map(|c| c[r]).collect())
+                .collect();
+            (local, jacobian, acc[..rows].to_vec())
+        }
+        Some(root) => {
+            let flat = root::jacobian(g, root, local.1, &cols);
+            let jacobian: Vec<Vec<Id>> = (0..rows)
+                .map(|r| flat[r * nv..(r + 1) * nv].to_vec())
+                .collect();
+            let acc = root::jdot_qd(g, canon, root, &jv, &poses, &placement);
+            (root.to_world(g, local), jacobian, acc[..rows].to_vec())
+        }
+    };
+    // q̇ = T(q) v: the identity on a fixed base.
+    let t = match root {
+        Some(_) => root::tangent_matrix(g, model.base.kind, &q, n),
+        None => Vec::new(),
+    };
+    let rate: Vec<Id> = match root {
+        Some(_) => t.iter().map(|row| g.dot(row, &qd)).collect(),
+        None => qd.clone(),
+    };
+    let at = At {
+        jv: &jv,
+        q: &q,
+        root: root.as_ref(),
+    };
     let mut values = Vec::new();
     for c in constraints {
-        let f = build_constraint(g, model, canon, &jv, &q, ee, &c.expr);
+        let f = build_constraint(g, model, canon, &at, ee, &c.expr);
         values.push(f);
-        let row: Vec<Id> = (0..n).map(|i| g.partial(f, Var::Q(i as u16))).collect();
+        let partial: Vec<Id> = (0..nq).map(|i| g.partial(f, Var::Q(i as u16))).collect();
+        let row: Vec<Id> = if root.is_none() {
+            partial
+        } else {
+            (0..nv)
+                .map(|k| {
+                    let column: Vec<Id> = t.iter().map(|r| r[k]).collect();
+                    g.dot(&partial, &column)
+                })
+                .collect()
+        };
         jacobian.push(row);
-        // J̇_c q̇ = d/dt (J_c q̇) at q̈ = 0 = second derivative of f_c along q̇.
+        // J̇_c v = d/dt (J_c v) at v̇ = 0 = second derivative of f_c along
+        // the motion q̇ = T(q) v.
         let tangent = |v: Var| match v {
-            Var::Q(i) => Some(qd[i as usize]),
+            Var::Q(i) => Some(rate[i as usize]),
             _ => None,
         };
         let rate = g.directional(f, &tangent);

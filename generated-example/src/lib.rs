@@ -16,6 +16,13 @@ pub mod panda_control {
     include!(concat!(env!("OUT_DIR"), "/panda_control.rs"));
 }
 
+/// The Panda on a planar base (`q = [x, y, θ, 7 joints]`, `v` in the base
+/// frame): a pose task, the constraints `heading = q[2]` and
+/// `centring = joint_limits()`, `clik` and `task_priority` (scenario (f)).
+pub mod panda_mobile {
+    include!(concat!(env!("OUT_DIR"), "/panda_mobile.rs"));
+}
+
 /// [`panda_control::PandaControl`]'s task in `f32` with `clik`,
 /// `task_priority` and `computed_torque` (`scalar = f32`).
 pub mod panda_control_f32 {
@@ -81,6 +88,41 @@ pub fn reference_task(
         constraints: c.to_vec(),
         jacobian,
         jdot_qd,
+        task_rows: 6,
+        scales: P::TASK_SCALES.to_vec(),
+    }
+}
+
+/// The augmented task of [`panda_mobile::PandaMobile`] on the reference: pose, Jacobian (base columns
+/// first) and drift from [`Reference`], the two constraint rows from the
+/// generated `task*` functions (`q[2]` and `joint_limits()`; the first is
+/// exact, the second is checked by finite differences in the codegen tests).
+pub fn mobile_reference_task(
+    reference: &mut kinodyn::Reference,
+    ee: usize,
+    q: &[f64; 10],
+) -> kinodyn::control::reference::TaskState {
+    use kinodyn::nalgebra::{DMatrix, DVector};
+    use panda_mobile::PandaMobile as P;
+    const N: usize = 10;
+    let x = reference.frame_transform(q, ee);
+    let mut jacobian = DMatrix::zeros(8, N);
+    jacobian
+        .rows_mut(0, 6)
+        .copy_from(reference.compute_jacobian(q, ee));
+    let (_, _, c) = P::task(q);
+    let jc = P::task_jacobian(q);
+    for row in 6..8 {
+        for j in 0..N {
+            jacobian[(row, j)] = jc[row][j];
+        }
+    }
+    kinodyn::control::reference::TaskState {
+        position: x.translation,
+        rotation: x.rotation,
+        constraints: c.to_vec(),
+        jacobian,
+        jdot_qd: DVector::zeros(8),
         task_rows: 6,
         scales: P::TASK_SCALES.to_vec(),
     }

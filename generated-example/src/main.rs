@@ -6,6 +6,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+mod mobile;
 mod scenarios;
 mod svg;
 mod timing;
@@ -142,6 +143,7 @@ fn main() {
         scenarios::computed_torque(),
         scenarios::decoupling(),
         scenarios::adaptive(),
+        mobile::mobile_manipulator(),
     ];
     let out = output_dir();
     if let Err(e) = std::fs::create_dir_all(&out) {
@@ -158,10 +160,18 @@ fn main() {
             "  orientation error   max {:>10.3e} rad  final {:>10.3e} rad",
             s.max_orientation_error, s.final_orientation_error
         );
+        let label = if s.constraint_label.is_empty() {
+            "elbow-side error (m)"
+        } else {
+            s.constraint_label
+        };
         println!(
-            "  elbow-side error    max {:>10.3e} m    final {:>10.3e} m",
+            "  {label}   max {:>10.3e}    final {:>10.3e}",
             s.max_constraint_error, s.final_constraint_error
         );
+        for (name, value) in &s.extra {
+            println!("  {name}: {value:.3e}");
+        }
         if let Some(r) = s.max_priority_residual {
             println!("  max |J_e q̇ − ẋ_e,ref|   {r:>10.3e}");
         }
@@ -233,7 +243,7 @@ fn summary_json(results: &[scenarios::Summary]) -> String {
     for (i, r) in results.iter().enumerate() {
         let _ = write!(
             s,
-            "    {{\"name\": \"{}\", \"max_position_error_m\": {}, \"final_position_error_m\": {}, \"max_orientation_error_rad\": {}, \"final_orientation_error_rad\": {}, \"max_constraint_error\": {}, \"final_constraint_error\": {}, \"max_priority_residual\": {}, \"joint_limits_respected\": {}, \"any_nan\": {}, \"ns_per_step_generated\": {:.1}, \"ns_per_step_reference\": {:.1}, \"speedup\": {:.2}, \"baseline\": {}}}",
+            "    {{\"name\": \"{}\", \"max_position_error_m\": {}, \"final_position_error_m\": {}, \"max_orientation_error_rad\": {}, \"final_orientation_error_rad\": {}, \"max_constraint_error\": {}, \"final_constraint_error\": {}, \"max_priority_residual\": {}, \"joint_limits_respected\": {}, \"any_nan\": {}, \"ns_per_step_generated\": {:.1}, \"ns_per_step_reference\": {:.1}, \"speedup\": {:.2}, \"baseline\": {}, \"extra\": {{{}}}}}",
             r.key,
             json_number(r.max_position_error),
             json_number(r.final_position_error),
@@ -252,7 +262,12 @@ fn summary_json(results: &[scenarios::Summary]) -> String {
                 "{{\"name\": \"{name}\", \"max_position_error_second_turn_m\": {}, \"final_position_error_m\": {}}}",
                 json_number(max),
                 json_number(last)
-            ))
+            )),
+            r.extra
+                .iter()
+                .map(|(name, value)| format!("\"{name}\": {}", json_number(*value)))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
         s.push_str(if i + 1 < results.len() { ",\n" } else { "\n" });
     }

@@ -42,6 +42,10 @@ pub struct Summary {
     pub baseline: Option<(&'static str, f64, f64)>,
     /// Curves for the plot: (label, (t, value) points).
     pub curves: Vec<(&'static str, Vec<(f64, f64)>)>,
+    /// What the constraint error measures (`elbow-side error (m)` when empty).
+    pub constraint_label: &'static str,
+    /// Further figures: (name, value).
+    pub extra: Vec<(&'static str, f64)>,
 }
 
 impl Summary {

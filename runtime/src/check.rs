@@ -244,36 +244,36 @@ pub fn reference_outputs_with(
     };
     Some(match (name, args) {
         ("fk", [q]) => {
-            let (p, r) = pose(reference, *q);
+            let (p, r) = pose(reference, q);
             vec![("position", p), ("rotation", r)]
         }
-        ("jacobian", [q]) => vec![("jacobian", jacobian(reference, *q))],
+        ("jacobian", [q]) => vec![("jacobian", jacobian(reference, q))],
         ("fk_jacobian", [q]) => {
-            let (p, r) = pose(reference, *q);
+            let (p, r) = pose(reference, q);
             vec![
                 ("position", p),
                 ("rotation", r),
-                ("jacobian", jacobian(reference, *q)),
+                ("jacobian", jacobian(reference, q)),
             ]
         }
         ("jdot_qd", [q, qd]) => vec![(
             "jdot_qd",
             reference
-                .compute_jdot_qd(*q, *qd, frame)
+                .compute_jdot_qd(q, qd, frame)
                 .iter()
                 .copied()
                 .collect(),
         )],
-        ("mass_matrix", [q]) => vec![("mass_matrix", row_major(reference.compute_mass_matrix(*q)))],
-        ("coriolis", [q, qd]) => vec![("coriolis", row_major(reference.compute_coriolis(*q, *qd)))],
+        ("mass_matrix", [q]) => vec![("mass_matrix", row_major(reference.compute_mass_matrix(q)))],
+        ("coriolis", [q, qd]) => vec![("coriolis", row_major(reference.compute_coriolis(q, qd)))],
         ("gravity", [q]) => vec![(
             "gravity",
-            reference.compute_gravity(*q).iter().copied().collect(),
+            reference.compute_gravity(q).iter().copied().collect(),
         )],
         ("inverse_dynamics", [q, qd, qdd]) => vec![(
             "tau",
             reference
-                .compute_inverse_dynamics(*q, *qd, *qdd)
+                .compute_inverse_dynamics(q, qd, qdd)
                 .iter()
                 .copied()
                 .collect(),
@@ -281,7 +281,7 @@ pub fn reference_outputs_with(
         ("nonlinear_effects", [q, qd]) => vec![(
             "nonlinear_effects",
             reference
-                .compute_nonlinear_effects(*q, *qd)
+                .compute_nonlinear_effects(q, qd)
                 .iter()
                 .copied()
                 .collect(),
@@ -289,23 +289,20 @@ pub fn reference_outputs_with(
         ("forward_dynamics", [q, qd, tau]) => vec![(
             "qdd",
             reference
-                .compute_forward_dynamics(*q, *qd, *tau)
+                .compute_forward_dynamics(q, qd, tau)
                 .iter()
                 .copied()
                 .collect(),
         )],
         ("inverse_dynamics_derivatives", [q, qd, qdd]) => {
-            let (dq, dqd) = reference.compute_inverse_dynamics_derivatives(*q, *qd, *qdd);
+            let (dq, dqd) = reference.compute_inverse_dynamics_derivatives(q, qd, qdd);
             vec![("dtau_dq", row_major(dq)), ("dtau_dqd", row_major(dqd))]
         }
         ("gravity_derivatives", [q]) => {
-            vec![(
-                "dg_dq",
-                row_major(reference.compute_gravity_derivatives(*q)),
-            )]
+            vec![("dg_dq", row_major(reference.compute_gravity_derivatives(q)))]
         }
         ("forward_dynamics_derivatives", [q, qd, tau]) => {
-            let (dq, dqd, dtau) = reference.compute_forward_dynamics_derivatives(*q, *qd, *tau);
+            let (dq, dqd, dtau) = reference.compute_forward_dynamics_derivatives(q, qd, tau);
             vec![
                 ("dqdd_dq", row_major(dq)),
                 ("dqdd_dqd", row_major(dqd)),
@@ -314,13 +311,13 @@ pub fn reference_outputs_with(
         }
         ("inverse_mass_matrix", [q]) => vec![(
             "inverse_mass_matrix",
-            row_major(reference.compute_inverse_mass_matrix(*q)),
+            row_major(reference.compute_inverse_mass_matrix(q)),
         )],
         ("kinetic_energy", [q, qd]) => {
-            vec![("kinetic_energy", vec![reference.kinetic_energy(*q, *qd)])]
+            vec![("kinetic_energy", vec![reference.kinetic_energy(q, qd)])]
         }
         ("potential_energy", [q]) => {
-            vec![("potential_energy", vec![reference.potential_energy(*q)])]
+            vec![("potential_energy", vec![reference.potential_energy(q)])]
         }
         ("center_of_mass", [q]) => {
             let c = reference.center_of_mass(q);
@@ -331,16 +328,16 @@ pub fn reference_outputs_with(
             vec![("centroidal_map", a.transpose().iter().copied().collect())]
         }
         ("regressor", [q, qd, qdd]) => {
-            vec![("regressor", row_major(&reference.regressor(*q, *qd, *qdd)))]
+            vec![("regressor", row_major(&reference.regressor(q, qd, qdd)))]
         }
         ("base_regressor", [q, qd, qdd]) => {
             let set = base_set_of(reference, base_set);
-            let y = reference.regressor(*q, *qd, *qdd);
+            let y = reference.regressor(q, qd, qdd);
             vec![("base_regressor", row_major(&set.base_regressor(&y)))]
         }
         ("adaptive_regressor", [q, qd, qd_r, qdd_r]) => {
             let set = base_set_of(reference, base_set);
-            let y = reference.adaptive_regressor(*q, *qd, *qd_r, *qdd_r);
+            let y = reference.adaptive_regressor(q, qd, qd_r, qdd_r);
             vec![("adaptive_regressor", row_major(&set.base_regressor(&y)))]
         }
         _ => return None,
@@ -429,20 +426,22 @@ pub fn check_with<const N: usize, const NQ: usize>(
         }
     };
     if (model.nv(), model.nq()) != (N, NQ) {
-        report.problems.push(if N == NQ && model.nq() == model.nv() {
-            format!(
-                "the model \"{}\" has {} DoF, the robot {N}",
-                model.name,
-                model.nv()
-            )
-        } else {
-            format!(
-                "the model \"{}\" has nv = {}, nq = {}, the robot {N} and {NQ}",
-                model.name,
-                model.nv(),
-                model.nq()
-            )
-        });
+        report
+            .problems
+            .push(if N == NQ && model.nq() == model.nv() {
+                format!(
+                    "the model \"{}\" has {} DoF, the robot {N}",
+                    model.name,
+                    model.nv()
+                )
+            } else {
+                format!(
+                    "the model \"{}\" has nv = {}, nq = {}, the robot {N} and {NQ}",
+                    model.name,
+                    model.nv(),
+                    model.nq()
+                )
+            });
     }
     let lengths = [
         samples.q.len(),

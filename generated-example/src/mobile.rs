@@ -1,0 +1,152 @@
+//! Scenario (f): the paper's task priority on a redundant mobile
+//! manipulator, the Panda on a planar base (n = 10,
+//! `q = [x, y, θ, 7 joints]`, `v = [vx, vy, ω, …]` in the base frame).
+//!
+//! The hand keeps its home orientation and travels 1.2 m forward and 0.4 m
+//! sideways in 8 s, far beyond the arm's reach from where the base stands:
+//! the base has to carry it. Priority 1 is the hand's pose (exact), priority
+//! 2 the base heading `θ = 0.3` rad (from 0: the base turns, the hand does
+//! not), priority 3 the joints' distance from their
+//! range middles (`joint_limits()`, as small as the rest allows), so the arm
+//! stays folded near its home while the base drives. `q` moves by
+//! `kinodyn::configuration::integrate` (the SE(2) exponential).
+
+use std::hint::black_box;
+
+use crate::scenarios::{DT, DURATION, HOME, Summary};
+use crate::timing::time_ns;
+use generated_example::mobile_reference_task;
+use generated_example::panda_mobile::PandaMobile as P;
+use kinodyn::configuration::{BaseKind, integrate};
+use kinodyn::control::reference as law;
+use kinodyn::control::{Gains, Target};
+use kinodyn::nalgebra::Matrix3;
+use kinodyn::{Reference, Robot};
+
+const N: usize = 10;
+/// How far the hand travels (m): forward, sideways.
+const TRAVEL: [f64; 2] = [1.2, 0.4];
+/// The base heading asked for (rad): the base turns while the hand does not.
+const HEADING: f64 = 0.3;
+
+/// The configuration the scenario starts in: the base at the origin, the
+/// arm at the Panda's home.
+pub fn start() -> [f64; N] {
+    let mut q = [0.0; N];
+    q[3..].copy_from_slice(&HOME);
+    q
+}
+
+/// The hand's reference at `t`: a smooth (cosine) ramp from `p0` by
+/// [`TRAVEL`], with its velocity.
+fn hand_at(p0: [f64; 3], t: f64) -> ([f64; 3], [f64; 3]) {
+    let s = 0.5 * (1.0 - (std::f64::consts::PI * t / DURATION).cos());
+    let ds = 0.5 * std::f64::consts::PI / DURATION * (std::f64::consts::PI * t / DURATION).sin();
+    let p = [p0[0] + TRAVEL[0] * s, p0[1] + TRAVEL[1] * s, p0[2]];
+    let v = [TRAVEL[0] * ds, TRAVEL[1] * ds, 0.0];
+    (p, v)
+}
+
+/// (f) Task priority on the Panda on a planar base.
+pub fn mobile_manipulator() -> Summary {
+    let model = <P as Robot<N>>::model();
+    let ee = model
+        .frame_index(P::END_EFFECTOR)
+        .expect("generated for this link");
+    let mut reference = Reference::new(&model);
+    let mut q = start();
+    let (p0, r0, _) = P::task(&q);
+    let mut gains = Gains::uniform(50.0, 0.0);
+    gains.kp_constraints = [5.0, 1.0];
+    let mut summary = Summary {
+        key: "f_mobile_manipulator",
+        title: "(f) task priority on a planar base (n = 10): hand pose exact while the base carries it 1.26 m and turns 0.3 rad, joints centred".to_string(),
+        joint_limits_respected: true,
+        constraint_label: "heading error (rad)",
+        ..Summary::default()
+    };
+    let (mut position, mut orientation, mut heading, mut residual, mut travel) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut states = Vec::new();
+    let steps = (DURATION / DT) as usize;
+    let mut worst_law = 0.0f64;
+    for k in 0..=steps {
+        let t = k as f64 * DT;
+        let (pd, vd) = hand_at(p0, t);
+        let mut target = Target::at(pd, r0, [HEADING, 0.0]);
+        target.velocity[..3].copy_from_slice(&vd);
+        let (p, r, c) = P::task(&q);
+        let ep = (0..3).map(|i| (p[i] - pd[i]).powi(2)).sum::<f64>().sqrt();
+        let rm = Matrix3::from_fn(|i, j| r[i][j]);
+        let rd = Matrix3::from_fn(|i, j| r0[i][j]);
+        let eo = (((rm.transpose() * rd).trace() - 1.0) / 2.0)
+            .clamp(-1.0, 1.0)
+            .acos();
+        summary.max_position_error = summary.max_position_error.max(ep);
+        summary.max_orientation_error = summary.max_orientation_error.max(eo);
+        let eh = (c[0] - HEADING).abs();
+        summary.max_constraint_error = summary.max_constraint_error.max(eh);
+        summary.final_position_error = ep;
+        summary.final_orientation_error = eo;
+        summary.final_constraint_error = eh;
+        summary.any_nan |= q.iter().any(|x| !x.is_finite());
+        summary.joint_limits_respected &=
+            (0..7).all(|i| q[3 + i] >= P::LOWER_LIMITS[i] && q[3 + i] <= P::UPPER_LIMITS[i]);
+        position.push((t, ep));
+        orientation.push((t, eo));
+        heading.push((t, eh));
+        travel.push((t, (q[0] * q[0] + q[1] * q[1]).sqrt()));
+        if k == steps {
+            break;
+        }
+        let cmd = P::task_priority(&q, &target, &gains);
+        // The hand's rows are met exactly: J_e v = ẋ_d + K e.
+        let s = mobile_reference_task(&mut reference, ee, &q);
+        let e = law::task_error(&s, &target);
+        let je = P::task_jacobian(&q);
+        let worst = (0..6)
+            .map(|row| {
+                let got: f64 = (0..N).map(|j| je[row][j] * cmd.value[j]).sum();
+                (got - (target.velocity[row] + gains.kp[row] * e[row])).abs()
+            })
+            .fold(0.0, f64::max);
+        residual.push((t, worst));
+        summary.max_priority_residual =
+            Some(summary.max_priority_residual.unwrap_or(0.0).max(worst));
+        if k % 97 == 0 {
+            // The generated law against the reference law, on the way.
+            let (want, _) = law::task_priority(&s, &target, &gains);
+            let diff = (0..N)
+                .map(|j| (cmd.value[j] - want[j]).abs() / want[j].abs().max(1.0))
+                .fold(0.0, f64::max);
+            worst_law = worst_law.max(diff);
+            states.push((q, target));
+        }
+        q = integrate::<N, N>(BaseKind::Planar, &q, &cmd.value, DT);
+    }
+    let g = time_ns(|k| {
+        let (q, t) = &states[k % states.len()];
+        black_box(P::task_priority(black_box(q), t, &gains));
+    });
+    let r = time_ns(|k| {
+        let (q, t) = &states[k % states.len()];
+        let s = mobile_reference_task(&mut reference, ee, black_box(q));
+        black_box(law::task_priority(&s, t, &gains));
+    });
+    let (_, _, c) = P::task(&q);
+    summary.ns_generated = g;
+    summary.ns_reference = r;
+    summary.extra = vec![
+        ("base travel (m)", (q[0] * q[0] + q[1] * q[1]).sqrt()),
+        ("final joint centring joint_limits()", c[1]),
+        ("generated vs reference law, worst", worst_law),
+    ];
+    summary.curves = vec![
+        ("position error (m)", position),
+        ("orientation error (rad)", orientation),
+        ("heading error (rad)", heading),
+        ("|J_e v − ẋ_e,ref|", residual),
+        ("base distance from start (m)", travel),
+    ];
+    summary
+}
