@@ -1,6 +1,8 @@
 //! `kinodyn check URDF --ee LINK [--samples N] [--seed S] [--tolerance T]
-//! [--joint-order ORDER]`:
+//! [--joint-order ORDER] [--base fixed|floating|planar]`:
 //! the generated code, compiled, against the reference on random samples.
+//! On a floating or planar base the program runs `kinodyn::check_nq` on the
+//! functions the generator serves there (q of nq entries).
 //!
 //! The comparison runs inside the compiled scratch program
 //! (`kinodyn::check::check` on the generated robot), so it is exactly the
@@ -33,6 +35,8 @@ pub struct Options<'a> {
     pub tolerance: f64,
     /// `--joint-order`, when given.
     pub joint_order: Option<&'a robot::JointOrderArg>,
+    /// `--base`, when given.
+    pub base: Option<kinodyn_model::BaseKind>,
     /// Show cargo's output on failures.
     pub verbose: bool,
 }
@@ -50,15 +54,25 @@ pub fn run(opts: &Options) -> Result<bool> {
         crate::fail!("--samples {samples} is more than the maximum, {MAX_SAMPLES}");
     }
     let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
-    robot::end_effector(&loaded.model, opts.ee)?;
-    let model = &loaded.model;
-    // The harness keeps q, q̇, q̈ and τ of every sample: 4 · n f64.
-    let per_sample = 32 * model.dof().max(1);
-    let most = (MAX_SAMPLE_BYTES / per_sample).min(MAX_SAMPLES);
+    let model = &robot::with_base(loaded.model, opts.base)?;
+    robot::end_effector(model, opts.ee)?;
+    let base = if model.base.kind.is_moving() {
+        format!(" on {}", robot::base_phrase(model.base.kind))
+    } else {
+        String::new()
+    };
+    // The harness keeps q, q̇, q̈ and τ of every sample: nq + 3 · nv f64
+    // (4 · n on a fixed base).
+    let numbers = model.nq() + 3 * model.nv();
+    let most = (MAX_SAMPLE_BYTES / (8 * numbers.max(4))).min(MAX_SAMPLES);
     if samples > most {
+        let each = if model.base.kind.is_moving() {
+            format!("{} + 3 x {}", model.nq(), model.nv())
+        } else {
+            format!("4 x {}", model.dof())
+        };
         crate::fail!(
-            "--samples {samples} is more than the maximum for a robot of {} DoFs, {most} (the samples take 4 x {} numbers each, at most {} MiB in all)",
-            model.dof(),
+            "--samples {samples} is more than the maximum for a robot of {} DoFs{base}, {most} (the samples take {each} numbers each, at most {} MiB in all)",
             model.dof(),
             MAX_SAMPLE_BYTES >> 20
         );
@@ -67,7 +81,7 @@ pub fn run(opts: &Options) -> Result<bool> {
     let (passed, table) = program.check(samples, opts.seed, opts.tolerance)?;
     let mut out = crate::output::Text::default();
     out.line(format!(
-        "{}: robot \"{}\", {} DoF, end effector \"{}\": generated code vs reference, seed {}",
+        "{}: robot \"{}\", {} DoF{base}, end effector \"{}\": generated code vs reference, seed {}",
         opts.urdf.display(),
         model.name,
         model.dof(),

@@ -1,11 +1,14 @@
 //! `kinodyn eval URDF --ee LINK --input FILE [--engine reference|generated]
-//! [--joint-order ORDER]`.
+//! [--joint-order ORDER] [--base fixed|floating|planar]`.
 //!
 //! Both engines compute, per sample and in model order, the pose, Jacobian,
-//! J̇q̇, H, C, g, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q and (when τ is given) forward
-//! dynamics and its derivatives ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ; the result is
-//! reordered into the input's joint order and printed as JSON, one sample
-//! per line. Floats are printed shortest-round-trip (they parse back to the
+//! J̇q̇, H, C, g, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q, the regressor, the centre of mass,
+//! the centroidal map and (when τ is given) forward dynamics and its
+//! derivatives ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ; on a floating or planar base (the
+//! URDF's root joint or `--base`) `q` has nq entries and the velocity-sized
+//! vectors nv, the base's first, and the derivatives and the regressor
+//! (fixed-base only) are left out. The result is reordered into the input's
+//! joint order and printed as JSON, one sample per line. Floats are printed shortest-round-trip (they parse back to the
 //! same bits); a non-finite value (forward dynamics of a singular H) is `null`.
 
 use std::path::Path;
@@ -37,7 +40,7 @@ pub struct Outputs {
     pub ee_pos: Vec<f64>,
     /// Rotation root ← ee, row-major.
     pub ee_rot: Vec<f64>,
-    /// 6 x n Jacobian.
+    /// 6 x nv Jacobian.
     pub jacobian: Vec<f64>,
     /// Classical acceleration at q̈ = 0.
     pub jdot_qd: Vec<f64>,
@@ -54,12 +57,15 @@ pub struct Outputs {
     /// Forward dynamics of the input τ.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fd_qdd: Option<Vec<f64>>,
-    /// `∂τ/∂q` at `(q, q̇, q̈)`, n x n.
-    pub dtau_dq: Vec<f64>,
-    /// `∂τ/∂q̇` at `(q, q̇, q̈)`.
-    pub dtau_dqd: Vec<f64>,
-    /// `∂g/∂q`.
-    pub dg_dq: Vec<f64>,
+    /// `∂τ/∂q` at `(q, q̇, q̈)`, n x n (fixed base only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dtau_dq: Option<Vec<f64>>,
+    /// `∂τ/∂q̇` at `(q, q̇, q̈)` (fixed base only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dtau_dqd: Option<Vec<f64>>,
+    /// `∂g/∂q` (fixed base only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dg_dq: Option<Vec<f64>>,
     /// `∂q̈/∂q` of forward dynamics at the input τ.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dqdd_dq: Option<Vec<f64>>,
@@ -71,14 +77,22 @@ pub struct Outputs {
     pub dqdd_dtau: Option<Vec<f64>>,
     /// The dynamics regressor `Y(q, q̇, q̈)` with `τ = Y π`, n × 10·B
     /// (ten parameters per moving body: the DoFs' bodies in joint order,
-    /// then mimic joints' bodies).
-    pub regressor: Vec<f64>,
+    /// then mimic joints' bodies; fixed base only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub regressor: Option<Vec<f64>>,
+    /// The centre of mass, world frame (a fixed base body left out, a moving
+    /// one counted).
+    pub com: Vec<f64>,
+    /// The centroidal momentum map A_g, 6 x nv: `A_g v` = [linear momentum;
+    /// angular momentum about the centre of mass], world axes.
+    pub centroidal_map: Vec<f64>,
 }
 
 impl Outputs {
-    /// The same outputs with joint axes reordered: `order[k]` is the model
-    /// index of output joint `k`.
-    fn reordered(&self, order: &[usize]) -> Outputs {
+    /// The same outputs with velocity axes reordered: `order[k]` is the
+    /// index in the model's `v` of output entry `k` (the base's first, as
+    /// they are); `joints` the DoFs' part alone (the regressor's).
+    fn reordered(&self, order: &[usize], joints: &[usize]) -> Outputs {
         let n = order.len();
         let vector = |v: &[f64]| order.iter().map(|&m| v[m]).collect::<Vec<f64>>();
         let square = |m: &[f64]| {
@@ -87,43 +101,51 @@ impl Outputs {
                 .flat_map(|&r| order.iter().map(move |&c| m[r * n + c]))
                 .collect::<Vec<f64>>()
         };
+        let columns = |m: &[f64]| {
+            (0..6)
+                .flat_map(|r| order.iter().map(move |&c| m[r * n + c]))
+                .collect::<Vec<f64>>()
+        };
         Outputs {
             ee_pos: self.ee_pos.clone(),
             ee_rot: self.ee_rot.clone(),
-            jacobian: (0..6)
-                .flat_map(|r| order.iter().map(move |&c| self.jacobian[r * n + c]))
-                .collect(),
+            jacobian: columns(&self.jacobian),
             jdot_qd: self.jdot_qd.clone(),
             h: square(&self.h),
             c: square(&self.c),
             g: vector(&self.g),
             tau: vector(&self.tau),
             fd_qdd: self.fd_qdd.as_deref().map(vector),
-            dtau_dq: square(&self.dtau_dq),
-            dtau_dqd: square(&self.dtau_dqd),
-            dg_dq: square(&self.dg_dq),
+            dtau_dq: self.dtau_dq.as_deref().map(square),
+            dtau_dqd: self.dtau_dqd.as_deref().map(square),
+            dg_dq: self.dg_dq.as_deref().map(square),
             dqdd_dq: self.dqdd_dq.as_deref().map(square),
             dqdd_dqd: self.dqdd_dqd.as_deref().map(square),
             dqdd_dtau: self.dqdd_dtau.as_deref().map(square),
-            regressor: self.reordered_regressor(order),
+            regressor: self
+                .regressor
+                .as_deref()
+                .map(|y| reordered_regressor(y, joints)),
+            com: self.com.clone(),
+            centroidal_map: columns(&self.centroidal_map),
         }
     }
+}
 
-    /// The regressor with rows and the DoFs' column blocks in `order` (the
-    /// mimic bodies' blocks after them, as they are).
-    fn reordered_regressor(&self, order: &[usize]) -> Vec<f64> {
-        let n = order.len();
-        let cols = self.regressor.len() / n.max(1);
-        let blocks: Vec<usize> = order.iter().copied().chain(n..cols / 10).collect();
-        order
-            .iter()
-            .flat_map(|&r| {
-                blocks
-                    .iter()
-                    .flat_map(move |&b| (0..10).map(move |k| self.regressor[r * cols + b * 10 + k]))
-            })
-            .collect()
-    }
+/// The regressor with rows and the DoFs' column blocks in `order` (the
+/// mimic bodies' blocks after them, as they are).
+fn reordered_regressor(regressor: &[f64], order: &[usize]) -> Vec<f64> {
+    let n = order.len();
+    let cols = regressor.len() / n.max(1);
+    let blocks: Vec<usize> = order.iter().copied().chain(n..cols / 10).collect();
+    order
+        .iter()
+        .flat_map(|&r| {
+            blocks
+                .iter()
+                .flat_map(move |&b| (0..10).map(move |k| regressor[r * cols + b * 10 + k]))
+        })
+        .collect()
 }
 
 /// Options of the command.
@@ -138,6 +160,8 @@ pub struct Options<'a> {
     pub engine: Engine,
     /// `--joint-order`, when given.
     pub joint_order: Option<&'a robot::JointOrderArg>,
+    /// `--base`, when given.
+    pub base: Option<kinodyn_model::BaseKind>,
     /// Show cargo's output on failures, and the scratch crate used.
     pub verbose: bool,
 }
@@ -149,7 +173,7 @@ pub struct Options<'a> {
 /// [`CHUNK_VALUES`] output values), so memory stays bounded by a chunk.
 pub fn run(opts: &Options) -> Result<()> {
     let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
-    let mut model = loaded.model;
+    let mut model = robot::with_base(loaded.model, opts.base)?;
     let limits = crate::limits();
     if model.dof() > limits.max_dof {
         crate::fail!(
@@ -163,13 +187,19 @@ pub fn run(opts: &Options) -> Result<()> {
     let (text, source) = input::read(opts.input)?;
     let input = input::parse(&text, &source, &model)?;
     drop(text);
-    let per_sample = scratch::values_per_sample(model.dof(), model.joints.len());
+    let moving = model.base.kind.is_moving();
+    let per_sample = scratch::values_per_sample(model.nv(), model.joints.len(), moving);
     let total = (input.samples.len() as u64).saturating_mul(per_sample);
     if total > limits.max_output_values {
         crate::fail!(
-            "{source}: {} samples of a {}-DoF robot are {total} output values, more than the limit of {} (--max-output-values raises it)",
+            "{source}: {} samples of a {}-DoF robot{} are {total} output values, more than the limit of {} (--max-output-values raises it)",
             input.samples.len(),
             model.dof(),
+            if moving {
+                format!(" on {}", robot::base_phrase(model.base.kind))
+            } else {
+                String::new()
+            },
             limits.max_output_values
         );
     }
@@ -207,13 +237,21 @@ fn row_major<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>)
         .collect()
 }
 
-/// The reference engine on one sample.
+/// The reference engine on one sample (the derivatives and the regressor
+/// only on a fixed base, the reference's are fixed-base only).
 pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
+    let fixed = !r.base_kind().is_moving();
     let pose = r.frame_transform(&s.q, frame);
-    let (dtau_dq, dtau_dqd) = r.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+    let (dtau_dq, dtau_dqd) = if fixed {
+        let (dq, dqd) = r.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+        (Some(row_major(&dq)), Some(row_major(&dqd)))
+    } else {
+        (None, None)
+    };
     let fd_derivatives = s
         .tau
         .as_ref()
+        .filter(|_| fixed)
         .map(|tau| r.forward_dynamics_derivatives(&s.q, &s.qd, tau));
     Outputs {
         ee_pos: pose.translation.iter().copied().collect(),
@@ -238,18 +276,22 @@ pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
                 .copied()
                 .collect()
         }),
-        dtau_dq: row_major(&dtau_dq),
-        dtau_dqd: row_major(&dtau_dqd),
-        dg_dq: row_major(&r.gravity_derivatives(&s.q)),
+        dtau_dq,
+        dtau_dqd,
+        dg_dq: fixed.then(|| row_major(&r.gravity_derivatives(&s.q))),
         dqdd_dq: fd_derivatives.as_ref().map(|d| row_major(&d.0)),
         dqdd_dqd: fd_derivatives.as_ref().map(|d| row_major(&d.1)),
         dqdd_dtau: fd_derivatives.as_ref().map(|d| row_major(&d.2)),
-        regressor: row_major(&r.regressor(&s.q, &s.qd, &s.qdd)),
+        regressor: fixed.then(|| row_major(&r.regressor(&s.q, &s.qd, &s.qdd))),
+        com: r.center_of_mass(&s.q).iter().copied().collect(),
+        centroidal_map: row_major(r.compute_centroidal_map(&s.q)),
     }
 }
 
-/// The generated engine: the compiled scratch program.
+/// The generated engine: the compiled scratch program (on a moving base
+/// without the derivatives and the regressor, which it does not generate).
 pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<Vec<Outputs>> {
+    let fixed = !program.moving();
     let results = program.evaluate(samples)?;
     let take = |r: &scratch::Results, name: &str, k: usize| -> Result<Vec<f64>> {
         r.get(name)
@@ -265,6 +307,14 @@ pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<V
         .iter()
         .zip(&results)
         .map(|(s, r)| {
+            let fixed_only = |name: &str, k: usize| -> Result<Option<Vec<f64>>> {
+                fixed.then(|| take(r, name, k)).transpose()
+            };
+            let fd_derivative = |k: usize| -> Result<Option<Vec<f64>>> {
+                (fixed && s.tau.is_some())
+                    .then(|| take(r, "forward_dynamics_derivatives", k))
+                    .transpose()
+            };
             Ok(Outputs {
                 ee_pos: take(r, "fk", 0)?,
                 ee_rot: take(r, "fk", 1)?,
@@ -274,22 +324,23 @@ pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<V
                 c: take(r, "coriolis", 0)?,
                 g: take(r, "gravity", 0)?,
                 tau: take(r, "inverse_dynamics", 0)?,
-                fd_qdd: with_tau(s, || take(r, "forward_dynamics", 0))?,
-                dtau_dq: take(r, "inverse_dynamics_derivatives", 0)?,
-                dtau_dqd: take(r, "inverse_dynamics_derivatives", 1)?,
-                dg_dq: take(r, "gravity_derivatives", 0)?,
-                dqdd_dq: with_tau(s, || take(r, "forward_dynamics_derivatives", 0))?,
-                dqdd_dqd: with_tau(s, || take(r, "forward_dynamics_derivatives", 1))?,
-                dqdd_dtau: with_tau(s, || take(r, "forward_dynamics_derivatives", 2))?,
-                regressor: take(r, "regressor", 0)?,
+                fd_qdd: s
+                    .tau
+                    .as_ref()
+                    .map(|_| take(r, "forward_dynamics", 0))
+                    .transpose()?,
+                dtau_dq: fixed_only("inverse_dynamics_derivatives", 0)?,
+                dtau_dqd: fixed_only("inverse_dynamics_derivatives", 1)?,
+                dg_dq: fixed_only("gravity_derivatives", 0)?,
+                dqdd_dq: fd_derivative(0)?,
+                dqdd_dqd: fd_derivative(1)?,
+                dqdd_dtau: fd_derivative(2)?,
+                regressor: fixed_only("regressor", 0)?,
+                com: take(r, "center_of_mass", 0)?,
+                centroidal_map: take(r, "centroidal_map", 0)?,
             })
         })
         .collect()
-}
-
-/// `Some(value())` for a sample with τ, `None` without.
-fn with_tau(s: &Sample, value: impl FnOnce() -> Result<Vec<f64>>) -> Result<Option<Vec<f64>>> {
-    s.tau.as_ref().map(|_| value()).transpose()
 }
 
 /// Writes `{"joint_names": [...], "samples": [...]}`, one sample per line,
@@ -315,8 +366,9 @@ impl<'a> Printer<'a> {
     fn sample(&mut self, o: &Outputs) -> Result<()> {
         self.buffer
             .push_str(if self.count == 0 { "\n  " } else { ",\n  " });
-        self.buffer
-            .push_str(&json(&o.reordered(&self.input.order))?);
+        self.buffer.push_str(&json(
+            &o.reordered(&self.input.velocity_order, &self.input.order),
+        )?);
         self.count += 1;
         if self.buffer.len() >= 1 << 20 {
             output::write(self.buffer.as_bytes())?;

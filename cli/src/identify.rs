@@ -56,6 +56,8 @@ pub struct Options<'a> {
     pub output: Option<&'a Path>,
     /// `--joint-order`, when given.
     pub joint_order: Option<&'a robot::JointOrderArg>,
+    /// `--base`, when given (only a fixed base is identified).
+    pub base: Option<kinodyn_model::BaseKind>,
 }
 
 /// One base parameter in the report.
@@ -160,7 +162,18 @@ pub fn run(opts: &Options) -> Result<()> {
         check_output(out, opts)?;
     }
     let loaded = robot::load_ordered(opts.urdf, opts.joint_order)?;
-    let mut model = loaded.model;
+    let mut model = robot::with_base(loaded.model, opts.base)?;
+    if model.base.kind.is_moving() {
+        let kind = model.base.kind.name();
+        let given = match &model.base.joint {
+            Some(joint) => format!("but the URDF's root joint \"{joint}\" is {kind}"),
+            None => format!("not --base {kind}"),
+        };
+        fail!(
+            "{}: identify needs a fixed base, {given} (its regressor, τ = Y π, is fixed-base only)",
+            opts.urdf.display()
+        );
+    }
     let limit = crate::limits().max_dof.min(MAX_DOF);
     if model.dof() > limit {
         fail!(

@@ -1,4 +1,4 @@
-//! `kinodyn info URDF`: the model as JSON.
+//! `kinodyn info URDF [--base fixed|floating|planar]`: the model as JSON.
 
 use std::path::Path;
 
@@ -22,6 +22,25 @@ struct Info<'a> {
     links: Vec<&'a str>,
     /// The fixed joints (merged into their parent bodies), depth-first.
     fixed_joints: &'a [String],
+    /// How the root link moves, and the layout of q and v it gives.
+    base: Base<'a>,
+}
+
+#[derive(Serialize)]
+struct Base<'a> {
+    /// `fixed`, `floating` or `planar`.
+    kind: &'static str,
+    /// The URDF's floating or planar root joint; `null` for a fixed base and
+    /// for one given with `--base`.
+    joint: Option<&'a str>,
+    /// Entries of q: the base's, then the DoFs.
+    nq: usize,
+    /// Entries of v, v̇, τ.
+    nv: usize,
+    /// Names of the entries of q (`root_joint.x`, …, then the DoF names).
+    configuration_names: Vec<String>,
+    /// Names of the entries of v.
+    velocity_names: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -61,8 +80,8 @@ struct Mimic<'a> {
 }
 
 /// Runs the command: prints the JSON on stdout.
-pub fn run(urdf: &Path) -> Result<()> {
-    let model = crate::robot::load(urdf)?.model;
+pub fn run(urdf: &Path, base: Option<kinodyn_model::BaseKind>) -> Result<()> {
+    let model = crate::robot::with_base(crate::robot::load(urdf)?.model, base)?;
     let joints = model
         .joints
         .iter()
@@ -94,6 +113,14 @@ pub fn run(urdf: &Path) -> Result<()> {
         joints,
         links: model.frames.iter().map(|f| f.name.as_str()).collect(),
         fixed_joints: &model.fixed_joints,
+        base: Base {
+            kind: model.base.kind.name(),
+            joint: model.base.joint.as_deref(),
+            nq: model.nq(),
+            nv: model.nv(),
+            configuration_names: model.configuration_names(),
+            velocity_names: model.velocity_names(),
+        },
     };
     crate::print_json(&info)
 }

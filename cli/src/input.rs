@@ -18,16 +18,18 @@ use crate::fail;
 use crate::fsio::ReadError;
 use kinodyn_model::Model;
 
-/// One sample, in model DoF order.
+/// One sample, in model DoF order; on a floating or planar base the
+/// base's coordinates come first (`q` has `Model::nq` entries, the others
+/// `Model::nv`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sample {
-    /// Joint positions.
+    /// Configuration: the base's coordinates, then the joint positions.
     pub q: Vec<f64>,
-    /// Joint velocities.
+    /// Velocities (base-frame base velocity first).
     pub qd: Vec<f64>,
-    /// Joint accelerations.
+    /// Accelerations.
     pub qdd: Vec<f64>,
-    /// Joint torques, when given (input of forward dynamics).
+    /// Generalised forces, when given (input of forward dynamics).
     pub tau: Option<Vec<f64>>,
 }
 
@@ -39,6 +41,10 @@ pub struct EvalInput {
     pub joint_names: Vec<String>,
     /// `order[k]` = model DoF index of the file's joint `k`.
     pub order: Vec<usize>,
+    /// `velocity_order[k]` = index in the model's `v` of the file's entry
+    /// `k` of a velocity vector: the base's coordinates first, as they are
+    /// (none on a fixed base), then the joints in `order`.
+    pub velocity_order: Vec<usize>,
     /// The gravity to use, when given.
     pub gravity: Option<[f64; 3]>,
     /// The samples, converted to model order.
@@ -116,6 +122,7 @@ pub fn parse(text: &str, source: &str, model: &Model) -> Result<EvalInput> {
         ),
     };
     let n = model.dof();
+    let base = model.base.kind;
     let samples = samples
         .iter()
         .enumerate()
@@ -135,7 +142,22 @@ pub fn parse(text: &str, source: &str, model: &Model) -> Result<EvalInput> {
                     None | Some(Value::Null) => Ok(None),
                     Some(v) => {
                         let values = numbers(v, source, &key)?;
-                        if values.len() != n {
+                        let coordinates = if name == "q" {
+                            base.configuration_names()
+                        } else {
+                            base.velocity_names()
+                        };
+                        let expected = coordinates.len() + n;
+                        if values.len() != expected {
+                            if base.is_moving() {
+                                fail!(
+                                    "{source}: {key} has {} numbers; a {} base with {n} joint{} needs {expected} ({}, then the joints)",
+                                    values.len(),
+                                    base.name(),
+                                    if n == 1 { "" } else { "s" },
+                                    coordinates.join(", ")
+                                );
+                            }
                             fail!(
                                 "{source}: {key} has {} numbers, the robot has {n} DoF{}",
                                 values.len(),
@@ -154,9 +176,14 @@ pub fn parse(text: &str, source: &str, model: &Model) -> Result<EvalInput> {
             })
         })
         .collect::<Result<Vec<_>>>()?;
+    let base_nv = base.nv();
+    let velocity_order = (0..base_nv)
+        .chain(order.iter().map(|&m| base_nv + m))
+        .collect();
     Ok(EvalInput {
         joint_names,
         order,
+        velocity_order,
         gravity,
         samples,
     })
@@ -219,11 +246,13 @@ fn joint_order(names: &Value, source: &str, model: &Model) -> Result<(Vec<String
     Ok((joint_names, order))
 }
 
-/// A file-order vector in model order.
+/// A file-order vector in model order: the base's coordinates (the entries
+/// before the joints') as they are, the joints' reordered.
 fn to_model_order(order: &[usize], values: &[f64]) -> Vec<f64> {
-    let mut out = vec![0.0; values.len()];
+    let base = values.len() - order.len();
+    let mut out = values.to_vec();
     for (k, &m) in order.iter().enumerate() {
-        out[m] = values[k];
+        out[base + m] = values[base + k];
     }
     out
 }

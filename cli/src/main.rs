@@ -46,7 +46,8 @@ struct Cli {
     /// takes at most 64 and this.
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_DOF)]
     max_dof: usize,
-    /// The most numbers `eval` prints: samples × (8n² + 9n + 18 + 10nB) for n DoFs and B moving bodies (the regressor).
+    /// The most numbers `eval` prints: samples × (8n² + 15n + 21 + 10nB) for n DoFs and B moving
+    /// bodies (the regressor); on a floating or planar base samples × (2nv² + 15nv + 21).
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_OUTPUT_VALUES)]
     max_output_values: u64,
     /// Seconds the cargo build of generated code may take before it is stopped.
@@ -66,9 +67,15 @@ enum Cmd {
     Info {
         /// The robot description.
         urdf: PathBuf,
+        /// The base, as Pinocchio's root_joint: fixed, floating (q = [x, y, z, qx, qy, qz, qw,
+        /// joints], v = [v, ω, joints] in the base frame) or planar (q = [x, y, θ, joints])
+        /// [default: the URDF's].
+        #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
+        base: Option<kinodyn_codegen::model::BaseKind>,
     },
-    /// Evaluate pose, Jacobian, J̇q̇, H, C, g, τ (and forward dynamics) on the samples of a JSON
-    /// file; print JSON.
+    /// Evaluate pose, Jacobian, J̇q̇, H, C, g, τ, forward dynamics, the derivatives, the
+    /// regressor, the centre of mass and the centroidal map on the samples of a JSON file; print
+    /// JSON.
     Eval {
         /// The robot description.
         urdf: PathBuf,
@@ -88,6 +95,12 @@ enum Cmd {
         /// children by joint name), or every DoF's name once, comma-separated.
         #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
         joint_order: Option<robot::JointOrderArg>,
+        /// The base, as Pinocchio's root_joint: fixed, floating (q = [x, y, z, qx, qy, qz, qw,
+        /// joints], qd, qdd, tau = [v, ω, joints] in the base frame) or planar (q = [x, y, θ,
+        /// joints], qd = [vx, vy, ω, joints]) [default: the URDF's]; on a moving base the
+        /// derivatives and the regressor are left out.
+        #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
+        base: Option<kinodyn_codegen::model::BaseKind>,
     },
     /// Write the generated Rust source of a robot: a standalone file for any crate that
     /// depends on `kinodyn`.
@@ -108,7 +121,8 @@ enum Cmd {
         /// inverse_dynamics, nonlinear_effects, forward_dynamics, kinetic_energy,
         /// potential_energy, gravity_derivatives, inverse_dynamics_derivatives,
         /// inverse_mass_matrix, forward_dynamics_derivatives, regressor, base_regressor,
-        /// adaptive_regressor; kinematics, dynamics, energy, derivatives, identification.
+        /// adaptive_regressor, center_of_mass, centroidal_map; kinematics, dynamics, energy,
+        /// derivatives, identification, centroidal (the default on a floating or planar base).
         #[arg(long, value_name = "LIST", value_parser = robot::parse_functions)]
         functions: Option<robot::FunctionList>,
         /// The number type of every argument, constant, operation and result: f64, f32
@@ -180,6 +194,11 @@ enum Cmd {
         /// children by joint name), or every DoF's name once, comma-separated.
         #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
         joint_order: Option<robot::JointOrderArg>,
+        /// The base, as Pinocchio's root_joint: fixed, floating (q = [x, y, z, qx, qy, qz, qw,
+        /// joints], v = [v, ω, joints] in the base frame) or planar (q = [x, y, θ, joints])
+        /// [default: the URDF's].
+        #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
+        base: Option<kinodyn_codegen::model::BaseKind>,
     },
     /// Operation counts (add, mul, div, sqrt, sin_cos) and emitted lines of each generated
     /// function, and the generation time.
@@ -198,6 +217,11 @@ enum Cmd {
         /// Print JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// The base, as Pinocchio's root_joint: fixed, floating (q = [x, y, z, qx, qy, qz, qw,
+        /// joints], v = [v, ω, joints] in the base frame) or planar (q = [x, y, θ, joints])
+        /// [default: the URDF's].
+        #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
+        base: Option<kinodyn_codegen::model::BaseKind>,
     },
     /// Identify the base inertial parameters by least squares from measured torques; print
     /// JSON (estimates, standard deviations, residual, condition number).
@@ -220,6 +244,10 @@ enum Cmd {
         /// children by joint name), or every DoF's name once, comma-separated.
         #[arg(long, value_name = "ORDER", value_parser = robot::parse_joint_order)]
         joint_order: Option<robot::JointOrderArg>,
+        /// The base: only fixed (the regressor is fixed-base only; floating and planar are
+        /// refused) [default: the URDF's].
+        #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
+        base: Option<kinodyn_codegen::model::BaseKind>,
     },
     /// The cache of compiled generated code (the scratch crates).
     Cache {
@@ -334,19 +362,21 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> Result<ExitCode> {
     let verbose = cli.verbose;
     match &cli.command {
-        Cmd::Info { urdf } => info::run(urdf)?,
+        Cmd::Info { urdf, base } => info::run(urdf, *base)?,
         Cmd::Eval {
             urdf,
             ee,
             input,
             engine,
             joint_order,
+            base,
         } => eval::run(&eval::Options {
             urdf,
             ee,
             input,
             engine: *engine,
             joint_order: joint_order.as_ref(),
+            base: *base,
             verbose,
         })?,
         Cmd::Gen {
@@ -389,6 +419,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             seed,
             tolerance,
             joint_order,
+            base,
         } => {
             let passed = check::run(&check::Options {
                 urdf,
@@ -397,6 +428,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 seed: *seed,
                 tolerance: *tolerance,
                 joint_order: joint_order.as_ref(),
+                base: *base,
                 verbose,
             })?;
             if !passed {
@@ -409,12 +441,14 @@ fn run(cli: Cli) -> Result<ExitCode> {
             gravity,
             functions,
             json,
+            base,
         } => stats::run(&stats::Options {
             urdf,
             ee,
             gravity: *gravity,
             functions: functions.as_ref().map(|f| f.0.as_slice()),
             json: *json,
+            base: *base,
         })?,
         Cmd::Identify {
             urdf,
@@ -422,12 +456,14 @@ fn run(cli: Cli) -> Result<ExitCode> {
             input,
             output,
             joint_order,
+            base,
         } => identify::run(&identify::Options {
             urdf,
             ee,
             input,
             output: output.as_deref(),
             joint_order: joint_order.as_ref(),
+            base: *base,
         })?,
         Cmd::Cache {
             action: CacheCmd::Clean,

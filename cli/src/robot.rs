@@ -6,7 +6,7 @@ use kinodyn_codegen::control::Law;
 use kinodyn_codegen::functions::Kind;
 use kinodyn_codegen::task::TaskKind;
 use kinodyn_model::urdf::MAX_MAGNITUDE;
-use kinodyn_model::{ErrorKind, JointOrder, Model};
+use kinodyn_model::{BaseKind, ErrorKind, JointOrder, Model};
 
 use crate::error::Result;
 use crate::fail;
@@ -53,6 +53,30 @@ pub fn load_ordered(path: &Path, order: Option<&JointOrderArg>) -> Result<Loaded
             _ => e.into(),
         })?;
     Ok(Loaded { model, text })
+}
+
+/// The model on the base of `--base`, when given ([`Model::with_base`]): a
+/// base option on a URDF whose root joint is already floating or planar is
+/// the model's error. `--base fixed` on a fixed robot is the robot itself.
+pub fn with_base(model: Model, base: Option<BaseKind>) -> Result<Model> {
+    match base {
+        None => Ok(model),
+        Some(kind) if kind == BaseKind::Fixed && model.base.joint.is_none() => Ok(model),
+        Some(kind) => Ok(model.with_base(kind)?),
+    }
+}
+
+/// The base option to hand the generator (`RobotSpec::base`) for a model
+/// that [`with_base`] made: the moving base given as an option, else `None`
+/// (a floating or planar root joint is the URDF's own, a fixed base the
+/// default), so that one robot has one generated file.
+pub fn base_option(model: &Model) -> Option<BaseKind> {
+    (model.base.kind.is_moving() && model.base.joint.is_none()).then_some(model.base.kind)
+}
+
+/// How a base is named in messages and headers: `a floating base`.
+pub fn base_phrase(kind: BaseKind) -> String {
+    format!("a {} base", kind.name())
 }
 
 /// A `--joint-order` value.

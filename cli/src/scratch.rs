@@ -49,8 +49,9 @@ pub const TYPE_NAME: &str = "ScratchRobot";
 /// The driver program.
 const MAIN_RS: &str = include_str!("../scratch/main.rs");
 
-/// The functions `eval` asks for.
-const EVAL_FUNCTIONS: [&str; 13] = [
+/// The functions `eval` asks for (on a floating or planar base those of
+/// them that it generates, [`Entry::moving_base`](kinodyn_codegen::registry::Entry)).
+const EVAL_FUNCTIONS: [&str; 14] = [
     "fk",
     "jacobian",
     "jdot_qd",
@@ -62,8 +63,9 @@ const EVAL_FUNCTIONS: [&str; 13] = [
     "gravity_derivatives",
     "inverse_dynamics_derivatives",
     "forward_dynamics_derivatives",
-    "inverse_mass_matrix",
     "regressor",
+    "center_of_mass",
+    "centroidal_map",
 ];
 
 /// Outputs of the generated functions for one sample: function name → its
@@ -82,6 +84,12 @@ pub struct Program {
     /// Moving bodies of the robot (the regressor's column blocks), for the
     /// bound on the program's output.
     bodies: usize,
+    /// A floating or planar base: the derivatives and the regressors are
+    /// not generated.
+    moving: bool,
+    /// Velocity coordinates (0 for a program made with
+    /// [`Program::from_source`]: the length of the samples' `qd` then).
+    nv: usize,
 }
 
 /// Number of crate directories kept in the scratch root; after a successful
@@ -93,24 +101,40 @@ pub const MAX_CACHED_CRATES: usize = 32;
 const KEEP_STDERR: usize = 1 << 20;
 
 /// The source file the scratch crate compiles: `kinodyn gen` output for
-/// `model` (with its gravity), every function (the derivatives too), type
-/// [`TYPE_NAME`].
+/// `model` (with its gravity), every function (the derivatives too; on a
+/// floating or planar base every function it can serve), type
+/// [`TYPE_NAME`]. A moving base given as an option (`--base`, a model of
+/// `Model::with_base`) is the generator's base option, so that the
+/// generated `model()` is this model too.
 pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
+    let moving = model.base.kind.is_moving();
     let spec = RobotSpec {
         gravity: Some(model.gravity),
-        functions: Kind::ALL.to_vec(),
+        functions: Kind::ALL
+            .into_iter()
+            .filter(|k| !moving || k.entry().moving_base)
+            .collect(),
+        base: crate::robot::base_option(model),
         ..RobotSpec::new(TYPE_NAME, ee)
     };
     let code = generate(model, &spec, &UrdfEmbed::Inline(urdf_text.to_string()))?;
     Ok(code.to_file())
 }
 
-/// Values one sample's `eval` outputs hold for `n` DoFs and `bodies`
-/// moving bodies (pose, Jacobian, J̇q̇, H, C, g, τ, forward dynamics, the six
-/// derivative matrices and the n × 10·bodies regressor).
-pub fn values_per_sample(n: usize, bodies: usize) -> u64 {
-    let (n, b) = (n as u64, bodies as u64);
-    3 + 9 + 6 * n + 6 + 8 * n * n + 3 * n + 10 * n * b
+/// Values one sample's `eval` outputs hold for `nv` velocity coordinates
+/// (the DoFs on a fixed base) and `bodies` moving bodies: pose, Jacobian,
+/// J̇q̇, H, C, g, τ, forward dynamics, the centre of mass and the 6 × nv
+/// centroidal map; on a fixed base (`moving` false) also the six derivative
+/// matrices and the n × 10·bodies regressor: `8n² + 15n + 21 + 10nB`
+/// (moving: `2nv² + 15nv + 21`).
+pub fn values_per_sample(nv: usize, bodies: usize, moving: bool) -> u64 {
+    let (n, b) = (nv as u64, bodies as u64);
+    let common = 3 + 9 + 6 * n + 6 + 2 * n * n + 3 * n + 3 + 6 * n;
+    if moving {
+        common
+    } else {
+        common + 6 * n * n + 10 * n * b
+    }
 }
 
 impl Program {
@@ -119,6 +143,8 @@ impl Program {
     pub fn build(model: &Model, urdf_text: &str, ee: &str, verbose: bool) -> Result<Program> {
         let mut program = Program::from_source(&source(model, urdf_text, ee)?, verbose)?;
         program.bodies = model.joints.len();
+        program.moving = model.base.kind.is_moving();
+        program.nv = model.nv();
         Ok(program)
     }
 
@@ -132,7 +158,14 @@ impl Program {
             robot_rs: robot_rs.to_string(),
             verbose,
             bodies: 0,
+            moving: false,
+            nv: 0,
         })
+    }
+
+    /// Whether the robot's base is floating or planar.
+    pub fn moving(&self) -> bool {
+        self.moving
     }
 
     /// Evaluates the generated functions of `eval` on `samples` (model order).
@@ -150,18 +183,29 @@ impl Program {
             })
             .collect();
         let mut top = Map::new();
+        let served =
+            |f: &&&str| !self.moving || Kind::from_name(f).is_some_and(|k| k.entry().moving_base);
         top.insert(
             "functions".into(),
-            Value::Array(EVAL_FUNCTIONS.iter().map(|&f| Value::from(f)).collect()),
+            Value::Array(
+                EVAL_FUNCTIONS
+                    .iter()
+                    .filter(served)
+                    .map(|&f| Value::from(f))
+                    .collect(),
+            ),
         );
         top.insert("samples".into(), Value::Array(samples_json));
         let input = Value::Object(top).to_string();
         // Every value is at most 20 digits and a comma; names and brackets
         // take well under 512 bytes a sample.
-        let n = samples.first().map_or(0, |s| s.q.len());
+        let n = match self.nv {
+            0 => samples.first().map_or(0, |s| s.qd.len()),
+            nv => nv,
+        };
         let max_stdout = (samples.len() as u64)
             .saturating_mul(
-                values_per_sample(n, self.bodies)
+                values_per_sample(n, self.bodies, self.moving)
                     .saturating_mul(21)
                     .saturating_add(512),
             )

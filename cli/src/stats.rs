@@ -1,6 +1,8 @@
-//! `kinodyn stats URDF --ee LINK [--json]`: operation counts of each
-//! generated function, its multiply–adds and critical path, emitted lines
-//! and generation time.
+//! `kinodyn stats URDF --ee LINK [--base fixed|floating|planar] [--json]`:
+//! operation counts of each generated function, its multiply–adds and
+//! critical path, emitted lines and generation time (on a floating or planar
+//! base, of the functions generated there: by default the kinematics,
+//! dynamics, energy and centroidal groups).
 
 use std::path::Path;
 use std::time::Instant;
@@ -25,12 +27,20 @@ pub struct Options<'a> {
     pub functions: Option<&'a [Kind]>,
     /// JSON instead of a table.
     pub json: bool,
+    /// `--base`, when given.
+    pub base: Option<kinodyn_model::BaseKind>,
 }
 
 #[derive(Serialize)]
 struct Stats<'a> {
     robot: &'a str,
     dof: usize,
+    /// `fixed`, `floating` or `planar`.
+    base: &'static str,
+    /// Entries of q (the base's, then the DoFs).
+    nq: usize,
+    /// Entries of v.
+    nv: usize,
     ee: &'a str,
     /// Model → simplified graph → tokens, seconds.
     generation_seconds: f64,
@@ -65,11 +75,12 @@ struct FunctionStats {
 /// Runs the command.
 pub fn run(opts: &Options) -> Result<()> {
     let loaded = robot::load(opts.urdf)?;
-    let model = &loaded.model;
+    let model = &robot::with_base(loaded.model, opts.base)?;
     robot::end_effector(model, opts.ee)?;
     let name = kinodyn_codegen::robot::type_name(&model.name);
     let mut spec = RobotSpec::new(&name, opts.ee);
     spec.gravity = opts.gravity;
+    spec.base = robot::base_option(model);
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();
     }
@@ -102,6 +113,9 @@ pub fn run(opts: &Options) -> Result<()> {
     let stats = Stats {
         robot: &model.name,
         dof: model.dof(),
+        base: model.base.kind.name(),
+        nq: model.nq(),
+        nv: model.nv(),
         ee: opts.ee,
         generation_seconds: generation,
         format_seconds: format,
@@ -112,8 +126,18 @@ pub fn run(opts: &Options) -> Result<()> {
         return crate::print_json(&stats);
     }
     let mut out = crate::output::Text::default();
+    let base = if model.base.kind.is_moving() {
+        format!(
+            " on {} (q: {} entries, v: {})",
+            robot::base_phrase(model.base.kind),
+            stats.nq,
+            stats.nv
+        )
+    } else {
+        String::new()
+    };
     out.line(format!(
-        "{}: robot \"{}\", {} DoF, end effector \"{}\"",
+        "{}: robot \"{}\", {} DoF{base}, end effector \"{}\"",
         opts.urdf.display(),
         stats.robot,
         stats.dof,
