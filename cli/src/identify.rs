@@ -771,6 +771,7 @@ mod tests {
             input: Path::new("-"),
             output: Some(&out),
             joint_order: None,
+            base: None,
         };
         let report = write_output(&out, &opts, &text, &model, &id, &determined, &estimate).unwrap();
         assert_eq!(report.written, ["panda_link7"]);

@@ -966,7 +966,7 @@ fn generated_engine_compiles_exactly_the_gen_output() {
         "--name",
         "ScratchRobot",
         "--functions",
-        "kinematics,dynamics,energy,derivatives,identification",
+        "kinematics,dynamics,energy,derivatives,identification,centroidal",
     ]);
     assert_eq!(stdout(&generated), compiled);
     // A second run uses the cached build.
@@ -999,6 +999,9 @@ fn generated_engine_compiles_exactly_the_gen_output() {
         "dqdd_dq",
         "dqdd_dqd",
         "dqdd_dtau",
+        "regressor",
+        "com",
+        "centroidal_map",
     ] {
         let e = error(
             &floats(&generated["samples"][0][key]),

@@ -14,7 +14,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use common::*;
-use serde_json::json;
+use serde_json::{Value, json};
 
 /// A fresh, empty directory for one test.
 fn temp_dir(name: &str) -> PathBuf {
@@ -222,8 +222,8 @@ fn eval_bounds_the_dofs_and_the_output() {
         r#"{"samples": []}"#,
     );
     assert!(out.status.success(), "{}", stderr(&out));
-    // The output budget: samples x (8n² + 9n + 18 + 10nB) values (B moving
-    // bodies: the regressor).
+    // The output budget: samples x (8n² + 15n + 21 + 10nB) values (B moving
+    // bodies: the regressor; com and the 6 x n centroidal map: 3 + 6n).
     let sample = json!({"q": [0.1, 0.2], "qd": [0.0, 0.0], "qdd": [0.0, 0.0]});
     let input = json!({"samples": [sample, sample]}).to_string();
     let pendulum = [
@@ -234,20 +234,58 @@ fn eval_bounds_the_dofs_and_the_output() {
         "--input",
         "-",
     ];
-    // n = B = 2: 108 values a sample, 216 for two.
+    // n = B = 2: 123 values a sample, 246 for two.
     let out = kinodyn_with(
-        &[&pendulum[..], &["--max-output-values", "215"]].concat(),
+        &[&pendulum[..], &["--max-output-values", "245"]].concat(),
         &input,
     );
     assert_one_error(
         &out,
-        "<stdin>: 2 samples of a 2-DoF robot are 216 output values, more than the limit of 215 (--max-output-values raises it)",
+        "<stdin>: 2 samples of a 2-DoF robot are 246 output values, more than the limit of 245 (--max-output-values raises it)",
     );
     let out = kinodyn_with(
-        &[&pendulum[..], &["--max-output-values", "216"]].concat(),
+        &[&pendulum[..], &["--max-output-values", "246"]].concat(),
         &input,
     );
     assert!(out.status.success(), "{}", stderr(&out));
+    let printed: Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let count: usize = printed["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|s| s.as_object().unwrap().values())
+        .map(|v| v.as_array().unwrap().len())
+        .sum();
+    // Without tau: 246 less the forward dynamics (n + 3n²) of each sample.
+    assert_eq!(count, 246 - 2 * (2 + 3 * 4));
+    // On a moving base: samples x (2nv² + 15nv + 21), no derivatives or
+    // regressor; the planar pendulum has nv = 5: 146 a sample.
+    let planar =
+        json!({"q": vec![0.0; 5], "qd": vec![0.0; 5], "qdd": vec![0.0; 5], "tau": vec![0.0; 5]});
+    let input = json!({"samples": [planar, planar]}).to_string();
+    let based = [&pendulum[..], &["--base", "planar"]].concat();
+    let out = kinodyn_with(
+        &[&based[..], &["--max-output-values", "291"]].concat(),
+        &input,
+    );
+    assert_one_error(
+        &out,
+        "<stdin>: 2 samples of a 2-DoF robot on a planar base are 292 output values, more than the limit of 291 (--max-output-values raises it)",
+    );
+    let out = kinodyn_with(
+        &[&based[..], &["--max-output-values", "292"]].concat(),
+        &input,
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let printed: Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let count: usize = printed["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|s| s.as_object().unwrap().values())
+        .map(|v| v.as_array().unwrap().len())
+        .sum();
+    assert_eq!(count, 292, "with tau, every value of the bound is printed");
 }
 
 #[test]
