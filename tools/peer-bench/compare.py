@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compare two result files in `kinodyn eval` output format (plus optional "nle", "Minv", "Y").
+"""Compare two result files in `kinodyn eval` output format (plus optional "nle", "Minv", "Y", "Ag").
 
     compare.py KINODYN.json PEER.json [--tol 1e-9] [--label NAME] [--require Y ...]
 
@@ -7,7 +7,9 @@ Joint order is mapped by the files' joint_names. Error per scalar:
 |peer - kinodyn| / max(1, |kinodyn|) (absolute up to 1, relative above).
 Prints the worst error per quantity; exits 1 when one exceeds --tol or is
 missing in one file but not the other (quantities missing in both are skipped,
-and so are "nle" "Minv" and "Y" when only one file has them, unless named by --require).
+and so are "nle" "Minv" "Y" and "Ag" when only one file has them, unless named by --require).
+On a floating base, joint_names are the nv velocity names (the base's six,
+then the joints) and every vector and matrix has nv entries per side.
 Standard library only.
 """
 import argparse
@@ -37,9 +39,11 @@ QUANTITIES = {
     # The regressor Y (tau = Y pi): n rows, ten columns per body, the blocks in
     # joint order; reordering permutes the rows and the blocks.
     "Y": "regressor",
+    # The centroidal map A_g (computeCentroidalMap), 6 x nv row-major.
+    "Ag": "rows6",
 }
 # Not in the `kinodyn eval` contract: compared when both files have it.
-OPTIONAL = {"nle", "Minv", "Y"}
+OPTIONAL = {"nle", "Minv", "Y", "Ag"}
 PER_BODY = 10
 
 

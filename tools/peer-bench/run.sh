@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Peer benchmark: kinodyn generated code vs Pinocchio C++ vs CasADi-generated C
 # vs the k crate vs kinodyn's own generic reference, on the same URDFs
-# (robots/panda.urdf, robots/ur5.urdf) and the same 64 random inputs.
+# (robots/panda.urdf, robots/ur5.urdf) and the same 64 random inputs; and on
+# floating bases (issue #16: Solo12 and ANYmal+Kinova on a free flyer given as
+# an option) kinodyn generated vs Pinocchio C++ vs the reference.
 #
 #   tools/peer-bench/run.sh
 #
@@ -16,6 +18,9 @@
 #   PEER_BENCH_ONLY=f,g,...   time only these functions (e.g.
 #                             regressor,base_regressor,adaptive_regressor);
 #                             every cross-check still runs, the table shows their rows
+#   PEER_BENCH_ROBOTS=a,b,... only these robots (panda, ur5, solo12,
+#                             anymal_kinova; default all): their builds,
+#                             cross-checks and timings only
 #   PEER_BENCH_CASADI=0       skip the CasADi column (second venv, pin 2.6.20)
 #   PEER_BENCH_CLI=0          skip the `kinodyn eval` cross-check
 #   PEER_BENCH_WORK=DIR       work folder (default tools/peer-bench/work)
@@ -32,10 +37,28 @@ CASADI=${PEER_BENCH_CASADI:-1}
 CLI=${PEER_BENCH_CLI:-1}
 ONLY=${PEER_BENCH_ONLY:-}
 export PEER_BENCH_ONLY=$ONLY   # read by the C/C++ harnesses
-# The criterion filter for PEER_BENCH_ONLY: ids are <robot>/<function>/<engine>.
-CRITERION_FILTER=()
+ALL_ROBOTS=(panda ur5 solo12 anymal_kinova)
+# Fixed bases (pinocchio/bench.cpp, CasADi, k, the CLI) and floating bases
+# (pinocchio/bench_base.cpp: free flyer given as an option, as --base floating).
+declare -A FLOATING=([solo12]=1 [anymal_kinova]=1)
+if [ -n "${PEER_BENCH_ROBOTS:-}" ]; then
+    IFS=, read -r -a ROBOTS <<< "$PEER_BENCH_ROBOTS"
+    for robot in "${ROBOTS[@]}"; do
+        [[ " ${ALL_ROBOTS[*]} " == *" $robot "* ]] || { echo "error: unknown robot $robot (${ALL_ROBOTS[*]})" >&2; exit 2; }
+    done
+else
+    ROBOTS=("${ALL_ROBOTS[@]}")
+fi
+export PEER_BENCH_ROBOTS=$(IFS=,; echo "${ROBOTS[*]}")   # read by the criterion binary
+FIXED_ROBOTS=() BASE_ROBOTS=()
+for robot in "${ROBOTS[@]}"; do
+    if [ -n "${FLOATING[$robot]:-}" ]; then BASE_ROBOTS+=("$robot"); else FIXED_ROBOTS+=("$robot"); fi
+done
+# The criterion filter: ids are <robot>/<function>/<engine>.
+ROBOT_RE="(${PEER_BENCH_ROBOTS//,/|})"
+CRITERION_FILTER=("^$ROBOT_RE/")
 if [ -n "$ONLY" ]; then
-    CRITERION_FILTER=("^[^/]+/(${ONLY//,/|})/")
+    CRITERION_FILTER=("^$ROBOT_RE/(${ONLY//,/|})/")
 fi
 PYTHON=${PYTHON:-python3}
 export RUSTFLAGS=${RUSTFLAGS:--C target-cpu=native}
@@ -43,7 +66,8 @@ OUT=$WORK/out
 BUILD=$WORK/build
 MANIFEST=$HERE/rust/Cargo.toml
 ROBOTS=(panda ur5)
-declare -A URDF=([panda]=$ROOT/robots/panda.urdf [ur5]=$ROOT/robots/ur5.urdf)
+declare -A URDF=([panda]=$ROOT/robots/panda.urdf [ur5]=$ROOT/robots/ur5.urdf
+    [solo12]=$ROOT/robots/extra/base/solo12.urdf [anymal_kinova]=$ROOT/robots/extra/base/anymal_kinova.urdf)
 
 step() { printf '\n== %s\n' "$*" >&2; }
 mkdir -p "$OUT" "$BUILD"
@@ -74,17 +98,27 @@ PIN_LINK=(-L"$PIN_PREFIX/lib" -lpinocchio_parsers -lpinocchio_default -Wl,-rpath
 # Two builds of the same harness:
 #   pinocchio      algorithms compiled here from the headers, -O3 -march=native (the table's column)
 #   pinocchio-lib  PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION: calls the wheel's precompiled algorithms
-build_pin() { # name extra-flags...
-    local bin=$BUILD/$1; shift
-    if [ ! -x "$bin" ] || [ "$HERE/pinocchio/bench.cpp" -nt "$bin" ] || [ "$HERE/requirements-pin.txt" -nt "$bin" ]; then
+build_pin() { # source name extra-flags...
+    local src=$HERE/pinocchio/$1 bin=$BUILD/$2; shift 2
+    if [ ! -x "$bin" ] || [ "$src" -nt "$bin" ] || [ "$HERE/requirements-pin.txt" -nt "$bin" ]; then
         step "g++: $bin (takes minutes: Pinocchio is header-heavy)"
         # (Eigen's AVX-512 paths print pages of -Wstringop-overread warnings: kept in a log)
-        g++ "${PIN_FLAGS[@]}" "$@" "$HERE/pinocchio/bench.cpp" -o "$bin" "${PIN_LINK[@]}" 2> "$bin.log" \
+        g++ "${PIN_FLAGS[@]}" "$@" "$src" -o "$bin" "${PIN_LINK[@]}" 2> "$bin.log" \
             || { tail -n 40 "$bin.log" >&2; exit 1; }
     fi
 }
-build_pin pinocchio_bench
-build_pin pinocchio_bench_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
+if [ ${#FIXED_ROBOTS[@]} -gt 0 ]; then
+    build_pin bench.cpp pinocchio_bench
+    build_pin bench.cpp pinocchio_bench_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
+fi
+if [ ${#BASE_ROBOTS[@]} -gt 0 ]; then
+    build_pin bench_base.cpp pinocchio_bench_base
+    build_pin bench_base.cpp pinocchio_bench_base_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
+fi
+# The harness of a robot: bench.cpp (fixed base) or bench_base.cpp (free flyer).
+pin_bin() { # robot [suffix]
+    if [ -n "${FLOATING[$1]:-}" ]; then echo "$BUILD/pinocchio_bench_base${2:-}"; else echo "$BUILD/pinocchio_bench${2:-}"; fi
+}
 
 # ---------------------------------------------------------------- kinodyn and k
 step "Rust: kinodyn generated, reference and k 0.32 (RUSTFLAGS=$RUSTFLAGS)"
@@ -96,7 +130,7 @@ for robot in "${ROBOTS[@]}"; do
 done
 
 # ---------------------------------------------------------------- CasADi
-if [ "$CASADI" = 1 ]; then
+if [ "$CASADI" = 1 ] && [ ${#FIXED_ROBOTS[@]} -gt 0 ]; then
     step "CasADi: virtual environment $WORK/venv-casadi (cmeel-casadi-kin-dyn, pin 2.6.20)"
     if [ ! -x "$WORK/venv-casadi/bin/python" ]; then
         "$PYTHON" -m venv "$WORK/venv-casadi"
@@ -104,7 +138,7 @@ if [ "$CASADI" = 1 ]; then
     "$WORK/venv-casadi/bin/pip" install -q --disable-pip-version-check -r "$HERE/requirements-casadi.txt"
     CAS_PREFIX=$(site_packages "$WORK/venv-casadi")/cmeel.prefix
     CAS_VERSION=$(LD_LIBRARY_PATH="$CAS_PREFIX/lib" "$WORK/venv-casadi/bin/python" -c 'import casadi; print(casadi.__version__)')
-    for robot in "${ROBOTS[@]}"; do
+    for robot in "${FIXED_ROBOTS[@]}"; do
         dir=$BUILD/casadi/$robot
         # The wheel's Python module finds libcasadi.so.3.7 only on LD_LIBRARY_PATH.
         LD_LIBRARY_PATH="$CAS_PREFIX/lib" "$WORK/venv-casadi/bin/python" "$HERE/casadi/generate.py" \
@@ -119,21 +153,23 @@ step "Cross-checks against kinodyn generated (|a-b|/max(1,|b|) <= 1e-9 per scala
 check_failed=0
 check() { "$PYTHON" "$HERE/compare.py" "$OUT/kinodyn_$2.json" "$1" --label "$3" "${@:4}" || check_failed=1; }
 for robot in "${ROBOTS[@]}"; do
-    "$BUILD/pinocchio_bench" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio_${robot}_results.json" -
-    "$BUILD/pinocchio_bench_lib" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio-lib_${robot}_results.json" -
-    check "$OUT/pinocchio_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION" --require Y
-    check "$OUT/pinocchio-lib_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION (wheel .so)" --require Y
-    if [ "$CASADI" = 1 ]; then
+    # Fixed bases: the regressor Y is required; floating: the centroidal map A_g.
+    if [ -n "${FLOATING[$robot]:-}" ]; then required=(--require Ag --require nle); else required=(--require Y); fi
+    "$(pin_bin "$robot")" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio_${robot}_results.json" -
+    "$(pin_bin "$robot" _lib)" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio-lib_${robot}_results.json" -
+    check "$OUT/pinocchio_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION" "${required[@]}"
+    check "$OUT/pinocchio-lib_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION (wheel .so)" "${required[@]}"
+    if [ "$CASADI" = 1 ] && [ -z "${FLOATING[$robot]:-}" ]; then
         "$BUILD/casadi/$robot/casadi_bench" "$OUT/inputs_$robot.txt" "$OUT/casadi_${robot}_results.json" -
         check "$OUT/casadi_${robot}_results.json" "$robot" "$robot: CasADi $CAS_VERSION C"
     fi
 done
-if [ "$CLI" = 1 ]; then
+if [ "$CLI" = 1 ] && [ ${#FIXED_ROBOTS[@]} -gt 0 ]; then
     # Own target folder and default flags: leaves the workspace's target/ alone.
     if CARGO_TARGET_DIR=$WORK/cli-target RUSTFLAGS= cargo build -q --release \
         --manifest-path "$ROOT/Cargo.toml" -p kinodyn-cli 2>/dev/null; then
         declare -A EE=([panda]=panda_hand_tcp [ur5]=tool0)
-        for robot in "${ROBOTS[@]}"; do
+        for robot in "${FIXED_ROBOTS[@]}"; do
             for engine in generated reference; do
                 if "$WORK/cli-target/release/kinodyn" eval "${URDF[$robot]}" --ee "${EE[$robot]}" \
                     --input "$OUT/inputs_$robot.json" --engine "$engine" > "$OUT/cli_${engine}_$robot.json"; then
@@ -161,12 +197,12 @@ for round in $(seq 1 "$ROUNDS"); do
     step "Round $round/$ROUNDS (load average ${loads[-1]})"
     for robot in "${ROBOTS[@]}"; do
         echo "$robot: Pinocchio" >&2
-        "$BUILD/pinocchio_bench" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
+        "$(pin_bin "$robot")" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
             "$OUT/pinocchio_${robot}_results.json" "$dir/pinocchio_${robot}_timings.json" "$MEASURE_MS"
         echo "$robot: Pinocchio (wheel .so)" >&2
-        "$BUILD/pinocchio_bench_lib" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
+        "$(pin_bin "$robot" _lib)" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
             "$OUT/pinocchio-lib_${robot}_results.json" "$dir/pinocchio-lib_${robot}_timings.json" "$MEASURE_MS"
-        if [ "$CASADI" = 1 ]; then
+        if [ "$CASADI" = 1 ] && [ -z "${FLOATING[$robot]:-}" ]; then
             echo "$robot: CasADi" >&2
             "$BUILD/casadi/$robot/casadi_bench" "$OUT/inputs_$robot.txt" \
                 "$OUT/casadi_${robot}_results.json" "$dir/casadi_${robot}_timings.json" "$MEASURE_MS"
@@ -197,6 +233,7 @@ env = {
     "date": "$(date -u '+%Y-%m-%d %H:%M UTC')",
     "load": "${loads[*]}",
     "only": "$ONLY",
+    "robots": "$PEER_BENCH_ROBOTS",
     "rustc": "$(rustc -V)",
     "rustflags": "$RUSTFLAGS",
     "gxx": "$(g++ --version | head -1)",

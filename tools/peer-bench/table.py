@@ -18,7 +18,12 @@ import json
 import os
 import sys
 
-ROBOTS = ["panda", "ur5"]
+ROBOTS = ["panda", "ur5", "solo12", "anymal_kinova"]
+# Shown in the table's robot headings (floating bases, issue #16).
+ROBOT_NOTES = {
+    "solo12": "Solo12 on a free flyer (nq 19, nv 18), ee FR_FOOT",
+    "anymal_kinova": "ANYmal B + Kinova JACO2 on a free flyer (nq 25, nv 24), ee j2s6s200_end_effector",
+}
 FUNCTIONS = [
     "fk",
     "jacobian",
@@ -30,6 +35,7 @@ FUNCTIONS = [
     "inverse_dynamics",
     "nonlinear_effects",
     "forward_dynamics",
+    "centroidal_map",
     "gravity_derivatives",
     "inverse_dynamics_derivatives",
     "inverse_mass_matrix",
@@ -133,9 +139,11 @@ def main():
     ratio_engines = [e for e in RATIO_ENGINES if any(k[2] == e for k in keys)]
     titles = dict(ENGINES)
     lines = []
-    for robot in ROBOTS:
+    timed_robots = [r for r in ROBOTS if any(k[0] == r for k in keys)]
+    for robot in timed_robots:
         counts = load_counts(args.out, robot)
-        lines.append(f"**{robot}** — median ns per call (lower is better); "
+        note = f" ({ROBOT_NOTES[robot]})" if robot in ROBOT_NOTES else ""
+        lines.append(f"**{robot}**{note} — median ns per call (lower is better); "
                      "ratio = peer time / kinodyn generated time")
         lines.append("")
         head = ["function"] + [t for _, t in present] + [f"vs {titles[e]}" for e in ratio_engines]
@@ -164,7 +172,7 @@ def main():
     # ratio to kinodyn generated; the wheel-library Pinocchio build left out.
     compact = []
     cols = [e for e in ["pinocchio", "casadi", "k", "reference"] if any(k[2] == e for k in keys)]
-    for robot in ROBOTS:
+    for robot in timed_robots:
         counts = load_counts(args.out, robot)
         head = ["function", "kinodyn"] + [titles[e] for e in cols]
         if counts:
@@ -187,6 +195,32 @@ def main():
             compact.append("| " + " | ".join(row) + " |")
         compact.append("")
     table += "\n\nCompact form:\n\n" + "\n".join(compact)
+
+    # Per round (when there are several): kinodyn generated's median and each
+    # ratio in every round, so that the spread of the ratios shows.
+    if len(per_round) > 1:
+        rounds_lines = []
+        for robot in timed_robots:
+            head = ["function", "kinodyn generated ns, per round"] + \
+                [f"vs {titles[e]}, per round" for e in ratio_engines]
+            rounds_lines.append(f"**{robot}**, round by round (ratios: each round's peer / that round's kinodyn)")
+            rounds_lines.append("")
+            rounds_lines.append("| " + " | ".join(head) + " |")
+            rounds_lines.append("|" + "|".join(["---"] * len(head)) + "|")
+            for fn in FUNCTIONS:
+                gs = [t.get((robot, fn, "generated")) for t in per_round]
+                if all(x is None for x in gs):
+                    continue
+                row = [f"`{fn}`", " / ".join(fmt_ns(x) for x in gs)]
+                for e in ratio_engines:
+                    rs = [t[(robot, fn, e)] / g for t, g in zip(per_round, gs)
+                          if g and (robot, fn, e) in t]
+                    row.append(" / ".join(fmt_ratio(x) for x in rs) +
+                               (f" ({fmt_ratio(min(rs))}–{fmt_ratio(max(rs))})" if len(rs) > 1 else "")
+                               if rs else "—")
+                rounds_lines.append("| " + " | ".join(row) + " |")
+            rounds_lines.append("")
+        table += "\n\nRound by round:\n\n" + "\n".join(rounds_lines)
 
     notes = []
     if env:

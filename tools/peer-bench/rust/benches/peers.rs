@@ -12,9 +12,14 @@ use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinodyn::{Reference, Robot};
+use kinodyn_peer_bench::anymal_kinova::AnymalKinova;
 use kinodyn_peer_bench::panda::Panda;
+use kinodyn_peer_bench::solo12::Solo12;
 use kinodyn_peer_bench::ur5::Ur5;
-use kinodyn_peer_bench::{KArm, ROBOTS, SAMPLES, check_k, inputs, urdf_path};
+use kinodyn_peer_bench::{
+    BASE_ROBOTS, BaseSamples, KArm, ROBOTS, SAMPLES, base_generated_results, base_model,
+    base_reference_results, base_worst, check_k, inputs, urdf_path,
+};
 
 /// Times `f` on sample `i`, `i` cycling through the input set.
 macro_rules! cycled {
@@ -208,9 +213,98 @@ macro_rules! robot_benches {
     }};
 }
 
+/// A floating-base robot (issue #16): the generated inherent functions
+/// (q of NQ, v of NV) and `kinodyn::Reference` (slices) on the same inputs,
+/// checked against each other first (1e-9).
+macro_rules! base_robot_benches {
+    ($c:expr, $robot:ty, $label:literal) => {{
+        let (_, urdf, _) = BASE_ROBOTS.iter().find(|r| r.0 == $label).unwrap();
+        let s = BaseSamples::<{ <$robot>::NQ }, { <$robot>::NV }>::random(
+            &<$robot>::LOWER_LIMITS,
+            &<$robot>::UPPER_LIMITS,
+        );
+        let model = base_model(<$robot>::URDF, urdf);
+        let mut r = Reference::new(&model);
+        let worst = base_worst(
+            &base_generated_results!($robot, &s),
+            &base_reference_results(&mut r, &s),
+        );
+        assert!(
+            worst.iter().all(|(_, w)| *w <= 1e-9),
+            "{}: generated disagrees with the reference: {worst:?}",
+            $label
+        );
+        let (q, v, a, tau) = (&s.q, &s.v, &s.a, &s.tau);
+        let mut g = $c.benchmark_group($label);
+        cycled!(g, "inverse_dynamics/generated", |i| {
+            <$robot>::inverse_dynamics(black_box(&q[i]), black_box(&v[i]), black_box(&a[i]))
+        });
+        cycled!(g, "inverse_dynamics/reference", |i| r
+            .compute_inverse_dynamics(
+                black_box(&q[i][..]),
+                black_box(&v[i][..]),
+                black_box(&a[i][..])
+            )[0]);
+        cycled!(g, "mass_matrix/generated", |i| <$robot>::mass_matrix(
+            black_box(&q[i])
+        ));
+        cycled!(g, "mass_matrix/reference", |i| r
+            .compute_mass_matrix(black_box(&q[i][..]))[(0, 0)]);
+        cycled!(g, "forward_dynamics/generated", |i| {
+            <$robot>::forward_dynamics(black_box(&q[i]), black_box(&v[i]), black_box(&tau[i]))
+        });
+        cycled!(g, "forward_dynamics/reference", |i| r
+            .compute_forward_dynamics(
+                black_box(&q[i][..]),
+                black_box(&v[i][..]),
+                black_box(&tau[i][..])
+            )[0]);
+        cycled!(g, "centroidal_map/generated", |i| <$robot>::centroidal_map(
+            black_box(&q[i])
+        ));
+        cycled!(g, "centroidal_map/reference", |i| r
+            .compute_centroidal_map(black_box(&q[i][..]))[(0, 0)]);
+        cycled!(g, "nonlinear_effects/generated", |i| {
+            <$robot>::nonlinear_effects(black_box(&q[i]), black_box(&v[i]))
+        });
+        cycled!(g, "nonlinear_effects/reference", |i| r
+            .compute_nonlinear_effects(
+                black_box(&q[i][..]),
+                black_box(&v[i][..])
+            )[0]);
+        cycled!(g, "coriolis/generated", |i| <$robot>::coriolis(
+            black_box(&q[i]),
+            black_box(&v[i])
+        ));
+        cycled!(g, "coriolis/reference", |i| r
+            .compute_coriolis(black_box(&q[i][..]), black_box(&v[i][..]))
+            [(0, 0)]);
+        cycled!(g, "gravity/generated", |i| <$robot>::gravity(black_box(
+            &q[i]
+        )));
+        cycled!(g, "gravity/reference", |i| r
+            .compute_gravity(black_box(&q[i][..]))[0]);
+        g.finish();
+    }};
+}
+
 fn benches(c: &mut Criterion) {
-    robot_benches!(c, Panda, 7, "panda");
-    robot_benches!(c, Ur5, 6, "ur5");
+    // PEER_BENCH_ROBOTS=a,b,...: only these robots' groups are set up (the
+    // others' cross-checks and k would cost seconds for nothing).
+    let robots = std::env::var("PEER_BENCH_ROBOTS").unwrap_or_default();
+    let wanted = |name: &str| robots.is_empty() || robots.split(',').any(|r| r == name);
+    if wanted("panda") {
+        robot_benches!(c, Panda, 7, "panda");
+    }
+    if wanted("ur5") {
+        robot_benches!(c, Ur5, 6, "ur5");
+    }
+    if wanted("solo12") {
+        base_robot_benches!(c, Solo12, "solo12");
+    }
+    if wanted("anymal_kinova") {
+        base_robot_benches!(c, AnymalKinova, "anymal_kinova");
+    }
 }
 
 fn config() -> Criterion {

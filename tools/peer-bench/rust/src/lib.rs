@@ -20,6 +20,20 @@ pub mod ur5 {
     include!(concat!(env!("OUT_DIR"), "/ur5.rs"));
 }
 
+/// Solo12 on a free flyer given as an option (`--base floating`), end
+/// effector `FR_FOOT`: NQ = 19, NV = 18; the default functions of a moving
+/// base. No `kinodyn::Robot` impl (it takes one size for q and v): the
+/// inherent functions take `q: &[f64; NQ]` and `v`, `v̇`, `τ` of `NV`.
+pub mod solo12 {
+    include!(concat!(env!("OUT_DIR"), "/solo12.rs"));
+}
+
+/// ANYmal B + Kinova JACO2 on a free flyer given as an option, end effector
+/// `j2s6s200_end_effector`: NQ = 25, NV = 24.
+pub mod anymal_kinova {
+    include!(concat!(env!("OUT_DIR"), "/anymal_kinova.rs"));
+}
+
 /// Number of configurations cycled by every timing loop.
 pub const SAMPLES: usize = 64;
 /// Seed of the input set (`kinodyn::Samples::random`: q uniform within the
@@ -275,4 +289,273 @@ pub fn generated_json<R: Robot<N>, const N: usize>(samples: &Samples<N>) -> serd
         })
         .collect();
     serde_json::json!({ "joint_names": R::JOINT_NAMES.to_vec(), "samples": list })
+}
+
+// ------------------------------------------------------------------ floating bases
+
+/// The floating-base robots of the table: name, URDF path relative to the
+/// repository root, end effector (the URDFs have no base joint: the free
+/// flyer is given as an option, as Pinocchio's `root_joint`).
+pub const BASE_ROBOTS: [(&str, &str, &str); 2] = [
+    ("solo12", "robots/extra/base/solo12.urdf", "FR_FOOT"),
+    (
+        "anymal_kinova",
+        "robots/extra/base/anymal_kinova.urdf",
+        "j2s6s200_end_effector",
+    ),
+];
+
+/// The input set of a floating-base robot: q of `NQ` (Pinocchio's free-flyer
+/// layout `[x, y, z, qx, qy, qz, qw, joints…]`), v, v̇, τ of `NV`.
+pub struct BaseSamples<const NQ: usize, const NV: usize> {
+    /// Configurations: position U(−1, 1), a random unit quaternion (four
+    /// normal numbers, normalised), joints U(lower, upper).
+    pub q: Vec<[f64; NQ]>,
+    /// Velocities, U(−2, 2).
+    pub v: Vec<[f64; NV]>,
+    /// Accelerations, U(−2, 2).
+    pub a: Vec<[f64; NV]>,
+    /// Torques (the input of forward dynamics), U(−10, 10).
+    pub tau: Vec<[f64; NV]>,
+}
+
+impl<const NQ: usize, const NV: usize> BaseSamples<NQ, NV> {
+    /// [`SAMPLES`] samples from [`SEED`] within the joint limits `lower`, `upper`
+    /// (`NQ − 7` entries each).
+    pub fn random(lower: &[f64], upper: &[f64]) -> BaseSamples<NQ, NV> {
+        assert_eq!(NQ, NV + 1, "a floating base: nq = nv + 1");
+        assert_eq!(lower.len(), NQ - 7);
+        assert_eq!(upper.len(), NQ - 7);
+        let mut rng = kinodyn::Rng::new(SEED);
+        // A standard normal number (Box–Muller).
+        let normal = |rng: &mut kinodyn::Rng| {
+            let u = 1.0 - rng.unit();
+            let w = rng.unit();
+            (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * w).cos()
+        };
+        let mut s = BaseSamples {
+            q: Vec::new(),
+            v: Vec::new(),
+            a: Vec::new(),
+            tau: Vec::new(),
+        };
+        for _ in 0..SAMPLES {
+            let mut q = [0.0; NQ];
+            for x in &mut q[..3] {
+                *x = rng.uniform(-1.0, 1.0);
+            }
+            let quat: [f64; 4] = std::array::from_fn(|_| normal(&mut rng));
+            let norm = quat.iter().map(|x| x * x).sum::<f64>().sqrt();
+            for k in 0..4 {
+                q[3 + k] = quat[k] / norm;
+            }
+            for i in 0..NQ - 7 {
+                let (lo, hi) = (lower[i], upper[i]);
+                q[7 + i] = if lo.is_finite() && hi.is_finite() && hi > lo {
+                    rng.uniform(lo, hi)
+                } else {
+                    rng.uniform(-std::f64::consts::PI, std::f64::consts::PI)
+                };
+            }
+            s.q.push(q);
+            s.v.push(std::array::from_fn(|_| rng.uniform(-2.0, 2.0)));
+            s.a.push(std::array::from_fn(|_| rng.uniform(-2.0, 2.0)));
+            s.tau
+                .push(std::array::from_fn(|_| rng.uniform(-10.0, 10.0)));
+        }
+        s
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.q.len()
+    }
+
+    /// True when there is no sample.
+    pub fn is_empty(&self) -> bool {
+        self.q.is_empty()
+    }
+}
+
+/// Row-major flattening of the generated functions' arrays.
+pub trait Flat {
+    /// Every entry, row by row.
+    fn flat(&self) -> Vec<f64>;
+}
+
+impl<const N: usize> Flat for [f64; N] {
+    fn flat(&self) -> Vec<f64> {
+        self.to_vec()
+    }
+}
+
+impl<const N: usize, const M: usize> Flat for [[f64; N]; M] {
+    fn flat(&self) -> Vec<f64> {
+        self.concat()
+    }
+}
+
+/// The kinodyn model of a floating-base robot (the generated file's URDF
+/// text, document joint order as the generated code's, a free flyer), for
+/// `kinodyn::Reference`.
+pub fn base_model(urdf_text: &str, path: &str) -> kinodyn::Model {
+    let fixed =
+        kinodyn::Model::from_urdf_str(urdf_text, path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    fixed
+        .with_base(kinodyn::model::BaseKind::Floating)
+        .unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// One robot's results, in the layout of [`generated_json`] (the quantities a
+/// floating base has here: τ, H, forward dynamics, A_g, nle, C, g), as
+/// `(name, per sample values)`.
+pub type BaseResults = Vec<(&'static str, Vec<Vec<f64>>)>;
+
+/// The results of a floating-base robot as JSON (`joint_names` = the NV
+/// velocity names; `Ag` the centroidal map, 6 × NV row-major).
+pub fn base_results_json(names: &[&str], results: &BaseResults) -> serde_json::Value {
+    let count = results.first().map_or(0, |r| r.1.len());
+    let list: Vec<serde_json::Value> = (0..count)
+        .map(|i| {
+            let mut m = serde_json::Map::new();
+            for (name, values) in results {
+                m.insert(name.to_string(), json_array(&values[i]));
+            }
+            serde_json::Value::Object(m)
+        })
+        .collect();
+    serde_json::json!({ "joint_names": names, "samples": list })
+}
+
+/// The inputs of a floating-base robot as JSON (`configuration_names`,
+/// `velocity_names`, samples of `q`, `v`, `vdot`, `tau`).
+pub fn base_input_json<const NQ: usize, const NV: usize>(
+    q_names: &[&str],
+    v_names: &[&str],
+    s: &BaseSamples<NQ, NV>,
+) -> serde_json::Value {
+    let list: Vec<serde_json::Value> = (0..s.len())
+        .map(|i| {
+            serde_json::json!({
+                "q": json_array(&s.q[i]),
+                "v": json_array(&s.v[i]),
+                "vdot": json_array(&s.a[i]),
+                "tau": json_array(&s.tau[i]),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "configuration_names": q_names,
+        "velocity_names": v_names,
+        "samples": list,
+    })
+}
+
+/// The inputs of a floating-base robot for `pinocchio/bench_base.cpp`:
+/// `n_samples nq nv ee`, the NV velocity names, then per sample q, v, v̇, τ
+/// (one line each, every number round-trips).
+pub fn base_input_text<const NQ: usize, const NV: usize>(
+    v_names: &[&str],
+    s: &BaseSamples<NQ, NV>,
+    ee: &str,
+) -> String {
+    let mut out = format!("{} {NQ} {NV} {ee}\n{}\n", s.len(), v_names.join(" "));
+    let mut line = |v: &[f64]| {
+        let items: Vec<String> = v.iter().map(|x| format!("{x:e}")).collect();
+        out.push_str(&items.join(" "));
+        out.push('\n');
+    };
+    for i in 0..s.len() {
+        line(&s.q[i]);
+        line(&s.v[i]);
+        line(&s.a[i]);
+        line(&s.tau[i]);
+    }
+    out
+}
+
+/// The generated results of a floating-base robot (`$robot`'s inherent
+/// functions) on a [`BaseSamples`], in the layout of [`base_reference_results`].
+#[macro_export]
+macro_rules! base_generated_results {
+    ($robot:ty, $samples:expr) => {{
+        use $crate::Flat;
+        let s = $samples;
+        let each = |f: &dyn Fn(usize) -> Vec<f64>| (0..s.len()).map(f).collect::<Vec<_>>();
+        let results: $crate::BaseResults = vec![
+            (
+                "tau",
+                each(&|i| <$robot>::inverse_dynamics(&s.q[i], &s.v[i], &s.a[i]).flat()),
+            ),
+            ("H", each(&|i| <$robot>::mass_matrix(&s.q[i]).flat())),
+            (
+                "fd_qdd",
+                each(&|i| <$robot>::forward_dynamics(&s.q[i], &s.v[i], &s.tau[i]).flat()),
+            ),
+            ("Ag", each(&|i| <$robot>::centroidal_map(&s.q[i]).flat())),
+            (
+                "nle",
+                each(&|i| <$robot>::nonlinear_effects(&s.q[i], &s.v[i]).flat()),
+            ),
+            ("C", each(&|i| <$robot>::coriolis(&s.q[i], &s.v[i]).flat())),
+            ("g", each(&|i| <$robot>::gravity(&s.q[i]).flat())),
+        ];
+        results
+    }};
+}
+
+fn row_major(m: &kinodyn::nalgebra::DMatrix<f64>) -> Vec<f64> {
+    (0..m.nrows())
+        .flat_map(|a| (0..m.ncols()).map(move |b| m[(a, b)]))
+        .collect()
+}
+
+/// `kinodyn::Reference`'s results (slices of nq and nv) on a [`BaseSamples`]:
+/// τ, H, forward dynamics, A_g (6 × nv row-major), nle, C, g.
+pub fn base_reference_results<const NQ: usize, const NV: usize>(
+    r: &mut kinodyn::Reference,
+    s: &BaseSamples<NQ, NV>,
+) -> BaseResults {
+    let mut out: BaseResults = ["tau", "H", "fd_qdd", "Ag", "nle", "C", "g"]
+        .iter()
+        .map(|n| (*n, Vec::new()))
+        .collect();
+    for i in 0..s.len() {
+        let (q, v, a, tau) = (&s.q[i][..], &s.v[i][..], &s.a[i][..], &s.tau[i][..]);
+        out[0]
+            .1
+            .push(r.compute_inverse_dynamics(q, v, a).as_slice().to_vec());
+        out[1].1.push(row_major(r.compute_mass_matrix(q)));
+        out[2]
+            .1
+            .push(r.compute_forward_dynamics(q, v, tau).as_slice().to_vec());
+        let ag = r.compute_centroidal_map(q);
+        out[3].1.push(
+            (0..6)
+                .flat_map(|a| (0..ag.ncols()).map(move |b| ag[(a, b)]))
+                .collect(),
+        );
+        out[4]
+            .1
+            .push(r.compute_nonlinear_effects(q, v).as_slice().to_vec());
+        out[5].1.push(row_major(r.compute_coriolis(q, v)));
+        out[6].1.push(r.compute_gravity(q).as_slice().to_vec());
+    }
+    out
+}
+
+/// Worst `|a − b| / max(1, |b|)` per quantity of two [`BaseResults`].
+pub fn base_worst(a: &BaseResults, b: &BaseResults) -> Vec<(&'static str, f64)> {
+    a.iter()
+        .zip(b)
+        .map(|((name, x), (other, y))| {
+            assert_eq!(name, other);
+            let w = x
+                .iter()
+                .zip(y)
+                .map(|(u, w)| worst(u, w))
+                .fold(0.0, f64::max);
+            (*name, w)
+        })
+        .collect()
 }

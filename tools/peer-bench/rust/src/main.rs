@@ -7,10 +7,14 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use kinodyn::{Robot, Tolerance};
+use kinodyn_peer_bench::anymal_kinova::AnymalKinova;
 use kinodyn_peer_bench::panda::Panda;
+use kinodyn_peer_bench::solo12::Solo12;
 use kinodyn_peer_bench::ur5::Ur5;
 use kinodyn_peer_bench::{
-    KArm, ROBOTS, check_k, generated_json, input_json, input_text, inputs, urdf_path,
+    BASE_ROBOTS, BaseSamples, KArm, ROBOTS, base_generated_results, base_input_json,
+    base_input_text, base_model, base_reference_results, base_results_json, base_worst, check_k,
+    generated_json, input_json, input_text, inputs, urdf_path,
 };
 
 /// Agreement required of every peer, per scalar `|a − b| / max(1, |b|)`.
@@ -66,6 +70,72 @@ fn export<R: Robot<N>, const N: usize>(dir: &Path, robot: &str) -> Result<(), St
     Ok(())
 }
 
+/// A floating-base robot: its inputs (`inputs_<robot>.{json,txt}`) and the
+/// generated results (`kinodyn_<robot>.json`), after checking the generated
+/// functions against `kinodyn::Reference` on every input.
+macro_rules! export_base {
+    ($dir:expr, $robot:ty, $label:literal) => {{
+        (|| -> Result<(), String> {
+            let dir: &Path = $dir;
+            let (_, urdf, ee) = BASE_ROBOTS
+                .iter()
+                .find(|r| r.0 == $label)
+                .expect("known robot");
+            let model = base_model(<$robot>::URDF, urdf);
+            let v_names = model.velocity_names();
+            if v_names != <$robot>::VELOCITY_NAMES {
+                return Err(format!(
+                    "{}: the model's velocity names {v_names:?} are not the generated code's {:?}",
+                    $label,
+                    <$robot>::VELOCITY_NAMES
+                ));
+            }
+            let samples = BaseSamples::<{ <$robot>::NQ }, { <$robot>::NV }>::random(
+                &<$robot>::LOWER_LIMITS,
+                &<$robot>::UPPER_LIMITS,
+            );
+            let mut r = kinodyn::Reference::new(&model);
+            let generated = base_generated_results!($robot, &samples);
+            let reference = base_reference_results(&mut r, &samples);
+            let worst = base_worst(&generated, &reference);
+            let line: Vec<String> = worst.iter().map(|(n, w)| format!("{n} {w:.1e}")).collect();
+            println!(
+                "{}: generated vs reference on the {} inputs (floating base, nq {}, nv {}): {}",
+                $label,
+                samples.len(),
+                <$robot>::NQ,
+                <$robot>::NV,
+                line.join(", ")
+            );
+            if worst.iter().any(|(_, w)| w.is_nan() || *w > TOLERANCE) {
+                return Err(format!(
+                    "{}: generated disagrees with the reference",
+                    $label
+                ));
+            }
+            let write = |name: String, text: String| -> Result<(), String> {
+                let path = dir.join(name);
+                std::fs::write(&path, text)
+                    .map_err(|e| format!("cannot write {}: {e}", path.display()))
+            };
+            let v_names: Vec<&str> = <$robot>::VELOCITY_NAMES.to_vec();
+            write(
+                format!("inputs_{}.json", $label),
+                base_input_json(&<$robot>::CONFIGURATION_NAMES, &v_names, &samples).to_string(),
+            )?;
+            write(
+                format!("inputs_{}.txt", $label),
+                base_input_text(&v_names, &samples, ee),
+            )?;
+            write(
+                format!("kinodyn_{}.json", $label),
+                base_results_json(&v_names, &generated).to_string(),
+            )?;
+            Ok(())
+        })()
+    }};
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
     let dir = match args.as_slice() {
@@ -79,7 +149,10 @@ fn main() -> ExitCode {
         eprintln!("error: cannot create {}: {e}", dir.display());
         return ExitCode::from(2);
     }
-    let result = export::<Panda, 7>(&dir, "panda").and_then(|()| export::<Ur5, 6>(&dir, "ur5"));
+    let result = export::<Panda, 7>(&dir, "panda")
+        .and_then(|()| export::<Ur5, 6>(&dir, "ur5"))
+        .and_then(|()| export_base!(&dir, Solo12, "solo12"))
+        .and_then(|()| export_base!(&dir, AnymalKinova, "anymal_kinova"));
     match result {
         Ok(()) => {
             println!(
