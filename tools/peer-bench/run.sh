@@ -65,7 +65,6 @@ export RUSTFLAGS=${RUSTFLAGS:--C target-cpu=native}
 OUT=$WORK/out
 BUILD=$WORK/build
 MANIFEST=$HERE/rust/Cargo.toml
-ROBOTS=(panda ur5)
 declare -A URDF=([panda]=$ROOT/robots/panda.urdf [ur5]=$ROOT/robots/ur5.urdf
     [solo12]=$ROOT/robots/extra/base/solo12.urdf [anymal_kinova]=$ROOT/robots/extra/base/anymal_kinova.urdf)
 
