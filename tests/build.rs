@@ -342,11 +342,16 @@ fn main() {
             "tool0",
             Some(kinodyn_model::BaseKind::Planar),
         ),
-        ("robots/extra/base/g1_legs.urdf", "left_ankle_roll_link", None),
+        (
+            "robots/extra/base/g1_legs.urdf",
+            "left_ankle_roll_link",
+            None,
+        ),
     ];
     for (rel, ee, base) in based {
         let path = root.join(rel);
-        let mut model = kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let mut model =
+            kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
         if let Some(kind) = base {
             model = model.with_base(kind).unwrap_or_else(|e| panic!("{e}"));
         }
@@ -356,7 +361,9 @@ fn main() {
         let mut builder = kinodyn_codegen::Builder::new(&path)
             .name("Robot")
             .end_effector(ee)
-            .functions(&kinodyn_codegen::functions::Kind::defaults_for(model.base.kind));
+            .functions(&kinodyn_codegen::functions::Kind::defaults_for(
+                model.base.kind,
+            ));
         if let Some(kind) = base {
             builder = builder.base(kind);
         }

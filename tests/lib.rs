@@ -188,11 +188,7 @@ pub mod fixtures {
 
 /// Fails unless every function of `R::FUNCTIONS` has a row in `report`: a
 /// function without a reference would otherwise pass unchecked.
-pub fn assert_every_function_compared<
-    R: kinodyn::Robot<N, NQ>,
-    const N: usize,
-    const NQ: usize,
->(
+pub fn assert_every_function_compared<R: kinodyn::Robot<N, NQ>, const N: usize, const NQ: usize>(
     name: &str,
     report: &kinodyn::Report,
 ) {
