@@ -94,9 +94,11 @@ pub fn reference_task(
 }
 
 /// The augmented task of [`panda_mobile::PandaMobile`] on the reference: pose, Jacobian (base columns
-/// first) and drift from [`Reference`], the two constraint rows from the
-/// generated `task*` functions (`q[2]` and `joint_limits()`; the first is
-/// exact, the second is checked by finite differences in the codegen tests).
+/// first) and drift from [`kinodyn::Reference`], the two constraint rows from the
+/// generated `task*` functions (`q[2]`, whose row is exactly `e_θ`, and
+/// `joint_limits()`, whose row touches only the joints: `T(q)` is the
+/// identity there, and the fixed-base rows are checked against finite
+/// differences in `tests/control.rs`).
 pub fn mobile_reference_task(
     reference: &mut kinodyn::Reference,
     ee: usize,
