@@ -95,10 +95,8 @@ pub fn reference_task(
 
 /// The augmented task of [`panda_mobile::PandaMobile`] on the reference: pose, Jacobian (base columns
 /// first) and drift from [`kinodyn::Reference`], the two constraint rows from the
-/// generated `task*` functions (`q[2]`, whose row is exactly `e_θ`, and
-/// `joint_limits()`, whose row touches only the joints: `T(q)` is the
-/// identity there, and the fixed-base rows are checked against finite
-/// differences in `tests/control.rs`).
+/// generated `task*` functions (`q[2]` and `joint_limits()`; both rows are
+/// checked against finite differences along the motion in `tests/mobile.rs`).
 pub fn mobile_reference_task(
     reference: &mut kinodyn::Reference,
     ee: usize,

@@ -5,6 +5,7 @@
 
 use generated_example::mobile_reference_task;
 use generated_example::panda_mobile::PandaMobile as P;
+use kinodyn::configuration::{BaseKind, integrate};
 use kinodyn::control::reference as law;
 use kinodyn::control::{Gains, Target};
 use kinodyn::{Reference, Rng, Robot};
@@ -66,4 +67,31 @@ fn generated_laws_on_a_planar_base_equal_the_reference_laws() {
         }
     }
     println!("worst {worst:e}");
+}
+
+/// The constraint rows `J_c v` against the rate of the constraint values
+/// along the motion `q(t) = integrate(q, v t)`, central differences.
+#[test]
+fn constraint_rows_are_the_rates_of_the_constraints() {
+    let mut rng = Rng::new(5);
+    for _ in 0..50 {
+        let mut q = [0.0; N];
+        let mut v = [0.0; N];
+        for i in 0..N {
+            q[i] = rng.uniform(-1.5, 1.5);
+            v[i] = rng.uniform(-1.0, 1.0);
+        }
+        let dt = 1e-6;
+        let plus = P::task(&integrate::<N, N>(BaseKind::Planar, &q, &v, dt)).2;
+        let minus = P::task(&integrate::<N, N>(BaseKind::Planar, &q, &v, -dt)).2;
+        let j = P::task_jacobian(&q);
+        for c in 0..2 {
+            let rate = (plus[c] - minus[c]) / (2.0 * dt);
+            let jv: f64 = (0..N).map(|k| j[6 + c][k] * v[k]).sum();
+            assert!(
+                (rate - jv).abs() < 1e-7 * rate.abs().max(1.0),
+                "row {c}: {rate} vs {jv}"
+            );
+        }
+    }
 }
