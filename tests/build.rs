@@ -348,7 +348,7 @@ fn main() {
             None,
         ),
     ];
-    for (rel, ee, base) in based {
+    for (index_in_list, (rel, ee, base)) in based.into_iter().enumerate() {
         let path = root.join(rel);
         let mut model =
             kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
@@ -379,6 +379,67 @@ fn main() {
             file.display().to_string()
         )
         .unwrap();
+        // Solo12 on its free flyer in f32 (single.rs) and in 4 lanes (its
+        // lanes against its scalar bits, here).
+        if index_in_list == 0 {
+            let single = format!("{module}_f32");
+            let kinds = [
+                Kind::FkJacobian,
+                Kind::MassMatrix,
+                Kind::Gravity,
+                Kind::InverseDynamics,
+                Kind::CentroidalMap,
+            ];
+            let file = kinodyn_codegen::Builder::new(&path)
+                .name("Robot")
+                .end_effector(ee)
+                .base(kinodyn_model::BaseKind::Floating)
+                .functions(&kinds)
+                .scalar(kinodyn_codegen::robot::Scalar::F32)
+                .file_name(&format!("{single}.rs"))
+                .write(&out)
+                .unwrap_or_else(|e| panic!("{e}"));
+            writeln!(
+                single_index,
+                "#[allow(dead_code)] mod {single} {{ include!({:?}); }}\n\
+                 #[test] fn {single}_matches_reference() {{ check_single_nq::<{single}::Robot, {nv}, {nq}>({rel:?}); }}",
+                file.display().to_string()
+            )
+            .unwrap();
+            let batch = format!("{module}_batch");
+            let file = kinodyn_codegen::Builder::new(&path)
+                .name("Robot")
+                .end_effector(ee)
+                .base(kinodyn_model::BaseKind::Floating)
+                .functions(&kinds)
+                .batch(4)
+                .file_name(&format!("{batch}.rs"))
+                .write(&out)
+                .unwrap_or_else(|e| panic!("{e}"));
+            writeln!(
+                index,
+                "#[allow(dead_code)] mod {batch} {{ include!({:?}); }}\n\
+                 #[test] fn {batch}_lanes_are_the_scalar_bits() {{\n\
+                 use {batch}::Robot as B;\n\
+                 use kinodyn::batch::pack;\n\
+                 let s = Samples::<{nv}, {nq}>::random::<B>(200, 0xba7c);\n\
+                 for start in (0..200).step_by(4) {{\n\
+                 let end = start + 4;\n\
+                 let q: [[f64; 4]; {nq}] = pack(&s.q[start..end]);\n\
+                 let qd: [[f64; 4]; {nv}] = pack(&s.qd[start..end]);\n\
+                 let qdd: [[f64; 4]; {nv}] = pack(&s.qdd[start..end]);\n\
+                 let b = B::inverse_dynamics_batch(&q, &qd, &qdd);\n\
+                 let h = B::mass_matrix_batch(&q);\n\
+                 let a = B::centroidal_map_batch(&q);\n\
+                 for lane in 0..4 {{ let k = start + lane;\n\
+                 same(&b, &B::inverse_dynamics(&s.q[k], &s.qd[k], &s.qdd[k]), lane);\n\
+                 same(&h, &B::mass_matrix(&s.q[k]), lane);\n\
+                 same(&a, &B::centroidal_map(&s.q[k]), lane); }}\n\
+                 }}\n}}",
+                file.display().to_string()
+            )
+            .unwrap();
+        }
     }
     // `scalar = generic` (tests/generic.rs): the UR5 with every function and
     // three laws.

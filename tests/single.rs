@@ -5,14 +5,19 @@
 //! to 1e-4 times the condition number of H at the sample (its worst ratio is
 //! printed).
 
-use kinodyn::{Reference, Robot, Samples, Tolerance, check};
+use kinodyn::{Reference, Robot, Samples, Tolerance, check_nq};
 use kinodyn_tests::median_ns;
 
 fn check_single<R: Robot<N>, const N: usize>(name: &str) {
-    let samples = Samples::random::<R>(1000, 0x5eed);
-    let report = check::<R, N>(&samples, Tolerance(f64::INFINITY));
+    check_single_nq::<R, N, N>(name);
+}
+
+/// [`check_single`] with `q` of `NQ` entries (a floating or planar base).
+fn check_single_nq<R: Robot<N, NQ>, const N: usize, const NQ: usize>(name: &str) {
+    let samples = Samples::<N, NQ>::random::<R>(1000, 0x5eed);
+    let report = check_nq::<R, N, NQ>(&samples, Tolerance(f64::INFINITY));
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
-    kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
+    kinodyn_tests::assert_every_function_compared::<R, N, NQ>(name, &report);
     for q in &report.quantities {
         assert!(
             !q.non_finite,
