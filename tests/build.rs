@@ -331,24 +331,28 @@ fn main() {
     // checked with `check_nq` (q of NQ entries, v of NV). Solo12 and the
     // planar UR5 take the base as an option; the G1 legs have a floating
     // URDF root joint at a non-identity origin.
-    let based: [(&str, &str, Option<kinodyn_model::BaseKind>); 3] = [
+    // (URDF, end effector, base option, also in f32 and in 4 lanes)
+    let based: [(&str, &str, Option<kinodyn_model::BaseKind>, bool); 3] = [
         (
             "robots/extra/base/solo12.urdf",
             "FR_FOOT",
             Some(kinodyn_model::BaseKind::Floating),
+            true,
         ),
         (
             "robots/ur5.urdf",
             "tool0",
             Some(kinodyn_model::BaseKind::Planar),
+            false,
         ),
         (
             "robots/extra/base/g1_legs.urdf",
             "left_ankle_roll_link",
             None,
+            false,
         ),
     ];
-    for (index_in_list, (rel, ee, base)) in based.into_iter().enumerate() {
+    for (rel, ee, base, variants) in based {
         let path = root.join(rel);
         let mut model =
             kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
@@ -381,7 +385,7 @@ fn main() {
         .unwrap();
         // Solo12 on its free flyer in f32 (single.rs) and in 4 lanes (its
         // lanes against its scalar bits, here).
-        if index_in_list == 0 {
+        if variants {
             let single = format!("{module}_f32");
             let kinds = [
                 Kind::FkJacobian,
@@ -393,7 +397,7 @@ fn main() {
             let file = kinodyn_codegen::Builder::new(&path)
                 .name("Robot")
                 .end_effector(ee)
-                .base(kinodyn_model::BaseKind::Floating)
+                .base(model.base.kind)
                 .functions(&kinds)
                 .scalar(kinodyn_codegen::robot::Scalar::F32)
                 .file_name(&format!("{single}.rs"))
@@ -410,7 +414,7 @@ fn main() {
             let file = kinodyn_codegen::Builder::new(&path)
                 .name("Robot")
                 .end_effector(ee)
-                .base(kinodyn_model::BaseKind::Floating)
+                .base(model.base.kind)
                 .functions(&kinds)
                 .batch(4)
                 .file_name(&format!("{batch}.rs"))

@@ -109,6 +109,10 @@ pub struct LawEntry {
     pub args: &'static [LawArg],
     /// What it returns.
     pub returns: Returns,
+    /// Whether it is built on a floating or planar base too (the laws of
+    /// the task Jacobian alone, which the base's columns join; not those
+    /// of joint references in `q` or of the joint-space dynamics).
+    pub moving_base: bool,
     /// Builds its command (and report) on the graph.
     build: fn(&mut LawContext) -> Built,
 }
@@ -145,6 +149,7 @@ laws! {
         doc: "CLIK with the Jacobian transpose (eq. 15/16): `q̇ = Jᵀ K e`; returns joint velocities.",
         args: &[Q, Target, Gains],
         returns: Returns::Command,
+        moving_base: true,
         build: clik_transpose,
     },
     /// CLIK with the damped pseudoinverse.
@@ -153,6 +158,7 @@ laws! {
         doc: "CLIK with the damped pseudoinverse (eq. 16): `q̇ = J⁺_λ (ẋ_d + K e)`; returns joint velocities.",
         args: &[Q, Target, Gains],
         returns: Returns::Command,
+        moving_base: true,
         build: clik,
     },
     /// Task-priority CLIK.
@@ -161,6 +167,7 @@ laws! {
         doc: "Task-priority CLIK (eq. 17): the end-effector task exactly (undamped away from singularities), each constraint in declaration order in the null space of the levels above; returns joint velocities. `constraint_conditioning` is the smallest norm of a projected constraint row: near zero the constraint conflicts with the task.",
         args: &[Q, Target, Gains],
         returns: Returns::Command,
+        moving_base: true,
         build: task_priority,
     },
     /// Second-order CLIK (joint accelerations for the joint-space controllers).
@@ -169,6 +176,7 @@ laws! {
         doc: "Second-order CLIK: `q̈_d = J⁺_λ (ẍ_d + K_D (ẋ_d − J q̇) + K_P e − J̇ q̇) − (I − J⁺J) k_n q̇`; returns joint accelerations (integrate them for `q̇_d`, `q_d`).",
         args: &[Q, Qd, Target, Gains],
         returns: Returns::Command,
+        moving_base: true,
         build: clik2,
     },
     /// Computed torque.
@@ -177,6 +185,7 @@ laws! {
         doc: "Computed torque (eq. 18): `τ = H u + C q̇ + g` with `u = q̈_d + K_v (q̇_d − q̇) + K_p (q_d − q)`, evaluated as one Newton–Euler pass at `q̈ = u`; returns joint torques.",
         args: &[Q, Qd, JointTarget, JointGains],
         returns: Returns::Torques,
+        moving_base: false,
         build: computed_torque,
     },
     /// Task-space nonlinear decoupling on the augmented task.
@@ -185,6 +194,7 @@ laws! {
         doc: "Task-space nonlinear decoupling on the augmented task (eq. 19–23): `τ = H y + C q̇ + g`, `y = J^# (v − J̇ q̇)`, `v = ẍ_d + K_D (ẋ_d − J q̇) + K_P e`; `J^#` resolves the task and then each constraint by priority (eq. 24), which is `J⁻¹` when the augmented Jacobian is square and full rank; returns joint torques.",
         args: &[Q, Qd, Target, Gains],
         returns: Returns::Command,
+        moving_base: false,
         build: decoupling,
     },
     /// Slotine–Li adaptive computed torque on the base parameters.
@@ -193,6 +203,7 @@ laws! {
         doc: "Slotine–Li adaptive computed torque on the base parameters: `q̇_r = q̇_d + Λ (q_d − q)`, `q̈_r = q̈_d + Λ (q̇_d − q̇)`, `s = q̇ − q̇_r`, `τ = Y(q, q̇, q̇_r, q̈_r) π̂ − K_D s` and `π̂̇ = −Γ Yᵀ s` (`Y` the `adaptive_regressor`, `Λ` = `gains.kp`, `K_D` = `gains.kd`, `π̂` = `estimate.parameters`, `Γ` = diag(`estimate.gain`)); returns `(τ, π̂̇)`: integrate `π̂̇` for the next call (start from `BASE_PARAMETERS`, the URDF's). With `Γ = 0` it is a passivity-based computed torque on a fixed model.",
         args: &[Q, Qd, JointTarget, JointGains, Adaptation],
         returns: Returns::Adaptive,
+        moving_base: false,
         build: slotine_li,
     },
     /// Khatib's operational-space control with null-space torques.
@@ -201,6 +212,7 @@ laws! {
         doc: "Operational-space control (Khatib, eq. 9–10) of the end-effector task: `τ = J_eᵀ Λ (v − J̇_e q̇) + C q̇ + g + (I − J_eᵀ J̄_eᵀ) τ₀`, `Λ = (J_e H⁻¹ J_eᵀ + λ² I)⁻¹`, `J̄_e = H⁻¹ J_eᵀ Λ`, `τ₀ = tau0 − k_n q̇`; returns joint torques.",
         args: &[Q, Qd, Target, Gains, Tau0],
         returns: Returns::Command,
+        moving_base: false,
         build: operational_space,
     },
 }

@@ -481,36 +481,9 @@ fn body_force(
 /// `2Γ` — symmetrised products `xᵘyʷ + xʷyᵘ` without the halves — and halves
 /// each entry once at the end.
 pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
-    let local = transforms(g, canon, jv);
-    let wu = angular_velocities(g, canon, &local, &jv.vel);
-    let mass: Vec<MassProperties> = canon
-        .bodies
-        .iter()
-        .map(|b| MassProperties::new(g, b))
-        .collect();
-    (0..canon.dof)
-        .map(|k| {
-            // Joint rates of w = e_k: the multipliers of the joints driven by DoF k.
-            let rate: Vec<Id> = canon
-                .bodies
-                .iter()
-                .map(|b| g.constant(if b.dof == k { b.multiplier } else { 0.0 }))
-                .collect();
-            let pass = Pass {
-                fields: Fields::Two {
-                    u_rate: &jv.vel,
-                    u_omega: &wu,
-                    w_rate: &rate,
-                },
-                gravity: false,
-                joint_acc: None,
-                mass: Some(&mass),
-                root: None,
-            };
-            let forces = forward_forces(g, canon, &local, &pass);
-            let doubled = project_forces(g, canon, &local, forces);
-            doubled.into_iter().map(|x| g.scale(0.5, x)).collect()
-        })
+    coriolis_passes(g, canon, jv, None)
+        .into_iter()
+        .map(|(joints, _)| joints)
         .collect()
 }
 
@@ -528,8 +501,24 @@ pub fn coriolis_columns_on(
     nu: (V3, V3),
     base_columns: &[([f64; 3], [f64; 3])],
 ) -> Vec<(Vec<Id>, Force)> {
+    coriolis_passes(g, canon, jv, Some((nu, base_columns)))
+}
+
+/// The two-field passes of [`coriolis_columns`], one per velocity
+/// coordinate: on a fixed base (`base` `None`, the base wrench left zero)
+/// or on one turning at `nu` with these unit twists (see
+/// [`coriolis_columns_on`]).
+fn coriolis_passes(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    base: Option<((V3, V3), &[([f64; 3], [f64; 3])])>,
+) -> Vec<(Vec<Id>, Force)> {
     let local = transforms(g, canon, jv);
-    let wu = angular_velocities_from(g, canon, &local, &jv.vel, nu.1);
+    let wu = match base {
+        None => angular_velocities(g, canon, &local, &jv.vel),
+        Some((nu, _)) => angular_velocities_from(g, canon, &local, &jv.vel, nu.1),
+    };
     let mass: Vec<MassProperties> = canon
         .bodies
         .iter()
@@ -537,8 +526,8 @@ pub fn coriolis_columns_on(
         .collect();
     let zero = g.constant(0.0);
     let zero_v = [zero; 3];
-    let columns = base_columns.len() + canon.dof;
-    (0..columns)
+    let base_columns = base.map_or(&[][..], |(_, columns)| columns);
+    (0..base_columns.len() + canon.dof)
         .map(|k| {
             let (base_w, rate): ((V3, V3), Vec<Id>) = match base_columns.get(k) {
                 Some(&(lin, ang)) => (
@@ -546,6 +535,7 @@ pub fn coriolis_columns_on(
                     vec![zero; canon.bodies.len()],
                 ),
                 None => {
+                    // Joint rates of w = e_k: the multipliers of the joints driven by DoF k.
                     let dof = k - base_columns.len();
                     let rate = canon
                         .bodies
@@ -555,14 +545,17 @@ pub fn coriolis_columns_on(
                     ((zero_v, zero_v), rate)
                 }
             };
-            let x = g.cross(nu.1, base_w.0);
-            let y = g.cross(base_w.1, nu.0);
-            let root = RootMotion {
-                wu: nu.1,
-                ww: base_w.1,
-                al: zero_v,
-                a: g.v_add(x, y),
-            };
+            // The base's velocity product `ωᵘ × vʷ + ωʷ × vᵘ` (2Γ, as the rest).
+            let root = base.map(|(nu, _)| {
+                let x = g.cross(nu.1, base_w.0);
+                let y = g.cross(base_w.1, nu.0);
+                RootMotion {
+                    wu: nu.1,
+                    ww: base_w.1,
+                    al: zero_v,
+                    a: g.v_add(x, y),
+                }
+            });
             let pass = Pass {
                 fields: Fields::Two {
                     u_rate: &jv.vel,
@@ -572,14 +565,19 @@ pub fn coriolis_columns_on(
                 gravity: false,
                 joint_acc: None,
                 mass: Some(&mass),
-                root: Some(&root),
+                root: root.as_ref(),
             };
             let forces = forward_forces(g, canon, &local, &pass);
-            let (doubled, children) = project_forces_to_root(g, canon, &local, forces, true);
-            let own = root_force(g, canon, &root);
-            let (f, n) = add_forces(g, children, own);
-            let half = |g: &mut Graph, v: V3| g.v_scale(0.5, v);
-            let wrench = (half(g, f), half(g, n));
+            let (doubled, children) =
+                project_forces_to_root(g, canon, &local, forces, root.is_some());
+            let wrench = match &root {
+                None => children,
+                Some(root) => {
+                    let own = root_force(g, canon, root);
+                    let (f, n) = add_forces(g, children, own);
+                    (g.v_scale(0.5, f), g.v_scale(0.5, n))
+                }
+            };
             (
                 doubled.into_iter().map(|x| g.scale(0.5, x)).collect(),
                 wrench,

@@ -276,7 +276,7 @@ impl Context<'_> {
         let local = kinematics::frame_pose(self.graph, self.placement, &poses);
         match self.root {
             None => local,
-            Some(root) => root::pose(self.graph, root, local),
+            Some(root) => root.to_world(self.graph, local),
         }
     }
 

@@ -303,16 +303,6 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
     defects
 }
 
-/// The laws generated on a floating or planar base: those of the task
-/// Jacobian alone, which the base's columns join (the others take joint
-/// references in `q` or the joint-space dynamics).
-pub const MOVING_BASE_LAWS: [crate::control::Law; 4] = [
-    crate::control::Law::ClikTranspose,
-    crate::control::Law::Clik,
-    crate::control::Law::TaskPriority,
-    crate::control::Law::Clik2,
-];
-
 /// What a floating or planar base cannot serve yet: the functions whose
 /// registry entry is not built for it (derivatives, regressors) and the
 /// control laws.
@@ -342,14 +332,19 @@ fn moving_base_defects(
         let unserved: Vec<&str> = control
             .laws
             .iter()
-            .filter(|l| !MOVING_BASE_LAWS.contains(l))
+            .filter(|l| !l.entry().moving_base)
             .map(|l| l.name())
             .collect();
         if !unserved.is_empty() {
             let message = format!(
                 "{} not generated on a {kind} base yet: the task-space velocity and acceleration laws ({}) are",
                 unserved.join(", "),
-                MOVING_BASE_LAWS.map(Law::name).join(", ")
+                Law::ALL
+                    .into_iter()
+                    .filter(|l| l.entry().moving_base)
+                    .map(Law::name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
             );
             let e = spec_error(&message);
             defects.push(Defect::with_model(Where::Control, message, e));
@@ -614,6 +609,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             &functions,
             spec.scalar,
             (!model.is_document_order(), spec.base),
+            &limits,
         )
     };
     let mut header = vec![
@@ -752,6 +748,7 @@ fn trait_impls(
     functions: &Functions,
     scalar: Scalar,
     (reordered, base): (bool, Option<kinodyn_model::BaseKind>),
+    limits: &[Option<kinodyn_model::Limits>],
 ) -> TokenStream {
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let nq_lit = proc_macro2::Literal::usize_unsuffixed(nq);
@@ -830,24 +827,16 @@ fn trait_impls(
         });
     }
     let (sizes, names, lower, upper) = if moving {
-        let lower = quote! {{
-            let mut limits = [f64::NEG_INFINITY; #nq_lit];
-            let mut k = 0;
-            while k < #name::DOF {
-                limits[#nq_lit - #name::DOF + k] = #name::LOWER_LIMITS[k];
-                k += 1;
-            }
-            limits
-        }};
-        let upper = quote! {{
-            let mut limits = [f64::INFINITY; #nq_lit];
-            let mut k = 0;
-            while k < #name::DOF {
-                limits[#nq_lit - #name::DOF + k] = #name::UPPER_LIMITS[k];
-                k += 1;
-            }
-            limits
-        }};
+        // The limits of q: none on the base's coordinates, then the joints'.
+        let base = nq - limits.len();
+        let bound = |pick: fn(&kinodyn_model::Limits) -> f64, none: f64| {
+            let values = std::iter::repeat_n(none, base)
+                .chain(limits.iter().map(|l| l.as_ref().map_or(none, pick)))
+                .map(emit::literal);
+            quote! { [#(#values),*] }
+        };
+        let lower = bound(|l| l.lower, f64::NEG_INFINITY);
+        let upper = bound(|l| l.upper, f64::INFINITY);
         (
             quote! { #n_lit, #nq_lit },
             quote! { #name::VELOCITY_NAMES },

@@ -89,11 +89,6 @@ pub fn project(g: &mut Graph, kind: BaseKind, (f, n): Force) -> Vec<Id> {
         .collect()
 }
 
-/// The base coordinates of a twist in the subspace: `Sᵀ (v, ω)`.
-fn project_twist(g: &mut Graph, kind: BaseKind, twist: (V3, V3)) -> Vec<Id> {
-    project(g, kind, twist)
-}
-
 /// The motion cross product `(v₁, ω₁) × (v₂, ω₂) = (ω₁×v₂ + v₁×ω₂, ω₁×ω₂)`.
 fn twist_cross(g: &mut Graph, (v1, w1): (V3, V3), (v2, w2): (V3, V3)) -> (V3, V3) {
     let a = g.cross(w1, v2);
@@ -231,11 +226,6 @@ fn quaternion_rotation(g: &mut Graph, [x, y, z, w]: [Id; 4]) -> M3 {
     ]
 }
 
-/// The end-effector pose in the world.
-pub fn pose(g: &mut Graph, root: &Root, local: (M3, V3)) -> (M3, V3) {
-    root.to_world(g, local)
-}
-
 /// The Jacobian (6 × nv, row-major by row) of a point at `origin` (base
 /// frame) on a moving base, from the joint columns `columns` (base frame):
 /// the base's columns first, everything turned into world axes.
@@ -364,7 +354,8 @@ pub fn coriolis(g: &mut Graph, canon: &Canonical, root: &Root, jv: &JointValues)
     for (k, &(l, a)) in subspace(kind).iter().enumerate() {
         let unit = (g.v_const(l), g.v_const(a));
         let cross = twist_cross(g, nu, unit);
-        let x = project_twist(g, kind, cross);
+        // A twist in the subspace: its base coordinates are `Sᵀ (v, ω)`.
+        let x = project(g, kind, cross);
         for (row, h_row) in h.iter().enumerate() {
             let terms: Vec<(Id, f64)> = (0..nb)
                 .map(|j| g.mul(h_row[j], x[j]))
@@ -396,7 +387,7 @@ fn moving_mass(
     (g.linear(-canon.root.own_mass, &[(m, 1.0)]), g.v_sub(h, own))
 }
 
-/// The centre of mass of what moves (world) and the CRBA it comes from.
+/// The centre of mass of what moves (base frame) and the CRBA it comes from.
 fn centre(
     g: &mut Graph,
     canon: &Canonical,
@@ -406,15 +397,7 @@ fn centre(
     let crba = dynamics::crba(g, canon, jv, true);
     let (m, h) = moving_mass(g, canon, root, &crba);
     let inv = g.recip(m);
-    let c = g.v_mul(inv, h);
-    let world = match root {
-        None => c,
-        Some(root) => {
-            let turned = g.m_v(&root.rotation, c);
-            g.v_add(root.position, turned)
-        }
-    };
-    (world, crba)
+    (g.v_mul(inv, h), crba)
 }
 
 /// The centre of mass in the world (every link on a moving base; on a fixed
@@ -425,7 +408,14 @@ pub fn center_of_mass(
     root: Option<&Root>,
     jv: &JointValues,
 ) -> Vec<Id> {
-    centre(g, canon, root, jv).0.to_vec()
+    let (c, _) = centre(g, canon, root, jv);
+    match root {
+        None => c.to_vec(),
+        Some(root) => {
+            let turned = g.m_v(&root.rotation, c);
+            g.v_add(root.position, turned).to_vec()
+        }
+    }
 }
 
 /// The centroidal momentum matrix `A_g` (6 × nv, row-major): rows the
@@ -437,10 +427,7 @@ pub fn centroidal_map(
     root: Option<&Root>,
     jv: &JointValues,
 ) -> Vec<Id> {
-    let (_, crba) = centre(g, canon, root, jv);
-    let (m, h) = moving_mass(g, canon, root, &crba);
-    let inv = g.recip(m);
-    let c = g.v_mul(inv, h);
+    let (c, crba) = centre(g, canon, root, jv);
     let kind = root.map_or(BaseKind::Fixed, |r| r.kind);
     let mut columns: Vec<Force> = subspace(kind)
         .iter()

@@ -25,22 +25,6 @@ fn robots() -> Vec<(Model, &'static str)> {
     ]
 }
 
-const KINDS: [Kind; 13] = [
-    Kind::Fk,
-    Kind::Jacobian,
-    Kind::JdotQd,
-    Kind::MassMatrix,
-    Kind::Coriolis,
-    Kind::Gravity,
-    Kind::InverseDynamics,
-    Kind::NonlinearEffects,
-    Kind::ForwardDynamics,
-    Kind::KineticEnergy,
-    Kind::PotentialEnergy,
-    Kind::CenterOfMass,
-    Kind::CentroidalMap,
-];
-
 struct Robot {
     functions: Functions,
     kind: BaseKind,
@@ -52,7 +36,8 @@ impl Robot {
     fn new(model: &Model, ee: &str, kind: BaseKind) -> Robot {
         let model = model.with_base(kind).unwrap();
         Robot {
-            functions: Functions::build(&model, ee, &KINDS).unwrap(),
+            functions: Functions::build(&model, ee, &Kind::defaults_for(BaseKind::Floating))
+                .unwrap(),
             kind,
             nq: model.nq(),
             nv: model.nv(),
@@ -270,7 +255,7 @@ fn the_functions_agree_with_each_other_and_with_the_motion() {
 #[test]
 fn a_base_at_rest_leaves_the_joint_block_of_the_fixed_robot() {
     for (model, ee) in robots() {
-        let fixed = Functions::build(&model, ee, &KINDS).unwrap();
+        let fixed = Functions::build(&model, ee, &Kind::defaults_for(BaseKind::Floating)).unwrap();
         let fixed_eval = |name: &str, args: &[&[f64]]| {
             let f = fixed.get(name).unwrap();
             fixed.eval(f, args).remove(0)

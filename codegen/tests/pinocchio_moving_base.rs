@@ -28,23 +28,6 @@ fn error(ours: &[f64], truth: &[f64]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-const KINDS: [Kind; 14] = [
-    Kind::Fk,
-    Kind::Jacobian,
-    Kind::JdotQd,
-    Kind::MassMatrix,
-    Kind::Coriolis,
-    Kind::Gravity,
-    Kind::InverseDynamics,
-    Kind::NonlinearEffects,
-    Kind::ForwardDynamics,
-    Kind::KineticEnergy,
-    Kind::PotentialEnergy,
-    Kind::CenterOfMass,
-    Kind::CentroidalMap,
-    Kind::FkJacobian,
-];
-
 #[test]
 fn generated_functions_match_pinocchio_on_moving_bases() {
     let dir = concat!(
@@ -89,7 +72,7 @@ fn generated_functions_match_pinocchio_on_moving_bases() {
             .enumerate()
         {
             let ee = frame.as_str().unwrap();
-            let f = Functions::build(&model, ee, &KINDS).unwrap();
+            let f = Functions::build(&model, ee, &Kind::defaults_for(BaseKind::Floating)).unwrap();
             let call = |n: &str, args: &[&[f64]]| f.eval(f.get(n).unwrap(), args);
             for s in fixture["samples"].as_array().unwrap() {
                 let (q, v, vd) = (floats(&s["q"]), floats(&s["v"]), floats(&s["vdot"]));

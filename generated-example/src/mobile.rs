@@ -60,7 +60,7 @@ pub fn mobile_manipulator() -> Summary {
     gains.kp_constraints = [5.0, 1.0];
     let mut summary = Summary {
         key: "f_mobile_manipulator",
-        title: "(f) task priority on a planar base (n = 10): hand pose exact while the base carries it 1.26 m and turns 0.3 rad, joints centred".to_string(),
+        title: "(f) task priority on a planar base (n = 10): hand pose exact over its 1.26 m path while the base carries it and turns 0.3 rad, joints centred".to_string(),
         joint_limits_respected: true,
         constraint_label: "heading error (rad)",
         ..Summary::default()
