@@ -26,6 +26,12 @@ use kinodyn_model::JointKind;
 /// A spatial force `(f, n)`: force and moment about a body's origin.
 pub type Force<S = Id> = (V3<S>, V3<S>);
 
+/// A twist `(v, ω)`: linear velocity of a body's origin and angular velocity.
+pub type Twist<S = Id> = (V3<S>, V3<S>);
+
+/// A unit twist of a base's motion subspace, as numbers: `(linear, angular)`.
+pub type UnitTwist = ([f64; 3], [f64; 3]);
+
 /// A body's constant mass properties as graph constants.
 #[derive(Clone, Copy)]
 struct MassProperties {
@@ -498,8 +504,8 @@ pub fn coriolis_columns_on(
     g: &mut Graph,
     canon: &Canonical,
     jv: &JointValues,
-    nu: (V3, V3),
-    base_columns: &[([f64; 3], [f64; 3])],
+    nu: Twist,
+    base_columns: &[UnitTwist],
 ) -> Vec<(Vec<Id>, Force)> {
     coriolis_passes(g, canon, jv, Some((nu, base_columns)))
 }
@@ -512,7 +518,7 @@ fn coriolis_passes(
     g: &mut Graph,
     canon: &Canonical,
     jv: &JointValues,
-    base: Option<((V3, V3), &[([f64; 3], [f64; 3])])>,
+    base: Option<(Twist, &[UnitTwist])>,
 ) -> Vec<(Vec<Id>, Force)> {
     let local = transforms(g, canon, jv);
     let wu = match base {

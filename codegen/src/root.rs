@@ -39,7 +39,7 @@ use crate::vec3::{self, M3, V3};
 use kinodyn_model::{BaseKind, Model};
 
 /// A unit twist of the base's motion subspace: `(linear, angular)`.
-pub type Column = ([f64; 3], [f64; 3]);
+pub type Column = dynamics::UnitTwist;
 
 const E: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 const O: [f64; 3] = [0.0; 3];
