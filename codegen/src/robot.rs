@@ -826,7 +826,7 @@ fn trait_impls(
             .and_then(|model| model.with_base(::kinodyn::model::BaseKind::#variant))
         });
     }
-    let (sizes, names, lower, upper) = if moving {
+    let (sizes, names, (lower, upper), allow) = if moving {
         // The limits of q: none on the base's coordinates, then the joints'.
         let base = nq - limits.len();
         let bound = |pick: fn(&kinodyn_model::Limits) -> f64, none: f64| {
@@ -837,21 +837,29 @@ fn trait_impls(
         };
         let lower = bound(|l| l.lower, f64::NEG_INFINITY);
         let upper = bound(|l| l.upper, f64::INFINITY);
+        // Literals such as ±2π, as the inherent impl's allow.
+        let allow = quote! {
+            #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
+        };
         (
             quote! { #n_lit, #nq_lit },
             quote! { #name::VELOCITY_NAMES },
-            lower,
-            upper,
+            (lower, upper),
+            allow,
         )
     } else {
         (
             quote! { #n_lit },
             quote! { #name::JOINT_NAMES },
-            quote! { #name::LOWER_LIMITS },
-            quote! { #name::UPPER_LIMITS },
+            (
+                quote! { #name::LOWER_LIMITS },
+                quote! { #name::UPPER_LIMITS },
+            ),
+            TokenStream::new(),
         )
     };
     let robot = quote! {
+        #allow
         impl ::kinodyn::Robot<#sizes> for #name {
             const JOINT_NAMES: [&'static str; #n_lit] = #names;
             const LOWER_LIMITS: [f64; #nq_lit] = #lower;
