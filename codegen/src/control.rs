@@ -929,7 +929,7 @@ fn operational_space(cx: &mut LawContext) -> Built {
     let h = dynamics::mass_matrix(g, cx.canon, &jv_static);
     let jv_vel = JointValues::new(g, cx.canon, cx.q, cx.qd, &zeros);
     let nle = dynamics::inverse_dynamics(g, cx.canon, &jv_vel, true);
-    let hf = Ldlt::new(g, &h);
+    let hf = Ldlt::bottom_up(g, &h);
     // A = J H⁻¹ Jᵀ + λ² c S⁻², c = tr(S J H⁻¹ Jᵀ S) / tr(S J Jᵀ S): the
     // kinematic damping carried into the units of A; Λ = A⁻¹.
     let hinv_jt: Vec<Vec<Id>> = je.iter().map(|row| hf.solve(g, row)).collect(); // rows = columns of H⁻¹Jᵀ

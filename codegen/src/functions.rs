@@ -26,6 +26,27 @@ impl Kind {
     }
 }
 
+/// The doc note of a derivative by `q` on a moving base: which derivative
+/// it is (none on a fixed base, or for a function without one).
+fn tangent_note(root: Option<&Root>, kind: Kind) -> Vec<String> {
+    let by_q = matches!(
+        kind,
+        Kind::GravityDerivatives
+            | Kind::InverseDynamicsDerivatives
+            | Kind::ForwardDynamicsDerivatives
+    );
+    match root {
+        Some(root) if by_q => vec![
+            String::new(),
+            format!(
+                "On this {} base `∂/∂q` is the tangent-space derivative (Pinocchio's): column `k` is `d/dε` at `ε = 0` of the function at `kinodyn::configuration::integrate(q, ε e_k)` (`NV` columns), `v` and `v̇` held in base-frame coordinates.",
+                root.kind.name()
+            ),
+        ],
+        _ => Vec::new(),
+    }
+}
+
 impl Dims {
     /// The shape for these sizes.
     pub fn shape(self, sizes: &Sizes) -> Shape {
@@ -149,7 +170,7 @@ impl Functions {
                 ret: Ret::Arrays,
                 name: entry.name,
                 doc: entry.doc_for(ee, nv),
-                notes: Vec::new(),
+                notes: tangent_note(root.as_ref(), kind),
                 args: entry.params.iter().map(|&p| Arg::from(p)).collect(),
                 outputs,
             });

@@ -348,7 +348,7 @@ impl Context<'_> {
             .zip(&nle)
             .map(|(&t, &b)| self.graph.sub(t, b))
             .collect();
-        let factors = Ldlt::new(self.graph, &h);
+        let factors = Ldlt::bottom_up(self.graph, &h);
         (factors.solve(self.graph, &rhs), factors)
     }
 }
@@ -372,31 +372,63 @@ const GRAVITY: root::Terms = root::Terms {
     gravity: true,
 };
 
-/// The partial derivatives `∂roots/∂vars` as a row-major matrix (rows the
-/// roots, columns the variables): one forward-mode pass over the graph per
-/// variable ([`Graph::directional_all`]).
-fn jacobian_of(g: &mut Graph, roots: &[Id], vars: &[Var]) -> Vec<Vec<Id>> {
-    let one = g.constant(1.0);
-    let columns: Vec<Vec<Id>> = vars
+/// The partial derivatives of `roots` along `directions` as a row-major
+/// matrix (rows the roots, columns the directions): one forward-mode pass
+/// over the graph per direction ([`Graph::directional_all`]), a direction
+/// being the tangent of each variable it moves.
+fn jacobian_along(g: &mut Graph, roots: &[Id], directions: &[Vec<(Var, Id)>]) -> Vec<Vec<Id>> {
+    let columns: Vec<Vec<Id>> = directions
         .iter()
-        .map(|&v| g.directional_all(roots, &|w| (w == v).then_some(one)))
+        .map(|d| {
+            g.directional_all(roots, &|w| {
+                d.iter().find(|&&(v, _)| v == w).map(|&(_, t)| t)
+            })
+        })
         .collect();
     (0..roots.len())
         .map(|row| columns.iter().map(|c| c[row]).collect())
         .collect()
 }
 
-/// The DoF variables `make(0..n)`.
-fn dof_vars(n: usize, make: fn(u16) -> Var) -> Vec<Var> {
-    (0..n).map(|i| make(i as u16)).collect()
+/// The unit directions of the variables `make(0..n)`.
+fn unit_directions(g: &mut Graph, n: usize, make: fn(u16) -> Var) -> Vec<Vec<(Var, Id)>> {
+    let one = g.constant(1.0);
+    (0..n).map(|i| vec![(make(i as u16), one)]).collect()
 }
 
-/// `∂τ/∂q` and `∂τ/∂q̇` of the Newton–Euler pass at `(q, q̇, q̈)`.
-fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
+/// The directions of `∂/∂q`: on a fixed base the unit ones; on a moving
+/// base the tangent space's (Pinocchio's convention), column `k` moving `q`
+/// as `integrate(q, ε e_k)` does at `ε = 0`, i.e. along column `k` of
+/// `T(q)` ([`root::tangent_matrix`]: `q̇ = T(q) v`), with `v` and `v̇`
+/// held in their base-frame coordinates.
+fn position_directions(cx: &mut Context) -> Vec<Vec<(Var, Id)>> {
     let n = cx.canon.dof;
-    let tau = dynamics::inverse_dynamics(cx.graph, cx.canon, cx.full, true);
-    let dq = jacobian_of(cx.graph, &tau, &dof_vars(n, Var::Q));
-    let dqd = jacobian_of(cx.graph, &tau, &dof_vars(n, Var::Qd));
+    let kind = cx.canon.base;
+    if cx.root.is_none() {
+        return unit_directions(cx.graph, n, Var::Q);
+    }
+    let nq = kind.nq() + n;
+    let q: Vec<Id> = (0..nq).map(|i| cx.graph.var(Var::Q(i as u16))).collect();
+    let t = root::tangent_matrix(cx.graph, kind, &q, n);
+    let zero = cx.graph.constant(0.0);
+    (0..cx.nv())
+        .map(|k| {
+            (0..nq)
+                .filter(|&j| t[j][k] != zero)
+                .map(|j| (Var::Q(j as u16), t[j][k]))
+                .collect()
+        })
+        .collect()
+}
+
+/// `∂τ/∂q` (tangent space on a moving base) and `∂τ/∂q̇` of the
+/// Newton–Euler pass at `(q, q̇, q̈)`.
+fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
+    let tau = cx.newton_euler(INVERSE_DYNAMICS);
+    let along_q = position_directions(cx);
+    let along_qd = unit_directions(cx.graph, cx.nv(), Var::Qd);
+    let dq = jacobian_along(cx.graph, &tau, &along_q);
+    let dqd = jacobian_along(cx.graph, &tau, &along_qd);
     (dq, dqd)
 }
 
@@ -635,22 +667,22 @@ registry! {
     GravityDerivatives => Entry {
         name: "gravity_derivatives",
         size: Size::Quadratic,
-        moving_base: false,
+        moving_base: true,
         group: Group::Derivatives,
         params: &[Q],
         outputs: &[("dg_dq", Matrix(Dof, Dof))],
         doc: "Gravity derivatives `∂g/∂q` (`[row][column]` = `∂g_row/∂q_column`), by forward-mode differentiation of the unrolled Newton–Euler pass.",
         build: |cx| {
-            let n = cx.canon.dof;
-            let g = dynamics::inverse_dynamics(cx.graph, cx.canon, cx.position, true);
-            vec![jacobian_of(cx.graph, &g, &dof_vars(n, Var::Q)).concat()]
+            let g = cx.newton_euler(GRAVITY);
+            let along_q = position_directions(cx);
+            vec![jacobian_along(cx.graph, &g, &along_q).concat()]
         },
     },
     /// `∂τ/∂q`, `∂τ/∂q̇`.
     InverseDynamicsDerivatives => Entry {
         name: "inverse_dynamics_derivatives",
         size: Size::Quadratic,
-        moving_base: false,
+        moving_base: true,
         group: Group::Derivatives,
         params: &[Q, Qd, Qdd],
         outputs: &[("dtau_dq", Matrix(Dof, Dof)), ("dtau_dqd", Matrix(Dof, Dof))],
@@ -664,21 +696,21 @@ registry! {
     InverseMassMatrix => Entry {
         name: "inverse_mass_matrix",
         size: Size::Quadratic,
-        moving_base: false,
+        moving_base: true,
         group: Group::Derivatives,
         params: &[Q],
         outputs: &[("inverse_mass_matrix", Matrix(Dof, Dof))],
         doc: "Inverse mass matrix `H⁻¹(q) = L⁻ᵀ D⁻¹ L⁻¹` from the unrolled LDLᵀ factorisation of `H` (symmetric by construction; NaN if `H` is not positive definite).",
         build: |cx| {
             let h = cx.mass_matrix();
-            vec![Ldlt::new(cx.graph, &h).inverse(cx.graph).concat()]
+            vec![Ldlt::bottom_up(cx.graph, &h).inverse(cx.graph).concat()]
         },
     },
     /// `∂q̈/∂q`, `∂q̈/∂q̇`, `∂q̈/∂τ`.
     ForwardDynamicsDerivatives => Entry {
         name: "forward_dynamics_derivatives",
         size: Size::Quadratic,
-        moving_base: false,
+        moving_base: true,
         group: Group::Derivatives,
         params: &[Q, Qd, Tau],
         outputs: &[
@@ -688,7 +720,7 @@ registry! {
         ],
         doc: "Forward-dynamics derivatives `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ = H⁻¹)` at `q̈ = H⁻¹ (τ − C q̇ − g)`: `∂q̈/∂x = −H⁻¹ ∂τ/∂x` with the inverse-dynamics derivatives taken at that `q̈`, through the unrolled LDLᵀ of `H`.",
         build: |cx| {
-            let n = cx.canon.dof;
+            let n = cx.nv();
             let (qdd, factors) = cx.forward_dynamics();
             let (dq, dqd) = inverse_dynamics_partials(cx);
             // The partials hold q̈ as the variables Qdd: evaluate them at the solution.

@@ -304,8 +304,8 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
 }
 
 /// What a floating or planar base cannot serve yet: the functions whose
-/// registry entry is not built for it (derivatives, regressors) and the
-/// control laws.
+/// registry entry is not built for it (the regressors) and the
+/// joint-space and dynamics control laws.
 fn moving_base_defects(
     model: &Model,
     spec: &RobotSpec,
@@ -320,9 +320,15 @@ fn moving_base_defects(
         .map(|k| k.name())
         .collect();
     if !unserved.is_empty() {
+        let served: Vec<&str> = crate::registry::Group::ALL
+            .into_iter()
+            .filter(|g| g.kinds().iter().all(|k| k.entry().moving_base))
+            .map(|g| g.name())
+            .collect();
         let message = format!(
-            "{} not generated on a {kind} base yet; leave them out of `functions` (a {kind} base serves the kinematics, dynamics, energy and centroidal groups)",
-            unserved.join(", ")
+            "{} not generated on a {kind} base yet; leave them out of `functions` (a {kind} base serves the {} groups)",
+            unserved.join(", "),
+            served.join(", ")
         );
         let e = spec_error(&message);
         defects.push(Defect::with_model(Where::Functions, message, e));

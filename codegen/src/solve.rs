@@ -6,15 +6,42 @@ use crate::algebra::Algebra;
 
 /// An unrolled `A = L D Lᵀ` factorisation of a symmetric matrix (no square
 /// roots; `L` unit lower triangular).
+///
+/// [`Ldlt::bottom_up`] factorises from the last row up instead
+/// (`A = Lᵀ D L`, Featherstone's LTDL): on a joint-space inertia matrix whose
+/// coordinates are in parent-first order, entry `(i, j)` is structurally
+/// zero unless one coordinate is an ancestor of the other, and eliminating
+/// from the leaves up creates no fill-in, so a branched tree (a floating
+/// base's legs) costs `O(n d²)` for depth `d` instead of `O(n³)`; the
+/// structural zeros drop out of the graph by themselves (a product with the
+/// constant `0` is `0`).
 #[derive(Clone, Debug)]
 pub struct Ldlt<S> {
     l: Vec<Vec<S>>,
-    /// The pivots `D`.
+    /// The pivots `D` (in reversed order for [`Ldlt::bottom_up`]).
     pub d: Vec<S>,
     d_inv: Vec<S>,
+    /// Whether the factorisation is of the reversed matrix `P A P`.
+    reversed: bool,
+}
+
+/// `x` in reversed order.
+fn reversed<S: Copy>(x: &[S]) -> Vec<S> {
+    x.iter().rev().copied().collect()
 }
 
 impl<S: Copy> Ldlt<S> {
+    /// Factorises the symmetric matrix `a` from the last row up (see the
+    /// type's doc): the factorisation of `P a P`, `P` the reversal, which
+    /// [`Ldlt::solve`] and [`Ldlt::inverse`] undo.
+    pub fn bottom_up<A: Algebra<S = S>>(g: &mut A, a: &[Vec<S>]) -> Ldlt<S> {
+        let flipped: Vec<Vec<S>> = a.iter().rev().map(|row| reversed(row)).collect();
+        Ldlt {
+            reversed: true,
+            ..Ldlt::new(g, &flipped)
+        }
+    }
+
     /// Factorises the symmetric matrix `a` (only the lower triangle is read).
     pub fn new<A: Algebra<S = S>>(g: &mut A, a: &[Vec<S>]) -> Ldlt<S> {
         let n = a.len();
@@ -42,11 +69,24 @@ impl<S: Copy> Ldlt<S> {
                 l[i][j] = g.mul(s, d_inv[j]);
             }
         }
-        Ldlt { l, d, d_inv }
+        Ldlt {
+            l,
+            d,
+            d_inv,
+            reversed: false,
+        }
     }
 
     /// Solves `A x = b`.
     pub fn solve<A: Algebra<S = S>>(&self, g: &mut A, b: &[S]) -> Vec<S> {
+        if self.reversed {
+            return reversed(&self.solve_factored(g, &reversed(b)));
+        }
+        self.solve_factored(g, b)
+    }
+
+    /// Solves with the factors as they are (of `P A P` when reversed).
+    fn solve_factored<A: Algebra<S = S>>(&self, g: &mut A, b: &[S]) -> Vec<S> {
         let n = b.len();
         let zero = g.constant(0.0);
         let mut y = vec![zero; n];
@@ -91,6 +131,9 @@ impl<S: Copy> Ldlt<S> {
                 inv[i][j] = x;
                 inv[j][i] = x;
             }
+        }
+        if self.reversed {
+            return inv.iter().rev().map(|row| reversed(row)).collect();
         }
         inv
     }

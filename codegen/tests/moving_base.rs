@@ -298,3 +298,84 @@ fn a_base_at_rest_leaves_the_joint_block_of_the_fixed_robot() {
         }
     }
 }
+
+#[test]
+fn the_derivatives_are_the_rates_along_the_tangent_space() {
+    let derivatives = [
+        Kind::GravityDerivatives,
+        Kind::InverseDynamicsDerivatives,
+        Kind::InverseMassMatrix,
+        Kind::ForwardDynamicsDerivatives,
+        Kind::InverseDynamics,
+        Kind::ForwardDynamics,
+        Kind::Gravity,
+        Kind::MassMatrix,
+    ];
+    for (model, ee) in robots().into_iter().filter(|(m, _)| m.dof() <= 7) {
+        for kind in [BaseKind::Floating, BaseKind::Planar] {
+            let moving = model.with_base(kind).unwrap();
+            let r = Robot {
+                functions: Functions::build(&moving, ee, &derivatives).unwrap(),
+                kind,
+                nq: moving.nq(),
+                nv: moving.nv(),
+            };
+            let nv = r.nv;
+            for seed in 0..4 {
+                let what = |s: &str| format!("{} {} {s} seed {seed}", model.name, kind.name());
+                let (q, v, a) = r.state(seed);
+                // A direction in the tangent space mixing every coordinate.
+                let (_, d, _) = r.state(seed + 50);
+                let tau = r.one("inverse_dynamics", &[&q, &v, &a]);
+                let id = r.call("inverse_dynamics_derivatives", &[&q, &v, &a]);
+                let rate = along(&r, &q, &d, &|q| r.one("inverse_dynamics", &[q, &v, &a]));
+                assert_close(&what("∂τ/∂q d"), &mat_vec(&id[0], &d), &rate, 1e-7);
+                let dv = 1e-5;
+                let shifted = |s: f64| -> Vec<f64> {
+                    let vs: Vec<f64> = v.iter().zip(&d).map(|(x, y)| x + s * y).collect();
+                    r.one("inverse_dynamics", &[&q, &vs, &a])
+                };
+                let (plus, minus) = (shifted(dv), shifted(-dv));
+                let rate: Vec<f64> = plus
+                    .iter()
+                    .zip(&minus)
+                    .map(|(p, m)| (p - m) / (2.0 * dv))
+                    .collect();
+                assert_close(&what("∂τ/∂v d"), &mat_vec(&id[1], &d), &rate, 1e-7);
+                let dg = r.one("gravity_derivatives", &[&q]);
+                let rate = along(&r, &q, &d, &|q| r.one("gravity", &[q]));
+                assert_close(&what("∂g/∂q d"), &mat_vec(&dg, &d), &rate, 1e-7);
+                // H⁻¹ H = I.
+                let h = r.one("mass_matrix", &[&q]);
+                let hinv = r.one("inverse_mass_matrix", &[&q]);
+                let mut product = vec![0.0; nv * nv];
+                for i in 0..nv {
+                    for j in 0..nv {
+                        product[i * nv + j] =
+                            (0..nv).map(|k| hinv[i * nv + k] * h[k * nv + j]).sum();
+                    }
+                }
+                let eye: Vec<f64> = (0..nv * nv)
+                    .map(|k| f64::from(u8::from(k % (nv + 1) == 0)))
+                    .collect();
+                assert_close(&what("H⁻¹ H = I"), &product, &eye, 1e-9);
+                // Forward dynamics at the τ of (q, v, a).
+                let fd = r.call("forward_dynamics_derivatives", &[&q, &v, &tau]);
+                let rate = along(&r, &q, &d, &|q| r.one("forward_dynamics", &[q, &v, &tau]));
+                assert_close(&what("∂q̈/∂q d"), &mat_vec(&fd[0], &d), &rate, 1e-6);
+                let shifted = |s: f64| -> Vec<f64> {
+                    let vs: Vec<f64> = v.iter().zip(&d).map(|(x, y)| x + s * y).collect();
+                    r.one("forward_dynamics", &[&q, &vs, &tau])
+                };
+                let (plus, minus) = (shifted(dv), shifted(-dv));
+                let rate: Vec<f64> = plus
+                    .iter()
+                    .zip(&minus)
+                    .map(|(p, m)| (p - m) / (2.0 * dv))
+                    .collect();
+                assert_close(&what("∂q̈/∂v d"), &mat_vec(&fd[1], &d), &rate, 1e-6);
+                assert_close(&what("∂q̈/∂τ = H⁻¹"), &fd[2], &hinv, 1e-9);
+            }
+        }
+    }
+}

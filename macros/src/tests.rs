@@ -647,7 +647,7 @@ fn base_errors() {
             "../robots/ur5.urdf",
             ee = "tool0",
             base = floating,
-            functions = [fk, derivatives]
+            functions = [fk, identification]
         ),
         quote!(
             struct Ur5;
