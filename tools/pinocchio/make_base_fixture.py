@@ -3,8 +3,8 @@
 
     python3 tools/pinocchio/make_base_fixture.py --urdf PATH --base floating|planar|fixed \
         [--base-from option|urdf] [--frame LINK ...] [--lock JOINT=VALUE ...] \
-        [--add-base-joint XYZ RPY] [--fix-inertia] [--samples 10] [--seed N] [--name NAME] [--note TEXT] \
-        -o OUT.json [--urdf-out COPY.urdf]
+        [--add-base-joint XYZ RPY] [--fix-inertia] [--samples 10] [--derivative-samples 4] \
+        [--seed N] [--name NAME] [--note TEXT] -o OUT.json [--urdf-out COPY.urdf]
 
 PATH may be a file or ``erd:robots/...`` (a file of the installed example-robot-data).
 The layout is described in tests/fixtures/pinocchio/base/README.md. In short:
@@ -21,7 +21,10 @@ joints in ``joint_names`` order (Pinocchio's). Every sample is cross-checked (rn
 H vdot + C v + g, aba against vdot, C v against nle - g, Hdot = C + C^T, frame velocities
 and accelerations and the gravity against finite differences along pin.integrate, the
 centroidal map against computeCentroidalMomentum and the centre-of-mass velocity,
-integrate/difference round trips); the script exits non-zero and writes nothing when a
+integrate/difference round trips); the first ``--derivative-samples`` samples also carry
+Pinocchio's dynamics derivatives (computeRNEADerivatives, computeGeneralizedGravityDerivatives,
+computeABADerivatives; tangent space along pin.integrate), checked against central differences
+and against -Minv dtau at vdot = aba; the script exits non-zero and writes nothing when a
 check is out of tolerance.
 """
 
@@ -68,7 +71,15 @@ CONVENTIONS = {
     "potential_energy": "pin.computePotentialEnergy(q) (zero for mass at the world origin)",
     "integrate": "q_next = pin.integrate(q, v * dt) in the layout of q (quaternion in the hemisphere of q's, as Pinocchio; planar theta = theta_q + omega dt exactly, Pinocchio's cos/sin mapped to the angle 2 pi k away closest to it)",
     "difference": "v = pin.difference(q0, q1): log map of q0^-1 q1 (rotation angle in [0, pi]; planar: relative angle wrapped to (-pi, pi]); joints q1 - q0",
+    "dtau_dq": "only in the first generator.derivative_samples samples: pin.computeRNEADerivatives(q, v, vdot)[0], nv x nv row-major, entry (r, c) = d tau_r / d q along tangent direction c: column c = d/de rnea(integrate(q, e e_c), v, vdot) at e = 0 with v, vdot held fixed in their (base-frame) coordinates",
+    "dtau_dqd": "pin.computeRNEADerivatives(q, v, vdot)[1]: d tau / d v, row-major (d tau / d vdot is H)",
+    "dg_dq": "pin.computeGeneralizedGravityDerivatives(q): d g / d q (tangent space, as dtau_dq), row-major",
+    "dqdd_dq": "pin.computeABADerivatives(q, v, tau)[0]: d vdot / d q of forward dynamics at the sample's tau (tangent space, as dtau_dq), row-major",
+    "dqdd_dqd": "pin.computeABADerivatives(q, v, tau)[1]: d vdot / d v, row-major",
+    "dqdd_dtau": "pin.computeABADerivatives(q, v, tau)[2] = Minv = H^-1, symmetrised from its upper triangle (Pinocchio 4.1 returns it full and symmetric), row-major",
 }
+
+DERIVATIVE_FIELDS = make_fixture.DERIVATIVE_FIELDS
 
 
 def base_joint_model(kind):
@@ -290,6 +301,8 @@ def main(argv=None):
     ap.add_argument("--fix-inertia", action="store_true",
                     help="zero the products of inertia of physically invalid inertia tensors")
     ap.add_argument("--samples", type=int, default=10)
+    ap.add_argument("--derivative-samples", type=int, default=4,
+                    help="the first N samples also carry the dynamics derivatives")
     ap.add_argument("--steps", type=int, default=8, help="integrate and difference samples")
     ap.add_argument("--seed", type=int, default=None)
     ap.add_argument("--name", required=True)
@@ -335,8 +348,9 @@ def main(argv=None):
 
     rng = np.random.default_rng(seed)
     ck = Checks()
+    dck = Checks()  # the derivatives' checks, appended after ck's (which keep their order)
     samples = []
-    for _ in range(args.samples):
+    for index in range(args.samples):
         q = layout.random(rng)
         qp = layout.to_pin(q)
         assert amax(layout.from_pin(qp, q) - q) < 1e-15
@@ -355,6 +369,12 @@ def main(argv=None):
             s[k] = np.asarray(out[k]).reshape(-1).tolist()
         s["kinetic_energy"] = out["kinetic_energy"]
         s["potential_energy"] = out["potential_energy"]
+        if index < args.derivative_samples:
+            deriv = make_fixture.derivatives(model, data, qp, v, vdot, out["tau"])
+            deriv["H"] = out["H"]
+            make_fixture.derivative_checks(dck, model, data, qp, v, vdot, out["tau"], deriv, False)
+            for k in DERIVATIVE_FIELDS:
+                s[k] = np.asarray(deriv[k]).reshape(-1).tolist()
         samples.append(s)
 
     integrate, difference = [], []
@@ -385,6 +405,8 @@ def main(argv=None):
         difference.append(collections.OrderedDict(
             [("q0", qa.tolist()), ("q1", qb.tolist()), ("v", d.tolist())]))
 
+    ck.err.update(dck.err)
+    ck.failures.extend(dck.failures)
     if ck.failures:
         print("error: cross-checks failed for %s:\n  %s" % (args.name, "\n  ".join(ck.failures)),
               file=sys.stderr)
@@ -418,7 +440,8 @@ def main(argv=None):
         ("numpy", np.__version__), ("seed", seed),
         ("sampling", "floating: position U(-1, 1), quaternion normal/|normal|; planar: x, y U(-1, 1), "
          "theta U(-pi, pi); joints U(lower, upper) (U(-pi, pi) without finite limits); v, vdot "
-         "U(-2, 2); numpy default_rng(seed)")])
+         "U(-2, 2); numpy default_rng(seed)"),
+        ("derivative_samples", min(args.derivative_samples, args.samples))])
     fixture["checks_max_abs_error"] = ck.err
     fixture["samples"] = samples
     fixture["integrate"] = integrate

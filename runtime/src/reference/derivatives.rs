@@ -41,25 +41,96 @@
 //! factor of H (CRBA), one triangular solve pair per unit column, and is
 //! symmetrised; a singular H gives non-finite values, never a panic.
 //!
-//! Matrices are n x n with entry `(row, col)` = ∂(output row)/∂(input col),
-//! rows and columns in model DoF order; conventions are Pinocchio's
-//! (`computeRNEADerivatives`, `computeGeneralizedGravityDerivatives`,
-//! `computeABADerivatives` of a fixed-base model with 1-DoF joints).
+//! **Floating and planar bases.** The base is one more body at the root
+//! (see [`super::rnea`]), moved by a joint from the world with several
+//! columns `S_B,k` (`k < nv_B`, constant in the base frame: the unit
+//! motions `[v; ω]` of a free flyer, `vx`, `vy`, `ωz` of a planar base).
+//! A derivative along `q` is taken in the tangent space, as Pinocchio's:
+//! column `k` is `d/dε τ(integrate(q, ε e_k), v, v̇)` at `ε = 0`, with `v`
+//! and `v̇` held in their own (base-frame) coordinates. For the joints
+//! `integrate` adds `ε` to `q[k]`, the rules above; for the base it moves
+//! the base along `exp(ε S_B,k)` in its own frame
+//! ([`crate::configuration::integrate`]), so `world ← base` becomes
+//! `(world ← base) exp(ε Ŝ_B,k)` — to first order the same right factor as
+//! a joint's `P exp(θ ŝ)` — and the joint rules hold with `S = S_B,k`, the
+//! world (at rest, `v₀ = 0`, `a₀ = −g`, no tangents) as the parent. The
+//! value pass has `v_B = S_B v_B` (the base entries of `v`) and
+//! `a_B = ᴮX₀ a₀ + S_B v̇_B` (no velocity product: `v_B × S_B v_B = 0`), so
+//! forward:
+//!
+//! * along `q[k]`, `k < nv_B`: `δv_B = −S_B,k × (ᴮX₀ v₀) = 0`,
+//!   `δa_B = −S_B,k × (ᴮX₀ a₀)` (the gravity part of `a_B`; `S_B v̇_B` does
+//!   not depend on `q`);
+//! * along `q̇[k]`, `k < nv_B`: `δv_B = S_B,k`, and
+//!   `δa_B = δv_B × S_B v_B + v_B × S_B,k = S_B,k × v_B + v_B × S_B,k = 0`;
+//! * along a joint's `q[k]` or `q̇[k]` (`k ≥ nv_B`): `δv_B = δa_B = 0`;
+//! * `δf_B = I_B δa_B + δv_B ×* I_B v_B + v_B ×* I_B δv_B`, and the root
+//!   bodies take the base as their parent in the rules above.
+//!
+//! Backward, the root bodies pass `ᴮX*ᵢ δfᵢ` (and, along their own `q[dᵢ]`,
+//! `ᴮX*ᵢ (Sᵢ ×* fᵢ)`) to `δf_B`, and the base rows of the column are
+//! `∂τ[k']/∂q[k] = S_B,k'ᵀ δf_B` (`k' < nv_B`). The term the base would
+//! pass to its parent along its own `q[k]`, `S_B,k ×* f_B`, goes to the
+//! world and is dropped: the base wrench `τ_B = S_Bᵀ f_B` is expressed in
+//! the base frame, which moves with `q`.
+//!
+//! Matrices are nv x nv with entry `(row, col)` = ∂(output row)/∂(input col),
+//! rows and columns in model order (the base's entries first); conventions
+//! are Pinocchio's (`computeRNEADerivatives`,
+//! `computeGeneralizedGravityDerivatives`, `computeABADerivatives`, of a
+//! model with 1-DoF joints and, for a moving base, `JointModelFreeFlyer` or
+//! `JointModelPlanar` as its root joint).
 
 use nalgebra::{DMatrix, Vector3};
 
 use super::aba::{cholesky_factor, cholesky_substitute};
 use super::rnea::Inputs;
-use super::spatial::Motion;
-use super::{Data, Reference, SpatialModel, check_len};
+use super::spatial::{Force, Motion};
+use super::{Data, Reference, SpatialModel};
 
-/// What a tangent pass differentiates by.
+/// What a tangent pass differentiates by (`k` a velocity index: the base's
+/// entries first, then the DoFs).
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Direction {
-    /// `∂/∂q[k]`.
+    /// `∂/∂q[k]` (tangent space: along `integrate(q, ε e_k)`).
     Position(usize),
     /// `∂/∂q̇[k]`.
     Velocity(usize),
+}
+
+/// Tangent forward step of a moving base along `direction`, after a value
+/// pass of RNEA (which left `world_from_base` and the base's `v`).
+fn tangent_base_forward_step(model: &SpatialModel, data: &mut Data, direction: Direction) {
+    let base = &model.base;
+    let (mut dv, mut da) = (Motion::zero(), Motion::zero());
+    match direction {
+        Direction::Position(k) if k < base.subspace.len() => {
+            // δv_B = −S_B,k × (ᴮX₀ v₀) = 0: the world is at rest.
+            let gravity = Motion::new(-model.gravity, Vector3::zeros());
+            let inherited = data.base.world_from_base.inv_act_motion(&gravity);
+            da = -base.subspace[k].cross(&inherited);
+        }
+        Direction::Velocity(k) if k < base.subspace.len() => {
+            // δa_B = S_B,k × v_B + v_B × S_B,k = 0.
+            dv = base.subspace[k];
+        }
+        _ => {}
+    }
+    let v = data.base.v;
+    let inertia = &base.inertia;
+    data.base.tangent_f = inertia.apply(&da)
+        + dv.cross_force(&inertia.apply(&v))
+        + v.cross_force(&inertia.apply(&dv));
+    data.base.tangent_v = dv;
+    data.base.tangent_a = da;
+}
+
+/// The base rows of column `column`: `S_B,k'ᵀ δf_B` (after every body's
+/// tangent backward step).
+fn tangent_base_backward_step(model: &SpatialModel, df: &Force, column: &mut [f64]) {
+    for (k, s) in model.base.subspace.iter().enumerate() {
+        column[k] = s.dot(df);
+    }
 }
 
 /// Tangent forward step of body `i` along `direction`, after a value pass
@@ -77,6 +148,12 @@ fn tangent_forward_step(
     let s = body.subspace;
     let (parent_v, parent_a, parent_dv, parent_da) = match body.parent {
         Some(p) => (data.v[p], data.a[p], data.tangent_v[p], data.tangent_a[p]),
+        None if model.base.is_moving() => (
+            data.base.v,
+            data.base.a,
+            data.base.tangent_v,
+            data.base.tangent_a,
+        ),
         None => (
             Motion::zero(),
             Motion::new(-model.gravity, Vector3::zeros()),
@@ -121,23 +198,29 @@ fn tangent_backward_step(
     let body = &model.bodies[i];
     let df = data.tangent_f[i];
     column[body.dof] += body.subspace.dot(&df);
-    if let Some(p) = body.parent {
-        let x = &data.parent_from_body[i];
-        let mut carried = x.act_force(&df);
-        if direction == Direction::Position(body.dof) {
-            carried += x.act_force(&body.subspace.cross_force(&data.f[i]));
-        }
-        data.tangent_f[p] += carried;
+    if body.parent.is_none() && !model.base.is_moving() {
+        return;
+    }
+    let x = &data.parent_from_body[i];
+    let mut carried = x.act_force(&df);
+    if direction == Direction::Position(body.dof) {
+        carried += x.act_force(&body.subspace.cross_force(&data.f[i]));
+    }
+    match body.parent {
+        Some(p) => data.tangent_f[p] += carried,
+        None => data.base.tangent_f += carried,
     }
 }
 
 impl Reference {
-    /// One tangent pass per DoF, after a value pass of RNEA at these
-    /// velocities (`None`: zero): column `k` of `out` receives the
-    /// derivative of τ along `q[k]`, or along `q̇[k]` when `velocity`.
+    /// One tangent pass per velocity entry (the base's, then the DoFs'),
+    /// after a value pass of RNEA at these velocities (`None`: zero):
+    /// column `k` of `out` receives the derivative of τ along `q[k]`
+    /// (tangent space), or along `q̇[k]` when `velocity`.
     fn tangent_passes(&mut self, qd: Option<&[f64]>, velocity: bool, out: &mut DMatrix<f64>) {
         let Reference { spatial, data, .. } = self;
-        let (n, nb) = (spatial.dof, spatial.bodies.len());
+        let (n, nb) = (spatial.nv, spatial.bodies.len());
+        let moving = spatial.base.is_moving();
         out.fill(0.0);
         for k in 0..n {
             let direction = if velocity {
@@ -145,12 +228,18 @@ impl Reference {
             } else {
                 Direction::Position(k)
             };
+            if moving {
+                tangent_base_forward_step(spatial, data, direction);
+            }
             for i in 0..nb {
                 tangent_forward_step(spatial, data, i, qd, direction);
             }
             let column = &mut out.as_mut_slice()[k * n..(k + 1) * n];
             for i in (0..nb).rev() {
                 tangent_backward_step(spatial, data, i, direction, column);
+            }
+            if moving {
+                tangent_base_backward_step(spatial, &data.base.tangent_f, column);
             }
         }
     }
@@ -161,20 +250,17 @@ impl Reference {
     /// overwrites `tau`, the RNEA and tangent workspaces).
     ///
     /// # Panics
-    /// If the base is not fixed (not implemented for moving bases) or a
-    /// slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not
+    /// [`Reference::nv`].
     pub fn compute_inverse_dynamics_derivatives(
         &mut self,
         q: &[f64],
         qd: &[f64],
         qdd: &[f64],
     ) -> (&DMatrix<f64>, &DMatrix<f64>) {
-        self.spatial
-            .check_fixed_base("compute_inverse_dynamics_derivatives");
-        let n = self.spatial.dof;
-        check_len("q", q, n);
-        check_len("qd", qd, n);
-        check_len("qdd", qdd, n);
+        self.spatial.check_q(q);
+        self.spatial.check_v("qd", qd);
+        self.spatial.check_v("qdd", qdd);
         self.newton_euler(Inputs {
             q,
             qd: Some(qd),
@@ -194,11 +280,9 @@ impl Reference {
     /// workspaces).
     ///
     /// # Panics
-    /// If the base is not fixed (not implemented for moving bases) or
-    /// `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn compute_gravity_derivatives(&mut self, q: &[f64]) -> &DMatrix<f64> {
-        self.spatial.check_fixed_base("compute_gravity_derivatives");
-        check_len("q", q, self.spatial.dof);
+        self.spatial.check_q(q);
         self.newton_euler(Inputs {
             q,
             qd: None,
@@ -251,16 +335,14 @@ impl Reference {
     /// [`Reference::compute_inverse_mass_matrix`] overwrite.
     ///
     /// # Panics
-    /// If the base is not fixed (not implemented for moving bases) or a
-    /// slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not
+    /// [`Reference::nv`].
     pub fn compute_forward_dynamics_derivatives(
         &mut self,
         q: &[f64],
         qd: &[f64],
         tau: &[f64],
     ) -> (&DMatrix<f64>, &DMatrix<f64>, &DMatrix<f64>) {
-        self.spatial
-            .check_fixed_base("compute_forward_dynamics_derivatives");
         self.compute_forward_dynamics(q, qd, tau);
         let qdd = std::mem::take(&mut self.data.qdd);
         self.compute_inverse_dynamics_derivatives(q, qd, qdd.as_slice());

@@ -20,17 +20,20 @@
 //! | T, U | [`Reference::kinetic_energy`], [`Reference::potential_energy`] | body velocities and world centres of mass | `energy.rs` |
 //! | centre of mass c | [`Reference::center_of_mass`] | world centres of mass | `centroidal.rs` |
 //! | centroidal map A_g | [`Reference::centroidal_map`] | world-frame composites of the subtrees, moments about c | `centroidal.rs` |
-//! | ∂τ/∂q, ∂τ/∂q̇ | [`Reference::inverse_dynamics_derivatives`] | forward-mode (tangent) RNEA, one pass per DoF (fixed bases) | `derivatives.rs` |
-//! | ∂g/∂q | [`Reference::gravity_derivatives`] | tangent RNEA at q̇ = q̈ = 0 (fixed bases) | `derivatives.rs` |
+//! | ∂τ/∂q, ∂τ/∂q̇ | [`Reference::inverse_dynamics_derivatives`] | forward-mode (tangent) RNEA, one pass per velocity entry; ∂/∂q in the tangent space of a moving base | `derivatives.rs` |
+//! | ∂g/∂q | [`Reference::gravity_derivatives`] | tangent RNEA at q̇ = q̈ = 0 | `derivatives.rs` |
 //! | H⁻¹ | [`Reference::inverse_mass_matrix`] | Cholesky of H (CRBA) | `derivatives.rs` |
-//! | ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ | [`Reference::forward_dynamics_derivatives`] | −H⁻¹ ∂τ/∂(q, q̇) at q̈ = FD(q, q̇, τ); H⁻¹ (fixed bases) | `derivatives.rs` |
+//! | ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ | [`Reference::forward_dynamics_derivatives`] | −H⁻¹ ∂τ/∂(q, q̇) at q̈ = FD(q, q̇, τ); H⁻¹ | `derivatives.rs` |
 //! | regressor Y, τ = Y π | [`Reference::regressor`], [`Reference::dynamic_parameters`] | body regressors carried to the root (Pinocchio's layout; fixed bases) | `regressor.rs` |
 //! | Slotine–Li Y, Y π = H q̈_r + C q̇_r + g | [`Reference::adaptive_regressor`] | the same with the velocity terms polarised (fixed bases) | `regressor.rs` |
 //!
-//! Every quantity but the derivatives and the regressors works on a fixed,
-//! floating or planar base ([`Model::base`]); those refuse a moving base
-//! (a panic with a message saying so, like a slice of the wrong length:
-//! [`Reference::base_kind`] tells beforehand).
+//! Every quantity but the regressors works on a fixed, floating or planar
+//! base ([`Model::base`]); the regressors refuse a moving base (a panic with
+//! a message saying so, like a slice of the wrong length:
+//! [`Reference::base_kind`] tells beforehand). The derivatives by `q` of a
+//! moving base are taken in its tangent space, as Pinocchio's: column `k`
+//! is the derivative along `configuration::integrate(q, ε e_k)`, with the
+//! velocity and acceleration held in base-frame coordinates.
 //!
 //! # Frames and conventions
 //!
@@ -504,7 +507,8 @@ pub struct Data {
     pub tangent_a: Vec<Motion>,
     /// Derivatives: tangent of the force through each joint, body frame.
     pub tangent_f: Vec<Force>,
-    /// ∂τ/∂q of inverse dynamics (row: output DoF, column: input DoF).
+    /// ∂τ/∂q of inverse dynamics, nv x nv (row: output entry, column:
+    /// input entry; a moving base's tangent space).
     pub dtau_dq: DMatrix<f64>,
     /// ∂τ/∂q̇ of inverse dynamics.
     pub dtau_dqd: DMatrix<f64>,
@@ -551,6 +555,14 @@ pub struct BaseData {
     pub world_composite: SpatialInertia,
     /// Coriolis: composite body Coriolis matrix of the whole robot, world frame.
     pub world_coriolis: Matrix6<f64>,
+    /// Derivatives: tangent (derivative along one input) of the base
+    /// velocity, base frame.
+    pub tangent_v: Motion,
+    /// Derivatives: tangent of the base acceleration, base frame.
+    pub tangent_a: Motion,
+    /// Derivatives: tangent of the net force on the base body and
+    /// everything it carries, base frame.
+    pub tangent_f: Force,
 }
 
 impl BaseData {
@@ -573,6 +585,9 @@ impl BaseData {
             world_subspace_dot: vec![Motion::zero(); k],
             world_composite: SpatialInertia::zero(),
             world_coriolis: Matrix6::zeros(),
+            tangent_v: Motion::zero(),
+            tangent_a: Motion::zero(),
+            tangent_f: Force::zero(),
         }
     }
 }
@@ -757,16 +772,20 @@ impl Reference {
         self.compute_forward_dynamics(q, qd, tau).clone()
     }
 
-    /// Derivatives of inverse dynamics `(∂τ/∂q, ∂τ/∂q̇)` at (q, q̇, q̈), n x n,
+    /// Derivatives of inverse dynamics `(∂τ/∂q, ∂τ/∂q̇)` at (q, q̇, q̈), nv x nv,
     /// entry `(r, c)` = ∂τ\[r\]/∂x\[c\], by forward-mode (tangent) RNEA
     /// (Pinocchio `computeRNEADerivatives`). ∂τ/∂q̈ is H. With mimic joints
     /// the columns are the derivatives by each DoF (chain rule through the
-    /// multipliers).
+    /// multipliers). With a floating or planar base, `qd`, `qdd` are v and
+    /// v̇ and ∂/∂q is in the tangent space: column `k` is
+    /// `d/dε τ(integrate(q, ε e_k), v, v̇)` at `ε = 0`
+    /// ([`crate::configuration::integrate`]), v and v̇ held in base-frame
+    /// coordinates, as Pinocchio's with a `JointModelFreeFlyer` or
+    /// `JointModelPlanar` root joint.
     ///
     /// # Panics
-    /// If the base is not fixed (the derivatives of moving bases are not
-    /// implemented: [`Reference::base_kind`] tells beforehand) or a slice's
-    /// length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not
+    /// [`Reference::nv`].
     pub fn inverse_dynamics_derivatives(
         &mut self,
         q: &[f64],
@@ -777,12 +796,12 @@ impl Reference {
         (dq.clone(), dqd.clone())
     }
 
-    /// ∂g/∂q of the gravity torques, n x n, by tangent RNEA at q̇ = q̈ = 0
-    /// (Pinocchio `computeGeneralizedGravityDerivatives`).
+    /// ∂g/∂q of the gravity torques, nv x nv, by tangent RNEA at q̇ = q̈ = 0
+    /// (Pinocchio `computeGeneralizedGravityDerivatives`; a moving base's
+    /// tangent space, as [`Reference::inverse_dynamics_derivatives`]).
     ///
     /// # Panics
-    /// If the base is not fixed (not implemented for moving bases) or
-    /// `q.len()` is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`].
     pub fn gravity_derivatives(&mut self, q: &[f64]) -> DMatrix<f64> {
         self.compute_gravity_derivatives(q).clone()
     }
@@ -797,13 +816,15 @@ impl Reference {
     }
 
     /// Derivatives of forward dynamics `(∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ)` at (q, q̇, τ),
-    /// each n x n, entry `(r, c)` = ∂q̈\[r\]/∂x\[c\]: ∂q̈/∂τ = H⁻¹ and
+    /// each nv x nv, entry `(r, c)` = ∂q̈\[r\]/∂x\[c\]: ∂q̈/∂τ = H⁻¹ and
     /// ∂q̈/∂x = −H⁻¹ ∂τ/∂x with ∂τ/∂x of inverse dynamics at q̈ = FD(q, q̇, τ)
-    /// (Pinocchio `computeABADerivatives`). Not finite when H is singular.
+    /// (Pinocchio `computeABADerivatives`; a moving base's tangent space, as
+    /// [`Reference::inverse_dynamics_derivatives`]). Not finite when H is
+    /// singular.
     ///
     /// # Panics
-    /// If the base is not fixed (not implemented for moving bases) or a
-    /// slice's length is not the number of DoFs.
+    /// If `q.len()` is not [`Reference::nq`] or another slice's length not
+    /// [`Reference::nv`].
     pub fn forward_dynamics_derivatives(
         &mut self,
         q: &[f64],

@@ -475,15 +475,112 @@ fn moving_bases_satisfy_the_dynamics_identities() {
     }
 }
 
+/// Central differences along the tangent directions of `q`: column `k` is
+/// `(f(q ⊕ h e_k) − f(q ⊕ −h e_k)) / 2h`, `⊕` = `configuration::integrate`.
+fn tangent_differences(
+    kind: BaseKind,
+    q: &[f64],
+    nv: usize,
+    h: f64,
+    mut f: impl FnMut(&[f64]) -> DVector<f64>,
+) -> DMatrix<f64> {
+    let mut out = DMatrix::zeros(nv, nv);
+    for k in 0..nv {
+        let d = unit(nv, k);
+        let column = (f(&moved(kind, q, &d, h)) - f(&moved(kind, q, &d, -h))) / (2.0 * h);
+        out.set_column(k, &column);
+    }
+    out
+}
+
+/// Central differences of `f` at `x` (a velocity-sized argument), step `h`.
+fn plain_differences(x: &[f64], h: f64, mut f: impl FnMut(&[f64]) -> DVector<f64>) -> DMatrix<f64> {
+    let n = x.len();
+    let mut out = DMatrix::zeros(n, n);
+    for k in 0..n {
+        let d = unit(n, k);
+        let column = (f(&step(x, &d, h)) - f(&step(x, &d, -h))) / (2.0 * h);
+        out.set_column(k, &column);
+    }
+    out
+}
+
+/// Every derivative on random trees on floating and planar bases (random
+/// placements and base bodies, every fourth with mimic joints) against
+/// central differences: along `q` in the tangent space
+/// (`configuration::integrate(q, ±h e_k)`, v and v̇ held in base-frame
+/// coordinates, Pinocchio's convention), along v, v̇ and τ plainly; ∂g/∂q
+/// is ∂τ/∂q at rest, and the forward-dynamics derivatives are
+/// `−H⁻¹ ∂τ/∂(q, v)` at v̇ = FD.
 #[test]
-#[should_panic(expected = "inverse_dynamics_derivatives is not implemented for a floating base")]
-fn derivatives_refuse_a_moving_base() {
-    let mut rng = Rng::new(1605);
+fn derivatives_on_moving_bases_match_central_differences_along_integrate() {
+    // Step along q; along v and τ, where τ is quadratic and v̇ quadratic
+    // and linear, a longer one (exact but for rounding).
+    let (h, long) = (1e-6, 1e-3);
+    let mut worst = [0.0f64; 6];
+    for (seed, model) in moving_models(16) {
+        let mut r = Reference::new(&model);
+        let mut rng = Rng::new(seed);
+        let kind = model.base.kind;
+        let n = model.nv();
+        for s in 0..2 {
+            let q = configuration(&mut rng, &model);
+            let v = rng.vector(n, -2.0, 2.0);
+            let a = rng.vector(n, -2.0, 2.0);
+            let tau = rng.vector(n, -2.0, 2.0);
+            let what = |w: &str| format!("seed {seed} {kind:?} sample {s}: {w}");
+            let mut check = |k: usize, ours: &DMatrix<f64>, fd: &DMatrix<f64>, w: &str| {
+                worst[k] = worst[k].max(relative_error(ours, fd));
+                assert_close(ours, fd, 1e-6, &what(w));
+            };
+            let (dq, dv) = r.inverse_dynamics_derivatives(&q, &v, &a);
+            let fd = tangent_differences(kind, &q, n, h, |x| r.inverse_dynamics(x, &v, &a));
+            check(0, &dq, &fd, "∂τ/∂q");
+            let fd = plain_differences(&v, long, |x| r.inverse_dynamics(&q, x, &a));
+            check(1, &dv, &fd, "∂τ/∂v");
+            let dg = r.gravity_derivatives(&q);
+            let fd = tangent_differences(kind, &q, n, h, |x| r.gravity(x));
+            check(2, &dg, &fd, "∂g/∂q");
+            let zero = vec![0.0; n];
+            let (rest_q, rest_v) = r.inverse_dynamics_derivatives(&q, &zero, &zero);
+            assert!(
+                relative_error(&dg, &rest_q) < 1e-14,
+                "{}",
+                what("∂g/∂q at rest")
+            );
+            assert_eq!(rest_v.amax(), 0.0, "{}", what("∂τ/∂v at rest"));
+            let (fq, fv, ftau) = r.forward_dynamics_derivatives(&q, &v, &tau);
+            let fd = tangent_differences(kind, &q, n, h, |x| r.forward_dynamics(x, &v, &tau));
+            check(3, &fq, &fd, "∂v̇/∂q");
+            let fd = plain_differences(&v, long, |x| r.forward_dynamics(&q, x, &tau));
+            check(4, &fv, &fd, "∂v̇/∂v");
+            let fd = plain_differences(&tau, long, |x| r.forward_dynamics(&q, &v, x));
+            check(5, &ftau, &fd, "∂v̇/∂τ");
+            assert_eq!(ftau, r.inverse_mass_matrix(&q), "{}", what("H⁻¹"));
+            let h_inv_h = &ftau * r.mass_matrix(&q);
+            assert_close(&h_inv_h, &DMatrix::identity(n, n), 1e-9, &what("H⁻¹ H"));
+        }
+    }
+    eprintln!(
+        "moving-base derivatives vs central differences along integrate: ∂τ/∂q {:.1e}, \
+         ∂τ/∂v {:.1e}, ∂g/∂q {:.1e}, ∂v̇/∂q {:.1e}, ∂v̇/∂v {:.1e}, ∂v̇/∂τ {:.1e}",
+        worst[0], worst[1], worst[2], worst[3], worst[4], worst[5]
+    );
+}
+
+/// The base rows of ∂g/∂q of a free flyer: the base wrench holding the robot
+/// up is `−m ᴮR₀ g` (force) and its moment about the base origin; turning
+/// the base about its own axes turns the weight in the base frame, moving it
+/// along its own axes changes nothing (`∂g_B/∂x = 0`: the wrench is about
+/// the base origin, which moves with it).
+#[test]
+fn the_weight_turns_with_the_base() {
+    let mut rng = Rng::new(1616);
     let model = on_base(
         random_model(
             &mut rng,
             Shape {
-                joints: 2,
+                joints: 3,
                 mimics: 0,
             },
         ),
@@ -492,8 +589,44 @@ fn derivatives_refuse_a_moving_base() {
     );
     let mut r = Reference::new(&model);
     let q = configuration(&mut rng, &model);
+    let dg = r.gravity_derivatives(&q);
+    let g = r.gravity(&q);
+    // Translations of the base: no change anywhere.
+    for k in 0..3 {
+        assert!(dg.column(k).amax() < 1e-12, "∂g/∂x{k}: {}", dg.column(k));
+    }
+    // Rotation ω_k: the force part f = g[0..3] (base frame) turns as
+    // δf = −e_k × f (the world's weight seen from a turned frame).
+    let f = Vector3::new(g[0], g[1], g[2]);
+    for k in 0..3 {
+        let turned = -Vector3::ith(k, 1.0).cross(&f);
+        let ours = Vector3::new(dg[(0, 3 + k)], dg[(1, 3 + k)], dg[(2, 3 + k)]);
+        assert!(
+            (ours - turned).amax() < 1e-12 * f.amax().max(1.0),
+            "∂f/∂ω{k}: {ours} vs {turned}"
+        );
+    }
+}
+
+#[test]
+#[should_panic(expected = "qdd has 8 entries, the model has nv = 9 (a planar base and 6 DoFs)")]
+fn derivatives_on_a_moving_base_check_lengths() {
+    let mut rng = Rng::new(1605);
+    let model = on_base(
+        random_model(
+            &mut rng,
+            Shape {
+                joints: 6,
+                mimics: 0,
+            },
+        ),
+        BaseKind::Planar,
+        &mut rng,
+    );
+    let mut r = Reference::new(&model);
+    let q = configuration(&mut rng, &model);
     let v = vec![0.0; model.nv()];
-    r.inverse_dynamics_derivatives(&q, &v, &v);
+    r.inverse_dynamics_derivatives(&q, &v, &v[1..]);
 }
 
 #[test]

@@ -2,10 +2,14 @@
 //! planar and fixed bases (`tests/fixtures/pinocchio/base/`, made by
 //! `tools/pinocchio/make_base_fixture.py`; no Python needed here): frame
 //! poses, Jacobians and J̇v of several frames, H, C, g, C v + g, τ, forward
-//! dynamics, centre of mass, centroidal map, energies, and
-//! `configuration::{integrate, difference}`, sample by sample, to 1e-9
-//! (absolute, relative above 1). Joints are matched by name (the fixtures
-//! follow Pinocchio's joint order).
+//! dynamics, centre of mass, centroidal map, energies,
+//! `configuration::{integrate, difference}`, and, on the samples that carry
+//! them (the first few of each fixture), the dynamics derivatives ∂τ/∂q,
+//! ∂τ/∂v, ∂g/∂q, ∂v̇/∂q, ∂v̇/∂v and H⁻¹ (Pinocchio's tangent-space
+//! `computeRNEADerivatives`, `computeGeneralizedGravityDerivatives`,
+//! `computeABADerivatives`), sample by sample, to 1e-9 (absolute, relative
+//! above 1). Joints are matched by name (the fixtures follow Pinocchio's
+//! joint order).
 
 use std::path::{Path, PathBuf};
 
@@ -18,7 +22,7 @@ use serde_json::Value;
 const TOLERANCE: f64 = 1e-9;
 
 /// Quantities compared, in report order.
-const QUANTITIES: [&str; 16] = [
+const QUANTITIES: [&str; 22] = [
     "pos",
     "rot",
     "jacobian",
@@ -35,7 +39,16 @@ const QUANTITIES: [&str; 16] = [
     "potential_energy",
     "integrate",
     "difference",
+    "dtau_dq",
+    "dtau_dqd",
+    "dg_dq",
+    "dqdd_dq",
+    "dqdd_dqd",
+    "dqdd_dtau",
 ];
+
+/// The first index of the derivatives in [`QUANTITIES`].
+const DERIVATIVES: usize = 16;
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/pinocchio/base")
@@ -212,6 +225,7 @@ fn reference_matches_pinocchio_on_moving_bases() {
             }
         };
         let samples = fixture["samples"].as_array().unwrap();
+        let mut with_derivatives = 0;
         for (s, sample) in samples.iter().enumerate() {
             let q = to_model(&qmap, &floats(&sample["q"]));
             let v = to_model(&vmap, &floats(&sample["v"]));
@@ -314,7 +328,24 @@ fn reference_matches_pinocchio_on_moving_bases() {
                 &[u],
                 &[sample["potential_energy"].as_f64().unwrap()],
             );
+            if sample.get("dtau_dq").is_none() {
+                continue;
+            }
+            with_derivatives += 1;
+            let (dq, dv) = reference.inverse_dynamics_derivatives(&q, &v, &vdot);
+            let dg = reference.gravity_derivatives(&q);
+            let (fq, fv, minv) = reference.forward_dynamics_derivatives(&q, &v, &truth_tau);
+            for (k, m) in [dq, dv, dg, fq, fv, minv].iter().enumerate() {
+                let field = QUANTITIES[DERIVATIVES + k];
+                note(
+                    DERIVATIVES + k,
+                    at(""),
+                    &square_to_fixture(&vmap, m),
+                    &floats(&sample[field]),
+                );
+            }
         }
+        assert!(with_derivatives > 0, "{name}: no sample with derivatives");
         for (s, step) in fixture["integrate"].as_array().unwrap().iter().enumerate() {
             let q = floats(&step["q"]);
             let v = floats(&step["v"]);
@@ -333,7 +364,7 @@ fn reference_matches_pinocchio_on_moving_bases() {
             .map(|(q, e)| format!("{q} {e:.1e}"))
             .collect();
         eprintln!(
-            "{name} ({} base, {} samples, nq {}, nv {}): {}",
+            "{name} ({} base, {} samples, {with_derivatives} with derivatives, nq {}, nv {}): {}",
             kind.name(),
             samples.len(),
             model.nq(),
