@@ -6,9 +6,13 @@
 //! the centroidal map and (when τ is given) forward dynamics and its
 //! derivatives ∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ; on a floating or planar base (the
 //! URDF's root joint or `--base`) `q` has nq entries and the velocity-sized
-//! vectors nv, the base's first, and the derivatives and the regressor
-//! (fixed-base only) are left out. The result is reordered into the input's
-//! joint order and printed as JSON, one sample per line. Floats are printed shortest-round-trip (they parse back to the
+//! vectors nv, the base's first; the derivatives are nv x nv, by q in the
+//! base's tangent space (Pinocchio's), and the regressor (fixed-base only)
+//! is left out. The generated engine leaves out, on a moving base, the
+//! functions the generator does not build there
+//! ([`scratch::served_on_moving_base`]: today the derivatives too). The
+//! result is reordered into the input's joint order and printed as JSON,
+//! one sample per line. Floats are printed shortest-round-trip (they parse back to the
 //! same bits); a non-finite value (forward dynamics of a singular H) is `null`.
 
 use std::path::Path;
@@ -57,13 +61,14 @@ pub struct Outputs {
     /// Forward dynamics of the input τ.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fd_qdd: Option<Vec<f64>>,
-    /// `∂τ/∂q` at `(q, q̇, q̈)`, n x n (fixed base only).
+    /// `∂τ/∂q` at `(q, q̇, q̈)`, nv x nv (a moving base's tangent space;
+    /// the generated engine: where the generator builds it).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dtau_dq: Option<Vec<f64>>,
-    /// `∂τ/∂q̇` at `(q, q̇, q̈)` (fixed base only).
+    /// `∂τ/∂q̇` at `(q, q̇, q̈)`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dtau_dqd: Option<Vec<f64>>,
-    /// `∂g/∂q` (fixed base only).
+    /// `∂g/∂q`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub dg_dq: Option<Vec<f64>>,
     /// `∂q̈/∂q` of forward dynamics at the input τ.
@@ -237,21 +242,16 @@ fn row_major<R: Dim, C: Dim, S: RawStorage<f64, R, C>>(m: &Matrix<f64, R, C, S>)
         .collect()
 }
 
-/// The reference engine on one sample (the derivatives and the regressor
-/// only on a fixed base, the reference's are fixed-base only).
+/// The reference engine on one sample (the regressor only on a fixed base,
+/// the reference's is fixed-base only).
 pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
     let fixed = !r.base_kind().is_moving();
     let pose = r.frame_transform(&s.q, frame);
-    let (dtau_dq, dtau_dqd) = if fixed {
-        let (dq, dqd) = r.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
-        (Some(row_major(&dq)), Some(row_major(&dqd)))
-    } else {
-        (None, None)
-    };
+    let (dq, dqd) = r.inverse_dynamics_derivatives(&s.q, &s.qd, &s.qdd);
+    let (dtau_dq, dtau_dqd) = (Some(row_major(&dq)), Some(row_major(&dqd)));
     let fd_derivatives = s
         .tau
         .as_ref()
-        .filter(|_| fixed)
         .map(|tau| r.forward_dynamics_derivatives(&s.q, &s.qd, tau));
     Outputs {
         ee_pos: pose.translation.iter().copied().collect(),
@@ -278,7 +278,7 @@ pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
         }),
         dtau_dq,
         dtau_dqd,
-        dg_dq: fixed.then(|| row_major(&r.gravity_derivatives(&s.q))),
+        dg_dq: Some(row_major(&r.gravity_derivatives(&s.q))),
         dqdd_dq: fd_derivatives.as_ref().map(|d| row_major(&d.0)),
         dqdd_dqd: fd_derivatives.as_ref().map(|d| row_major(&d.1)),
         dqdd_dtau: fd_derivatives.as_ref().map(|d| row_major(&d.2)),
@@ -289,9 +289,12 @@ pub fn reference_one(r: &mut Reference, frame: usize, s: &Sample) -> Outputs {
 }
 
 /// The generated engine: the compiled scratch program (on a moving base
-/// without the derivatives and the regressor, which it does not generate).
+/// without the functions the generator does not build there,
+/// [`scratch::served_on_moving_base`]: the regressor, and today the
+/// derivatives).
 pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<Vec<Outputs>> {
     let fixed = !program.moving();
+    let served = |name: &str| fixed || scratch::served_on_moving_base(name);
     let results = program.evaluate(samples)?;
     let take = |r: &scratch::Results, name: &str, k: usize| -> Result<Vec<f64>> {
         r.get(name)
@@ -307,11 +310,11 @@ pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<V
         .iter()
         .zip(&results)
         .map(|(s, r)| {
-            let fixed_only = |name: &str, k: usize| -> Result<Option<Vec<f64>>> {
-                fixed.then(|| take(r, name, k)).transpose()
+            let if_served = |name: &str, k: usize| -> Result<Option<Vec<f64>>> {
+                served(name).then(|| take(r, name, k)).transpose()
             };
             let fd_derivative = |k: usize| -> Result<Option<Vec<f64>>> {
-                (fixed && s.tau.is_some())
+                (served("forward_dynamics_derivatives") && s.tau.is_some())
                     .then(|| take(r, "forward_dynamics_derivatives", k))
                     .transpose()
             };
@@ -329,13 +332,13 @@ pub fn generated(program: &mut scratch::Program, samples: &[Sample]) -> Result<V
                     .as_ref()
                     .map(|_| take(r, "forward_dynamics", 0))
                     .transpose()?,
-                dtau_dq: fixed_only("inverse_dynamics_derivatives", 0)?,
-                dtau_dqd: fixed_only("inverse_dynamics_derivatives", 1)?,
-                dg_dq: fixed_only("gravity_derivatives", 0)?,
+                dtau_dq: if_served("inverse_dynamics_derivatives", 0)?,
+                dtau_dqd: if_served("inverse_dynamics_derivatives", 1)?,
+                dg_dq: if_served("gravity_derivatives", 0)?,
                 dqdd_dq: fd_derivative(0)?,
                 dqdd_dqd: fd_derivative(1)?,
                 dqdd_dtau: fd_derivative(2)?,
-                regressor: fixed_only("regressor", 0)?,
+                regressor: if_served("regressor", 0)?,
                 com: take(r, "center_of_mass", 0)?,
                 centroidal_map: take(r, "centroidal_map", 0)?,
             })

@@ -68,6 +68,14 @@ const EVAL_FUNCTIONS: [&str; 14] = [
     "centroidal_map",
 ];
 
+/// Whether the generator builds the function `name` (a [`Kind`] name) on a
+/// floating or planar base ([`Entry::moving_base`](kinodyn_codegen::registry::Entry)):
+/// the scratch crate of a moving-base robot has only these, and `eval`
+/// reports only these.
+pub fn served_on_moving_base(name: &str) -> bool {
+    Kind::from_name(name).is_some_and(|k| k.entry().moving_base)
+}
+
 /// Outputs of the generated functions for one sample: function name → its
 /// outputs, each flattened row-major.
 pub type Results = BTreeMap<String, Vec<Vec<f64>>>;
@@ -84,8 +92,8 @@ pub struct Program {
     /// Moving bodies of the robot (the regressor's column blocks), for the
     /// bound on the program's output.
     bodies: usize,
-    /// A floating or planar base: the derivatives and the regressors are
-    /// not generated.
+    /// A floating or planar base: only the functions
+    /// [`served_on_moving_base`] are generated.
     moving: bool,
     /// Velocity coordinates (0 for a program made with
     /// [`Program::from_source`]: the length of the samples' `qd` then).
@@ -123,18 +131,16 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
 
 /// Values one sample's `eval` outputs hold for `nv` velocity coordinates
 /// (the DoFs on a fixed base) and `bodies` moving bodies: pose, Jacobian,
-/// J̇q̇, H, C, g, τ, forward dynamics, the centre of mass and the 6 × nv
-/// centroidal map; on a fixed base (`moving` false) also the six derivative
-/// matrices and the n × 10·bodies regressor: `8n² + 15n + 21 + 10nB`
-/// (moving: `2nv² + 15nv + 21`).
+/// J̇q̇, H, C, g, τ, forward dynamics, the centre of mass, the 6 × nv
+/// centroidal map and the six derivative matrices (nv × nv; on a moving
+/// base the reference engine gives them, the generated one where the
+/// generator builds them: this is a bound), and on a fixed base (`moving`
+/// false) the n × 10·bodies regressor: `8n² + 15n + 21 + 10nB` (moving:
+/// `8nv² + 15nv + 21`).
 pub fn values_per_sample(nv: usize, bodies: usize, moving: bool) -> u64 {
     let (n, b) = (nv as u64, bodies as u64);
-    let common = 3 + 9 + 6 * n + 6 + 2 * n * n + 3 * n + 3 + 6 * n;
-    if moving {
-        common
-    } else {
-        common + 6 * n * n + 10 * n * b
-    }
+    let common = 3 + 9 + 6 * n + 6 + 8 * n * n + 3 * n + 3 + 6 * n;
+    if moving { common } else { common + 10 * n * b }
 }
 
 impl Program {
@@ -183,8 +189,7 @@ impl Program {
             })
             .collect();
         let mut top = Map::new();
-        let served =
-            |f: &&&str| !self.moving || Kind::from_name(f).is_some_and(|k| k.entry().moving_base);
+        let served = |f: &&&str| !self.moving || served_on_moving_base(f);
         top.insert(
             "functions".into(),
             Value::Array(

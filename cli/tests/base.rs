@@ -1,8 +1,9 @@
 //! End-to-end tests of `--base` and of `eval` on floating and planar bases
 //! (the URDF's root joint or the option): the input layout (q of nq, the
 //! velocities of nv, the base's coordinates first), the outputs (`com`,
-//! `centroidal_map`; no derivatives or regressor on a moving base), both
-//! engines, `check`, `stats`, `info` and the refusals (`identify`, a base
+//! `centroidal_map`; the reference's derivatives, nv x nv, against
+//! Pinocchio's; no regressor on a moving base, and from the generated engine
+//! only the derivatives its generator builds there), both engines, `check`, `stats`, `info` and the refusals (`identify`, a base
 //! option on a URDF with a floating root joint, a wrong length).
 //!
 //! `eval_generated_*` and `check_*` compile scratch crates (a few seconds
@@ -14,6 +15,7 @@ use common::*;
 
 use kinodyn::Reference;
 use kinodyn::nalgebra::{Dim, Matrix, RawStorage};
+use kinodyn_codegen::functions::Kind;
 use kinodyn_model::{BaseKind, Model};
 use serde_json::{Value, json};
 
@@ -102,7 +104,8 @@ fn columns(m: &[f64], perm: &[usize]) -> Vec<f64> {
         .collect()
 }
 
-/// The keys of a moving-base sample: no derivatives, no regressor.
+/// The keys of a moving-base sample of both engines: no derivatives, no
+/// regressor.
 const MOVING_KEYS: [&str; 11] = [
     "ee_pos",
     "ee_rot",
@@ -116,6 +119,26 @@ const MOVING_KEYS: [&str; 11] = [
     "com",
     "centroidal_map",
 ];
+
+/// The derivatives' keys (the reference engine gives them on every base,
+/// the last three with τ only) and the generated function of each.
+const DERIVATIVE_KEYS: [(&str, &str); 6] = [
+    ("dtau_dq", "inverse_dynamics_derivatives"),
+    ("dtau_dqd", "inverse_dynamics_derivatives"),
+    ("dg_dq", "gravity_derivatives"),
+    ("dqdd_dq", "forward_dynamics_derivatives"),
+    ("dqdd_dqd", "forward_dynamics_derivatives"),
+    ("dqdd_dtau", "forward_dynamics_derivatives"),
+];
+
+/// The keys of a moving-base sample of the reference engine, with τ.
+fn reference_keys() -> Vec<&'static str> {
+    MOVING_KEYS
+        .iter()
+        .chain(DERIVATIVE_KEYS.iter().map(|(k, _)| k))
+        .copied()
+        .collect()
+}
 
 fn keys(sample: &Value) -> Vec<String> {
     let mut keys: Vec<String> = sample.as_object().unwrap().keys().cloned().collect();
@@ -146,8 +169,8 @@ fn input(model: &Model, states: &[[Vec<f64>; 4]], perm: &[usize]) -> String {
 
 /// `eval --base floating` on the UR5, joints reversed, is
 /// `kinodyn::Reference` on `with_base(Floating)`, exactly (the same
-/// arithmetic, printed shortest-round-trip); the derivatives and the
-/// regressor are left out.
+/// arithmetic, printed shortest-round-trip), the derivatives (nv x nv)
+/// included; the regressor is left out.
 #[test]
 fn eval_floating_ur5_is_the_reference_on_with_base() {
     let model = model("robots/ur5.urdf")
@@ -178,9 +201,11 @@ fn eval_floating_ur5_is_the_reference_on_with_base() {
         .zip(out["samples"].as_array().unwrap())
         .enumerate()
     {
-        assert_eq!(keys(o), sorted(&MOVING_KEYS), "sample {k}");
+        assert_eq!(keys(o), sorted(&reference_keys()), "sample {k}");
         let pose = r.frame_transform(q, frame);
-        let want: [(&str, Vec<f64>); 11] = [
+        let (dq, dv) = r.inverse_dynamics_derivatives(q, v, a);
+        let (fq, fv, minv) = r.forward_dynamics_derivatives(q, v, t);
+        let want: [(&str, Vec<f64>); 17] = [
             ("ee_pos", pose.translation.iter().copied().collect()),
             ("ee_rot", row_major(&pose.rotation)),
             (
@@ -201,17 +226,29 @@ fn eval_floating_ur5_is_the_reference_on_with_base() {
                 "centroidal_map",
                 columns(&row_major(&r.centroidal_map(q)), &vperm),
             ),
+            ("dtau_dq", square(&row_major(&dq), &vperm)),
+            ("dtau_dqd", square(&row_major(&dv), &vperm)),
+            (
+                "dg_dq",
+                square(&row_major(&r.gravity_derivatives(q)), &vperm),
+            ),
+            ("dqdd_dq", square(&row_major(&fq), &vperm)),
+            ("dqdd_dqd", square(&row_major(&fv), &vperm)),
+            ("dqdd_dtau", square(&row_major(&minv), &vperm)),
         ];
         for (key, want) in &want {
             assert_eq!(&floats(&o[*key]), want, "sample {k}: {key}");
         }
+        assert_eq!(floats(&o["dtau_dq"]).len(), 12 * 12);
         assert_eq!(floats(&o["jacobian"]).len(), 6 * 12);
         assert_eq!(floats(&o["H"]).len(), 12 * 12);
     }
 }
 
 /// The Pinocchio fixtures of `tests/fixtures/pinocchio/base` (floating and
-/// planar, from the URDF or the option), joints reversed, through `eval`.
+/// planar, from the URDF or the option), joints reversed, through `eval`
+/// (the reference engine): every quantity, and the derivatives on the
+/// samples that carry them (Pinocchio's tangent-space derivatives).
 #[test]
 fn eval_matches_the_pinocchio_moving_base_fixtures() {
     for (name, base) in [
@@ -268,6 +305,8 @@ fn eval_matches_the_pinocchio_moving_base_fixtures() {
         let out = json_of(&args, &input);
         assert_eq!(out["joint_names"], json!(names), "{name}");
         let mut worst = 0.0f64;
+        let mut worst_derivatives = 0.0f64;
+        let mut with_derivatives = 0;
         for (k, (s, o)) in fx["samples"]
             .as_array()
             .unwrap()
@@ -275,7 +314,7 @@ fn eval_matches_the_pinocchio_moving_base_fixtures() {
             .zip(out["samples"].as_array().unwrap())
             .enumerate()
         {
-            assert_eq!(keys(o), sorted(&MOVING_KEYS), "{name}: sample {k}");
+            assert_eq!(keys(o), sorted(&reference_keys()), "{name}: sample {k}");
             let f = &s["frames"][0];
             let want: [(&str, Vec<f64>); 11] = [
                 ("ee_pos", floats(&f["pos"])),
@@ -298,8 +337,21 @@ fn eval_matches_the_pinocchio_moving_base_fixtures() {
                 assert!(e <= TOLERANCE, "{name}: sample {k}: {key} off by {e:e}");
                 worst = worst.max(e);
             }
+            if s.get("dtau_dq").is_none() {
+                continue;
+            }
+            with_derivatives += 1;
+            for (key, _) in DERIVATIVE_KEYS {
+                let e = error(&floats(&o[key]), &square(&floats(&s[key]), &vperm));
+                assert!(e <= TOLERANCE, "{name}: sample {k}: {key} off by {e:e}");
+                worst_derivatives = worst_derivatives.max(e);
+            }
         }
-        eprintln!("{name}: worst error {worst:.1e}");
+        assert!(with_derivatives > 0, "{name}: no sample with derivatives");
+        eprintln!(
+            "{name}: worst error {worst:.1e}, derivatives {worst_derivatives:.1e} \
+             ({with_derivatives} samples)"
+        );
     }
 }
 
@@ -324,8 +376,11 @@ fn eval_of_a_floating_urdf_joint_needs_no_option() {
     assert_eq!(out["joint_names"], json!(model.dof_names()));
     let mut r = Reference::new(&model);
     for ([q, v, _, _], o) in states.iter().zip(out["samples"].as_array().unwrap()) {
-        assert_eq!(keys(o), sorted(&MOVING_KEYS));
+        assert_eq!(keys(o), sorted(&reference_keys()));
         for (key, len) in [
+            ("dtau_dq", 18 * 18),
+            ("dg_dq", 18 * 18),
+            ("dqdd_dtau", 18 * 18),
             ("jacobian", 6 * 18),
             ("jdot_qd", 6),
             ("H", 18 * 18),
@@ -622,7 +677,10 @@ fn stats_counts_the_moving_base_functions() {
 // ------------------------------------------- generated engine (compiles)
 
 /// Both engines agree on the floating UR5 and the planar Panda (its URDF
-/// joint), the joints reversed, with and without τ.
+/// joint), the joints reversed, with and without τ, on the keys the
+/// generated engine gives: those of [`MOVING_KEYS`] and the derivatives
+/// whose function the generator builds on a moving base (the registry's
+/// `moving_base`; the reference gives every derivative).
 #[test]
 fn eval_generated_agrees_with_the_reference_on_moving_bases() {
     for (urdf, ee, base) in [
@@ -655,15 +713,27 @@ fn eval_generated_agrees_with_the_reference_on_moving_bases() {
         );
         assert_eq!(rs.len(), 5);
         let mut worst = 0.0f64;
+        let with_tau =
+            |k: usize, key: &str| k != 1 || !(key == "fd_qdd" || key.starts_with("dqdd"));
         for (k, (r, g)) in rs.iter().zip(gs).enumerate() {
-            let expected: Vec<&str> = MOVING_KEYS
-                .iter()
-                .copied()
-                .filter(|&key| k != 1 || key != "fd_qdd")
+            let expected: Vec<&str> = reference_keys()
+                .into_iter()
+                .filter(|&key| with_tau(k, key))
                 .collect();
             assert_eq!(keys(r), sorted(&expected), "{urdf}: sample {k}");
-            assert_eq!(keys(g), keys(r), "{urdf}: sample {k}");
-            for key in expected {
+            let generated_keys: Vec<&str> = MOVING_KEYS
+                .iter()
+                .copied()
+                .chain(
+                    DERIVATIVE_KEYS
+                        .iter()
+                        .filter(|(_, f)| Kind::from_name(f).unwrap().entry().moving_base)
+                        .map(|(key, _)| *key),
+                )
+                .filter(|&key| with_tau(k, key))
+                .collect();
+            assert_eq!(keys(g), sorted(&generated_keys), "{urdf}: sample {k}");
+            for key in generated_keys {
                 let e = error(&floats(&g[key]), &floats(&r[key]));
                 assert!(e <= 1e-10, "{urdf}: sample {k}: {key} off by {e:e}");
                 worst = worst.max(e);

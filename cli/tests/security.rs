@@ -258,22 +258,22 @@ fn eval_bounds_the_dofs_and_the_output() {
         .sum();
     // Without tau: 246 less the forward dynamics (n + 3n²) of each sample.
     assert_eq!(count, 246 - 2 * (2 + 3 * 4));
-    // On a moving base: samples x (2nv² + 15nv + 21), no derivatives or
-    // regressor; the planar pendulum has nv = 5: 146 a sample.
+    // On a moving base: samples x (8nv² + 15nv + 21), the derivatives but no
+    // regressor; the planar pendulum has nv = 5: 296 a sample.
     let planar =
         json!({"q": vec![0.0; 5], "qd": vec![0.0; 5], "qdd": vec![0.0; 5], "tau": vec![0.0; 5]});
     let input = json!({"samples": [planar, planar]}).to_string();
     let based = [&pendulum[..], &["--base", "planar"]].concat();
     let out = kinodyn_with(
-        &[&based[..], &["--max-output-values", "291"]].concat(),
+        &[&based[..], &["--max-output-values", "591"]].concat(),
         &input,
     );
     assert_one_error(
         &out,
-        "<stdin>: 2 samples of a 2-DoF robot on a planar base are 292 output values, more than the limit of 291 (--max-output-values raises it)",
+        "<stdin>: 2 samples of a 2-DoF robot on a planar base are 592 output values, more than the limit of 591 (--max-output-values raises it)",
     );
     let out = kinodyn_with(
-        &[&based[..], &["--max-output-values", "292"]].concat(),
+        &[&based[..], &["--max-output-values", "592"]].concat(),
         &input,
     );
     assert!(out.status.success(), "{}", stderr(&out));
@@ -285,7 +285,7 @@ fn eval_bounds_the_dofs_and_the_output() {
         .flat_map(|s| s.as_object().unwrap().values())
         .map(|v| v.as_array().unwrap().len())
         .sum();
-    assert_eq!(count, 292, "with tau, every value of the bound is printed");
+    assert_eq!(count, 592, "with tau, every value of the bound is printed");
 }
 
 #[test]
