@@ -54,18 +54,19 @@
 //! `(world ← base) exp(ε Ŝ_B,k)` — to first order the same right factor as
 //! a joint's `P exp(θ ŝ)` — and the joint rules hold with `S = S_B,k`, the
 //! world (at rest, `v₀ = 0`, `a₀ = −g`, no tangents) as the parent. The
-//! value pass has `v_B = S_B v_B` (the base entries of `v`) and
-//! `a_B = ᴮX₀ a₀ + S_B v̇_B` (no velocity product: `v_B × S_B v_B = 0`), so
-//! forward:
+//! value pass has `v_B = Σₖ S_B,k v[k]` and `a_B = ᴮX₀ a₀ + Σₖ S_B,k v̇[k]`
+//! (`k < nv_B`; no velocity product: `v_B × v_B = 0`), so forward:
 //!
 //! * along `q[k]`, `k < nv_B`: `δv_B = −S_B,k × (ᴮX₀ v₀) = 0`,
 //!   `δa_B = −S_B,k × (ᴮX₀ a₀)` (the gravity part of `a_B`; `S_B v̇_B` does
 //!   not depend on `q`);
-//! * along `q̇[k]`, `k < nv_B`: `δv_B = S_B,k`, and
-//!   `δa_B = δv_B × S_B v_B + v_B × S_B,k = S_B,k × v_B + v_B × S_B,k = 0`;
+//! * along `q̇[k]`, `k < nv_B`: `δv_B = S_B,k`, and the velocity product's
+//!   tangent `δv_B × v_B + v_B × S_B,k = S_B,k × v_B + v_B × S_B,k = 0`,
+//!   so `δa_B = 0`;
 //! * along a joint's `q[k]` or `q̇[k]` (`k ≥ nv_B`): `δv_B = δa_B = 0`;
 //! * `δf_B = I_B δa_B + δv_B ×* I_B v_B + v_B ×* I_B δv_B`, and the root
-//!   bodies take the base as their parent in the rules above.
+//!   bodies take the base as their parent in the rules above (with the
+//!   base's `v_B`, `a_B`, `δv_B`, `δa_B` as `v_p`, `a_p`, `δv_p`, `δa_p`).
 //!
 //! Backward, the root bodies pass `ᴮX*ᵢ δfᵢ` (and, along their own `q[dᵢ]`,
 //! `ᴮX*ᵢ (Sᵢ ×* fᵢ)`) to `δf_B`, and the base rows of the column are
