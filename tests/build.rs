@@ -331,28 +331,47 @@ fn main() {
     // checked with `check_nq` (q of NQ entries, v of NV). Solo12 and the
     // planar UR5 take the base as an option; the G1 legs have a floating
     // URDF root joint at a non-identity origin.
-    // (URDF, end effector, base option, also in f32 and in 4 lanes)
-    let based: [(&str, &str, Option<kinodyn_model::BaseKind>, bool); 3] = [
+    // The derivatives too (tangent space): all of them on the planar UR5,
+    // Solo12's but the forward-dynamics ones (25,000 operations).
+    // (URDF, end effector, base option, also in f32 and in 4 lanes,
+    // derivatives)
+    let solo_derivatives = [
+        Kind::GravityDerivatives,
+        Kind::InverseDynamicsDerivatives,
+        Kind::InverseMassMatrix,
+    ];
+    let all_derivatives = kinodyn_codegen::registry::Group::Derivatives.kinds();
+    type Based<'a> = (
+        &'a str,
+        &'a str,
+        Option<kinodyn_model::BaseKind>,
+        bool,
+        &'a [Kind],
+    );
+    let based: [Based; 3] = [
         (
             "robots/extra/base/solo12.urdf",
             "FR_FOOT",
             Some(kinodyn_model::BaseKind::Floating),
             true,
+            &solo_derivatives,
         ),
         (
             "robots/ur5.urdf",
             "tool0",
             Some(kinodyn_model::BaseKind::Planar),
             false,
+            &all_derivatives,
         ),
         (
             "robots/extra/base/g1_legs.urdf",
             "left_ankle_roll_link",
             None,
             false,
+            &[],
         ),
     ];
-    for (rel, ee, base, variants) in based {
+    for (rel, ee, base, variants, derivatives) in based {
         let path = root.join(rel);
         let mut model =
             kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
@@ -365,9 +384,13 @@ fn main() {
         let mut builder = kinodyn_codegen::Builder::new(&path)
             .name("Robot")
             .end_effector(ee)
-            .functions(&kinodyn_codegen::functions::Kind::defaults_for(
-                model.base.kind,
-            ));
+            .functions(
+                &[
+                    kinodyn_codegen::functions::Kind::defaults_for(model.base.kind),
+                    derivatives.to_vec(),
+                ]
+                .concat(),
+            );
         if let Some(kind) = base {
             builder = builder.base(kind);
         }

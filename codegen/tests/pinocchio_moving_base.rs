@@ -6,7 +6,10 @@
 //! `tools/pinocchio/make_base_fixture.py`). Every sample, every frame of
 //! the fixture, every quantity, to 1e-9 (absolute, relative above 1). The
 //! model takes the fixture's joint order, so vectors compare as stored.
+//! The derivatives (∂/∂q in the tangent space) on the samples that carry
+//! Pinocchio's.
 use kinodyn_codegen::functions::{Functions, Kind};
+use kinodyn_codegen::registry::Group;
 use kinodyn_model::{BaseKind, Model};
 use serde_json::Value;
 
@@ -134,6 +137,31 @@ fn generated_functions_match_pinocchio_on_moving_bases() {
                     ),
                 );
             }
+        }
+        // The derivatives (the fixtures carry them on their first samples).
+        let ee = fixture["frame_names"][0].as_str().unwrap();
+        let f = Functions::build(&model, ee, &Group::Derivatives.kinds()).unwrap();
+        let call = |n: &str, args: &[&[f64]]| f.eval(f.get(n).unwrap(), args);
+        let with = fixture["samples"].as_array().unwrap().iter();
+        let with: Vec<&Value> = with.filter(|s| s.get("dtau_dq").is_some()).collect();
+        assert!(!with.is_empty(), "{name}: no derivatives in the fixture");
+        for s in with {
+            let (q, v, vd) = (floats(&s["q"]), floats(&s["v"]), floats(&s["vdot"]));
+            let tau = floats(&s["tau"]);
+            let id = call("inverse_dynamics_derivatives", &[&q, &v, &vd]);
+            note("dtau_dq", error(&id[0], &floats(&s["dtau_dq"])));
+            note("dtau_dqd", error(&id[1], &floats(&s["dtau_dqd"])));
+            let dg = call("gravity_derivatives", &[&q]).remove(0);
+            note("dg_dq", error(&dg, &floats(&s["dg_dq"])));
+            let fd = call("forward_dynamics_derivatives", &[&q, &v, &tau]);
+            note("dqdd_dq", error(&fd[0], &floats(&s["dqdd_dq"])));
+            note("dqdd_dqd", error(&fd[1], &floats(&s["dqdd_dqd"])));
+            note("dqdd_dtau", error(&fd[2], &floats(&s["dqdd_dtau"])));
+            let hinv = call("inverse_mass_matrix", &[&q]).remove(0);
+            note(
+                "inverse_mass_matrix",
+                error(&hinv, &floats(&s["dqdd_dtau"])),
+            );
         }
         report.push((name, worst));
     }
