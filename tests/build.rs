@@ -58,6 +58,19 @@ const SCALE_FUNCTIONS: &[Kind] = &[
     Kind::InverseDynamics,
 ];
 
+/// The floating UR5's functions in `scalar = generic` (tests/generic.rs;
+/// the same list as its `derive_robot` there).
+const FLOATING_GENERIC: [Kind; 8] = [
+    Kind::FkJacobian,
+    Kind::MassMatrix,
+    Kind::Coriolis,
+    Kind::InverseDynamics,
+    Kind::ForwardDynamics,
+    Kind::CenterOfMass,
+    Kind::CentroidalMap,
+    Kind::InverseDynamicsDerivatives,
+];
+
 /// The robots whose dynamics derivatives and regressors (groups
 /// `derivatives` and `identification`, off by default) are compiled and
 /// checked too: revolute, prismatic and mimic
@@ -482,6 +495,17 @@ fn main() {
         ])
         .scalar(kinodyn_codegen::robot::Scalar::Generic)
         .file_name("ur5_generic.rs")
+        .write(&out)
+        .unwrap_or_else(|e| panic!("{e}"));
+    // `scalar = generic` on a floating base (tests/generic.rs): NQ ≠ NV.
+    kinodyn_codegen::Builder::new(root.join("robots/ur5.urdf"))
+        .name("Ur5FloatingGeneric")
+        .end_effector("tool0")
+        .base(kinodyn_model::BaseKind::Floating)
+        .functions(&FLOATING_GENERIC)
+        .control(&[kinodyn_codegen::control::Law::Clik])
+        .scalar(kinodyn_codegen::robot::Scalar::Generic)
+        .file_name("ur5_floating_generic.rs")
         .write(&out)
         .unwrap_or_else(|e| panic!("{e}"));
     // The laws in 4 lanes (`batch = 4` with `control`), tests/generic.rs.

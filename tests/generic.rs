@@ -2,7 +2,8 @@
 //! Instantiated with `f64` it is bit for bit the `f64` code; with the lane
 //! type, lane `k` is the scalar call on configuration `k`; with a dual
 //! number (defined here, as a user would) it differentiates itself, and
-//! those derivatives equal the generated derivative functions. And the laws
+//! those derivatives equal the generated derivative functions (on a floating
+//! base too, along its tangent space). And the laws
 //! with `batch = 4`: lane `k` of `<law>_batch` is the scalar law's bits.
 
 use core::ops::{Add, Div, Mul, Neg, Sub};
@@ -417,4 +418,175 @@ fn batch_laws_are_the_scalar_laws_per_lane() {
             }
         }
     }
+}
+
+#[allow(dead_code)]
+mod floating_generic {
+    include!(concat!(env!("OUT_DIR"), "/ur5_floating_generic.rs"));
+}
+use floating_generic::Ur5FloatingGeneric as FG;
+
+/// The same floating robot in plain `f64` (the functions of
+/// `FLOATING_GENERIC` in tests/build.rs).
+#[kinodyn::derive_robot(
+    "../robots/ur5.urdf",
+    ee = "tool0",
+    base = floating,
+    functions = [
+        fk_jacobian,
+        mass_matrix,
+        coriolis,
+        inverse_dynamics,
+        forward_dynamics,
+        center_of_mass,
+        centroidal_map,
+        inverse_dynamics_derivatives
+    ],
+    control = [clik]
+)]
+pub struct Ur5Floating;
+
+/// Floating base: `q` of 13 entries (a quaternion off the unit sphere
+/// too), `v` of 12.
+const NQ_F: usize = 13;
+const NV_F: usize = 12;
+
+fn floating_state(rng: &mut Rng) -> ([f64; NQ_F], [f64; NV_F], [f64; NV_F]) {
+    let q = std::array::from_fn(|_| rng.uniform(-1.5, 1.5));
+    let v = std::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+    let a = std::array::from_fn(|_| rng.uniform(-5.0, 5.0));
+    (q, v, a)
+}
+
+/// On a floating base (`NQ` ≠ `NV`) too, the generic code in `f64` is the
+/// `f64` code bit for bit, the laws included.
+#[test]
+fn generic_on_a_floating_base_is_the_f64_code_bit_for_bit() {
+    let mut rng = Rng::new(5);
+    for _ in 0..200 {
+        let (q, v, a) = floating_state(&mut rng);
+        let (p, r, j) = FG::fk_jacobian(&q);
+        let (p0, r0, j0) = Ur5Floating::fk_jacobian(&q);
+        same_bits("fk position", &p, &p0);
+        for i in 0..3 {
+            same_bits("fk rotation", &r[i], &r0[i]);
+        }
+        for i in 0..6 {
+            same_bits("jacobian", &j[i], &j0[i]);
+        }
+        let rows = |what: &str, x: &[[f64; NV_F]; NV_F], y: &[[f64; NV_F]; NV_F]| {
+            for i in 0..NV_F {
+                same_bits(&format!("{what}[{i}]"), &x[i], &y[i]);
+            }
+        };
+        rows("H", &FG::mass_matrix(&q), &Ur5Floating::mass_matrix(&q));
+        rows("C", &FG::coriolis(&q, &v), &Ur5Floating::coriolis(&q, &v));
+        let tau = Ur5Floating::inverse_dynamics(&q, &v, &a);
+        same_bits("τ", &FG::inverse_dynamics(&q, &v, &a), &tau);
+        same_bits(
+            "forward dynamics",
+            &FG::forward_dynamics(&q, &v, &tau),
+            &Ur5Floating::forward_dynamics(&q, &v, &tau),
+        );
+        same_bits(
+            "com",
+            &FG::center_of_mass(&q),
+            &Ur5Floating::center_of_mass(&q),
+        );
+        let (ag, ag0) = (FG::centroidal_map(&q), Ur5Floating::centroidal_map(&q));
+        for i in 0..6 {
+            same_bits("A_g", &ag[i], &ag0[i]);
+        }
+        let (dq, dv) = FG::inverse_dynamics_derivatives(&q, &v, &a);
+        let (dq0, dv0) = Ur5Floating::inverse_dynamics_derivatives(&q, &v, &a);
+        rows("dtau_dq", &dq, &dq0);
+        rows("dtau_dv", &dv, &dv0);
+        let mut target_q = q;
+        target_q[7] += 0.1;
+        let (p, r, _) = Ur5Floating::task(&target_q);
+        let target = kinodyn::control::Target::at(p, r, []);
+        let gains = kinodyn::control::Gains::uniform(10.0, 2.0);
+        let (x, y) = (
+            FG::clik(&q, &target, &gains),
+            Ur5Floating::clik(&q, &target, &gains),
+        );
+        same_bits("clik", &x.value, &y.value);
+    }
+}
+
+/// Dual numbers through the generic floating-base `inverse_dynamics`, `q`
+/// moved along the tangent space (`q ⊕ ε e_k` to first order: the base
+/// position by `R e_k`, the quaternion by `½ q ⊗ (e_k, 0)`), give the
+/// generated tangent-space `∂τ/∂q` (Pinocchio's convention).
+#[test]
+fn dual_numbers_on_the_tangent_space_give_the_floating_derivatives() {
+    let mut rng = Rng::new(6);
+    let mut worst = 0.0_f64;
+    for _ in 0..100 {
+        let (mut q, v, a) = floating_state(&mut rng);
+        let norm = q[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
+        for x in &mut q[3..7] {
+            *x /= norm;
+        }
+        let [x, y, z, w] = [q[3], q[4], q[5], q[6]];
+        let rotation = [
+            [
+                1.0 - 2.0 * (y * y + z * z),
+                2.0 * (x * y - z * w),
+                2.0 * (x * z + y * w),
+            ],
+            [
+                2.0 * (x * y + z * w),
+                1.0 - 2.0 * (x * x + z * z),
+                2.0 * (y * z - x * w),
+            ],
+            [
+                2.0 * (x * z - y * w),
+                2.0 * (y * z + x * w),
+                1.0 - 2.0 * (x * x + y * y),
+            ],
+        ];
+        // Column k of T(q): the rate of q along tangent direction k.
+        let column = |k: usize| -> [f64; NQ_F] {
+            let mut t = [0.0; NQ_F];
+            match k {
+                0..3 => (0..3).for_each(|i| t[i] = rotation[i][k]),
+                3..6 => {
+                    let mut e = [0.0; 3];
+                    e[k - 3] = 1.0;
+                    // ½ (w e + q_v × e, −q_v · e)
+                    let cross = [
+                        y * e[2] - z * e[1],
+                        z * e[0] - x * e[2],
+                        x * e[1] - y * e[0],
+                    ];
+                    for i in 0..3 {
+                        t[3 + i] = 0.5 * (w * e[i] + cross[i]);
+                    }
+                    t[6] = -0.5 * (x * e[0] + y * e[1] + z * e[2]);
+                }
+                _ => t[k + 1] = 1.0,
+            }
+            t
+        };
+        let qv: [Dual<NV_F>; NQ_F] = std::array::from_fn(|j| Dual {
+            v: q[j],
+            d: std::array::from_fn(|k| column(k)[j]),
+        });
+        let by_q = FG::inverse_dynamics(
+            &qv,
+            &v.map(Dual::<NV_F>::constant),
+            &a.map(Dual::<NV_F>::constant),
+        );
+        let (dq, _) = Ur5Floating::inverse_dynamics_derivatives(&q, &v, &a);
+        for r in 0..NV_F {
+            for k in 0..NV_F {
+                let (got, want) = (by_q[r].d[k], dq[r][k]);
+                let e = (got - want).abs() / want.abs().max(1.0);
+                worst = worst.max(e);
+                assert!(e < 1e-10, "[{r}][{k}]: dual {got}, generated {want}");
+            }
+        }
+    }
+    println!("worst relative difference {worst:e}");
 }
