@@ -529,28 +529,13 @@ fn dual_numbers_on_the_tangent_space_give_the_floating_derivatives() {
             *x /= norm;
         }
         let [x, y, z, w] = [q[3], q[4], q[5], q[6]];
-        let rotation = [
-            [
-                1.0 - 2.0 * (y * y + z * z),
-                2.0 * (x * y - z * w),
-                2.0 * (x * z + y * w),
-            ],
-            [
-                2.0 * (x * y + z * w),
-                1.0 - 2.0 * (x * x + z * z),
-                2.0 * (y * z - x * w),
-            ],
-            [
-                2.0 * (x * z - y * w),
-                2.0 * (y * z + x * w),
-                1.0 - 2.0 * (x * x + y * y),
-            ],
-        ];
+        let unit = kinodyn::nalgebra::Quaternion::new(w, x, y, z);
+        let rotation = kinodyn::nalgebra::UnitQuaternion::new_unchecked(unit).to_rotation_matrix();
         // Column k of T(q): the rate of q along tangent direction k.
         let column = |k: usize| -> [f64; NQ_F] {
             let mut t = [0.0; NQ_F];
             match k {
-                0..3 => (0..3).for_each(|i| t[i] = rotation[i][k]),
+                0..3 => (0..3).for_each(|i| t[i] = rotation[(i, k)]),
                 3..6 => {
                     let mut e = [0.0; 3];
                     e[k - 3] = 1.0;

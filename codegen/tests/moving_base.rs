@@ -166,6 +166,20 @@ fn along(robot: &Robot, q: &[f64], v: &[f64], f: &dyn Fn(&[f64]) -> Vec<f64>) ->
         .collect()
 }
 
+/// `(f(v + d ε) − f(v − d ε)) / 2ε`: the rate along `d` in a vector space.
+fn along_v(v: &[f64], d: &[f64], f: &dyn Fn(&[f64]) -> Vec<f64>) -> Vec<f64> {
+    let eps = 1e-5;
+    let shifted = |s: f64| -> Vec<f64> {
+        let vs: Vec<f64> = v.iter().zip(d).map(|(x, y)| x + s * y).collect();
+        f(&vs)
+    };
+    let (plus, minus) = (shifted(eps), shifted(-eps));
+    plus.iter()
+        .zip(&minus)
+        .map(|(p, m)| (p - m) / (2.0 * eps))
+        .collect()
+}
+
 #[test]
 fn the_functions_agree_with_each_other_and_with_the_motion() {
     for (model, ee) in robots() {
@@ -330,17 +344,7 @@ fn the_derivatives_are_the_rates_along_the_tangent_space() {
                 let id = r.call("inverse_dynamics_derivatives", &[&q, &v, &a]);
                 let rate = along(&r, &q, &d, &|q| r.one("inverse_dynamics", &[q, &v, &a]));
                 assert_close(&what("∂τ/∂q d"), &mat_vec(&id[0], &d), &rate, 1e-7);
-                let dv = 1e-5;
-                let shifted = |s: f64| -> Vec<f64> {
-                    let vs: Vec<f64> = v.iter().zip(&d).map(|(x, y)| x + s * y).collect();
-                    r.one("inverse_dynamics", &[&q, &vs, &a])
-                };
-                let (plus, minus) = (shifted(dv), shifted(-dv));
-                let rate: Vec<f64> = plus
-                    .iter()
-                    .zip(&minus)
-                    .map(|(p, m)| (p - m) / (2.0 * dv))
-                    .collect();
+                let rate = along_v(&v, &d, &|v| r.one("inverse_dynamics", &[&q, v, &a]));
                 assert_close(&what("∂τ/∂v d"), &mat_vec(&id[1], &d), &rate, 1e-7);
                 let dg = r.one("gravity_derivatives", &[&q]);
                 let rate = along(&r, &q, &d, &|q| r.one("gravity", &[q]));
@@ -363,16 +367,7 @@ fn the_derivatives_are_the_rates_along_the_tangent_space() {
                 let fd = r.call("forward_dynamics_derivatives", &[&q, &v, &tau]);
                 let rate = along(&r, &q, &d, &|q| r.one("forward_dynamics", &[q, &v, &tau]));
                 assert_close(&what("∂q̈/∂q d"), &mat_vec(&fd[0], &d), &rate, 1e-6);
-                let shifted = |s: f64| -> Vec<f64> {
-                    let vs: Vec<f64> = v.iter().zip(&d).map(|(x, y)| x + s * y).collect();
-                    r.one("forward_dynamics", &[&q, &vs, &tau])
-                };
-                let (plus, minus) = (shifted(dv), shifted(-dv));
-                let rate: Vec<f64> = plus
-                    .iter()
-                    .zip(&minus)
-                    .map(|(p, m)| (p - m) / (2.0 * dv))
-                    .collect();
+                let rate = along_v(&v, &d, &|v| r.one("forward_dynamics", &[&q, v, &tau]));
                 assert_close(&what("∂q̈/∂v d"), &mat_vec(&fd[1], &d), &rate, 1e-6);
                 assert_close(&what("∂q̈/∂τ = H⁻¹"), &fd[2], &hinv, 1e-9);
             }
