@@ -47,7 +47,7 @@ struct Cli {
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_DOF)]
     max_dof: usize,
     /// The most numbers `eval` prints: samples × (8n² + 15n + 21 + 10nB) for n DoFs and B moving
-    /// bodies (the regressor); on a floating or planar base samples × (2nv² + 15nv + 21).
+    /// bodies (the regressor); on a floating or planar base samples × (8nv² + 15nv + 21).
     #[arg(long, global = true, value_name = "N", default_value_t = DEFAULT_MAX_OUTPUT_VALUES)]
     max_output_values: u64,
     /// Seconds the cargo build of generated code may take before it is stopped.
