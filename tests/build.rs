@@ -420,7 +420,7 @@ fn main() {
         )
         .unwrap();
         // Solo12 on its free flyer in f32 (single.rs) and in 4 lanes (its
-        // lanes against its scalar bits, here).
+        // lanes against its scalar bits, here), a derivative among them.
         if variants {
             let single = format!("{module}_f32");
             let kinds = [
@@ -429,6 +429,7 @@ fn main() {
                 Kind::Gravity,
                 Kind::InverseDynamics,
                 Kind::CentroidalMap,
+                Kind::GravityDerivatives,
             ];
             let file = kinodyn_codegen::Builder::new(&path)
                 .name("Robot")
@@ -471,7 +472,9 @@ fn main() {
                  let b = B::inverse_dynamics_batch(&q, &qd, &qdd);\n\
                  let h = B::mass_matrix_batch(&q);\n\
                  let a = B::centroidal_map_batch(&q);\n\
+                 let dg = B::gravity_derivatives_batch(&q);\n\
                  for lane in 0..4 {{ let k = start + lane;\n\
+                 same(&dg, &B::gravity_derivatives(&s.q[k]), lane);\n\
                  same(&b, &B::inverse_dynamics(&s.q[k], &s.qd[k], &s.qdd[k]), lane);\n\
                  same(&h, &B::mass_matrix(&s.q[k]), lane);\n\
                  same(&a, &B::centroidal_map(&s.q[k]), lane); }}\n\
