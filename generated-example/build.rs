@@ -1,7 +1,11 @@
 //! The build-script route: Panda and UR5 generated into OUT_DIR.
 use kinodyn_codegen::functions::Kind;
 
+#[path = "src/pillar.rs"]
+mod pillar;
+
 fn main() {
+    println!("cargo::rerun-if-changed=src/pillar.rs");
     let out = std::env::var("OUT_DIR").expect("cargo sets OUT_DIR");
     let robots = [
         ("../robots/panda.urdf", "Panda", "panda_hand_tcp"),
@@ -21,8 +25,9 @@ fn main() {
         std::process::exit(1);
     }
     // Scenario (f): the Panda on a planar base (n = 10, a mobile
-    // manipulator), the hand's pose first, then the base heading and the
-    // joints' distance from their range middles.
+    // manipulator), the hand's pose first, then the base heading, the base
+    // kept clear of a pillar (src/pillar.rs) and the joints' distance from
+    // their range middles.
     let mobile = kinodyn_codegen::Builder::new("../robots/panda.urdf")
         .name("PandaMobile")
         .end_effector("panda_hand_tcp")
@@ -30,6 +35,7 @@ fn main() {
         .functions(&[Kind::Fk, Kind::Jacobian, Kind::CenterOfMass])
         .task(kinodyn_codegen::task::TaskKind::Pose)
         .constraint("heading", "q[2]")
+        .constraint("intrusion", &pillar::intrusion())
         .constraint("centring", "joint_limits()")
         .control(&[
             kinodyn_codegen::control::Law::Clik,

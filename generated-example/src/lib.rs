@@ -17,11 +17,14 @@ pub mod panda_control {
 }
 
 /// The Panda on a planar base (`q = [x, y, θ, 7 joints]`, `v` in the base
-/// frame): a pose task, the constraints `heading = q[2]` and
+/// frame): a pose task, the constraints `heading = q[2]`, `intrusion` (the
+/// base kept clear of [`pillar`], see there) and
 /// `centring = joint_limits()`, `clik` and `task_priority` (scenario (f)).
 pub mod panda_mobile {
     include!(concat!(env!("OUT_DIR"), "/panda_mobile.rs"));
 }
+
+pub mod pillar;
 
 /// [`panda_control::PandaControl`]'s task in `f32` with `clik`,
 /// `task_priority` and `computed_torque` (`scalar = f32`).
@@ -93,10 +96,11 @@ pub fn reference_task(
     }
 }
 
-/// The augmented task of [`panda_mobile::PandaMobile`] on the reference: pose, Jacobian (base columns
-/// first) and drift from [`kinodyn::Reference`], the two constraint rows from the
-/// generated `task*` functions (`q[2]` and `joint_limits()`; both rows are
-/// checked against finite differences along the motion in `tests/mobile.rs`).
+/// The augmented task of [`panda_mobile::PandaMobile`] on the reference:
+/// pose, Jacobian (base columns first) and drift from [`kinodyn::Reference`],
+/// the three constraint rows from the generated `task*` functions (`q[2]`,
+/// `intrusion` and `joint_limits()`; every row is checked against finite
+/// differences along the motion in `tests/mobile.rs`).
 pub fn mobile_reference_task(
     reference: &mut kinodyn::Reference,
     ee: usize,
@@ -105,14 +109,15 @@ pub fn mobile_reference_task(
     use kinodyn::nalgebra::{DMatrix, DVector};
     use panda_mobile::PandaMobile as P;
     const N: usize = 10;
+    let (_, _, c) = P::task(q);
     let x = reference.frame_transform(q, ee);
-    let mut jacobian = DMatrix::zeros(8, N);
+    let rows = 6 + c.len();
+    let mut jacobian = DMatrix::zeros(rows, N);
     jacobian
         .rows_mut(0, 6)
         .copy_from(reference.compute_jacobian(q, ee));
-    let (_, _, c) = P::task(q);
     let jc = P::task_jacobian(q);
-    for row in 6..8 {
+    for row in 6..rows {
         for j in 0..N {
             jacobian[(row, j)] = jc[row][j];
         }
@@ -122,7 +127,7 @@ pub fn mobile_reference_task(
         rotation: x.rotation,
         constraints: c.to_vec(),
         jacobian,
-        jdot_qd: DVector::zeros(8),
+        jdot_qd: DVector::zeros(rows),
         task_rows: 6,
         scales: P::TASK_SCALES.to_vec(),
     }

@@ -6,17 +6,31 @@
 //! sideways in 8 s, far beyond the arm's reach from where the base stands:
 //! the base has to carry it. Priority 1 is the hand's pose (exact), priority
 //! 2 the base heading `θ = 0.3` rad (from 0: the base turns, the hand does
-//! not), priority 3 the joints' distance from their
-//! range middles (`joint_limits()`, as small as the rest allows), so the arm
-//! stays folded near its home while the base drives. `q` moves by
-//! `kinodyn::configuration::integrate` (the SE(2) exponential).
+//! not), priority 3 the base's clearance from a pillar (the constraint
+//! `intrusion` of [`generated_example::pillar`], target 0), priority 4 the
+//! joints' distance from their range middles (`joint_limits()`, as small as
+//! the rest allows), so the arm stays folded near its home while the base
+//! drives. `q` moves by `kinodyn::configuration::integrate` (the SE(2)
+//! exponential).
+//!
+//! **The pillar** ([`generated_example::pillar`]). Without it the base's
+//! origin passes 0.198 m from the pillar's axis (at t = 4.50 s): a base disc
+//! of 0.25 m around it would overlap the 0.15 m pillar by 0.20 m. The
+//! pillar's constraint is one-sided, the squared intrusion into a 5 cm band
+//! around the pillar, zero (its row too) while the disc keeps 5 cm away, so
+//! the run is today's until the base arrives; inside the band the row holds
+//! the intrusion and undoes it at the rate `KP_CONSTRAINTS[1]`, the base
+//! slides along the band's edge and the arm makes up for it. A gain of 0
+//! would not disable the row (it would freeze the intrusion instead), so the
+//! run without it is the reference's law on the task with that row left out
+//! (the generated law of today's three levels is that law to 1e-13).
 
 use std::hint::black_box;
 
 use crate::scenarios::{DT, DURATION, HOME, Summary};
 use crate::timing::time_ns;
-use generated_example::mobile_reference_task;
 use generated_example::panda_mobile::PandaMobile as P;
+use generated_example::{mobile_reference_task, pillar};
 use kinodyn::configuration::{BaseKind, integrate};
 use kinodyn::control::reference as law;
 use kinodyn::control::{Gains, Target};
@@ -28,6 +42,21 @@ const N: usize = 10;
 const TRAVEL: [f64; 2] = [1.2, 0.4];
 /// The base heading asked for (rad): the base turns while the hand does not.
 const HEADING: f64 = 0.3;
+/// The gains of the constraints (1/s): heading, pillar, centring.
+const KP_CONSTRAINTS: [f64; 3] = [5.0, 2.0, 1.0];
+/// The row of the pillar's constraint in the augmented task.
+const PILLAR_ROW: usize = 7;
+
+/// The distance of the base's origin from the pillar's axis (m).
+fn pillar_distance(q: &[f64; N]) -> f64 {
+    (q[0] - pillar::AXIS[0]).hypot(q[1] - pillar::AXIS[1])
+}
+
+/// The pillar's constraint value at that distance (`intrusion`, 1 when the
+/// disc touches the pillar): for the run without the pillar's row.
+fn band_intrusion(distance: f64) -> f64 {
+    ((pillar::INFLUENCE - distance).max(0.0) / pillar::MARGIN).powi(2)
+}
 
 /// The configuration the scenario starts in: the base at the origin, the
 /// arm at the Panda's home.
@@ -57,23 +86,24 @@ pub fn mobile_manipulator() -> Summary {
     let mut q = start();
     let (p0, r0, _) = P::task(&q);
     let mut gains = Gains::uniform(50.0, 0.0);
-    gains.kp_constraints = [5.0, 1.0];
+    gains.kp_constraints = KP_CONSTRAINTS;
     let mut summary = Summary {
         key: "f_mobile_manipulator",
-        title: "(f) task priority on a planar base (n = 10): hand pose exact over its 1.26 m path while the base carries it and turns 0.3 rad, joints centred".to_string(),
+        title: "(f) task priority on a planar base (n = 10): hand pose exact over its 1.26 m path while the base carries it, turns 0.3 rad and keeps its disc 5 cm clear of a pillar, joints centred".to_string(),
         joint_limits_respected: true,
         constraint_label: "heading error (rad)",
         ..Summary::default()
     };
     let (mut position, mut orientation, mut heading, mut residual, mut travel) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut distance, mut intrusion) = (Vec::new(), Vec::new());
     let mut states = Vec::new();
     let steps = (DURATION / DT) as usize;
     let mut worst_law = 0.0f64;
     for k in 0..=steps {
         let t = k as f64 * DT;
         let (pd, vd) = hand_at(p0, t);
-        let mut target = Target::at(pd, r0, [HEADING, 0.0]);
+        let mut target = Target::at(pd, r0, [HEADING, 0.0, 0.0]);
         target.velocity[..3].copy_from_slice(&vd);
         let (p, r, c) = P::task(&q);
         let ep = (0..3).map(|i| (p[i] - pd[i]).powi(2)).sum::<f64>().sqrt();
@@ -96,6 +126,8 @@ pub fn mobile_manipulator() -> Summary {
         orientation.push((t, eo));
         heading.push((t, eh));
         travel.push((t, (q[0] * q[0] + q[1] * q[1]).sqrt()));
+        distance.push((t, pillar_distance(&q)));
+        intrusion.push((t, c[1]));
         if k == steps {
             break;
         }
@@ -134,11 +166,23 @@ pub fn mobile_manipulator() -> Summary {
         black_box(law::task_priority(&s, t, &gains));
     });
     let (_, _, c) = P::task(&q);
+    let without = without_pillar_row(p0, r0);
+    let clearance = |d: &[(f64, f64)]| {
+        d.iter().map(|p| p.1).fold(f64::INFINITY, f64::min) - pillar::RADIUS - pillar::FOOTPRINT
+    };
     summary.ns_generated = g;
     summary.ns_reference = r;
     summary.extra = vec![
         ("base travel (m)", (q[0] * q[0] + q[1] * q[1]).sqrt()),
-        ("final joint centring joint_limits()", c[1]),
+        (
+            "min clearance base disc (r 0.25 m) to pillar (m)",
+            clearance(&distance),
+        ),
+        (
+            "the same without the pillar's row (reference law) (m)",
+            clearance(&without),
+        ),
+        ("final joint centring joint_limits()", c[2]),
         ("generated vs reference law, worst", worst_law),
     ];
     summary.curves = vec![
@@ -147,6 +191,51 @@ pub fn mobile_manipulator() -> Summary {
         ("heading error (rad)", heading),
         ("|J_e v − ẋ_e,ref|", residual),
         ("base distance from start (m)", travel),
+        ("pillar band intrusion", intrusion),
+        (
+            "same, no pillar row",
+            without
+                .iter()
+                .map(|&(t, d)| (t, band_intrusion(d)))
+                .collect(),
+        ),
     ];
     summary
+}
+
+/// The run without the pillar's constraint: the reference's task-priority
+/// law on the task with the pillar's row left out (hand, heading,
+/// centring), the same gains and targets. Returns the distance of the base's
+/// origin from the pillar's axis over time.
+fn without_pillar_row(p0: [f64; 3], r0: [[f64; 3]; 3]) -> Vec<(f64, f64)> {
+    let model = <P as Robot<N>>::model();
+    let ee = model
+        .frame_index(P::END_EFFECTOR)
+        .expect("generated for this link");
+    let mut reference = Reference::new(&model);
+    let mut gains = Gains::uniform(50.0, 0.0);
+    gains.kp_constraints = [KP_CONSTRAINTS[0], KP_CONSTRAINTS[2]];
+    let keep: Vec<usize> = (0..9).filter(|&row| row != PILLAR_ROW).collect();
+    let mut q = start();
+    let mut distance = Vec::new();
+    let steps = (DURATION / DT) as usize;
+    for k in 0..=steps {
+        let t = k as f64 * DT;
+        distance.push((t, pillar_distance(&q)));
+        if k == steps {
+            break;
+        }
+        let (pd, vd) = hand_at(p0, t);
+        let mut target = Target::at(pd, r0, [HEADING, 0.0]);
+        target.velocity[..3].copy_from_slice(&vd);
+        let mut s = mobile_reference_task(&mut reference, ee, &q);
+        s.jacobian = s.jacobian.select_rows(&keep);
+        s.jdot_qd = s.jdot_qd.select_rows(&keep);
+        s.constraints.remove(PILLAR_ROW - 6);
+        s.scales.remove(PILLAR_ROW);
+        let (v, _) = law::task_priority(&s, &target, &gains);
+        let v: [f64; N] = std::array::from_fn(|j| v[j]);
+        q = integrate::<N, N>(BaseKind::Planar, &q, &v, DT);
+    }
+    distance
 }

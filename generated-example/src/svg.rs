@@ -16,7 +16,9 @@ pub struct Series<'a> {
     pub points: &'a [(f64, f64)],
 }
 
-const COLORS: [&str; 5] = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e"];
+const COLORS: [&str; 7] = [
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2",
+];
 
 /// Writes `series` as an SVG with a log-scale y axis (values below `floor`
 /// are drawn at `floor`).
