@@ -17,10 +17,13 @@
 //! origin passes 0.198 m from the pillar's axis (at t = 4.50 s): a base disc
 //! of 0.25 m around it would overlap the 0.15 m pillar by 0.20 m. The
 //! pillar's constraint is one-sided, the squared intrusion into a 5 cm band
-//! around the pillar, zero (its row too) while the disc keeps 5 cm away, so
-//! the run is today's until the base arrives; inside the band the row holds
+//! around the pillar, zero (its row too, to rounding) while the disc keeps
+//! 5 cm away, so the run is unchanged until the base reaches the band (at
+//! t = 2.85 s); inside the band the row holds
 //! the intrusion and undoes it at the rate `KP_CONSTRAINTS[1]`, the base
-//! slides along the band's edge and the arm makes up for it. A gain of 0
+//! slides along the band's edge (within 0.32 mm of it) and the arm makes up
+//! for it. Nothing asks the base to leave the edge, so it ends the run there
+//! (at (0.995, 0.384) instead of (0.984, 0.628)). A gain of 0
 //! would not disable the row (it would freeze the intrusion instead), so the
 //! run without it is the reference's law on the task with that row left out
 //! (the generated law of today's three levels is that law to 1e-13).

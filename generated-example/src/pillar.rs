@@ -29,14 +29,16 @@
 //! the last bit.
 //!
 //! Why not a repulsive potential such as `1/d²` driven to 0: a
-//! velocity-level priority row is an equality, `J_c v = −k c`, so any
-//! function that is not zero somewhere prescribes `c(t) = c₀ e^{−kt}` over
-//! the whole run: the base could never come closer to the pillar than where
-//! it starts (0.62 m from the axis here) and, tried on the reference's law,
-//! swings around the pillar's far side, 0.6 m off its path. Inside the band
-//! this row is such an equality too: it holds the intrusion where it is and
-//! undoes it at the rate of its gain, so the base slides along the band's
-//! edge.
+//! velocity-level priority row is an equality, `J_c v = −k c`, so a
+//! function that is nowhere zero prescribes `c(t) = c₀ e^{−kt}` over the
+//! whole run, and a potential of `d` alone then prescribes `d(t)`, growing
+//! from the start. Tried on the reference's law (`1/d²`, `1/d⁴`, `1/d⁸`,
+//! gains 0.1 to 3): the base never came closer to the axis than where it
+//! starts (0.62 m); with `1/d⁴` and gain 0.1 it passed the pillar on its far
+//! side, 0.8 m off its path at t = 3.5 s; with `1/d²` and gains 1 and 3 the
+//! joints left their limits. Inside the band this row is such an equality
+//! too: it holds the intrusion where it is and undoes it at the rate of its
+//! gain, so the base slides along the band's edge.
 
 /// The pillar's axis in the world (m): 0.198 m from the base origin's path
 /// without the pillar, where it passes at t = 4.50 s (base at
