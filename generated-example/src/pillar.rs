@@ -13,20 +13,19 @@
 //! `intrusion = max(0, (INFLUENCE − d) / MARGIN)²`,
 //! `INFLUENCE = RADIUS + FOOTPRINT + MARGIN`,
 //!
-//! written with `max(0, u) = (u + √(u²))/2` (the constraint language has no
-//! `max`): 0 while the disc keeps at least `MARGIN` from the pillar, 1 when
-//! it touches it, at most `(INFLUENCE / MARGIN)²` on the axis. Its gradient
-//! is continuous (the function is C¹), and outside the band value and row
-//! are 0 to rounding (≤ 3e-30: `√(u²) = |u|` exactly, but the generated code
-//! sums `d − |d − INFLUENCE| − INFLUENCE` in another order), which the
+//! written with `max(0, u) ≈ (u + √(u² + ε²))/2`, `ε = 1e-9` m (the
+//! constraint language has no `max`; the `ε²` keeps the square root and its
+//! derivative `u / √(u² + ε²)` finite where `d = INFLUENCE`, so no state
+//! gives a NaN): 0 while the disc keeps at least `MARGIN` from the pillar
+//! (to `ε²/(2|u|)`, below 1e-16 of a band there), 1 when it touches it, at
+//! most `(INFLUENCE / MARGIN)²` on the axis. Its gradient is continuous, and
+//! outside the band value and row are 0 to rounding (≤ 1e-30), which the
 //! constraint levels' damping reduces to nothing: there the row takes no
 //! DoF from the centring below it. Its `TASK_SCALES` entry is the
 //! generator's fallback 1 (the generator samples the gradient with the base
 //! at the origin, outside the band, where it is 0), so the damping compares
 //! `‖J_c N‖` itself with `σ₀`; in units of the band, the row passes
-//! `σ₀ = 0.05` within a fraction of a millimetre of the band's edge. The
-//! derivative divides by `|u|` and is NaN where `d` equals `INFLUENCE` to
-//! the last bit.
+//! `σ₀ = 0.05` within a fraction of a millimetre of the band's edge.
 //!
 //! Why not a repulsive potential such as `1/d²` driven to 0: a
 //! velocity-level priority row is an equality, `J_c v = −k c`, so a
@@ -54,12 +53,18 @@ pub const MARGIN: f64 = 0.05;
 /// axis at which the disc is [`MARGIN`] from the pillar (m).
 pub const INFLUENCE: f64 = RADIUS + FOOTPRINT + MARGIN;
 
+/// `ε²` (m²) under the square root of the constraint's `max(0, u)`.
+pub const SMOOTHING: f64 = 1e-18;
+
 /// The constraint `intrusion` in the constraint language:
-/// `((u + √(u²)) / (2 MARGIN))²` with `u = INFLUENCE − d` (m).
+/// `((u + √(u² + ε²)) / (2 MARGIN))²` with `u = INFLUENCE − d` (m).
 pub fn intrusion() -> String {
     let u = format!(
         "({INFLUENCE:?} - distance(\"panda_link0\", [{:?}, {:?}, 0.0]))",
         AXIS[0], AXIS[1]
     );
-    format!("(({u} + {u}.powi(2).sqrt()) / {:?}).powi(2)", 2.0 * MARGIN)
+    format!(
+        "(({u} + ({u}.powi(2) + {SMOOTHING:?}).sqrt()) / {:?}).powi(2)",
+        2.0 * MARGIN
+    )
 }

@@ -115,8 +115,9 @@ fn constraint_rows_are_the_rates_of_the_constraints() {
 }
 
 /// The pillar's row: `max(0, (INFLUENCE − d)/MARGIN)²` of the distance `d`
-/// of the base's origin from the pillar's axis, 0 to rounding with a row 0
-/// to rounding outside the band, and not zero inside; its `TASK_SCALES`
+/// of the base's origin from the pillar's axis (its `max` smoothed by
+/// `ε² = SMOOTHING`), 0 to rounding with a row 0 to rounding outside the
+/// band, and not zero inside; its `TASK_SCALES`
 /// entry the generator's fallback 1 (the scale configurations have the base
 /// at the origin, outside the band), not a scale of rounding errors.
 #[test]
@@ -137,13 +138,17 @@ fn the_pillar_row_is_the_band_intrusion_and_zero_outside() {
         let d = (q[0] - pillar::AXIS[0]).hypot(q[1] - pillar::AXIS[1]);
         let c = P::task(&q).2[1];
         let row = P::task_jacobian(&q)[7];
-        if d >= pillar::INFLUENCE {
+        let u = pillar::INFLUENCE - d;
+        if u <= -1e-3 {
+            // A millimetre and more outside the band, where `ε²/(2|u|)` is
+            // below 1e-15.
             outside += 1;
             tail = tail.max(c.abs());
             tail_row = tail_row.max(row.iter().fold(0.0, |m, x| m.max(x.abs())));
-        } else {
+        } else if u > 0.0 {
             inside += 1;
-            let want = ((pillar::INFLUENCE - d) / pillar::MARGIN).powi(2);
+            let smooth = (u + (u * u + pillar::SMOOTHING).sqrt()) / 2.0;
+            let want = (smooth / pillar::MARGIN).powi(2);
             assert!((c - want).abs() < 1e-12 * want, "d = {d}: {c} vs {want}");
             assert!(row[..2].iter().any(|&x| x != 0.0));
             // Only the base's translation moves the base's origin.
@@ -151,7 +156,8 @@ fn the_pillar_row_is_the_band_intrusion_and_zero_outside() {
         }
     }
     println!("outside: |c| <= {tail:e}, |row| <= {tail_row:e}");
-    assert!(tail < 1e-28 && tail_row < 1e-28, "{tail:e}, {tail_row:e}");
+    // Rounding, and ε's share (`ε²/(4u²)` in the slope): below 1e-20.
+    assert!(tail < 1e-24 && tail_row < 1e-20, "{tail:e}, {tail_row:e}");
     assert!(
         inside > 150 && outside > 150,
         "{inside} inside, {outside} outside"
