@@ -71,6 +71,16 @@ const FLOATING_GENERIC: [Kind; 8] = [
     Kind::InverseDynamicsDerivatives,
 ];
 
+/// The functions of the looped 60-joint chain and 120-joint tree: those
+/// with a looped form, and the kinematics (unrolled: linear in the size).
+const LOOPED_LARGE: [Kind; 5] = [
+    Kind::Fk,
+    Kind::Jacobian,
+    Kind::Gravity,
+    Kind::InverseDynamics,
+    Kind::NonlinearEffects,
+];
+
 /// The robots whose dynamics derivatives and regressors (groups
 /// `derivatives` and `identification`, off by default) are compiled and
 /// checked too: revolute, prismatic and mimic
@@ -528,6 +538,41 @@ fn main() {
         .file_name("ur5_law_batch.rs")
         .write(&out)
         .unwrap_or_else(|e| panic!("{e}"));
+    // Looped emission (issue #13): the Panda with its Newton–Euler functions
+    // looped (the rest unrolled), and a 60-joint chain and a 120-joint tree
+    // with mimic joints, far beyond what unrolls well.
+    let looped: [(&str, &str, &[Kind]); 3] = [
+        ("robots/panda.urdf", "panda_hand_tcp", &Kind::defaults()),
+        ("tests/fixtures/looped/chain60.urdf", "", &LOOPED_LARGE),
+        ("tests/fixtures/looped/tree120.urdf", "", &LOOPED_LARGE),
+    ];
+    for (rel, ee, kinds) in looped {
+        let path = root.join(rel);
+        let model = kinodyn_model::Model::from_urdf_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let ee = if ee.is_empty() {
+            model.frames.last().expect("a link").name.clone()
+        } else {
+            ee.to_string()
+        };
+        let stem = path.file_stem().unwrap().to_string_lossy().to_lowercase();
+        let module = format!("r_{stem}_looped");
+        let file = kinodyn_codegen::Builder::new(&path)
+            .name("Robot")
+            .end_effector(&ee)
+            .functions(kinds)
+            .emission(kinodyn_codegen::robot::Emission::Looped)
+            .file_name(&format!("{module}.rs"))
+            .write(&out)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let n = model.dof();
+        writeln!(
+            index,
+            "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
+             #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {n}>({rel:?}); }}",
+            file.display().to_string()
+        )
+        .unwrap();
+    }
     std::fs::write(Path::new(&out).join("robots.rs"), index).expect("OUT_DIR is writable");
     std::fs::write(Path::new(&out).join("robustness.rs"), robustness_index)
         .expect("OUT_DIR is writable");

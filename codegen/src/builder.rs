@@ -141,6 +141,15 @@ impl Builder {
         self
     }
 
+    /// Straight-line or looped code (default [`Emission::Auto`]: looped
+    /// where the unrolled function would exceed `max_ops`).
+    ///
+    /// [`Emission::Auto`]: crate::robot::Emission::Auto
+    pub fn emission(mut self, emission: crate::robot::Emission) -> Builder {
+        self.options.spec.emission = emission;
+        self
+    }
+
     /// The largest operation count of one generated function (default
     /// [`crate::robot::DEFAULT_MAX_OPS`]).
     pub fn max_ops(mut self, ops: usize) -> Builder {

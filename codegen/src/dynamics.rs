@@ -34,7 +34,7 @@ pub type UnitTwist = ([f64; 3], [f64; 3]);
 
 /// A body's constant mass properties as graph constants.
 #[derive(Clone, Copy)]
-struct MassProperties {
+pub(crate) struct MassProperties {
     mass: Id,
     first_moment: V3,
     inertia: M3,
@@ -49,6 +49,17 @@ impl MassProperties {
             first_moment: g.v_const(r.first_moment),
             inertia: r.inertia.map(|row| row.map(|x| g.constant(x))),
             inertia_values: r.inertia,
+        }
+    }
+
+    /// Mass properties given as graph nodes (the looped emission's
+    /// variables; `inertia_values`, read by the two-field pass only, zero).
+    pub(crate) fn from_nodes(mass: Id, first_moment: V3, inertia: M3) -> MassProperties {
+        MassProperties {
+            mass,
+            first_moment,
+            inertia,
+            inertia_values: [[0.0; 3]; 3],
         }
     }
 
@@ -131,7 +142,7 @@ fn project_forces_to_root<A: Algebra>(
 /// A spatial force `(f, n)` about a body's origin, expressed in the parent
 /// frame about the parent's origin, with `(R, t)` the body's transform:
 /// `(R·f, R·n + t × R·f)`.
-fn force_to_parent<A: Algebra>(
+pub(crate) fn force_to_parent<A: Algebra>(
     g: &mut A,
     (r, t): Transform<A::S>,
     (f, n): Force<A::S>,
@@ -341,37 +352,15 @@ fn forward_pass<R>(
                 (u_rate[i], w_rate[i]),
             ),
         };
-        let ut = g.m_v(&u_p, t);
-        let at_origin = g.v_add(a_p, ut);
-        let ru = g.mt_v(&r, wu_p);
-        let rw = if two { g.mt_v(&r, ww_p) } else { ru };
-        let ral = g.mt_v(&r, al_p);
-        let mut a = g.mt_v(&r, at_origin);
-        let (ww, al) = match body.kind {
-            JointKind::Prismatic => {
-                let cor = joint_coriolis(g, two, (ru, rw), rates);
-                let cor = g.v_scale(2.0, cor);
-                a = g.v_add(a, cor);
-                if let Some(acc) = pass.joint_acc {
-                    let lin = along_z(g, acc[i]);
-                    a = g.v_add(a, lin);
-                }
-                (rw, ral)
-            }
-            _ => {
-                let spin = along_z(g, rates.1);
-                let w = g.v_add(rw, spin);
-                let cor = joint_coriolis(g, two, (ru, rw), rates);
-                let al = match pass.joint_acc {
-                    Some(acc) => {
-                        let acc = along_z(g, acc[i]);
-                        g.v_add(ral, acc)
-                    }
-                    None => ral,
-                };
-                (w, g.v_add(al, cor))
-            }
+        let parent = Parent {
+            wu: wu_p,
+            ww: ww_p,
+            al: al_p,
+            a: a_p,
+            u: u_p,
         };
+        let acc = pass.joint_acc.map(|acc| acc[i]);
+        let (ww, al, a) = joint_step(g, two, &parent, (r, t), body.kind, rates, acc);
         let wu = match pass.fields {
             Fields::One(_) => ww,
             Fields::Two { u_omega, .. } => u_omega[i],
@@ -391,12 +380,76 @@ fn forward_pass<R>(
     forces
 }
 
+/// What a body's forward Newton–Euler step reads of its parent, in the
+/// parent's frame: the two fields' angular velocities, the angular
+/// acceleration, the origin's acceleration and the acceleration field `U`.
+#[derive(Clone, Copy, Debug)]
+pub struct Parent {
+    /// `ωᵘ`.
+    pub wu: V3,
+    /// `ωʷ`.
+    pub ww: V3,
+    /// `α`.
+    pub al: V3,
+    /// `a`.
+    pub a: V3,
+    /// `U`.
+    pub u: M3,
+}
+
+/// One body's forward Newton–Euler step: from the parent's motion, the
+/// body's transform `(R, t)` (parent ← body) and its joint's rates
+/// `(q̇ᵘ, q̇ʷ)` and acceleration (`None`: zero), the body's `ωʷ`, `α` and
+/// origin acceleration `a`, in its own frame. [`forward_pass`] takes it for
+/// every body; the looped emission traces it once ([`crate::looped`]).
+pub fn joint_step(
+    g: &mut Graph,
+    two: bool,
+    parent: &Parent,
+    (r, t): (M3, V3),
+    kind: JointKind,
+    rates: (Id, Id),
+    acc: Option<Id>,
+) -> (V3, V3, V3) {
+    let ut = g.m_v(&parent.u, t);
+    let at_origin = g.v_add(parent.a, ut);
+    let ru = g.mt_v(&r, parent.wu);
+    let rw = if two { g.mt_v(&r, parent.ww) } else { ru };
+    let ral = g.mt_v(&r, parent.al);
+    let mut a = g.mt_v(&r, at_origin);
+    match kind {
+        JointKind::Prismatic => {
+            let cor = joint_coriolis(g, two, (ru, rw), rates);
+            let cor = g.v_scale(2.0, cor);
+            a = g.v_add(a, cor);
+            if let Some(acc) = acc {
+                let lin = along_z(g, acc);
+                a = g.v_add(a, lin);
+            }
+            (rw, ral, a)
+        }
+        _ => {
+            let spin = along_z(g, rates.1);
+            let w = g.v_add(rw, spin);
+            let cor = joint_coriolis(g, two, (ru, rw), rates);
+            let al = match acc {
+                Some(acc) => {
+                    let acc = along_z(g, acc);
+                    g.v_add(ral, acc)
+                }
+                None => ral,
+            };
+            (w, g.v_add(al, cor), a)
+        }
+    }
+}
+
 /// `U = [α]× + ½([ωᵘ]×[ωʷ]× + [ωʷ]×[ωᵘ]×)`, so that
 /// `U·v = α × v + ½(ωᵘ × (ωʷ × v) + ωʷ × (ωᵘ × v))`: the acceleration field
 /// of the body, formed once from six products and shared by the body's force
 /// and its children's origin accelerations. Its symmetric part is
 /// `½(ωᵘωʷᵀ + ωʷωᵘᵀ) − (ωᵘ·ωʷ)𝟙`.
-fn spin_matrix(g: &mut Graph, al: V3, wu: V3, ww: V3) -> (M3, M3) {
+pub(crate) fn spin_matrix(g: &mut Graph, al: V3, wu: V3, ww: V3) -> (M3, M3) {
     let mut p = [[g.constant(0.0); 3]; 3];
     for a in 0..3 {
         for b in a..3 {
@@ -454,7 +507,7 @@ fn gyroscopic_from_products(g: &mut Graph, inertia: &[[f64; 3]; 3], p: &M3) -> V
 /// velocity-product terms symmetrised between `wu` and `ww` (equal for plain
 /// inverse dynamics): `f = m·a + U·h` (see [`spin_matrix`]),
 /// `n = I·α + ½(ωᵘ×(I·ωʷ) + ωʷ×(I·ωᵘ)) + h×a`.
-fn body_force(
+pub(crate) fn body_force(
     g: &mut Graph,
     mp: &MassProperties,
     wu: V3,

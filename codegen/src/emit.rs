@@ -179,6 +179,33 @@ pub fn lowered_with(
     }
 }
 
+/// A lowered program as statements inside another body (a loop body of
+/// [`crate::looped`]): the `let` bindings of the inputs it reads (input
+/// variable `Var::Input(k)` bound to `inputs(k)`), its statements, and its
+/// outputs as expressions, in order.
+pub(crate) fn straight_line(
+    backend: &dyn Backend,
+    program: &Program,
+    inputs: &dyn Fn(u16) -> TokenStream,
+) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    let names = Names::new(backend, &[], 0, program);
+    let mut stmts: Vec<TokenStream> = program
+        .inputs
+        .iter()
+        .map(|&v| {
+            let Var::Input(k) = v else {
+                unreachable!("a traced step reads its inputs only")
+            };
+            let id = names.var(v);
+            let value = inputs(k);
+            quote! { let #id = #value; }
+        })
+        .collect();
+    stmts.extend(names.body(program));
+    let outputs = program.outputs.iter().map(|o| names.operand(o)).collect();
+    (stmts, outputs)
+}
+
 /// What an output operand is, for [`Backend::output`].
 fn output_kind(r: &Operand) -> OutputKind {
     match (r.value, r.negated) {

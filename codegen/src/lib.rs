@@ -19,6 +19,7 @@ pub mod error;
 pub mod expr;
 pub mod function;
 pub mod functions;
+pub mod looped;
 pub mod options;
 pub mod output;
 pub mod registry;

@@ -12,6 +12,7 @@ use crate::control::ControlSpec;
 use crate::emit;
 use crate::error::{Defect, Where};
 use crate::functions::{Arg, Function, Functions, Kind, Shape};
+use crate::looped;
 use crate::lower::Program;
 use crate::registry::{Group, Size};
 use crate::stats::OpCount;
@@ -53,6 +54,42 @@ pub struct RobotSpec {
     /// root link becomes a floating or planar base body. `None` keeps the
     /// URDF's (fixed, or its floating/planar root joint).
     pub base: Option<kinodyn_model::BaseKind>,
+    /// Straight-line or looped code ([`Emission`]).
+    pub emission: Emission,
+}
+
+/// How a function is emitted: unrolled straight-line code, or loops over
+/// the bodies ([`crate::looped`]) for the functions that have a looped form
+/// (`looped::SERVED`; fixed base, `f64`, no batch).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Emission {
+    /// Unrolled, and looped instead of refused where the unrolled function
+    /// would exceed [`RobotSpec::max_ops`] (the default).
+    #[default]
+    Auto,
+    /// Always unrolled (a function above `max_ops` is refused).
+    Unrolled,
+    /// Looped wherever a looped form exists.
+    Looped,
+}
+
+impl Emission {
+    /// Every choice.
+    pub const ALL: [Emission; 3] = [Emission::Auto, Emission::Unrolled, Emission::Looped];
+
+    /// The option value (`auto`, `unrolled`, `looped`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Emission::Auto => "auto",
+            Emission::Unrolled => "unrolled",
+            Emission::Looped => "looped",
+        }
+    }
+
+    /// The choice called `name`.
+    pub fn from_name(name: &str) -> Option<Emission> {
+        Emission::ALL.into_iter().find(|e| e.name() == name)
+    }
 }
 
 /// The most lanes of a batch.
@@ -162,6 +199,7 @@ impl RobotSpec {
             no_std: false,
             batch: None,
             base: None,
+            emission: Emission::Auto,
         }
     }
 }
@@ -467,9 +505,27 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .map(|f| Program::new(&functions.graph, &f.roots()))
         .collect();
     let counts: Vec<OpCount> = programs.iter().map(OpCount::of_program).collect();
-    for (f, count) in functions.functions.iter().zip(&counts) {
+    // Looped where asked for, or where unrolled would be too large.
+    let loopable =
+        !model.base.kind.is_moving() && spec.scalar == Scalar::F64 && spec.batch.is_none();
+    let looped: Vec<bool> = functions
+        .functions
+        .iter()
+        .zip(&counts)
+        .map(|(f, count)| {
+            let served = Kind::from_name(f.name).is_some_and(looped::serves);
+            loopable
+                && served
+                && match spec.emission {
+                    Emission::Looped => true,
+                    Emission::Auto => count.total() > spec.max_ops,
+                    Emission::Unrolled => false,
+                }
+        })
+        .collect();
+    for ((f, count), &looped) in functions.functions.iter().zip(&counts).zip(&looped) {
         let ops = count.total();
-        if ops > spec.max_ops {
+        if ops > spec.max_ops && !looped {
             return Err(model.error(kinodyn_model::ErrorKind::TooLarge {
                 what: format!(
                     "`{}` would emit {ops} operations, above the limit of {} (rustc needs about a millisecond per operation); leave it out of `functions` or raise `max_ops`",
@@ -481,12 +537,25 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     let n = model.dof();
     let n_lit = proc_macro2::Literal::usize_unsuffixed(n);
     let (nq, nv) = (model.nq(), model.nv());
+    let canon = looped
+        .contains(&true)
+        .then(|| crate::canonical::Canonical::new(&model));
     let mut fns: Vec<TokenStream> = functions
         .functions
         .iter()
         .zip(&programs)
-        .map(|(f, program)| emit::lowered_with(spec.scalar.backend(), program, f, nv, nq))
+        .zip(&looped)
+        .map(|((f, program), &looped)| match (&canon, looped) {
+            (Some(canon), true) => {
+                let kind = Kind::from_name(f.name).expect("a looped function is registered");
+                looped::newton_euler(spec.scalar.backend(), canon, kind, &f.doc)
+            }
+            _ => emit::lowered_with(spec.scalar.backend(), program, f, nv, nq),
+        })
         .collect();
+    if let Some(canon) = &canon {
+        fns.push(looped::table(canon));
+    }
     if let Some(lanes) = spec.batch {
         let batch = crate::backend::Batch {
             inner: spec.scalar.backend(),
@@ -652,8 +721,15 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         ));
     }
     header.push("Operation counts:".to_string());
-    for (f, count) in functions.functions.iter().zip(&counts) {
-        header.push(format!("  {:<18} {count}", f.name));
+    for ((f, count), &looped) in functions.functions.iter().zip(&counts).zip(&looped) {
+        if looped {
+            header.push(format!(
+                "  {:<18} looped over the bodies (unrolled it would be {count})",
+                f.name
+            ));
+        } else {
+            header.push(format!("  {:<18} {count}", f.name));
+        }
     }
     Ok(RobotCode {
         name,

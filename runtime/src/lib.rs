@@ -84,6 +84,7 @@ pub mod batch;
 pub mod configuration;
 pub mod control;
 pub mod left_out;
+pub mod looped;
 pub mod math;
 pub mod real;
 

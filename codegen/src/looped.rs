@@ -1,0 +1,381 @@
+//! Looped emission: a function as loops over the robot's bodies instead of
+//! straight-line code, for robots too large to unroll (issue #13; the plan
+//! in docs/DESIGN.md).
+//!
+//! The per-body step of an algorithm is the one [`crate::dynamics`] runs for
+//! every body when it unrolls ([`dynamics::joint_step`], `spin_matrix`,
+//! `body_force`, `force_to_parent`), here called once on a graph of its own
+//! with every input a variable (`Var::Input` slots: the parent's state, the
+//! body's placement, the joint's sine and cosine, its rates, its mass
+//! properties), simplified and lowered like any function, and printed as the
+//! body of a loop over a `const` table of the bodies
+//! (`LOOPED_BODIES: [kinodyn::looped::Body; B]`, an associated constant of
+//! the robot). One trace per joint kind (revolute, prismatic) and per
+//! variant of the pass (τ, `C q̇ + g`, `g`); the loop chooses by the table's
+//! `prismatic` flag.
+//!
+//! Served so far: `inverse_dynamics`, `nonlinear_effects` and `gravity` on
+//! a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
+//! the base at rest or accelerating at `−g`) live on the stack; no
+//! allocation, and the table's indices are within its arrays by
+//! construction, so no index check can fail.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::backend::Backend;
+use crate::canonical::Canonical;
+use crate::dynamics::{self, MassProperties, Parent};
+use crate::emit;
+use crate::expr::{Graph, Id, Var};
+use crate::functions::Kind;
+use crate::lower::Program;
+use crate::vec3::{M3, V3};
+use kinodyn_model::JointKind;
+
+/// The functions with a looped form.
+pub const SERVED: [Kind; 3] = [Kind::InverseDynamics, Kind::NonlinearEffects, Kind::Gravity];
+
+/// Whether `kind` has a looped form.
+pub fn serves(kind: Kind) -> bool {
+    SERVED.contains(&kind)
+}
+
+/// A traced step's inputs: each a `Var::Input` slot bound, in the loop, to
+/// a Rust expression.
+struct Trace {
+    graph: Graph,
+    slots: Vec<TokenStream>,
+}
+
+impl Trace {
+    fn new() -> Trace {
+        Trace {
+            graph: Graph::new(),
+            slots: Vec::new(),
+        }
+    }
+
+    /// A scalar input read as `expr`.
+    fn input(&mut self, expr: TokenStream) -> Id {
+        let slot = self.slots.len() as u16;
+        self.slots.push(expr);
+        self.graph.var(Var::Input(slot))
+    }
+
+    /// A vector input read as `name[0..3]`.
+    fn vector(&mut self, name: &TokenStream) -> V3 {
+        [0, 1, 2].map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            self.input(quote! { #name[#k] })
+        })
+    }
+
+    /// A matrix input read as `name[row][col]`.
+    fn matrix(&mut self, name: &TokenStream) -> M3 {
+        [0, 1, 2].map(|r| {
+            let r = Literal::usize_unsuffixed(r);
+            self.vector(&quote! { #name[#r] })
+        })
+    }
+
+    /// The step lowered and printed: the statements, and the outputs
+    /// assigned to `targets` (one place per output, in order).
+    fn emit(
+        &self,
+        backend: &dyn Backend,
+        roots: &[Id],
+        targets: &[TokenStream],
+    ) -> (TokenStream, bool) {
+        let program = Program::new(&self.graph, roots);
+        let (stmts, outputs) =
+            emit::straight_line(backend, &program, &|k| self.slots[usize::from(k)].clone());
+        let assign = targets
+            .iter()
+            .zip(outputs)
+            .map(|(t, v)| quote! { #t = #v; });
+        (quote! { #(#stmts)* #(#assign)* }, program.mul_adds() > 0)
+    }
+}
+
+/// Which Newton–Euler terms a pass has (τ, `C q̇ + g`, `g`).
+#[derive(Clone, Copy)]
+struct Terms {
+    velocity: bool,
+    accelerate: bool,
+}
+
+impl Terms {
+    fn of(kind: Kind) -> Terms {
+        match kind {
+            Kind::InverseDynamics => Terms {
+                velocity: true,
+                accelerate: true,
+            },
+            Kind::NonlinearEffects => Terms {
+                velocity: true,
+                accelerate: false,
+            },
+            _ => Terms {
+                velocity: false,
+                accelerate: false,
+            },
+        }
+    }
+}
+
+/// `[a, b, c]` of each place's three entries, for assignments.
+fn places(name: &str, index: &TokenStream, len: usize) -> Vec<TokenStream> {
+    let name = format_ident!("{}", name);
+    (0..len)
+        .map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { #name[#index][#k] }
+        })
+        .collect()
+}
+
+/// The places of a 3 × 3 state `name[index][r][c]`, row-major.
+fn matrix_places(name: &str, index: &TokenStream) -> Vec<TokenStream> {
+    let name = format_ident!("{}", name);
+    (0..9)
+        .map(|k| {
+            let (r, c) = (
+                Literal::usize_unsuffixed(k / 3),
+                Literal::usize_unsuffixed(k % 3),
+            );
+            quote! { #name[#index][#r][#c] }
+        })
+        .collect()
+}
+
+/// The forward step of one joint kind, traced: reads the parent's state
+/// (`w`, `al`, `a`, `u` at `p`), the body's table entry `b`, the joint's
+/// `s`, `c` (revolute) or `theta` (prismatic), `rate`, `acc`; writes the
+/// body's state at `i`, its force `f`, `n` and its transform `rot`, `tr`.
+fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let p = quote! { p };
+    let parent = Parent {
+        wu: [t.graph.constant(0.0); 3],
+        ww: t.vector(&quote! { w[#p] }),
+        al: t.vector(&quote! { al[#p] }),
+        a: t.vector(&quote! { a[#p] }),
+        u: t.matrix(&quote! { u[#p] }),
+    };
+    let parent = Parent {
+        wu: parent.ww,
+        ..parent
+    };
+    let placement = t.matrix(&quote! { b.rotation });
+    let origin = t.vector(&quote! { b.translation });
+    let local = match kind {
+        JointKind::Prismatic => {
+            let theta = t.input(quote! { theta });
+            let g = &mut t.graph;
+            let axis = [placement[0][2], placement[1][2], placement[2][2]];
+            let shift = g.v_mul(theta, axis);
+            (placement, g.v_add(origin, shift))
+        }
+        _ => {
+            let s = t.input(quote! { s });
+            let c = t.input(quote! { c });
+            let g = &mut t.graph;
+            let one = g.constant(1.0);
+            let zero = g.constant(0.0);
+            let ns = g.neg(s);
+            let rz = [[c, ns, zero], [s, c, zero], [zero, zero, one]];
+            (g.m_m(&placement, &rz), origin)
+        }
+    };
+    let rate = if terms.velocity {
+        t.input(quote! { rate })
+    } else {
+        t.graph.constant(0.0)
+    };
+    let acc = terms.accelerate.then(|| t.input(quote! { acc }));
+    let mass = t.input(quote! { b.mass });
+    let first_moment = t.vector(&quote! { b.first_moment });
+    let inertia = t.matrix(&quote! { b.inertia });
+    let g = &mut t.graph;
+    let (ww, al, a) = dynamics::joint_step(g, false, &parent, local, kind, (rate, rate), acc);
+    let (u, products) = dynamics::spin_matrix(g, al, ww, ww);
+    let mp = MassProperties::from_nodes(mass, first_moment, inertia);
+    let (f, n) = dynamics::body_force(g, &mp, ww, ww, al, a, (&u, &products));
+    let mut roots: Vec<Id> = Vec::new();
+    roots.extend(ww);
+    roots.extend(al);
+    roots.extend(a);
+    roots.extend(u.iter().flatten());
+    roots.extend(f);
+    roots.extend(n);
+    roots.extend(local.0.iter().flatten());
+    roots.extend(local.1);
+    let i = quote! { i };
+    let mut targets = places("w", &i, 3);
+    targets.extend(places("al", &i, 3));
+    targets.extend(places("a", &i, 3));
+    targets.extend(matrix_places("u", &i));
+    targets.extend(places("f", &i, 3));
+    targets.extend(places("n", &i, 3));
+    targets.extend(matrix_places("rot", &i));
+    targets.extend(places("tr", &i, 3));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The backward step, traced: the body's force (`f`, `n` at `i`, about its
+/// origin) carried to its parent's frame and origin, added at `p`.
+fn backward_step(backend: &dyn Backend) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let f = t.vector(&quote! { f[#i] });
+    let n = t.vector(&quote! { n[#i] });
+    let r = t.matrix(&quote! { rot[#i] });
+    let tr = t.vector(&quote! { tr[#i] });
+    let fp0 = t.vector(&quote! { f[p] });
+    let np0 = t.vector(&quote! { n[p] });
+    let g = &mut t.graph;
+    let (fp, np) = dynamics::force_to_parent(g, (r, tr), (f, n));
+    let fsum = g.v_add(fp0, fp);
+    let nsum = g.v_add(np0, np);
+    let roots: Vec<Id> = fsum.into_iter().chain(nsum).collect();
+    let p = quote! { p };
+    let mut targets = places("f", &p, 3);
+    targets.extend(places("n", &p, 3));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The robot's body table, `LOOPED_BODIES` (an associated constant).
+pub fn table(canon: &Canonical) -> TokenStream {
+    let b = canon.bodies.len();
+    let count = Literal::usize_unsuffixed(b);
+    let lit = |x: f64| emit::literal(x);
+    let v = |x: [f64; 3]| {
+        let x = x.map(lit);
+        quote! { [#(#x),*] }
+    };
+    let m = |x: [[f64; 3]; 3]| {
+        let rows = x.map(v);
+        quote! { [#(#rows),*] }
+    };
+    let rows = canon.bodies.iter().map(|body| {
+        let parent = Literal::usize_unsuffixed(body.parent.unwrap_or(b));
+        let dof = Literal::usize_unsuffixed(body.dof);
+        let (multiplier, offset) = (lit(body.multiplier), lit(body.offset));
+        let prismatic = body.kind == JointKind::Prismatic;
+        let (rotation, translation) = (m(body.rotation), v(body.translation));
+        let (mass, first_moment, inertia) = (lit(body.mass), v(body.first_moment), m(body.inertia));
+        quote! {
+            ::kinodyn::looped::Body {
+                parent: #parent,
+                dof: #dof,
+                multiplier: #multiplier,
+                offset: #offset,
+                prismatic: #prismatic,
+                rotation: #rotation,
+                translation: #translation,
+                mass: #mass,
+                first_moment: #first_moment,
+                inertia: #inertia,
+            }
+        }
+    });
+    quote! {
+        /// The bodies of the looped functions, in the generator's canonical
+        /// frames (`kinodyn::looped`).
+        #[doc(hidden)]
+        pub const LOOPED_BODIES: [::kinodyn::looped::Body; #count] = [#(#rows),*];
+    }
+}
+
+/// A looped Newton–Euler function: `inverse_dynamics`, `nonlinear_effects`
+/// or `gravity`, with the signature and doc of its registry entry.
+pub fn newton_euler(
+    backend: &dyn Backend,
+    canon: &Canonical,
+    kind: Kind,
+    doc: &str,
+) -> TokenStream {
+    let terms = Terms::of(kind);
+    let b = canon.bodies.len();
+    let n = canon.dof;
+    let (bl, nl) = (Literal::usize_unsuffixed(b), Literal::usize_unsuffixed(n));
+    let (revolute, fused_r) = forward_step(backend, JointKind::Revolute, terms);
+    let (prismatic, fused_p) = forward_step(backend, JointKind::Prismatic, terms);
+    let (backward, fused_b) = backward_step(backend);
+    let prelude = if fused_r || fused_p || fused_b {
+        backend.mul_add_prelude()
+    } else {
+        TokenStream::new()
+    };
+    let name = format_ident!("{}", kind.name());
+    let gravity = canon.gravity.map(|x| emit::literal(-x));
+    let mut params = vec![quote! { q: &[f64; #nl] }];
+    let rate = if terms.velocity {
+        params.push(quote! { qd: &[f64; #nl] });
+        quote! { let rate = b.multiplier * qd[b.dof]; }
+    } else {
+        TokenStream::new()
+    };
+    let acc = if terms.accelerate {
+        params.push(quote! { qdd: &[f64; #nl] });
+        quote! { let acc = b.multiplier * qdd[b.dof]; }
+    } else {
+        TokenStream::new()
+    };
+    let output = if kind == Kind::Gravity {
+        format_ident!("gravity")
+    } else {
+        format_ident!("tau")
+    };
+    let doc = format!(
+        " {} Looped over the {b} bodies of `LOOPED_BODIES` (the per-body step traced once and simplified; `emission = looped`).",
+        crate::text::comment(doc)
+    );
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m)."]
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names)]
+        #[must_use]
+        pub fn #name(#(#params),*) -> [f64; #nl] {
+            #prelude
+            const B: usize = #bl;
+            let bodies = &Self::LOOPED_BODIES;
+            // Per body, its frame: ω, α, the origin's acceleration, the
+            // acceleration field U, the force (f, n) about its origin, and its
+            // transform (parent ← body); entry B is the base.
+            let mut w = [[0.0f64; 3]; B + 1];
+            let mut al = [[0.0f64; 3]; B + 1];
+            let mut a = [[0.0f64; 3]; B + 1];
+            let mut u = [[[0.0f64; 3]; 3]; B + 1];
+            let mut f = [[0.0f64; 3]; B + 1];
+            let mut n = [[0.0f64; 3]; B + 1];
+            let mut rot = [[[0.0f64; 3]; 3]; B];
+            let mut tr = [[0.0f64; 3]; B];
+            a[B] = [#(#gravity),*];
+            for i in 0..B {
+                let b = &bodies[i];
+                let p = b.parent;
+                let theta = b.multiplier * q[b.dof] + b.offset;
+                #rate
+                #acc
+                if b.prismatic {
+                    #prismatic
+                } else {
+                    let (s, c) = ::kinodyn::math::sin_cos(theta);
+                    #revolute
+                }
+            }
+            let mut #output = [0.0f64; #nl];
+            for i in (0..B).rev() {
+                let b = &bodies[i];
+                let p = b.parent;
+                let along = if b.prismatic { f[i][2] } else { n[i][2] };
+                #output[b.dof] += b.multiplier * along;
+                #backward
+            }
+            #output
+        }
+    }
+}
