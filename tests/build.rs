@@ -73,12 +73,14 @@ const FLOATING_GENERIC: [Kind; 8] = [
 
 /// The functions of the looped 60-joint chain and 120-joint tree: those
 /// with a looped form, and the kinematics (unrolled: linear in the size).
-const LOOPED_LARGE: [Kind; 5] = [
+const LOOPED_LARGE: [Kind; 7] = [
     Kind::Fk,
     Kind::Jacobian,
+    Kind::MassMatrix,
     Kind::Gravity,
     Kind::InverseDynamics,
     Kind::NonlinearEffects,
+    Kind::ForwardDynamics,
 ];
 
 /// The robots whose dynamics derivatives and regressors (groups
@@ -538,8 +540,8 @@ fn main() {
         .file_name("ur5_law_batch.rs")
         .write(&out)
         .unwrap_or_else(|e| panic!("{e}"));
-    // Looped emission (issue #13): the Panda with its Newton–Euler functions
-    // looped (the rest unrolled), and a 60-joint chain and a 120-joint tree
+    // Looped emission (issue #13): the Panda with its Newton–Euler, mass-matrix
+    // and forward-dynamics functions looped (the rest unrolled), and a 60-joint chain and a 120-joint tree
     // with mimic joints, far beyond what unrolls well.
     let looped: [(&str, &str, &[Kind]); 3] = [
         ("robots/panda.urdf", "panda_hand_tcp", &Kind::defaults()),
@@ -565,10 +567,12 @@ fn main() {
             .write(&out)
             .unwrap_or_else(|e| panic!("{e}"));
         let n = model.dof();
+        // The chain's H is ill-conditioned: see `check_robot_within`.
+        let tolerance = if stem == "chain60" { 1e-9 } else { 1e-10 };
         writeln!(
             index,
             "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
-             #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {n}>({rel:?}); }}",
+             #[test] fn {module}_matches_reference() {{ check_robot_within::<{module}::Robot, {n}>({rel:?}, {tolerance:?}); }}",
             file.display().to_string()
         )
         .unwrap();

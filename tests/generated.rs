@@ -6,7 +6,14 @@ use kinodyn::{Robot, Samples, Tolerance, check, check_nq};
 use kinodyn_tests::median_ns;
 
 fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
-    let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
+    check_robot_within::<R, N>(name, 1e-10);
+}
+
+/// [`check_robot`] to another tolerance (the 60-joint chain's forward
+/// dynamics: its `H` is ill-conditioned enough that the two engines'
+/// different algorithms, LTDL of `H` and ABA, differ by 3e-10).
+fn check_robot_within<R: Robot<N>, const N: usize>(name: &str, tolerance: f64) {
+    let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(tolerance));
     assert!(report.passed(), "{name}\n{report}");
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
     kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);

@@ -1,4 +1,4 @@
-//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--batch L] [--no-std] [--task
+//! `kinodyn gen URDF --ee LINK [--name Name] [--gravity x,y,z] [--functions ...] [--scalar f32] [--batch L] [--emission looped] [--no-std] [--task
 //! position|pose] [--constraint NAME=EXPR]... [--control LIST] [--max-ops N] [--joint-order ORDER] [-o FILE.rs]`.
 
 use std::path::Path;
@@ -32,6 +32,8 @@ pub struct Options<'a> {
     pub batch: Option<usize>,
     /// `--base`, when given.
     pub base: Option<kinodyn_codegen::model::BaseKind>,
+    /// `--emission`.
+    pub emission: kinodyn_codegen::robot::Emission,
     /// Without the trait impls, for a `#![no_std]` crate.
     pub no_std: bool,
     /// The end-effector task of the control laws (`None`: pose when any
@@ -67,6 +69,7 @@ pub fn run(opts: &Options) -> Result<()> {
     spec.scalar = opts.scalar;
     spec.batch = opts.batch;
     spec.base = opts.base;
+    spec.emission = opts.emission;
     spec.no_std = opts.no_std;
     if let Some(kinds) = opts.functions {
         spec.functions = kinds.to_vec();

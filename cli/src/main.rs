@@ -139,6 +139,11 @@ enum Cmd {
         /// [default: the URDF's].
         #[arg(long, value_name = "BASE", value_parser = robot::parse_base)]
         base: Option<kinodyn_codegen::model::BaseKind>,
+        /// Straight-line or looped code: auto (unrolled, looped instead of refused above
+        /// --max-ops), unrolled, or looped (every function with a looped form:
+        /// inverse_dynamics, nonlinear_effects, gravity; fixed base, f64).
+        #[arg(long, value_name = "HOW", default_value = "auto", value_parser = robot::parse_emission)]
+        emission: kinodyn_codegen::robot::Emission,
         /// Code for a #![no_std] crate (kinodyn without its std feature): the inherent
         /// functions and constants only, no kinodyn::Robot impl.
         #[arg(long)]
@@ -388,6 +393,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             scalar,
             batch,
             base,
+            emission,
             no_std,
             task,
             constraints,
@@ -404,6 +410,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             scalar: *scalar,
             batch: *batch,
             base: *base,
+            emission: *emission,
             no_std: *no_std,
             task: *task,
             constraints,

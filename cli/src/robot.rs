@@ -235,6 +235,18 @@ pub fn parse_scalar(text: &str) -> std::result::Result<kinodyn_codegen::robot::S
     })
 }
 
+/// `auto`, `unrolled` or `looped` → the emission (clap value parser).
+pub fn parse_emission(text: &str) -> std::result::Result<kinodyn_codegen::robot::Emission, String> {
+    use kinodyn_codegen::robot::Emission;
+    let name = text.trim();
+    Emission::from_name(name).ok_or_else(|| {
+        format!(
+            "unknown emission \"{}\" (auto, unrolled or looped)",
+            shown_name(name)
+        )
+    })
+}
+
 /// `fixed`, `floating` or `planar` → the base (clap value parser), the
 /// macro's `base = …`.
 pub fn parse_base(text: &str) -> std::result::Result<kinodyn_codegen::model::BaseKind, String> {

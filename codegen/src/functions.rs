@@ -192,6 +192,29 @@ impl Functions {
         })
     }
 
+    /// The signature of `kind` (name, doc, arguments, output shapes) with
+    /// no roots: a function emitted another way than from this graph (the
+    /// looped emission), for the trait impls and the header.
+    pub fn signature(&self, kind: Kind, ee: &str) -> Function {
+        let entry = kind.entry();
+        Function {
+            ret: Ret::Arrays,
+            name: entry.name,
+            doc: entry.doc_for(ee, self.dof),
+            notes: Vec::new(),
+            args: entry.params.iter().map(|&p| Arg::from(p)).collect(),
+            outputs: entry
+                .outputs
+                .iter()
+                .map(|&(name, dims)| Output {
+                    name,
+                    shape: dims.shape(&self.sizes),
+                    roots: Vec::new(),
+                })
+                .collect(),
+        }
+    }
+
     /// The function called `name`.
     pub fn get(&self, name: &str) -> Option<&Function> {
         self.functions.iter().find(|f| f.name == name)

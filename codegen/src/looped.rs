@@ -14,8 +14,12 @@
 //! variant of the pass (τ, `C q̇ + g`, `g`); the loop chooses by the table's
 //! `prismatic` flag.
 //!
-//! Served so far: `inverse_dynamics`, `nonlinear_effects` and `gravity` on
-//! a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
+//! Served so far: `inverse_dynamics`, `nonlinear_effects`, `gravity`,
+//! `mass_matrix` (the composite-rigid-body algorithm: composites summed
+//! leaves to root, then each body's unit momentum carried up its path) and
+//! `forward_dynamics` (`H q̈ = τ − C q̇ − g`, `H` factorised from the last row
+//! up as `Lᵀ D L`, skipping the entries that are exactly zero: no fill-in on
+//! a tree, so `O(n d²)` for depth `d`), on a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
 //! the base at rest or accelerating at `−g`) live on the stack; no
 //! allocation, and the table's indices are within its arrays by
 //! construction, so no index check can fail.
@@ -30,11 +34,18 @@ use crate::emit;
 use crate::expr::{Graph, Id, Var};
 use crate::functions::Kind;
 use crate::lower::Program;
+use crate::mass;
 use crate::vec3::{M3, V3};
 use kinodyn_model::JointKind;
 
 /// The functions with a looped form.
-pub const SERVED: [Kind; 3] = [Kind::InverseDynamics, Kind::NonlinearEffects, Kind::Gravity];
+pub const SERVED: [Kind; 5] = [
+    Kind::MassMatrix,
+    Kind::Gravity,
+    Kind::InverseDynamics,
+    Kind::NonlinearEffects,
+    Kind::ForwardDynamics,
+];
 
 /// Whether `kind` has a looped form.
 pub fn serves(kind: Kind) -> bool {
@@ -167,27 +178,7 @@ fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenS
         wu: parent.ww,
         ..parent
     };
-    let placement = t.matrix(&quote! { b.rotation });
-    let origin = t.vector(&quote! { b.translation });
-    let local = match kind {
-        JointKind::Prismatic => {
-            let theta = t.input(quote! { theta });
-            let g = &mut t.graph;
-            let axis = [placement[0][2], placement[1][2], placement[2][2]];
-            let shift = g.v_mul(theta, axis);
-            (placement, g.v_add(origin, shift))
-        }
-        _ => {
-            let s = t.input(quote! { s });
-            let c = t.input(quote! { c });
-            let g = &mut t.graph;
-            let one = g.constant(1.0);
-            let zero = g.constant(0.0);
-            let ns = g.neg(s);
-            let rz = [[c, ns, zero], [s, c, zero], [zero, zero, one]];
-            (g.m_m(&placement, &rz), origin)
-        }
-    };
+    let local = local_transform(&mut t, kind);
     let rate = if terms.velocity {
         t.input(quote! { rate })
     } else {
@@ -288,94 +279,396 @@ pub fn table(canon: &Canonical) -> TokenStream {
     }
 }
 
-/// A looped Newton–Euler function: `inverse_dynamics`, `nonlinear_effects`
-/// or `gravity`, with the signature and doc of its registry entry.
-pub fn newton_euler(
-    backend: &dyn Backend,
-    canon: &Canonical,
-    kind: Kind,
-    doc: &str,
-) -> TokenStream {
-    let terms = Terms::of(kind);
+/// The joint transform step, traced: `rot`, `tr` at `i` (parent ← body)
+/// from the table entry `b` and the joint's `s`, `c` or `theta`.
+fn transform_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let local = local_transform(&mut t, kind);
+    let roots: Vec<Id> = local.0.iter().flatten().copied().chain(local.1).collect();
+    let i = quote! { i };
+    let mut targets = matrix_places("rot", &i);
+    targets.extend(places("tr", &i, 3));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The body's transform (parent ← body) on the trace, from `b.rotation`,
+/// `b.translation` and the joint's `s`, `c` (revolute) or `theta`.
+fn local_transform(t: &mut Trace, kind: JointKind) -> (M3, V3) {
+    let placement = t.matrix(&quote! { b.rotation });
+    let origin = t.vector(&quote! { b.translation });
+    match kind {
+        JointKind::Prismatic => {
+            let theta = t.input(quote! { theta });
+            let g = &mut t.graph;
+            let axis = [placement[0][2], placement[1][2], placement[2][2]];
+            let shift = g.v_mul(theta, axis);
+            (placement, g.v_add(origin, shift))
+        }
+        _ => {
+            let s = t.input(quote! { s });
+            let c = t.input(quote! { c });
+            let g = &mut t.graph;
+            let one = g.constant(1.0);
+            let zero = g.constant(0.0);
+            let ns = g.neg(s);
+            let rz = [[c, ns, zero], [s, c, zero], [zero, zero, one]];
+            (g.m_m(&placement, &rz), origin)
+        }
+    }
+}
+
+/// The composite step, traced: body `i`'s composite (`cm`, `ch`, `ci`)
+/// moved into its parent's frame by `rot`, `tr` and added to `p`'s.
+fn composite_step(backend: &dyn Backend) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let p = quote! { p };
+    let m = t.input(quote! { cm[#i] });
+    let h = t.vector(&quote! { ch[#i] });
+    let inertia = t.matrix(&quote! { ci[#i] });
+    let r = t.matrix(&quote! { rot[#i] });
+    let tr = t.vector(&quote! { tr[#i] });
+    let pm = t.input(quote! { cm[#p] });
+    let ph = t.vector(&quote! { ch[#p] });
+    let pi = t.matrix(&quote! { ci[#p] });
+    let g = &mut t.graph;
+    let moved = mass::shift_mass_properties(g, (m, h, inertia), (&r, tr));
+    let mut roots = vec![g.add(pm, moved.0)];
+    roots.extend(g.v_add(ph, moved.1));
+    for r in 0..3 {
+        for c in 0..3 {
+            roots.push(g.add(pi[r][c], moved.2[r][c]));
+        }
+    }
+    let mut targets = vec![quote! { cm[#p] }];
+    targets.extend(places("ch", &p, 3));
+    targets.extend(matrix_places("ci", &p));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The unit momentum of body `i`'s composite for a unit rate of its joint
+/// (`fv`, `nv`, body frame), traced per joint kind.
+fn momentum_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let m = t.input(quote! { cm[#i] });
+    let h = t.vector(&quote! { ch[#i] });
+    let inertia = t.matrix(&quote! { ci[#i] });
+    let g = &mut t.graph;
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    let ez = [zero, zero, one];
+    let (f, n) = match kind {
+        JointKind::Prismatic => ([zero, zero, m], g.cross(h, ez)),
+        _ => (
+            g.cross(ez, h),
+            [inertia[0][2], inertia[1][2], inertia[2][2]],
+        ),
+    };
+    let roots: Vec<Id> = f.into_iter().chain(n).collect();
+    let targets: Vec<TokenStream> = (0..3)
+        .map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { fv[#k] }
+        })
+        .chain((0..3).map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { nv[#k] }
+        }))
+        .collect();
+    t.emit(backend, &roots, &targets)
+}
+
+/// A force (`fv`, `nv`) about body `k`'s origin carried to its parent's
+/// frame and origin (`rot`, `tr` at `k`), traced.
+fn carry_step(backend: &dyn Backend) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let k = quote! { k };
+    let f = t.vector(&quote! { fv });
+    let n = t.vector(&quote! { nv });
+    let r = t.matrix(&quote! { rot[#k] });
+    let tr = t.vector(&quote! { tr[#k] });
+    let (fp, np) = dynamics::force_to_parent(&mut t.graph, (r, tr), (f, n));
+    let roots: Vec<Id> = fp.into_iter().chain(np).collect();
+    let targets: Vec<TokenStream> = (0..3)
+        .map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { fv[#k] }
+        })
+        .chain((0..3).map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { nv[#k] }
+        }))
+        .collect();
+    t.emit(backend, &roots, &targets)
+}
+
+/// Statements of the looped composite-rigid-body algorithm: `h`, the
+/// `n × n` mass matrix, from `q` (and the joint transforms `rot`, `tr`).
+fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
+    let nl = Literal::usize_unsuffixed(n);
+    let (rev, f1) = transform_step(backend, JointKind::Revolute);
+    let (pri, f2) = transform_step(backend, JointKind::Prismatic);
+    let (composite, f3) = composite_step(backend);
+    let (mom_rev, f4) = momentum_step(backend, JointKind::Revolute);
+    let (mom_pri, f5) = momentum_step(backend, JointKind::Prismatic);
+    let (carry, f6) = carry_step(backend);
+    let body = quote! {
+        let mut rot = [[[0.0f64; 3]; 3]; B];
+        let mut tr = [[0.0f64; 3]; B];
+        // Composite mass, first moment and inertia of each subtree, in its
+        // root body's frame (entry B collects the base's, unused).
+        let mut cm = [0.0f64; B + 1];
+        let mut ch = [[0.0f64; 3]; B + 1];
+        let mut ci = [[[0.0f64; 3]; 3]; B + 1];
+        for i in 0..B {
+            let b = &bodies[i];
+            let theta = b.multiplier * q[b.dof] + b.offset;
+            if b.prismatic {
+                #pri
+            } else {
+                let (s, c) = ::kinodyn::math::sin_cos(theta);
+                #rev
+            }
+            cm[i] = b.mass;
+            ch[i] = b.first_moment;
+            ci[i] = b.inertia;
+        }
+        for i in (0..B).rev() {
+            let p = bodies[i].parent;
+            #composite
+        }
+        let mut h = [[0.0f64; #nl]; #nl];
+        for i in 0..B {
+            let b = &bodies[i];
+            let mut fv = [0.0f64; 3];
+            let mut nv = [0.0f64; 3];
+            if b.prismatic {
+                #mom_pri
+            } else {
+                #mom_rev
+            }
+            // Up the path: H[i's DoF][k's DoF] is the momentum along k's axis.
+            let mut k = i;
+            loop {
+                let o = &bodies[k];
+                let along = if o.prismatic { fv[2] } else { nv[2] };
+                let weighted = b.multiplier * o.multiplier * along;
+                h[b.dof][o.dof] += weighted;
+                if k != i {
+                    h[o.dof][b.dof] += weighted;
+                }
+                if o.parent == B {
+                    break;
+                }
+                #carry
+                k = o.parent;
+            }
+        }
+    };
+    (body, f1 || f2 || f3 || f4 || f5 || f6)
+}
+
+/// A looped `mass_matrix` or `forward_dynamics`.
+fn composite(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) -> TokenStream {
     let b = canon.bodies.len();
     let n = canon.dof;
-    let (bl, nl) = (Literal::usize_unsuffixed(b), Literal::usize_unsuffixed(n));
-    let (revolute, fused_r) = forward_step(backend, JointKind::Revolute, terms);
-    let (prismatic, fused_p) = forward_step(backend, JointKind::Prismatic, terms);
-    let (backward, fused_b) = backward_step(backend);
-    let prelude = if fused_r || fused_p || fused_b {
+    let nl = Literal::usize_unsuffixed(n);
+    let (crba, fused) = crba_body(backend, n);
+    let name = format_ident!("{}", kind.name());
+    let (params, body, fused) = if kind == Kind::MassMatrix {
+        (vec![quote! { q: &[f64; #nl] }], quote! { #crba h }, fused)
+    } else {
+        let (nle, fused_nle) = newton_euler_body(backend, canon, Terms::of(Kind::NonlinearEffects));
+        (
+            vec![
+                quote! { q: &[f64; #nl] },
+                quote! { qd: &[f64; #nl] },
+                quote! { tau: &[f64; #nl] },
+            ],
+            quote! {
+                let nle = { #nle tau_nle };
+                let mut h = { #crba h };
+                // H = Lᵀ D L from the last row up (Featherstone's LTDL), in
+                // place: the entries that are exactly zero (other branches)
+                // are skipped, and none fills in.
+                for k in (0..#nl).rev() {
+                    for i in (0..k).rev() {
+                        if h[k][i] != 0.0 {
+                            let a = h[k][i] / h[k][k];
+                            for j in (0..=i).rev() {
+                                if h[k][j] != 0.0 {
+                                    h[i][j] -= a * h[k][j];
+                                }
+                            }
+                            h[k][i] = a;
+                        }
+                    }
+                }
+                let mut x = [0.0f64; #nl];
+                for i in 0..#nl {
+                    x[i] = tau[i] - nle[i];
+                }
+                // x = L⁻ᵀ x, then D⁻¹, then L⁻¹.
+                for i in (0..#nl).rev() {
+                    for j in 0..i {
+                        if h[i][j] != 0.0 {
+                            x[j] -= h[i][j] * x[i];
+                        }
+                    }
+                }
+                for i in 0..#nl {
+                    x[i] /= h[i][i];
+                }
+                for i in 0..#nl {
+                    for j in 0..i {
+                        if h[i][j] != 0.0 {
+                            x[i] -= h[i][j] * x[j];
+                        }
+                    }
+                }
+                x
+            },
+            fused || fused_nle,
+        )
+    };
+    let ret = if kind == Kind::MassMatrix {
+        quote! { [[f64; #nl]; #nl] }
+    } else {
+        quote! { [f64; #nl] }
+    };
+    wrap(backend, &name, b, doc, &params, &ret, &body, fused)
+}
+
+/// The signature, docs and prelude around a looped body.
+#[allow(clippy::too_many_arguments)]
+fn wrap(
+    backend: &dyn Backend,
+    name: &proc_macro2::Ident,
+    b: usize,
+    doc: &str,
+    params: &[TokenStream],
+    ret: &TokenStream,
+    body: &TokenStream,
+    fused: bool,
+) -> TokenStream {
+    let bl = Literal::usize_unsuffixed(b);
+    let prelude = if fused {
         backend.mul_add_prelude()
     } else {
         TokenStream::new()
     };
-    let name = format_ident!("{}", kind.name());
-    let gravity = canon.gravity.map(|x| emit::literal(-x));
-    let mut params = vec![quote! { q: &[f64; #nl] }];
-    let rate = if terms.velocity {
-        params.push(quote! { qd: &[f64; #nl] });
-        quote! { let rate = b.multiplier * qd[b.dof]; }
-    } else {
-        TokenStream::new()
-    };
-    let acc = if terms.accelerate {
-        params.push(quote! { qdd: &[f64; #nl] });
-        quote! { let acc = b.multiplier * qdd[b.dof]; }
-    } else {
-        TokenStream::new()
-    };
-    let output = if kind == Kind::Gravity {
-        format_ident!("gravity")
-    } else {
-        format_ident!("tau")
-    };
     let doc = format!(
-        " {} Looped over the {b} bodies of `LOOPED_BODIES` (the per-body step traced once and simplified; `emission = looped`).",
+        " {} Looped over the {b} bodies of `LOOPED_BODIES` (the per-body steps traced once and simplified; `emission = looped`).",
         crate::text::comment(doc)
     );
     quote! {
         #[doc = #doc]
         #[doc = ""]
-        #[doc = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m)."]
-        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names)]
+        #[doc = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`."]
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp)]
         #[must_use]
-        pub fn #name(#(#params),*) -> [f64; #nl] {
+        pub fn #name(#(#params),*) -> #ret {
             #prelude
             const B: usize = #bl;
             let bodies = &Self::LOOPED_BODIES;
-            // Per body, its frame: ω, α, the origin's acceleration, the
-            // acceleration field U, the force (f, n) about its origin, and its
-            // transform (parent ← body); entry B is the base.
-            let mut w = [[0.0f64; 3]; B + 1];
-            let mut al = [[0.0f64; 3]; B + 1];
-            let mut a = [[0.0f64; 3]; B + 1];
-            let mut u = [[[0.0f64; 3]; 3]; B + 1];
-            let mut f = [[0.0f64; 3]; B + 1];
-            let mut n = [[0.0f64; 3]; B + 1];
-            let mut rot = [[[0.0f64; 3]; 3]; B];
-            let mut tr = [[0.0f64; 3]; B];
-            a[B] = [#(#gravity),*];
-            for i in 0..B {
-                let b = &bodies[i];
-                let p = b.parent;
-                let theta = b.multiplier * q[b.dof] + b.offset;
-                #rate
-                #acc
-                if b.prismatic {
-                    #prismatic
-                } else {
-                    let (s, c) = ::kinodyn::math::sin_cos(theta);
-                    #revolute
-                }
-            }
-            let mut #output = [0.0f64; #nl];
-            for i in (0..B).rev() {
-                let b = &bodies[i];
-                let p = b.parent;
-                let along = if b.prismatic { f[i][2] } else { n[i][2] };
-                #output[b.dof] += b.multiplier * along;
-                #backward
-            }
-            #output
+            #body
         }
     }
+}
+
+/// A looped function of [`SERVED`], with the signature and doc of its
+/// registry entry.
+pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) -> TokenStream {
+    match kind {
+        Kind::MassMatrix | Kind::ForwardDynamics => composite(backend, canon, kind, doc),
+        _ => newton_euler(backend, canon, kind, doc),
+    }
+}
+
+/// Statements of a looped Newton–Euler pass with `terms`, ending with the
+/// result in `tau_nle`.
+fn newton_euler_body(
+    backend: &dyn Backend,
+    canon: &Canonical,
+    terms: Terms,
+) -> (TokenStream, bool) {
+    let nl = Literal::usize_unsuffixed(canon.dof);
+    let (revolute, fused_r) = forward_step(backend, JointKind::Revolute, terms);
+    let (prismatic, fused_p) = forward_step(backend, JointKind::Prismatic, terms);
+    let (backward, fused_b) = backward_step(backend);
+    let gravity = canon.gravity.map(|x| emit::literal(-x));
+    let rate = if terms.velocity {
+        quote! { let rate = b.multiplier * qd[b.dof]; }
+    } else {
+        TokenStream::new()
+    };
+    let acc = if terms.accelerate {
+        quote! { let acc = b.multiplier * qdd[b.dof]; }
+    } else {
+        TokenStream::new()
+    };
+    let body = quote! {
+        // Per body, its frame: ω, α, the origin's acceleration, the
+        // acceleration field U, the force (f, n) about its origin, and its
+        // transform (parent ← body); entry B is the base.
+        let mut w = [[0.0f64; 3]; B + 1];
+        let mut al = [[0.0f64; 3]; B + 1];
+        let mut a = [[0.0f64; 3]; B + 1];
+        let mut u = [[[0.0f64; 3]; 3]; B + 1];
+        let mut f = [[0.0f64; 3]; B + 1];
+        let mut n = [[0.0f64; 3]; B + 1];
+        let mut rot = [[[0.0f64; 3]; 3]; B];
+        let mut tr = [[0.0f64; 3]; B];
+        a[B] = [#(#gravity),*];
+        for i in 0..B {
+            let b = &bodies[i];
+            let p = b.parent;
+            let theta = b.multiplier * q[b.dof] + b.offset;
+            #rate
+            #acc
+            if b.prismatic {
+                #prismatic
+            } else {
+                let (s, c) = ::kinodyn::math::sin_cos(theta);
+                #revolute
+            }
+        }
+        let mut tau_nle = [0.0f64; #nl];
+        for i in (0..B).rev() {
+            let b = &bodies[i];
+            let p = b.parent;
+            let along = if b.prismatic { f[i][2] } else { n[i][2] };
+            tau_nle[b.dof] += b.multiplier * along;
+            #backward
+        }
+    };
+    (body, fused_r || fused_p || fused_b)
+}
+
+/// A looped Newton–Euler function: `inverse_dynamics`, `nonlinear_effects`
+/// or `gravity`.
+fn newton_euler(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) -> TokenStream {
+    let terms = Terms::of(kind);
+    let nl = Literal::usize_unsuffixed(canon.dof);
+    let (body, fused) = newton_euler_body(backend, canon, terms);
+    let mut params = vec![quote! { q: &[f64; #nl] }];
+    if terms.velocity {
+        params.push(quote! { qd: &[f64; #nl] });
+    }
+    if terms.accelerate {
+        params.push(quote! { qdd: &[f64; #nl] });
+    }
+    let name = format_ident!("{}", kind.name());
+    let body = quote! { #body tau_nle };
+    wrap(
+        backend,
+        &name,
+        canon.bodies.len(),
+        doc,
+        &params,
+        &quote! { [f64; #nl] },
+        &body,
+        fused,
+    )
 }

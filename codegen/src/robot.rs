@@ -318,7 +318,7 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
     let heavy = spec
         .functions
         .iter()
-        .find(|k| k.entry().size == Size::Quadratic)
+        .find(|&&k| k.entry().size == Size::Quadratic && !looped_unbuilt(model, spec, k))
         .map(|k| (Where::Functions, k.name()));
     let heavy = heavy.or(spec
         .control
@@ -339,6 +339,30 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         defects.push(Defect::with_model(at, e.kind.to_string(), e));
     }
     defects
+}
+
+/// Whether `kind` can be looped for `model` under `spec` (fixed base,
+/// `f64`, no batch, a looped form).
+fn loopable(model: &Model, spec: &RobotSpec, kind: Kind) -> bool {
+    let fixed = !model.base.kind.is_moving()
+        && spec
+            .base
+            .is_none_or(|b| b == kinodyn_model::BaseKind::Fixed);
+    fixed && spec.scalar == Scalar::F64 && spec.batch.is_none() && looped::serves(kind)
+}
+
+/// Whether `kind` is looped without its unrolled form being built: asked
+/// for, or a quadratic function above [`MAX_DOF_QUADRATIC`] DoFs under
+/// [`Emission::Auto`] (its unrolled graph alone would be too large).
+fn looped_unbuilt(model: &Model, spec: &RobotSpec, kind: Kind) -> bool {
+    loopable(model, spec, kind)
+        && match spec.emission {
+            Emission::Looped => true,
+            Emission::Auto => {
+                kind.entry().size == Size::Quadratic && model.dof() > MAX_DOF_QUADRATIC
+            }
+            Emission::Unrolled => false,
+        }
 }
 
 /// What a floating or planar base cannot serve yet: the functions whose
@@ -496,7 +520,22 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     } else {
         spec.functions.clone()
     };
-    let functions = Functions::build_with(&model, &spec.ee, &kinds, spec.control.as_ref())?;
+    // The looped functions whose unrolled form is not even built (their
+    // signatures only, for the trait impls), and the others.
+    let (unbuilt, built): (Vec<Kind>, Vec<Kind>) = kinds
+        .iter()
+        .partition(|&&k| looped_unbuilt(&model, spec, k));
+    let mut functions = Functions::build_with(&model, &spec.ee, &built, spec.control.as_ref())?;
+    let at = functions
+        .functions
+        .iter()
+        .position(|f| Kind::from_name(f.name).is_none())
+        .unwrap_or(functions.functions.len());
+    let signatures: Vec<Function> = unbuilt
+        .iter()
+        .map(|&k| functions.signature(k, &spec.ee))
+        .collect();
+    functions.functions.splice(at..at, signatures);
     // Each function lowered once: its count guards the size, heads the
     // file and is what emission prints.
     let programs: Vec<Program> = functions
@@ -506,21 +545,19 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .collect();
     let counts: Vec<OpCount> = programs.iter().map(OpCount::of_program).collect();
     // Looped where asked for, or where unrolled would be too large.
-    let loopable =
-        !model.base.kind.is_moving() && spec.scalar == Scalar::F64 && spec.batch.is_none();
     let looped: Vec<bool> = functions
         .functions
         .iter()
         .zip(&counts)
         .map(|(f, count)| {
-            let served = Kind::from_name(f.name).is_some_and(looped::serves);
-            loopable
-                && served
-                && match spec.emission {
-                    Emission::Looped => true,
-                    Emission::Auto => count.total() > spec.max_ops,
-                    Emission::Unrolled => false,
-                }
+            Kind::from_name(f.name).is_some_and(|k| {
+                loopable(&model, spec, k)
+                    && match spec.emission {
+                        Emission::Looped => true,
+                        Emission::Auto => unbuilt.contains(&k) || count.total() > spec.max_ops,
+                        Emission::Unrolled => false,
+                    }
+            })
         })
         .collect();
     for ((f, count), &looped) in functions.functions.iter().zip(&counts).zip(&looped) {
@@ -548,7 +585,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .map(|((f, program), &looped)| match (&canon, looped) {
             (Some(canon), true) => {
                 let kind = Kind::from_name(f.name).expect("a looped function is registered");
-                looped::newton_euler(spec.scalar.backend(), canon, kind, &f.doc)
+                looped::function(spec.scalar.backend(), canon, kind, &f.doc)
             }
             _ => emit::lowered_with(spec.scalar.backend(), program, f, nv, nq),
         })
@@ -722,7 +759,9 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     }
     header.push("Operation counts:".to_string());
     for ((f, count), &looped) in functions.functions.iter().zip(&counts).zip(&looped) {
-        if looped {
+        if looped && count.total() == 0 {
+            header.push(format!("  {:<18} looped over the bodies", f.name));
+        } else if looped {
             header.push(format!(
                 "  {:<18} looped over the bodies (unrolled it would be {count})",
                 f.name
