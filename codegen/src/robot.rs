@@ -326,11 +326,11 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         .map(|_| (Where::Control, "the control laws")));
     if let (true, Some((at, what))) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
         let what = format!(
-            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and inverse dynamics (functions = [kinematics, gravity, inverse_dynamics])",
+            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and the dynamics with a looped form (functions = [kinematics, mass_matrix, gravity, inverse_dynamics, nonlinear_effects, forward_dynamics])",
             model.dof(),
             Kind::ALL
                 .iter()
-                .filter(|k| k.entry().size == Size::Quadratic)
+                .filter(|&&k| k.entry().size == Size::Quadratic && !looped_unbuilt(model, spec, k))
                 .map(|k| k.name())
                 .collect::<Vec<_>>()
                 .join(", ")
