@@ -490,18 +490,20 @@ fn composite(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) ->
                 let nle = { #nle tau_nle };
                 let mut h = { #crba h };
                 // H = Lᵀ D L from the last row up (Featherstone's LTDL), in
-                // place: the entries that are exactly zero (other branches)
-                // are skipped, and none fills in.
+                // place: a row entry that is exactly zero (another branch) is
+                // skipped, and none fills in; the inner update runs over the
+                // whole row so that it vectorises.
                 for k in (0..#nl).rev() {
+                    let d = h[k][k];
                     for i in (0..k).rev() {
                         if h[k][i] != 0.0 {
-                            let a = h[k][i] / h[k][k];
-                            for j in (0..=i).rev() {
-                                if h[k][j] != 0.0 {
-                                    h[i][j] -= a * h[k][j];
-                                }
+                            let a = h[k][i] / d;
+                            let (above, below) = h.split_at_mut(k);
+                            let row_k = &mut below[0];
+                            for (x, y) in above[i][..=i].iter_mut().zip(&row_k[..=i]) {
+                                *x -= a * y;
                             }
-                            h[k][i] = a;
+                            row_k[i] = a;
                         }
                     }
                 }
