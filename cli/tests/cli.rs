@@ -1300,3 +1300,30 @@ fn check_in_another_order_passes() {
     assert_eq!(out.status.code(), Some(0), "{text}{}", stderr(&out));
     assert!(text.trim_end().ends_with("passed"), "{text}");
 }
+
+/// `gen --emission looped` writes the dynamics as loops over the body
+/// table; an unknown value is one error line.
+#[test]
+fn gen_emission_looped() {
+    let out = kinodyn(&[
+        "gen",
+        "robots/ur5.urdf",
+        "--ee",
+        "tool0",
+        "--emission",
+        "looped",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(text.contains("pub const LOOPED_BODIES: [::kinodyn::looped::Body; 6]"));
+    assert!(text.contains("//   inverse_dynamics   looped over the bodies"));
+    let bad = kinodyn(&[
+        "gen",
+        "robots/ur5.urdf",
+        "--ee",
+        "tool0",
+        "--emission",
+        "loop",
+    ]);
+    assert_one_error(&bad, "unknown emission \"loop\" (auto, unrolled or looped)");
+}

@@ -9,6 +9,7 @@
 //!           | 'scalar'     '=' ident                          (f64 | f32 | generic)
 //!           | 'batch'      '=' integer
 //!           | 'base'       '=' ident                          (fixed | floating | planar)
+//!           | 'emission'   '=' ident                          (auto | unrolled | looped)
 //!           | 'joint_order' '=' ( ident | '[' string ( ',' string )* ','? ']' )
 //!                                                            (pinocchio | document)
 //!           | 'task'       '=' ident                          (pose | position)
@@ -39,8 +40,8 @@ use syn::{Expr, Ident, LitFloat, LitInt, LitStr, Token, bracketed, parenthesized
 
 use crate::ctxt::Ctxt;
 use crate::symbol::{
-    self, ALL, BASE, BATCH, CONSTRAINT, CONTROL, EE, FUNCTIONS, GRAVITY, JOINT_ORDER, OPTIONS,
-    SCALAR, Symbol, TASK,
+    self, ALL, BASE, BATCH, CONSTRAINT, CONTROL, EE, EMISSION, FUNCTIONS, GRAVITY, JOINT_ORDER,
+    OPTIONS, SCALAR, Symbol, TASK,
 };
 
 /// The attribute as written.
@@ -76,6 +77,8 @@ pub enum Value {
     Batch(LitInt),
     /// `base = floating`, the name unchecked.
     Base(Ident),
+    /// `emission = looped`, the name unchecked.
+    Emission(Ident),
     /// `joint_order = pinocchio` or `joint_order = ["a", "b"]`, unchecked.
     JointOrder(JointOrder),
     /// `task = pose`, the name unchecked.
@@ -203,6 +206,7 @@ fn parse_option(input: ParseStream, cx: &Ctxt) -> Option<Opt> {
         SCALAR => option_value(input, &key, symbol, parse_word).map(Value::Scalar),
         BATCH => option_value(input, &key, symbol, parse_lanes).map(Value::Batch),
         BASE => option_value(input, &key, symbol, parse_word).map(Value::Base),
+        EMISSION => option_value(input, &key, symbol, parse_word).map(Value::Emission),
         JOINT_ORDER => option_value(input, &key, symbol, parse_joint_order).map(Value::JointOrder),
         TASK => option_value(input, &key, symbol, parse_word).map(Value::Task),
         CONSTRAINT => parse_constraint(input, &key).map(Value::Constraint),
@@ -256,6 +260,7 @@ fn example(symbol: Symbol) -> &'static str {
         SCALAR => "`scalar = f32` or `scalar = f64`",
         BATCH => "`batch = 4`",
         BASE => "`base = floating`, `base = planar` or `base = fixed`",
+        EMISSION => "`emission = looped`, `emission = unrolled` or `emission = auto`",
         JOINT_ORDER => "`joint_order = pinocchio` or `joint_order = [\"joint1\", \"joint2\"]`",
         TASK => "`task = pose` or `task = position`",
         CONSTRAINT => "`constraint(elbow_height = pos(\"link4\").z)`",
@@ -370,6 +375,7 @@ fn parse_word(input: ParseStream, symbol: Symbol) -> syn::Result<Ident> {
     let what = match symbol {
         SCALAR => "scalar type",
         BASE => "base",
+        EMISSION => "emission",
         _ => "task",
     };
     if input.peek(Ident::peek_any) {

@@ -45,6 +45,7 @@ pub fn derive_robot(attr: TokenStream, item: TokenStream) -> TokenStream {
     spec.gravity = checked.gravity;
     spec.functions = checked.functions.clone();
     spec.scalar = checked.scalar;
+    spec.emission = checked.emission;
     spec.batch = checked.batch.map(|(lanes, _)| lanes);
     spec.base = checked.base.as_ref().map(|(kind, _)| *kind);
     let mut options = Options::new(spec);

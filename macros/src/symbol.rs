@@ -31,6 +31,9 @@ pub const BATCH: Symbol = Symbol("batch");
 /// (default: the URDF's own).
 pub const BASE: Symbol = Symbol("base");
 
+/// `emission = auto | unrolled | looped`: straight-line or looped code.
+pub const EMISSION: Symbol = Symbol("emission");
+
 /// `task = pose | position`: the end-effector part of the augmented task.
 pub const TASK: Symbol = Symbol("task");
 /// `constraint(name = <expr>)`: one declared constraint function (repeatable).
@@ -50,6 +53,7 @@ pub const OPTIONS: &[Symbol] = &[
     SCALAR,
     BATCH,
     BASE,
+    EMISSION,
     JOINT_ORDER,
     TASK,
     CONSTRAINT,

@@ -666,3 +666,43 @@ fn base_errors() {
     );
     assert!(fixed.is_empty(), "{fixed:#?}");
 }
+
+/// `emission = looped` emits what the Builder's `.emission(Looped)` emits:
+/// the dynamics as loops over `LOOPED_BODIES`; an unknown value is an error
+/// on it with the closest name.
+#[test]
+fn macro_and_builder_agree_on_emission_looped() {
+    use kinodyn_codegen::robot::Emission;
+    let expanded = derive_robot(
+        quote!("../robots/ur5.urdf", ee = "tool0", emission = looped),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    let expanded: syn::File = syn::parse2(expanded).expect("expansion parses");
+    let built = Builder::new("../robots/ur5.urdf")
+        .name("Ur5")
+        .end_effector("tool0")
+        .emission(Emission::Looped)
+        .source()
+        .expect("UR5 generates");
+    let built = syn::parse_file(&built).expect("the builder's file parses");
+    let (expanded, built) = (impls(expanded), impls(built));
+    assert!(expanded.contains("LOOPED_BODIES"), "looped");
+    assert!(
+        expanded == built,
+        "the two routes differ:\n{}",
+        first_difference(&expanded, &built)
+    );
+    let unknown = errors(
+        quote!("../robots/ur5.urdf", ee = "tool0", emission = loop),
+        quote!(
+            struct Ur5;
+        ),
+    );
+    assert_eq!(unknown.len(), 1, "{unknown:#?}");
+    assert!(
+        unknown[0].starts_with("unknown emission `loop`; did you mean `looped`?"),
+        "{unknown:?}"
+    );
+}

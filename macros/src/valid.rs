@@ -37,6 +37,8 @@ pub struct Options {
     pub functions_span: Option<Span>,
     /// The number type (default `f64`).
     pub scalar: Scalar,
+    /// Straight-line or looped code (default `auto`).
+    pub emission: kinodyn_codegen::robot::Emission,
     /// The lane count and its literal, when given (the range is codegen's check).
     pub batch: Option<(usize, Span)>,
     /// The base and its option's tokens (`base = floating`, for spans),
@@ -85,6 +87,7 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
         functions: Kind::defaults(),
         functions_span: None,
         scalar: Scalar::F64,
+        emission: kinodyn_codegen::robot::Emission::Auto,
         batch: None,
         base: None,
         joint_order: None,
@@ -149,6 +152,11 @@ pub fn options(attr: Attr, cx: &Ctxt) -> Options {
                 if let Some(kind) = base(&ident, cx) {
                     let key = &opt.key;
                     options.base = Some((kind, quote!(#key = #ident)));
+                }
+            }
+            Some(Value::Emission(ident)) => {
+                if let Some(e) = emission(&ident, cx) {
+                    options.emission = e;
                 }
             }
             Some(Value::JointOrder(value)) => options.joint_order = joint_order(&value, cx),
@@ -289,6 +297,25 @@ fn base(ident: &Ident, cx: &Ctxt) -> Option<BaseKind> {
             format!("unknown base `{name}`; did you mean `{best}`? The base is {bases}")
         }
         None => format!("unknown base `{name}`; the base is {bases}"),
+    };
+    cx.error(ident.span(), message);
+    None
+}
+
+fn emission(ident: &Ident, cx: &Ctxt) -> Option<kinodyn_codegen::robot::Emission> {
+    use kinodyn_codegen::robot::Emission;
+    let name = ident.unraw().to_string();
+    if let Some(e) = Emission::from_name(&name) {
+        return Some(e);
+    }
+    let close = kinodyn_model::model::closest(&name, Emission::ALL.iter().map(|e| e.name()));
+    let choices =
+        "`auto` (unrolled, looped where unrolled would be refused), `unrolled` or `looped`";
+    let message = match close.first() {
+        Some(best) => {
+            format!("unknown emission `{name}`; did you mean `{best}`? The emission is {choices}")
+        }
+        None => format!("unknown emission `{name}`; the emission is {choices}"),
     };
     cx.error(ident.span(), message);
     None
