@@ -52,6 +52,11 @@ impl MassProperties {
         }
     }
 
+    /// `(m, h, I)`.
+    fn props(&self) -> MassProps {
+        (self.mass, self.first_moment, self.inertia)
+    }
+
     fn new(g: &mut Graph, body: &Body) -> MassProperties {
         MassProperties {
             mass: g.constant(body.mass),
@@ -482,114 +487,308 @@ fn body_force(
     (f, n)
 }
 
-/// The Christoffel-consistent Coriolis matrix, as columns:
-/// `C[:, k] = Γ(q̇, e_k)` (see the module documentation). The pass computes
-/// `2Γ` — symmetrised products `xᵘyʷ + xʷyᵘ` without the halves — and halves
-/// each entry once at the end.
-pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
-    coriolis_passes(g, canon, jv, None)
-        .into_iter()
-        .map(|(joints, _)| joints)
-        .collect()
+/// Mass properties `(m, h, I)` about a frame's origin (see [`mass`]).
+type MassProps<S = Id> = (S, V3<S>, M3<S>);
+
+/// The motion cross product of twists `(linear, angular)`:
+/// `(v₁, ω₁) × (v₂, ω₂) = (ω₁ × v₂ + v₁ × ω₂, ω₁ × ω₂)`.
+fn motion_cross<A: Algebra>(
+    g: &mut A,
+    (v1, w1): Twist<A::S>,
+    (v2, w2): Twist<A::S>,
+) -> Twist<A::S> {
+    let a = vec3::cross(g, w1, v2);
+    let b = vec3::cross(g, v1, w2);
+    (vec3::v_add(g, a, b), vec3::cross(g, w1, w2))
 }
 
-/// The Christoffel-consistent Coriolis columns on a moving base turning at
-/// `nu = (v, ω)` (base frame): for each velocity coordinate `k` — first
-/// the base's, `base_columns[k] = (linear, angular)` its unit twist, then
-/// the DoFs — the joint rows and the base wrench `(f, n)` of the
-/// polarisation `Γ(v, e_k)` (halved, as [`coriolis_columns`]). The base's
-/// part of the velocity products is the term `ω × v` of its origin's
-/// acceleration, symmetrised like the rest.
-pub fn coriolis_columns_on(
-    g: &mut Graph,
-    canon: &Canonical,
-    jv: &JointValues,
-    nu: Twist,
-    base_columns: &[UnitTwist],
-) -> Vec<(Vec<Id>, Force)> {
-    coriolis_passes(g, canon, jv, Some((nu, base_columns)))
+/// The force cross product, the dual of [`motion_cross`]:
+/// `(v, ω) ×* (f, n) = (ω × f, ω × n + v × f)`, so that
+/// `F·(ν × m) = −(ν ×* F)·m` for every force `F` and twist `m`.
+fn force_cross<A: Algebra>(g: &mut A, (v, w): Twist<A::S>, (f, n): Force<A::S>) -> Force<A::S> {
+    let wf = vec3::cross(g, w, f);
+    let wn = vec3::cross(g, w, n);
+    let vf = vec3::cross(g, v, f);
+    (wf, vec3::v_add(g, wn, vf))
 }
 
-/// The two-field passes of [`coriolis_columns`], one per velocity
-/// coordinate: on a fixed base (`base` `None`, the base wrench left zero)
-/// or on one turning at `nu` with these unit twists (see
-/// [`coriolis_columns_on`]).
-fn coriolis_passes(
+/// The spatial inertia `(m, h, I)` applied to the twist `(l, a)`: the
+/// momentum `(m l − h × a, h × l + I a)`.
+fn momentum<A: Algebra>(
+    g: &mut A,
+    (m, h, inertia): MassProps<A::S>,
+    (l, a): Twist<A::S>,
+) -> Force<A::S> {
+    let ml = vec3::v_mul(g, m, l);
+    let ha = vec3::cross(g, h, a);
+    let hl = vec3::cross(g, h, l);
+    let ia = vec3::m_v(g, &inertia, a);
+    (vec3::v_sub(g, ml, ha), vec3::v_add(g, hl, ia))
+}
+
+/// `a + b`, componentwise.
+fn add_props<A: Algebra>(g: &mut A, a: MassProps<A::S>, b: MassProps<A::S>) -> MassProps<A::S> {
+    let m = g.add(a.0, b.0);
+    let h = vec3::v_add(g, a.1, b.1);
+    let inertia = mass::symmetric_matrix(|r, c| g.add(a.2[r][c], b.2[r][c]));
+    (m, h, inertia)
+}
+
+/// The unit twist `S` of a body's joint in its frame: `(0, e_z)` for a
+/// revolute joint, `(e_z, 0)` for a prismatic one.
+fn joint_axis<A: Algebra>(g: &mut A, kind: JointKind) -> Twist<A::S> {
+    let zero = vec3::v_zero(g);
+    let one = g.constant(1.0);
+    let ez = along_z(g, one);
+    match kind {
+        JointKind::Prismatic => (ez, zero),
+        _ => (zero, ez),
+    }
+}
+
+/// `S·F` for a body's joint axis `S` ([`joint_axis`]): `n_z` for a
+/// revolute joint, `f_z` for a prismatic one.
+fn along_axis<S: Copy>(kind: JointKind, (f, n): Force<S>) -> S {
+    match kind {
+        JointKind::Prismatic => f[2],
+        _ => n[2],
+    }
+}
+
+/// `S·F` for a unit twist `S` given as numbers.
+fn along_unit(g: &mut Graph, (l, a): UnitTwist, (f, n): Force) -> Id {
+    let terms: Vec<(Id, f64)> = (0..3)
+        .flat_map(|k| [(f[k], l[k]), (n[k], a[k])])
+        .filter(|&(_, c)| c != 0.0)
+        .collect();
+    g.linear(0.0, &terms)
+}
+
+/// A twist of the parent `(v, ω)` in the frame of a body with transform
+/// `(R, t)` (parent ← body): `(Rᵀ(v + ω × t), Rᵀω)`.
+fn twist_to_child<A: Algebra>(
+    g: &mut A,
+    (r, t): Transform<A::S>,
+    (v, w): Twist<A::S>,
+) -> Twist<A::S> {
+    let lever = vec3::cross(g, w, t);
+    let at_origin = vec3::v_add(g, v, lever);
+    (vec3::mt_v(g, &r, at_origin), vec3::mt_v(g, &r, w))
+}
+
+/// The rate of mass properties `(m, h, I)` fixed in a body, in the body's
+/// frame, when its joint moves at `rate` and the parent is held still:
+/// turning at `ω = rate·e_z`, `(0, ω × h, [ω]×I − I[ω]×)`; sliding at
+/// `u = rate·e_z`, `(0, m u, 2(u·h)𝟙 − u hᵀ − h uᵀ)`. Moved into the parent
+/// frame by [`mass::shift_mass_properties`] (which is linear in `(m, h, I)`)
+/// it is `∂/∂θ` of the moved properties times `rate`.
+fn joint_rate<A: Algebra>(
+    g: &mut A,
+    kind: JointKind,
+    (m, h, inertia): MassProps<A::S>,
+    rate: A::S,
+) -> MassProps<A::S> {
+    let zero = g.constant(0.0);
+    let x = along_z(g, rate);
+    match kind {
+        JointKind::Prismatic => {
+            let ux = g.mul(m, rate);
+            let uh = g.mul(rate, h[2]);
+            let j = mass::symmetric_matrix(|r, c| {
+                let diag = if r == c { 2.0 } else { 0.0 };
+                let a = g.mul(x[r], h[c]);
+                let b = g.mul(h[r], x[c]);
+                g.linear(0.0, &[(uh, diag), (a, -1.0), (b, -1.0)])
+            });
+            (zero, along_z(g, ux), j)
+        }
+        _ => {
+            let wh = vec3::cross(g, x, h);
+            // W = [ω]×I (column c: ω × I e_c); [ω]×I − I[ω]× = W + Wᵀ.
+            let w: [V3<A::S>; 3] =
+                std::array::from_fn(|c| vec3::cross(g, x, vec3::column(&inertia, c)));
+            let k = mass::symmetric_matrix(|r, c| g.add(w[c][r], w[r][c]));
+            (zero, wh, k)
+        }
+    }
+}
+
+/// The Christoffel-consistent Coriolis matrix (Pinocchio's
+/// `computeCoriolisMatrix`), `nv × nv` by rows: on a fixed base (`base`
+/// `None`) the DoFs'; on a base turning at `ν` (base frame) with these unit
+/// twists, the base's velocity coordinates first.
+///
+/// With `Jₖ` the body Jacobian of body `k` (its columns the joint axes
+/// `Sⱼ` of its ancestors, in a common frame) and
+/// `Bₖ = ½(νₖ×* Iₖ − Iₖ νₖ× + (Iₖνₖ)×̄)` (`(F ×̄) m = m ×* F`),
+/// `C = Σₖ Jₖᵀ(Bₖ Jₖ + Iₖ J̇ₖ)`, and `J̇ₖ`'s column `j` is `Ṡⱼ = νⱼ × Sⱼ`
+/// (the axis is fixed in body `j`). Entry `(a, d)` only sums the bodies
+/// below both, so it is zero unless one of `a`, `d` is an ancestor of the
+/// other; for `a` an ancestor of (or) `d`,
+///
+/// * `C[a][d] = Sₐ·F_d`, `F_d = I_d^c Ṡ_d + B_d^c S_d`,
+/// * `C[d][a] = Sₐ·R_{d,a}`, `R_{d,a} = (B_d^c)ᵀ S_d − νₐ ×* P_d`,
+///   `P_d = I_d^c S_d`,
+///
+/// with `I^c`, `B^c` the sums over the subtree of `d` (Echeandia and
+/// Wensing's O(nd) algorithm, by which Pinocchio's runs). The composite
+/// `B^c` is never formed: with `h_d^c = Σₖ Iₖνₖ` the subtree's momentum and
+/// `İ_d^c` the rate of its composite inertia in the frame of `d` (summed
+/// from [`joint_rate`] up the tree),
+/// `B^c S = ½(ν_d ×* P_d − I^c Ṡ_d + İ^c S + S ×* h^c)` and
+/// `(B^c)ᵀ S = ½(ν_d ×* P_d − I^c Ṡ_d + İ^c S − S ×* h^c)`, so, with
+/// `E_d = I^c Ṡ_d + ν_d ×* P_d + S_d ×* h^c` and `B_d = İ^c S_d`,
+///
+/// `2F_d = E_d + B_d`, `2R_{d,d} = B_d − E_d`, `C[d][d] = ½ S_d·B_d`.
+///
+/// Going up from `a` to its parent, the three forces `F_d`, `P_d`,
+/// `R_{d,a}` move as forces and `R` gains `q̇ₐ Sₐ ×* P_d`
+/// (`νₐ − ν_parent = q̇ₐ Sₐ`); in each body's own frame `Sₐ = e_z` picks a
+/// component. That is three force transforms per ancestor pair and a
+/// fixed amount of work per body. On a moving base the base is the root
+/// body, `S` its unit twists, `Ṡ = ν × S`: the base block is `Sₖ'·F_k` of
+/// the whole robot's composites. Mimic joints: the body-level matrix
+/// projected through the constant multipliers, `Gᵀ C G`.
+pub fn coriolis_matrix(
     g: &mut Graph,
     canon: &Canonical,
     jv: &JointValues,
     base: Option<(Twist, &[UnitTwist])>,
-) -> Vec<(Vec<Id>, Force)> {
+) -> Vec<Vec<Id>> {
     let local = transforms(g, canon, jv);
-    let wu = match base {
-        None => angular_velocities(g, canon, &local, &jv.vel),
-        Some((nu, _)) => angular_velocities_from(g, canon, &local, &jv.vel, nu.1),
-    };
-    let mass: Vec<MassProperties> = canon
-        .bodies
-        .iter()
-        .map(|b| MassProperties::new(g, b))
-        .collect();
+    let bodies = &canon.bodies;
+    let n = bodies.len();
     let zero = g.constant(0.0);
     let zero_v = [zero; 3];
-    let base_columns = base.map_or(&[][..], |(_, columns)| columns);
-    (0..base_columns.len() + canon.dof)
-        .map(|k| {
-            let (base_w, rate): ((V3, V3), Vec<Id>) = match base_columns.get(k) {
-                Some(&(lin, ang)) => (
-                    (g.v_const(lin), g.v_const(ang)),
-                    vec![zero; canon.bodies.len()],
-                ),
+    let zero_props: MassProps = (zero, zero_v, [zero_v; 3]);
+    let (nu, columns) = base.unwrap_or(((zero_v, zero_v), &[]));
+    let moving = base.is_some();
+    let nb = columns.len();
+    let nv = nb + canon.dof;
+    // Body twists, root to leaves.
+    let mut twist: Vec<Twist> = Vec::with_capacity(n);
+    for (i, body) in bodies.iter().enumerate() {
+        let parent = body.parent.map_or(nu, |p| twist[p]);
+        let (mut v, mut w) = twist_to_child(g, local[i], parent);
+        let rate = along_z(g, jv.vel[i]);
+        match body.kind {
+            JointKind::Prismatic => v = g.v_add(v, rate),
+            _ => w = g.v_add(w, rate),
+        }
+        twist.push((v, w));
+    }
+    // Composites, leaves to root: inertia I^c, its rate İ^c (own frame) and
+    // the momentum h^c; on a moving base also the whole robot's.
+    let mut inertia: Vec<MassProps> = bodies
+        .iter()
+        .map(|b| MassProperties::new(g, b).props())
+        .collect();
+    let mut momenta: Vec<Force> = (0..n)
+        .map(|i| momentum(g, inertia[i], twist[i]))
+        .collect();
+    let mut rates: Vec<MassProps> = vec![zero_props; n];
+    let root_props = MassProperties::of_root(g, canon).props();
+    let mut total = (root_props, momentum(g, root_props, nu), zero_props);
+    for i in (0..n).rev() {
+        let body = &bodies[i];
+        if body.parent.is_none() && !moving {
+            continue;
+        }
+        let (r, t) = local[i];
+        let moved = mass::shift_mass_properties(g, inertia[i], (&r, t));
+        let turning = joint_rate(g, body.kind, inertia[i], jv.vel[i]);
+        let seen = add_props(g, rates[i], turning);
+        let moved_rate = mass::shift_mass_properties(g, seen, (&r, t));
+        let moved_momentum = force_to_parent(g, local[i], momenta[i]);
+        let (ic, hc, rc) = match body.parent {
+            Some(p) => (&mut inertia[p], &mut momenta[p], &mut rates[p]),
+            None => (&mut total.0, &mut total.1, &mut total.2),
+        };
+        *ic = add_props(g, *ic, moved);
+        *hc = add_forces(g, *hc, moved_momentum);
+        *rc = add_props(g, *rc, moved_rate);
+    }
+    // The doubled terms of every entry, summed once at the end.
+    let mut terms: Vec<Vec<Vec<(Id, f64)>>> = vec![vec![Vec::new(); nv]; nv];
+    for d in 0..n {
+        let body = &bodies[d];
+        let s = joint_axis(g, body.kind);
+        let [mut f2, mut p, mut r2, b] =
+            pair_forces(g, (inertia[d], rates[d], momenta[d]), twist[d], s);
+        let row = nb + body.dof;
+        let md = body.multiplier;
+        terms[row][row].push((along_axis(body.kind, b), 0.5 * md * md));
+        let mut a = d;
+        loop {
+            let here = &bodies[a];
+            if here.parent.is_none() && !moving {
+                break;
+            }
+            // R at the parent: νₐ − ν_parent = q̇ₐ Sₐ (doubled, as R).
+            let axis = joint_axis(g, here.kind);
+            let sp = force_cross(g, axis, p);
+            let twice = g.scale(2.0, jv.vel[a]);
+            let gained = (g.v_mul(twice, sp.0), g.v_mul(twice, sp.1));
+            r2 = add_forces(g, r2, gained);
+            f2 = force_to_parent(g, local[a], f2);
+            r2 = force_to_parent(g, local[a], r2);
+            match here.parent {
+                Some(up) => {
+                    p = force_to_parent(g, local[a], p);
+                    let other = &bodies[up];
+                    let (col, c) = (nb + other.dof, 0.5 * md * other.multiplier);
+                    terms[col][row].push((along_axis(other.kind, f2), c));
+                    terms[row][col].push((along_axis(other.kind, r2), c));
+                    a = up;
+                }
                 None => {
-                    // Joint rates of w = e_k: the multipliers of the joints driven by DoF k.
-                    let dof = k - base_columns.len();
-                    let rate = canon
-                        .bodies
-                        .iter()
-                        .map(|b| g.constant(if b.dof == dof { b.multiplier } else { 0.0 }))
-                        .collect();
-                    ((zero_v, zero_v), rate)
+                    for (k, &unit) in columns.iter().enumerate() {
+                        let x = along_unit(g, unit, f2);
+                        terms[k][row].push((x, 0.5 * md));
+                        let y = along_unit(g, unit, r2);
+                        terms[row][k].push((y, 0.5 * md));
+                    }
+                    break;
                 }
-            };
-            // The base's velocity product `ωᵘ × vʷ + ωʷ × vᵘ` (2Γ, as the rest).
-            let root = base.map(|(nu, _)| {
-                let x = g.cross(nu.1, base_w.0);
-                let y = g.cross(base_w.1, nu.0);
-                RootMotion {
-                    wu: nu.1,
-                    ww: base_w.1,
-                    al: zero_v,
-                    a: g.v_add(x, y),
-                }
-            });
-            let pass = Pass {
-                fields: Fields::Two {
-                    u_rate: &jv.vel,
-                    u_omega: &wu,
-                    w_rate: &rate,
-                },
-                gravity: false,
-                joint_acc: None,
-                mass: Some(&mass),
-                root: root.as_ref(),
-            };
-            let forces = forward_forces(g, canon, &local, &pass);
-            let (doubled, children) =
-                project_forces_to_root(g, canon, &local, forces, root.is_some());
-            let wrench = match &root {
-                None => children,
-                Some(root) => {
-                    let own = root_force(g, canon, root);
-                    let (f, n) = add_forces(g, children, own);
-                    (g.v_scale(0.5, f), g.v_scale(0.5, n))
-                }
-            };
-            (
-                doubled.into_iter().map(|x| g.scale(0.5, x)).collect(),
-                wrench,
-            )
-        })
+            }
+        }
+    }
+    let (ic, hc, rc) = total;
+    for (k, &(l, ang)) in columns.iter().enumerate() {
+        let s = (g.v_const(l), g.v_const(ang));
+        let [f2, ..] = pair_forces(g, (ic, rc, hc), nu, s);
+        for (k2, &unit) in columns.iter().enumerate() {
+            let x = along_unit(g, unit, f2);
+            terms[k2][k].push((x, 0.5));
+        }
+    }
+    terms
+        .into_iter()
+        .map(|row| row.into_iter().map(|t| g.linear(0.0, &t)).collect())
         .collect()
+}
+
+/// The forces `[2F, P, 2R, B]` of [`coriolis_matrix`] for an axis `s` of a
+/// body moving at `twist`, from its subtree's composites `(I^c, İ^c, h^c)`
+/// in its frame: `2F = E + B`, `P = I^c s`, `2R = B − E`, with
+/// `E = I^c ṡ + ν ×* P + s ×* h^c`, `B = İ^c s`, `ṡ = ν × s`.
+fn pair_forces(
+    g: &mut Graph,
+    (ic, rate, hc): (MassProps, MassProps, Force),
+    twist: Twist,
+    s: Twist,
+) -> [Force; 4] {
+    let sd = motion_cross(g, twist, s);
+    let p = momentum(g, ic, s);
+    let e0 = momentum(g, ic, sd);
+    let e1 = force_cross(g, twist, p);
+    let e2 = force_cross(g, s, hc);
+    let e01 = add_forces(g, e0, e1);
+    let e = add_forces(g, e01, e2);
+    let b = momentum(g, rate, s);
+    let f2 = add_forces(g, e, b);
+    let r2 = (g.v_sub(b.0, e.0), g.v_sub(b.1, e.1));
+    [f2, p, r2, b]
 }
 
 /// The angular velocity of every body (body frame) at the joint rates `rate`.

@@ -331,11 +331,7 @@ impl Context<'_> {
         if let Some(root) = self.root {
             return root::coriolis(self.graph, self.canon, root, self.velocity);
         }
-        let cols = dynamics::coriolis_columns(self.graph, self.canon, self.velocity);
-        let n = cols.len();
-        (0..n)
-            .flat_map(|i| cols.iter().map(move |c| c[i]))
-            .collect()
+        dynamics::coriolis_matrix(self.graph, self.canon, self.velocity, None).concat()
     }
 
     /// Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` and the factorisation of `H`.

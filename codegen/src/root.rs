@@ -23,12 +23,14 @@
 //!
 //! The Coriolis matrix on a moving base is Pinocchio's
 //! (`computeCoriolisMatrix`: `C = Σᵢ Jᵢᵀ (Bᵢ Jᵢ + Iᵢ J̇ᵢ)` with
-//! `Bᵢ = ½(vᵢ×* Iᵢ − Iᵢ vᵢ× + (Iᵢvᵢ)×̄)`, so that `Ḣ − 2C` is skew). The base
-//! velocity is not the derivative of coordinates, and that `C` differs from
-//! the polarisation `Γ` of the velocity terms (which the joints' columns
-//! are): by `½ Σᵢ Jᵢᵀ Iᵢ (ν × ν_w)`, the response to a rigid acceleration
-//! `½ ν × ν_w` of the base, i.e. `H[:, base] · Sᵀ(½ ν × S e_k)` in base
-//! column `k` (`ν` the base twist). Only the base's own subspace
+//! `Bᵢ = ½(vᵢ×* Iᵢ − Iᵢ vᵢ× + (Iᵢvᵢ)×̄)`, so that `Ḣ − 2C` is skew), the
+//! base the root body of [`dynamics::coriolis_matrix`]: its columns the
+//! unit twists `S` of [`subspace`], whose rates are `Ṡ = ν × S` (`ν` the
+//! base twist; the axes are fixed in the base). The base velocity is not
+//! the derivative of coordinates, and that `C` differs from the
+//! polarisation `Γ` of the velocity terms by `½ Σᵢ Jᵢᵀ Iᵢ (ν × ν_w)`, the
+//! response to a rigid acceleration `½ ν × S e_k` of the base in base
+//! column `k`: the `ν × S` terms carry it. Only the base's own subspace
 //! contributes: for a one-DoF joint `s × s = 0`.
 
 use crate::canonical::{Canonical, FramePlacement};
@@ -87,13 +89,6 @@ pub fn project(g: &mut Graph, kind: BaseKind, (f, n): Force) -> Vec<Id> {
             g.linear(0.0, &terms)
         })
         .collect()
-}
-
-/// The motion cross product `(v₁, ω₁) × (v₂, ω₂) = (ω₁×v₂ + v₁×ω₂, ω₁×ω₂)`.
-fn twist_cross(g: &mut Graph, (v1, w1): (V3, V3), (v2, w2): (V3, V3)) -> (V3, V3) {
-    let a = g.cross(w1, v2);
-    let b = g.cross(v1, w2);
-    (g.v_add(a, b), g.cross(w1, w2))
 }
 
 /// The base's symbolic inputs and pose, built once per robot.
@@ -333,41 +328,11 @@ pub fn mass_matrix(
     h
 }
 
-/// The Coriolis matrix (nv × nv, row-major) on a moving base: the
-/// polarisation's columns plus, in the base's columns, Pinocchio's term
-/// (see the module documentation).
+/// The Coriolis matrix (nv × nv, row-major) on a moving base: Pinocchio's,
+/// with the base as the root body (see the module documentation).
 pub fn coriolis(g: &mut Graph, canon: &Canonical, root: &Root, jv: &JointValues) -> Vec<Id> {
-    let kind = root.kind;
     let nu = root.twist(g);
-    let columns = dynamics::coriolis_columns_on(g, canon, jv, nu, subspace(kind));
-    let nb = subspace(kind).len();
-    let nv = nb + canon.dof;
-    let mut c: Vec<Vec<Id>> = columns
-        .into_iter()
-        .map(|(joints, wrench)| {
-            let mut column = project(g, kind, wrench);
-            column.extend(joints);
-            column
-        })
-        .collect();
-    let h = mass_matrix(g, canon, kind, jv);
-    for (k, &(l, a)) in subspace(kind).iter().enumerate() {
-        let unit = (g.v_const(l), g.v_const(a));
-        let cross = twist_cross(g, nu, unit);
-        // A twist in the subspace: its base coordinates are `Sᵀ (v, ω)`.
-        let x = project(g, kind, cross);
-        for (row, h_row) in h.iter().enumerate() {
-            let terms: Vec<(Id, f64)> = (0..nb)
-                .map(|j| g.mul(h_row[j], x[j]))
-                .map(|t| (t, 0.5))
-                .collect();
-            let extra = g.linear(0.0, &terms);
-            c[k][row] = g.add(c[k][row], extra);
-        }
-    }
-    (0..nv)
-        .flat_map(|row| c.iter().map(move |col| col[row]))
-        .collect()
+    dynamics::coriolis_matrix(g, canon, jv, Some((nu, subspace(root.kind)))).concat()
 }
 
 /// The mass and first moment (base frame) of what moves: everything on a
