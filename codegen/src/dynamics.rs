@@ -17,7 +17,8 @@
 
 use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical};
-use crate::expr::{Graph, Id};
+use crate::cost;
+use crate::expr::{Graph, Id, Node};
 use crate::kinematics::{JointValues, local_transform};
 use crate::mass;
 use crate::vec3::{self, M3, Transform, V3};
@@ -487,6 +488,128 @@ fn body_force(
     (f, n)
 }
 
+/// The Christoffel-consistent Coriolis matrix on a fixed base by the
+/// polarisation, as columns: `C[:, k] = Γ(q̇, e_k)` (see the module
+/// documentation), one two-field Newton–Euler pass per DoF. The pass
+/// computes `2Γ` — symmetrised products `xᵘyʷ + xʷyᵘ` without the halves —
+/// and halves each entry once at the end. Cheaper than
+/// [`coriolis_matrix`] on short chains whose passes the simplifier thins
+/// out (UR5: parallel axes), dearer on long chains, trees and moving bases.
+fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
+    let local = transforms(g, canon, jv);
+    let wu = angular_velocities(g, canon, &local, &jv.vel);
+    let mass: Vec<MassProperties> = canon
+        .bodies
+        .iter()
+        .map(|b| MassProperties::new(g, b))
+        .collect();
+    (0..canon.dof)
+        .map(|dof| {
+            // Joint rates of w = e_dof: the multipliers of the joints driven by it.
+            let rate: Vec<Id> = canon
+                .bodies
+                .iter()
+                .map(|b| g.constant(if b.dof == dof { b.multiplier } else { 0.0 }))
+                .collect();
+            let pass = Pass {
+                fields: Fields::Two {
+                    u_rate: &jv.vel,
+                    u_omega: &wu,
+                    w_rate: &rate,
+                },
+                gravity: false,
+                joint_acc: None,
+                mass: Some(&mass),
+                root: None,
+            };
+            let forces = forward_forces(g, canon, &local, &pass);
+            project_forces(g, canon, &local, forces)
+                .into_iter()
+                .map(|x| g.scale(0.5, x))
+                .collect()
+        })
+        .collect()
+}
+
+/// The operations of evaluating every node reachable from `roots` by the
+/// rules of [`crate::cost`], before lowering (whose rewrites save a few
+/// percent more, about alike on candidates of one function).
+fn graph_cost(g: &Graph, roots: &[Id]) -> usize {
+    let reachable = g.reachable(roots);
+    g.nodes()
+        .iter()
+        .zip(reachable)
+        .filter(|&(_, r)| r)
+        .map(|(node, _)| match node {
+            Node::Const(_) | Node::Var(_) | Node::Cos(_) => 0,
+            Node::Sum { constant, terms } => {
+                let coefficients: Vec<f64> = terms.iter().map(|&(_, c)| c.get()).collect();
+                cost::sum(&coefficients, constant.get()).total()
+            }
+            Node::Prod(factors) => match factors[..] {
+                [(_, -1)] => cost::RECIPROCAL.total(),
+                _ => {
+                    let n: i32 = factors.iter().map(|&(_, e)| e).sum();
+                    cost::product(n as usize).total()
+                }
+            },
+            Node::Sin(_) => cost::sin_cos(1).total(),
+            Node::Sqrt(_) => cost::SQRT.total(),
+            Node::Max(..) | Node::Min(..) => cost::MAX_MIN.total(),
+        })
+        .sum()
+}
+
+/// How [`coriolis_matrix`] books the row entries `C[d][a] = Sₐ·R_{d,a}`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rows {
+    /// Carry `R_{d,a}` up, adding `q̇ₐ Sₐ ×* P_d` at each step.
+    Carried,
+    /// Carry `Q_d = R_{d,d} + ν_d ×* P_d` up and add `Ṡₐ·P_d` at each
+    /// ancestor (`Sₐ·R_{d,a} = Sₐ·Q_d + Ṡₐ·P_d`): nothing at a fixed base's
+    /// first bodies, whose `Ṡ` is zero.
+    Recovered,
+}
+
+/// The Christoffel-consistent Coriolis matrix, `nv × nv` by rows, as
+/// [`coriolis_matrix`] computes it: on a fixed base the cheaper
+/// ([`graph_cost`]) of its two bookkeepings when it saves a tenth of the
+/// polarisation's column passes ([`coriolis_columns`], which agree to
+/// rounding), else the passes; on a moving base [`Rows::Carried`] (the
+/// recovered rows would pay `Ṡ·P` for every base column).
+pub fn coriolis(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    base: Option<(Twist, &[UnitTwist])>,
+) -> Vec<Vec<Id>> {
+    if base.is_some() {
+        return coriolis_matrix(g, canon, jv, base, Rows::Carried);
+    }
+    let columns = coriolis_columns(g, canon, jv);
+    let n = columns.len();
+    let by_columns: Vec<Vec<Id>> = (0..n)
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
+    let candidates = [
+        coriolis_matrix(g, canon, jv, None, Rows::Recovered),
+        coriolis_matrix(g, canon, jv, None, Rows::Carried),
+        by_columns,
+    ];
+    let costs: Vec<usize> = candidates
+        .iter()
+        .map(|c| graph_cost(g, &c.concat()))
+        .collect();
+    // The counts are before lowering's rewrites, which can swap close
+    // candidates: the passes stay unless a bookkeeping is clearly cheaper.
+    let by_columns_cost = costs[2] * 9 / 10;
+    let best = (0..2)
+        .filter(|&k| costs[k] < by_columns_cost)
+        .min_by_key(|&k| costs[k])
+        .unwrap_or(2);
+    candidates[best].clone()
+}
+
 /// Mass properties `(m, h, I)` about a frame's origin (see [`mass`]).
 type MassProps<S = Id> = (S, V3<S>, M3<S>);
 
@@ -553,6 +676,14 @@ fn along_axis<S: Copy>(kind: JointKind, (f, n): Force<S>) -> S {
         JointKind::Prismatic => f[2],
         _ => n[2],
     }
+}
+
+/// `m·F = l·f + a·n` for a twist `m = (l, a)`.
+fn pairing<A: Algebra>(g: &mut A, (l, a): Twist<A::S>, (f, n): Force<A::S>) -> A::S {
+    g.dot(
+        &[l[0], l[1], l[2], a[0], a[1], a[2]],
+        &[f[0], f[1], f[2], n[0], n[1], n[2]],
+    )
 }
 
 /// `S·F` for a unit twist `S` given as numbers.
@@ -649,11 +780,12 @@ fn joint_rate<A: Algebra>(
 /// body, `S` its unit twists, `Ṡ = ν × S`: the base block is `Sₖ'·F_k` of
 /// the whole robot's composites. Mimic joints: the body-level matrix
 /// projected through the constant multipliers, `Gᵀ C G`.
-pub fn coriolis_matrix(
+fn coriolis_matrix(
     g: &mut Graph,
     canon: &Canonical,
     jv: &JointValues,
     base: Option<(Twist, &[UnitTwist])>,
+    rows: Rows,
 ) -> Vec<Vec<Id>> {
     let local = transforms(g, canon, jv);
     let bodies = &canon.bodies;
@@ -683,9 +815,7 @@ pub fn coriolis_matrix(
         .iter()
         .map(|b| MassProperties::new(g, b).props())
         .collect();
-    let mut momenta: Vec<Force> = (0..n)
-        .map(|i| momentum(g, inertia[i], twist[i]))
-        .collect();
+    let mut momenta: Vec<Force> = (0..n).map(|i| momentum(g, inertia[i], twist[i])).collect();
     let mut rates: Vec<MassProps> = vec![zero_props; n];
     let root_props = MassProperties::of_root(g, canon).props();
     let mut total = (root_props, momentum(g, root_props, nu), zero_props);
@@ -710,11 +840,20 @@ pub fn coriolis_matrix(
     }
     // The doubled terms of every entry, summed once at the end.
     let mut terms: Vec<Vec<Vec<(Id, f64)>>> = vec![vec![Vec::new(); nv]; nv];
+    // Each body's axis rate `Ṡ = ν × S`, own frame.
+    let axis_rates: Vec<Twist> = (0..n)
+        .map(|i| {
+            let s = joint_axis(g, bodies[i].kind);
+            motion_cross(g, twist[i], s)
+        })
+        .collect();
+    let r_form = rows == Rows::Carried;
     for d in 0..n {
         let body = &bodies[d];
         let s = joint_axis(g, body.kind);
-        let [mut f2, mut p, mut r2, b] =
+        let [mut f2, mut p, q2, r2, b] =
             pair_forces(g, (inertia[d], rates[d], momenta[d]), twist[d], s);
+        let mut x2 = if r_form { r2 } else { q2 };
         let row = nb + body.dof;
         let md = body.multiplier;
         terms[row][row].push((along_axis(body.kind, b), 0.5 * md * md));
@@ -724,29 +863,38 @@ pub fn coriolis_matrix(
             if here.parent.is_none() && !moving {
                 break;
             }
-            // R at the parent: νₐ − ν_parent = q̇ₐ Sₐ (doubled, as R).
-            let axis = joint_axis(g, here.kind);
-            let sp = force_cross(g, axis, p);
-            let twice = g.scale(2.0, jv.vel[a]);
-            let gained = (g.v_mul(twice, sp.0), g.v_mul(twice, sp.1));
-            r2 = add_forces(g, r2, gained);
+            if r_form {
+                let axis = joint_axis(g, here.kind);
+                let sp = force_cross(g, axis, p);
+                let twice = g.scale(2.0, jv.vel[a]);
+                let gained = (g.v_mul(twice, sp.0), g.v_mul(twice, sp.1));
+                x2 = add_forces(g, x2, gained);
+            }
             f2 = force_to_parent(g, local[a], f2);
-            r2 = force_to_parent(g, local[a], r2);
+            x2 = force_to_parent(g, local[a], x2);
+            p = force_to_parent(g, local[a], p);
             match here.parent {
                 Some(up) => {
-                    p = force_to_parent(g, local[a], p);
                     let other = &bodies[up];
-                    let (col, c) = (nb + other.dof, 0.5 * md * other.multiplier);
-                    terms[col][row].push((along_axis(other.kind, f2), c));
-                    terms[row][col].push((along_axis(other.kind, r2), c));
+                    let (col, c) = (nb + other.dof, md * other.multiplier);
+                    terms[col][row].push((along_axis(other.kind, f2), 0.5 * c));
+                    terms[row][col].push((along_axis(other.kind, x2), 0.5 * c));
+                    if !r_form {
+                        terms[row][col].push((pairing(g, axis_rates[up], p), c));
+                    }
                     a = up;
                 }
                 None => {
                     for (k, &unit) in columns.iter().enumerate() {
                         let x = along_unit(g, unit, f2);
                         terms[k][row].push((x, 0.5 * md));
-                        let y = along_unit(g, unit, r2);
+                        let y = along_unit(g, unit, x2);
                         terms[row][k].push((y, 0.5 * md));
+                        if !r_form {
+                            let u = (g.v_const(unit.0), g.v_const(unit.1));
+                            let rate = motion_cross(g, nu, u);
+                            terms[row][k].push((pairing(g, rate, p), md));
+                        }
                     }
                     break;
                 }
@@ -768,27 +916,30 @@ pub fn coriolis_matrix(
         .collect()
 }
 
-/// The forces `[2F, P, 2R, B]` of [`coriolis_matrix`] for an axis `s` of a
+/// The forces `[2F, P, 2Q, B]` of [`coriolis_matrix`] for an axis `s` of a
 /// body moving at `twist`, from its subtree's composites `(I^c, İ^c, h^c)`
-/// in its frame: `2F = E + B`, `P = I^c s`, `2R = B − E`, with
-/// `E = I^c ṡ + ν ×* P + s ×* h^c`, `B = İ^c s`, `ṡ = ν × s`.
+/// in its frame: `P = I^c s`, `B = İ^c s`, `ṡ = ν × s` and
+/// `2F = B + I^c ṡ + ν ×* P + s ×* h^c`, `2Q = B − I^c ṡ + ν ×* P − s ×* h^c`.
 fn pair_forces(
     g: &mut Graph,
     (ic, rate, hc): (MassProps, MassProps, Force),
     twist: Twist,
     s: Twist,
-) -> [Force; 4] {
+) -> [Force; 5] {
     let sd = motion_cross(g, twist, s);
     let p = momentum(g, ic, s);
     let e0 = momentum(g, ic, sd);
     let e1 = force_cross(g, twist, p);
     let e2 = force_cross(g, s, hc);
-    let e01 = add_forces(g, e0, e1);
-    let e = add_forces(g, e01, e2);
     let b = momentum(g, rate, s);
-    let f2 = add_forces(g, e, b);
-    let r2 = (g.v_sub(b.0, e.0), g.v_sub(b.1, e.1));
-    [f2, p, r2, b]
+    // u ± w with u = B + ν ×* P, w = I^c ṡ + s ×* h^c.
+    let u = add_forces(g, b, e1);
+    let w = add_forces(g, e0, e2);
+    let f2 = add_forces(g, u, w);
+    let q2 = (g.v_sub(u.0, w.0), g.v_sub(u.1, w.1));
+    let r2 = (g.v_sub(b.0, e1.0), g.v_sub(b.1, e1.1));
+    let r2 = (g.v_sub(r2.0, w.0), g.v_sub(r2.1, w.1));
+    [f2, p, q2, r2, b]
 }
 
 /// The angular velocity of every body (body frame) at the joint rates `rate`.

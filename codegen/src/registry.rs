@@ -331,7 +331,7 @@ impl Context<'_> {
         if let Some(root) = self.root {
             return root::coriolis(self.graph, self.canon, root, self.velocity);
         }
-        dynamics::coriolis_matrix(self.graph, self.canon, self.velocity, None).concat()
+        dynamics::coriolis(self.graph, self.canon, self.velocity, None).concat()
     }
 
     /// Forward dynamics `q̈ = H⁻¹ (τ − C q̇ − g)` and the factorisation of `H`.

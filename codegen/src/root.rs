@@ -332,7 +332,7 @@ pub fn mass_matrix(
 /// with the base as the root body (see the module documentation).
 pub fn coriolis(g: &mut Graph, canon: &Canonical, root: &Root, jv: &JointValues) -> Vec<Id> {
     let nu = root.twist(g);
-    dynamics::coriolis_matrix(g, canon, jv, Some((nu, subspace(root.kind)))).concat()
+    dynamics::coriolis(g, canon, jv, Some((nu, subspace(root.kind)))).concat()
 }
 
 /// The mass and first moment (base frame) of what moves: everything on a
