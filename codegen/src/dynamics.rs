@@ -1275,3 +1275,165 @@ pub fn potential_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> I
     }
     g.linear(0.0, &terms)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::F64;
+    use crate::expr::Var;
+    use kinodyn_model::{BaseKind, Model};
+
+    fn twist(x: [f64; 6]) -> Twist<f64> {
+        ([x[0], x[1], x[2]], [x[3], x[4], x[5]])
+    }
+
+    /// `F·(ν × m) = −(ν ×* F)·m`: the force cross product is the dual of
+    /// the motion one, which the row entries `Sₐ·Q + Ṡₐ·P` rely on.
+    #[test]
+    fn force_cross_is_dual_to_motion_cross() {
+        let nu = twist([0.3, -1.2, 0.7, 0.25, 0.5, -0.9]);
+        let m = twist([-0.4, 0.8, 0.15, 1.1, -0.3, 0.6]);
+        let f = twist([0.9, 0.2, -0.5, -0.7, 0.35, 1.3]);
+        let lhs = pairing(&mut F64, motion_cross(&mut F64, nu, m), f);
+        let rhs = -pairing(&mut F64, m, force_cross(&mut F64, nu, f));
+        assert!((lhs - rhs).abs() < 1e-15, "{lhs} vs {rhs}");
+    }
+
+    /// [`joint_rate`] moved into the parent frame is the derivative of the
+    /// moved mass properties along the joint (central differences).
+    #[test]
+    fn joint_rate_is_the_derivative_of_the_moved_properties() {
+        let props: MassProps<f64> = (
+            1.7,
+            [0.05, -0.02, 0.11],
+            [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]],
+        );
+        let (s, c) = 0.4f64.sin_cos();
+        let r0 = [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]];
+        let t0 = [0.3, -0.125, 0.07];
+        let theta = 0.7;
+        let placed = |kind: JointKind, x: f64| -> Transform<f64> {
+            match kind {
+                JointKind::Prismatic => {
+                    let axis = vec3::column(&r0, 2);
+                    let shift = vec3::v_scale(&mut F64, x, axis);
+                    (r0, vec3::v_add(&mut F64, t0, shift))
+                }
+                _ => {
+                    let rz = vec3::rot_z(&mut F64, x);
+                    (vec3::m_m(&mut F64, &r0, &rz), t0)
+                }
+            }
+        };
+        for kind in [JointKind::Revolute, JointKind::Prismatic] {
+            let h = 1e-6;
+            let at = |x: f64| {
+                let (r, t) = placed(kind, x);
+                mass::shift_mass_properties(&mut F64, props, (&r, t))
+            };
+            let (plus, minus) = (at(theta + h), at(theta - h));
+            let rate = joint_rate(&mut F64, kind, props, 1.0);
+            let (r, t) = placed(kind, theta);
+            let moved = mass::shift_mass_properties(&mut F64, rate, (&r, t));
+            assert!(moved.0 == 0.0);
+            for a in 0..3 {
+                let fd = (plus.1[a] - minus.1[a]) / (2.0 * h);
+                assert!((moved.1[a] - fd).abs() < 1e-9, "{kind:?} h[{a}]");
+                for b in 0..3 {
+                    let fd = (plus.2[a][b] - minus.2[a][b]) / (2.0 * h);
+                    assert!((moved.2[a][b] - fd).abs() < 1e-9, "{kind:?} I[{a}][{b}]");
+                }
+            }
+        }
+    }
+
+    /// A robot's state as graph inputs: `q`, `q̇` and a base twist.
+    struct Inputs {
+        g: Graph,
+        canon: Canonical,
+        jv: JointValues,
+        nu: Twist,
+    }
+
+    fn inputs(file: &str) -> Inputs {
+        let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
+        let model = Model::from_urdf_file(path).expect("robot");
+        let canon = Canonical::new(&model);
+        let mut g = Graph::new();
+        let n = canon.dof as u16;
+        let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i))).collect();
+        let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i))).collect();
+        let base: Vec<Id> = (0..6).map(|i| g.var(Var::Input(i))).collect();
+        let zero = vec![g.constant(0.0); canon.dof];
+        let jv = JointValues::new(&mut g, &canon, &q, &qd, &zero);
+        let nu = ([base[0], base[1], base[2]], [base[3], base[4], base[5]]);
+        Inputs { g, canon, jv, nu }
+    }
+
+    fn values(g: &Graph, matrix: &[Vec<Id>], sample: u32) -> Vec<f64> {
+        let input = |v: Var| {
+            let (k, salt) = match v {
+                Var::Q(k) => (k, 1.3),
+                Var::Qd(k) => (k, 2.9),
+                Var::Qdd(k) => (k, 4.1),
+                Var::Input(k) => (k, 5.7),
+            };
+            (salt * f64::from(k + 1) + 0.77 * f64::from(sample)).sin() * 1.5
+        };
+        g.eval(&matrix.concat(), &input)
+    }
+
+    fn agree(a: &[f64], b: &[f64], what: &str) {
+        let scale = a.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            assert!(
+                (x - y).abs() <= 1e-12 * scale,
+                "{what}: entry {k}: {x} vs {y}"
+            );
+        }
+    }
+
+    /// Both bookkeepings of [`coriolis_matrix`] and the polarisation's
+    /// column passes give the same matrix: a chain (Panda), parallel axes
+    /// (UR5), and a tree with a prismatic joint and a mimic joint.
+    #[test]
+    fn bookkeepings_and_passes_agree_on_fixed_bases() {
+        for file in ["panda.urdf", "ur5.urdf", "extra/order_tree.urdf"] {
+            let Inputs {
+                mut g, canon, jv, ..
+            } = inputs(file);
+            let recovered = coriolis_matrix(&mut g, &canon, &jv, None, Rows::Recovered);
+            let carried = coriolis_matrix(&mut g, &canon, &jv, None, Rows::Carried);
+            let columns = coriolis_columns(&mut g, &canon, &jv);
+            let n = columns.len();
+            let passes: Vec<Vec<Id>> = (0..n)
+                .map(|i| columns.iter().map(|c| c[i]).collect())
+                .collect();
+            for sample in 0..3 {
+                let want = values(&g, &passes, sample);
+                agree(&want, &values(&g, &recovered, sample), file);
+                agree(&want, &values(&g, &carried, sample), file);
+            }
+        }
+    }
+
+    /// On a moving base the two bookkeepings agree too (the carried one is
+    /// served; the moving-base tests compare it with Pinocchio).
+    #[test]
+    fn bookkeepings_agree_on_a_floating_base() {
+        let Inputs {
+            mut g,
+            canon,
+            jv,
+            nu,
+        } = inputs("extra/order_tree.urdf");
+        let columns = crate::root::subspace(BaseKind::Floating);
+        let base = Some((nu, columns));
+        let recovered = coriolis_matrix(&mut g, &canon, &jv, base, Rows::Recovered);
+        let carried = coriolis_matrix(&mut g, &canon, &jv, base, Rows::Carried);
+        for sample in 0..3 {
+            let want = values(&g, &carried, sample);
+            agree(&want, &values(&g, &recovered, sample), "floating tree");
+        }
+    }
+}
