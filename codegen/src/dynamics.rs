@@ -1,19 +1,27 @@
 //! Symbolic dynamics on the graph, in body (canonical) frames: Newton–Euler
 //! inverse dynamics, the composite-rigid-body mass matrix, and the
-//! Christoffel-consistent Coriolis matrix from a symmetric bilinear
-//! Newton–Euler pass.
+//! Christoffel-consistent Coriolis matrix.
 //!
 //! Every body quantity is expressed in the body's own frame, where the joint
 //! axis is `e_z`; a body's mass properties are its mass `m`, first moment
 //! `h = m·c` and inertia `I` about the body origin.
 //!
-//! **Coriolis matrix.** The velocity-quadratic part of Newton–Euler is a
-//! quadratic form `N(q̇) = C(q, q̇)·q̇`; its polarisation `Γ(u, w)` is the
-//! symmetric bilinear form of the Christoffel symbols of the first kind,
-//! `Γᵢ(u, w) = Σⱼₖ Γᵢⱼₖ uⱼ wₖ`. Column `k` of the Christoffel-consistent `C`
-//! (the one with `Ḣ − 2C` skew-symmetric) is therefore `Γ(q̇, e_k)`: a
-//! Newton–Euler pass in which every product of two velocity-linear
-//! quantities `x ⊗ y` is replaced by `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`.
+//! **Coriolis matrix.** Two constructions, which agree to rounding;
+//! [`coriolis`] serves the cheaper.
+//!
+//! * Pinocchio's `C = Σₖ Jₖᵀ(Bₖ Jₖ + Iₖ J̇ₖ)` by composites, O(n·depth)
+//!   ([`coriolis_matrix`]: three forces carried up per ancestor pair and a
+//!   fixed amount of work per body); on moving bases always, on fixed bases
+//!   where it is cheaper (long chains, trees).
+//! * The polarisation ([`coriolis_columns`]): the velocity-quadratic part of
+//!   Newton–Euler is a quadratic form `N(q̇) = C(q, q̇)·q̇`; its polarisation
+//!   `Γ(u, w)` is the symmetric bilinear form of the Christoffel symbols of
+//!   the first kind, `Γᵢ(u, w) = Σⱼₖ Γᵢⱼₖ uⱼ wₖ`. Column `k` of the
+//!   Christoffel-consistent `C` (the one with `Ḣ − 2C` skew-symmetric) is
+//!   therefore `Γ(q̇, e_k)`: a Newton–Euler pass in which every product of
+//!   two velocity-linear quantities `x ⊗ y` is replaced by
+//!   `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`, one pass per DoF. The same two-field pass with
+//!   `u = q̇/2`, `w = q̇_r` is the Slotine–Li regressor's.
 
 use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical};
@@ -1281,7 +1289,7 @@ mod tests {
     use super::*;
     use crate::algebra::F64;
     use crate::expr::Var;
-    use kinodyn_model::{BaseKind, Model};
+    use kinodyn_model::Model;
 
     fn twist(x: [f64; 6]) -> Twist<f64> {
         ([x[0], x[1], x[2]], [x[3], x[4], x[5]])
@@ -1427,8 +1435,18 @@ mod tests {
             jv,
             nu,
         } = inputs("extra/order_tree.urdf");
-        let columns = crate::root::subspace(BaseKind::Floating);
-        let base = Some((nu, columns));
+        // A free flyer's unit twists (root::subspace's).
+        let e = |k: usize| std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 });
+        let columns: Vec<UnitTwist> = (0..6)
+            .map(|k| {
+                if k < 3 {
+                    (e(k), [0.0; 3])
+                } else {
+                    ([0.0; 3], e(k - 3))
+                }
+            })
+            .collect();
+        let base = Some((nu, &columns[..]));
         let recovered = coriolis_matrix(&mut g, &canon, &jv, base, Rows::Recovered);
         let carried = coriolis_matrix(&mut g, &canon, &jv, base, Rows::Carried);
         for sample in 0..3 {

@@ -24,14 +24,16 @@
 //! The Coriolis matrix on a moving base is Pinocchio's
 //! (`computeCoriolisMatrix`: `C = Σᵢ Jᵢᵀ (Bᵢ Jᵢ + Iᵢ J̇ᵢ)` with
 //! `Bᵢ = ½(vᵢ×* Iᵢ − Iᵢ vᵢ× + (Iᵢvᵢ)×̄)`, so that `Ḣ − 2C` is skew), the
-//! base the root body of [`dynamics::coriolis_matrix`]: its columns the
-//! unit twists `S` of [`subspace`], whose rates are `Ṡ = ν × S` (`ν` the
-//! base twist; the axes are fixed in the base). The base velocity is not
-//! the derivative of coordinates, and that `C` differs from the
-//! polarisation `Γ` of the velocity terms by `½ Σᵢ Jᵢᵀ Iᵢ (ν × ν_w)`, the
-//! response to a rigid acceleration `½ ν × S e_k` of the base in base
-//! column `k`: the `ν × S` terms carry it. Only the base's own subspace
-//! contributes: for a one-DoF joint `s × s = 0`.
+//! base the root body of that algorithm ([`dynamics::coriolis`]): its
+//! columns the unit twists `S` of [`subspace`], whose rates are
+//! `Ṡ = ν × S` (`ν` the base twist; the axes are fixed in the base). The
+//! base velocity is not the derivative of coordinates, and that `C`
+//! differs from the polarisation `Γ` of the velocity terms by
+//! `½ Σᵢ Jᵢᵀ Iᵢ (ν × ν_w)`, the response to a rigid acceleration
+//! `½ ν × S e_k` of the base in base column `k` (once added to the
+//! polarisation's columns as `H[:, base] · Sᵀ(½ ν × S e_k)`): here the
+//! `Ṡ = ν × S` of the base columns carries it. Only the base's own
+//! subspace contributes: for a one-DoF joint `s × s = 0`.
 
 use crate::canonical::{Canonical, FramePlacement};
 use crate::dynamics::{self, Force, RootMotion};
