@@ -1,23 +1,32 @@
 //! Symbolic dynamics on the graph, in body (canonical) frames: Newton–Euler
 //! inverse dynamics, the composite-rigid-body mass matrix, and the
-//! Christoffel-consistent Coriolis matrix from a symmetric bilinear
-//! Newton–Euler pass.
+//! Christoffel-consistent Coriolis matrix.
 //!
 //! Every body quantity is expressed in the body's own frame, where the joint
 //! axis is `e_z`; a body's mass properties are its mass `m`, first moment
 //! `h = m·c` and inertia `I` about the body origin.
 //!
-//! **Coriolis matrix.** The velocity-quadratic part of Newton–Euler is a
-//! quadratic form `N(q̇) = C(q, q̇)·q̇`; its polarisation `Γ(u, w)` is the
-//! symmetric bilinear form of the Christoffel symbols of the first kind,
-//! `Γᵢ(u, w) = Σⱼₖ Γᵢⱼₖ uⱼ wₖ`. Column `k` of the Christoffel-consistent `C`
-//! (the one with `Ḣ − 2C` skew-symmetric) is therefore `Γ(q̇, e_k)`: a
-//! Newton–Euler pass in which every product of two velocity-linear
-//! quantities `x ⊗ y` is replaced by `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`.
+//! **Coriolis matrix.** Two constructions, which agree to rounding;
+//! [`coriolis`] serves the cheaper.
+//!
+//! * Pinocchio's `C = Σₖ Jₖᵀ(Bₖ Jₖ + Iₖ J̇ₖ)` by composites, O(n·depth)
+//!   ([`coriolis_matrix`]: three forces carried up per ancestor pair and a
+//!   fixed amount of work per body); on moving bases always, on fixed bases
+//!   where it is cheaper (long chains, trees).
+//! * The polarisation ([`coriolis_columns`]): the velocity-quadratic part of
+//!   Newton–Euler is a quadratic form `N(q̇) = C(q, q̇)·q̇`; its polarisation
+//!   `Γ(u, w)` is the symmetric bilinear form of the Christoffel symbols of
+//!   the first kind, `Γᵢ(u, w) = Σⱼₖ Γᵢⱼₖ uⱼ wₖ`. Column `k` of the
+//!   Christoffel-consistent `C` (the one with `Ḣ − 2C` skew-symmetric) is
+//!   therefore `Γ(q̇, e_k)`: a Newton–Euler pass in which every product of
+//!   two velocity-linear quantities `x ⊗ y` is replaced by
+//!   `½(xᵘ ⊗ yʷ + xʷ ⊗ yᵘ)`, one pass per DoF. The same two-field pass with
+//!   `u = q̇/2`, `w = q̇_r` is the Slotine–Li regressor's.
 
 use crate::algebra::Algebra;
 use crate::canonical::{Body, Canonical};
-use crate::expr::{Graph, Id};
+use crate::cost;
+use crate::expr::{Graph, Id, Node};
 use crate::kinematics::{JointValues, local_transform};
 use crate::mass;
 use crate::vec3::{self, M3, Transform, V3};
@@ -61,6 +70,11 @@ impl MassProperties {
             inertia,
             inertia_values: [[0.0; 3]; 3],
         }
+    }
+
+    /// `(m, h, I)`.
+    fn props(&self) -> MassProps {
+        (self.mass, self.first_moment, self.inertia)
     }
 
     fn new(g: &mut Graph, body: &Body) -> MassProperties {
@@ -535,86 +549,29 @@ pub(crate) fn body_force(
     (f, n)
 }
 
-/// The Christoffel-consistent Coriolis matrix, as columns:
-/// `C[:, k] = Γ(q̇, e_k)` (see the module documentation). The pass computes
-/// `2Γ` — symmetrised products `xᵘyʷ + xʷyᵘ` without the halves — and halves
-/// each entry once at the end.
-pub fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
-    coriolis_passes(g, canon, jv, None)
-        .into_iter()
-        .map(|(joints, _)| joints)
-        .collect()
-}
-
-/// The Christoffel-consistent Coriolis columns on a moving base turning at
-/// `nu = (v, ω)` (base frame): for each velocity coordinate `k` — first
-/// the base's, `base_columns[k] = (linear, angular)` its unit twist, then
-/// the DoFs — the joint rows and the base wrench `(f, n)` of the
-/// polarisation `Γ(v, e_k)` (halved, as [`coriolis_columns`]). The base's
-/// part of the velocity products is the term `ω × v` of its origin's
-/// acceleration, symmetrised like the rest.
-pub fn coriolis_columns_on(
-    g: &mut Graph,
-    canon: &Canonical,
-    jv: &JointValues,
-    nu: Twist,
-    base_columns: &[UnitTwist],
-) -> Vec<(Vec<Id>, Force)> {
-    coriolis_passes(g, canon, jv, Some((nu, base_columns)))
-}
-
-/// The two-field passes of [`coriolis_columns`], one per velocity
-/// coordinate: on a fixed base (`base` `None`, the base wrench left zero)
-/// or on one turning at `nu` with these unit twists (see
-/// [`coriolis_columns_on`]).
-fn coriolis_passes(
-    g: &mut Graph,
-    canon: &Canonical,
-    jv: &JointValues,
-    base: Option<(Twist, &[UnitTwist])>,
-) -> Vec<(Vec<Id>, Force)> {
+/// The Christoffel-consistent Coriolis matrix on a fixed base by the
+/// polarisation, as columns: `C[:, k] = Γ(q̇, e_k)` (see the module
+/// documentation), one two-field Newton–Euler pass per DoF. The pass
+/// computes `2Γ` — symmetrised products `xᵘyʷ + xʷyᵘ` without the halves —
+/// and halves each entry once at the end. Cheaper than
+/// [`coriolis_matrix`] on short chains whose passes the simplifier thins
+/// out (UR5: parallel axes), dearer on long chains, trees and moving bases.
+fn coriolis_columns(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> Vec<Vec<Id>> {
     let local = transforms(g, canon, jv);
-    let wu = match base {
-        None => angular_velocities(g, canon, &local, &jv.vel),
-        Some((nu, _)) => angular_velocities_from(g, canon, &local, &jv.vel, nu.1),
-    };
+    let wu = angular_velocities(g, canon, &local, &jv.vel);
     let mass: Vec<MassProperties> = canon
         .bodies
         .iter()
         .map(|b| MassProperties::new(g, b))
         .collect();
-    let zero = g.constant(0.0);
-    let zero_v = [zero; 3];
-    let base_columns = base.map_or(&[][..], |(_, columns)| columns);
-    (0..base_columns.len() + canon.dof)
-        .map(|k| {
-            let (base_w, rate): ((V3, V3), Vec<Id>) = match base_columns.get(k) {
-                Some(&(lin, ang)) => (
-                    (g.v_const(lin), g.v_const(ang)),
-                    vec![zero; canon.bodies.len()],
-                ),
-                None => {
-                    // Joint rates of w = e_k: the multipliers of the joints driven by DoF k.
-                    let dof = k - base_columns.len();
-                    let rate = canon
-                        .bodies
-                        .iter()
-                        .map(|b| g.constant(if b.dof == dof { b.multiplier } else { 0.0 }))
-                        .collect();
-                    ((zero_v, zero_v), rate)
-                }
-            };
-            // The base's velocity product `ωᵘ × vʷ + ωʷ × vᵘ` (2Γ, as the rest).
-            let root = base.map(|(nu, _)| {
-                let x = g.cross(nu.1, base_w.0);
-                let y = g.cross(base_w.1, nu.0);
-                RootMotion {
-                    wu: nu.1,
-                    ww: base_w.1,
-                    al: zero_v,
-                    a: g.v_add(x, y),
-                }
-            });
+    (0..canon.dof)
+        .map(|dof| {
+            // Joint rates of w = e_dof: the multipliers of the joints driven by it.
+            let rate: Vec<Id> = canon
+                .bodies
+                .iter()
+                .map(|b| g.constant(if b.dof == dof { b.multiplier } else { 0.0 }))
+                .collect();
             let pass = Pass {
                 fields: Fields::Two {
                     u_rate: &jv.vel,
@@ -624,25 +581,426 @@ fn coriolis_passes(
                 gravity: false,
                 joint_acc: None,
                 mass: Some(&mass),
-                root: root.as_ref(),
+                root: None,
             };
             let forces = forward_forces(g, canon, &local, &pass);
-            let (doubled, children) =
-                project_forces_to_root(g, canon, &local, forces, root.is_some());
-            let wrench = match &root {
-                None => children,
-                Some(root) => {
-                    let own = root_force(g, canon, root);
-                    let (f, n) = add_forces(g, children, own);
-                    (g.v_scale(0.5, f), g.v_scale(0.5, n))
-                }
-            };
-            (
-                doubled.into_iter().map(|x| g.scale(0.5, x)).collect(),
-                wrench,
-            )
+            project_forces(g, canon, &local, forces)
+                .into_iter()
+                .map(|x| g.scale(0.5, x))
+                .collect()
         })
         .collect()
+}
+
+/// The operations of evaluating every node reachable from `roots` by the
+/// rules of [`crate::cost`], before lowering (whose rewrites save a few
+/// percent more, about alike on candidates of one function).
+fn graph_cost(g: &Graph, roots: &[Id]) -> usize {
+    let reachable = g.reachable(roots);
+    g.nodes()
+        .iter()
+        .zip(reachable)
+        .filter(|&(_, r)| r)
+        .map(|(node, _)| match node {
+            Node::Const(_) | Node::Var(_) | Node::Cos(_) => 0,
+            Node::Sum { constant, terms } => {
+                let coefficients: Vec<f64> = terms.iter().map(|&(_, c)| c.get()).collect();
+                cost::sum(&coefficients, constant.get()).total()
+            }
+            Node::Prod(factors) => match factors[..] {
+                [(_, -1)] => cost::RECIPROCAL.total(),
+                _ => {
+                    let n: i32 = factors.iter().map(|&(_, e)| e).sum();
+                    cost::product(n as usize).total()
+                }
+            },
+            Node::Sin(_) => cost::sin_cos(1).total(),
+            Node::Sqrt(_) => cost::SQRT.total(),
+            Node::Max(..) | Node::Min(..) => cost::MAX_MIN.total(),
+        })
+        .sum()
+}
+
+/// How [`coriolis_matrix`] books the row entries `C[d][a] = Sₐ·R_{d,a}`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rows {
+    /// Carry `R_{d,a}` up, adding `q̇ₐ Sₐ ×* P_d` at each step.
+    Carried,
+    /// Carry `Q_d = R_{d,d} + ν_d ×* P_d` up and add `Ṡₐ·P_d` at each
+    /// ancestor (`Sₐ·R_{d,a} = Sₐ·Q_d + Ṡₐ·P_d`): nothing at a fixed base's
+    /// first bodies, whose `Ṡ` is zero.
+    Recovered,
+}
+
+/// The Christoffel-consistent Coriolis matrix, `nv × nv` by rows, as
+/// [`coriolis_matrix`] computes it: on a fixed base the cheaper
+/// ([`graph_cost`]) of its two bookkeepings when it saves a tenth of the
+/// polarisation's column passes ([`coriolis_columns`], which agree to
+/// rounding), else the passes; on a moving base [`Rows::Carried`] (the
+/// recovered rows would pay `Ṡ·P` for every base column).
+pub fn coriolis(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    base: Option<(Twist, &[UnitTwist])>,
+) -> Vec<Vec<Id>> {
+    if base.is_some() {
+        return coriolis_matrix(g, canon, jv, base, Rows::Carried);
+    }
+    let columns = coriolis_columns(g, canon, jv);
+    let n = columns.len();
+    let by_columns: Vec<Vec<Id>> = (0..n)
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
+    let candidates = [
+        coriolis_matrix(g, canon, jv, None, Rows::Recovered),
+        coriolis_matrix(g, canon, jv, None, Rows::Carried),
+        by_columns,
+    ];
+    let costs: Vec<usize> = candidates
+        .iter()
+        .map(|c| graph_cost(g, &c.concat()))
+        .collect();
+    // The counts are before lowering's rewrites, which can swap close
+    // candidates: the passes stay unless a bookkeeping is clearly cheaper.
+    let by_columns_cost = costs[2] * 9 / 10;
+    let best = (0..2)
+        .filter(|&k| costs[k] < by_columns_cost)
+        .min_by_key(|&k| costs[k])
+        .unwrap_or(2);
+    candidates[best].clone()
+}
+
+/// Mass properties `(m, h, I)` about a frame's origin (see [`mass`]).
+type MassProps<S = Id> = (S, V3<S>, M3<S>);
+
+/// The motion cross product of twists `(linear, angular)`:
+/// `(v₁, ω₁) × (v₂, ω₂) = (ω₁ × v₂ + v₁ × ω₂, ω₁ × ω₂)`.
+fn motion_cross<A: Algebra>(
+    g: &mut A,
+    (v1, w1): Twist<A::S>,
+    (v2, w2): Twist<A::S>,
+) -> Twist<A::S> {
+    let a = vec3::cross(g, w1, v2);
+    let b = vec3::cross(g, v1, w2);
+    (vec3::v_add(g, a, b), vec3::cross(g, w1, w2))
+}
+
+/// The force cross product, the dual of [`motion_cross`]:
+/// `(v, ω) ×* (f, n) = (ω × f, ω × n + v × f)`, so that
+/// `F·(ν × m) = −(ν ×* F)·m` for every force `F` and twist `m`.
+fn force_cross<A: Algebra>(g: &mut A, (v, w): Twist<A::S>, (f, n): Force<A::S>) -> Force<A::S> {
+    let wf = vec3::cross(g, w, f);
+    let wn = vec3::cross(g, w, n);
+    let vf = vec3::cross(g, v, f);
+    (wf, vec3::v_add(g, wn, vf))
+}
+
+/// The spatial inertia `(m, h, I)` applied to the twist `(l, a)`: the
+/// momentum `(m l − h × a, h × l + I a)`.
+fn momentum<A: Algebra>(
+    g: &mut A,
+    (m, h, inertia): MassProps<A::S>,
+    (l, a): Twist<A::S>,
+) -> Force<A::S> {
+    let ml = vec3::v_mul(g, m, l);
+    let ha = vec3::cross(g, h, a);
+    let hl = vec3::cross(g, h, l);
+    let ia = vec3::m_v(g, &inertia, a);
+    (vec3::v_sub(g, ml, ha), vec3::v_add(g, hl, ia))
+}
+
+/// `a + b`, componentwise.
+fn add_props<A: Algebra>(g: &mut A, a: MassProps<A::S>, b: MassProps<A::S>) -> MassProps<A::S> {
+    let m = g.add(a.0, b.0);
+    let h = vec3::v_add(g, a.1, b.1);
+    let inertia = mass::symmetric_matrix(|r, c| g.add(a.2[r][c], b.2[r][c]));
+    (m, h, inertia)
+}
+
+/// The unit twist `S` of a body's joint in its frame: `(0, e_z)` for a
+/// revolute joint, `(e_z, 0)` for a prismatic one.
+fn joint_axis<A: Algebra>(g: &mut A, kind: JointKind) -> Twist<A::S> {
+    let zero = vec3::v_zero(g);
+    let one = g.constant(1.0);
+    let ez = along_z(g, one);
+    match kind {
+        JointKind::Prismatic => (ez, zero),
+        _ => (zero, ez),
+    }
+}
+
+/// `S·F` for a body's joint axis `S` ([`joint_axis`]): `n_z` for a
+/// revolute joint, `f_z` for a prismatic one.
+fn along_axis<S: Copy>(kind: JointKind, (f, n): Force<S>) -> S {
+    match kind {
+        JointKind::Prismatic => f[2],
+        _ => n[2],
+    }
+}
+
+/// `m·F = l·f + a·n` for a twist `m = (l, a)`.
+fn pairing<A: Algebra>(g: &mut A, (l, a): Twist<A::S>, (f, n): Force<A::S>) -> A::S {
+    g.dot(
+        &[l[0], l[1], l[2], a[0], a[1], a[2]],
+        &[f[0], f[1], f[2], n[0], n[1], n[2]],
+    )
+}
+
+/// `S·F` for a unit twist `S` given as numbers.
+fn along_unit(g: &mut Graph, (l, a): UnitTwist, (f, n): Force) -> Id {
+    let terms: Vec<(Id, f64)> = (0..3)
+        .flat_map(|k| [(f[k], l[k]), (n[k], a[k])])
+        .filter(|&(_, c)| c != 0.0)
+        .collect();
+    g.linear(0.0, &terms)
+}
+
+/// A twist of the parent `(v, ω)` in the frame of a body with transform
+/// `(R, t)` (parent ← body): `(Rᵀ(v + ω × t), Rᵀω)`.
+fn twist_to_child<A: Algebra>(
+    g: &mut A,
+    (r, t): Transform<A::S>,
+    (v, w): Twist<A::S>,
+) -> Twist<A::S> {
+    let lever = vec3::cross(g, w, t);
+    let at_origin = vec3::v_add(g, v, lever);
+    (vec3::mt_v(g, &r, at_origin), vec3::mt_v(g, &r, w))
+}
+
+/// The rate of mass properties `(m, h, I)` fixed in a body, in the body's
+/// frame, when its joint moves at `rate` and the parent is held still:
+/// turning at `ω = rate·e_z`, `(0, ω × h, [ω]×I − I[ω]×)`; sliding at
+/// `u = rate·e_z`, `(0, m u, 2(u·h)𝟙 − u hᵀ − h uᵀ)`. Moved into the parent
+/// frame by [`mass::shift_mass_properties`] (which is linear in `(m, h, I)`)
+/// it is `∂/∂θ` of the moved properties times `rate`.
+fn joint_rate<A: Algebra>(
+    g: &mut A,
+    kind: JointKind,
+    (m, h, inertia): MassProps<A::S>,
+    rate: A::S,
+) -> MassProps<A::S> {
+    let zero = g.constant(0.0);
+    let x = along_z(g, rate);
+    match kind {
+        JointKind::Prismatic => {
+            let ux = g.mul(m, rate);
+            let uh = g.mul(rate, h[2]);
+            let j = mass::symmetric_matrix(|r, c| {
+                let diag = if r == c { 2.0 } else { 0.0 };
+                let a = g.mul(x[r], h[c]);
+                let b = g.mul(h[r], x[c]);
+                g.linear(0.0, &[(uh, diag), (a, -1.0), (b, -1.0)])
+            });
+            (zero, along_z(g, ux), j)
+        }
+        _ => {
+            let wh = vec3::cross(g, x, h);
+            // W = [ω]×I (column c: ω × I e_c); [ω]×I − I[ω]× = W + Wᵀ.
+            let w: [V3<A::S>; 3] =
+                std::array::from_fn(|c| vec3::cross(g, x, vec3::column(&inertia, c)));
+            let k = mass::symmetric_matrix(|r, c| g.add(w[c][r], w[r][c]));
+            (zero, wh, k)
+        }
+    }
+}
+
+/// The Christoffel-consistent Coriolis matrix (Pinocchio's
+/// `computeCoriolisMatrix`), `nv × nv` by rows: on a fixed base (`base`
+/// `None`) the DoFs'; on a base turning at `ν` (base frame) with these unit
+/// twists, the base's velocity coordinates first.
+///
+/// With `Jₖ` the body Jacobian of body `k` (its columns the joint axes
+/// `Sⱼ` of its ancestors, in a common frame) and
+/// `Bₖ = ½(νₖ×* Iₖ − Iₖ νₖ× + (Iₖνₖ)×̄)` (`(F ×̄) m = m ×* F`),
+/// `C = Σₖ Jₖᵀ(Bₖ Jₖ + Iₖ J̇ₖ)`, and `J̇ₖ`'s column `j` is `Ṡⱼ = νⱼ × Sⱼ`
+/// (the axis is fixed in body `j`). Entry `(a, d)` only sums the bodies
+/// below both, so it is zero unless one of `a`, `d` is an ancestor of the
+/// other; for `a` an ancestor of (or) `d`,
+///
+/// * `C[a][d] = Sₐ·F_d`, `F_d = I_d^c Ṡ_d + B_d^c S_d`,
+/// * `C[d][a] = Sₐ·R_{d,a}`, `R_{d,a} = (B_d^c)ᵀ S_d − νₐ ×* P_d`,
+///   `P_d = I_d^c S_d`,
+///
+/// with `I^c`, `B^c` the sums over the subtree of `d` (Echeandia and
+/// Wensing's O(nd) algorithm, by which Pinocchio's runs). The composite
+/// `B^c` is never formed: with `h_d^c = Σₖ Iₖνₖ` the subtree's momentum and
+/// `İ_d^c` the rate of its composite inertia in the frame of `d` (summed
+/// from [`joint_rate`] up the tree),
+/// `B^c S = ½(ν_d ×* P_d − I^c Ṡ_d + İ^c S + S ×* h^c)` and
+/// `(B^c)ᵀ S = ½(ν_d ×* P_d − I^c Ṡ_d + İ^c S − S ×* h^c)`, so, with
+/// `E_d = I^c Ṡ_d + ν_d ×* P_d + S_d ×* h^c` and `B_d = İ^c S_d`,
+///
+/// `2F_d = E_d + B_d`, `2R_{d,d} = B_d − E_d`, `C[d][d] = ½ S_d·B_d`.
+///
+/// Going up from `a` to its parent, the three forces `F_d`, `P_d`,
+/// `R_{d,a}` move as forces and `R` gains `q̇ₐ Sₐ ×* P_d`
+/// (`νₐ − ν_parent = q̇ₐ Sₐ`); in each body's own frame `Sₐ = e_z` picks a
+/// component. That is three force transforms per ancestor pair and a
+/// fixed amount of work per body. On a moving base the base is the root
+/// body, `S` its unit twists, `Ṡ = ν × S`: the base block is `Sₖ'·F_k` of
+/// the whole robot's composites. Mimic joints: the body-level matrix
+/// projected through the constant multipliers, `Gᵀ C G`.
+fn coriolis_matrix(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    base: Option<(Twist, &[UnitTwist])>,
+    rows: Rows,
+) -> Vec<Vec<Id>> {
+    let local = transforms(g, canon, jv);
+    let bodies = &canon.bodies;
+    let n = bodies.len();
+    let zero = g.constant(0.0);
+    let zero_v = [zero; 3];
+    let zero_props: MassProps = (zero, zero_v, [zero_v; 3]);
+    let (nu, columns) = base.unwrap_or(((zero_v, zero_v), &[]));
+    let moving = base.is_some();
+    let nb = columns.len();
+    let nv = nb + canon.dof;
+    // Body twists, root to leaves.
+    let mut twist: Vec<Twist> = Vec::with_capacity(n);
+    for (i, body) in bodies.iter().enumerate() {
+        let parent = body.parent.map_or(nu, |p| twist[p]);
+        let (mut v, mut w) = twist_to_child(g, local[i], parent);
+        let rate = along_z(g, jv.vel[i]);
+        match body.kind {
+            JointKind::Prismatic => v = g.v_add(v, rate),
+            _ => w = g.v_add(w, rate),
+        }
+        twist.push((v, w));
+    }
+    // Composites, leaves to root: inertia I^c, its rate İ^c (own frame) and
+    // the momentum h^c; on a moving base also the whole robot's.
+    let mut inertia: Vec<MassProps> = bodies
+        .iter()
+        .map(|b| MassProperties::new(g, b).props())
+        .collect();
+    let mut momenta: Vec<Force> = (0..n).map(|i| momentum(g, inertia[i], twist[i])).collect();
+    let mut rates: Vec<MassProps> = vec![zero_props; n];
+    let root_props = MassProperties::of_root(g, canon).props();
+    let mut total = (root_props, momentum(g, root_props, nu), zero_props);
+    for i in (0..n).rev() {
+        let body = &bodies[i];
+        if body.parent.is_none() && !moving {
+            continue;
+        }
+        let (r, t) = local[i];
+        let moved = mass::shift_mass_properties(g, inertia[i], (&r, t));
+        let turning = joint_rate(g, body.kind, inertia[i], jv.vel[i]);
+        let seen = add_props(g, rates[i], turning);
+        let moved_rate = mass::shift_mass_properties(g, seen, (&r, t));
+        let moved_momentum = force_to_parent(g, local[i], momenta[i]);
+        let (ic, hc, rc) = match body.parent {
+            Some(p) => (&mut inertia[p], &mut momenta[p], &mut rates[p]),
+            None => (&mut total.0, &mut total.1, &mut total.2),
+        };
+        *ic = add_props(g, *ic, moved);
+        *hc = add_forces(g, *hc, moved_momentum);
+        *rc = add_props(g, *rc, moved_rate);
+    }
+    // The doubled terms of every entry, summed once at the end.
+    let mut terms: Vec<Vec<Vec<(Id, f64)>>> = vec![vec![Vec::new(); nv]; nv];
+    // Each body's axis rate `Ṡ = ν × S`, own frame.
+    let axis_rates: Vec<Twist> = (0..n)
+        .map(|i| {
+            let s = joint_axis(g, bodies[i].kind);
+            motion_cross(g, twist[i], s)
+        })
+        .collect();
+    let r_form = rows == Rows::Carried;
+    for d in 0..n {
+        let body = &bodies[d];
+        let s = joint_axis(g, body.kind);
+        let [mut f2, mut p, q2, r2, b] =
+            pair_forces(g, (inertia[d], rates[d], momenta[d]), twist[d], s);
+        let mut x2 = if r_form { r2 } else { q2 };
+        let row = nb + body.dof;
+        let md = body.multiplier;
+        terms[row][row].push((along_axis(body.kind, b), 0.5 * md * md));
+        let mut a = d;
+        loop {
+            let here = &bodies[a];
+            if here.parent.is_none() && !moving {
+                break;
+            }
+            if r_form {
+                let axis = joint_axis(g, here.kind);
+                let sp = force_cross(g, axis, p);
+                let twice = g.scale(2.0, jv.vel[a]);
+                let gained = (g.v_mul(twice, sp.0), g.v_mul(twice, sp.1));
+                x2 = add_forces(g, x2, gained);
+            }
+            f2 = force_to_parent(g, local[a], f2);
+            x2 = force_to_parent(g, local[a], x2);
+            p = force_to_parent(g, local[a], p);
+            match here.parent {
+                Some(up) => {
+                    let other = &bodies[up];
+                    let (col, c) = (nb + other.dof, md * other.multiplier);
+                    terms[col][row].push((along_axis(other.kind, f2), 0.5 * c));
+                    terms[row][col].push((along_axis(other.kind, x2), 0.5 * c));
+                    if !r_form {
+                        terms[row][col].push((pairing(g, axis_rates[up], p), c));
+                    }
+                    a = up;
+                }
+                None => {
+                    for (k, &unit) in columns.iter().enumerate() {
+                        let x = along_unit(g, unit, f2);
+                        terms[k][row].push((x, 0.5 * md));
+                        let y = along_unit(g, unit, x2);
+                        terms[row][k].push((y, 0.5 * md));
+                        if !r_form {
+                            let u = (g.v_const(unit.0), g.v_const(unit.1));
+                            let rate = motion_cross(g, nu, u);
+                            terms[row][k].push((pairing(g, rate, p), md));
+                        }
+                    }
+                    break;
+                }
+            }
+        }
+    }
+    let (ic, hc, rc) = total;
+    for (k, &(l, ang)) in columns.iter().enumerate() {
+        let s = (g.v_const(l), g.v_const(ang));
+        let [f2, ..] = pair_forces(g, (ic, rc, hc), nu, s);
+        for (k2, &unit) in columns.iter().enumerate() {
+            let x = along_unit(g, unit, f2);
+            terms[k2][k].push((x, 0.5));
+        }
+    }
+    terms
+        .into_iter()
+        .map(|row| row.into_iter().map(|t| g.linear(0.0, &t)).collect())
+        .collect()
+}
+
+/// The forces `[2F, P, 2Q, B]` of [`coriolis_matrix`] for an axis `s` of a
+/// body moving at `twist`, from its subtree's composites `(I^c, İ^c, h^c)`
+/// in its frame: `P = I^c s`, `B = İ^c s`, `ṡ = ν × s` and
+/// `2F = B + I^c ṡ + ν ×* P + s ×* h^c`, `2Q = B − I^c ṡ + ν ×* P − s ×* h^c`.
+fn pair_forces(
+    g: &mut Graph,
+    (ic, rate, hc): (MassProps, MassProps, Force),
+    twist: Twist,
+    s: Twist,
+) -> [Force; 5] {
+    let sd = motion_cross(g, twist, s);
+    let p = momentum(g, ic, s);
+    let e0 = momentum(g, ic, sd);
+    let e1 = force_cross(g, twist, p);
+    let e2 = force_cross(g, s, hc);
+    let b = momentum(g, rate, s);
+    // u ± w with u = B + ν ×* P, w = I^c ṡ + s ×* h^c.
+    let u = add_forces(g, b, e1);
+    let w = add_forces(g, e0, e2);
+    let f2 = add_forces(g, u, w);
+    let q2 = (g.v_sub(u.0, w.0), g.v_sub(u.1, w.1));
+    let r2 = (g.v_sub(b.0, e1.0), g.v_sub(b.1, e1.1));
+    let r2 = (g.v_sub(r2.0, w.0), g.v_sub(r2.1, w.1));
+    [f2, p, q2, r2, b]
 }
 
 /// The angular velocity of every body (body frame) at the joint rates `rate`.
@@ -977,4 +1335,176 @@ pub fn potential_energy(g: &mut Graph, canon: &Canonical, jv: &JointValues) -> I
         terms.push((g.v_dot(gravity, moment), -1.0));
     }
     g.linear(0.0, &terms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::F64;
+    use crate::expr::Var;
+    use kinodyn_model::Model;
+
+    fn twist(x: [f64; 6]) -> Twist<f64> {
+        ([x[0], x[1], x[2]], [x[3], x[4], x[5]])
+    }
+
+    /// `F·(ν × m) = −(ν ×* F)·m`: the force cross product is the dual of
+    /// the motion one, which the row entries `Sₐ·Q + Ṡₐ·P` rely on.
+    #[test]
+    fn force_cross_is_dual_to_motion_cross() {
+        let nu = twist([0.3, -1.2, 0.7, 0.25, 0.5, -0.9]);
+        let m = twist([-0.4, 0.8, 0.15, 1.1, -0.3, 0.6]);
+        let f = twist([0.9, 0.2, -0.5, -0.7, 0.35, 1.3]);
+        let lhs = pairing(&mut F64, motion_cross(&mut F64, nu, m), f);
+        let rhs = -pairing(&mut F64, m, force_cross(&mut F64, nu, f));
+        assert!((lhs - rhs).abs() < 1e-15, "{lhs} vs {rhs}");
+    }
+
+    /// [`joint_rate`] moved into the parent frame is the derivative of the
+    /// moved mass properties along the joint (central differences).
+    #[test]
+    fn joint_rate_is_the_derivative_of_the_moved_properties() {
+        let props: MassProps<f64> = (
+            1.7,
+            [0.05, -0.02, 0.11],
+            [[0.4, 0.01, -0.02], [0.01, 0.3, 0.03], [-0.02, 0.03, 0.2]],
+        );
+        let (s, c) = 0.4f64.sin_cos();
+        let r0 = [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]];
+        let t0 = [0.3, -0.125, 0.07];
+        let theta = 0.7;
+        let placed = |kind: JointKind, x: f64| -> Transform<f64> {
+            match kind {
+                JointKind::Prismatic => {
+                    let axis = vec3::column(&r0, 2);
+                    let shift = vec3::v_scale(&mut F64, x, axis);
+                    (r0, vec3::v_add(&mut F64, t0, shift))
+                }
+                _ => {
+                    let rz = vec3::rot_z(&mut F64, x);
+                    (vec3::m_m(&mut F64, &r0, &rz), t0)
+                }
+            }
+        };
+        for kind in [JointKind::Revolute, JointKind::Prismatic] {
+            let h = 1e-6;
+            let at = |x: f64| {
+                let (r, t) = placed(kind, x);
+                mass::shift_mass_properties(&mut F64, props, (&r, t))
+            };
+            let (plus, minus) = (at(theta + h), at(theta - h));
+            let rate = joint_rate(&mut F64, kind, props, 1.0);
+            let (r, t) = placed(kind, theta);
+            let moved = mass::shift_mass_properties(&mut F64, rate, (&r, t));
+            assert!(moved.0 == 0.0);
+            for a in 0..3 {
+                let fd = (plus.1[a] - minus.1[a]) / (2.0 * h);
+                assert!((moved.1[a] - fd).abs() < 1e-9, "{kind:?} h[{a}]");
+                for b in 0..3 {
+                    let fd = (plus.2[a][b] - minus.2[a][b]) / (2.0 * h);
+                    assert!((moved.2[a][b] - fd).abs() < 1e-9, "{kind:?} I[{a}][{b}]");
+                }
+            }
+        }
+    }
+
+    /// A robot's state as graph inputs: `q`, `q̇` and a base twist.
+    struct Inputs {
+        g: Graph,
+        canon: Canonical,
+        jv: JointValues,
+        nu: Twist,
+    }
+
+    fn inputs(file: &str) -> Inputs {
+        let path = format!("{}/../robots/{file}", env!("CARGO_MANIFEST_DIR"));
+        let model = Model::from_urdf_file(path).expect("robot");
+        let canon = Canonical::new(&model);
+        let mut g = Graph::new();
+        let n = canon.dof as u16;
+        let q: Vec<Id> = (0..n).map(|i| g.var(Var::Q(i))).collect();
+        let qd: Vec<Id> = (0..n).map(|i| g.var(Var::Qd(i))).collect();
+        let base: Vec<Id> = (0..6).map(|i| g.var(Var::Input(i))).collect();
+        let zero = vec![g.constant(0.0); canon.dof];
+        let jv = JointValues::new(&mut g, &canon, &q, &qd, &zero);
+        let nu = ([base[0], base[1], base[2]], [base[3], base[4], base[5]]);
+        Inputs { g, canon, jv, nu }
+    }
+
+    fn values(g: &Graph, matrix: &[Vec<Id>], sample: u32) -> Vec<f64> {
+        let input = |v: Var| {
+            let (k, salt) = match v {
+                Var::Q(k) => (k, 1.3),
+                Var::Qd(k) => (k, 2.9),
+                Var::Qdd(k) => (k, 4.1),
+                Var::Input(k) => (k, 5.7),
+            };
+            (salt * f64::from(k + 1) + 0.77 * f64::from(sample)).sin() * 1.5
+        };
+        g.eval(&matrix.concat(), &input)
+    }
+
+    fn agree(a: &[f64], b: &[f64], what: &str) {
+        let scale = a.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        for (k, (x, y)) in a.iter().zip(b).enumerate() {
+            assert!(
+                (x - y).abs() <= 1e-12 * scale,
+                "{what}: entry {k}: {x} vs {y}"
+            );
+        }
+    }
+
+    /// Both bookkeepings of [`coriolis_matrix`] and the polarisation's
+    /// column passes give the same matrix: a chain (Panda), parallel axes
+    /// (UR5), and a tree with a prismatic joint and a mimic joint.
+    #[test]
+    fn bookkeepings_and_passes_agree_on_fixed_bases() {
+        for file in ["panda.urdf", "ur5.urdf", "extra/order_tree.urdf"] {
+            let Inputs {
+                mut g, canon, jv, ..
+            } = inputs(file);
+            let recovered = coriolis_matrix(&mut g, &canon, &jv, None, Rows::Recovered);
+            let carried = coriolis_matrix(&mut g, &canon, &jv, None, Rows::Carried);
+            let columns = coriolis_columns(&mut g, &canon, &jv);
+            let n = columns.len();
+            let passes: Vec<Vec<Id>> = (0..n)
+                .map(|i| columns.iter().map(|c| c[i]).collect())
+                .collect();
+            for sample in 0..3 {
+                let want = values(&g, &passes, sample);
+                agree(&want, &values(&g, &recovered, sample), file);
+                agree(&want, &values(&g, &carried, sample), file);
+            }
+        }
+    }
+
+    /// On a moving base the two bookkeepings agree too (the carried one is
+    /// served; the moving-base tests compare it with Pinocchio).
+    #[test]
+    fn bookkeepings_agree_on_a_floating_base() {
+        let Inputs {
+            mut g,
+            canon,
+            jv,
+            nu,
+        } = inputs("extra/order_tree.urdf");
+        // A free flyer's unit twists (root::subspace's).
+        let e = |k: usize| std::array::from_fn(|i| if i == k { 1.0 } else { 0.0 });
+        let columns: Vec<UnitTwist> = (0..6)
+            .map(|k| {
+                if k < 3 {
+                    (e(k), [0.0; 3])
+                } else {
+                    ([0.0; 3], e(k - 3))
+                }
+            })
+            .collect();
+        let base = Some((nu, &columns[..]));
+        let recovered = coriolis_matrix(&mut g, &canon, &jv, base, Rows::Recovered);
+        let carried = coriolis_matrix(&mut g, &canon, &jv, base, Rows::Carried);
+        for sample in 0..3 {
+            let want = values(&g, &carried, sample);
+            agree(&want, &values(&g, &recovered, sample), "floating tree");
+        }
+    }
 }
