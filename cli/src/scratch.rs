@@ -108,9 +108,18 @@ pub const MAX_CACHED_CRATES: usize = 32;
 /// 1 MiB, and its first quarter of that).
 const KEEP_STDERR: usize = 1 << 20;
 
+/// Above this many velocity coordinates the scratch crate leaves out the
+/// quadratic functions without a looped form (the Coriolis matrix, the
+/// derivatives, the regressors) from the start: they exceed `max_ops` on
+/// every robot of that size tried (a 50-joint chain's unrolled H is 52k
+/// operations, its forward-dynamics derivatives far more), and building
+/// their graphs only to refuse them takes minutes.
+const NARROW_ABOVE_NV: usize = 32;
+
 /// The source file the scratch crate compiles: `kinodyn gen` output for
 /// `model` (with its gravity), every function (the derivatives too; on a
-/// floating or planar base every function it can serve), type
+/// floating or planar base every function it can serve; on a robot too large
+/// for some, those linear in its size and those with a looped form), type
 /// [`TYPE_NAME`]. A moving base given as an option (`--base`, a model of
 /// `Model::with_base`) is the generator's base option, so that the
 /// generated `model()` is this model too.
@@ -125,7 +134,42 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
         base: crate::robot::base_option(model),
         ..RobotSpec::new(TYPE_NAME, ee)
     };
-    let code = generate(model, &spec, &UrdfEmbed::Inline(urdf_text.to_string()))?;
+    let embed = UrdfEmbed::Inline(urdf_text.to_string());
+    let mut spec = spec;
+    // A robot too large for some functions gets what it can have: first the
+    // functions linear in its size and those with a looped form, then
+    // without each function still refused as too large, by name.
+    let mut narrowed = false;
+    if model.nv() > NARROW_ABOVE_NV {
+        narrowed = true;
+        spec.functions.retain(|&k| {
+            k.entry().size == kinodyn_codegen::registry::Size::Linear
+                || kinodyn_codegen::looped::serves(k)
+        });
+    }
+    let code = loop {
+        match generate(model, &spec, &embed) {
+            Err(e) if matches!(e.kind, kinodyn_model::ErrorKind::TooLarge { .. }) => {
+                let what = e.kind.to_string();
+                let named = spec
+                    .functions
+                    .iter()
+                    .position(|k| what.contains(&format!("`{}`", k.name())));
+                if !narrowed {
+                    narrowed = true;
+                    spec.functions.retain(|&k| {
+                        k.entry().size == kinodyn_codegen::registry::Size::Linear
+                            || kinodyn_codegen::looped::serves(k)
+                    });
+                } else if let Some(i) = named {
+                    spec.functions.remove(i);
+                } else {
+                    return Err(e.into());
+                }
+            }
+            other => break other?,
+        }
+    };
     Ok(code.to_file())
 }
 
