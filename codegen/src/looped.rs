@@ -146,6 +146,20 @@ fn places(name: &str, index: &TokenStream, len: usize) -> Vec<TokenStream> {
         .collect()
 }
 
+/// The places of the carried force `fv[0..3]`, `nv[0..3]`.
+fn force_places() -> Vec<TokenStream> {
+    ["fv", "nv"]
+        .iter()
+        .flat_map(|name| {
+            let name = format_ident!("{}", name);
+            (0..3).map(move |k| {
+                let k = Literal::usize_unsuffixed(k);
+                quote! { #name[#k] }
+            })
+        })
+        .collect()
+}
+
 /// The places of a 3 × 3 state `name[index][r][c]`, row-major.
 fn matrix_places(name: &str, index: &TokenStream) -> Vec<TokenStream> {
     let name = format_ident!("{}", name);
@@ -366,17 +380,7 @@ fn momentum_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) 
         ),
     };
     let roots: Vec<Id> = f.into_iter().chain(n).collect();
-    let targets: Vec<TokenStream> = (0..3)
-        .map(|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote! { fv[#k] }
-        })
-        .chain((0..3).map(|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote! { nv[#k] }
-        }))
-        .collect();
-    t.emit(backend, &roots, &targets)
+    t.emit(backend, &roots, &force_places())
 }
 
 /// A force (`fv`, `nv`) about body `k`'s origin carried to its parent's
@@ -390,17 +394,7 @@ fn carry_step(backend: &dyn Backend) -> (TokenStream, bool) {
     let tr = t.vector(&quote! { tr[#k] });
     let (fp, np) = dynamics::force_to_parent(&mut t.graph, (r, tr), (f, n));
     let roots: Vec<Id> = fp.into_iter().chain(np).collect();
-    let targets: Vec<TokenStream> = (0..3)
-        .map(|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote! { fv[#k] }
-        })
-        .chain((0..3).map(|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote! { nv[#k] }
-        }))
-        .collect();
-    t.emit(backend, &roots, &targets)
+    t.emit(backend, &roots, &force_places())
 }
 
 /// Statements of the looped composite-rigid-body algorithm: `h`, the
