@@ -2,8 +2,8 @@
 //! straight-line code, for robots too large to unroll (issue #13; the plan
 //! in docs/DESIGN.md).
 //!
-//! The per-body step of an algorithm is the one [`crate::dynamics`] runs for
-//! every body when it unrolls ([`dynamics::joint_step`], `spin_matrix`,
+//! The per-body step of an algorithm is the one `dynamics` runs for
+//! every body when it unrolls (`dynamics::joint_step`, `spin_matrix`,
 //! `body_force`, `force_to_parent`), here called once on a graph of its own
 //! with every input a variable (`Var::Input` slots: the parent's state, the
 //! body's placement, the joint's sine and cosine, its rates, its mass
