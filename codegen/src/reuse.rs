@@ -225,8 +225,11 @@ fn term_pairs(terms: &[(Term, f64)], mut f: impl FnMut(TermPair)) {
     if terms.len() < 3 {
         return;
     }
+    // A non-finite coefficient (a constant pivot of zero, 1/0, on a
+    // degenerate model) pairs with nothing: NaN equals no coefficient.
     let mut by_size: Vec<(u64, Term, f64)> = terms
         .iter()
+        .filter(|(_, c)| c.is_finite())
         .map(|&(t, c)| (c.abs().to_bits(), t, c))
         .collect();
     by_size.sort_unstable_by_key(|x| (x.0, x.1));
@@ -604,4 +607,24 @@ fn match_prod(graph: &Graph, factors: &[(Id, i32)], base: Id) -> Option<(usize, 
     // As emitted: `base`, then each remaining factor.
     let reused = cost::product(1 + degree(&rest)).total();
     (reused < own).then(|| (own - reused, ProdPlan { base, rest }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Terms pair only with equal-magnitude finite coefficients: NaN (a
+    /// folded 1/0 of a degenerate model) pairs with nothing, or the sharing
+    /// would count pairs it cannot replace.
+    #[test]
+    fn a_non_finite_coefficient_pairs_with_nothing() {
+        let t = |i: u32| Term::Node(Id(i));
+        let mut pairs = Vec::new();
+        term_pairs(&[(t(1), f64::NAN), (t(2), f64::NAN), (t(3), 1.0)], |p| {
+            pairs.push(p)
+        });
+        assert!(pairs.is_empty(), "{pairs:?}");
+        term_pairs(&[(t(1), 2.0), (t(2), -2.0), (t(3), 1.0)], |p| pairs.push(p));
+        assert_eq!(pairs, [(t(1), t(2), true)]);
+    }
 }
