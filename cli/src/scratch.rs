@@ -139,13 +139,15 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
     // A robot too large for some functions gets what it can have: first the
     // functions linear in its size and those with a looped form, then
     // without each function still refused as too large, by name.
-    let mut narrowed = false;
-    if model.nv() > NARROW_ABOVE_NV {
-        narrowed = true;
-        spec.functions.retain(|&k| {
+    let narrow = |functions: &mut Vec<Kind>| {
+        functions.retain(|&k| {
             k.entry().size == kinodyn_codegen::registry::Size::Linear
                 || kinodyn_codegen::looped::serves(k)
         });
+    };
+    let mut narrowed = model.nv() > NARROW_ABOVE_NV;
+    if narrowed {
+        narrow(&mut spec.functions);
     }
     let code = loop {
         match generate(model, &spec, &embed) {
@@ -157,10 +159,7 @@ pub fn source(model: &Model, urdf_text: &str, ee: &str) -> Result<String> {
                     .position(|k| what.contains(&format!("`{}`", k.name())));
                 if !narrowed {
                     narrowed = true;
-                    spec.functions.retain(|&k| {
-                        k.entry().size == kinodyn_codegen::registry::Size::Linear
-                            || kinodyn_codegen::looped::serves(k)
-                    });
+                    narrow(&mut spec.functions);
                 } else if let Some(i) = named {
                     spec.functions.remove(i);
                 } else {

@@ -181,16 +181,14 @@ fn matrix_places(name: &str, index: &TokenStream) -> Vec<TokenStream> {
 fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenStream, bool) {
     let mut t = Trace::new();
     let p = quote! { p };
+    // One velocity field: `ωᵘ = ωʷ`.
+    let w = t.vector(&quote! { w[#p] });
     let parent = Parent {
-        wu: [t.graph.constant(0.0); 3],
-        ww: t.vector(&quote! { w[#p] }),
+        wu: w,
+        ww: w,
         al: t.vector(&quote! { al[#p] }),
         a: t.vector(&quote! { a[#p] }),
         u: t.matrix(&quote! { u[#p] }),
-    };
-    let parent = Parent {
-        wu: parent.ww,
-        ..parent
     };
     let local = local_transform(&mut t, kind);
     let rate = if terms.velocity {
