@@ -567,12 +567,11 @@ fn main() {
             .write(&out)
             .unwrap_or_else(|e| panic!("{e}"));
         let n = model.dof();
-        // The chain's H is ill-conditioned: see `check_robot_within`.
-        let tolerance = if stem == "chain60" { 1e-9 } else { 1e-10 };
         writeln!(
             index,
             "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
-             #[test] fn {module}_matches_reference() {{ check_robot_within::<{module}::Robot, {n}>({rel:?}, {tolerance:?}); }}",
+             #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {n}>({rel:?}); }}\n\
+             #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, {module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::forward_dynamics); }}",
             file.display().to_string()
         )
         .unwrap();

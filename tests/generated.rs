@@ -6,14 +6,7 @@ use kinodyn::{Robot, Samples, Tolerance, check, check_nq};
 use kinodyn_tests::median_ns;
 
 fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
-    check_robot_within::<R, N>(name, 1e-10);
-}
-
-/// [`check_robot`] to another tolerance (the 60-joint chain's forward
-/// dynamics: its `H` is ill-conditioned enough that the two engines'
-/// different algorithms, LTDL of `H` and ABA, differ by 3e-10).
-fn check_robot_within<R: Robot<N>, const N: usize>(name: &str, tolerance: f64) {
-    let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(tolerance));
+    let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
     assert!(report.passed(), "{name}\n{report}");
     assert!(!report.quantities.is_empty(), "{name}: nothing checked");
     kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
@@ -110,6 +103,41 @@ fn time_robot<R: Robot<N>, const N: usize>(
         "| {name} | {N} | {fk_g:.0} | {fk_r:.0} | {:.1}x | {tau_g:.0} | {tau_r:.0} | {:.1}x | {h_cells} |",
         fk_r / fk_g,
         tau_r / tau_g
+    );
+}
+
+/// Prints one row of the looped-emission table: τ, H and forward dynamics,
+/// generated vs reference (ns per call, and reference / generated).
+fn time_looped<R: Robot<N>, const N: usize>(name: &str, tau: Tau<N>, h: Mass<N>, fd: Tau<N>) {
+    use std::hint::black_box;
+    let s = Samples::random::<R>(64, 3);
+    let mut r = kinodyn::Reference::new(&R::model());
+    let k = |i: usize| i % s.len();
+    let calls = (200_000 / (N * N)).max(20);
+    let pair = |g: f64, r: f64| format!("{g:.0} ({:.1}x)", r / g);
+    let tau_g = median_ns(15, calls, |i| {
+        black_box(tau(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    let tau_r = median_ns(15, calls, |i| {
+        black_box(r.compute_inverse_dynamics(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    let h_g = median_ns(15, calls, |i| {
+        black_box(h(black_box(&s.q[k(i)])));
+    });
+    let h_r = median_ns(15, calls, |i| {
+        black_box(r.compute_mass_matrix(black_box(&s.q[k(i)])));
+    });
+    let fd_g = median_ns(15, calls, |i| {
+        black_box(fd(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    let fd_r = median_ns(15, calls, |i| {
+        black_box(r.compute_forward_dynamics(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    println!(
+        "| {name}, looped | {} | {} | {} |",
+        pair(tau_g, tau_r),
+        pair(h_g, h_r),
+        pair(fd_g, fd_r)
     );
 }
 

@@ -31,6 +31,7 @@ pub mod text;
 
 // The stages behind it.
 mod algebra;
+mod articulated;
 mod backend;
 mod canonical;
 mod cost;

@@ -17,9 +17,11 @@
 //! Served so far: `inverse_dynamics`, `nonlinear_effects`, `gravity`,
 //! `mass_matrix` (the composite-rigid-body algorithm: composites summed
 //! leaves to root, then each body's unit momentum carried up its path) and
-//! `forward_dynamics` (`H q̈ = τ − C q̇ − g`, `H` factorised from the last row
-//! up as `Lᵀ D L`, skipping the entries that are exactly zero: no fill-in on
-//! a tree, so `O(n d²)` for depth `d`), on a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
+//! `forward_dynamics`: the articulated-body algorithm (`articulated`, `O(n)`)
+//! where every DoF drives one body, else (mimic joints) `H q̈ = τ − C q̇ − g`
+//! with `H` factorised from the last row up as `Lᵀ D L`, skipping the entries
+//! that are exactly zero (no fill-in on a tree, so `O(n d²)` for depth `d`);
+//! on a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
 //! the base at rest or accelerating at `−g`) live on the stack; no
 //! allocation, and the table's indices are within its arrays by
 //! construction, so no index check can fail.
@@ -27,6 +29,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
+use crate::articulated;
 use crate::backend::Backend;
 use crate::canonical::Canonical;
 use crate::dynamics::{self, MassProperties, Parent};
@@ -77,6 +80,14 @@ impl Trace {
     /// A vector input read as `name[0..3]`.
     fn vector(&mut self, name: &TokenStream) -> V3 {
         [0, 1, 2].map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            self.input(quote! { #name[#k] })
+        })
+    }
+
+    /// An array input read as `name[0..len]`.
+    fn array<const L: usize>(&mut self, name: &TokenStream) -> [Id; L] {
+        std::array::from_fn(|k| {
             let k = Literal::usize_unsuffixed(k);
             self.input(quote! { #name[#k] })
         })
@@ -575,6 +586,7 @@ fn wrap(
 /// registry entry.
 pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) -> TokenStream {
     match kind {
+        Kind::ForwardDynamics if articulates(canon) => articulated_body(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => composite(backend, canon, kind, doc),
         _ => newton_euler(backend, canon, kind, doc),
     }
@@ -655,6 +667,192 @@ fn newton_euler(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str)
     }
     let name = format_ident!("{}", kind.name());
     let body = quote! { #body tau_nle };
+    wrap(
+        backend,
+        &name,
+        canon.bodies.len(),
+        doc,
+        &params,
+        &quote! { [f64; #nl] },
+        &body,
+        fused,
+    )
+}
+
+/// Whether the articulated-body algorithm applies: every DoF drives one
+/// body, with multiplier 1 (no mimic joints). Otherwise forward dynamics
+/// factorises `H`.
+fn articulates(canon: &Canonical) -> bool {
+    let mut driven = vec![0usize; canon.dof];
+    for body in &canon.bodies {
+        if body.multiplier != 1.0 {
+            return false;
+        }
+        driven[body.dof] += 1;
+    }
+    driven.iter().all(|&k| k == 1)
+}
+
+/// The ABA's first pass for one joint kind, traced: from the parent's
+/// velocity `v[p]`, the table entry `b`, the joint's `s`, `c` or `theta`
+/// and `rate`, the body's transform `rot`, `tr`, velocity `v`,
+/// velocity-product acceleration `cv`, inertia `ia` (upper triangle) and
+/// bias force `pa` at `i`.
+fn aba_forward_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let parent_v = t.array::<6>(&quote! { v[p] });
+    let local = local_transform(&mut t, kind);
+    let rate = t.input(quote! { rate });
+    let mass = t.input(quote! { b.mass });
+    let first_moment = t.vector(&quote! { b.first_moment });
+    let inertia = t.matrix(&quote! { b.inertia });
+    let g = &mut t.graph;
+    let rigid = articulated::Inertia::rigid(g, mass, first_moment, inertia);
+    let moving = articulated::forward(g, parent_v, &local, kind, rate, &rigid);
+    let mut roots: Vec<Id> = local.0.iter().flatten().copied().chain(local.1).collect();
+    roots.extend(moving.v);
+    roots.extend(moving.c);
+    roots.extend(rigid.upper());
+    roots.extend(moving.bias);
+    let i = quote! { i };
+    let mut targets = matrix_places("rot", &i);
+    targets.extend(places("tr", &i, 3));
+    targets.extend(places("v", &i, 6));
+    targets.extend(places("cv", &i, 6));
+    targets.extend(places("ia", &i, 21));
+    targets.extend(places("pa", &i, 6));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The ABA's second pass for one joint kind, traced: body `i` articulated
+/// at its joint (`ia`, `pa`, `cv` at `i`, the joint's `torque`), its
+/// `uu`, `d_inv`, `uj` at `i`, and its inertia and bias added to `p`'s.
+fn aba_project_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let (i, p) = (quote! { i }, quote! { p });
+    let ia = articulated::Inertia::from_upper(&t.array::<21>(&quote! { ia[#i] }));
+    let pa = t.array::<6>(&quote! { pa[#i] });
+    let c = t.array::<6>(&quote! { cv[#i] });
+    let torque = t.input(quote! { torque });
+    let transform = (t.matrix(&quote! { rot[#i] }), t.vector(&quote! { tr[#i] }));
+    let parent_ia = t.array::<21>(&quote! { ia[#p] });
+    let parent_pa = t.array::<6>(&quote! { pa[#p] });
+    let g = &mut t.graph;
+    let x = articulated::project(g, &ia, pa, c, kind, torque);
+    let moved = articulated::inertia_to_parent(g, &transform, &x.inertia).upper();
+    let force = articulated::force_to_parent(g, &transform, x.bias);
+    let mut roots: Vec<Id> = x.projection.u.to_vec();
+    roots.push(x.projection.d_inv);
+    roots.push(x.projection.torque);
+    roots.extend((0..21).map(|k| g.add(parent_ia[k], moved[k])));
+    roots.extend((0..6).map(|k| g.add(parent_pa[k], force[k])));
+    let mut targets = places("uu", &i, 6);
+    targets.push(quote! { d_inv[#i] });
+    targets.push(quote! { uj[#i] });
+    targets.extend(places("ia", &p, 21));
+    targets.extend(places("pa", &p, 6));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The ABA's third pass for one joint kind, traced: from the parent's
+/// acceleration `acc[p]`, the joint's acceleration `qdd[b.dof]` and the
+/// body's `acc[i]`.
+fn aba_accelerate_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let parent_a = t.array::<6>(&quote! { acc[p] });
+    let transform = (t.matrix(&quote! { rot[#i] }), t.vector(&quote! { tr[#i] }));
+    let c = t.array::<6>(&quote! { cv[#i] });
+    let projection = articulated::Projection {
+        u: t.array::<6>(&quote! { uu[#i] }),
+        d_inv: t.input(quote! { d_inv[#i] }),
+        torque: t.input(quote! { uj[#i] }),
+    };
+    let g = &mut t.graph;
+    let (qdd, a) = articulated::accelerate(g, parent_a, &transform, kind, c, &projection);
+    let mut roots = vec![qdd];
+    roots.extend(a);
+    let mut targets = vec![quote! { qdd[b.dof] }];
+    targets.extend(places("acc", &i, 6));
+    t.emit(backend, &roots, &targets)
+}
+
+/// A looped `forward_dynamics` by the articulated-body algorithm
+/// ([`articulated`]): three passes over the bodies, `O(n)`.
+fn articulated_body(backend: &dyn Backend, canon: &Canonical, doc: &str) -> TokenStream {
+    let n = canon.dof;
+    let nl = Literal::usize_unsuffixed(n);
+    let steps = [JointKind::Revolute, JointKind::Prismatic].map(|kind| {
+        [
+            aba_forward_step(backend, kind),
+            aba_project_step(backend, kind),
+            aba_accelerate_step(backend, kind),
+        ]
+    });
+    let fused = steps.iter().flatten().any(|(_, f)| *f);
+    let [
+        [(fwd_r, _), (proj_r, _), (acc_r, _)],
+        [(fwd_p, _), (proj_p, _), (acc_p, _)],
+    ] = steps;
+    let gravity = canon.gravity.map(|x| emit::literal(-x));
+    let body = quote! {
+        // Per body, in its frame: transform (parent ← body), velocity,
+        // velocity-product acceleration, articulated inertia (upper
+        // triangle, row by row) and bias force; entry B is the base.
+        let mut rot = [[[0.0f64; 3]; 3]; B];
+        let mut tr = [[0.0f64; 3]; B];
+        let mut v = [[0.0f64; 6]; B + 1];
+        let mut cv = [[0.0f64; 6]; B];
+        let mut ia = [[0.0f64; 21]; B + 1];
+        let mut pa = [[0.0f64; 6]; B + 1];
+        for i in 0..B {
+            let b = &bodies[i];
+            let p = b.parent;
+            let theta = q[b.dof] + b.offset;
+            let rate = qd[b.dof];
+            if b.prismatic {
+                #fwd_p
+            } else {
+                let (s, c) = ::kinodyn::math::sin_cos(theta);
+                #fwd_r
+            }
+        }
+        // Leaves to root: each body articulated at its joint (U = IA S,
+        // 1/D, u = τ − Sᵀ pA) and added to its parent.
+        let mut uu = [[0.0f64; 6]; B];
+        let mut d_inv = [0.0f64; B];
+        let mut uj = [0.0f64; B];
+        for i in (0..B).rev() {
+            let b = &bodies[i];
+            let p = b.parent;
+            let torque = tau[b.dof];
+            if b.prismatic {
+                #proj_p
+            } else {
+                #proj_r
+            }
+        }
+        // Root to leaves: the accelerations, from the base's −g.
+        let mut acc = [[0.0f64; 6]; B + 1];
+        acc[B] = [0.0, 0.0, 0.0, #(#gravity),*];
+        let mut qdd = [0.0f64; #nl];
+        for i in 0..B {
+            let b = &bodies[i];
+            let p = b.parent;
+            if b.prismatic {
+                #acc_p
+            } else {
+                #acc_r
+            }
+        }
+        qdd
+    };
+    let params = [
+        quote! { q: &[f64; #nl] },
+        quote! { qd: &[f64; #nl] },
+        quote! { tau: &[f64; #nl] },
+    ];
+    let name = format_ident!("{}", Kind::ForwardDynamics.name());
     wrap(
         backend,
         &name,
