@@ -73,10 +73,11 @@ const FLOATING_GENERIC: [Kind; 8] = [
 
 /// The functions of the looped 60-joint chain and 120-joint tree: those
 /// with a looped form, and the kinematics (unrolled: linear in the size).
-const LOOPED_LARGE: [Kind; 7] = [
+const LOOPED_LARGE: [Kind; 8] = [
     Kind::Fk,
     Kind::Jacobian,
     Kind::MassMatrix,
+    Kind::Coriolis,
     Kind::Gravity,
     Kind::InverseDynamics,
     Kind::NonlinearEffects,
@@ -571,7 +572,7 @@ fn main() {
             index,
             "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
              #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {n}>({rel:?}); }}\n\
-             #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, {module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::forward_dynamics); }}",
+             #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, ({module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::coriolis, {module}::Robot::forward_dynamics)); }}",
             file.display().to_string()
         )
         .unwrap();

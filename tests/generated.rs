@@ -106,9 +106,16 @@ fn time_robot<R: Robot<N>, const N: usize>(
     );
 }
 
-/// Prints one row of the looped-emission table: τ, H and forward dynamics,
-/// generated vs reference (ns per call, and reference / generated).
-fn time_looped<R: Robot<N>, const N: usize>(name: &str, tau: Tau<N>, h: Mass<N>, fd: Tau<N>) {
+/// The Coriolis matrix's signature.
+type Coriolis<const N: usize> = fn(&[f64; N], &[f64; N]) -> [[f64; N]; N];
+
+/// Prints one row of the looped-emission table: τ, H, C and forward
+/// dynamics, generated vs reference (ns per call, and reference /
+/// generated).
+fn time_looped<R: Robot<N>, const N: usize>(
+    name: &str,
+    (tau, h, c, fd): (Tau<N>, Mass<N>, Coriolis<N>, Tau<N>),
+) {
     use std::hint::black_box;
     let s = Samples::random::<R>(64, 3);
     let mut r = kinodyn::Reference::new(&R::model());
@@ -127,6 +134,12 @@ fn time_looped<R: Robot<N>, const N: usize>(name: &str, tau: Tau<N>, h: Mass<N>,
     let h_r = median_ns(15, calls, |i| {
         black_box(r.compute_mass_matrix(black_box(&s.q[k(i)])));
     });
+    let c_g = median_ns(15, calls, |i| {
+        black_box(c(black_box(&s.q[k(i)]), &s.qd[k(i)]));
+    });
+    let c_r = median_ns(15, calls, |i| {
+        black_box(r.compute_coriolis(black_box(&s.q[k(i)]), &s.qd[k(i)]));
+    });
     let fd_g = median_ns(15, calls, |i| {
         black_box(fd(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
     });
@@ -134,9 +147,10 @@ fn time_looped<R: Robot<N>, const N: usize>(name: &str, tau: Tau<N>, h: Mass<N>,
         black_box(r.compute_forward_dynamics(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
     });
     println!(
-        "| {name}, looped | {} | {} | {} |",
+        "| {name}, looped | {} | {} | {} | {} |",
         pair(tau_g, tau_r),
         pair(h_g, h_r),
+        pair(c_g, c_r),
         pair(fd_g, fd_r)
     );
 }

@@ -672,11 +672,11 @@ pub fn coriolis(
 }
 
 /// Mass properties `(m, h, I)` about a frame's origin (see [`mass`]).
-type MassProps<S = Id> = (S, V3<S>, M3<S>);
+pub(crate) type MassProps<S = Id> = (S, V3<S>, M3<S>);
 
 /// The motion cross product of twists `(linear, angular)`:
 /// `(v₁, ω₁) × (v₂, ω₂) = (ω₁ × v₂ + v₁ × ω₂, ω₁ × ω₂)`.
-fn motion_cross<A: Algebra>(
+pub(crate) fn motion_cross<A: Algebra>(
     g: &mut A,
     (v1, w1): Twist<A::S>,
     (v2, w2): Twist<A::S>,
@@ -698,7 +698,7 @@ fn force_cross<A: Algebra>(g: &mut A, (v, w): Twist<A::S>, (f, n): Force<A::S>) 
 
 /// The spatial inertia `(m, h, I)` applied to the twist `(l, a)`: the
 /// momentum `(m l − h × a, h × l + I a)`.
-fn momentum<A: Algebra>(
+pub(crate) fn momentum<A: Algebra>(
     g: &mut A,
     (m, h, inertia): MassProps<A::S>,
     (l, a): Twist<A::S>,
@@ -720,7 +720,7 @@ fn add_props<A: Algebra>(g: &mut A, a: MassProps<A::S>, b: MassProps<A::S>) -> M
 
 /// The unit twist `S` of a body's joint in its frame: `(0, e_z)` for a
 /// revolute joint, `(e_z, 0)` for a prismatic one.
-fn joint_axis<A: Algebra>(g: &mut A, kind: JointKind) -> Twist<A::S> {
+pub(crate) fn joint_axis<A: Algebra>(g: &mut A, kind: JointKind) -> Twist<A::S> {
     let zero = vec3::v_zero(g);
     let one = g.constant(1.0);
     let ez = along_z(g, one);
@@ -732,7 +732,7 @@ fn joint_axis<A: Algebra>(g: &mut A, kind: JointKind) -> Twist<A::S> {
 
 /// `S·F` for a body's joint axis `S` ([`joint_axis`]): `n_z` for a
 /// revolute joint, `f_z` for a prismatic one.
-fn along_axis<S: Copy>(kind: JointKind, (f, n): Force<S>) -> S {
+pub(crate) fn along_axis<S: Copy>(kind: JointKind, (f, n): Force<S>) -> S {
     match kind {
         JointKind::Prismatic => f[2],
         _ => n[2],
@@ -754,6 +754,19 @@ fn along_unit(g: &mut Graph, (l, a): UnitTwist, (f, n): Force) -> Id {
         .filter(|&(_, c)| c != 0.0)
         .collect();
     g.linear(0.0, &terms)
+}
+
+/// A twist `(v, ω)` of a body in its parent's frame at the parent's origin,
+/// for the body's transform `(R, t)` (parent ← body): `(R v + t × R ω, R ω)`.
+pub(crate) fn twist_to_parent<A: Algebra>(
+    g: &mut A,
+    (r, t): Transform<A::S>,
+    (v, w): Twist<A::S>,
+) -> Twist<A::S> {
+    let rw = vec3::m_v(g, &r, w);
+    let rv = vec3::m_v(g, &r, v);
+    let lever = vec3::cross(g, t, rw);
+    (vec3::v_add(g, rv, lever), rw)
 }
 
 /// A twist of the parent `(v, ω)` in the frame of a body with transform
@@ -862,13 +875,7 @@ fn coriolis_matrix(
     let mut twist: Vec<Twist> = Vec::with_capacity(n);
     for (i, body) in bodies.iter().enumerate() {
         let parent = body.parent.map_or(nu, |p| twist[p]);
-        let (mut v, mut w) = twist_to_child(g, local[i], parent);
-        let rate = along_z(g, jv.vel[i]);
-        match body.kind {
-            JointKind::Prismatic => v = g.v_add(v, rate),
-            _ => w = g.v_add(w, rate),
-        }
-        twist.push((v, w));
+        twist.push(body_twist(g, local[i], parent, body.kind, jv.vel[i]));
     }
     // Composites, leaves to root: inertia I^c, its rate İ^c (own frame) and
     // the momentum h^c; on a moving base also the whole robot's.
@@ -885,12 +892,13 @@ fn coriolis_matrix(
         if body.parent.is_none() && !moving {
             continue;
         }
-        let (r, t) = local[i];
-        let moved = mass::shift_mass_properties(g, inertia[i], (&r, t));
-        let turning = joint_rate(g, body.kind, inertia[i], jv.vel[i]);
-        let seen = add_props(g, rates[i], turning);
-        let moved_rate = mass::shift_mass_properties(g, seen, (&r, t));
-        let moved_momentum = force_to_parent(g, local[i], momenta[i]);
+        let (moved, moved_rate, moved_momentum) = composite_to_parent(
+            g,
+            body.kind,
+            (inertia[i], rates[i], momenta[i]),
+            local[i],
+            jv.vel[i],
+        );
         let (ic, hc, rc) = match body.parent {
             Some(p) => (&mut inertia[p], &mut momenta[p], &mut rates[p]),
             None => (&mut total.0, &mut total.1, &mut total.2),
@@ -924,16 +932,8 @@ fn coriolis_matrix(
             if here.parent.is_none() && !moving {
                 break;
             }
-            if r_form {
-                let axis = joint_axis(g, here.kind);
-                let sp = force_cross(g, axis, p);
-                let twice = g.scale(2.0, jv.vel[a]);
-                let gained = (g.v_mul(twice, sp.0), g.v_mul(twice, sp.1));
-                x2 = add_forces(g, x2, gained);
-            }
-            f2 = force_to_parent(g, local[a], f2);
-            x2 = force_to_parent(g, local[a], x2);
-            p = force_to_parent(g, local[a], p);
+            let rate = r_form.then_some(jv.vel[a]);
+            [f2, x2, p] = climb(g, here.kind, local[a], rate, [f2, x2, p]);
             match here.parent {
                 Some(up) => {
                     let other = &bodies[up];
@@ -977,11 +977,73 @@ fn coriolis_matrix(
         .collect()
 }
 
+/// A body's twist from its parent's, its transform and its joint's rate:
+/// the parent's moved into its frame ([`twist_to_child`]) plus `rate·S`.
+pub(crate) fn body_twist(
+    g: &mut Graph,
+    local: (M3, V3),
+    parent: Twist,
+    kind: JointKind,
+    rate: Id,
+) -> Twist {
+    let (mut v, mut w) = twist_to_child(g, local, parent);
+    let rate = along_z(g, rate);
+    match kind {
+        JointKind::Prismatic => v = g.v_add(v, rate),
+        _ => w = g.v_add(w, rate),
+    }
+    (v, w)
+}
+
+/// A body's composites for [`coriolis_matrix`] — inertia `I^c`, its rate
+/// `İ^c` (without the body's own joint) and momentum `h^c`, own frame — as
+/// they add into its parent's: moved by the body's transform, the rate
+/// with the joint's turning ([`joint_rate`]) added first.
+pub(crate) fn composite_to_parent(
+    g: &mut Graph,
+    kind: JointKind,
+    (inertia, rate, momentum): (MassProps, MassProps, Force),
+    (r, t): (M3, V3),
+    joint_rate_value: Id,
+) -> (MassProps, MassProps, Force) {
+    let moved = mass::shift_mass_properties(g, inertia, (&r, t));
+    let turning = joint_rate(g, kind, inertia, joint_rate_value);
+    let seen = add_props(g, rate, turning);
+    let moved_rate = mass::shift_mass_properties(g, seen, (&r, t));
+    let moved_momentum = force_to_parent(g, (r, t), momentum);
+    (moved, moved_rate, moved_momentum)
+}
+
+/// One step up the tree of [`coriolis_matrix`]'s forces `[2F, X, P]` from
+/// body `a` (joint `kind`, transform `local`) to its parent: with the
+/// carried rows (`rate` the joint's, `Some`), `X` first gains
+/// `2 q̇ₐ Sₐ ×* P`; then the three move as forces.
+pub(crate) fn climb(
+    g: &mut Graph,
+    kind: JointKind,
+    local: (M3, V3),
+    rate: Option<Id>,
+    [f2, mut x2, p]: [Force; 3],
+) -> [Force; 3] {
+    if let Some(rate) = rate {
+        let axis = joint_axis(g, kind);
+        let sp = force_cross(g, axis, p);
+        let twice = g.scale(2.0, rate);
+        let gained = (g.v_mul(twice, sp.0), g.v_mul(twice, sp.1));
+        x2 = add_forces(g, x2, gained);
+    }
+    [
+        force_to_parent(g, local, f2),
+        force_to_parent(g, local, x2),
+        force_to_parent(g, local, p),
+    ]
+}
+
 /// The forces `[2F, P, 2Q, B]` of [`coriolis_matrix`] for an axis `s` of a
 /// body moving at `twist`, from its subtree's composites `(I^c, İ^c, h^c)`
 /// in its frame: `P = I^c s`, `B = İ^c s`, `ṡ = ν × s` and
 /// `2F = B + I^c ṡ + ν ×* P + s ×* h^c`, `2Q = B − I^c ṡ + ν ×* P − s ×* h^c`.
-fn pair_forces(
+pub(crate) fn pair_forces(
     g: &mut Graph,
     (ic, rate, hc): (MassProps, MassProps, Force),
     twist: Twist,

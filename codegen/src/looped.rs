@@ -42,8 +42,9 @@ use crate::vec3::{M3, V3};
 use kinodyn_model::JointKind;
 
 /// The functions with a looped form.
-pub const SERVED: [Kind; 5] = [
+pub const SERVED: [Kind; 6] = [
     Kind::MassMatrix,
+    Kind::Coriolis,
     Kind::Gravity,
     Kind::InverseDynamics,
     Kind::NonlinearEffects,
@@ -157,16 +158,13 @@ fn places(name: &str, index: &TokenStream, len: usize) -> Vec<TokenStream> {
         .collect()
 }
 
-/// The places of the carried force `fv[0..3]`, `nv[0..3]`.
-fn force_places() -> Vec<TokenStream> {
-    ["fv", "nv"]
-        .iter()
-        .flat_map(|name| {
-            let name = format_ident!("{}", name);
-            (0..3).map(move |k| {
-                let k = Literal::usize_unsuffixed(k);
-                quote! { #name[#k] }
-            })
+/// The places `name[0..len]`.
+fn flat_places(name: &str, len: usize) -> Vec<TokenStream> {
+    let name = format_ident!("{}", name);
+    (0..len)
+        .map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { #name[#k] }
         })
         .collect()
 }
@@ -303,15 +301,35 @@ pub fn table(canon: &Canonical) -> TokenStream {
 }
 
 /// The joint transform step, traced: `rot`, `tr` at `i` (parent ← body)
-/// from the table entry `b` and the joint's `s`, `c` or `theta`.
+/// from the table entry `b` and the joint's `s`, `c` or `theta`; the
+/// body's placement in the world `wr`, `wp` from its parent's; and its
+/// joint axis in the world at the world's origin, `sw` (a twist `[v; ω]`).
 fn transform_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
     let mut t = Trace::new();
+    let parent = (t.matrix(&quote! { wr[p] }), t.vector(&quote! { wp[p] }));
     let local = local_transform(&mut t, kind);
-    let roots: Vec<Id> = local.0.iter().flatten().copied().chain(local.1).collect();
+    let g = &mut t.graph;
+    let world = world_placement(g, parent, local);
+    let axis = dynamics::joint_axis(g, kind);
+    let sw = dynamics::twist_to_parent(g, world, axis);
+    let mut roots: Vec<Id> = local.0.iter().flatten().copied().chain(local.1).collect();
+    roots.extend(world.0.iter().flatten());
+    roots.extend(world.1);
+    roots.extend(sw.0.into_iter().chain(sw.1));
     let i = quote! { i };
     let mut targets = matrix_places("rot", &i);
     targets.extend(places("tr", &i, 3));
+    targets.extend(matrix_places("wr", &i));
+    targets.extend(places("wp", &i, 3));
+    targets.extend(places("sw", &i, 6));
     t.emit(backend, &roots, &targets)
+}
+
+/// A body's placement in the world from its parent's and its transform
+/// (parent ← body).
+fn world_placement(g: &mut Graph, (pr, pp): (M3, V3), (r, t): (M3, V3)) -> (M3, V3) {
+    let lever = g.m_v(&pr, t);
+    (g.m_m(&pr, &r), g.v_add(pp, lever))
 }
 
 /// The body's transform (parent ← body) on the trace, from `b.rotation`,
@@ -369,41 +387,29 @@ fn composite_step(backend: &dyn Backend) -> (TokenStream, bool) {
     t.emit(backend, &roots, &targets)
 }
 
-/// The unit momentum of body `i`'s composite for a unit rate of its joint
-/// (`fv`, `nv`, body frame), traced per joint kind.
+/// The unit momentum of body `i`'s composite for a unit rate of its joint,
+/// moved to the world frame at its origin (`fv`, `[f; n]`), traced per
+/// joint kind.
 fn momentum_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
     let mut t = Trace::new();
     let i = quote! { i };
     let m = t.input(quote! { cm[#i] });
     let h = t.vector(&quote! { ch[#i] });
     let inertia = t.matrix(&quote! { ci[#i] });
+    let world = (t.matrix(&quote! { wr[#i] }), t.vector(&quote! { wp[#i] }));
     let g = &mut t.graph;
     let zero = g.constant(0.0);
     let one = g.constant(1.0);
     let ez = [zero, zero, one];
-    let (f, n) = match kind {
+    let force = match kind {
         JointKind::Prismatic => ([zero, zero, m], g.cross(h, ez)),
         _ => (
             g.cross(ez, h),
             [inertia[0][2], inertia[1][2], inertia[2][2]],
         ),
     };
-    let roots: Vec<Id> = f.into_iter().chain(n).collect();
-    t.emit(backend, &roots, &force_places())
-}
-
-/// A force (`fv`, `nv`) about body `k`'s origin carried to its parent's
-/// frame and origin (`rot`, `tr` at `k`), traced.
-fn carry_step(backend: &dyn Backend) -> (TokenStream, bool) {
-    let mut t = Trace::new();
-    let k = quote! { k };
-    let f = t.vector(&quote! { fv });
-    let n = t.vector(&quote! { nv });
-    let r = t.matrix(&quote! { rot[#k] });
-    let tr = t.vector(&quote! { tr[#k] });
-    let (fp, np) = dynamics::force_to_parent(&mut t.graph, (r, tr), (f, n));
-    let roots: Vec<Id> = fp.into_iter().chain(np).collect();
-    t.emit(backend, &roots, &force_places())
+    let roots: Vec<Id> = force_roots(dynamics::force_to_parent(g, world, force)).collect();
+    t.emit(backend, &roots, &flat_places("fv", 6))
 }
 
 /// Statements of the looped composite-rigid-body algorithm: `h`, the
@@ -415,10 +421,15 @@ fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
     let (composite, f3) = composite_step(backend);
     let (mom_rev, f4) = momentum_step(backend, JointKind::Revolute);
     let (mom_pri, f5) = momentum_step(backend, JointKind::Prismatic);
-    let (carry, f6) = carry_step(backend);
     let body = quote! {
         let mut rot = [[[0.0f64; 3]; 3]; B];
         let mut tr = [[0.0f64; 3]; B];
+        // Each body's placement in the world (entry B the base's) and its
+        // joint axis there.
+        let mut wr = [[[0.0f64; 3]; 3]; B + 1];
+        let mut wp = [[0.0f64; 3]; B + 1];
+        wr[B] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let mut sw = [[0.0f64; 6]; B];
         // Composite mass, first moment and inertia of each subtree, in its
         // root body's frame (entry B collects the base's, unused).
         let mut cm = [0.0f64; B + 1];
@@ -426,6 +437,7 @@ fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
         let mut ci = [[[0.0f64; 3]; 3]; B + 1];
         for i in 0..B {
             let b = &bodies[i];
+            let p = b.parent;
             let theta = b.multiplier * q[b.dof] + b.offset;
             if b.prismatic {
                 #pri
@@ -444,18 +456,19 @@ fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
         let mut h = [[0.0f64; #nl]; #nl];
         for i in 0..B {
             let b = &bodies[i];
-            let mut fv = [0.0f64; 3];
-            let mut nv = [0.0f64; 3];
+            let mut fv = [0.0f64; 6];
             if b.prismatic {
                 #mom_pri
             } else {
                 #mom_rev
             }
-            // Up the path: H[i's DoF][k's DoF] is the momentum along k's axis.
+            // Up the path: H[i's DoF][k's DoF] is the composite's momentum
+            // (world frame) along k's axis.
             let mut k = i;
             loop {
                 let o = &bodies[k];
-                let along = if o.prismatic { fv[2] } else { nv[2] };
+                let s = &sw[k];
+                let along = s[0] * fv[0] + s[1] * fv[1] + s[2] * fv[2] + s[3] * fv[3] + s[4] * fv[4] + s[5] * fv[5];
                 let weighted = b.multiplier * o.multiplier * along;
                 h[b.dof][o.dof] += weighted;
                 if k != i {
@@ -464,12 +477,11 @@ fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
                 if o.parent == B {
                     break;
                 }
-                #carry
                 k = o.parent;
             }
         }
     };
-    (body, f1 || f2 || f3 || f4 || f5 || f6)
+    (body, f1 || f2 || f3 || f4 || f5)
 }
 
 /// A looped `mass_matrix` or `forward_dynamics`.
@@ -588,6 +600,7 @@ pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str)
     match kind {
         Kind::ForwardDynamics if articulates(canon) => articulated_body(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => composite(backend, canon, kind, doc),
+        Kind::Coriolis => coriolis(backend, canon, doc),
         _ => newton_euler(backend, canon, kind, doc),
     }
 }
@@ -860,6 +873,257 @@ fn articulated_body(backend: &dyn Backend, canon: &Canonical, doc: &str) -> Toke
         doc,
         &params,
         &quote! { [f64; #nl] },
+        &body,
+        fused,
+    )
+}
+
+/// Mass properties `(m, h, I)` read as `{name}m[idx]`, `{name}h[idx]`,
+/// `{name}i[idx]`, and their places.
+fn props_input(t: &mut Trace, name: &str, idx: &TokenStream) -> dynamics::MassProps {
+    let [m, h, i] = props_names(name);
+    let mass = t.input(quote! { #m[#idx] });
+    (
+        mass,
+        t.vector(&quote! { #h[#idx] }),
+        t.matrix(&quote! { #i[#idx] }),
+    )
+}
+
+fn props_names(name: &str) -> [proc_macro2::Ident; 3] {
+    ["m", "h", "i"].map(|x| format_ident!("{}{}", name, x))
+}
+
+fn props_places(name: &str, idx: &TokenStream) -> Vec<TokenStream> {
+    let [m, h, i] = props_names(name);
+    let mut out = vec![quote! { #m[#idx] }];
+    out.extend(places(&h.to_string(), idx, 3));
+    out.extend(matrix_places(&i.to_string(), idx));
+    out
+}
+
+/// A force `(f, n)` read as `name[0..6]`.
+fn force_input(t: &mut Trace, name: &TokenStream) -> dynamics::Force {
+    let x = t.array::<6>(name);
+    ([x[0], x[1], x[2]], [x[3], x[4], x[5]])
+}
+
+fn force_roots((f, n): dynamics::Force) -> impl Iterator<Item = Id> {
+    f.into_iter().chain(n)
+}
+
+/// The Coriolis matrix's first pass for one joint kind, traced: the body's
+/// transform, its placement in the world (`wr`, `wp`) and its twist `tw`
+/// (`[v; ω]`, own frame) from its parent's, and its own momentum `hm`
+/// (`[f; n]`).
+fn coriolis_forward_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let pt = t.array::<6>(&quote! { tw[p] });
+    let world = (t.matrix(&quote! { wr[p] }), t.vector(&quote! { wp[p] }));
+    let local = local_transform(&mut t, kind);
+    let rate = t.input(quote! { rate });
+    let mass = t.input(quote! { b.mass });
+    let first_moment = t.vector(&quote! { b.first_moment });
+    let inertia = t.matrix(&quote! { b.inertia });
+    let g = &mut t.graph;
+    let parent = ([pt[0], pt[1], pt[2]], [pt[3], pt[4], pt[5]]);
+    let twist = dynamics::body_twist(g, local, parent, kind, rate);
+    let momentum = dynamics::momentum(g, (mass, first_moment, inertia), twist);
+    let (wr, wp) = world_placement(g, world, local);
+    let mut roots: Vec<Id> = local.0.iter().flatten().copied().chain(local.1).collect();
+    roots.extend(wr.iter().flatten());
+    roots.extend(wp);
+    roots.extend(twist.0.into_iter().chain(twist.1));
+    roots.extend(force_roots(momentum));
+    let mut targets = matrix_places("rot", &i);
+    targets.extend(places("tr", &i, 3));
+    targets.extend(matrix_places("wr", &i));
+    targets.extend(places("wp", &i, 3));
+    targets.extend(places("tw", &i, 6));
+    targets.extend(places("hm", &i, 6));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The Coriolis matrix's composites for one joint kind, traced: body `i`'s
+/// composite inertia (`c*`), its rate (`r*`) and momentum `hm`, moved into
+/// its parent's frame and added to `p`'s.
+fn coriolis_composite_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let (i, p) = (quote! { i }, quote! { p });
+    let inertia = props_input(&mut t, "c", &i);
+    let rates = props_input(&mut t, "r", &i);
+    let momentum = force_input(&mut t, &quote! { hm[#i] });
+    let local = (t.matrix(&quote! { rot[#i] }), t.vector(&quote! { tr[#i] }));
+    let rate = t.input(quote! { rate });
+    let pi = props_input(&mut t, "c", &p);
+    let pr = props_input(&mut t, "r", &p);
+    let ph = force_input(&mut t, &quote! { hm[#p] });
+    let g = &mut t.graph;
+    let (moved, moved_rate, moved_momentum) =
+        dynamics::composite_to_parent(g, kind, (inertia, rates, momentum), local, rate);
+    let add = |g: &mut Graph, a: dynamics::MassProps, b: dynamics::MassProps| {
+        let mut out = vec![g.add(a.0, b.0)];
+        out.extend(g.v_add(a.1, b.1));
+        for r in 0..3 {
+            for c in 0..3 {
+                out.push(g.add(a.2[r][c], b.2[r][c]));
+            }
+        }
+        out
+    };
+    let mut roots = add(g, pi, moved);
+    roots.extend(add(g, pr, moved_rate));
+    roots.extend(g.v_add(ph.0, moved_momentum.0));
+    roots.extend(g.v_add(ph.1, moved_momentum.1));
+    let mut targets = props_places("c", &p);
+    targets.extend(props_places("r", &p));
+    targets.extend(places("hm", &p, 6));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The Coriolis matrix's pairing quantities of body `i` for one joint kind,
+/// traced (`dynamics::pair_forces`, the recovered rows), each moved to the
+/// world frame at its origin: the axis `S` and its rate `Ṡ = ν × S` (`sw`,
+/// `sdw`, twists `[v; ω]`), the forces `2F`, `2Q`, `P` (`fw`, `qw`, `pw`,
+/// `[f; n]`), and the diagonal's `S·B` (`diag`, own frame).
+fn coriolis_pair_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let inertia = props_input(&mut t, "c", &i);
+    let rates = props_input(&mut t, "r", &i);
+    let momentum = force_input(&mut t, &quote! { hm[#i] });
+    let tw = t.array::<6>(&quote! { tw[#i] });
+    let world = (t.matrix(&quote! { wr[#i] }), t.vector(&quote! { wp[#i] }));
+    let g = &mut t.graph;
+    let twist = ([tw[0], tw[1], tw[2]], [tw[3], tw[4], tw[5]]);
+    let s = dynamics::joint_axis(g, kind);
+    let sd = dynamics::motion_cross(g, twist, s);
+    let [f2, p, q2, _, b] = dynamics::pair_forces(g, (inertia, rates, momentum), twist, s);
+    let mut roots: Vec<Id> = Vec::new();
+    for m in [s, sd] {
+        let (v, w) = dynamics::twist_to_parent(g, world, m);
+        roots.extend(v.into_iter().chain(w));
+    }
+    for f in [f2, q2, p] {
+        let moved = dynamics::force_to_parent(g, world, f);
+        roots.extend(force_roots(moved));
+    }
+    roots.push(dynamics::along_axis(kind, b));
+    let mut targets = Vec::new();
+    for name in ["sw", "sdw", "fw", "qw", "pw"] {
+        targets.extend(places(name, &i, 6));
+    }
+    targets.push(quote! { diag[#i] });
+    t.emit(backend, &roots, &targets)
+}
+
+/// A looped `coriolis`: the Christoffel-consistent Coriolis matrix by
+/// composites (`dynamics::coriolis_matrix`'s algorithm with the recovered
+/// rows), with Pinocchio's layout: the per-body quantities moved to the
+/// world frame once (`O(n)` transforms), so that each of the `O(n d)`
+/// pairs of a body and an ancestor costs three dot products.
+fn coriolis(backend: &dyn Backend, canon: &Canonical, doc: &str) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(canon.dof);
+    let kinds = [JointKind::Revolute, JointKind::Prismatic];
+    let [fwd_r, fwd_p] = kinds.map(|k| coriolis_forward_step(backend, k));
+    let [comp_r, comp_p] = kinds.map(|k| coriolis_composite_step(backend, k));
+    let [pair_r, pair_p] = kinds.map(|k| coriolis_pair_step(backend, k));
+    let fused = [&fwd_r, &fwd_p, &comp_r, &comp_p, &pair_r, &pair_p]
+        .iter()
+        .any(|(_, f)| *f);
+    let [fwd_r, fwd_p, comp_r, comp_p, pair_r, pair_p] =
+        [fwd_r, fwd_p, comp_r, comp_p, pair_r, pair_p].map(|(x, _)| x);
+    let body = quote! {
+        // Per body, in its frame: transform (parent ← body), twist [v; ω]
+        // (entry B the base at rest), the composite inertia of its subtree
+        // (c*: m, h, I), that inertia's rate (r*) and the subtree's
+        // momentum [f; n]; and its placement in the world (wr, wp).
+        let mut rot = [[[0.0f64; 3]; 3]; B];
+        let mut tr = [[0.0f64; 3]; B];
+        let mut wr = [[[0.0f64; 3]; 3]; B + 1];
+        let mut wp = [[0.0f64; 3]; B + 1];
+        wr[B] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let mut tw = [[0.0f64; 6]; B + 1];
+        let mut hm = [[0.0f64; 6]; B];
+        let mut cm = [0.0f64; B];
+        let mut ch = [[0.0f64; 3]; B];
+        let mut ci = [[[0.0f64; 3]; 3]; B];
+        let mut rm = [0.0f64; B];
+        let mut rh = [[0.0f64; 3]; B];
+        let mut ri = [[[0.0f64; 3]; 3]; B];
+        for i in 0..B {
+            let b = &bodies[i];
+            let p = b.parent;
+            let theta = b.multiplier * q[b.dof] + b.offset;
+            let rate = b.multiplier * qd[b.dof];
+            if b.prismatic {
+                #fwd_p
+            } else {
+                let (s, c) = ::kinodyn::math::sin_cos(theta);
+                #fwd_r
+            }
+            cm[i] = b.mass;
+            ch[i] = b.first_moment;
+            ci[i] = b.inertia;
+        }
+        for i in (0..B).rev() {
+            let b = &bodies[i];
+            let p = b.parent;
+            if p == B {
+                continue;
+            }
+            let rate = b.multiplier * qd[b.dof];
+            if b.prismatic {
+                #comp_p
+            } else {
+                #comp_r
+            }
+        }
+        // Per body, in the world frame: its axis S and Ṡ, and the forces
+        // 2F, 2Q, P of its subtree.
+        let mut sw = [[0.0f64; 6]; B];
+        let mut sdw = [[0.0f64; 6]; B];
+        let mut fw = [[0.0f64; 6]; B];
+        let mut qw = [[0.0f64; 6]; B];
+        let mut pw = [[0.0f64; 6]; B];
+        let mut diag = [0.0f64; B];
+        for i in 0..B {
+            if bodies[i].prismatic {
+                #pair_p
+            } else {
+                #pair_r
+            }
+        }
+        let dot = |x: &[f64; 6], y: &[f64; 6]| {
+            x[0] * y[0] + x[1] * y[1] + x[2] * y[2] + x[3] * y[3] + x[4] * y[4] + x[5] * y[5]
+        };
+        let mut cc = [[0.0f64; #nl]; #nl];
+        for i in 0..B {
+            let b = &bodies[i];
+            cc[b.dof][b.dof] += 0.5 * b.multiplier * b.multiplier * diag[i];
+            // The entries between this body's DoF and each ancestor's:
+            // C[a][d] = Sₐ·F_d, C[d][a] = Sₐ·Q_d + Ṡₐ·P_d.
+            let mut k = b.parent;
+            while k < B {
+                let o = &bodies[k];
+                let weight = 0.5 * b.multiplier * o.multiplier;
+                cc[o.dof][b.dof] += weight * dot(&sw[k], &fw[i]);
+                cc[b.dof][o.dof] += weight * (dot(&sw[k], &qw[i]) + 2.0 * dot(&sdw[k], &pw[i]));
+                k = o.parent;
+            }
+        }
+        cc
+    };
+    let params = [quote! { q: &[f64; #nl] }, quote! { qd: &[f64; #nl] }];
+    let name = format_ident!("{}", Kind::Coriolis.name());
+    wrap(
+        backend,
+        &name,
+        canon.bodies.len(),
+        doc,
+        &params,
+        &quote! { [[f64; #nl]; #nl] },
         &body,
         fused,
     )
