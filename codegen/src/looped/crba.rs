@@ -1,0 +1,246 @@
+//! Looped composite-rigid-body algorithm: `mass_matrix`, and
+//! `forward_dynamics` by `H` factorised as `Lᵀ D L` (mimic joints).
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use super::newton_euler::{Terms, newton_euler_body};
+use super::{
+    Trace, flat_places, force_roots, local_transform, matrix_places, places, world_placement, wrap,
+};
+use crate::backend::Backend;
+use crate::canonical::Canonical;
+use crate::dynamics;
+use crate::expr::Id;
+use crate::functions::Kind;
+use crate::mass;
+use kinodyn_model::JointKind;
+
+/// The joint transform step, traced: `rot`, `tr` at `i` (parent ← body)
+/// from the table entry `b` and the joint's `s`, `c` or `theta`; the
+/// body's placement in the world `wr`, `wp` from its parent's; and its
+/// joint axis in the world at the world's origin, `sw` (a twist `[v; ω]`).
+fn transform_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let parent = (t.matrix(&quote! { wr[p] }), t.vector(&quote! { wp[p] }));
+    let local = local_transform(&mut t, kind);
+    let g = &mut t.graph;
+    let world = world_placement(g, parent, local);
+    let axis = dynamics::joint_axis(g, kind);
+    let sw = dynamics::twist_to_parent(g, world, axis);
+    let mut roots: Vec<Id> = local.0.iter().flatten().copied().chain(local.1).collect();
+    roots.extend(world.0.iter().flatten());
+    roots.extend(world.1);
+    roots.extend(sw.0.into_iter().chain(sw.1));
+    let i = quote! { i };
+    let mut targets = matrix_places("rot", &i);
+    targets.extend(places("tr", &i, 3));
+    targets.extend(matrix_places("wr", &i));
+    targets.extend(places("wp", &i, 3));
+    targets.extend(places("sw", &i, 6));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The composite step, traced: body `i`'s composite (`cm`, `ch`, `ci`)
+/// moved into its parent's frame by `rot`, `tr` and added to `p`'s.
+fn composite_step(backend: &dyn Backend) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let p = quote! { p };
+    let m = t.input(quote! { cm[#i] });
+    let h = t.vector(&quote! { ch[#i] });
+    let inertia = t.matrix(&quote! { ci[#i] });
+    let r = t.matrix(&quote! { rot[#i] });
+    let tr = t.vector(&quote! { tr[#i] });
+    let pm = t.input(quote! { cm[#p] });
+    let ph = t.vector(&quote! { ch[#p] });
+    let pi = t.matrix(&quote! { ci[#p] });
+    let g = &mut t.graph;
+    let moved = mass::shift_mass_properties(g, (m, h, inertia), (&r, tr));
+    let mut roots = vec![g.add(pm, moved.0)];
+    roots.extend(g.v_add(ph, moved.1));
+    for r in 0..3 {
+        for c in 0..3 {
+            roots.push(g.add(pi[r][c], moved.2[r][c]));
+        }
+    }
+    let mut targets = vec![quote! { cm[#p] }];
+    targets.extend(places("ch", &p, 3));
+    targets.extend(matrix_places("ci", &p));
+    t.emit(backend, &roots, &targets)
+}
+
+/// The unit momentum of body `i`'s composite for a unit rate of its joint,
+/// moved to the world frame at its origin (`fv`, `[f; n]`), traced per
+/// joint kind.
+fn momentum_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+    let mut t = Trace::new();
+    let i = quote! { i };
+    let m = t.input(quote! { cm[#i] });
+    let h = t.vector(&quote! { ch[#i] });
+    let inertia = t.matrix(&quote! { ci[#i] });
+    let world = (t.matrix(&quote! { wr[#i] }), t.vector(&quote! { wp[#i] }));
+    let g = &mut t.graph;
+    let zero = g.constant(0.0);
+    let one = g.constant(1.0);
+    let ez = [zero, zero, one];
+    let force = match kind {
+        JointKind::Prismatic => ([zero, zero, m], g.cross(h, ez)),
+        _ => (
+            g.cross(ez, h),
+            [inertia[0][2], inertia[1][2], inertia[2][2]],
+        ),
+    };
+    let roots: Vec<Id> = force_roots(dynamics::force_to_parent(g, world, force)).collect();
+    t.emit(backend, &roots, &flat_places("fv", 6))
+}
+
+/// Statements of the looped composite-rigid-body algorithm: `h`, the
+/// `n × n` mass matrix, from `q` (and the joint transforms `rot`, `tr`).
+pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
+    let nl = Literal::usize_unsuffixed(n);
+    let (rev, f1) = transform_step(backend, JointKind::Revolute);
+    let (pri, f2) = transform_step(backend, JointKind::Prismatic);
+    let (composite, f3) = composite_step(backend);
+    let (mom_rev, f4) = momentum_step(backend, JointKind::Revolute);
+    let (mom_pri, f5) = momentum_step(backend, JointKind::Prismatic);
+    let body = quote! {
+        let mut rot = [[[0.0f64; 3]; 3]; B];
+        let mut tr = [[0.0f64; 3]; B];
+        // Each body's placement in the world (entry B the base's) and its
+        // joint axis there.
+        let mut wr = [[[0.0f64; 3]; 3]; B + 1];
+        let mut wp = [[0.0f64; 3]; B + 1];
+        wr[B] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let mut sw = [[0.0f64; 6]; B];
+        // Composite mass, first moment and inertia of each subtree, in its
+        // root body's frame (entry B collects the base's, unused).
+        let mut cm = [0.0f64; B + 1];
+        let mut ch = [[0.0f64; 3]; B + 1];
+        let mut ci = [[[0.0f64; 3]; 3]; B + 1];
+        for i in 0..B {
+            let b = &bodies[i];
+            let p = b.parent;
+            let theta = b.multiplier * q[b.dof] + b.offset;
+            if b.prismatic {
+                #pri
+            } else {
+                let (s, c) = ::kinodyn::math::sin_cos(theta);
+                #rev
+            }
+            cm[i] = b.mass;
+            ch[i] = b.first_moment;
+            ci[i] = b.inertia;
+        }
+        for i in (0..B).rev() {
+            let p = bodies[i].parent;
+            #composite
+        }
+        let mut h = [[0.0f64; #nl]; #nl];
+        for i in 0..B {
+            let b = &bodies[i];
+            let mut fv = [0.0f64; 6];
+            if b.prismatic {
+                #mom_pri
+            } else {
+                #mom_rev
+            }
+            // Up the path: H[i's DoF][k's DoF] is the composite's momentum
+            // (world frame) along k's axis.
+            let mut k = i;
+            loop {
+                let o = &bodies[k];
+                let s = &sw[k];
+                let along = s[0] * fv[0] + s[1] * fv[1] + s[2] * fv[2] + s[3] * fv[3] + s[4] * fv[4] + s[5] * fv[5];
+                let weighted = b.multiplier * o.multiplier * along;
+                h[b.dof][o.dof] += weighted;
+                if k != i {
+                    h[o.dof][b.dof] += weighted;
+                }
+                if o.parent == B {
+                    break;
+                }
+                k = o.parent;
+            }
+        }
+    };
+    (body, f1 || f2 || f3 || f4 || f5)
+}
+
+/// A looped `mass_matrix` or `forward_dynamics`.
+pub(super) fn function(
+    backend: &dyn Backend,
+    canon: &Canonical,
+    kind: Kind,
+    doc: &str,
+) -> TokenStream {
+    let b = canon.bodies.len();
+    let n = canon.dof;
+    let nl = Literal::usize_unsuffixed(n);
+    let (crba, fused) = crba_body(backend, n);
+    let name = format_ident!("{}", kind.name());
+    let (params, body, fused) = if kind == Kind::MassMatrix {
+        (vec![quote! { q: &[f64; #nl] }], quote! { #crba h }, fused)
+    } else {
+        let (nle, fused_nle) = newton_euler_body(backend, canon, Terms::of(Kind::NonlinearEffects));
+        (
+            vec![
+                quote! { q: &[f64; #nl] },
+                quote! { qd: &[f64; #nl] },
+                quote! { tau: &[f64; #nl] },
+            ],
+            quote! {
+                let nle = { #nle tau_nle };
+                let mut h = { #crba h };
+                // H = Lᵀ D L from the last row up (Featherstone's LTDL), in
+                // place: a row entry that is exactly zero (another branch) is
+                // skipped, and none fills in; the inner update runs over the
+                // whole row so that it vectorises.
+                for k in (0..#nl).rev() {
+                    let d = h[k][k];
+                    for i in (0..k).rev() {
+                        if h[k][i] != 0.0 {
+                            let a = h[k][i] / d;
+                            let (above, below) = h.split_at_mut(k);
+                            let row_k = &mut below[0];
+                            for (x, y) in above[i][..=i].iter_mut().zip(&row_k[..=i]) {
+                                *x -= a * y;
+                            }
+                            row_k[i] = a;
+                        }
+                    }
+                }
+                let mut x = [0.0f64; #nl];
+                for i in 0..#nl {
+                    x[i] = tau[i] - nle[i];
+                }
+                // x = L⁻ᵀ x, then D⁻¹, then L⁻¹.
+                for i in (0..#nl).rev() {
+                    for j in 0..i {
+                        if h[i][j] != 0.0 {
+                            x[j] -= h[i][j] * x[i];
+                        }
+                    }
+                }
+                for i in 0..#nl {
+                    x[i] /= h[i][i];
+                }
+                for i in 0..#nl {
+                    for j in 0..i {
+                        if h[i][j] != 0.0 {
+                            x[i] -= h[i][j] * x[j];
+                        }
+                    }
+                }
+                x
+            },
+            fused || fused_nle,
+        )
+    };
+    let ret = if kind == Kind::MassMatrix {
+        quote! { [[f64; #nl]; #nl] }
+    } else {
+        quote! { [f64; #nl] }
+    };
+    wrap(backend, &name, b, doc, &params, &ret, &body, fused)
+}

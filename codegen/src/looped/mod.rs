@@ -1,0 +1,295 @@
+//! Looped emission: a function as loops over the robot's bodies instead of
+//! straight-line code, for robots too large to unroll (issue #13; the plan
+//! in docs/DESIGN.md).
+//!
+//! The per-body step of an algorithm is the one `dynamics` runs for
+//! every body when it unrolls (`dynamics::joint_step`, `spin_matrix`,
+//! `body_force`, `force_to_parent`), here called once on a graph of its own
+//! with every input a variable (`Var::Input` slots: the parent's state, the
+//! body's placement, the joint's sine and cosine, its rates, its mass
+//! properties), simplified and lowered like any function, and printed as the
+//! body of a loop over a `const` table of the bodies
+//! (`LOOPED_BODIES: [kinodyn::looped::Body; B]`, an associated constant of
+//! the robot). One trace per joint kind (revolute, prismatic) and per
+//! variant of the pass (τ, `C q̇ + g`, `g`); the loop chooses by the table's
+//! `prismatic` flag.
+//!
+//! Served so far: `inverse_dynamics`, `nonlinear_effects`, `gravity`,
+//! `mass_matrix` (the composite-rigid-body algorithm: composites summed
+//! leaves to root, then each body's unit momentum carried up its path) and
+//! `forward_dynamics`: the articulated-body algorithm (`articulated`, `O(n)`)
+//! where every DoF drives one body, else (mimic joints) `H q̈ = τ − C q̇ − g`
+//! with `H` factorised from the last row up as `Lᵀ D L`, skipping the entries
+//! that are exactly zero (no fill-in on a tree, so `O(n d²)` for depth `d`);
+//! on a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
+//! the base at rest or accelerating at `−g`) live on the stack; no
+//! allocation, and the table's indices are within its arrays by
+//! construction, so no index check can fail.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::backend::Backend;
+use crate::canonical::Canonical;
+use crate::dynamics;
+use crate::emit;
+use crate::expr::{Graph, Id, Var};
+use crate::functions::Kind;
+use crate::lower::Program;
+use crate::vec3::{M3, V3};
+use kinodyn_model::JointKind;
+
+mod aba;
+mod coriolis;
+mod crba;
+mod newton_euler;
+
+/// The functions with a looped form.
+pub const SERVED: [Kind; 6] = [
+    Kind::MassMatrix,
+    Kind::Coriolis,
+    Kind::Gravity,
+    Kind::InverseDynamics,
+    Kind::NonlinearEffects,
+    Kind::ForwardDynamics,
+];
+
+/// Whether `kind` has a looped form.
+pub fn serves(kind: Kind) -> bool {
+    SERVED.contains(&kind)
+}
+
+/// A traced step's inputs: each a `Var::Input` slot bound, in the loop, to
+/// a Rust expression.
+pub(super) struct Trace {
+    pub(super) graph: Graph,
+    slots: Vec<TokenStream>,
+}
+
+impl Trace {
+    pub(super) fn new() -> Trace {
+        Trace {
+            graph: Graph::new(),
+            slots: Vec::new(),
+        }
+    }
+
+    /// A scalar input read as `expr`.
+    pub(super) fn input(&mut self, expr: TokenStream) -> Id {
+        let slot = self.slots.len() as u16;
+        self.slots.push(expr);
+        self.graph.var(Var::Input(slot))
+    }
+
+    /// A vector input read as `name[0..3]`.
+    pub(super) fn vector(&mut self, name: &TokenStream) -> V3 {
+        [0, 1, 2].map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            self.input(quote! { #name[#k] })
+        })
+    }
+
+    /// An array input read as `name[0..len]`.
+    pub(super) fn array<const L: usize>(&mut self, name: &TokenStream) -> [Id; L] {
+        std::array::from_fn(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            self.input(quote! { #name[#k] })
+        })
+    }
+
+    /// A matrix input read as `name[row][col]`.
+    pub(super) fn matrix(&mut self, name: &TokenStream) -> M3 {
+        [0, 1, 2].map(|r| {
+            let r = Literal::usize_unsuffixed(r);
+            self.vector(&quote! { #name[#r] })
+        })
+    }
+
+    /// The step lowered and printed: the statements, and the outputs
+    /// assigned to `targets` (one place per output, in order).
+    pub(super) fn emit(
+        &self,
+        backend: &dyn Backend,
+        roots: &[Id],
+        targets: &[TokenStream],
+    ) -> (TokenStream, bool) {
+        let program = Program::new(&self.graph, roots);
+        let (stmts, outputs) =
+            emit::straight_line(backend, &program, &|k| self.slots[usize::from(k)].clone());
+        let assign = targets
+            .iter()
+            .zip(outputs)
+            .map(|(t, v)| quote! { #t = #v; });
+        (quote! { #(#stmts)* #(#assign)* }, program.mul_adds() > 0)
+    }
+}
+
+/// `[a, b, c]` of each place's three entries, for assignments.
+pub(super) fn places(name: &str, index: &TokenStream, len: usize) -> Vec<TokenStream> {
+    let name = format_ident!("{}", name);
+    (0..len)
+        .map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { #name[#index][#k] }
+        })
+        .collect()
+}
+
+/// The places `name[0..len]`.
+pub(super) fn flat_places(name: &str, len: usize) -> Vec<TokenStream> {
+    let name = format_ident!("{}", name);
+    (0..len)
+        .map(|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote! { #name[#k] }
+        })
+        .collect()
+}
+
+/// The places of a 3 × 3 state `name[index][r][c]`, row-major.
+pub(super) fn matrix_places(name: &str, index: &TokenStream) -> Vec<TokenStream> {
+    let name = format_ident!("{}", name);
+    (0..9)
+        .map(|k| {
+            let (r, c) = (
+                Literal::usize_unsuffixed(k / 3),
+                Literal::usize_unsuffixed(k % 3),
+            );
+            quote! { #name[#index][#r][#c] }
+        })
+        .collect()
+}
+
+/// The robot's body table, `LOOPED_BODIES` (an associated constant).
+pub fn table(canon: &Canonical) -> TokenStream {
+    let b = canon.bodies.len();
+    let count = Literal::usize_unsuffixed(b);
+    let lit = |x: f64| emit::literal(x);
+    let v = |x: [f64; 3]| {
+        let x = x.map(lit);
+        quote! { [#(#x),*] }
+    };
+    let m = |x: [[f64; 3]; 3]| {
+        let rows = x.map(v);
+        quote! { [#(#rows),*] }
+    };
+    let rows = canon.bodies.iter().map(|body| {
+        let parent = Literal::usize_unsuffixed(body.parent.unwrap_or(b));
+        let dof = Literal::usize_unsuffixed(body.dof);
+        let (multiplier, offset) = (lit(body.multiplier), lit(body.offset));
+        let prismatic = body.kind == JointKind::Prismatic;
+        let (rotation, translation) = (m(body.rotation), v(body.translation));
+        let (mass, first_moment, inertia) = (lit(body.mass), v(body.first_moment), m(body.inertia));
+        quote! {
+            ::kinodyn::looped::Body {
+                parent: #parent,
+                dof: #dof,
+                multiplier: #multiplier,
+                offset: #offset,
+                prismatic: #prismatic,
+                rotation: #rotation,
+                translation: #translation,
+                mass: #mass,
+                first_moment: #first_moment,
+                inertia: #inertia,
+            }
+        }
+    });
+    quote! {
+        /// The bodies of the looped functions, in the generator's canonical
+        /// frames (`kinodyn::looped`).
+        #[doc(hidden)]
+        pub const LOOPED_BODIES: [::kinodyn::looped::Body; #count] = [#(#rows),*];
+    }
+}
+
+/// A body's placement in the world from its parent's and its transform
+/// (parent ← body).
+pub(super) fn world_placement(g: &mut Graph, (pr, pp): (M3, V3), (r, t): (M3, V3)) -> (M3, V3) {
+    let lever = g.m_v(&pr, t);
+    (g.m_m(&pr, &r), g.v_add(pp, lever))
+}
+
+/// The body's transform (parent ← body) on the trace, from `b.rotation`,
+/// `b.translation` and the joint's `s`, `c` (revolute) or `theta`.
+pub(super) fn local_transform(t: &mut Trace, kind: JointKind) -> (M3, V3) {
+    let placement = t.matrix(&quote! { b.rotation });
+    let origin = t.vector(&quote! { b.translation });
+    match kind {
+        JointKind::Prismatic => {
+            let theta = t.input(quote! { theta });
+            let g = &mut t.graph;
+            let axis = [placement[0][2], placement[1][2], placement[2][2]];
+            let shift = g.v_mul(theta, axis);
+            (placement, g.v_add(origin, shift))
+        }
+        _ => {
+            let s = t.input(quote! { s });
+            let c = t.input(quote! { c });
+            let g = &mut t.graph;
+            let one = g.constant(1.0);
+            let zero = g.constant(0.0);
+            let ns = g.neg(s);
+            let rz = [[c, ns, zero], [s, c, zero], [zero, zero, one]];
+            (g.m_m(&placement, &rz), origin)
+        }
+    }
+}
+
+/// The signature, docs and prelude around a looped body.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn wrap(
+    backend: &dyn Backend,
+    name: &proc_macro2::Ident,
+    b: usize,
+    doc: &str,
+    params: &[TokenStream],
+    ret: &TokenStream,
+    body: &TokenStream,
+    fused: bool,
+) -> TokenStream {
+    let bl = Literal::usize_unsuffixed(b);
+    let prelude = if fused {
+        backend.mul_add_prelude()
+    } else {
+        TokenStream::new()
+    };
+    let doc = format!(
+        " {} Looped over the {b} bodies of `LOOPED_BODIES` (the per-body steps traced once and simplified; `emission = looped`).",
+        crate::text::comment(doc)
+    );
+    quote! {
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`."]
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp)]
+        #[must_use]
+        pub fn #name(#(#params),*) -> #ret {
+            #prelude
+            const B: usize = #bl;
+            let bodies = &Self::LOOPED_BODIES;
+            #body
+        }
+    }
+}
+
+/// A looped function of [`SERVED`], with the signature and doc of its
+/// registry entry.
+pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) -> TokenStream {
+    match kind {
+        Kind::ForwardDynamics if aba::articulates(canon) => aba::function(backend, canon, doc),
+        Kind::MassMatrix | Kind::ForwardDynamics => crba::function(backend, canon, kind, doc),
+        Kind::Coriolis => coriolis::function(backend, canon, doc),
+        _ => newton_euler::function(backend, canon, kind, doc),
+    }
+}
+
+/// A force `(f, n)` read as `name[0..6]`.
+pub(super) fn force_input(t: &mut Trace, name: &TokenStream) -> dynamics::Force {
+    let x = t.array::<6>(name);
+    ([x[0], x[1], x[2]], [x[3], x[4], x[5]])
+}
+
+pub(super) fn force_roots((f, n): dynamics::Force) -> impl Iterator<Item = Id> {
+    f.into_iter().chain(n)
+}
