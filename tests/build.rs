@@ -73,11 +73,15 @@ const FLOATING_GENERIC: [Kind; 8] = [
 
 /// The functions of the looped 60-joint chain and 120-joint tree: those
 /// with a looped form, and the kinematics (unrolled: linear in the size).
-const LOOPED_LARGE: [Kind; 8] = [
+const LOOPED_LARGE: [Kind; 12] = [
     Kind::Fk,
     Kind::Jacobian,
     Kind::MassMatrix,
     Kind::Coriolis,
+    Kind::GravityDerivatives,
+    Kind::InverseDynamicsDerivatives,
+    Kind::InverseMassMatrix,
+    Kind::ForwardDynamicsDerivatives,
     Kind::Gravity,
     Kind::InverseDynamics,
     Kind::NonlinearEffects,
@@ -544,8 +548,12 @@ fn main() {
     // Looped emission (issue #13): the Panda with its Newton–Euler, mass-matrix
     // and forward-dynamics functions looped (the rest unrolled), and a 60-joint chain and a 120-joint tree
     // with mimic joints, far beyond what unrolls well.
+    let panda_kinds: Vec<Kind> = Kind::defaults()
+        .into_iter()
+        .chain(LOOPED_LARGE[4..8].iter().copied())
+        .collect();
     let looped: [(&str, &str, &[Kind]); 3] = [
-        ("robots/panda.urdf", "panda_hand_tcp", &Kind::defaults()),
+        ("robots/panda.urdf", "panda_hand_tcp", &panda_kinds),
         ("tests/fixtures/looped/chain60.urdf", "", &LOOPED_LARGE),
         ("tests/fixtures/looped/tree120.urdf", "", &LOOPED_LARGE),
     ];
@@ -568,10 +576,18 @@ fn main() {
             .write(&out)
             .unwrap_or_else(|e| panic!("{e}"));
         let n = model.dof();
+        // The chain's H is ill-conditioned: see `check_robot_conditioned`.
+        let check = if stem == "chain60" {
+            format!(
+                "check_robot_conditioned::<{module}::Robot, {n}>({rel:?}, &[\"forward_dynamics_derivatives\"], 1e-8);"
+            )
+        } else {
+            format!("check_robot::<{module}::Robot, {n}>({rel:?});")
+        };
         writeln!(
             index,
             "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
-             #[test] fn {module}_matches_reference() {{ check_robot::<{module}::Robot, {n}>({rel:?}); }}\n\
+             #[test] fn {module}_matches_reference() {{ {check} }}\n\
              #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, ({module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::coriolis, {module}::Robot::forward_dynamics)); }}",
             file.display().to_string()
         )

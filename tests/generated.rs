@@ -12,6 +12,36 @@ fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
     kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
 }
 
+/// [`check_robot`] on a robot whose `H` is ill-conditioned: every quantity
+/// to 1e-10 but those of the functions in `loose`, which take `tolerance`.
+/// The 60-joint chain (cond(H) ≈ 7.5e5): its `∂q̈ = −H⁻¹ ∂τ` multiplies the
+/// two engines' ∂τ, which agree to 5e-11, by an `H⁻¹` of large norm, and
+/// they differ by up to 1.6e-9 (their H⁻¹ and ∂τ each within 1e-10).
+fn check_robot_conditioned<R: Robot<N>, const N: usize>(
+    name: &str,
+    loose: &[&str],
+    tolerance: f64,
+) {
+    let report = check::<R, N>(&Samples::random::<R>(1000, 0x5eed), Tolerance(1e-10));
+    assert!(report.problems.is_empty(), "{name}\n{report}");
+    assert!(!report.quantities.is_empty(), "{name}: nothing checked");
+    for q in &report.quantities {
+        let function = q.name.split('.').next().unwrap_or_default();
+        let limit = if loose.contains(&function) {
+            tolerance
+        } else {
+            1e-10
+        };
+        assert!(
+            !q.non_finite && q.worst <= limit,
+            "{name}: {} {:e} > {limit:e}\n{report}",
+            q.name,
+            q.worst
+        );
+    }
+    kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
+}
+
 /// [`check_robot`] on a floating or planar base: `q` of `NQ` entries (the
 /// samples' quaternions are not of unit length: both sides normalise).
 fn check_robot_nq<R: Robot<N, NQ>, const N: usize, const NQ: usize>(name: &str) {

@@ -115,6 +115,29 @@ fn aba_accelerate_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, 
 /// A looped `forward_dynamics` by the articulated-body algorithm
 /// ([`articulated`]): three passes over the bodies, `O(n)`.
 pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(canon.dof);
+    let (body, fused) = body(backend, canon);
+    let params = [
+        quote! { q: &[f64; #nl] },
+        quote! { qd: &[f64; #nl] },
+        quote! { tau: &[f64; #nl] },
+    ];
+    let name = format_ident!("{}", Kind::ForwardDynamics.name());
+    wrap(
+        backend,
+        &name,
+        canon.bodies.len(),
+        doc,
+        &params,
+        &quote! { [f64; #nl] },
+        &body,
+        fused,
+    )
+}
+
+/// Statements of the three passes from `q`, `qd`, `tau`, ending with the
+/// joint accelerations `qdd` as the value.
+pub(super) fn body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bool) {
     let n = canon.dof;
     let nl = Literal::usize_unsuffixed(n);
     let steps = [JointKind::Revolute, JointKind::Prismatic].map(|kind| {
@@ -182,20 +205,5 @@ pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> T
         }
         qdd
     };
-    let params = [
-        quote! { q: &[f64; #nl] },
-        quote! { qd: &[f64; #nl] },
-        quote! { tau: &[f64; #nl] },
-    ];
-    let name = format_ident!("{}", Kind::ForwardDynamics.name());
-    wrap(
-        backend,
-        &name,
-        canon.bodies.len(),
-        doc,
-        &params,
-        &quote! { [f64; #nl] },
-        &body,
-        fused,
-    )
+    (body, fused)
 }

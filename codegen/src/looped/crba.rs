@@ -183,6 +183,8 @@ pub(super) fn function(
         (vec![quote! { q: &[f64; #nl] }], quote! { #crba h }, fused)
     } else {
         let (nle, fused_nle) = newton_euler_body(backend, canon, Terms::of(Kind::NonlinearEffects));
+        let factor = factor(n);
+        let solve = solve(n, &quote! { x });
         (
             vec![
                 quote! { q: &[f64; #nl] },
@@ -192,46 +194,12 @@ pub(super) fn function(
             quote! {
                 let nle = { #nle tau_nle };
                 let mut h = { #crba h };
-                // H = Lᵀ D L from the last row up (Featherstone's LTDL), in
-                // place: a row entry that is exactly zero (another branch) is
-                // skipped, and none fills in; the inner update runs over the
-                // whole row so that it vectorises.
-                for k in (0..#nl).rev() {
-                    let d = h[k][k];
-                    for i in (0..k).rev() {
-                        if h[k][i] != 0.0 {
-                            let a = h[k][i] / d;
-                            let (above, below) = h.split_at_mut(k);
-                            let row_k = &mut below[0];
-                            for (x, y) in above[i][..=i].iter_mut().zip(&row_k[..=i]) {
-                                *x -= a * y;
-                            }
-                            row_k[i] = a;
-                        }
-                    }
-                }
+                #factor
                 let mut x = [0.0f64; #nl];
                 for i in 0..#nl {
                     x[i] = tau[i] - nle[i];
                 }
-                // x = L⁻ᵀ x, then D⁻¹, then L⁻¹.
-                for i in (0..#nl).rev() {
-                    for j in 0..i {
-                        if h[i][j] != 0.0 {
-                            x[j] -= h[i][j] * x[i];
-                        }
-                    }
-                }
-                for i in 0..#nl {
-                    x[i] /= h[i][i];
-                }
-                for i in 0..#nl {
-                    for j in 0..i {
-                        if h[i][j] != 0.0 {
-                            x[i] -= h[i][j] * x[j];
-                        }
-                    }
-                }
+                #solve
                 x
             },
             fused || fused_nle,
@@ -243,4 +211,55 @@ pub(super) fn function(
         quote! { [f64; #nl] }
     };
     wrap(backend, &name, b, doc, &params, &ret, &body, fused)
+}
+
+/// Statements factorising the mass matrix `h` in place as `H = Lᵀ D L`
+/// from the last row up (Featherstone's LTDL): `D` on the diagonal, the
+/// unit lower triangle `L` below it. A row entry that is exactly zero
+/// (another branch) is skipped, and none fills in; the inner update runs
+/// over the whole row so that it vectorises.
+pub(super) fn factor(n: usize) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(n);
+    quote! {
+        for k in (0..#nl).rev() {
+            let d = h[k][k];
+            for i in (0..k).rev() {
+                if h[k][i] != 0.0 {
+                    let a = h[k][i] / d;
+                    let (above, below) = h.split_at_mut(k);
+                    let row_k = &mut below[0];
+                    for (x, y) in above[i][..=i].iter_mut().zip(&row_k[..=i]) {
+                        *x -= a * y;
+                    }
+                    row_k[i] = a;
+                }
+            }
+        }
+    }
+}
+
+/// Statements solving `H x = b` in place on the array `x` (holding `b`),
+/// from the factors [`factor`] left in `h`: `x = L⁻ᵀ x`, then `D⁻¹`, then
+/// `L⁻¹`, skipping the zero entries of `L`.
+pub(super) fn solve(n: usize, x: &TokenStream) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(n);
+    quote! {
+        for i in (0..#nl).rev() {
+            for j in 0..i {
+                if h[i][j] != 0.0 {
+                    #x[j] -= h[i][j] * #x[i];
+                }
+            }
+        }
+        for i in 0..#nl {
+            #x[i] /= h[i][i];
+        }
+        for i in 0..#nl {
+            for j in 0..i {
+                if h[i][j] != 0.0 {
+                    #x[i] -= h[i][j] * #x[j];
+                }
+            }
+        }
+    }
 }

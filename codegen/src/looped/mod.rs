@@ -42,16 +42,21 @@ use kinodyn_model::JointKind;
 mod aba;
 mod coriolis;
 mod crba;
+mod derivatives;
 mod newton_euler;
 
 /// The functions with a looped form.
-pub const SERVED: [Kind; 6] = [
+pub const SERVED: [Kind; 10] = [
     Kind::MassMatrix,
     Kind::Coriolis,
     Kind::Gravity,
     Kind::InverseDynamics,
     Kind::NonlinearEffects,
     Kind::ForwardDynamics,
+    Kind::GravityDerivatives,
+    Kind::InverseDynamicsDerivatives,
+    Kind::InverseMassMatrix,
+    Kind::ForwardDynamicsDerivatives,
 ];
 
 /// Whether `kind` has a looped form.
@@ -64,6 +69,9 @@ pub fn serves(kind: Kind) -> bool {
 pub(super) struct Trace {
     pub(super) graph: Graph,
     slots: Vec<TokenStream>,
+    /// The tangent of each slot's input, where it has one (for
+    /// [`Trace::emit_tangent`]).
+    tangents: Vec<Option<Id>>,
 }
 
 impl Trace {
@@ -71,7 +79,77 @@ impl Trace {
         Trace {
             graph: Graph::new(),
             slots: Vec::new(),
+            tangents: Vec::new(),
         }
+    }
+
+    /// Gives the input `x` (a slot) the tangent `dx`.
+    pub(super) fn set_tangent(&mut self, x: Id, dx: Id) {
+        if let crate::expr::Node::Var(Var::Input(slot)) = *self.graph.node(x) {
+            let slot = usize::from(slot);
+            if self.tangents.len() <= slot {
+                self.tangents.resize(slot + 1, None);
+            }
+            self.tangents[slot] = Some(dx);
+        }
+    }
+
+    /// Gives each input of `x` the tangent read from `name` at the same
+    /// indices (`name[k]` for a slice of inputs read as `x_name[k]`).
+    pub(super) fn tangent_array(&mut self, x: &[Id], name: &TokenStream) {
+        for (k, &xk) in x.iter().enumerate() {
+            let kl = Literal::usize_unsuffixed(k);
+            let dx = self.input(quote! { #name[#kl] });
+            self.set_tangent(xk, dx);
+        }
+    }
+
+    /// [`Trace::tangent_array`] for a 3 × 3 matrix read as `name[r][c]`.
+    pub(super) fn tangent_matrix(&mut self, x: &M3, name: &TokenStream) {
+        for (r, row) in x.iter().enumerate() {
+            let rl = Literal::usize_unsuffixed(r);
+            self.tangent_array(row, &quote! { #name[#rl] });
+        }
+    }
+
+    /// Gives the joint's angle as [`local_transform`] reads it (`s` and `c`,
+    /// or `theta`) the tangent read as `dtheta`: `ds = c·dθ`, `dc = −s·dθ`.
+    pub(super) fn tangent_joint(&mut self, dtheta: TokenStream) {
+        let find = |slots: &[TokenStream], name: &str| {
+            slots
+                .iter()
+                .position(|e| e.to_string() == name)
+                .map(|k| Var::Input(k as u16))
+        };
+        let d = self.input(dtheta);
+        if let (Some(s), Some(c)) = (find(&self.slots, "s"), find(&self.slots, "c")) {
+            let (s, c) = (self.graph.var(s), self.graph.var(c));
+            let ds = self.graph.mul(c, d);
+            let sd = self.graph.mul(s, d);
+            let dc = self.graph.neg(sd);
+            self.set_tangent(s, ds);
+            self.set_tangent(c, dc);
+        }
+        if let Some(theta) = find(&self.slots, "theta") {
+            let theta = self.graph.var(theta);
+            self.set_tangent(theta, d);
+        }
+    }
+
+    /// The derivatives of `roots` along the inputs' tangents (inputs
+    /// without one held fixed), lowered and printed as [`Trace::emit`].
+    pub(super) fn emit_tangent(
+        &mut self,
+        backend: &dyn Backend,
+        roots: &[Id],
+        targets: &[TokenStream],
+    ) -> (TokenStream, bool) {
+        let tangents = self.tangents.clone();
+        let d = self.graph.directional_all(roots, &|v| match v {
+            Var::Input(slot) => tangents.get(usize::from(slot)).copied().flatten(),
+            _ => None,
+        });
+        self.emit(backend, &d, targets)
     }
 
     /// A scalar input read as `expr`.
@@ -280,6 +358,10 @@ pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str)
         Kind::ForwardDynamics if aba::articulates(canon) => aba::function(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => crba::function(backend, canon, kind, doc),
         Kind::Coriolis => coriolis::function(backend, canon, doc),
+        Kind::GravityDerivatives
+        | Kind::InverseDynamicsDerivatives
+        | Kind::InverseMassMatrix
+        | Kind::ForwardDynamicsDerivatives => derivatives::function(backend, canon, kind, doc),
         _ => newton_euler::function(backend, canon, kind, doc),
     }
 }

@@ -11,13 +11,14 @@ use crate::dynamics::{self, MassProperties, Parent};
 use crate::emit;
 use crate::expr::Id;
 use crate::functions::Kind;
+use crate::vec3::{M3, V3};
 use kinodyn_model::JointKind;
 
 /// Which Newton–Euler terms a pass has (τ, `C q̇ + g`, `g`).
 #[derive(Clone, Copy)]
 pub(super) struct Terms {
-    velocity: bool,
-    accelerate: bool,
+    pub(super) velocity: bool,
+    pub(super) accelerate: bool,
 }
 
 impl Terms {
@@ -39,11 +40,13 @@ impl Terms {
     }
 }
 
-/// The forward step of one joint kind, traced: reads the parent's state
-/// (`w`, `al`, `a`, `u` at `p`), the body's table entry `b`, the joint's
-/// `s`, `c` (revolute) or `theta` (prismatic), `rate`, `acc`; writes the
-/// body's state at `i`, its force `f`, `n` and its transform `rot`, `tr`.
-fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenStream, bool) {
+/// The forward step of one joint kind on a trace of its own: reads the
+/// parent's state (`w`, `al`, `a`, `u` at `p`), the body's table entry `b`,
+/// the joint's `s`, `c` (revolute) or `theta` (prismatic), `rate`, `acc`;
+/// its roots are the body's state at `i`, its force `f`, `n` and its
+/// transform `rot`, `tr` ([`forward_targets`]). The parent's state inputs
+/// are returned for a tangent.
+pub(super) fn forward_trace(kind: JointKind, terms: Terms) -> (Trace, Vec<Id>, ParentInputs) {
     let mut t = Trace::new();
     let p = quote! { p };
     // One velocity field: `ωᵘ = ωʷ`.
@@ -55,11 +58,22 @@ fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenS
         a: t.vector(&quote! { a[#p] }),
         u: t.matrix(&quote! { u[#p] }),
     };
+    let inputs = ParentInputs {
+        w,
+        al: parent.al,
+        a: parent.a,
+        u: parent.u,
+        rate: None,
+    };
     let local = local_transform(&mut t, kind);
     let rate = if terms.velocity {
         t.input(quote! { rate })
     } else {
         t.graph.constant(0.0)
+    };
+    let inputs = ParentInputs {
+        rate: terms.velocity.then_some(rate),
+        ..inputs
     };
     let acc = terms.accelerate.then(|| t.input(quote! { acc }));
     let mass = t.input(quote! { b.mass });
@@ -79,37 +93,73 @@ fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenS
     roots.extend(n);
     roots.extend(local.0.iter().flatten());
     roots.extend(local.1);
-    let i = quote! { i };
-    let mut targets = places("w", &i, 3);
-    targets.extend(places("al", &i, 3));
-    targets.extend(places("a", &i, 3));
-    targets.extend(matrix_places("u", &i));
-    targets.extend(places("f", &i, 3));
-    targets.extend(places("n", &i, 3));
-    targets.extend(matrix_places("rot", &i));
-    targets.extend(places("tr", &i, 3));
-    t.emit(backend, &roots, &targets)
+    (t, roots, inputs)
 }
 
-/// The backward step, traced: the body's force (`f`, `n` at `i`, about its
-/// origin) carried to its parent's frame and origin, added at `p`.
-fn backward_step(backend: &dyn Backend) -> (TokenStream, bool) {
+/// The inputs of [`forward_trace`] that carry a tangent: the parent's state
+/// and the joint's rate.
+pub(super) struct ParentInputs {
+    pub(super) w: V3,
+    pub(super) al: V3,
+    pub(super) a: V3,
+    pub(super) u: M3,
+    pub(super) rate: Option<Id>,
+}
+
+/// The places of [`forward_trace`]'s roots at `i`, each array's name after
+/// `prefix` (`""` for the state, `"d"` for its tangent).
+pub(super) fn forward_targets(prefix: &str) -> Vec<TokenStream> {
+    let i = quote! { i };
+    let name = |x: &str| format!("{prefix}{x}");
+    let mut targets = places(&name("w"), &i, 3);
+    targets.extend(places(&name("al"), &i, 3));
+    targets.extend(places(&name("a"), &i, 3));
+    targets.extend(matrix_places(&name("u"), &i));
+    targets.extend(places(&name("f"), &i, 3));
+    targets.extend(places(&name("n"), &i, 3));
+    targets.extend(matrix_places(&name("rot"), &i));
+    targets.extend(places(&name("tr"), &i, 3));
+    targets
+}
+
+/// The forward step of one joint kind, traced ([`forward_trace`]).
+fn forward_step(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenStream, bool) {
+    let (t, roots, _) = forward_trace(kind, terms);
+    t.emit(backend, &roots, &forward_targets(""))
+}
+
+/// The backward step on a trace of its own: the force read from `f`, `n`
+/// at `i` (about the body's origin) carried by `rot`, `tr` at `i` to its
+/// parent's frame and origin and added to `f`, `n` at `p`; with the places
+/// of its roots. The inputs are returned for a tangent: the body's force,
+/// its transform, the parent's force.
+pub(super) fn backward_trace(f: &str, n: &str) -> (Trace, Vec<Id>, Vec<TokenStream>, [Vec<Id>; 3]) {
     let mut t = Trace::new();
     let i = quote! { i };
-    let f = t.vector(&quote! { f[#i] });
-    let n = t.vector(&quote! { n[#i] });
+    let (fi, ni) = (format_ident!("{}", f), format_ident!("{}", n));
+    let fv = t.vector(&quote! { #fi[#i] });
+    let nv = t.vector(&quote! { #ni[#i] });
     let r = t.matrix(&quote! { rot[#i] });
     let tr = t.vector(&quote! { tr[#i] });
-    let fp0 = t.vector(&quote! { f[p] });
-    let np0 = t.vector(&quote! { n[p] });
+    let fp0 = t.vector(&quote! { #fi[p] });
+    let np0 = t.vector(&quote! { #ni[p] });
     let g = &mut t.graph;
-    let (fp, np) = dynamics::force_to_parent(g, (r, tr), (f, n));
+    let (fp, np) = dynamics::force_to_parent(g, (r, tr), (fv, nv));
     let fsum = g.v_add(fp0, fp);
     let nsum = g.v_add(np0, np);
     let roots: Vec<Id> = fsum.into_iter().chain(nsum).collect();
     let p = quote! { p };
-    let mut targets = places("f", &p, 3);
-    targets.extend(places("n", &p, 3));
+    let mut targets = places(f, &p, 3);
+    targets.extend(places(n, &p, 3));
+    let body: Vec<Id> = fv.into_iter().chain(nv).collect();
+    let transform: Vec<Id> = r.iter().flatten().copied().chain(tr).collect();
+    let parent: Vec<Id> = fp0.into_iter().chain(np0).collect();
+    (t, roots, targets, [body, transform, parent])
+}
+
+/// The backward step, traced ([`backward_trace`] on `f`, `n`).
+fn backward_step(backend: &dyn Backend) -> (TokenStream, bool) {
+    let (t, roots, targets, _) = backward_trace("f", "n");
     t.emit(backend, &roots, &targets)
 }
 
