@@ -340,7 +340,7 @@ pub(super) fn wrap(
         #[doc = #doc]
         #[doc = ""]
         #[doc = " Joint vectors are indexed in `JOINT_NAMES` order; SI units (rad, m, s, kg, N, N m); matrices are row-major `[row][column]`."]
-        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp)]
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp, clippy::type_complexity)]
         #[must_use]
         pub fn #name(#(#params),*) -> #ret {
             #prelude
