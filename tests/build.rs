@@ -588,7 +588,7 @@ fn main() {
             index,
             "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
              #[test] fn {module}_matches_reference() {{ {check} }}\n\
-             #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, ({module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::coriolis, {module}::Robot::forward_dynamics)); }}",
+             #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, ({module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::coriolis, {module}::Robot::forward_dynamics), {module}::Robot::inverse_dynamics_derivatives); }}",
             file.display().to_string()
         )
         .unwrap();

@@ -136,15 +136,20 @@ fn time_robot<R: Robot<N>, const N: usize>(
     );
 }
 
+/// `inverse_dynamics_derivatives`' signature.
+type TauDerivatives<const N: usize> =
+    fn(&[f64; N], &[f64; N], &[f64; N]) -> ([[f64; N]; N], [[f64; N]; N]);
+
 /// The Coriolis matrix's signature.
 type Coriolis<const N: usize> = fn(&[f64; N], &[f64; N]) -> [[f64; N]; N];
 
-/// Prints one row of the looped-emission table: τ, H, C and forward
-/// dynamics, generated vs reference (ns per call, and reference /
+/// Prints one row of the looped-emission table: τ, H, C, forward
+/// dynamics and ∂τ/∂q, ∂τ/∂q̇, generated vs reference (ns per call, and reference /
 /// generated).
 fn time_looped<R: Robot<N>, const N: usize>(
     name: &str,
     (tau, h, c, fd): (Tau<N>, Mass<N>, Coriolis<N>, Tau<N>),
+    dtau: TauDerivatives<N>,
 ) {
     use std::hint::black_box;
     let s = Samples::random::<R>(64, 3);
@@ -176,12 +181,19 @@ fn time_looped<R: Robot<N>, const N: usize>(
     let fd_r = median_ns(15, calls, |i| {
         black_box(r.compute_forward_dynamics(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
     });
+    let d_g = median_ns(5, (calls / N).max(4), |i| {
+        black_box(dtau(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
+    let d_r = median_ns(5, (calls / N).max(4), |i| {
+        black_box(r.inverse_dynamics_derivatives(black_box(&s.q[k(i)]), &s.qd[k(i)], &s.qdd[k(i)]));
+    });
     println!(
-        "| {name}, looped | {} | {} | {} | {} |",
+        "| {name}, looped | {} | {} | {} | {} | {} |",
         pair(tau_g, tau_r),
         pair(h_g, h_r),
         pair(c_g, c_r),
-        pair(fd_g, fd_r)
+        pair(fd_g, fd_r),
+        pair(d_g, d_r)
     );
 }
 

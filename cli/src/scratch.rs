@@ -109,11 +109,11 @@ pub const MAX_CACHED_CRATES: usize = 32;
 const KEEP_STDERR: usize = 1 << 20;
 
 /// Above this many velocity coordinates the scratch crate leaves out the
-/// quadratic functions without a looped form (the Coriolis matrix, the
-/// derivatives, the regressors) from the start: they exceed `max_ops` on
-/// every robot of that size tried (a 50-joint chain's unrolled H is 52k
-/// operations, its forward-dynamics derivatives far more), and building
-/// their graphs only to refuse them takes minutes.
+/// quadratic functions without a looped form (the regressors) from the
+/// start, and takes the looped form of those with one: unrolled they exceed
+/// `max_ops` on every robot of that size tried (a 50-joint chain's unrolled
+/// H is 52k operations, its forward-dynamics derivatives far more), and
+/// building their graphs only to refuse them takes minutes.
 const NARROW_ABOVE_NV: usize = 32;
 
 /// The source file the scratch crate compiles: `kinodyn gen` output for

@@ -251,9 +251,42 @@ impl Part {
     }
 }
 
+/// The most terms [`fold`] chains left to right: a longer sum is folded in
+/// runs of this many, and the runs' sums added pairwise. That keeps a long
+/// sum's dependency chain (and the depth of its expression, which the
+/// formatter and rustc recurse over: a 198-joint tree's kinetic energy sums
+/// 760 terms) near `RUN + log₂(terms / RUN)`; sums up to `RUN` terms are
+/// chained as before.
+const RUN: usize = 32;
+
 /// `p₀ ± p₁ ± …` left to right, each product added by a `mul_add` into what
-/// is summed before it (the first two: into the other one).
+/// is summed before it (the first two: into the other one); in runs of
+/// [`RUN`] terms added pairwise when it is longer.
 fn fold(parts: Vec<Part>) -> Tree {
+    if parts.len() <= RUN {
+        return fold_run(parts);
+    }
+    let mut runs: Vec<Tree> = Vec::new();
+    let mut parts = parts.into_iter().peekable();
+    while parts.peek().is_some() {
+        runs.push(fold_run(parts.by_ref().take(RUN).collect()));
+    }
+    while runs.len() > 1 {
+        let mut next = Vec::with_capacity(runs.len().div_ceil(2));
+        let mut it = runs.into_iter();
+        while let Some(a) = it.next() {
+            next.push(match it.next() {
+                Some(b) => Tree::Add(Box::new(a), Box::new(b), false),
+                None => a,
+            });
+        }
+        runs = next;
+    }
+    runs.pop().expect("a sum has a term")
+}
+
+/// [`fold`] of one run, left to right.
+fn fold_run(parts: Vec<Part>) -> Tree {
     let mut parts = parts.into_iter();
     let first = parts.next().expect("a sum has a term");
     let Some(second) = parts.next() else {

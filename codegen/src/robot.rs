@@ -326,11 +326,16 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         .map(|_| (Where::Control, "the control laws")));
     if let (true, Some((at, what))) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
         let what = format!(
-            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and the dynamics with a looped form (functions = [kinematics, mass_matrix, gravity, inverse_dynamics, nonlinear_effects, forward_dynamics])",
+            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and the functions with a looped form (functions = [kinematics, {}])",
             model.dof(),
             Kind::ALL
                 .iter()
                 .filter(|&&k| k.entry().size == Size::Quadratic && !looped_unbuilt(model, spec, k))
+                .map(|k| k.name())
+                .collect::<Vec<_>>()
+                .join(", "),
+            looped::SERVED
+                .iter()
                 .map(|k| k.name())
                 .collect::<Vec<_>>()
                 .join(", ")
@@ -351,15 +356,24 @@ fn loopable(model: &Model, spec: &RobotSpec, kind: Kind) -> bool {
     fixed && spec.scalar == Scalar::F64 && spec.batch.is_none() && looped::serves(kind)
 }
 
+/// Above this many DoFs [`Emission::Auto`] loops a quadratic function
+/// with a looped form without building its unrolled graph. There the
+/// unrolled form is near or above `max_ops` and rustc takes about a
+/// minute over it (a 50-joint chain's H is 52k operations; its
+/// derivatives, which grow faster, 145k already at 60 joints), while the
+/// loop compiles in a second; building the graph only to refuse it took
+/// half a minute per function.
+pub const LOOP_QUADRATIC_ABOVE_DOF: usize = 32;
+
 /// Whether `kind` is looped without its unrolled form being built: asked
-/// for, or a quadratic function above [`MAX_DOF_QUADRATIC`] DoFs under
-/// [`Emission::Auto`] (its unrolled graph alone would be too large).
+/// for, or a quadratic function above [`LOOP_QUADRATIC_ABOVE_DOF`] DoFs
+/// under [`Emission::Auto`].
 fn looped_unbuilt(model: &Model, spec: &RobotSpec, kind: Kind) -> bool {
     loopable(model, spec, kind)
         && match spec.emission {
             Emission::Looped => true,
             Emission::Auto => {
-                kind.entry().size == Size::Quadratic && model.dof() > MAX_DOF_QUADRATIC
+                kind.entry().size == Size::Quadratic && model.dof() > LOOP_QUADRATIC_ABOVE_DOF
             }
             Emission::Unrolled => false,
         }

@@ -17,27 +17,40 @@ fn a_function_above_max_ops_is_refused_by_name() {
     let m = model("synthetic/chain12.urdf");
     let mut spec = RobotSpec::new("Chain", "ee");
     spec.max_ops = 10_000;
+    spec.emission = kinodyn_codegen::robot::Emission::Unrolled;
     let err = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap_err();
     assert!(matches!(err.kind, ErrorKind::TooLarge { .. }));
     assert!(err.to_string().contains("`coriolis` would emit"), "{err}");
     // Without the Coriolis matrix it fits.
-    spec.functions.retain(|k| k.name() != "coriolis");
-    assert!(generate(&m, &spec, &UrdfEmbed::Inline(String::new())).is_ok());
+    let mut without = spec.clone();
+    without.functions.retain(|k| k.name() != "coriolis");
+    assert!(generate(&m, &without, &UrdfEmbed::Inline(String::new())).is_ok());
+    // With `Emission::Auto` (the default) it is looped instead.
+    spec.emission = kinodyn_codegen::robot::Emission::Auto;
+    let file = generate(&m, &spec, &UrdfEmbed::Inline(String::new()))
+        .unwrap()
+        .to_file();
+    assert!(
+        file.contains("//   coriolis           looped over the bodies"),
+        "not looped"
+    );
 }
 
 #[test]
 fn quadratic_functions_of_huge_trees_are_refused_before_building() {
     let m = model("scale/tree198.urdf");
-    let spec = RobotSpec::new("Tree", "ee");
+    let mut spec = RobotSpec::new("Tree", "ee");
+    spec.functions
+        .push(kinodyn_codegen::functions::Kind::Regressor);
     let t = std::time::Instant::now();
     let err = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap_err();
     assert!(
         t.elapsed().as_secs_f64() < 1.0,
         "refused before building the graph"
     );
-    // The mass matrix and forward dynamics are looped there (`Emission::Auto`):
-    // the first refused is the Coriolis matrix.
-    assert!(err.to_string().contains("198 DoF: coriolis"), "{err}");
+    // The default functions have a looped form or are linear
+    // (`Emission::Auto`); the regressor has none.
+    assert!(err.to_string().contains("198 DoF: regressor"), "{err}");
     let mut unrolled = spec.clone();
     unrolled.emission = kinodyn_codegen::robot::Emission::Unrolled;
     let err = generate(&m, &unrolled, &UrdfEmbed::Inline(String::new())).unwrap_err();
@@ -45,22 +58,23 @@ fn quadratic_functions_of_huge_trees_are_refused_before_building() {
 }
 
 #[test]
-fn the_dynamics_of_huge_trees_are_looped() {
+fn every_function_with_a_looped_form_is_looped_on_huge_trees() {
     use kinodyn_codegen::functions::Kind;
     let m = model("scale/tree198.urdf");
     let mut spec = RobotSpec::new("Tree", "ee");
-    spec.functions = vec![
-        Kind::Fk,
-        Kind::MassMatrix,
-        Kind::Gravity,
-        Kind::InverseDynamics,
-        Kind::NonlinearEffects,
-        Kind::ForwardDynamics,
-    ];
+    spec.functions.extend([
+        Kind::GravityDerivatives,
+        Kind::InverseDynamicsDerivatives,
+        Kind::InverseMassMatrix,
+        Kind::ForwardDynamicsDerivatives,
+    ]);
     let t = std::time::Instant::now();
     let code = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap();
     let file = code.to_file();
-    for name in ["mass_matrix", "forward_dynamics"] {
+    let quadratic = kinodyn_codegen::looped::SERVED
+        .into_iter()
+        .filter(|k| k.entry().size == kinodyn_codegen::registry::Size::Quadratic);
+    for name in quadratic.map(|k| k.name()) {
         assert!(
             file.contains(&format!("//   {name:<18} looped over the bodies")),
             "{name} not looped"
@@ -72,4 +86,32 @@ fn the_dynamics_of_huge_trees_are_looped() {
         t.elapsed().as_secs_f64(),
         file.len()
     );
+}
+
+/// A sum of hundreds of terms (the 198-joint tree's kinetic energy sums
+/// 760) is emitted in runs added pairwise, not as one chain of `mul_add`s
+/// nested hundreds deep: generating it fits the 2 MB stack of a test
+/// thread (it overflowed before).
+#[test]
+fn long_sums_are_not_nested_deep() {
+    use kinodyn_codegen::functions::Kind;
+    let m = model("scale/tree198.urdf");
+    let mut spec = RobotSpec::new("Tree", "ee");
+    spec.functions = vec![Kind::KineticEnergy];
+    let file = generate(&m, &spec, &UrdfEmbed::Inline(String::new()))
+        .unwrap()
+        .to_file();
+    let mut depth = 0usize;
+    let mut deepest = 0usize;
+    for c in file.chars() {
+        match c {
+            '(' => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            ')' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    assert!(deepest < 80, "parentheses nested {deepest} deep");
 }

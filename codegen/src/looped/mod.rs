@@ -14,14 +14,17 @@
 //! variant of the pass (τ, `C q̇ + g`, `g`); the loop chooses by the table's
 //! `prismatic` flag.
 //!
-//! Served so far: `inverse_dynamics`, `nonlinear_effects`, `gravity`,
-//! `mass_matrix` (the composite-rigid-body algorithm: composites summed
-//! leaves to root, then each body's unit momentum carried up its path) and
-//! `forward_dynamics`: the articulated-body algorithm (`articulated`, `O(n)`)
+//! Served: `inverse_dynamics`, `nonlinear_effects`, `gravity`
+//! (`newton_euler`); `mass_matrix` (the composite-rigid-body algorithm:
+//! composites summed leaves to root, then each body's unit momentum paired
+//! with its ancestors' axes in the world frame; `crba`);
+//! `forward_dynamics`: the articulated-body algorithm (`aba`, `O(n)`)
 //! where every DoF drives one body, else (mimic joints) `H q̈ = τ − C q̇ − g`
-//! with `H` factorised from the last row up as `Lᵀ D L`, skipping the entries
-//! that are exactly zero (no fill-in on a tree, so `O(n d²)` for depth `d`);
-//! on a fixed base, in `f64`. The state arrays (`B + 1` entries, the last one
+//! with `H` factorised from the last row up as `Lᵀ D L`, skipping the
+//! entries that are exactly zero (no fill-in on a tree, so `O(n d²)` for
+//! depth `d`); `coriolis` (`coriolis`); and the derivatives
+//! (`derivatives`: tangents of the traced steps). On a fixed base, in
+//! `f64`. The state arrays (`B + 1` entries, the last one
 //! the base at rest or accelerating at `−g`) live on the stack; no
 //! allocation, and the table's indices are within its arrays by
 //! construction, so no index check can fail.
