@@ -5,7 +5,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::{Trace, local_transform, matrix_places, places, wrap};
+use super::{Trace, by_joint, local_transform, places, state_places, wrap};
 use crate::articulated;
 use crate::backend::Backend;
 use crate::canonical::Canonical;
@@ -50,12 +50,17 @@ fn aba_forward_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, boo
     roots.extend(rigid.upper());
     roots.extend(moving.bias);
     let i = quote! { i };
-    let mut targets = matrix_places("rot", &i);
-    targets.extend(places("tr", &i, 3));
-    targets.extend(places("v", &i, 6));
-    targets.extend(places("cv", &i, 6));
-    targets.extend(places("ia", &i, 21));
-    targets.extend(places("pa", &i, 6));
+    let targets = state_places(
+        &i,
+        &[
+            ("rot", 9),
+            ("tr", 3),
+            ("v", 6),
+            ("cv", 6),
+            ("ia", 21),
+            ("pa", 6),
+        ],
+    );
     t.emit(backend, &roots, &targets)
 }
 
@@ -153,6 +158,7 @@ pub(super) fn body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bo
         [(fwd_p, _), (proj_p, _), (acc_p, _)],
     ] = steps;
     let gravity = canon.gravity.map(|x| emit::literal(-x));
+    let forward = by_joint(&fwd_p, &fwd_r);
     let body = quote! {
         // Per body, in its frame: transform (parent ← body), velocity,
         // velocity-product acceleration, articulated inertia (upper
@@ -168,12 +174,7 @@ pub(super) fn body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bo
             let p = b.parent;
             let theta = q[b.dof] + b.offset;
             let rate = qd[b.dof];
-            if b.prismatic {
-                #fwd_p
-            } else {
-                let (s, c) = ::kinodyn::math::sin_cos(theta);
-                #fwd_r
-            }
+            #forward
         }
         // Leaves to root: each body articulated at its joint (U = IA S,
         // 1/D, u = τ − Sᵀ pA) and added to its parent.

@@ -5,7 +5,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::{
-    Trace, force_input, force_roots, local_transform, matrix_places, places, world_placement, wrap,
+    Trace, by_joint, force_input, force_roots, local_transform, matrix_places, places,
+    state_places, world_placement, wrap,
 };
 use crate::backend::Backend;
 use crate::canonical::Canonical;
@@ -62,12 +63,17 @@ fn coriolis_forward_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream
     roots.extend(wp);
     roots.extend(twist.0.into_iter().chain(twist.1));
     roots.extend(force_roots(momentum));
-    let mut targets = matrix_places("rot", &i);
-    targets.extend(places("tr", &i, 3));
-    targets.extend(matrix_places("wr", &i));
-    targets.extend(places("wp", &i, 3));
-    targets.extend(places("tw", &i, 6));
-    targets.extend(places("hm", &i, 6));
+    let targets = state_places(
+        &i,
+        &[
+            ("rot", 9),
+            ("tr", 3),
+            ("wr", 9),
+            ("wp", 3),
+            ("tw", 6),
+            ("hm", 6),
+        ],
+    );
     t.emit(backend, &roots, &targets)
 }
 
@@ -160,6 +166,7 @@ pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> T
         .any(|(_, f)| *f);
     let [fwd_r, fwd_p, comp_r, comp_p, pair_r, pair_p] =
         [fwd_r, fwd_p, comp_r, comp_p, pair_r, pair_p].map(|(x, _)| x);
+    let forward = by_joint(&fwd_p, &fwd_r);
     let body = quote! {
         // Per body, in its frame: transform (parent ← body), twist [v; ω]
         // (entry B the base at rest), the composite inertia of its subtree
@@ -183,12 +190,7 @@ pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> T
             let p = b.parent;
             let theta = b.multiplier * q[b.dof] + b.offset;
             let rate = b.multiplier * qd[b.dof];
-            if b.prismatic {
-                #fwd_p
-            } else {
-                let (s, c) = ::kinodyn::math::sin_cos(theta);
-                #fwd_r
-            }
+            #forward
             cm[i] = b.mass;
             ch[i] = b.first_moment;
             ci[i] = b.inertia;

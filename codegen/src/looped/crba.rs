@@ -6,7 +6,8 @@ use quote::{format_ident, quote};
 
 use super::newton_euler::{Terms, newton_euler_body};
 use super::{
-    Trace, flat_places, force_roots, local_transform, matrix_places, places, world_placement, wrap,
+    Trace, by_joint, flat_places, force_roots, local_transform, matrix_places, places,
+    state_places, world_placement, wrap,
 };
 use crate::backend::Backend;
 use crate::canonical::Canonical;
@@ -33,11 +34,10 @@ fn transform_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool)
     roots.extend(world.1);
     roots.extend(sw.0.into_iter().chain(sw.1));
     let i = quote! { i };
-    let mut targets = matrix_places("rot", &i);
-    targets.extend(places("tr", &i, 3));
-    targets.extend(matrix_places("wr", &i));
-    targets.extend(places("wp", &i, 3));
-    targets.extend(places("sw", &i, 6));
+    let targets = state_places(
+        &i,
+        &[("rot", 9), ("tr", 3), ("wr", 9), ("wp", 3), ("sw", 6)],
+    );
     t.emit(backend, &roots, &targets)
 }
 
@@ -104,6 +104,7 @@ pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) 
     let (composite, f3) = composite_step(backend);
     let (mom_rev, f4) = momentum_step(backend, JointKind::Revolute);
     let (mom_pri, f5) = momentum_step(backend, JointKind::Prismatic);
+    let transform = by_joint(&pri, &rev);
     let body = quote! {
         let mut rot = [[[0.0f64; 3]; 3]; B];
         let mut tr = [[0.0f64; 3]; B];
@@ -122,12 +123,7 @@ pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) 
             let b = &bodies[i];
             let p = b.parent;
             let theta = b.multiplier * q[b.dof] + b.offset;
-            if b.prismatic {
-                #pri
-            } else {
-                let (s, c) = ::kinodyn::math::sin_cos(theta);
-                #rev
-            }
+            #transform
             cm[i] = b.mass;
             ch[i] = b.first_moment;
             ci[i] = b.inertia;

@@ -317,6 +317,34 @@ pub(super) fn local_transform(t: &mut Trace, kind: JointKind) -> (M3, V3) {
     }
 }
 
+/// A loop body's step chosen by the body's joint kind: the prismatic
+/// step, or the revolute one after the sine and cosine of `theta`.
+pub(super) fn by_joint(prismatic: &TokenStream, revolute: &TokenStream) -> TokenStream {
+    quote! {
+        if b.prismatic {
+            #prismatic
+        } else {
+            let (s, c) = ::kinodyn::math::sin_cos(theta);
+            #revolute
+        }
+    }
+}
+
+/// The places of the state arrays `name[index]` of each `(name, len)`, in
+/// order: `len` 9 a 3 × 3 matrix (`name[index][r][c]`), else `len` entries.
+pub(super) fn state_places(index: &TokenStream, fields: &[(&str, usize)]) -> Vec<TokenStream> {
+    fields
+        .iter()
+        .flat_map(|&(name, len)| {
+            if len == 9 {
+                matrix_places(name, index)
+            } else {
+                places(name, index, len)
+            }
+        })
+        .collect()
+}
+
 /// The signature, docs and prelude around a looped body.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn wrap(

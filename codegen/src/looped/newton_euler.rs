@@ -4,7 +4,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
-use super::{Trace, local_transform, matrix_places, places, wrap};
+use super::{Trace, by_joint, local_transform, matrix_places, places, wrap};
 use crate::backend::Backend;
 use crate::canonical::Canonical;
 use crate::dynamics::{self, MassProperties, Parent};
@@ -185,6 +185,7 @@ pub(super) fn newton_euler_body(
     } else {
         TokenStream::new()
     };
+    let forward = by_joint(&prismatic, &revolute);
     let body = quote! {
         // Per body, its frame: ω, α, the origin's acceleration, the
         // acceleration field U, the force (f, n) about its origin, and its
@@ -204,12 +205,7 @@ pub(super) fn newton_euler_body(
             let theta = b.multiplier * q[b.dof] + b.offset;
             #rate
             #acc
-            if b.prismatic {
-                #prismatic
-            } else {
-                let (s, c) = ::kinodyn::math::sin_cos(theta);
-                #revolute
-            }
+            #forward
         }
         let mut tau_nle = [0.0f64; #nl];
         for i in (0..B).rev() {
