@@ -64,7 +64,9 @@ pub struct RobotSpec {
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Emission {
     /// Unrolled, and looped instead of refused where the unrolled function
-    /// would exceed [`RobotSpec::max_ops`] (the default).
+    /// would exceed [`RobotSpec::max_ops`]; a quadratic function with a
+    /// looped form is looped outright above [`LOOP_QUADRATIC_ABOVE_DOF`]
+    /// (the default).
     #[default]
     Auto,
     /// Always unrolled (a function above `max_ops` is refused).

@@ -97,10 +97,11 @@ mod tests;
 ///   index; lane `k` is bit-identical to the scalar function. No laws.
 /// - **`emission = looped`**, **`emission = unrolled`** or **`emission =
 ///   auto`** (the default): straight-line code, or the functions with a
-///   looped form (`mass_matrix`, `gravity`, `inverse_dynamics`,
-///   `nonlinear_effects`, `forward_dynamics`; fixed base, `f64`) as loops
-///   over the bodies; `auto` loops them where unrolled they would be
-///   refused (`kinodyn_codegen::robot::Emission`).
+///   looped form (`mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
+///   `nonlinear_effects`, `forward_dynamics` and the four derivatives;
+///   fixed base, `f64`) as loops over the bodies; `auto` loops the
+///   quadratic ones above 32 DoF and any where unrolled it would be refused
+///   (`kinodyn_codegen::robot::Emission`).
 /// - **`base = floating`**, **`base = planar`** or **`base = fixed`**
 ///   (default: the URDF's own base): the root link becomes a floating or
 ///   planar base body (Pinocchio's `root_joint`, what
