@@ -110,11 +110,12 @@ const KEEP_STDERR: usize = 1 << 20;
 
 /// Above this many velocity coordinates the scratch crate leaves out the
 /// quadratic functions without a looped form (the regressors) from the
-/// start, and takes the looped form of those with one: unrolled they exceed
-/// `max_ops` on every robot of that size tried (a 50-joint chain's unrolled
-/// H is 52k operations, its forward-dynamics derivatives far more), and
-/// building their graphs only to refuse them takes minutes.
-const NARROW_ABOVE_NV: usize = 32;
+/// start: the generator's threshold for looping the quadratic functions
+/// that have one (`robot::LOOP_QUADRATIC_ABOVE_DOF`). Unrolled they exceed
+/// `max_ops` on every robot of that size tried (a 50-joint chain's
+/// unrolled H is 52k operations, its forward-dynamics derivatives far
+/// more), and building their graphs only to refuse them takes minutes.
+const NARROW_ABOVE_NV: usize = kinodyn_codegen::robot::LOOP_QUADRATIC_ABOVE_DOF;
 
 /// The source file the scratch crate compiles: `kinodyn gen` output for
 /// `model` (with its gravity), every function (the derivatives too; on a

@@ -22,7 +22,7 @@ use super::crba::{crba_body, factor, solve};
 use super::newton_euler::{
     Terms, backward_trace, forward_targets, forward_trace, newton_euler_body,
 };
-use super::wrap;
+use super::{places, wrap};
 use crate::backend::Backend;
 use crate::canonical::Canonical;
 use crate::functions::Kind;
@@ -50,7 +50,7 @@ fn forward_tangent(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (Tok
 /// (`df`, `dn` at `i`) and transform tangent (`drot`, `dtr` at `i`) carried
 /// with the plain force and transform, added to `df`, `dn` at `p`.
 fn backward_tangent(backend: &dyn Backend) -> (TokenStream, bool) {
-    let (mut t, roots, targets, [body, transform, parent]) = backward_trace("f", "n");
+    let (mut t, roots, _, [body, transform, parent]) = backward_trace("f", "n");
     t.tangent_array(&body[..3], &quote! { df[i] });
     t.tangent_array(&body[3..], &quote! { dn[i] });
     for r in 0..3 {
@@ -60,13 +60,9 @@ fn backward_tangent(backend: &dyn Backend) -> (TokenStream, bool) {
     t.tangent_array(&transform[9..], &quote! { dtr[i] });
     t.tangent_array(&parent[..3], &quote! { df[p] });
     t.tangent_array(&parent[3..], &quote! { dn[p] });
-    let targets: Vec<TokenStream> = targets
-        .iter()
-        .map(|x| {
-            let text = format!("d{x}");
-            text.parse().expect("a place")
-        })
-        .collect();
+    let p = quote! { p };
+    let mut targets = places("df", &p, 3);
+    targets.extend(places("dn", &p, 3));
     t.emit_tangent(backend, &roots, &targets)
 }
 

@@ -75,6 +75,9 @@ pub(super) struct Trace {
     /// The tangent of each slot's input, where it has one (for
     /// [`Trace::emit_tangent`]).
     tangents: Vec<Option<Id>>,
+    /// The joint angle's inputs as [`local_transform`] read them: `[s, c]`
+    /// (revolute) or `[theta]` (prismatic).
+    angle: Vec<Id>,
 }
 
 impl Trace {
@@ -83,6 +86,7 @@ impl Trace {
             graph: Graph::new(),
             slots: Vec::new(),
             tangents: Vec::new(),
+            angle: Vec::new(),
         }
     }
 
@@ -118,24 +122,17 @@ impl Trace {
     /// Gives the joint's angle as [`local_transform`] reads it (`s` and `c`,
     /// or `theta`) the tangent read as `dtheta`: `ds = c·dθ`, `dc = −s·dθ`.
     pub(super) fn tangent_joint(&mut self, dtheta: TokenStream) {
-        let find = |slots: &[TokenStream], name: &str| {
-            slots
-                .iter()
-                .position(|e| e.to_string() == name)
-                .map(|k| Var::Input(k as u16))
-        };
         let d = self.input(dtheta);
-        if let (Some(s), Some(c)) = (find(&self.slots, "s"), find(&self.slots, "c")) {
-            let (s, c) = (self.graph.var(s), self.graph.var(c));
-            let ds = self.graph.mul(c, d);
-            let sd = self.graph.mul(s, d);
-            let dc = self.graph.neg(sd);
-            self.set_tangent(s, ds);
-            self.set_tangent(c, dc);
-        }
-        if let Some(theta) = find(&self.slots, "theta") {
-            let theta = self.graph.var(theta);
-            self.set_tangent(theta, d);
+        match self.angle[..] {
+            [s, c] => {
+                let ds = self.graph.mul(c, d);
+                let sd = self.graph.mul(s, d);
+                let dc = self.graph.neg(sd);
+                self.set_tangent(s, ds);
+                self.set_tangent(c, dc);
+            }
+            [theta] => self.set_tangent(theta, d),
+            _ => {}
         }
     }
 
@@ -299,6 +296,7 @@ pub(super) fn local_transform(t: &mut Trace, kind: JointKind) -> (M3, V3) {
     match kind {
         JointKind::Prismatic => {
             let theta = t.input(quote! { theta });
+            t.angle = vec![theta];
             let g = &mut t.graph;
             let axis = [placement[0][2], placement[1][2], placement[2][2]];
             let shift = g.v_mul(theta, axis);
@@ -307,6 +305,7 @@ pub(super) fn local_transform(t: &mut Trace, kind: JointKind) -> (M3, V3) {
         _ => {
             let s = t.input(quote! { s });
             let c = t.input(quote! { c });
+            t.angle = vec![s, c];
             let g = &mut t.graph;
             let one = g.constant(1.0);
             let zero = g.constant(0.0);
