@@ -73,7 +73,7 @@ const FLOATING_GENERIC: [Kind; 8] = [
 
 /// The functions of the looped 60-joint chain and 120-joint tree: those
 /// with a looped form, and the kinematics (unrolled: linear in the size).
-const LOOPED_LARGE: [Kind; 12] = [
+const LOOPED_LARGE: [Kind; 14] = [
     Kind::Fk,
     Kind::Jacobian,
     Kind::MassMatrix,
@@ -86,6 +86,8 @@ const LOOPED_LARGE: [Kind; 12] = [
     Kind::InverseDynamics,
     Kind::NonlinearEffects,
     Kind::ForwardDynamics,
+    Kind::CenterOfMass,
+    Kind::CentroidalMap,
 ];
 
 /// The robots whose dynamics derivatives and regressors (groups
@@ -551,6 +553,7 @@ fn main() {
     let panda_kinds: Vec<Kind> = Kind::defaults()
         .into_iter()
         .chain(LOOPED_LARGE[4..8].iter().copied())
+        .chain(LOOPED_LARGE[12..14].iter().copied())
         .collect();
     let looped: [(&str, &str, &[Kind]); 3] = [
         ("robots/panda.urdf", "panda_hand_tcp", &panda_kinds),

@@ -213,7 +213,9 @@ pub enum Dims {
 pub enum Size {
     /// About linear in `n` (recursions over the bodies).
     Linear,
-    /// Quadratic or worse (an `n × n` matrix, a factorisation).
+    /// Quadratic or worse (an `n × n` matrix, a factorisation; the
+    /// centroidal map, whose column of each DoF sums its subtree, so `n²`
+    /// on a chain).
     Quadratic,
 }
 
@@ -806,7 +808,7 @@ registry! {
     /// The centroidal momentum matrix `A_g`.
     CentroidalMap => Entry {
         name: "centroidal_map",
-        size: Size::Linear,
+        size: Size::Quadratic,
         moving_base: true,
         group: Group::Centroidal,
         params: &[Q],

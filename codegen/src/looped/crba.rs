@@ -95,15 +95,15 @@ fn momentum_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) 
     t.emit(backend, &roots, &flat_places("fv", 6))
 }
 
-/// Statements of the looped composite-rigid-body algorithm: `h`, the
-/// `n × n` mass matrix, from `q` (and the joint transforms `rot`, `tr`).
-pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
-    let nl = Literal::usize_unsuffixed(n);
+/// Statements of the composites pass: each body's transform (`rot`, `tr`),
+/// placement in the world (`wr`, `wp`) and joint axis there (`sw`) from
+/// `q`, then the composite mass, first moment and inertia of each subtree
+/// (`cm`, `ch`, `ci`) in its root body's frame; entry `B` of the composites
+/// collects everything that moves, in the base frame.
+pub(super) fn composites_body(backend: &dyn Backend) -> (TokenStream, bool) {
     let (rev, f1) = transform_step(backend, JointKind::Revolute);
     let (pri, f2) = transform_step(backend, JointKind::Prismatic);
     let (composite, f3) = composite_step(backend);
-    let (mom_rev, f4) = momentum_step(backend, JointKind::Revolute);
-    let (mom_pri, f5) = momentum_step(backend, JointKind::Prismatic);
     let transform = by_joint(&pri, &rev);
     let body = quote! {
         let mut rot = [[[0.0f64; 3]; 3]; B];
@@ -115,7 +115,7 @@ pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) 
         wr[B] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let mut sw = [[0.0f64; 6]; B];
         // Composite mass, first moment and inertia of each subtree, in its
-        // root body's frame (entry B collects the base's, unused).
+        // root body's frame (entry B collects everything that moves).
         let mut cm = [0.0f64; B + 1];
         let mut ch = [[0.0f64; 3]; B + 1];
         let mut ci = [[[0.0f64; 3]; 3]; B + 1];
@@ -132,15 +132,38 @@ pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) 
             let p = bodies[i].parent;
             #composite
         }
+    };
+    (body, f1 || f2 || f3)
+}
+
+/// The per-body statements leaving in `fv` body `i`'s unit momentum in
+/// the world ([`momentum_step`] of its joint kind).
+pub(super) fn momentum_body(backend: &dyn Backend) -> (TokenStream, bool) {
+    let (mom_rev, f1) = momentum_step(backend, JointKind::Revolute);
+    let (mom_pri, f2) = momentum_step(backend, JointKind::Prismatic);
+    let body = quote! {
+        let mut fv = [0.0f64; 6];
+        if b.prismatic {
+            #mom_pri
+        } else {
+            #mom_rev
+        }
+    };
+    (body, f1 || f2)
+}
+
+/// Statements of the looped composite-rigid-body algorithm: `h`, the
+/// `n × n` mass matrix, from `q` (and the joint transforms `rot`, `tr`).
+pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
+    let nl = Literal::usize_unsuffixed(n);
+    let (composites, f1) = composites_body(backend);
+    let (momentum, f2) = momentum_body(backend);
+    let body = quote! {
+        #composites
         let mut h = [[0.0f64; #nl]; #nl];
         for i in 0..B {
             let b = &bodies[i];
-            let mut fv = [0.0f64; 6];
-            if b.prismatic {
-                #mom_pri
-            } else {
-                #mom_rev
-            }
+            #momentum
             // Up the path: H[i's DoF][k's DoF] is the composite's momentum
             // (world frame) along k's axis.
             let mut k = i;
@@ -160,7 +183,7 @@ pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) 
             }
         }
     };
-    (body, f1 || f2 || f3 || f4 || f5)
+    (body, f1 || f2)
 }
 
 /// A looped `mass_matrix` or `forward_dynamics`.

@@ -22,8 +22,9 @@
 //! where every DoF drives one body, else (mimic joints) `H q̈ = τ − C q̇ − g`
 //! with `H` factorised from the last row up as `Lᵀ D L`, skipping the
 //! entries that are exactly zero (no fill-in on a tree, so `O(n d²)` for
-//! depth `d`); `coriolis` (`coriolis`); and the derivatives
-//! (`derivatives`: tangents of the traced steps). On a fixed base, in
+//! depth `d`); `coriolis` (`coriolis`); `centroidal_map` (the composites
+//! and unit momenta of `crba`, about the centre of mass: `centroidal`);
+//! and the derivatives (`derivatives`: tangents of the traced steps). On a fixed base, in
 //! `f64`. The state arrays (`B + 1` entries, the last one
 //! the base at rest or accelerating at `−g`) live on the stack; no
 //! allocation, and the table's indices are within its arrays by
@@ -43,13 +44,14 @@ use crate::vec3::{M3, V3};
 use kinodyn_model::JointKind;
 
 mod aba;
+mod centroidal;
 mod coriolis;
 mod crba;
 mod derivatives;
 mod newton_euler;
 
 /// The functions with a looped form.
-pub const SERVED: [Kind; 10] = [
+pub const SERVED: [Kind; 11] = [
     Kind::MassMatrix,
     Kind::Coriolis,
     Kind::Gravity,
@@ -60,6 +62,7 @@ pub const SERVED: [Kind; 10] = [
     Kind::InverseDynamicsDerivatives,
     Kind::InverseMassMatrix,
     Kind::ForwardDynamicsDerivatives,
+    Kind::CentroidalMap,
 ];
 
 /// Whether `kind` has a looped form.
@@ -388,6 +391,7 @@ pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str)
         Kind::ForwardDynamics if aba::articulates(canon) => aba::function(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => crba::function(backend, canon, kind, doc),
         Kind::Coriolis => coriolis::function(backend, canon, doc),
+        Kind::CentroidalMap => centroidal::function(backend, canon, doc),
         Kind::GravityDerivatives
         | Kind::InverseDynamicsDerivatives
         | Kind::InverseMassMatrix
