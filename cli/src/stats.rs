@@ -54,20 +54,23 @@ struct Stats<'a> {
 #[derive(Serialize)]
 struct FunctionStats {
     name: &'static str,
-    add: usize,
-    mul: usize,
-    div: usize,
-    sqrt: usize,
-    sin_cos: usize,
-    total: usize,
+    /// `unrolled` (straight-line code: the counts below are what it
+    /// executes) or `looped` (loops over the bodies: the counts are null).
+    emission: &'static str,
+    add: Option<usize>,
+    mul: Option<usize>,
+    div: Option<usize>,
+    sqrt: Option<usize>,
+    sin_cos: Option<usize>,
+    total: Option<usize>,
     /// Multiply–adds written as one `mul_add` (fused with FMA; each also
     /// one of `add` and one of `mul`).
-    mul_add: usize,
+    mul_add: Option<usize>,
     /// Critical path in cycles of the latency model (add, mul 4; div 14;
     /// sqrt 18; sin_cos 80), without FMA.
-    critical_path: u32,
+    critical_path: Option<u32>,
     /// The same with FMA (a `mul_add` one operation of 4).
-    critical_path_fma: u32,
+    critical_path_fma: Option<u32>,
     /// Lines of the function in the emitted file (doc comment included).
     lines: usize,
 }
@@ -95,19 +98,25 @@ pub fn run(opts: &Options) -> Result<()> {
         .functions
         .iter()
         .zip(&code.counts)
-        .map(|(f, c)| (f, c, Schedule::of(&code.functions.graph, &f.roots())))
-        .map(|(f, c, s)| FunctionStats {
-            name: f.name,
-            add: c.add,
-            mul: c.mul,
-            div: c.div,
-            sqrt: c.sqrt,
-            sin_cos: c.sin_cos,
-            total: c.total(),
-            mul_add: s.mul_add,
-            critical_path: s.path,
-            critical_path_fma: s.path_fma,
-            lines: function_lines(&file, f.name),
+        .zip(&code.looped)
+        .map(|((f, c), &looped)| {
+            // A looped function's counts are not what it executes.
+            let known = |x| (!looped).then_some(x);
+            let s = (!looped).then(|| Schedule::of(&code.functions.graph, &f.roots()));
+            FunctionStats {
+                name: f.name,
+                emission: if looped { "looped" } else { "unrolled" },
+                add: known(c.add),
+                mul: known(c.mul),
+                div: known(c.div),
+                sqrt: known(c.sqrt),
+                sin_cos: known(c.sin_cos),
+                total: known(c.total()),
+                mul_add: s.map(|s| s.mul_add),
+                critical_path: s.map(|s| s.path),
+                critical_path_fma: s.map(|s| s.path_fma),
+                lines: function_lines(&file, f.name),
+            }
         })
         .collect();
     let stats = Stats {
@@ -162,18 +171,27 @@ pub fn run(opts: &Options) -> Result<()> {
         "lines"
     ));
     for f in &stats.functions {
+        let Some(total) = f.total else {
+            out.line(format!(
+                "{:<18} {:>57} {:>7}",
+                f.name, "looped over the bodies (no straight-line count)", f.lines
+            ));
+            continue;
+        };
+        let n = |x: Option<usize>| x.unwrap_or_default();
+        let p = |x: Option<u32>| x.unwrap_or_default();
         out.line(format!(
             "{:<18} {:>7} {:>7} {:>5} {:>5} {:>7} {:>7} {:>7} {:>7} {:>8} {:>7}",
             f.name,
-            f.add,
-            f.mul,
-            f.div,
-            f.sqrt,
-            f.sin_cos,
-            f.total,
-            f.mul_add,
-            f.critical_path,
-            f.critical_path_fma,
+            n(f.add),
+            n(f.mul),
+            n(f.div),
+            n(f.sqrt),
+            n(f.sin_cos),
+            total,
+            n(f.mul_add),
+            p(f.critical_path),
+            p(f.critical_path_fma),
             f.lines
         ));
     }

@@ -912,6 +912,35 @@ fn stats_counts_every_function() {
     assert!(stdout(&table).contains("inverse_dynamics"));
 }
 
+/// `stats` on a robot too large to unroll its quadratic functions: those
+/// are marked looped, without counts (they are not straight-line code);
+/// the kinematics, unrolled, keep theirs.
+#[test]
+fn stats_marks_looped_functions() {
+    let stats = json_of(
+        &[
+            "stats",
+            "tests/fixtures/looped/chain60.urdf",
+            "--ee",
+            "fixed_link62",
+            "--functions",
+            "fk,mass_matrix,centroidal_map",
+            "--json",
+        ],
+        "",
+    );
+    let functions = stats["functions"].as_array().unwrap();
+    let of = |name: &str| functions.iter().find(|f| f["name"] == name).unwrap();
+    assert_eq!(of("fk")["emission"], "unrolled");
+    assert!(of("fk")["total"].as_u64().unwrap() > 1000);
+    for name in ["mass_matrix", "centroidal_map"] {
+        let f = of(name);
+        assert_eq!(f["emission"], "looped", "{f}");
+        assert!(f["total"].is_null() && f["critical_path"].is_null(), "{f}");
+        assert!(f["lines"].as_u64().unwrap() > 100, "{f}");
+    }
+}
+
 // ------------------------------------------- generated engine (compiles)
 
 #[test]

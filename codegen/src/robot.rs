@@ -229,8 +229,13 @@ pub enum UrdfEmbed {
 pub struct RobotCode {
     /// The robot's type name (checked).
     pub name: proc_macro2::Ident,
-    /// The operation count of each function, in [`RobotCode::functions`] order.
+    /// The operation count of each function, in [`RobotCode::functions`]
+    /// order: as unrolled (for a looped function, what its unrolled form
+    /// would emit, or zero where that form was not built).
     pub counts: Vec<OpCount>,
+    /// Whether each function is emitted as loops over the bodies
+    /// ([`crate::looped`]), in the same order.
+    pub looped: Vec<bool>,
     /// The functions on their graph (for statistics and interpretation).
     pub functions: Functions,
     /// `impl Name { … }`: constants and the plain-array functions.
@@ -789,6 +794,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     Ok(RobotCode {
         name,
         counts,
+        looped,
         functions,
         inherent,
         traits,
