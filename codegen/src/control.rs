@@ -58,6 +58,7 @@ use crate::function::{
     Arg, CONDITIONING_FIELDS, ControlType, FIRST_STRUCT_INPUT, Field, Function, Output, Ret, Shape,
 };
 use crate::kinematics::JointValues;
+use crate::registry::Size;
 use crate::regressor;
 use crate::solve::{self, Ldlt};
 use crate::task::{self, Augmented, TaskKind};
@@ -113,6 +114,11 @@ pub struct LawEntry {
     /// the task Jacobian alone, which the base's columns join; not those
     /// of joint references in `q` or of the joint-space dynamics).
     pub moving_base: bool,
+    /// How its operation count grows with the DoF (`Linear`: one pass over
+    /// the bodies and products with the `m × n` task Jacobian; `Quadratic`:
+    /// `n × n` projections, `H`, `H⁻¹` or the regressor), for the size
+    /// limit `crate::robot::MAX_DOF_QUADRATIC`.
+    pub size: Size,
     /// Builds its command (and report) on the graph.
     build: fn(&mut LawContext) -> Built,
 }
@@ -150,6 +156,7 @@ laws! {
         args: &[Q, Target, Gains],
         returns: Returns::Command,
         moving_base: true,
+        size: Size::Linear,
         build: clik_transpose,
     },
     /// CLIK with the damped pseudoinverse.
@@ -159,6 +166,7 @@ laws! {
         args: &[Q, Target, Gains],
         returns: Returns::Command,
         moving_base: true,
+        size: Size::Linear,
         build: clik,
     },
     /// Task-priority CLIK.
@@ -168,6 +176,7 @@ laws! {
         args: &[Q, Target, Gains],
         returns: Returns::Command,
         moving_base: true,
+        size: Size::Quadratic,
         build: task_priority,
     },
     /// Second-order CLIK (joint accelerations for the joint-space controllers).
@@ -177,6 +186,7 @@ laws! {
         args: &[Q, Qd, Target, Gains],
         returns: Returns::Command,
         moving_base: true,
+        size: Size::Linear,
         build: clik2,
     },
     /// Computed torque.
@@ -186,6 +196,7 @@ laws! {
         args: &[Q, Qd, JointTarget, JointGains],
         returns: Returns::Torques,
         moving_base: false,
+        size: Size::Linear,
         build: computed_torque,
     },
     /// Task-space nonlinear decoupling on the augmented task.
@@ -195,6 +206,7 @@ laws! {
         args: &[Q, Qd, Target, Gains],
         returns: Returns::Command,
         moving_base: false,
+        size: Size::Quadratic,
         build: decoupling,
     },
     /// Slotine–Li adaptive computed torque on the base parameters.
@@ -204,6 +216,7 @@ laws! {
         args: &[Q, Qd, JointTarget, JointGains, Adaptation],
         returns: Returns::Adaptive,
         moving_base: false,
+        size: Size::Quadratic,
         build: slotine_li,
     },
     /// Khatib's operational-space control with null-space torques.
@@ -213,6 +226,7 @@ laws! {
         args: &[Q, Qd, Target, Gains, Tau0],
         returns: Returns::Command,
         moving_base: false,
+        size: Size::Quadratic,
         build: operational_space,
     },
 }

@@ -148,10 +148,13 @@ impl Scalar {
 /// operations; see tests/README.md, "Scale").
 pub const DEFAULT_MAX_OPS: usize = 60_000;
 
-/// Above this many DoFs the quadratic and cubic functions (mass matrix,
-/// Coriolis matrix, forward dynamics, control laws) are refused before their
-/// graph is built: the graph alone of a 198-DoF tree's forward dynamics
-/// takes 6 GB.
+/// Above this many DoFs the quadratic and cubic functions without a looped
+/// form (the regressors) and control laws (`task_priority`, `decoupling`,
+/// `slotine_li`, `operational_space`: `n × n` projections, `H`, `H⁻¹`)
+/// are refused before their graph is built: the graph alone of a 198-DoF
+/// tree's unrolled forward dynamics takes 6 GB. The laws linear in the size
+/// (`clik_transpose`, `clik`, `clik2`, `computed_torque`) are built at
+/// any size, within `max_ops`.
 pub const MAX_DOF_QUADRATIC: usize = 64;
 
 pub use crate::text::is_keyword;
@@ -327,13 +330,16 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
         .iter()
         .find(|&&k| k.entry().size == Size::Quadratic && !looped_unbuilt(model, spec, k))
         .map(|k| (Where::Functions, k.name()));
-    let heavy = heavy.or(spec
-        .control
-        .as_ref()
-        .map(|_| (Where::Control, "the control laws")));
+    let heavy = heavy.or(spec.control.as_ref().and_then(|control| {
+        control
+            .laws
+            .iter()
+            .find(|law| law.entry().size == Size::Quadratic)
+            .map(|law| (Where::Control, law.name()))
+    }));
     if let (true, Some((at, what))) = (model.dof() > MAX_DOF_QUADRATIC, heavy) {
         let what = format!(
-            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and control laws); generate only the kinematics and the functions with a looped form (functions = [kinematics, {}])",
+            "{} DoF: {what} would unroll beyond what rustc can compile (at most {MAX_DOF_QUADRATIC} DoF for {} and the laws {}); generate only the kinematics and the functions with a looped form (functions = [kinematics, {}]) and the laws linear in the size ({})",
             model.dof(),
             Kind::ALL
                 .iter()
@@ -341,16 +347,28 @@ pub fn check(model: &Model, spec: &RobotSpec, file: &str) -> Vec<Defect> {
                 .map(|k| k.name())
                 .collect::<Vec<_>>()
                 .join(", "),
+            laws_of(Size::Quadratic),
             looped::SERVED
                 .iter()
                 .map(|k| k.name())
                 .collect::<Vec<_>>()
-                .join(", ")
+                .join(", "),
+            laws_of(Size::Linear),
         );
         let e = model.error(ErrorKind::TooLarge { what: what.clone() });
         defects.push(Defect::with_model(at, e.kind.to_string(), e));
     }
     defects
+}
+
+/// The names of the control laws of `size`, comma-separated.
+fn laws_of(size: Size) -> String {
+    crate::control::Law::ALL
+        .iter()
+        .filter(|law| law.entry().size == size)
+        .map(|law| law.name())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Whether `kind` can be looped for `model` under `spec` (fixed base,

@@ -67,6 +67,7 @@ fn every_function_with_a_looped_form_is_looped_on_huge_trees() {
         Kind::InverseDynamicsDerivatives,
         Kind::InverseMassMatrix,
         Kind::ForwardDynamicsDerivatives,
+        Kind::CentroidalMap,
     ]);
     let t = std::time::Instant::now();
     let code = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap();
@@ -114,4 +115,45 @@ fn long_sums_are_not_nested_deep() {
         }
     }
     assert!(deepest < 80, "parentheses nested {deepest} deep");
+}
+
+/// Above `MAX_DOF_QUADRATIC` the control laws linear in the size (one
+/// Newton–Euler pass, products with the 6 × n Jacobian) are built, and a
+/// quadratic one is refused by name before its graph is built.
+#[test]
+fn linear_laws_are_built_on_huge_trees_and_quadratic_ones_refused() {
+    use kinodyn_codegen::control::{ControlSpec, Law};
+    use kinodyn_codegen::functions::Kind;
+    use kinodyn_codegen::task::TaskKind;
+    let m = model("scale/tree198.urdf");
+    let mut spec = RobotSpec::new("Tree", "ee");
+    spec.functions = vec![Kind::Fk];
+    let control = |laws: Vec<Law>| ControlSpec {
+        task: TaskKind::Pose,
+        constraints: Vec::new(),
+        laws,
+    };
+    spec.control = Some(control(vec![
+        Law::ClikTranspose,
+        Law::Clik,
+        Law::ComputedTorque,
+    ]));
+    let file = generate(&m, &spec, &UrdfEmbed::Inline(String::new()))
+        .unwrap()
+        .to_file();
+    for law in ["clik_transpose", "clik", "computed_torque"] {
+        assert!(
+            file.contains(&format!("pub fn {law}(")),
+            "{law} not generated"
+        );
+    }
+    spec.control = Some(control(vec![Law::ComputedTorque, Law::OperationalSpace]));
+    let t = std::time::Instant::now();
+    let err = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap_err();
+    assert!(t.elapsed().as_secs_f64() < 1.0, "refused before building");
+    assert!(
+        err.to_string()
+            .contains("198 DoF: operational_space would unroll"),
+        "{err}"
+    );
 }
