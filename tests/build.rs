@@ -73,7 +73,7 @@ const FLOATING_GENERIC: [Kind; 8] = [
 
 /// The functions of the looped 60-joint chain and 120-joint tree: those
 /// with a looped form, and the kinematics (unrolled: linear in the size).
-const LOOPED_LARGE: [Kind; 14] = [
+const LOOPED_LARGE: [Kind; 15] = [
     Kind::Fk,
     Kind::Jacobian,
     Kind::MassMatrix,
@@ -88,6 +88,7 @@ const LOOPED_LARGE: [Kind; 14] = [
     Kind::ForwardDynamics,
     Kind::CenterOfMass,
     Kind::CentroidalMap,
+    Kind::Regressor,
 ];
 
 /// The robots whose dynamics derivatives and regressors (groups
@@ -553,7 +554,7 @@ fn main() {
     let panda_kinds: Vec<Kind> = Kind::defaults()
         .into_iter()
         .chain(LOOPED_LARGE[4..8].iter().copied())
-        .chain(LOOPED_LARGE[12..14].iter().copied())
+        .chain(LOOPED_LARGE[12..15].iter().copied())
         .collect();
     let looped: [(&str, &str, &[Kind]); 3] = [
         ("robots/panda.urdf", "panda_hand_tcp", &panda_kinds),
@@ -590,7 +591,7 @@ fn main() {
         writeln!(
             index,
             "#[allow(dead_code)] mod {module} {{ include!({:?}); }}\n\
-             #[test] fn {module}_matches_reference() {{ {check} }}\n\
+             #[test] fn {module}_matches_reference() {{ on_a_large_stack(|| {{ {check} }}); }}\n\
              #[test] #[ignore] fn {module}_timing() {{ time_looped::<{module}::Robot, {n}>({rel:?}, ({module}::Robot::inverse_dynamics, {module}::Robot::mass_matrix, {module}::Robot::coriolis, {module}::Robot::forward_dynamics), {module}::Robot::inverse_dynamics_derivatives); }}",
             file.display().to_string()
         )

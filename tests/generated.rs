@@ -42,6 +42,19 @@ fn check_robot_conditioned<R: Robot<N>, const N: usize>(
     kinodyn_tests::assert_every_function_compared::<R, N, N>(name, &report);
 }
 
+/// Runs `f` on a thread with a 64 MB stack: the 120-joint tree's
+/// regressor alone is 1 MB (109 × 1200 values, returned by value), more
+/// than half a test thread's 2 MB.
+fn on_a_large_stack(f: impl FnOnce() + Send + 'static) {
+    let thread = std::thread::Builder::new()
+        .stack_size(64 << 20)
+        .spawn(f)
+        .expect("a thread");
+    if let Err(panic) = thread.join() {
+        std::panic::resume_unwind(panic);
+    }
+}
+
 /// [`check_robot`] on a floating or planar base: `q` of `NQ` entries (the
 /// samples' quaternions are not of unit length: both sides normalise).
 fn check_robot_nq<R: Robot<N, NQ>, const N: usize, const NQ: usize>(name: &str) {

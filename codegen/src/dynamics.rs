@@ -72,6 +72,18 @@ impl MassProperties {
         }
     }
 
+    /// The unit parameter `k` ([`unit_parameter`]) as constants: the mass
+    /// properties whose body force is column `k` of the body regressor.
+    pub(crate) fn unit(g: &mut Graph, k: usize) -> MassProperties {
+        let (m, h, inertia) = unit_parameter(k);
+        MassProperties {
+            mass: g.constant(m),
+            first_moment: g.v_const(h),
+            inertia: inertia.map(|row| row.map(|x| g.constant(x))),
+            inertia_values: inertia,
+        }
+    }
+
     /// `(m, h, I)`.
     fn props(&self) -> MassProps {
         (self.mass, self.first_moment, self.inertia)
@@ -1189,15 +1201,7 @@ pub fn body_regressors(
         root: None,
     };
     let units: Vec<MassProperties> = (0..PARAMETERS_PER_BODY)
-        .map(|k| {
-            let (m, h, inertia) = unit_parameter(k);
-            MassProperties {
-                mass: g.constant(m),
-                first_moment: g.v_const(h),
-                inertia: inertia.map(|row| row.map(|x| g.constant(x))),
-                inertia_values: inertia,
-            }
-        })
+        .map(|k| MassProperties::unit(g, k))
         .collect();
     let columns = forward_pass(g, canon, &local, &pass, &mut |g, _, m| {
         std::array::from_fn(|k| body_force(g, &units[k], m.wu, m.ww, m.al, m.a, (&m.u, &m.p)))

@@ -27,6 +27,7 @@
 
 use kinodyn_model::{JointKind, Model};
 
+use crate::algebra::{Algebra, F64};
 use crate::base::{self, BaseParameters};
 use crate::canonical::Canonical;
 use crate::dynamics::{self, INERTIA_PACKING, PARAMETERS_PER_BODY, RegressorPass};
@@ -258,19 +259,44 @@ type BodyTerms = [Vec<(Id, f64)>; PARAMETERS_PER_BODY];
 fn to_canonical(a: &[[f64; 3]; 3]) -> [[f64; PARAMETERS_PER_BODY]; PARAMETERS_PER_BODY] {
     let mut t = [[0.0; PARAMETERS_PER_BODY]; PARAMETERS_PER_BODY];
     for k in 0..PARAMETERS_PER_BODY {
-        let (m, h, i) = dynamics::unit_parameter(k);
-        let hc: [f64; 3] = std::array::from_fn(|r| (0..3).map(|s| a[s][r] * h[s]).sum());
-        let ic = |r: usize, c: usize| -> f64 {
-            (0..3)
-                .flat_map(|s| (0..3).map(move |u| (s, u)))
-                .map(|(s, u)| a[s][r] * i[s][u] * a[u][c])
-                .sum()
-        };
-        let mut column = vec![m, hc[0], hc[1], hc[2]];
-        column.extend(INERTIA_PACKING.iter().map(|&(r, c)| ic(r, c)));
-        for (c, x) in column.into_iter().enumerate() {
+        for (c, x) in unit_in_canonical(&mut F64, a, k).into_iter().enumerate() {
             t[c][k] = crate::simplify::snap_unit(x);
         }
     }
     t
+}
+
+/// The canonical parameters of the URDF unit parameter `k` of a body whose
+/// canonical frame is `a` (URDF ← canonical): column `k` of
+/// [`to_canonical`]'s `T`, over any algebra (the looped regressor reads
+/// `a` from a table).
+pub(crate) fn unit_in_canonical<A: Algebra>(
+    g: &mut A,
+    a: &[[A::S; 3]; 3],
+    k: usize,
+) -> [A::S; PARAMETERS_PER_BODY] {
+    let (m, h, i) = dynamics::unit_parameter(k);
+    let hc: [A::S; 3] = std::array::from_fn(|r| {
+        let terms: Vec<(A::S, f64)> = (0..3).map(|s| (a[s][r], h[s])).collect();
+        g.linear(0.0, &terms)
+    });
+    let ic = |g: &mut A, r: usize, c: usize| -> A::S {
+        let mut terms = Vec::new();
+        for s in 0..3 {
+            for u in 0..3 {
+                if i[s][u] != 0.0 {
+                    let p = g.mul(a[s][r], a[u][c]);
+                    terms.push((p, i[s][u]));
+                }
+            }
+        }
+        g.linear(0.0, &terms)
+    };
+    let mass = g.constant(m);
+    let mut column = [mass; PARAMETERS_PER_BODY];
+    column[1..4].copy_from_slice(&hc);
+    for (slot, &(r, c)) in column[4..].iter_mut().zip(INERTIA_PACKING.iter()) {
+        *slot = ic(g, r, c);
+    }
+    column
 }

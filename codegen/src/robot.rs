@@ -624,7 +624,7 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .map(|((f, program), &looped)| match (&canon, looped) {
             (Some(canon), true) => {
                 let kind = Kind::from_name(f.name).expect("a looped function is registered");
-                looped::function(spec.scalar.backend(), canon, kind, &f.doc)
+                looped::function(spec.scalar.backend(), canon, &model, kind, &f.doc)
             }
             _ => emit::lowered_with(spec.scalar.backend(), program, f, nv, nq),
         })

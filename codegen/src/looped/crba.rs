@@ -21,7 +21,7 @@ use kinodyn_model::JointKind;
 /// from the table entry `b` and the joint's `s`, `c` or `theta`; the
 /// body's placement in the world `wr`, `wp` from its parent's; and its
 /// joint axis in the world at the world's origin, `sw` (a twist `[v; ω]`).
-fn transform_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
+pub(super) fn transform_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, bool) {
     let mut t = Trace::new();
     let parent = (t.matrix(&quote! { wr[p] }), t.vector(&quote! { wp[p] }));
     let local = local_transform(&mut t, kind);

@@ -24,7 +24,9 @@
 //! entries that are exactly zero (no fill-in on a tree, so `O(n d²)` for
 //! depth `d`); `coriolis` (`coriolis`); `centroidal_map` (the composites
 //! and unit momenta of `crba`, about the centre of mass: `centroidal`);
-//! and the derivatives (`derivatives`: tangents of the traced steps). On a fixed base, in
+//! the dynamics regressor (each body's unit-parameter forces in the world
+//! paired with the axes on its path: `regressor`); and the derivatives
+//! (`derivatives`: tangents of the traced steps). On a fixed base, in
 //! `f64`. The state arrays (`B + 1` entries, the last one
 //! the base at rest or accelerating at `−g`) live on the stack; no
 //! allocation, and the table's indices are within its arrays by
@@ -49,9 +51,10 @@ mod coriolis;
 mod crba;
 mod derivatives;
 mod newton_euler;
+mod regressor;
 
 /// The functions with a looped form.
-pub const SERVED: [Kind; 11] = [
+pub const SERVED: [Kind; 12] = [
     Kind::MassMatrix,
     Kind::Coriolis,
     Kind::Gravity,
@@ -63,6 +66,7 @@ pub const SERVED: [Kind; 11] = [
     Kind::InverseMassMatrix,
     Kind::ForwardDynamicsDerivatives,
     Kind::CentroidalMap,
+    Kind::Regressor,
 ];
 
 /// Whether `kind` has a looped form.
@@ -386,8 +390,15 @@ pub(super) fn wrap(
 
 /// A looped function of [`SERVED`], with the signature and doc of its
 /// registry entry.
-pub fn function(backend: &dyn Backend, canon: &Canonical, kind: Kind, doc: &str) -> TokenStream {
+pub fn function(
+    backend: &dyn Backend,
+    canon: &Canonical,
+    model: &kinodyn_model::Model,
+    kind: Kind,
+    doc: &str,
+) -> TokenStream {
     match kind {
+        Kind::Regressor => regressor::function(backend, canon, model, doc),
         Kind::ForwardDynamics if aba::articulates(canon) => aba::function(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => crba::function(backend, canon, kind, doc),
         Kind::Coriolis => coriolis::function(backend, canon, doc),
