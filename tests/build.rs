@@ -72,8 +72,9 @@ const FLOATING_GENERIC: [Kind; 8] = [
 ];
 
 /// The functions of the looped 60-joint chain and 120-joint tree: those
-/// with a looped form, and the kinematics (unrolled: linear in the size).
-const LOOPED_LARGE: [Kind; 15] = [
+/// with a looped form (every registered function but the kinematics and
+/// the energies), and the kinematics (unrolled: linear in the size).
+const LOOPED_LARGE: [Kind; 17] = [
     Kind::Fk,
     Kind::Jacobian,
     Kind::MassMatrix,
@@ -89,6 +90,8 @@ const LOOPED_LARGE: [Kind; 15] = [
     Kind::CenterOfMass,
     Kind::CentroidalMap,
     Kind::Regressor,
+    Kind::BaseRegressor,
+    Kind::AdaptiveRegressor,
 ];
 
 /// The robots whose dynamics derivatives and regressors (groups
@@ -554,7 +557,7 @@ fn main() {
     let panda_kinds: Vec<Kind> = Kind::defaults()
         .into_iter()
         .chain(LOOPED_LARGE[4..8].iter().copied())
-        .chain(LOOPED_LARGE[12..15].iter().copied())
+        .chain(LOOPED_LARGE[12..].iter().copied())
         .collect();
     let looped: [(&str, &str, &[Kind]); 3] = [
         ("robots/panda.urdf", "panda_hand_tcp", &panda_kinds),

@@ -141,8 +141,8 @@ enum Cmd {
         base: Option<kinodyn_codegen::model::BaseKind>,
         /// Straight-line or looped code: auto (unrolled, looped instead of refused above
         /// --max-ops), unrolled, or looped (every function with a looped form:
-        /// the dynamics but the energies, and the derivatives; fixed base,
-        /// f64).
+        /// the dynamics but the energies, the derivatives, the regressors and
+        /// centroidal_map; fixed base, f64).
         #[arg(long, value_name = "HOW", default_value = "auto", value_parser = robot::parse_emission)]
         emission: kinodyn_codegen::robot::Emission,
         /// Code for a #![no_std] crate (kinodyn without its std feature): the inherent

@@ -1101,16 +1101,24 @@ fn angular_velocities_from(
     for (i, body) in canon.bodies.iter().enumerate() {
         let (r, _) = local[i];
         let w_p = body.parent.map_or(zero, |p| w[p]);
-        let rw = g.mt_v(&r, w_p);
-        w.push(match body.kind {
-            JointKind::Prismatic => rw,
-            _ => {
-                let spin = along_z(g, rate[i]);
-                g.v_add(rw, spin)
-            }
-        });
+        w.push(angular_step(g, &r, w_p, body.kind, rate[i]));
     }
     w
+}
+
+/// One body's angular velocity (its frame) from its parent's `w_p`, its
+/// rotation `r` (parent ← body) and its joint's rate: `Rᵀ w_p`, plus the
+/// rate about `z` for a revolute joint ([`angular_velocities`] per body;
+/// the looped Slotine–Li regressor traces it).
+pub(crate) fn angular_step(g: &mut Graph, r: &M3, w_p: V3, kind: JointKind, rate: Id) -> V3 {
+    let rw = g.mt_v(r, w_p);
+    match kind {
+        JointKind::Prismatic => rw,
+        _ => {
+            let spin = along_z(g, rate);
+            g.v_add(rw, spin)
+        }
+    }
 }
 
 /// The number of inertial parameters of a body: `m`, `m c` (3) and the

@@ -565,6 +565,14 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .iter()
         .partition(|&&k| looped_unbuilt(&model, spec, k));
     let mut functions = Functions::build_with(&model, &spec.ee, &built, spec.control.as_ref())?;
+    // A looped function of the base parameters needs the base set, which
+    // the unbuilt ones did not ask for.
+    let needs_base = |k: &Kind| k.entry().outputs.iter().any(|(_, d)| d.needs_base());
+    if functions.identification.is_none() && unbuilt.iter().any(needs_base) {
+        let id = crate::regressor::Identification::of(&model);
+        functions.sizes.base_parameters = Some(id.base.columns.len());
+        functions.identification = Some(id);
+    }
     let at = functions
         .functions
         .iter()
@@ -624,7 +632,11 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .map(|((f, program), &looped)| match (&canon, looped) {
             (Some(canon), true) => {
                 let kind = Kind::from_name(f.name).expect("a looped function is registered");
-                looped::function(spec.scalar.backend(), canon, &model, kind, &f.doc)
+                let base = functions
+                    .identification
+                    .as_ref()
+                    .map_or(&[][..], |id| &id.base.columns[..]);
+                looped::function(spec.scalar.backend(), canon, &model, base, kind, &f.doc)
             }
             _ => emit::lowered_with(spec.scalar.backend(), program, f, nv, nq),
         })

@@ -42,18 +42,22 @@ fn quadratic_functions_of_huge_trees_are_refused_before_building() {
     let mut spec = RobotSpec::new("Tree", "ee");
     spec.functions
         .push(kinodyn_codegen::functions::Kind::Regressor);
+    // The default functions and the regressor have a looped form or are
+    // linear (`Emission::Auto`); unrolled, the first quadratic one is
+    // refused before its graph is built.
+    let code = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap();
+    assert!(
+        code.to_file()
+            .contains("//   regressor          looped over the bodies")
+    );
+    let mut unrolled = spec.clone();
+    unrolled.emission = kinodyn_codegen::robot::Emission::Unrolled;
     let t = std::time::Instant::now();
-    let err = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap_err();
+    let err = generate(&m, &unrolled, &UrdfEmbed::Inline(String::new())).unwrap_err();
     assert!(
         t.elapsed().as_secs_f64() < 1.0,
         "refused before building the graph"
     );
-    // The default functions have a looped form or are linear
-    // (`Emission::Auto`); the regressor has none.
-    assert!(err.to_string().contains("198 DoF: regressor"), "{err}");
-    let mut unrolled = spec.clone();
-    unrolled.emission = kinodyn_codegen::robot::Emission::Unrolled;
-    let err = generate(&m, &unrolled, &UrdfEmbed::Inline(String::new())).unwrap_err();
     assert!(err.to_string().contains("198 DoF: mass_matrix"), "{err}");
 }
 
@@ -68,13 +72,18 @@ fn every_function_with_a_looped_form_is_looped_on_huge_trees() {
         Kind::InverseMassMatrix,
         Kind::ForwardDynamicsDerivatives,
         Kind::CentroidalMap,
+        Kind::Regressor,
     ]);
     let t = std::time::Instant::now();
     let code = generate(&m, &spec, &UrdfEmbed::Inline(String::new())).unwrap();
     let file = code.to_file();
-    let quadratic = kinodyn_codegen::looped::SERVED
-        .into_iter()
-        .filter(|k| k.entry().size == kinodyn_codegen::registry::Size::Quadratic);
+    // The base-parameter regressors are looped too (checked on the
+    // 120-joint tree in tests/build.rs): their base set takes 35 s to find
+    // at this size.
+    let quadratic = kinodyn_codegen::looped::SERVED.into_iter().filter(|k| {
+        k.entry().size == kinodyn_codegen::registry::Size::Quadratic
+            && !matches!(k, Kind::BaseRegressor | Kind::AdaptiveRegressor)
+    });
     for name in quadratic.map(|k| k.name()) {
         assert!(
             file.contains(&format!("//   {name:<18} looped over the bodies")),

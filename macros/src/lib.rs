@@ -97,9 +97,11 @@ mod tests;
 ///   index; lane `k` is bit-identical to the scalar function. No laws.
 /// - **`emission = looped`**, **`emission = unrolled`** or **`emission =
 ///   auto`** (the default): straight-line code, or the functions with a
-///   looped form (`mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
-///   `nonlinear_effects`, `forward_dynamics` and the four derivatives;
-///   fixed base, `f64`) as loops over the bodies; `auto` loops the
+///   looped form (every function but the kinematics and the energies:
+///   `mass_matrix`, `coriolis`, `gravity`, `inverse_dynamics`,
+///   `nonlinear_effects`, `forward_dynamics`, the four derivatives, the
+///   three regressors and `centroidal_map`; fixed base, `f64`) as loops
+///   over the bodies; `auto` loops the
 ///   quadratic ones above 32 DoF and any where unrolled it would be refused
 ///   (`kinodyn_codegen::robot::Emission`).
 /// - **`base = floating`**, **`base = planar`** or **`base = fixed`**

@@ -154,10 +154,13 @@ pub(super) fn momentum_body(backend: &dyn Backend) -> (TokenStream, bool) {
 
 /// Statements of the looped composite-rigid-body algorithm: `h`, the
 /// `n × n` mass matrix, from `q` (and the joint transforms `rot`, `tr`).
-pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) {
-    let nl = Literal::usize_unsuffixed(n);
+pub(super) fn crba_body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bool) {
+    let nl = Literal::usize_unsuffixed(canon.dof);
     let (composites, f1) = composites_body(backend);
     let (momentum, f2) = momentum_body(backend);
+    if let Some(ends) = subtree_ends(canon) {
+        return (by_subtree(&composites, &momentum, canon.dof, &ends), true);
+    }
     let body = quote! {
         #composites
         let mut h = [[0.0f64; #nl]; #nl];
@@ -186,6 +189,83 @@ pub(super) fn crba_body(backend: &dyn Backend, n: usize) -> (TokenStream, bool) 
     (body, f1 || f2)
 }
 
+/// Where each body's subtree ends when the bodies are the DoFs one for
+/// one (no mimic joint: body `i` drives DoF `i` at multiplier 1) and every
+/// subtree is a contiguous run of bodies (depth-first order): body `k`'s
+/// subtree is `k..ends[k]`. `None` otherwise.
+fn subtree_ends(canon: &Canonical) -> Option<Vec<usize>> {
+    let bodies = &canon.bodies;
+    let one_for_one = bodies.len() == canon.dof
+        && bodies
+            .iter()
+            .enumerate()
+            .all(|(i, b)| b.dof == i && b.multiplier == 1.0 && b.parent.is_none_or(|p| p < i));
+    if !one_for_one {
+        return None;
+    }
+    let mut size = vec![1usize; bodies.len()];
+    for i in (0..bodies.len()).rev() {
+        if let Some(p) = bodies[i].parent {
+            size[p] += size[i];
+        }
+    }
+    // Contiguous: each child starts right after its previous sibling's run.
+    for (k, b) in bodies.iter().enumerate() {
+        let mut next = k + 1;
+        for &c in &b.children {
+            if c != next {
+                return None;
+            }
+            next += size[c];
+        }
+    }
+    Some((0..bodies.len()).map(|k| k + size[k]).collect())
+}
+
+/// The pairs of [`crba_body`] by subtree, as Pinocchio's world-frame CRBA:
+/// every body's unit momentum stored by component, then row `k` of the
+/// upper triangle as `k`'s axis against the momenta of its subtree
+/// `k..END[k]` (contiguous, so the inner loop vectorises), then mirrored.
+fn by_subtree(
+    composites: &TokenStream,
+    momentum: &TokenStream,
+    n: usize,
+    ends: &[usize],
+) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(n);
+    let ends = ends.iter().map(|&e| Literal::usize_unsuffixed(e));
+    quote! {
+        #composites
+        // Each body's composite momentum for a unit rate of its joint,
+        // world frame, by component.
+        let mut fm = [[0.0f64; B]; 6];
+        for i in 0..B {
+            let b = &bodies[i];
+            #momentum
+            for c in 0..6 {
+                fm[c][i] = fv[c];
+            }
+        }
+        // Body k's subtree is k..END[k] (depth-first order).
+        const END: [usize; B] = [#(#ends),*];
+        let mut h = [[0.0f64; #nl]; #nl];
+        for k in 0..B {
+            let s = sw[k];
+            let end = END[k];
+            let (f0, f1, f2) = (&fm[0][k..end], &fm[1][k..end], &fm[2][k..end]);
+            let (f3, f4, f5) = (&fm[3][k..end], &fm[4][k..end], &fm[5][k..end]);
+            for (j, x) in h[k][k..end].iter_mut().enumerate() {
+                *x = mul_add(s[5], f5[j], mul_add(s[4], f4[j], mul_add(s[3], f3[j], mul_add(s[2], f2[j], mul_add(s[1], f1[j], s[0] * f0[j])))));
+            }
+        }
+        for i in 1..#nl {
+            for j in 0..i {
+                h[i][j] = h[j][i];
+            }
+        }
+    }
+}
+
 /// A looped `mass_matrix` or `forward_dynamics`.
 pub(super) fn function(
     backend: &dyn Backend,
@@ -196,7 +276,7 @@ pub(super) fn function(
     let b = canon.bodies.len();
     let n = canon.dof;
     let nl = Literal::usize_unsuffixed(n);
-    let (crba, fused) = crba_body(backend, n);
+    let (crba, fused) = crba_body(backend, canon);
     let name = format_ident!("{}", kind.name());
     let (params, body, fused) = if kind == Kind::MassMatrix {
         (vec![quote! { q: &[f64; #nl] }], quote! { #crba h }, fused)

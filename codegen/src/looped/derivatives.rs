@@ -260,7 +260,7 @@ pub(super) fn function(
             }
         }
         Kind::InverseMassMatrix => {
-            let (crba, fused) = crba_body(backend, n);
+            let (crba, fused) = crba_body(backend, canon);
             let factor = factor(n);
             let inverse = inverse(n);
             (
@@ -276,7 +276,7 @@ pub(super) fn function(
             )
         }
         _ => {
-            let (crba, f1) = crba_body(backend, n);
+            let (crba, f1) = crba_body(backend, canon);
             // q̈ as `forward_dynamics` computes it: by the ABA where it
             // applies, else from the factors.
             let (qdd, f2) = if aba::articulates(canon) {

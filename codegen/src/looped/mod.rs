@@ -24,8 +24,9 @@
 //! entries that are exactly zero (no fill-in on a tree, so `O(n d²)` for
 //! depth `d`); `coriolis` (`coriolis`); `centroidal_map` (the composites
 //! and unit momenta of `crba`, about the centre of mass: `centroidal`);
-//! the dynamics regressor (each body's unit-parameter forces in the world
-//! paired with the axes on its path: `regressor`); and the derivatives
+//! the regressors (each body's unit-parameter forces in the world paired
+//! with the axes on its path; the base and Slotine–Li ones on the base
+//! columns: `regressor`); and the derivatives
 //! (`derivatives`: tangents of the traced steps). On a fixed base, in
 //! `f64`. The state arrays (`B + 1` entries, the last one
 //! the base at rest or accelerating at `−g`) live on the stack; no
@@ -53,8 +54,10 @@ mod derivatives;
 mod newton_euler;
 mod regressor;
 
+use regressor::Variant;
+
 /// The functions with a looped form.
-pub const SERVED: [Kind; 12] = [
+pub const SERVED: [Kind; 14] = [
     Kind::MassMatrix,
     Kind::Coriolis,
     Kind::Gravity,
@@ -67,6 +70,8 @@ pub const SERVED: [Kind; 12] = [
     Kind::ForwardDynamicsDerivatives,
     Kind::CentroidalMap,
     Kind::Regressor,
+    Kind::BaseRegressor,
+    Kind::AdaptiveRegressor,
 ];
 
 /// Whether `kind` has a looped form.
@@ -390,15 +395,25 @@ pub(super) fn wrap(
 
 /// A looped function of [`SERVED`], with the signature and doc of its
 /// registry entry.
+///
+/// `base_columns` are the base regressor's columns (`BASE_COLUMNS`), for
+/// `base_regressor`.
 pub fn function(
     backend: &dyn Backend,
     canon: &Canonical,
     model: &kinodyn_model::Model,
+    base_columns: &[usize],
     kind: Kind,
     doc: &str,
 ) -> TokenStream {
     match kind {
-        Kind::Regressor => regressor::function(backend, canon, model, doc),
+        Kind::Regressor => regressor::function(backend, canon, model, Variant::Full, doc),
+        Kind::BaseRegressor => {
+            regressor::function(backend, canon, model, Variant::Base(base_columns), doc)
+        }
+        Kind::AdaptiveRegressor => {
+            regressor::function(backend, canon, model, Variant::Adaptive(base_columns), doc)
+        }
         Kind::ForwardDynamics if aba::articulates(canon) => aba::function(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => crba::function(backend, canon, kind, doc),
         Kind::Coriolis => coriolis::function(backend, canon, doc),
