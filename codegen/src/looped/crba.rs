@@ -158,7 +158,11 @@ pub(super) fn crba_body(backend: &dyn Backend, canon: &Canonical) -> (TokenStrea
     let nl = Literal::usize_unsuffixed(canon.dof);
     let (composites, f1) = composites_body(backend);
     let (momentum, f2) = momentum_body(backend);
-    if let Some(ends) = subtree_ends(canon) {
+    let long_rows = |ends: &Vec<usize>| {
+        let pairs: usize = ends.iter().enumerate().map(|(k, &e)| e - k).sum();
+        pairs >= ROW_MEAN * ends.len()
+    };
+    if let Some(ends) = subtree_ends(canon).filter(long_rows) {
         return (by_subtree(&composites, &momentum, canon.dof, &ends), true);
     }
     let body = quote! {
@@ -188,6 +192,14 @@ pub(super) fn crba_body(backend: &dyn Backend, canon: &Canonical) -> (TokenStrea
     };
     (body, f1 || f2)
 }
+
+/// The mean subtree size (pairs of a body and a descendant or itself, per
+/// body) from which H is paired by subtree rows ([`by_subtree`]): measured
+/// by tools/peer-bench/scaling.sh, the rows took the 32- and 200-joint
+/// chains' H (mean 16.5 and 100.5) from 2.9 and 83 µs to 1.8 and 35 µs,
+/// but the 64- and 128-joint trees' (mean 6.0 and 7.6) from 3.7 and 9.8
+/// µs to 4.2 and 12.2 µs: short rows cost more than walking the paths.
+const ROW_MEAN: usize = 12;
 
 /// Where each body's subtree ends when the bodies are the DoFs one for
 /// one (no mimic joint: body `i` drives DoF `i` at multiplier 1) and every
