@@ -238,7 +238,8 @@ fn subtree_ends(canon: &Canonical) -> Option<Vec<usize>> {
 /// every body's unit momentum stored by component, then row `k` of the
 /// upper triangle as `k`'s axis against the momenta of its subtree
 /// `k..END[k]` (contiguous, so the inner loop vectorises), then mirrored
-/// into column `k` (the pairs only: on a shallow tree most of H is zero).
+/// (mirroring each row into its column instead took the 128-joint chain's
+/// H from 19 to 30 µs: a column of a 128-wide matrix strides 1 KB).
 fn by_subtree(
     composites: &TokenStream,
     momentum: &TokenStream,
@@ -270,9 +271,10 @@ fn by_subtree(
             for (j, x) in h[k][k..end].iter_mut().enumerate() {
                 *x = mul_add(s[5], f5[j], mul_add(s[4], f4[j], mul_add(s[3], f3[j], mul_add(s[2], f2[j], mul_add(s[1], f1[j], s[0] * f0[j])))));
             }
-            // The column below the diagonal (the rest of it stays zero).
-            for i in k + 1..end {
-                h[i][k] = h[k][i];
+        }
+        for i in 1..#nl {
+            for j in 0..i {
+                h[i][j] = h[j][i];
             }
         }
     }
