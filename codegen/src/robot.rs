@@ -65,7 +65,8 @@ pub struct RobotSpec {
 pub enum Emission {
     /// Unrolled, and looped instead of refused where the unrolled function
     /// would exceed [`RobotSpec::max_ops`]; a quadratic function with a
-    /// looped form is looped outright above [`LOOP_QUADRATIC_ABOVE_DOF`]
+    /// looped form is looped outright above [`LOOP_QUADRATIC_ABOVE_DOF`],
+    /// and where unrolled it would exceed [`LOOP_QUADRATIC_ABOVE_OPS`]
     /// (the default).
     #[default]
     Auto,
@@ -390,6 +391,15 @@ fn loopable(model: &Model, spec: &RobotSpec, kind: Kind) -> bool {
 /// half a minute per function.
 pub const LOOP_QUADRATIC_ABOVE_DOF: usize = 32;
 
+/// Above this many operations [`Emission::Auto`] loops a quadratic function
+/// with a looped form even below [`LOOP_QUADRATIC_ABOVE_DOF`]: measured by
+/// tools/peer-bench/scaling.sh (docs/scaling.md), the 32-joint chain's H
+/// (23k operations) took 3.7 µs unrolled and 1.7 µs looped, its forward
+/// dynamics (43k) 6.6 and 3.7 µs, while the 32-joint tree's H (7.2k) and
+/// forward dynamics (13.9k) and the 16-joint chain's H (6.6k) were faster
+/// unrolled (0.76 against 1.7 µs, 2.5 against 3.7, 0.58 against 0.97).
+pub const LOOP_QUADRATIC_ABOVE_OPS: usize = 20_000;
+
 /// Whether `kind` is looped without its unrolled form being built: asked
 /// for, or a quadratic function above [`LOOP_QUADRATIC_ABOVE_DOF`] DoFs
 /// under [`Emission::Auto`].
@@ -601,7 +611,12 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
                 loopable(&model, spec, k)
                     && match spec.emission {
                         Emission::Looped => true,
-                        Emission::Auto => unbuilt.contains(&k) || count.total() > spec.max_ops,
+                        Emission::Auto => {
+                            unbuilt.contains(&k)
+                                || count.total() > spec.max_ops
+                                || (k.entry().size == Size::Quadratic
+                                    && count.total() > LOOP_QUADRATIC_ABOVE_OPS)
+                        }
                         Emission::Unrolled => false,
                     }
             })
