@@ -42,7 +42,7 @@ impl Variant<'_> {
 
 /// The body regressor step, traced: from body `i`'s state (`wu` when
 /// `two`, `w`, `al`, `a` at `i`), its placement in the world (`wr`, `wp`
-/// at `i`) and its axis frame (`frames[i]`, URDF ← canonical), the force
+/// at `i`) and its axis frame (`FRAMES[i]`, URDF ← canonical), the force
 /// (world frame, at the world's origin) of each of its ten URDF unit
 /// parameters, to `yw[k]`.
 fn body_step(backend: &dyn Backend, two: bool) -> (TokenStream, bool) {
@@ -57,7 +57,7 @@ fn body_step(backend: &dyn Backend, two: bool) -> (TokenStream, bool) {
     let al = t.vector(&quote! { al[#i] });
     let a = t.vector(&quote! { a[#i] });
     let world = (t.matrix(&quote! { wr[#i] }), t.vector(&quote! { wp[#i] }));
-    let frame = t.matrix(&quote! { frames[#i] });
+    let frame = t.matrix(&quote! { FRAMES[#i] });
     let g = &mut t.graph;
     let (u, products) = dynamics::spin_matrix(g, al, wu, ww);
     let canonical: Vec<dynamics::Force> = (0..PARAMETERS_PER_BODY)
@@ -233,7 +233,7 @@ pub(super) fn function(
         // Each body's first column in `Y`, and its axis frame.
         const BLOCK: [usize; B] = [#(#block),*];
         #place_table
-        let frames: [[[f64; 3]; 3]; B] = [#(#frames),*];
+        const FRAMES: [[[f64; 3]; 3]; B] = [#(#frames),*];
         // Per body (entry B the base, accelerating at −g): ω, α, the
         // origin's acceleration, U, in its frame; its transform; its
         // placement in the world and its joint axis there.
