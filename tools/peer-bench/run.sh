@@ -23,6 +23,8 @@
 #                             cross-checks and timings only
 #   PEER_BENCH_CASADI=0       skip the CasADi column (second venv, pin 2.6.20)
 #   PEER_BENCH_CLI=0          skip the `kinodyn eval` cross-check
+#   PEER_BENCH_WHEEL=0        skip the "Pinocchio (wheel .so)" build of each
+#                             harness (saves two g++ builds of 5-8 min each)
 #   PEER_BENCH_WORK=DIR       work folder (default tools/peer-bench/work)
 #   PEER_BENCH_REV=TEXT       kinodyn version shown (default: git describe of the tree)
 #   RUSTFLAGS                 default "-C target-cpu=native" (as -march=native for C/C++)
@@ -35,6 +37,7 @@ ROUNDS=${PEER_BENCH_ROUNDS:-1}
 MEASURE_MS=${PEER_BENCH_MEASURE_MS:-1500}
 CASADI=${PEER_BENCH_CASADI:-1}
 CLI=${PEER_BENCH_CLI:-1}
+WHEEL=${PEER_BENCH_WHEEL:-1}
 ONLY=${PEER_BENCH_ONLY:-}
 export PEER_BENCH_ONLY=$ONLY   # read by the C/C++ harnesses
 ALL_ROBOTS=(panda ur5 solo12 anymal_kinova)
@@ -108,11 +111,11 @@ build_pin() { # source name extra-flags...
 }
 if [ ${#FIXED_ROBOTS[@]} -gt 0 ]; then
     build_pin bench.cpp pinocchio_bench
-    build_pin bench.cpp pinocchio_bench_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
+    if [ "$WHEEL" = 1 ]; then build_pin bench.cpp pinocchio_bench_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION; fi
 fi
 if [ ${#BASE_ROBOTS[@]} -gt 0 ]; then
     build_pin bench_base.cpp pinocchio_bench_base
-    build_pin bench_base.cpp pinocchio_bench_base_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
+    if [ "$WHEEL" = 1 ]; then build_pin bench_base.cpp pinocchio_bench_base_lib -DPINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION; fi
 fi
 # The harness of a robot: bench.cpp (fixed base) or bench_base.cpp (free flyer).
 pin_bin() { # robot [suffix]
@@ -155,9 +158,11 @@ for robot in "${ROBOTS[@]}"; do
     # Fixed bases: the regressor Y is required; floating: the centroidal map A_g.
     if [ -n "${FLOATING[$robot]:-}" ]; then required=(--require Ag --require nle); else required=(--require Y); fi
     "$(pin_bin "$robot")" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio_${robot}_results.json" -
-    "$(pin_bin "$robot" _lib)" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio-lib_${robot}_results.json" -
     check "$OUT/pinocchio_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION" "${required[@]}"
-    check "$OUT/pinocchio-lib_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION (wheel .so)" "${required[@]}"
+    if [ "$WHEEL" = 1 ]; then
+        "$(pin_bin "$robot" _lib)" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" "$OUT/pinocchio-lib_${robot}_results.json" -
+        check "$OUT/pinocchio-lib_${robot}_results.json" "$robot" "$robot: Pinocchio $PIN_VERSION (wheel .so)" "${required[@]}"
+    fi
     if [ "$CASADI" = 1 ] && [ -z "${FLOATING[$robot]:-}" ]; then
         "$BUILD/casadi/$robot/casadi_bench" "$OUT/inputs_$robot.txt" "$OUT/casadi_${robot}_results.json" -
         check "$OUT/casadi_${robot}_results.json" "$robot" "$robot: CasADi $CAS_VERSION C"
@@ -198,9 +203,11 @@ for round in $(seq 1 "$ROUNDS"); do
         echo "$robot: Pinocchio" >&2
         "$(pin_bin "$robot")" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
             "$OUT/pinocchio_${robot}_results.json" "$dir/pinocchio_${robot}_timings.json" "$MEASURE_MS"
-        echo "$robot: Pinocchio (wheel .so)" >&2
-        "$(pin_bin "$robot" _lib)" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
-            "$OUT/pinocchio-lib_${robot}_results.json" "$dir/pinocchio-lib_${robot}_timings.json" "$MEASURE_MS"
+        if [ "$WHEEL" = 1 ]; then
+            echo "$robot: Pinocchio (wheel .so)" >&2
+            "$(pin_bin "$robot" _lib)" "${URDF[$robot]}" "$OUT/inputs_$robot.txt" \
+                "$OUT/pinocchio-lib_${robot}_results.json" "$dir/pinocchio-lib_${robot}_timings.json" "$MEASURE_MS"
+        fi
         if [ "$CASADI" = 1 ] && [ -z "${FLOATING[$robot]:-}" ]; then
             echo "$robot: CasADi" >&2
             "$BUILD/casadi/$robot/casadi_bench" "$OUT/inputs_$robot.txt" \
