@@ -21,14 +21,19 @@ use kinodyn_peer_bench::{
     base_reference_results, base_worst, check_k, inputs, urdf_path,
 };
 
-/// Times `f` on sample `i`, `i` cycling through the input set.
+/// Times `f` on sample `i`, `i` cycling through the input set. The result
+/// stays where the call put it and `black_box` gets a reference to it: every
+/// entry is stored, as Pinocchio's harness leaves its results in `data`, but
+/// not copied a second time (handing criterion the value moved the Solo12's
+/// 2.6 KB mass matrix once more per call: ~50 ns of its ~250 on Zen 3).
 macro_rules! cycled {
     ($g:expr, $id:expr, |$i:ident| $body:expr) => {{
         let mut $i = 0usize;
         $g.bench_function($id, |b| {
             b.iter(|| {
                 $i = ($i + 1) % SAMPLES;
-                $body
+                let result = $body;
+                black_box(&result);
             })
         });
     }};
