@@ -720,10 +720,16 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
             pub const TASK_SCALES: [f64; #k] = [#(#scales),*];
         }
     };
-    let identification = functions
-        .identification
-        .as_ref()
-        .map_or_else(TokenStream::new, identification_constants);
+    // The regressor alone gets `π` and the names its documentation points
+    // at, without the base set (which costs a numeric analysis).
+    let identification = match &functions.identification {
+        Some(id) => identification_constants(id),
+        None if kinds.contains(&Kind::Regressor) => parameter_constants(
+            &crate::regressor::dynamic_parameters(&model),
+            &crate::regressor::parameter_names(&model),
+        ),
+        None => TokenStream::new(),
+    };
     let base = if model.base.kind.is_moving() {
         let (nq_lit, nv_lit) = (Literal::usize_unsuffixed(nq), Literal::usize_unsuffixed(nv));
         let kind = text::string_literal(model.base.kind.name());
@@ -847,13 +853,43 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     })
 }
 
+/// The inertial parameters `π` and their names, as constants (with the
+/// regressor; [`identification_constants`] adds the base set).
+fn parameter_constants(parameters: &[f64], names: &[String]) -> TokenStream {
+    let (constants, function) = parameter_items(parameters, names);
+    quote! { #constants #function }
+}
+
+/// [`parameter_constants`]: the constants, and `dynamic_parameters()`.
+fn parameter_items(parameters: &[f64], names: &[String]) -> (TokenStream, TokenStream) {
+    let p = Literal::usize_unsuffixed(parameters.len());
+    let values = parameters.iter().map(|&x| emit::literal(x));
+    let names = names.iter().map(|name| text::string_literal(name));
+    let constants = quote! {
+        /// Number of inertial parameters: ten per moving body.
+        pub const PARAMETERS: usize = #p;
+        /// The inertial parameters `π` of the URDF, in the regressor's column
+        /// order (`PARAMETER_NAMES`).
+        pub const DYNAMIC_PARAMETERS: [f64; #p] = [#(#values),*];
+        /// The name of each inertial parameter: `m`, `mc_x`, `mc_y`, `mc_z`,
+        /// `I_xx`, `I_xy`, `I_yy`, `I_xz`, `I_yz`, `I_zz` of a body (inertia
+        /// about its origin, in its joint's URDF link frame), with the link.
+        pub const PARAMETER_NAMES: [&'static str; #p] = [#(#names),*];
+    };
+    let function = quote! {
+        /// The inertial parameters `π` of the URDF (`DYNAMIC_PARAMETERS`).
+        pub const fn dynamic_parameters() -> [f64; #p] {
+            Self::DYNAMIC_PARAMETERS
+        }
+    };
+    (constants, function)
+}
+
 /// The inertial parameters, their names and the base set, as constants
-/// (with the regressor functions or the adaptive law).
+/// (with the base-parameter functions or the adaptive law).
 fn identification_constants(id: &crate::regressor::Identification) -> TokenStream {
-    let p = Literal::usize_unsuffixed(id.parameters.len());
+    let (parameters, dynamic_parameters) = parameter_items(&id.parameters, &id.names);
     let pb = Literal::usize_unsuffixed(id.base.columns.len());
-    let values = id.parameters.iter().map(|&x| emit::literal(x));
-    let names = id.names.iter().map(|name| text::string_literal(name));
     let columns = id
         .base
         .columns
@@ -869,15 +905,7 @@ fn identification_constants(id: &crate::regressor::Identification) -> TokenStrea
         quote! { &[#(#terms),*] }
     });
     quote! {
-        /// Number of inertial parameters: ten per moving body.
-        pub const PARAMETERS: usize = #p;
-        /// The inertial parameters `π` of the URDF, in the regressor's column
-        /// order (`PARAMETER_NAMES`).
-        pub const DYNAMIC_PARAMETERS: [f64; #p] = [#(#values),*];
-        /// The name of each inertial parameter: `m`, `mc_x`, `mc_y`, `mc_z`,
-        /// `I_xx`, `I_xy`, `I_yy`, `I_xz`, `I_yz`, `I_zz` of a body (inertia
-        /// about its origin, in its joint's URDF link frame), with the link.
-        pub const PARAMETER_NAMES: [&'static str; #p] = [#(#names),*];
+        #parameters
         /// Number of base parameters (the rank of the regressor).
         pub const BASE_PARAMETER_COUNT: usize = #pb;
         /// The regressor columns that make the base regressor.
@@ -888,10 +916,7 @@ fn identification_constants(id: &crate::regressor::Identification) -> TokenStrea
         /// parameters: its own column's parameter and those grouped into it.
         pub const BASE_COMBINATIONS: [&'static [(usize, f64)]; #pb] = [#(#combinations),*];
 
-        /// The inertial parameters `π` of the URDF (`DYNAMIC_PARAMETERS`).
-        pub const fn dynamic_parameters() -> [f64; #p] {
-            Self::DYNAMIC_PARAMETERS
-        }
+        #dynamic_parameters
 
         /// The base parameters of the URDF (`BASE_PARAMETERS`).
         pub const fn base_parameters() -> [f64; #pb] {

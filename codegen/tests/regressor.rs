@@ -183,3 +183,31 @@ fn the_base_sets_have_the_published_sizes() {
     // m c_y₁, ZZ₂, m c_x₂, m c_y₂ (Khalil & Dombre, ch. 12).
     assert_eq!(count("double_pendulum_continuous.urdf", "link2"), 6);
 }
+
+/// The regressor alone brings `π` and the parameter names its documentation
+/// points at (`DYNAMIC_PARAMETERS`, `PARAMETER_NAMES`), without the base set
+/// (the base-parameter functions add `BASE_*`).
+#[test]
+fn the_regressor_alone_brings_the_parameters_without_the_base_set() {
+    let urdf = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/ur5.urdf");
+    let source = |kinds: &[Kind]| {
+        kinodyn_codegen::Builder::new(urdf)
+            .end_effector("tool0")
+            .functions(kinds)
+            .source()
+            .unwrap()
+    };
+    let alone = source(&[Kind::Regressor]);
+    for item in [
+        "pub const PARAMETERS: usize = 60;",
+        "pub const DYNAMIC_PARAMETERS: [f64; 60]",
+        "pub const PARAMETER_NAMES: [&'static str; 60]",
+        "pub const fn dynamic_parameters() -> [f64; 60]",
+    ] {
+        assert!(alone.contains(item), "{item} missing");
+    }
+    assert!(!alone.contains("BASE_PARAMETERS"));
+    let based = source(&[Kind::Regressor, Kind::BaseRegressor]);
+    assert!(based.contains("pub const BASE_PARAMETERS: [f64; 36]"));
+    assert_eq!(based.matches("pub const DYNAMIC_PARAMETERS").count(), 1);
+}
