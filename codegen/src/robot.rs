@@ -724,10 +724,13 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     // at, without the base set (which costs a numeric analysis).
     let identification = match &functions.identification {
         Some(id) => identification_constants(id),
-        None if kinds.contains(&Kind::Regressor) => parameter_constants(
-            &crate::regressor::dynamic_parameters(&model),
-            &crate::regressor::parameter_names(&model),
-        ),
+        None if kinds.contains(&Kind::Regressor) => {
+            let (constants, function) = parameter_items(
+                &crate::regressor::dynamic_parameters(&model),
+                &crate::regressor::parameter_names(&model),
+            );
+            quote! { #constants #function }
+        }
         None => TokenStream::new(),
     };
     let base = if model.base.kind.is_moving() {
@@ -853,14 +856,9 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     })
 }
 
-/// The inertial parameters `π` and their names, as constants (with the
-/// regressor; [`identification_constants`] adds the base set).
-fn parameter_constants(parameters: &[f64], names: &[String]) -> TokenStream {
-    let (constants, function) = parameter_items(parameters, names);
-    quote! { #constants #function }
-}
-
-/// [`parameter_constants`]: the constants, and `dynamic_parameters()`.
+/// The inertial parameters `π` and their names as constants, and
+/// `dynamic_parameters()` apart (with the regressor;
+/// [`identification_constants`] adds the base set between the two).
 fn parameter_items(parameters: &[f64], names: &[String]) -> (TokenStream, TokenStream) {
     let p = Literal::usize_unsuffixed(parameters.len());
     let values = parameters.iter().map(|&x| emit::literal(x));
