@@ -77,7 +77,8 @@ pub enum Op {
     Scale(Operand, f64),
     /// `Σ cᵢ·xᵢ + constant`, in order; written `m · (±x ± y …)` when the
     /// coefficients share a magnitude ([`cost::common_coefficient`]). A sum
-    /// planned on an earlier one has that one first, at coefficient ±1.
+    /// planned on an earlier one has that one first, at its scale
+    /// ([`reuse::SumPlan::scale`]).
     Sum {
         /// `(operand, coefficient)`.
         terms: Vec<(Operand, f64)>,
@@ -527,7 +528,7 @@ impl Program {
                                 .collect(),
                         ),
                         (Some(p), _, _) => Op::Sum {
-                            terms: std::iter::once((r(&lowering, p.base), p.sign))
+                            terms: std::iter::once((r(&lowering, p.base), p.scale))
                                 .chain(p.rest.iter().map(|&(t, c)| (r(&lowering, t), c)))
                                 .collect(),
                             constant: p.constant,

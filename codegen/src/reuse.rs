@@ -4,7 +4,9 @@
 //! but they hide partial overlaps: `t15 = qd3 − t2 − t3` recomputes
 //! `t4 = t2 + t3`, and `qd0·qd0·s1·c1` recomputes `qd0·s1`. This pass, run
 //! per generated function over the nodes it evaluates, rewrites each sum as
-//! `±(an earlier sum) + the remaining terms` and each product as `(an earlier
+//! `c·(an earlier sum) + the remaining terms` (the earlier one may hold
+//! terms this one lacks, which are subtracted, or differ only in its
+//! constant: `t42 = t38 − 7.0e-5`) and each product as `(an earlier
 //! product) · the remaining factors`, choosing the earlier node that saves
 //! the most operations (weighed with the rules of [`crate::cost`]). The
 //! lowered program ([`crate::lower`]) follows the plan, so emission and the
@@ -26,8 +28,9 @@ use crate::expr::{Graph, Id, Node};
 pub struct SumPlan {
     /// The earlier sum.
     pub base: Id,
-    /// `±1`: the earlier sum's sign in this one.
-    pub sign: f64,
+    /// The earlier sum's coefficient in this one (±1 when the shared terms
+    /// have the same coefficients, or their common ratio).
+    pub scale: f64,
     /// Terms left to add, `(term, coefficient)`.
     pub rest: Vec<(Id, f64)>,
     /// Constant left to add.
@@ -257,7 +260,7 @@ fn share_terms(graph: &Graph, order: &[usize], plan: &mut Plan) {
         };
         let form = match plan.sums.get(&id) {
             Some(p) => TermsPlan {
-                terms: std::iter::once((Term::Node(p.base), p.sign))
+                terms: std::iter::once((Term::Node(p.base), p.scale))
                     .chain(p.rest.iter().map(|&(t, c)| (Term::Node(t), c)))
                     .collect(),
                 constant: p.constant,
@@ -512,9 +515,11 @@ fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
     }
 }
 
-/// `terms + constant` as `sign·base + rest`, when `base`'s terms are a subset
-/// with coefficients all equal (sign +1) or all opposite (sign −1); returns
-/// the operations saved.
+/// `terms + constant` as `scale·base + rest` (`rest`: the terms `base`
+/// lacks, less `scale ×` the terms this sum lacks, and a constant), when the
+/// terms they share have one ratio of coefficients, `scale`: `c·(a + b) − c·x`
+/// from `a + b`, `a + b + 0.5` from `a + b`, `a + b` from `a + b + x`. Returns
+/// the operations saved, if any (weighed with the rules of [`crate::cost`]).
 fn match_sum(
     graph: &Graph,
     terms: &[(Id, crate::expr::Num)],
@@ -528,35 +533,57 @@ fn match_sum(
     else {
         return None;
     };
-    if bt.len() >= terms.len() && b0.get() == 0.0 {
-        return None;
-    }
-    let mut sign = 0.0;
-    let mut rest: Vec<(Id, f64)> = Vec::with_capacity(terms.len());
-    let mut j = 0;
-    for &(t, c) in terms {
-        if j < bt.len() && bt[j].0 == t {
-            let s = c.get() / bt[j].1.get();
-            if (s != 1.0 && s != -1.0) || (sign != 0.0 && s != sign) {
-                return None;
+    // The scale of the base in this sum: one ratio over the shared terms.
+    let mut scale = 0.0;
+    let (mut i, mut j) = (0, 0);
+    while i < terms.len() && j < bt.len() {
+        match terms[i].0.cmp(&bt[j].0) {
+            std::cmp::Ordering::Less => i += 1,
+            std::cmp::Ordering::Greater => j += 1,
+            std::cmp::Ordering::Equal => {
+                let s = terms[i].1.get() / bt[j].1.get();
+                if !s.is_finite() || (scale != 0.0 && s != scale) {
+                    return None;
+                }
+                scale = s;
+                i += 1;
+                j += 1;
             }
-            sign = s;
-            j += 1;
-        } else {
-            if j < bt.len() && bt[j].0 < t {
-                return None;
-            }
-            rest.push((t, c.get()));
         }
     }
-    if j < bt.len() || sign == 0.0 {
+    if scale == 0.0 {
         return None;
     }
-    let rest_constant = constant - sign * b0.get();
+    // The rest: this sum's other terms, less the base's other terms.
+    let mut rest: Vec<(Id, f64)> = Vec::with_capacity(terms.len());
+    let (mut i, mut j) = (0, 0);
+    while i < terms.len() || j < bt.len() {
+        let own = terms.get(i).map(|t| t.0);
+        let theirs = bt.get(j).map(|t| t.0);
+        match (own, theirs) {
+            (Some(a), Some(b)) if a == b => {
+                i += 1;
+                j += 1;
+            }
+            (Some(a), Some(b)) if a > b => {
+                rest.push((b, -scale * bt[j].1.get()));
+                j += 1;
+            }
+            (Some(_), _) => {
+                rest.push((terms[i].0, terms[i].1.get()));
+                i += 1;
+            }
+            (None, _) => {
+                rest.push((bt[j].0, -scale * bt[j].1.get()));
+                j += 1;
+            }
+        }
+    }
+    let rest_constant = constant - scale * b0.get();
     let own_coefficients: Vec<f64> = terms.iter().map(|t| t.1.get()).collect();
     let own = cost::sum(&own_coefficients, constant).total();
     // As emitted: `±base` (coefficient ±1), then the rest.
-    let reused_coefficients: Vec<f64> = std::iter::once(sign)
+    let reused_coefficients: Vec<f64> = std::iter::once(scale)
         .chain(rest.iter().map(|r| r.1))
         .collect();
     let reused = cost::sum(&reused_coefficients, rest_constant).total();
@@ -565,7 +592,7 @@ fn match_sum(
             own - reused,
             SumPlan {
                 base,
-                sign,
+                scale,
                 rest,
                 constant: rest_constant,
             },
@@ -626,5 +653,59 @@ mod tests {
         assert!(pairs.is_empty(), "{pairs:?}");
         term_pairs(&[(t(1), 2.0), (t(2), -2.0), (t(3), 1.0)], |p| pairs.push(p));
         assert_eq!(pairs, [(t(1), t(2), true)]);
+    }
+
+    /// The plan of `own` on `base`, with the operations it saves.
+    fn planned(g: &Graph, own: Id, base: Id) -> Option<(usize, SumPlan)> {
+        let Node::Sum { constant, terms } = g.node(own) else {
+            panic!("a sum")
+        };
+        match_sum(g, terms, constant.get(), base)
+    }
+
+    /// A sum that differs from an earlier one only in its constant is one
+    /// addition (`t42 = t38 − 7.0e-5`, not `mul_add(0.014, t16, t37) − 7.0e-5`
+    /// again); a scaled copy is one multiply–add.
+    #[test]
+    fn a_sum_differing_in_its_constant_or_its_scale_reuses_the_earlier_one() {
+        let mut g = Graph::new();
+        let v: Vec<_> = (0..4).map(|k| g.var(crate::expr::Var::Q(k))).collect();
+        let base = g.linear(0.0, &[(v[0], 0.014), (v[1], 1.0), (v[2], 1.0)]);
+        let shifted = g.linear(-7.0e-5, &[(v[0], 0.014), (v[1], 1.0), (v[2], 1.0)]);
+        let (saved, p) = planned(&g, shifted, base).expect("reused");
+        assert_eq!(
+            (p.base, p.scale, p.rest.len(), p.constant),
+            (base, 1.0, 0, -7.0e-5)
+        );
+        assert_eq!(saved, 3, "a multiplication and three additions become one");
+        let terms = [(v[0], 0.028), (v[1], 2.0), (v[2], 2.0), (v[3], -1.0)];
+        let scaled = g.linear(0.5, &terms);
+        let (saved, p) = planned(&g, scaled, base).expect("reused");
+        assert_eq!(
+            (p.scale, p.rest.as_slice(), p.constant),
+            (2.0, &[(v[3], -1.0)][..], 0.5)
+        );
+        assert_eq!(saved, 4, "seven operations become 2·base − q3 + 0.5");
+    }
+
+    /// An earlier sum holding terms this one lacks is used when subtracting
+    /// them is cheaper; one ratio must hold over the shared terms.
+    #[test]
+    fn an_earlier_superset_is_used_less_its_extra_terms() {
+        let mut g = Graph::new();
+        let v: Vec<_> = (0..5).map(|k| g.var(crate::expr::Var::Q(k))).collect();
+        let all: Vec<(Id, f64)> = v.iter().map(|&x| (x, 1.0)).collect();
+        let base = g.linear(0.0, &all);
+        let four = g.linear(0.0, &all[..4]);
+        let (saved, p) = planned(&g, four, base).expect("reused");
+        assert_eq!((p.scale, p.rest.as_slice()), (1.0, &[(v[4], -1.0)][..]));
+        assert_eq!(saved, 2, "three additions become one subtraction");
+        let two = g.linear(0.0, &all[..2]);
+        assert!(
+            planned(&g, two, base).is_none(),
+            "a + b is no cheaper as base − c − d − e"
+        );
+        let mixed = g.linear(0.0, &[(v[0], 1.0), (v[1], 2.0), (v[2], 1.0), (v[3], 1.0)]);
+        assert!(planned(&g, mixed, base).is_none(), "no one ratio");
     }
 }
