@@ -11,6 +11,12 @@
 //!   cycled samples, ns. The minimum of short batches stays put on a loaded
 //!   machine, where criterion's medians move by ±10 %; run several builds
 //!   alternately and compare minima.
+//! - `kinodyn-bits offsets [REPS]`: the same minimum per Panda function with
+//!   one fixed sample placed at 32 addresses, 128 bytes apart, across a
+//!   4 KiB page (every argument at the same place in its own buffer): the
+//!   fastest, median and slowest placement. Where the inputs lie against the
+//!   stack (modulo 4 KiB) moves some functions by 3x on Zen 3; a difference
+//!   between two builds smaller than this spread is not one.
 //!
 //! `GEN_DIR=DIR cargo build --release --manifest-path tools/peer-bench/bits/Cargo.toml`
 //! (one `CARGO_TARGET_DIR` per variant).
@@ -31,14 +37,14 @@ fn dump<R: Robot<N>, const N: usize>(out: &mut Vec<u8>, names: &mut Vec<String>)
     let s = Samples::<N>::random::<R>(200, 7);
     for sig in R::FUNCTIONS {
         for i in 0..s.q.len() {
-            let args: Vec<&[f64; N]> = sig
+            let args: Vec<&[f64]> = sig
                 .args
                 .iter()
                 .map(|a| match *a {
-                    "q" => &s.q[i],
-                    "qd" => &s.qd[i],
-                    "qdd" => &s.qdd[i],
-                    "tau" => &s.tau[i],
+                    "q" => &s.q[i][..],
+                    "qd" => &s.qd[i][..],
+                    "qdd" => &s.qdd[i][..],
+                    "tau" => &s.tau[i][..],
                     other => panic!("{other}"),
                 })
                 .collect();
@@ -53,7 +59,14 @@ fn dump<R: Robot<N>, const N: usize>(out: &mut Vec<u8>, names: &mut Vec<String>)
 
 /// Min over `reps` batches of 64 calls (cycling 64 samples) of the mean ns
 /// per call, and the median of the batch means.
-fn time(label: &str, reps: usize, mut f: impl FnMut(usize)) {
+fn time(label: &str, reps: usize, f: impl FnMut(usize)) {
+    let (min, median) = batches(reps, f);
+    println!("{label} {min:.2} {median:.2}");
+}
+
+/// The minimum and the median over `reps` batches of 64 calls of the mean ns
+/// per call.
+fn batches(reps: usize, mut f: impl FnMut(usize)) -> (f64, f64) {
     let mut means = Vec::with_capacity(reps);
     for _ in 0..reps {
         let t = std::time::Instant::now();
@@ -63,7 +76,39 @@ fn time(label: &str, reps: usize, mut f: impl FnMut(usize)) {
         means.push(t.elapsed().as_nanos() as f64 / 64.0);
     }
     means.sort_by(|a, b| a.partial_cmp(b).unwrap());
-    println!("{label} {:.2} {:.2}", means[0], means[reps / 2]);
+    (means[0], means[reps / 2])
+}
+
+/// A copy of `x` at byte offset `at` (a multiple of 8) of a 4 KiB page, in
+/// `buffer`.
+fn placed<'a, const N: usize>(buffer: &'a mut Vec<f64>, x: &[f64; N], at: usize) -> &'a [f64; N] {
+    buffer.clear();
+    buffer.resize(1024 + N, 0.0);
+    let start = (at + 4096 - buffer.as_ptr() as usize % 4096) % 4096 / 8;
+    buffer[start..start + N].copy_from_slice(x);
+    (&buffer[start..start + N]).try_into().unwrap()
+}
+
+/// The fastest, median and slowest of 32 placements (see the module doc).
+fn offsets(label: &str, f: impl FnMut(usize) -> f64) {
+    let mut mins: Vec<f64> = (0..32).map(|k| k * 128).map(f).collect();
+    mins.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    println!("{label} {:.2} {:.2} {:.2}", mins[0], mins[16], mins[31]);
+}
+
+macro_rules! placed {
+    ($r:ty, $n:literal, $robot:literal, $reps:expr, [$($f:ident($($a:ident),*)),* $(,)?]) => {{
+        let s = Samples::<$n>::random::<$r>(1, 20_240_607);
+        $(
+            offsets(concat!($robot, "/", stringify!($f)), |at| {
+                $(let mut $a = Vec::new(); let $a = placed(&mut $a, &s.$a[0], at);)*
+                batches($reps, |_| {
+                    std::hint::black_box(<$r>::$f($(std::hint::black_box($a)),*));
+                })
+                .0
+            });
+        )*
+    }};
 }
 
 macro_rules! timed {
@@ -78,6 +123,26 @@ macro_rules! timed {
 }
 
 fn main() {
+    if std::env::args().nth(1).as_deref() == Some("offsets") {
+        let reps: usize = std::env::args().nth(2).map_or(300, |r| r.parse().unwrap());
+        placed!(
+            panda::Panda,
+            7,
+            "panda",
+            reps,
+            [
+                fk(q),
+                fk_jacobian(q),
+                mass_matrix(q),
+                coriolis(q, qd),
+                inverse_dynamics(q, qd, qdd),
+                forward_dynamics(q, qd, tau),
+                inverse_dynamics_derivatives(q, qd, qdd),
+                forward_dynamics_derivatives(q, qd, tau),
+            ]
+        );
+        return;
+    }
     if std::env::args().nth(1).as_deref() == Some("time") {
         let reps: usize = std::env::args().nth(2).map_or(2000, |r| r.parse().unwrap());
         {
