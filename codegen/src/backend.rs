@@ -126,9 +126,10 @@ impl Backend for F64 {
     }
 }
 
-/// Plain `f32`: constants rounded once to the nearest `f32`, one
-/// `kinodyn::math::sin_cos_f32` per angle (single precision throughout, for
-/// controllers with an `f32` FPU).
+/// Plain `f32`: constants rounded once to the nearest `f32`,
+/// `kinodyn::math::sin_cos_f32_4` for two to four angles (four SSE2 lanes
+/// on x86-64, bit-identical to `sin_cos_f32` per angle, which one angle
+/// takes) — single precision throughout, for controllers with an `f32` FPU.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct F32;
 
@@ -142,11 +143,20 @@ impl Backend for F32 {
     }
 
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
-        per_angle(
-            patterns,
-            angles,
-            |a| quote! { ::kinodyn::math::sin_cos_f32(#a) },
-        )
+        // Two to four angles take one four-lane call (unused lanes at 0).
+        match angles {
+            [a, b, c, d] => {
+                quote! { let [#(#patterns),*] = ::kinodyn::math::sin_cos_f32_4(#a, #b, #c, #d); }
+            }
+            [a, b, c] => quote! {
+                let [#(#patterns),*, _, _] = ::kinodyn::math::sin_cos_f32_4(#a, #b, #c, 0.0);
+            },
+            [a, b] => quote! {
+                let [#(#patterns),*, _, _, _, _] = ::kinodyn::math::sin_cos_f32_4(#a, #b, 0.0, 0.0);
+            },
+            [a] => quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos_f32(#a); },
+            _ => unreachable!("one to four angles per call"),
+        }
     }
 
     fn recip(&self, x: TokenStream) -> TokenStream {
@@ -414,15 +424,20 @@ mod tests {
     }
 
     #[test]
-    fn f32_sin_cos_is_one_call_per_angle() {
+    fn f32_sin_cos_groups_take_one_four_lane_call() {
         let p: Vec<TokenStream> = ["s0", "c0", "_", "c1"]
             .iter()
             .map(|v| v.parse().unwrap())
             .collect();
         let a: Vec<TokenStream> = ["q0", "q1"].iter().map(|v| v.parse().unwrap()).collect();
         let text = F32.sin_cos(&p, &a).to_string();
-        assert_eq!(text.matches("sin_cos_f32").count(), 2, "{text}");
-        assert!(text.contains("let (_ , c1)"), "{text}");
+        assert_eq!(text.matches("sin_cos_f32_4").count(), 1, "{text}");
+        assert!(
+            text.contains("let [s0 , c0 , _ , c1 , _ , _ , _ , _]"),
+            "{text}"
+        );
+        let one = F32.sin_cos(&p[..2], &a[..1]).to_string();
+        assert!(one.contains(":: sin_cos_f32 (q0)"), "{one}");
     }
 
     #[test]

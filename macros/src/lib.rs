@@ -84,7 +84,7 @@ mod tests;
 ///   every generated function's arguments, constants, arithmetic and
 ///   results. With `f32` the constants are rounded once, `sin`/`cos` come
 ///   from `kinodyn::math::sin_cos_f32` (bit-reproducible across targets and
-///   flags) and the robot implements `kinodyn::Robot` through `f64 → f32 →
+///   flags; `sin_cos_f32_4` takes four angles in SSE2 lanes, same bits) and the robot implements `kinodyn::Robot` through `f64 → f32 →
 ///   f64` conversions (so `kinodyn::check` measures its error against the
 ///   `f64` reference), not the nalgebra traits; the control laws take
 ///   `Target<R, f32>` and friends. **`scalar = generic`**: every function

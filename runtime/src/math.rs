@@ -30,7 +30,7 @@
 
 mod single;
 
-pub use single::sin_cos_f32;
+pub use single::{sin_cos_f32, sin_cos_f32_4};
 
 const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
 // π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.

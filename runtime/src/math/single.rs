@@ -59,9 +59,111 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
     (sin, cos)
 }
 
+/// `[sin a, cos a, sin b, cos b, sin c, cos c, sin d, cos d]`: four
+/// [`sin_cos_f32`] in one set of SSE2 lanes on x86-64 (bit-identical to
+/// the call per angle: the same operations in the same order), else one
+/// call per angle. An angle beyond 8192 rad, or NaN, sends all four through
+/// [`sin_cos_f32`].
+///
+/// ```
+/// let v = kinodyn::math::sin_cos_f32_4(0.5, -1.3, 2.9, 0.0);
+/// assert_eq!((v[2], v[3]), kinodyn::math::sin_cos_f32(-1.3));
+/// ```
+#[inline]
+pub fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if a.abs() <= LIMIT && b.abs() <= LIMIT && c.abs() <= LIMIT && d.abs() <= LIMIT {
+            // SAFETY: SSE2 is part of the x86-64 baseline; the function only
+            // computes on registers.
+            return unsafe { sse2::sin_cos_f32_4(a, b, c, d) };
+        }
+    }
+    let [(sa, ca), (sb, cb), (sc, cc), (sd, cd)] = [a, b, c, d].map(sin_cos_f32);
+    [sa, ca, sb, cb, sc, cc, sd, cd]
+}
+
+#[cfg(target_arch = "x86_64")]
+mod sse2 {
+    use core::arch::x86_64::*;
+
+    /// Lane-wise the exact arithmetic of [`super::sin_cos_f32`] (same
+    /// constants, same order) on four angles within the limit.
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    pub(super) fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
+        let x = _mm_set_ps(d, c, b, a);
+        let splat = |v: f32| _mm_set1_ps(v);
+        let shifted = _mm_add_ps(
+            _mm_mul_ps(x, splat(super::TWO_OVER_PI)),
+            splat(super::ROUND),
+        );
+        let quadrant = _mm_castps_si128(shifted);
+        let k = _mm_sub_ps(shifted, splat(super::ROUND));
+        let r = _mm_sub_ps(
+            _mm_sub_ps(
+                _mm_sub_ps(x, _mm_mul_ps(k, splat(super::P1))),
+                _mm_mul_ps(k, splat(super::P2)),
+            ),
+            _mm_mul_ps(k, splat(super::P3)),
+        );
+        let z = _mm_mul_ps(r, r);
+        let sin = _mm_add_ps(
+            r,
+            _mm_mul_ps(
+                _mm_mul_ps(z, r),
+                _mm_add_ps(
+                    splat(super::S1),
+                    _mm_mul_ps(
+                        z,
+                        _mm_add_ps(splat(super::S2), _mm_mul_ps(z, splat(super::S3))),
+                    ),
+                ),
+            ),
+        );
+        let cos = _mm_add_ps(
+            _mm_sub_ps(splat(1.0), _mm_mul_ps(splat(0.5), z)),
+            _mm_mul_ps(
+                _mm_mul_ps(z, z),
+                _mm_add_ps(
+                    splat(super::C1),
+                    _mm_mul_ps(
+                        z,
+                        _mm_add_ps(splat(super::C2), _mm_mul_ps(z, splat(super::C3))),
+                    ),
+                ),
+            ),
+        );
+        // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
+        let one = _mm_set1_epi32(1);
+        let odd = _mm_castsi128_ps(_mm_sub_epi32(
+            _mm_setzero_si128(),
+            _mm_and_si128(quadrant, one),
+        ));
+        let s_out = _mm_or_ps(_mm_andnot_ps(odd, sin), _mm_and_ps(odd, cos));
+        let c_out = _mm_or_ps(_mm_andnot_ps(odd, cos), _mm_and_ps(odd, sin));
+        let two = _mm_set1_epi32(2);
+        let s_sign = _mm_castsi128_ps(_mm_slli_epi32(_mm_and_si128(quadrant, two), 30));
+        let c_sign = _mm_castsi128_ps(_mm_slli_epi32(
+            _mm_and_si128(_mm_add_epi32(quadrant, one), two),
+            30,
+        ));
+        let s_out = _mm_xor_ps(s_out, s_sign);
+        let c_out = _mm_xor_ps(c_out, c_sign);
+        let mut out = [0.0; 8];
+        // SAFETY: eight elements hold exactly two __m128 (sine and cosine
+        // interleaved by the unpacks).
+        unsafe {
+            _mm_storeu_ps(out.as_mut_ptr(), _mm_unpacklo_ps(s_out, c_out));
+            _mm_storeu_ps(out.as_mut_ptr().add(4), _mm_unpackhi_ps(s_out, c_out));
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::sin_cos_f32;
+    use super::{sin_cos_f32, sin_cos_f32_4};
 
     /// Distance in `f32` ulps of `a` from the `f64` value `b` rounded.
     fn ulps(a: f32, b: f64) -> u32 {
@@ -114,6 +216,38 @@ mod tests {
         for x in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
             let (s, c) = sin_cos_f32(x);
             assert!(s.is_nan() && c.is_nan());
+        }
+    }
+
+    /// Four lanes give the bits of four calls, across quadrants, signs, the
+    /// limit and the values that fall back (NaN, beyond the limit).
+    #[test]
+    fn four_lanes_are_four_calls() {
+        let mut rng = crate::Rng::new(31);
+        let mut xs: Vec<f32> = (0..40_000)
+            .map(|_| rng.uniform(-30.0, 30.0) as f32)
+            .collect();
+        xs.extend([
+            0.0,
+            -0.0,
+            8192.0,
+            -8192.0,
+            8192.5,
+            f32::NAN,
+            f32::INFINITY,
+            1e-30,
+        ]);
+        xs.extend((0..64).map(|k| k as f32 * core::f32::consts::FRAC_PI_4));
+        for w in xs.chunks_exact(4) {
+            let v = sin_cos_f32_4(w[0], w[1], w[2], w[3]);
+            for (j, &x) in w.iter().enumerate() {
+                let (s, c) = sin_cos_f32(x);
+                assert_eq!(
+                    (v[2 * j].to_bits(), v[2 * j + 1].to_bits()),
+                    (s.to_bits(), c.to_bits()),
+                    "{x}"
+                );
+            }
         }
     }
 

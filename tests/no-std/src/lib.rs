@@ -190,8 +190,7 @@ impl Pendulum {
     pub fn fk_f32(q: &[f32; 2]) -> ([f32; 3], f32) {
         let [q0, q1] = *q;
         let t0 = q0 + q1;
-        let (s_q0, c_q0) = ::kinodyn::math::sin_cos_f32(q0);
-        let (s_t0, c_t0) = ::kinodyn::math::sin_cos_f32(t0);
+        let [s_q0, c_q0, s_t0, c_t0, _, _, _, _] = ::kinodyn::math::sin_cos_f32_4(q0, t0, 0.0, 0.0);
         let t1 = L1 as f32 * c_q0 + L2 as f32 * c_t0;
         let t2 = L1 as f32 * s_q0 + L2 as f32 * s_t0;
         let reach = ::kinodyn::math::sqrt_f32(f32::max(0.0, t1 * t1 + t2 * t2));
