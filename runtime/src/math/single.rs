@@ -108,31 +108,20 @@ mod sse2 {
             _mm_mul_ps(k, splat(super::P3)),
         );
         let z = _mm_mul_ps(r, r);
+        // a + z·(b + z·c), as the scalar kernel's polynomials.
+        let poly = |a: f32, b: f32, c: f32| {
+            _mm_add_ps(
+                splat(a),
+                _mm_mul_ps(z, _mm_add_ps(splat(b), _mm_mul_ps(z, splat(c)))),
+            )
+        };
         let sin = _mm_add_ps(
             r,
-            _mm_mul_ps(
-                _mm_mul_ps(z, r),
-                _mm_add_ps(
-                    splat(super::S1),
-                    _mm_mul_ps(
-                        z,
-                        _mm_add_ps(splat(super::S2), _mm_mul_ps(z, splat(super::S3))),
-                    ),
-                ),
-            ),
+            _mm_mul_ps(_mm_mul_ps(z, r), poly(super::S1, super::S2, super::S3)),
         );
         let cos = _mm_add_ps(
             _mm_sub_ps(splat(1.0), _mm_mul_ps(splat(0.5), z)),
-            _mm_mul_ps(
-                _mm_mul_ps(z, z),
-                _mm_add_ps(
-                    splat(super::C1),
-                    _mm_mul_ps(
-                        z,
-                        _mm_add_ps(splat(super::C2), _mm_mul_ps(z, splat(super::C3))),
-                    ),
-                ),
-            ),
+            _mm_mul_ps(_mm_mul_ps(z, z), poly(super::C1, super::C2, super::C3)),
         );
         // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
         let one = _mm_set1_epi32(1);
