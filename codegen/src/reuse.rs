@@ -4,9 +4,10 @@
 //! but they hide partial overlaps: `t15 = qd3 − t2 − t3` recomputes
 //! `t4 = t2 + t3`, and `qd0·qd0·s1·c1` recomputes `qd0·s1`. This pass, run
 //! per generated function over the nodes it evaluates, rewrites each sum as
-//! `c·(an earlier sum) + the remaining terms` (the earlier one may hold
-//! terms this one lacks, which are subtracted, or differ only in its
-//! constant: `t42 = t38 − 7.0e-5`) and each product as `(an earlier
+//! `c·(an earlier sum) + the remaining terms` (the earlier one's terms a
+//! subset at one coefficient ratio, or the same terms with another
+//! constant: `t42 = t38 − 7.0e-5`; never subtracting a term the earlier
+//! one has and this one lacks) and each product as `(an earlier
 //! product) · the remaining factors`, choosing the earlier node that saves
 //! the most operations (weighed with the rules of [`crate::cost`]). The
 //! lowered program ([`crate::lower`]) follows the plan, so emission and the
@@ -516,10 +517,11 @@ fn share_factors(graph: &Graph, order: &[usize], plan: &mut Plan) {
 }
 
 /// `terms + constant` as `scale·base + rest` (`rest`: the terms `base`
-/// lacks, less `scale ×` the terms this sum lacks, and a constant), when the
-/// terms they share have one ratio of coefficients, `scale`: `c·(a + b) − c·x`
-/// from `a + b`, `a + b + 0.5` from `a + b`, `a + b` from `a + b + x`. Returns
-/// the operations saved, if any (weighed with the rules of [`crate::cost`]).
+/// lacks, and a constant), when `base`'s terms are a subset with one ratio of
+/// coefficients, `scale`: `c·(a + b) + x` from `a + b`, `a + b + 0.5` from
+/// `a + b`. Never `base − x` for a term `x` the base holds and this sum
+/// lacks (cancellation; `∞ − ∞`). Returns the operations saved, if any
+/// (weighed with the rules of [`crate::cost`]).
 fn match_sum(
     graph: &Graph,
     terms: &[(Id, crate::expr::Num)],
@@ -554,30 +556,23 @@ fn match_sum(
     if scale == 0.0 {
         return None;
     }
-    // The rest: this sum's other terms, less the base's other terms.
+    // The rest: this sum's other terms. Every term of the base must be one
+    // of them: subtracting a term the base holds and this sum lacks would
+    // cancel (catastrophically when that term is large) and turn an
+    // infinite term into NaN where the sum itself is finite.
     let mut rest: Vec<(Id, f64)> = Vec::with_capacity(terms.len());
-    let (mut i, mut j) = (0, 0);
-    while i < terms.len() || j < bt.len() {
-        let own = terms.get(i).map(|t| t.0);
-        let theirs = bt.get(j).map(|t| t.0);
-        match (own, theirs) {
-            (Some(a), Some(b)) if a == b => {
-                i += 1;
-                j += 1;
-            }
-            (Some(a), Some(b)) if a > b => {
-                rest.push((b, -scale * bt[j].1.get()));
-                j += 1;
-            }
-            (Some(_), _) => {
-                rest.push((terms[i].0, terms[i].1.get()));
-                i += 1;
-            }
-            (None, _) => {
-                rest.push((bt[j].0, -scale * bt[j].1.get()));
-                j += 1;
-            }
+    let mut j = 0;
+    for &(t, c) in terms {
+        if j < bt.len() && bt[j].0 == t {
+            j += 1;
+        } else if j < bt.len() && bt[j].0 < t {
+            return None;
+        } else {
+            rest.push((t, c.get()));
         }
+    }
+    if j < bt.len() {
+        return None;
     }
     let rest_constant = constant - scale * b0.get();
     let own_coefficients: Vec<f64> = terms.iter().map(|t| t.1.get()).collect();
@@ -688,24 +683,22 @@ mod tests {
         assert_eq!(saved, 4, "seven operations become 2·base − q3 + 0.5");
     }
 
-    /// An earlier sum holding terms this one lacks is used when subtracting
-    /// them is cheaper; one ratio must hold over the shared terms.
+    /// An earlier sum holding a term this one lacks is never used: `(a + b
+    /// + x) − x` cancels, and gives NaN at `x = ∞` where `a + b` is finite
+    /// (a control law at a singularity); one ratio must hold over the
+    /// shared terms.
     #[test]
-    fn an_earlier_superset_is_used_less_its_extra_terms() {
+    fn an_earlier_superset_is_not_used() {
         let mut g = Graph::new();
         let v: Vec<_> = (0..5).map(|k| g.var(crate::expr::Var::Q(k))).collect();
         let all: Vec<(Id, f64)> = v.iter().map(|&x| (x, 1.0)).collect();
         let base = g.linear(0.0, &all);
         let four = g.linear(0.0, &all[..4]);
-        let (saved, p) = planned(&g, four, base).expect("reused");
-        assert_eq!((p.scale, p.rest.as_slice()), (1.0, &[(v[4], -1.0)][..]));
-        assert_eq!(saved, 2, "three additions become one subtraction");
-        let two = g.linear(0.0, &all[..2]);
-        assert!(
-            planned(&g, two, base).is_none(),
-            "a + b is no cheaper as base − c − d − e"
-        );
+        assert!(planned(&g, four, base).is_none());
+        let sub = g.linear(0.0, &all[..2]);
         let mixed = g.linear(0.0, &[(v[0], 1.0), (v[1], 2.0), (v[2], 1.0), (v[3], 1.0)]);
-        assert!(planned(&g, mixed, base).is_none(), "no one ratio");
+        assert!(planned(&g, mixed, sub).is_none(), "no one ratio");
+        let (_, p) = planned(&g, four, sub).expect("a + b + c + d from a + b");
+        assert_eq!(p.rest, [(v[2], 1.0), (v[3], 1.0)]);
     }
 }
