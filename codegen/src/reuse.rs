@@ -535,35 +535,21 @@ fn match_sum(
     else {
         return None;
     };
-    // The scale of the base in this sum: one ratio over the shared terms.
-    let mut scale = 0.0;
-    let (mut i, mut j) = (0, 0);
-    while i < terms.len() && j < bt.len() {
-        match terms[i].0.cmp(&bt[j].0) {
-            std::cmp::Ordering::Less => i += 1,
-            std::cmp::Ordering::Greater => j += 1,
-            std::cmp::Ordering::Equal => {
-                let s = terms[i].1.get() / bt[j].1.get();
-                if !s.is_finite() || (scale != 0.0 && s != scale) {
-                    return None;
-                }
-                scale = s;
-                i += 1;
-                j += 1;
-            }
-        }
-    }
-    if scale == 0.0 {
-        return None;
-    }
-    // The rest: this sum's other terms. Every term of the base must be one
-    // of them: subtracting a term the base holds and this sum lacks would
-    // cancel (catastrophically when that term is large) and turn an
+    // One walk over both sorted term lists: every term of the base must be
+    // one of this sum's, at one ratio of coefficients (`scale`); the others
+    // are the rest. Subtracting a term the base holds and this sum lacks
+    // would cancel (catastrophically when that term is large) and turn an
     // infinite term into NaN where the sum itself is finite.
+    let mut scale = 0.0;
     let mut rest: Vec<(Id, f64)> = Vec::with_capacity(terms.len());
     let mut j = 0;
     for &(t, c) in terms {
         if j < bt.len() && bt[j].0 == t {
+            let s = c.get() / bt[j].1.get();
+            if !s.is_finite() || (scale != 0.0 && s != scale) {
+                return None;
+            }
+            scale = s;
             j += 1;
         } else if j < bt.len() && bt[j].0 < t {
             return None;
@@ -571,13 +557,13 @@ fn match_sum(
             rest.push((t, c.get()));
         }
     }
-    if j < bt.len() {
+    if j < bt.len() || scale == 0.0 {
         return None;
     }
     let rest_constant = constant - scale * b0.get();
     let own_coefficients: Vec<f64> = terms.iter().map(|t| t.1.get()).collect();
     let own = cost::sum(&own_coefficients, constant).total();
-    // As emitted: `±base` (coefficient ±1), then the rest.
+    // As emitted: `scale·base`, then the rest.
     let reused_coefficients: Vec<f64> = std::iter::once(scale)
         .chain(rest.iter().map(|r| r.1))
         .collect();
@@ -683,10 +669,10 @@ mod tests {
         assert_eq!(saved, 4, "seven operations become 2·base − q3 + 0.5");
     }
 
-    /// An earlier sum holding a term this one lacks is never used: `(a + b
-    /// + x) − x` cancels, and gives NaN at `x = ∞` where `a + b` is finite
-    /// (a control law at a singularity); one ratio must hold over the
-    /// shared terms.
+    /// An earlier sum holding a term this one lacks is never used:
+    /// `(a + b + x) − x` cancels, and gives NaN at `x = ∞` where `a + b` is
+    /// finite (a control law at a singularity); one ratio must hold over
+    /// the shared terms.
     #[test]
     fn an_earlier_superset_is_not_used() {
         let mut g = Graph::new();
