@@ -723,14 +723,12 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     // The regressor alone gets `π` and the names its documentation points
     // at, without the base set (which costs a numeric analysis).
     let identification = match &functions.identification {
-        Some(id) => identification_constants(id),
-        None if kinds.contains(&Kind::Regressor) => {
-            let (constants, function) = parameter_items(
-                &crate::regressor::dynamic_parameters(&model),
-                &crate::regressor::parameter_names(&model),
-            );
-            quote! { #constants #function }
-        }
+        Some(id) => identification_constants(&id.parameters, &id.names, Some(&id.base)),
+        None if kinds.contains(&Kind::Regressor) => identification_constants(
+            &crate::regressor::dynamic_parameters(&model),
+            &crate::regressor::parameter_names(&model),
+            None,
+        ),
         None => TokenStream::new(),
     };
     let base = if model.base.kind.is_moving() {
@@ -856,14 +854,49 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
     })
 }
 
-/// The inertial parameters `π` and their names as constants, and
-/// `dynamic_parameters()` apart (with the regressor;
-/// [`identification_constants`] adds the base set between the two).
-fn parameter_items(parameters: &[f64], names: &[String]) -> (TokenStream, TokenStream) {
+/// The inertial parameters `π` and their names as constants with
+/// `dynamic_parameters()` (the regressor), and the base set `base` of the
+/// base-parameter functions and the adaptive law when they are generated.
+fn identification_constants(
+    parameters: &[f64],
+    names: &[String],
+    base: Option<&crate::base::BaseParameters>,
+) -> TokenStream {
     let p = Literal::usize_unsuffixed(parameters.len());
     let values = parameters.iter().map(|&x| emit::literal(x));
     let names = names.iter().map(|name| text::string_literal(name));
-    let constants = quote! {
+    let (base_constants, base_function) = base.map_or_else(Default::default, |base| {
+        let pb = Literal::usize_unsuffixed(base.columns.len());
+        let columns = base.columns.iter().map(|&c| Literal::usize_unsuffixed(c));
+        let values = base.of(parameters).into_iter().map(emit::literal);
+        let combinations = base.combinations.iter().map(|terms| {
+            let terms = terms.iter().map(|&(k, c)| {
+                let k = Literal::usize_unsuffixed(k);
+                let c = emit::literal(c);
+                quote! { (#k, #c) }
+            });
+            quote! { &[#(#terms),*] }
+        });
+        let constants = quote! {
+            /// Number of base parameters (the rank of the regressor).
+            pub const BASE_PARAMETER_COUNT: usize = #pb;
+            /// The regressor columns that make the base regressor.
+            pub const BASE_COLUMNS: [usize; #pb] = [#(#columns),*];
+            /// The base parameters of the URDF: `τ = Y_b π_b`.
+            pub const BASE_PARAMETERS: [f64; #pb] = [#(#values),*];
+            /// Each base parameter as `Σ coefficient · π[index]` over the full
+            /// parameters: its own column's parameter and those grouped into it.
+            pub const BASE_COMBINATIONS: [&'static [(usize, f64)]; #pb] = [#(#combinations),*];
+        };
+        let function = quote! {
+            /// The base parameters of the URDF (`BASE_PARAMETERS`).
+            pub const fn base_parameters() -> [f64; #pb] {
+                Self::BASE_PARAMETERS
+            }
+        };
+        (constants, function)
+    });
+    quote! {
         /// Number of inertial parameters: ten per moving body.
         pub const PARAMETERS: usize = #p;
         /// The inertial parameters `π` of the URDF, in the regressor's column
@@ -873,53 +906,13 @@ fn parameter_items(parameters: &[f64], names: &[String]) -> (TokenStream, TokenS
         /// `I_xx`, `I_xy`, `I_yy`, `I_xz`, `I_yz`, `I_zz` of a body (inertia
         /// about its origin, in its joint's URDF link frame), with the link.
         pub const PARAMETER_NAMES: [&'static str; #p] = [#(#names),*];
-    };
-    let function = quote! {
+        #base_constants
+
         /// The inertial parameters `π` of the URDF (`DYNAMIC_PARAMETERS`).
         pub const fn dynamic_parameters() -> [f64; #p] {
             Self::DYNAMIC_PARAMETERS
         }
-    };
-    (constants, function)
-}
-
-/// The inertial parameters, their names and the base set, as constants
-/// (with the base-parameter functions or the adaptive law).
-fn identification_constants(id: &crate::regressor::Identification) -> TokenStream {
-    let (parameters, dynamic_parameters) = parameter_items(&id.parameters, &id.names);
-    let pb = Literal::usize_unsuffixed(id.base.columns.len());
-    let columns = id
-        .base
-        .columns
-        .iter()
-        .map(|&c| Literal::usize_unsuffixed(c));
-    let base = id.base_values().into_iter().map(emit::literal);
-    let combinations = id.base.combinations.iter().map(|terms| {
-        let terms = terms.iter().map(|&(k, c)| {
-            let k = Literal::usize_unsuffixed(k);
-            let c = emit::literal(c);
-            quote! { (#k, #c) }
-        });
-        quote! { &[#(#terms),*] }
-    });
-    quote! {
-        #parameters
-        /// Number of base parameters (the rank of the regressor).
-        pub const BASE_PARAMETER_COUNT: usize = #pb;
-        /// The regressor columns that make the base regressor.
-        pub const BASE_COLUMNS: [usize; #pb] = [#(#columns),*];
-        /// The base parameters of the URDF: `τ = Y_b π_b`.
-        pub const BASE_PARAMETERS: [f64; #pb] = [#(#base),*];
-        /// Each base parameter as `Σ coefficient · π[index]` over the full
-        /// parameters: its own column's parameter and those grouped into it.
-        pub const BASE_COMBINATIONS: [&'static [(usize, f64)]; #pb] = [#(#combinations),*];
-
-        #dynamic_parameters
-
-        /// The base parameters of the URDF (`BASE_PARAMETERS`).
-        pub const fn base_parameters() -> [f64; #pb] {
-            Self::BASE_PARAMETERS
-        }
+        #base_function
     }
 }
 

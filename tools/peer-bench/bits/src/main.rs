@@ -15,8 +15,9 @@
 //!   one fixed sample placed at 32 addresses, 128 bytes apart, across a
 //!   4 KiB page (every argument at the same place in its own buffer): the
 //!   fastest, median and slowest placement. Where the inputs lie against the
-//!   stack (modulo 4 KiB) moves some functions by 3x on Zen 3; a difference
-//!   between two builds smaller than this spread is not one.
+//!   stack (modulo 4 KiB) moved the Panda's `coriolis` by up to 3.5x on an
+//!   AMD EPYC (Zen 3, tools/peer-bench/README.md); a difference between two
+//!   builds smaller than this spread is not one.
 //!
 //! `GEN_DIR=DIR cargo build --release --manifest-path tools/peer-bench/bits/Cargo.toml`
 //! (one `CARGO_TARGET_DIR` per variant).
