@@ -308,20 +308,19 @@ lanes_of!(f64);
 lanes_of!(f32);
 
 impl<const L: usize> Lanes<f64, L> {
-    /// `(sin x, cos x)` lane by lane, four lanes per
-    /// [`crate::math::sin_cos_4`] call (a rest of two by `sin_cos_2`, one by
-    /// `sin_cos`): bit-identical to [`crate::math::sin_cos`] on each lane.
+    /// `(sin x, cos x)` lane by lane, four lanes per AVX2 kernel where the
+    /// build enables it (the kernel of [`crate::math::sin_cos_4`], without
+    /// its interleaving; a rest of two by `sin_cos_2`, one by `sin_cos`):
+    /// bit-identical to [`crate::math::sin_cos`] on each lane.
     #[inline(always)]
     pub fn sin_cos(self) -> (Lanes<f64, L>, Lanes<f64, L>) {
         let (mut s, mut c) = ([0.0; L], [0.0; L]);
         let x = &self.0;
         let mut i = 0;
         while i + 4 <= L {
-            let r = crate::math::sin_cos_4(x[i], x[i + 1], x[i + 2], x[i + 3]);
-            for k in 0..4 {
-                s[i + k] = r[2 * k];
-                c[i + k] = r[2 * k + 1];
-            }
+            let (qs, qc) = crate::math::sin_cos_quad([x[i], x[i + 1], x[i + 2], x[i + 3]]);
+            s[i..i + 4].copy_from_slice(&qs);
+            c[i..i + 4].copy_from_slice(&qc);
             i += 4;
         }
         if i + 2 <= L {

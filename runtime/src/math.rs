@@ -28,6 +28,7 @@
 //! assert!((s - 0.5f64.sin()).abs() < 1e-16 && (c - 0.5f64.cos()).abs() < 1e-16);
 //! ```
 
+mod lanes;
 mod single;
 
 pub use single::{sin_cos_f32, sin_cos_f32_4};
@@ -53,22 +54,34 @@ const C4: f64 = -2.755_731_435_139_066_3e-7;
 const C5: f64 = 2.087_572_321_298_175e-9;
 const C6: f64 = -1.135_964_755_778_819_5e-11;
 
+/// Whether the `f64` kernels fuse their multiply–adds: where the build
+/// enables FMA, as [`mul_add`] does (one rounding each; the bits then differ
+/// from a build without FMA in the last place, and every function here still
+/// gives the same bits as [`sin_cos`] per angle).
+const FUSED: bool = cfg!(target_feature = "fma");
+
 /// `(sin x, cos x)`, within 1 ulp of the correctly rounded values on the
 /// reduced range (see the module documentation).
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
+    sin_cos_with::<FUSED>(x)
+}
+
+/// [`sin_cos`] with the multiply–adds fused or not, whatever the build.
+#[inline(always)]
+fn sin_cos_with<const F: bool>(x: f64) -> (f64, f64) {
     if x.abs() > LIMIT {
         return fallback(x);
     }
-    let shifted = x * TWO_OVER_PI + ROUND;
-    let quadrant = shifted.to_bits();
-    let k = shifted - ROUND;
-    let r = ((x - k * PIO2_1) - k * PIO2_2) - k * PIO2_3;
-    let (s, c) = kernel(r);
-    let (a, b) = if quadrant & 1 == 0 { (s, c) } else { (c, s) };
-    let sin = f64::from_bits(a.to_bits() ^ ((quadrant & 2) << 62));
-    let cos = f64::from_bits(b.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 62));
-    (sin, cos)
+    let (s, c) = lanes::sin_cos(lanes::Scalar::<F>(x));
+    (s.0, c.0)
+}
+
+/// [`sin_cos`] with two roundings per multiply–add in every build: the
+/// `f32` kernel's fallback, whose bits must not depend on the build flags.
+#[inline]
+fn sin_cos_unfused(x: f64) -> (f64, f64) {
+    sin_cos_with::<false>(x)
 }
 
 /// `(sin a, cos a, sin b, cos b)`: two [`sin_cos`] evaluated together in one
@@ -80,9 +93,17 @@ pub fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
     #[cfg(target_arch = "x86_64")]
     {
         if a.abs() <= LIMIT && b.abs() <= LIMIT {
-            // SAFETY: SSE2 is part of the x86-64 baseline; the function only
-            // computes on registers.
-            return unsafe { sse2::sin_cos_2(a, b) };
+            use core::arch::x86_64::{_mm_set_pd, _mm_storeu_pd};
+            let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
+            // SAFETY: SSE2 is part of the x86-64 baseline (FMA, where
+            // `FUSED`, enabled for the build); two-element arrays hold one
+            // register each.
+            unsafe {
+                let (vs, vc) = lanes::sin_cos(lanes::Sse2::<FUSED>(_mm_set_pd(b, a)));
+                _mm_storeu_pd(s.as_mut_ptr(), vs.0);
+                _mm_storeu_pd(c.as_mut_ptr(), vc.0);
+            }
+            return (s[0], c[0], s[1], c[1]);
         }
     }
     let ((sa, ca), (sb, cb)) = (sin_cos(a), sin_cos(b));
@@ -97,17 +118,25 @@ pub fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
 /// this way.
 #[inline]
 pub fn sin_cos_4(a: f64, b: f64, c: f64, d: f64) -> [f64; 8] {
+    let (s, c) = sin_cos_quad([a, b, c, d]);
+    [s[0], c[0], s[1], c[1], s[2], c[2], s[3], c[3]]
+}
+
+/// `(sin, cos)` of four angles as two arrays (the lane layout of
+/// [`crate::batch::Lanes`]): [`sin_cos_4`] without the interleaving.
+#[inline]
+pub(crate) fn sin_cos_quad(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     {
-        if a.abs() <= LIMIT && b.abs() <= LIMIT && c.abs() <= LIMIT && d.abs() <= LIMIT {
-            // SAFETY: AVX2 is enabled for the whole build (the `cfg` above);
-            // the function only computes on registers.
-            return unsafe { avx2::sin_cos_4(a, b, c, d) };
+        if x.iter().all(|a| a.abs() <= LIMIT) {
+            // SAFETY: AVX2 (and FMA where `FUSED`) is enabled for the whole
+            // build (the `cfg` above); `x` holds exactly one register.
+            return unsafe { avx2::sin_cos_4::<FUSED>(x) };
         }
     }
-    let (sa, ca, sb, cb) = sin_cos_2(a, b);
-    let (sc, cc, sd, cd) = sin_cos_2(c, d);
-    [sa, ca, sb, cb, sc, cc, sd, cd]
+    let (s0, c0, s1, c1) = sin_cos_2(x[0], x[1]);
+    let (s2, c2, s3, c3) = sin_cos_2(x[2], x[3]);
+    ([s0, s1, s2, s3], [c0, c1, c2, c3])
 }
 
 /// Beyond this the three-part reduction loses accuracy; [`fallback`] takes over.
@@ -236,212 +265,55 @@ pub fn sqrt_f32(x: f32) -> f32 {
     }
 }
 
-#[cfg(target_arch = "x86_64")]
-mod sse2 {
-    use core::arch::x86_64::*;
-
-    /// Lane-wise the exact arithmetic of [`super::sin_cos`] (same constants, same order).
-    #[inline]
-    #[target_feature(enable = "sse2")]
-    pub(super) fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
-        let x = _mm_set_pd(b, a);
-        let splat = |v: f64| _mm_set1_pd(v);
-        let shifted = _mm_add_pd(
-            _mm_mul_pd(x, splat(super::TWO_OVER_PI)),
-            splat(super::ROUND),
-        );
-        let quadrant = _mm_castpd_si128(shifted);
-        let k = _mm_sub_pd(shifted, splat(super::ROUND));
-        let r = _mm_sub_pd(
-            _mm_sub_pd(
-                _mm_sub_pd(x, _mm_mul_pd(k, splat(super::PIO2_1))),
-                _mm_mul_pd(k, splat(super::PIO2_2)),
-            ),
-            _mm_mul_pd(k, splat(super::PIO2_3)),
-        );
-        // Kernels, as in `super::kernel`.
-        let z = _mm_mul_pd(r, r);
-        let w = _mm_mul_pd(z, z);
-        let ps = _mm_add_pd(
-            _mm_add_pd(splat(super::S2), _mm_mul_pd(z, splat(super::S3))),
-            _mm_mul_pd(
-                w,
-                _mm_add_pd(
-                    _mm_add_pd(splat(super::S4), _mm_mul_pd(z, splat(super::S5))),
-                    _mm_mul_pd(w, splat(super::S6)),
-                ),
-            ),
-        );
-        let sin = _mm_add_pd(
-            r,
-            _mm_mul_pd(
-                _mm_mul_pd(z, r),
-                _mm_add_pd(splat(super::S1), _mm_mul_pd(z, ps)),
-            ),
-        );
-        let inner = _mm_add_pd(
-            _mm_add_pd(splat(super::C1), _mm_mul_pd(z, splat(super::C2))),
-            _mm_mul_pd(
-                w,
-                _mm_add_pd(
-                    _mm_add_pd(splat(super::C3), _mm_mul_pd(z, splat(super::C4))),
-                    _mm_mul_pd(
-                        w,
-                        _mm_add_pd(splat(super::C5), _mm_mul_pd(z, splat(super::C6))),
-                    ),
-                ),
-            ),
-        );
-        let pc = _mm_mul_pd(z, inner);
-        let hz = _mm_mul_pd(splat(0.5), z);
-        let one = splat(1.0);
-        let one_minus = _mm_sub_pd(one, hz);
-        let cos = _mm_add_pd(
-            one_minus,
-            _mm_add_pd(
-                _mm_sub_pd(_mm_sub_pd(one, one_minus), hz),
-                _mm_mul_pd(z, pc),
-            ),
-        );
-        // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
-        let odd = _mm_castsi128_pd(_mm_sub_epi64(
-            _mm_setzero_si128(),
-            _mm_and_si128(quadrant, _mm_set1_epi64x(1)),
-        ));
-        let s_out = _mm_or_pd(_mm_andnot_pd(odd, sin), _mm_and_pd(odd, cos));
-        let c_out = _mm_or_pd(_mm_andnot_pd(odd, cos), _mm_and_pd(odd, sin));
-        let two = _mm_set1_epi64x(2);
-        let s_sign = _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(quadrant, two), 62));
-        let c_sign = _mm_castsi128_pd(_mm_slli_epi64(
-            _mm_and_si128(_mm_add_epi64(quadrant, _mm_set1_epi64x(1)), two),
-            62,
-        ));
-        let s_out = _mm_xor_pd(s_out, s_sign);
-        let c_out = _mm_xor_pd(c_out, c_sign);
-        let mut s = [0.0; 2];
-        let mut c = [0.0; 2];
-        // SAFETY: two-element arrays hold exactly one __m128d each.
-        unsafe {
-            _mm_storeu_pd(s.as_mut_ptr(), s_out);
-            _mm_storeu_pd(c.as_mut_ptr(), c_out);
-        }
-        (s[0], c[0], s[1], c[1])
-    }
-}
-
 #[cfg(all(target_arch = "x86_64", any(test, target_feature = "avx2")))]
 mod avx2 {
-    use core::arch::x86_64::*;
+    use core::arch::x86_64::{_mm256_loadu_pd, _mm256_storeu_pd};
 
-    /// Lane-wise the exact arithmetic of [`super::sin_cos`] (same constants,
-    /// same order) on four angles. Safe to call only where AVX2 is available:
-    /// compiled in when the target enables it, and tested on any machine
-    /// that has it (`is_x86_feature_detected!`).
-    #[inline]
-    #[target_feature(enable = "avx2")]
-    pub(super) fn sin_cos_4(a: f64, b: f64, c: f64, d: f64) -> [f64; 8] {
-        let x = _mm256_set_pd(d, c, b, a);
-        let splat = |v: f64| _mm256_set1_pd(v);
-        let shifted = _mm256_add_pd(
-            _mm256_mul_pd(x, splat(super::TWO_OVER_PI)),
-            splat(super::ROUND),
-        );
-        let quadrant = _mm256_castpd_si256(shifted);
-        let k = _mm256_sub_pd(shifted, splat(super::ROUND));
-        let r = _mm256_sub_pd(
-            _mm256_sub_pd(
-                _mm256_sub_pd(x, _mm256_mul_pd(k, splat(super::PIO2_1))),
-                _mm256_mul_pd(k, splat(super::PIO2_2)),
-            ),
-            _mm256_mul_pd(k, splat(super::PIO2_3)),
-        );
-        // Kernels, as in `super::kernel`.
-        let z = _mm256_mul_pd(r, r);
-        let w = _mm256_mul_pd(z, z);
-        let ps = _mm256_add_pd(
-            _mm256_add_pd(splat(super::S2), _mm256_mul_pd(z, splat(super::S3))),
-            _mm256_mul_pd(
-                w,
-                _mm256_add_pd(
-                    _mm256_add_pd(splat(super::S4), _mm256_mul_pd(z, splat(super::S5))),
-                    _mm256_mul_pd(w, splat(super::S6)),
-                ),
-            ),
-        );
-        let sin = _mm256_add_pd(
-            r,
-            _mm256_mul_pd(
-                _mm256_mul_pd(z, r),
-                _mm256_add_pd(splat(super::S1), _mm256_mul_pd(z, ps)),
-            ),
-        );
-        let inner = _mm256_add_pd(
-            _mm256_add_pd(splat(super::C1), _mm256_mul_pd(z, splat(super::C2))),
-            _mm256_mul_pd(
-                w,
-                _mm256_add_pd(
-                    _mm256_add_pd(splat(super::C3), _mm256_mul_pd(z, splat(super::C4))),
-                    _mm256_mul_pd(
-                        w,
-                        _mm256_add_pd(splat(super::C5), _mm256_mul_pd(z, splat(super::C6))),
-                    ),
-                ),
-            ),
-        );
-        let pc = _mm256_mul_pd(z, inner);
-        let hz = _mm256_mul_pd(splat(0.5), z);
-        let one = splat(1.0);
-        let one_minus = _mm256_sub_pd(one, hz);
-        let cos = _mm256_add_pd(
-            one_minus,
-            _mm256_add_pd(
-                _mm256_sub_pd(_mm256_sub_pd(one, one_minus), hz),
-                _mm256_mul_pd(z, pc),
-            ),
-        );
-        // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
-        let odd = _mm256_castsi256_pd(_mm256_sub_epi64(
-            _mm256_setzero_si256(),
-            _mm256_and_si256(quadrant, _mm256_set1_epi64x(1)),
-        ));
-        let s_out = _mm256_blendv_pd(sin, cos, odd);
-        let c_out = _mm256_blendv_pd(cos, sin, odd);
-        let two = _mm256_set1_epi64x(2);
-        let s_sign = _mm256_castsi256_pd(_mm256_slli_epi64(_mm256_and_si256(quadrant, two), 62));
-        let c_sign = _mm256_castsi256_pd(_mm256_slli_epi64(
-            _mm256_and_si256(_mm256_add_epi64(quadrant, _mm256_set1_epi64x(1)), two),
-            62,
-        ));
-        let s_out = _mm256_xor_pd(s_out, s_sign);
-        let c_out = _mm256_xor_pd(c_out, c_sign);
-        // Interleave to [s0, c0, s1, c1 | s2, c2, s3, c3].
-        let lo = _mm256_unpacklo_pd(s_out, c_out); // s0 c0 | s2 c2
-        let hi = _mm256_unpackhi_pd(s_out, c_out); // s1 c1 | s3 c3
-        let first = _mm256_permute2f128_pd::<0x20>(lo, hi); // s0 c0 s1 c1
-        let second = _mm256_permute2f128_pd::<0x31>(lo, hi); // s2 c2 s3 c3
-        let mut out = [0.0; 8];
-        // SAFETY: `out` holds exactly two __m256d.
+    /// [`super::lanes::sin_cos`] on four angles within the limit in one AVX
+    /// register, fused as `F`.
+    ///
+    /// # Safety
+    ///
+    /// AVX2 must be available, and FMA too where `F`: the build's features
+    /// (with `F` the build's FMA), or the caller's (`fused_4`, tested).
+    #[inline(always)]
+    pub(super) unsafe fn sin_cos_4<const F: bool>(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        let (mut s, mut c) = ([0.0; 4], [0.0; 4]);
+        // SAFETY: by the caller; four-element arrays hold one register each.
         unsafe {
-            _mm256_storeu_pd(out.as_mut_ptr(), first);
-            _mm256_storeu_pd(out.as_mut_ptr().add(4), second);
+            let (vs, vc) =
+                super::lanes::sin_cos(super::lanes::Avx::<F>(_mm256_loadu_pd(x.as_ptr())));
+            _mm256_storeu_pd(s.as_mut_ptr(), vs.0);
+            _mm256_storeu_pd(c.as_mut_ptr(), vc.0);
         }
-        out
+        (s, c)
     }
-}
 
-/// fdlibm's `__kernel_sin` and `__kernel_cos` for `|r| ≤ π/4`.
-#[inline(always)]
-fn kernel(r: f64) -> (f64, f64) {
-    let z = r * r;
-    let w = z * z;
-    // Estrin-style split of the polynomials shortens the dependency chain.
-    let ps = S2 + z * S3 + w * (S4 + z * S5 + w * S6);
-    let sin = r + (z * r) * (S1 + z * ps);
-    let pc = z * (C1 + z * C2 + w * (C3 + z * C4 + w * (C5 + z * C6)));
-    let hz = 0.5 * z;
-    let one_minus = 1.0 - hz;
-    let cos = one_minus + (((1.0 - one_minus) - hz) + z * pc);
-    (sin, cos)
+    /// The four lanes, unfused, on a CPU with AVX2 whatever the build (for
+    /// the tests).
+    ///
+    /// # Safety
+    ///
+    /// AVX2 must be available.
+    #[cfg(test)]
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn unfused_4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        // SAFETY: AVX2 is enabled for this function.
+        unsafe { sin_cos_4::<false>(x) }
+    }
+
+    /// The four lanes, fused, on a CPU with AVX2 and FMA whatever the build
+    /// (for the tests).
+    ///
+    /// # Safety
+    ///
+    /// AVX2 and FMA must be available.
+    #[cfg(test)]
+    #[target_feature(enable = "avx2,fma")]
+    pub(super) unsafe fn fused_4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        // SAFETY: both features are enabled for this function.
+        unsafe { sin_cos_4::<true>(x) }
+    }
 }
 
 #[cfg(test)]
@@ -546,19 +418,9 @@ mod tests {
         }
     }
 
-    #[test]
-    fn fours_are_bit_identical_to_single_calls() {
-        let check = |x: [f64; 4], got: [f64; 8]| {
-            for (i, &a) in x.iter().enumerate() {
-                let (s, c) = sin_cos(a);
-                for (g, e) in [(got[2 * i], s), (got[2 * i + 1], c)] {
-                    assert!(
-                        g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()),
-                        "{x:?}"
-                    );
-                }
-            }
-        };
+    /// Four random or special angles per sample (a component of each
+    /// sample of the first 4096 from the specials, by its bits).
+    fn quads(seed: u64, n: usize) -> impl Iterator<Item = [f64; 4]> {
         let specials = [
             0.0,
             -0.0,
@@ -569,23 +431,73 @@ mod tests {
             8.2e5,
             1e-300,
         ];
-        let mut rng = crate::Rng::new(14);
-        for k in 0..100_000 {
-            let x: [f64; 4] = if k < 4096 {
+        let mut rng = crate::Rng::new(seed);
+        (0..n).map(move |k| {
+            if k < 4096 {
                 [0, 1, 2, 3].map(|j| specials[(k >> (3 * j)) % specials.len()])
             } else {
                 [0, 1, 2, 3].map(|j| {
                     let range = if j % 2 == 0 { 20.0 } else { 1e4 };
                     rng.uniform(-range, range)
                 })
-            };
-            check(x, super::sin_cos_4(x[0], x[1], x[2], x[3]));
+            }
+        })
+    }
+
+    /// `(s, c)` of each angle of `x` has the bits of `single` (or both NaN).
+    fn same_bits(x: [f64; 4], (s, c): ([f64; 4], [f64; 4]), single: fn(f64) -> (f64, f64)) {
+        for (i, &a) in x.iter().enumerate() {
+            let (es, ec) = single(a);
+            for (g, e) in [(s[i], es), (c[i], ec)] {
+                assert!(
+                    g.to_bits() == e.to_bits() || (g.is_nan() && e.is_nan()),
+                    "{x:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn fours_are_bit_identical_to_single_calls() {
+        for x in quads(14, 100_000) {
+            let v = super::sin_cos_4(x[0], x[1], x[2], x[3]);
+            let split = ([0, 2, 4, 6].map(|i| v[i]), [1, 3, 5, 7].map(|i| v[i]));
+            same_bits(x, split, sin_cos);
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2")
                 && x.iter().all(|a| a.abs() <= super::LIMIT)
             {
                 // SAFETY: AVX2 is present (checked just above).
-                check(x, unsafe { super::avx2::sin_cos_4(x[0], x[1], x[2], x[3]) });
+                let lanes = unsafe { super::avx2::unfused_4(x) };
+                same_bits(x, lanes, super::sin_cos_with::<false>);
+            }
+        }
+    }
+
+    /// The fused kernels (a build with FMA): lanes with the bits of the
+    /// scalar function, which keeps within 1 ulp of libm. Run on any CPU:
+    /// the scalar path fuses by `f64::mul_add`, the lanes where the CPU
+    /// has AVX2 and FMA.
+    #[test]
+    fn fused_kernels_are_one_ulp_and_the_same_in_lanes() {
+        let fused = super::sin_cos_with::<true>;
+        let mut rng = crate::Rng::new(17);
+        let (mut worst, mut changed) = (0, 0);
+        for _ in 0..200_000 {
+            let x = rng.uniform(-10.0, 10.0);
+            let (s, c) = fused(x);
+            worst = worst.max(ulps(s, x.sin())).max(ulps(c, x.cos()));
+            changed += usize::from((s, c) != super::sin_cos_with::<false>(x));
+        }
+        assert!(worst <= 1, "worst difference {worst} ulp");
+        // Fusing is real: the last bit moves on about 2 % of the angles.
+        assert!(changed > 1000, "{changed} of 200000 changed by fusing");
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            for x in quads(18, 50_000).filter(|x| x.iter().all(|a| a.abs() <= super::LIMIT)) {
+                // SAFETY: AVX2 and FMA are present (checked just above).
+                same_bits(x, unsafe { super::avx2::fused_4(x) }, fused);
             }
         }
     }

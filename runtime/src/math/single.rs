@@ -37,7 +37,7 @@ const C3: f32 = 2.443_315_7e-5;
 pub fn sin_cos_f32(x: f32) -> (f32, f32) {
     if x.is_nan() || x.abs() > LIMIT {
         if x.is_finite() {
-            let (s, c) = super::sin_cos(f64::from(x));
+            let (s, c) = super::sin_cos_unfused(f64::from(x));
             return (s as f32, c as f32);
         }
         return (f32::NAN, f32::NAN);
