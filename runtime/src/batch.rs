@@ -336,12 +336,24 @@ impl<const L: usize> Lanes<f64, L> {
 }
 
 impl<const L: usize> Lanes<f32, L> {
-    /// `(sin x, cos x)` lane by lane with [`crate::math::sin_cos_f32`].
+    /// `(sin x, cos x)` lane by lane, four lanes per
+    /// [`crate::math::sin_cos_f32_4`] call (SSE2 on x86-64) and the rest by
+    /// [`crate::math::sin_cos_f32`]: the bits of `sin_cos_f32` on each lane.
     #[inline(always)]
     pub fn sin_cos(self) -> (Lanes<f32, L>, Lanes<f32, L>) {
         let (mut s, mut c) = ([0.0; L], [0.0; L]);
-        for (k, &x) in self.0.iter().enumerate() {
-            (s[k], c[k]) = crate::math::sin_cos_f32(x);
+        let x = &self.0;
+        let mut i = 0;
+        while i + 4 <= L {
+            let r = crate::math::sin_cos_f32_4(x[i], x[i + 1], x[i + 2], x[i + 3]);
+            for k in 0..4 {
+                (s[i + k], c[i + k]) = (r[2 * k], r[2 * k + 1]);
+            }
+            i += 4;
+        }
+        while i < L {
+            (s[i], c[i]) = crate::math::sin_cos_f32(x[i]);
+            i += 1;
         }
         (Lanes(s), Lanes(c))
     }
@@ -474,8 +486,13 @@ mod tests {
     fn sin_cos_lanes_are_the_scalar_bits() {
         fn check<const L: usize>() {
             let mut rng = crate::Rng::new(L as u64);
-            for _ in 0..500 {
-                let x: [f64; L] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+            for n in 0..500 {
+                let mut x: [f64; L] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+                // Now and then a lane past the kernels' limits (f64 8.2e5,
+                // f32 8192 rad): its group takes the fallback.
+                if n % 50 == 0 {
+                    x[n % L] = if n % 100 == 0 { 1e6 } else { -9e3 };
+                }
                 let (s, c) = Lanes(x).sin_cos();
                 for k in 0..L {
                     let (ws, wc) = crate::math::sin_cos(x[k]);
@@ -487,7 +504,11 @@ mod tests {
                 let x32 = x.map(|v| v as f32);
                 let (s, c) = Lanes(x32).sin_cos();
                 for k in 0..L {
-                    assert_eq!((s.0[k], c.0[k]), crate::math::sin_cos_f32(x32[k]));
+                    let (ws, wc) = crate::math::sin_cos_f32(x32[k]);
+                    assert_eq!(
+                        (s.0[k].to_bits(), c.0[k].to_bits()),
+                        (ws.to_bits(), wc.to_bits())
+                    );
                 }
             }
         }

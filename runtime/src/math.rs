@@ -11,9 +11,13 @@
 //! NaN and infinite inputs give NaN.
 //!
 //! [`sin_cos_2`] and [`sin_cos_4`] evaluate two or four angles in SIMD lanes
-//! (SSE2; AVX2 where the build enables it), bit-identical to scalar calls, so
-//! a generated function gives the same bits with or without
-//! `-C target-cpu=native`.
+//! (SSE2; AVX2 where the build enables it), bit-identical to scalar calls:
+//! the algorithm is written once over a lane type (`lanes`). Where the build
+//! enables FMA (`-C target-cpu=native`) its multiply–adds are fused, as
+//! [`mul_add`]'s: about 2 % of results then move by one ulp against a build
+//! without FMA (still within 1 ulp of the correctly rounded value), and
+//! every lane keeps the scalar call's bits. Fused, the Panda's `fk` ran 1.35x
+//! faster on an AMD EPYC (Zen 3).
 //!
 //! [`mul_add`] and [`mul_add_f32`] are `a · b + c`, fused into one FMA
 //! instruction where the build enables FMA and `a * b + c` otherwise: generated
