@@ -39,11 +39,59 @@ pub trait LaneLayout: Copy {
     /// Writes the sample in lane `k` to `out` (zeros for a lane past the
     /// last).
     fn lane(&self, k: usize, out: &mut Self::Sample);
+    /// Writes lane `k` to the sample at `out` plus `k · stride` bytes, for
+    /// every lane: a whole chunk of consecutive samples at once.
+    ///
+    /// # Safety
+    ///
+    /// Each of the `LANES` places must be valid for writing a sample.
+    unsafe fn scatter(&self, out: *mut Self::Sample, stride: usize) {
+        for k in 0..Self::LANES {
+            // SAFETY: by the caller.
+            self.lane(k, unsafe { &mut *out.byte_add(k * stride) });
+        }
+    }
+    /// [`scatter`](Self::scatter) of each `xs[i]` to `out.add(i)`: values
+    /// that lie one after another, written to places that do too in each
+    /// sample (the entries of a vector or of a matrix), where a lane type
+    /// can move them in blocks.
+    ///
+    /// # Safety
+    ///
+    /// As `scatter`, for the `xs.len()` consecutive places of each lane.
+    unsafe fn scatter_run(xs: &[Self], out: *mut Self::Sample, stride: usize) {
+        for (i, x) in xs.iter().enumerate() {
+            // SAFETY: by the caller.
+            unsafe { x.scatter(out.add(i), stride) };
+        }
+    }
+    /// Fills lane `k` from the sample at `src` plus `k · stride` bytes, for
+    /// every lane: [`gather`](Self::gather) of a whole chunk.
+    ///
+    /// # Safety
+    ///
+    /// Each of the `LANES` places must be valid for reading a sample.
+    unsafe fn gather_whole(&mut self, src: *const Self::Sample, stride: usize) {
+        // SAFETY: by the caller (the references live for this call only).
+        self.gather(|k| unsafe { &*src.byte_add(k * stride) });
+    }
+    /// [`gather_whole`](Self::gather_whole) of each `xs[i]` from
+    /// `src.add(i)`, as [`scatter_run`](Self::scatter_run).
+    ///
+    /// # Safety
+    ///
+    /// As `gather_whole`, for the `xs.len()` consecutive places of each lane.
+    unsafe fn gather_run(xs: &mut [Self], src: *const Self::Sample, stride: usize) {
+        for (i, x) in xs.iter_mut().enumerate() {
+            // SAFETY: by the caller.
+            unsafe { x.gather_whole(src.add(i), stride) };
+        }
+    }
 }
 
 /// `[T; L]`: one number in `L` lanes.
 macro_rules! float_lanes {
-    ($t:ty) => {
+    ($t:ty, $run:ident) => {
         impl<const L: usize> LaneLayout for [$t; L] {
             const LANES: usize = L;
             type Sample = $t;
@@ -71,12 +119,140 @@ macro_rules! float_lanes {
                     None => 0.0,
                 };
             }
+            #[inline(always)]
+            unsafe fn scatter_run(xs: &[Self], out: *mut $t, stride: usize) {
+                // SAFETY: by the caller; `xs` is only read.
+                unsafe {
+                    $run(
+                        xs.as_ptr().cast_mut(),
+                        xs.len(),
+                        out,
+                        stride,
+                        Direction::Scatter,
+                    )
+                }
+            }
+            #[inline(always)]
+            unsafe fn gather_run(xs: &mut [Self], src: *const $t, stride: usize) {
+                // SAFETY: by the caller; `src` is only read.
+                unsafe {
+                    $run(
+                        xs.as_mut_ptr(),
+                        xs.len(),
+                        src.cast_mut(),
+                        stride,
+                        Direction::Gather,
+                    )
+                }
+            }
         }
     };
 }
 
-float_lanes!(f64);
-float_lanes!(f32);
+float_lanes!(f64, transpose_f64);
+float_lanes!(f32, transpose_scalar);
+
+/// Which way a run of lane-layout values and their samples' places move.
+#[derive(Clone, Copy, PartialEq)]
+enum Direction {
+    /// Lanes to samples.
+    Scatter,
+    /// Samples to lanes (the values are written through their pointer).
+    Gather,
+}
+
+/// Moves lane `k` of the `n` values at `xs` to (`Scatter`) or from
+/// (`Gather`) the number at `p` plus `k · stride` bytes plus `i` numbers,
+/// one number at a time.
+///
+/// # Safety
+///
+/// `xs .. xs + n` and those places valid for the direction's reads and
+/// writes (the side read is not written).
+#[inline(always)]
+unsafe fn transpose_scalar<T: Copy, const L: usize>(
+    xs: *mut [T; L],
+    n: usize,
+    p: *mut T,
+    stride: usize,
+    dir: Direction,
+) {
+    let base = xs;
+    for i in 0..n {
+        for k in 0..L {
+            // SAFETY: by the caller.
+            unsafe {
+                let place = p.byte_add(k * stride).add(i);
+                let lane = base.add(i).cast::<T>().add(k);
+                match dir {
+                    Direction::Scatter => *place = *lane,
+                    Direction::Gather => *lane = *place,
+                }
+            }
+        }
+    }
+}
+
+/// [`transpose_scalar`] for `f64`: with AVX enabled and `L` a multiple of
+/// four, blocks of four values by four lanes through a 4 × 4 transposition
+/// in registers (four loads, eight shuffles, four stores instead of sixteen
+/// loads and sixteen stores); the rest one at a time.
+///
+/// # Safety
+///
+/// As [`transpose_scalar`].
+#[inline(always)]
+unsafe fn transpose_f64<const L: usize>(
+    xs: *mut [f64; L],
+    n: usize,
+    p: *mut f64,
+    stride: usize,
+    dir: Direction,
+) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+    if L.is_multiple_of(4) {
+        use core::arch::x86_64::*;
+        let base = xs.cast::<f64>();
+        let blocks = n / 4;
+        for b in 0..blocks {
+            let i = 4 * b;
+            for h in 0..L / 4 {
+                // SAFETY: by the caller (AVX by the `cfg`): rows i .. i + 4
+                // of `xs`, lanes 4h .. 4h + 4, and entries i .. i + 4 of
+                // those lanes' samples.
+                unsafe {
+                    let lanes = |j: usize| base.add((i + j) * L + 4 * h);
+                    let place = |k: usize| p.byte_add((4 * h + k) * stride).add(i);
+                    let load = |j| match dir {
+                        Direction::Scatter => _mm256_loadu_pd(lanes(j)),
+                        Direction::Gather => _mm256_loadu_pd(place(j)),
+                    };
+                    let (r0, r1, r2, r3) = (load(0), load(1), load(2), load(3));
+                    let (t0, t1) = (_mm256_unpacklo_pd(r0, r1), _mm256_unpackhi_pd(r0, r1));
+                    let (t2, t3) = (_mm256_unpacklo_pd(r2, r3), _mm256_unpackhi_pd(r2, r3));
+                    let c = [
+                        _mm256_permute2f128_pd::<0x20>(t0, t2),
+                        _mm256_permute2f128_pd::<0x20>(t1, t3),
+                        _mm256_permute2f128_pd::<0x31>(t0, t2),
+                        _mm256_permute2f128_pd::<0x31>(t1, t3),
+                    ];
+                    for (j, v) in c.into_iter().enumerate() {
+                        match dir {
+                            Direction::Scatter => _mm256_storeu_pd(place(j), v),
+                            Direction::Gather => _mm256_storeu_pd(lanes(j), v),
+                        }
+                    }
+                }
+            }
+        }
+        let done = 4 * blocks;
+        // SAFETY: by the caller, for the rest of the run.
+        unsafe { transpose_scalar(xs.add(done), n - done, p.add(done), stride, dir) };
+        return;
+    }
+    // SAFETY: by the caller.
+    unsafe { transpose_scalar(xs, n, p, stride, dir) }
+}
 
 /// [`Lanes`](crate::batch::Lanes): one number in `L` lanes, as `[T; L]` (the
 /// arguments and results of a `scalar = generic` function instantiated
@@ -104,6 +280,26 @@ macro_rules! lanes_lanes {
             #[inline(always)]
             fn lane(&self, k: usize, out: &mut $t) {
                 <[$t; L] as LaneLayout>::lane(&self.0, k, out);
+            }
+            #[inline(always)]
+            unsafe fn scatter_run(xs: &[Self], out: *mut $t, stride: usize) {
+                // SAFETY: `Lanes` is `repr(transparent)` over `[T; L]`; the
+                // rest by the caller.
+                unsafe {
+                    let xs = core::slice::from_raw_parts(xs.as_ptr().cast::<[$t; L]>(), xs.len());
+                    <[$t; L] as LaneLayout>::scatter_run(xs, out, stride)
+                }
+            }
+            #[inline(always)]
+            unsafe fn gather_run(xs: &mut [Self], src: *const $t, stride: usize) {
+                // SAFETY: as in `scatter_run`.
+                unsafe {
+                    let xs = core::slice::from_raw_parts_mut(
+                        xs.as_mut_ptr().cast::<[$t; L]>(),
+                        xs.len(),
+                    );
+                    <[$t; L] as LaneLayout>::gather_run(xs, src, stride)
+                }
             }
         }
     };
@@ -139,6 +335,34 @@ impl<X: LaneLayout, const N: usize> LaneLayout for [X; N] {
             x.lane(k, o);
         }
     }
+    #[inline(always)]
+    unsafe fn scatter(&self, out: *mut Self::Sample, stride: usize) {
+        // SAFETY: the entries of the array and of its samples lie one after
+        // another; the rest by the caller.
+        unsafe { X::scatter_run(self, out.cast(), stride) }
+    }
+    #[inline(always)]
+    unsafe fn scatter_run(xs: &[Self], out: *mut Self::Sample, stride: usize) {
+        // SAFETY: a run of arrays is a run of their entries, on both sides
+        // (arrays have no padding between entries); the rest by the caller.
+        unsafe {
+            let flat = core::slice::from_raw_parts(xs.as_ptr().cast::<X>(), xs.len() * N);
+            X::scatter_run(flat, out.cast(), stride)
+        }
+    }
+    #[inline(always)]
+    unsafe fn gather_whole(&mut self, src: *const Self::Sample, stride: usize) {
+        // SAFETY: as in `scatter`.
+        unsafe { X::gather_run(self, src.cast(), stride) }
+    }
+    #[inline(always)]
+    unsafe fn gather_run(xs: &mut [Self], src: *const Self::Sample, stride: usize) {
+        // SAFETY: as in `scatter_run`.
+        unsafe {
+            let flat = core::slice::from_raw_parts_mut(xs.as_mut_ptr().cast::<X>(), xs.len() * N);
+            X::gather_run(flat, src.cast(), stride)
+        }
+    }
 }
 
 /// Tuples of lane-layout values with the same number of lanes (a mismatch
@@ -169,6 +393,17 @@ macro_rules! tuple_lanes {
             #[inline(always)]
             fn lane(&self, k: usize, out: &mut Self::Sample) {
                 $(self.$i.lane(k, &mut out.$i);)+
+            }
+            #[inline(always)]
+            unsafe fn scatter(&self, out: *mut Self::Sample, stride: usize) {
+                // SAFETY: each element's place in each sample, with the
+                // samples' stride; the rest by the caller.
+                unsafe { $(self.$i.scatter(&raw mut (*out).$i, stride);)+ }
+            }
+            #[inline(always)]
+            unsafe fn gather_whole(&mut self, src: *const Self::Sample, stride: usize) {
+                // SAFETY: as in `scatter`.
+                unsafe { $(self.$i.gather_whole(&raw const (*src).$i, stride);)+ }
             }
         }
     };
@@ -231,8 +466,9 @@ impl core::error::Error for LengthMismatch {}
 fn gather_from<A: LaneLayout>(s: &[A::Sample], start: usize) -> Option<A> {
     let mut lanes = A::zeros();
     match s.get(start..start.saturating_add(A::LANES)) {
-        // A whole chunk: indices known to be in range once unrolled.
-        Some(chunk) => lanes.gather(move |k| &chunk[k]),
+        // A whole chunk: `L` samples one after another.
+        // SAFETY: `chunk` holds `L` samples, `size_of` apart.
+        Some(chunk) => unsafe { lanes.gather_whole(chunk.as_ptr(), size_of::<A::Sample>()) },
         None => {
             let last = s.len().checked_sub(1)?;
             lanes.gather(move |k| &s[(start + k).min(last)]);
@@ -324,10 +560,8 @@ where
         };
         let result = f.call(&args);
         if chunk.len() == lanes {
-            // A whole chunk: a loop of known length, unrolled.
-            for k in 0..lanes {
-                result.lane(k, &mut chunk[k]);
-            }
+            // SAFETY: `chunk` holds `L` samples, `size_of` apart.
+            unsafe { result.scatter(chunk.as_mut_ptr(), size_of::<Output<F, Args>>()) };
         } else {
             for (k, o) in chunk.iter_mut().enumerate() {
                 result.lane(k, o);
@@ -487,6 +721,78 @@ mod tests {
             #[cfg(feature = "parallel")]
             assert_eq!(par_map(kernel_batch, (&a, &b)).unwrap(), want);
         }
+    }
+
+    /// A kernel whose arguments and results move in blocks where the lane
+    /// type can (`f64` with AVX, 4 and 8 lanes: vectors of 7, 5 and 9
+    /// entries, a 6 × 7 matrix, a bare number, inside a tuple), and its
+    /// scalar form.
+    macro_rules! wide_kernels {
+        ($t:ty, $batch:ident, $scalar:ident) => {
+            #[allow(clippy::type_complexity)]
+            fn $batch<const L: usize>(
+                q: &[[$t; L]; 7],
+                w: &[[$t; L]; 5],
+            ) -> ([[$t; L]; 9], [[[$t; L]; 7]; 6], [$t; L]) {
+                let mut v = [[0.0; L]; 9];
+                let mut m = [[[0.0; L]; 7]; 6];
+                let mut total = [0.0; L];
+                for k in 0..L {
+                    let (qk, wk) = (q.map(|x| x[k]), w.map(|x| x[k]));
+                    let (a, b, c) = $scalar(&qk, &wk);
+                    for i in 0..9 {
+                        v[i][k] = a[i];
+                    }
+                    for (r, row) in b.iter().enumerate() {
+                        for (j, x) in row.iter().enumerate() {
+                            m[r][j][k] = *x;
+                        }
+                    }
+                    total[k] = c;
+                }
+                (v, m, total)
+            }
+
+            #[allow(clippy::type_complexity)]
+            fn $scalar(q: &[$t; 7], w: &[$t; 5]) -> ([$t; 9], [[$t; 7]; 6], $t) {
+                let v = core::array::from_fn(|i| 2.0 * q[i % 7] + w[i % 5]);
+                let m =
+                    core::array::from_fn(|r| core::array::from_fn(|c| q[c] * w[r % 5] + r as $t));
+                (v, m, q.iter().sum::<$t>() - w[4])
+            }
+        };
+    }
+    wide_kernels!(f64, wide_batch, wide);
+    wide_kernels!(f32, wide_batch_f32, wide_f32);
+
+    /// Whole chunks and a short last one, for 4 and 8 lanes of `f64` and
+    /// `f32`: every sample's result is the scalar function's.
+    #[test]
+    fn block_moves_give_the_scalar_results() {
+        fn check<const L: usize>() {
+            let mut rng = crate::Rng::new(40 + L as u64);
+            for n in [L, 3 * L + 1, 5 * L - 1] {
+                let q: Vec<[f64; 7]> = (0..n)
+                    .map(|_| core::array::from_fn(|_| rng.uniform(-3.0, 3.0)))
+                    .collect();
+                let w: Vec<[f64; 5]> = (0..n)
+                    .map(|_| core::array::from_fn(|_| rng.uniform(-3.0, 3.0)))
+                    .collect();
+                let want: Vec<_> = q.iter().zip(&w).map(|(q, w)| wide(q, w)).collect();
+                let mut out = vec![([0.0; 9], [[0.0; 7]; 6], 0.0); n];
+                run(wide_batch::<L>, (&q, &w), &mut out).unwrap();
+                assert_eq!(out, want, "{L} lanes, {n} samples");
+                let q32: Vec<[f32; 7]> = q.iter().map(|s| s.map(|x| x as f32)).collect();
+                let w32: Vec<[f32; 5]> = w.iter().map(|s| s.map(|x| x as f32)).collect();
+                let want: Vec<_> = q32.iter().zip(&w32).map(|(q, w)| wide_f32(q, w)).collect();
+                let mut out = vec![([0.0; 9], [[0.0; 7]; 6], 0.0); n];
+                run(wide_batch_f32::<L>, (&q32, &w32), &mut out).unwrap();
+                assert_eq!(out, want, "f32, {L} lanes, {n} samples");
+            }
+        }
+        check::<4>();
+        check::<8>();
+        check::<3>();
     }
 
     #[cfg(feature = "parallel")]
