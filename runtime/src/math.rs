@@ -89,29 +89,41 @@ fn sin_cos_unfused(x: f64) -> (f64, f64) {
 }
 
 /// `(sin a, cos a, sin b, cos b)`: two [`sin_cos`] evaluated together in one
-/// pair of SIMD lanes (SSE2, part of every x86-64 CPU), bit-identical to two
-/// scalar calls. Generated code uses it for a rest of two angles (see
-/// [`sin_cos_4`]).
+/// pair of SIMD lanes (SSE2, part of every x86-64 CPU; with AVX2 enabled at
+/// compile time, the four-lane kernel of [`sin_cos_4`] with each angle
+/// twice, which inlines where the SSE2 one does not), bit-identical to two
+/// scalar calls. Generated code uses it for a rest of two angles.
 #[inline]
 pub fn sin_cos_2(a: f64, b: f64) -> (f64, f64, f64, f64) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if a.abs() <= LIMIT && b.abs() <= LIMIT {
-            use core::arch::x86_64::{_mm_set_pd, _mm_storeu_pd};
-            let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
-            // SAFETY: SSE2 is part of the x86-64 baseline (FMA, where
-            // `FUSED`, enabled for the build); two-element arrays hold one
-            // register each.
-            unsafe {
-                let (vs, vc) = lanes::sin_cos(lanes::Sse2::<FUSED>(_mm_set_pd(b, a)));
-                _mm_storeu_pd(s.as_mut_ptr(), vs.0);
-                _mm_storeu_pd(c.as_mut_ptr(), vc.0);
-            }
+    if a.abs() <= LIMIT && b.abs() <= LIMIT {
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+        {
+            // SAFETY: AVX2 (and FMA where `FUSED`) is enabled for the whole
+            // build (the `cfg` above).
+            let (s, c) = unsafe { avx2::sin_cos_4::<FUSED>([a, b, a, b]) };
             return (s[0], c[0], s[1], c[1]);
         }
+        #[cfg(all(target_arch = "x86_64", not(target_feature = "avx2")))]
+        return sin_cos_2_sse2(a, b);
     }
     let ((sa, ca), (sb, cb)) = (sin_cos(a), sin_cos(b));
     (sa, ca, sb, cb)
+}
+
+/// [`sin_cos_2`] in one SSE2 register, for angles within the limit.
+#[cfg(all(target_arch = "x86_64", any(test, not(target_feature = "avx2"))))]
+#[inline]
+fn sin_cos_2_sse2(a: f64, b: f64) -> (f64, f64, f64, f64) {
+    use core::arch::x86_64::{_mm_set_pd, _mm_storeu_pd};
+    let (mut s, mut c) = ([0.0; 2], [0.0; 2]);
+    // SAFETY: SSE2 is part of the x86-64 baseline (FMA, where `FUSED`,
+    // enabled for the build); two-element arrays hold one register each.
+    unsafe {
+        let (vs, vc) = lanes::sin_cos(lanes::Sse2::<FUSED>(_mm_set_pd(b, a)));
+        _mm_storeu_pd(s.as_mut_ptr(), vs.0);
+        _mm_storeu_pd(c.as_mut_ptr(), vc.0);
+    }
+    (s[0], c[0], s[1], c[1])
 }
 
 /// `[sin a, cos a, sin b, cos b, sin c, cos c, sin d, cos d]`: four
@@ -411,13 +423,20 @@ mod tests {
             } else {
                 (rng.uniform(-20.0, 20.0), rng.uniform(-1e4, 1e4))
             };
-            let (sa, ca, sb, cb) = super::sin_cos_2(a, b);
             let ((ea, fa), (eb, fb)) = (sin_cos(a), sin_cos(b));
-            for (x, y) in [(sa, ea), (ca, fa), (sb, eb), (cb, fb)] {
-                assert!(
-                    x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()),
-                    "{a} {b}"
-                );
+            let mut pairs = vec![super::sin_cos_2(a, b)];
+            #[cfg(target_arch = "x86_64")]
+            if a.abs() <= super::LIMIT && b.abs() <= super::LIMIT {
+                // The SSE2 lanes, whichever path `sin_cos_2` took.
+                pairs.push(super::sin_cos_2_sse2(a, b));
+            }
+            for (sa, ca, sb, cb) in pairs {
+                for (x, y) in [(sa, ea), (ca, fa), (sb, eb), (cb, fb)] {
+                    assert!(
+                        x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()),
+                        "{a} {b}"
+                    );
+                }
             }
         }
     }

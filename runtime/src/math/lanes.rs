@@ -130,12 +130,15 @@ mod x86 {
 
     /// Two `f64` in an SSE2 register. `FUSED` only where the build enables
     /// FMA (the public functions' choice), so its intrinsics are available.
+    /// Without AVX2 only: with it, pairs take the four-lane kernel.
     #[derive(Clone, Copy)]
+    #[cfg(any(test, not(target_feature = "avx2")))]
     pub(in crate::math) struct Sse2<const FUSED: bool>(pub(in crate::math) __m128d);
 
     // SAFETY (every method): SSE2 is part of the x86-64 baseline, and FMA is
     // enabled for the build wherever `FUSED` is set (above); the intrinsics
     // compute on registers only.
+    #[cfg(any(test, not(target_feature = "avx2")))]
     impl<const FUSED: bool> Lane for Sse2<FUSED> {
         #[inline(always)]
         fn splat(v: f64) -> Self {
