@@ -35,6 +35,7 @@
 mod lanes;
 mod single;
 
+pub(crate) use single::sin_cos_f32_8;
 pub use single::{sin_cos_f32, sin_cos_f32_4};
 
 const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;

@@ -42,21 +42,8 @@ pub fn sin_cos_f32(x: f32) -> (f32, f32) {
         }
         return (f32::NAN, f32::NAN);
     }
-    let shifted = x * TWO_OVER_PI + ROUND;
-    let quadrant = shifted.to_bits();
-    let k = shifted - ROUND;
-    let r = ((x - k * P1) - k * P2) - k * P3;
-    let z = r * r;
-    let sin = r + (z * r) * (S1 + z * (S2 + z * S3));
-    let cos = (1.0 - 0.5 * z) + (z * z) * (C1 + z * (C2 + z * C3));
-    let (a, b) = if quadrant & 1 == 0 {
-        (sin, cos)
-    } else {
-        (cos, sin)
-    };
-    let sin = f32::from_bits(a.to_bits() ^ ((quadrant & 2) << 30));
-    let cos = f32::from_bits(b.to_bits() ^ ((quadrant.wrapping_add(1) & 2) << 30));
-    (sin, cos)
+    let (s, c) = kernel(Scalar(x));
+    (s.0, c.0)
 }
 
 /// `[sin a, cos a, sin b, cos b, sin c, cos c, sin d, cos d]`: four
@@ -74,79 +61,226 @@ pub fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
     #[cfg(target_arch = "x86_64")]
     {
         if a.abs() <= LIMIT && b.abs() <= LIMIT && c.abs() <= LIMIT && d.abs() <= LIMIT {
-            // SAFETY: SSE2 is part of the x86-64 baseline; the function only
-            // computes on registers.
-            return unsafe { sse2::sin_cos_f32_4(a, b, c, d) };
+            use core::arch::x86_64::{_mm_set_ps, _mm_storeu_ps, _mm_unpackhi_ps, _mm_unpacklo_ps};
+            let mut out = [0.0; 8];
+            // SAFETY: SSE2 is part of the x86-64 baseline; eight elements
+            // hold exactly two __m128 (sine and cosine interleaved).
+            unsafe {
+                let (s, c) = kernel(Sse(_mm_set_ps(d, c, b, a)));
+                _mm_storeu_ps(out.as_mut_ptr(), _mm_unpacklo_ps(s.0, c.0));
+                _mm_storeu_ps(out.as_mut_ptr().add(4), _mm_unpackhi_ps(s.0, c.0));
+            }
+            return out;
         }
     }
     let [(sa, ca), (sb, cb), (sc, cc), (sd, cd)] = [a, b, c, d].map(sin_cos_f32);
     [sa, ca, sb, cb, sc, cc, sd, cd]
 }
 
+/// `(sin, cos)` of eight angles as two arrays, each lane the bits of
+/// [`sin_cos_f32`]: one AVX register where the build enables AVX2 and every
+/// angle is within the limit, else two [`sin_cos_f32_4`].
+#[inline]
+pub(crate) fn sin_cos_f32_8(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        if x.iter().all(|a| a.abs() <= LIMIT) {
+            // SAFETY: AVX2 is enabled for the whole build (the `cfg` above).
+            return unsafe { x86::sin_cos_f32_8(x) };
+        }
+    }
+    let (mut s, mut c) = ([0.0; 8], [0.0; 8]);
+    for h in 0..2 {
+        let v = sin_cos_f32_4(x[4 * h], x[4 * h + 1], x[4 * h + 2], x[4 * h + 3]);
+        for k in 0..4 {
+            (s[4 * h + k], c[4 * h + k]) = (v[2 * k], v[2 * k + 1]);
+        }
+    }
+    (s, c)
+}
+
+/// One `f32` or a SIMD register of them: what the algorithm uses. Only
+/// `+`, `−` and `×`, never fused.
+trait Lane: Copy {
+    /// `v` in every lane.
+    fn splat(v: f32) -> Self;
+    fn add(self, b: Self) -> Self;
+    fn sub(self, b: Self) -> Self;
+    fn mul(self, b: Self) -> Self;
+    /// `(sin x, cos x)` from `sin r`, `cos r` and `shifted`, whose low bits
+    /// hold the quadrant: swapped where odd, signs flipped by bit 1 of `q`
+    /// and of `q + 1`.
+    fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self);
+}
+
+/// The reduction and Cephes' kernels lane by lane, for angles within the
+/// limit: the one place the algorithm is written.
+#[inline(always)]
+fn kernel<V: Lane>(x: V) -> (V, V) {
+    let k_ = V::splat;
+    let shifted = x.mul(k_(TWO_OVER_PI)).add(k_(ROUND));
+    let k = shifted.sub(k_(ROUND));
+    let r = x.sub(k.mul(k_(P1))).sub(k.mul(k_(P2))).sub(k.mul(k_(P3)));
+    let z = r.mul(r);
+    // a + z·(b + z·c).
+    let poly = |a: f32, b: f32, c: f32| k_(a).add(z.mul(k_(b).add(z.mul(k_(c)))));
+    let sin = r.add(z.mul(r).mul(poly(S1, S2, S3)));
+    let cos = k_(1.0)
+        .sub(k_(0.5).mul(z))
+        .add(z.mul(z).mul(poly(C1, C2, C3)));
+    V::quadrant(shifted, sin, cos)
+}
+
+/// One `f32`.
+#[derive(Clone, Copy)]
+struct Scalar(f32);
+
+impl Lane for Scalar {
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        Scalar(v)
+    }
+    #[inline(always)]
+    fn add(self, b: Self) -> Self {
+        Scalar(self.0 + b.0)
+    }
+    #[inline(always)]
+    fn sub(self, b: Self) -> Self {
+        Scalar(self.0 - b.0)
+    }
+    #[inline(always)]
+    fn mul(self, b: Self) -> Self {
+        Scalar(self.0 * b.0)
+    }
+    #[inline(always)]
+    fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
+        let q = shifted.0.to_bits();
+        let (a, b) = if q & 1 == 0 { (sin, cos) } else { (cos, sin) };
+        let sin = f32::from_bits(a.0.to_bits() ^ ((q & 2) << 30));
+        let cos = f32::from_bits(b.0.to_bits() ^ ((q.wrapping_add(1) & 2) << 30));
+        (Scalar(sin), Scalar(cos))
+    }
+}
+
 #[cfg(target_arch = "x86_64")]
-mod sse2 {
+use x86::*;
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::Lane;
     use core::arch::x86_64::*;
 
-    /// Lane-wise the exact arithmetic of [`super::sin_cos_f32`] (same
-    /// constants, same order) on four angles within the limit.
-    #[inline]
-    #[target_feature(enable = "sse2")]
-    pub(super) fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
-        let x = _mm_set_ps(d, c, b, a);
-        let splat = |v: f32| _mm_set1_ps(v);
-        let shifted = _mm_add_ps(
-            _mm_mul_ps(x, splat(super::TWO_OVER_PI)),
-            splat(super::ROUND),
-        );
-        let quadrant = _mm_castps_si128(shifted);
-        let k = _mm_sub_ps(shifted, splat(super::ROUND));
-        let r = _mm_sub_ps(
-            _mm_sub_ps(
-                _mm_sub_ps(x, _mm_mul_ps(k, splat(super::P1))),
-                _mm_mul_ps(k, splat(super::P2)),
-            ),
-            _mm_mul_ps(k, splat(super::P3)),
-        );
-        let z = _mm_mul_ps(r, r);
-        // a + z·(b + z·c), as the scalar kernel's polynomials.
-        let poly = |a: f32, b: f32, c: f32| {
-            _mm_add_ps(
-                splat(a),
-                _mm_mul_ps(z, _mm_add_ps(splat(b), _mm_mul_ps(z, splat(c)))),
-            )
-        };
-        let sin = _mm_add_ps(
-            r,
-            _mm_mul_ps(_mm_mul_ps(z, r), poly(super::S1, super::S2, super::S3)),
-        );
-        let cos = _mm_add_ps(
-            _mm_sub_ps(splat(1.0), _mm_mul_ps(splat(0.5), z)),
-            _mm_mul_ps(_mm_mul_ps(z, z), poly(super::C1, super::C2, super::C3)),
-        );
-        // Quadrant: swap where odd, flip signs by bits 1 of q and q + 1.
-        let one = _mm_set1_epi32(1);
-        let odd = _mm_castsi128_ps(_mm_sub_epi32(
-            _mm_setzero_si128(),
-            _mm_and_si128(quadrant, one),
-        ));
-        let s_out = _mm_or_ps(_mm_andnot_ps(odd, sin), _mm_and_ps(odd, cos));
-        let c_out = _mm_or_ps(_mm_andnot_ps(odd, cos), _mm_and_ps(odd, sin));
-        let two = _mm_set1_epi32(2);
-        let s_sign = _mm_castsi128_ps(_mm_slli_epi32(_mm_and_si128(quadrant, two), 30));
-        let c_sign = _mm_castsi128_ps(_mm_slli_epi32(
-            _mm_and_si128(_mm_add_epi32(quadrant, one), two),
-            30,
-        ));
-        let s_out = _mm_xor_ps(s_out, s_sign);
-        let c_out = _mm_xor_ps(c_out, c_sign);
-        let mut out = [0.0; 8];
-        // SAFETY: eight elements hold exactly two __m128 (sine and cosine
-        // interleaved by the unpacks).
-        unsafe {
-            _mm_storeu_ps(out.as_mut_ptr(), _mm_unpacklo_ps(s_out, c_out));
-            _mm_storeu_ps(out.as_mut_ptr().add(4), _mm_unpackhi_ps(s_out, c_out));
+    /// Four `f32` in an SSE2 register.
+    #[derive(Clone, Copy)]
+    pub(super) struct Sse(pub(super) __m128);
+
+    // SAFETY (every method): SSE2 is part of the x86-64 baseline; the
+    // intrinsics compute on registers only.
+    impl Lane for Sse {
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            Sse(unsafe { _mm_set1_ps(v) })
         }
-        out
+        #[inline(always)]
+        fn add(self, b: Self) -> Self {
+            Sse(unsafe { _mm_add_ps(self.0, b.0) })
+        }
+        #[inline(always)]
+        fn sub(self, b: Self) -> Self {
+            Sse(unsafe { _mm_sub_ps(self.0, b.0) })
+        }
+        #[inline(always)]
+        fn mul(self, b: Self) -> Self {
+            Sse(unsafe { _mm_mul_ps(self.0, b.0) })
+        }
+        #[inline(always)]
+        fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
+            unsafe {
+                let q = _mm_castps_si128(shifted.0);
+                let one = _mm_set1_epi32(1);
+                // All ones where odd (SSE2 has no blend).
+                let odd =
+                    _mm_castsi128_ps(_mm_sub_epi32(_mm_setzero_si128(), _mm_and_si128(q, one)));
+                let s = _mm_or_ps(_mm_andnot_ps(odd, sin.0), _mm_and_ps(odd, cos.0));
+                let c = _mm_or_ps(_mm_andnot_ps(odd, cos.0), _mm_and_ps(odd, sin.0));
+                let two = _mm_set1_epi32(2);
+                let sign = |q| _mm_castsi128_ps(_mm_slli_epi32(_mm_and_si128(q, two), 30));
+                let (s_sign, c_sign) = (sign(q), sign(_mm_add_epi32(q, one)));
+                (Sse(_mm_xor_ps(s, s_sign)), Sse(_mm_xor_ps(c, c_sign)))
+            }
+        }
+    }
+
+    /// Eight `f32` in an AVX register; built only where AVX2 is enabled.
+    #[derive(Clone, Copy)]
+    #[cfg(any(test, target_feature = "avx2"))]
+    pub(super) struct Avx(pub(super) __m256);
+
+    // SAFETY (every method): an `Avx` exists only where AVX2 is enabled
+    // (the type's contract); the intrinsics compute on registers only.
+    #[cfg(any(test, target_feature = "avx2"))]
+    impl Lane for Avx {
+        #[inline(always)]
+        fn splat(v: f32) -> Self {
+            Avx(unsafe { _mm256_set1_ps(v) })
+        }
+        #[inline(always)]
+        fn add(self, b: Self) -> Self {
+            Avx(unsafe { _mm256_add_ps(self.0, b.0) })
+        }
+        #[inline(always)]
+        fn sub(self, b: Self) -> Self {
+            Avx(unsafe { _mm256_sub_ps(self.0, b.0) })
+        }
+        #[inline(always)]
+        fn mul(self, b: Self) -> Self {
+            Avx(unsafe { _mm256_mul_ps(self.0, b.0) })
+        }
+        #[inline(always)]
+        fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
+            unsafe {
+                let q = _mm256_castps_si256(shifted.0);
+                // The blend reads the sign bit: bit 0 of q moved there.
+                let odd = _mm256_castsi256_ps(_mm256_slli_epi32(q, 31));
+                let s = _mm256_blendv_ps(sin.0, cos.0, odd);
+                let c = _mm256_blendv_ps(cos.0, sin.0, odd);
+                let two = _mm256_set1_epi32(2);
+                let sign = |q| _mm256_castsi256_ps(_mm256_slli_epi32(_mm256_and_si256(q, two), 30));
+                let (s_sign, c_sign) = (sign(q), sign(_mm256_add_epi32(q, _mm256_set1_epi32(1))));
+                (Avx(_mm256_xor_ps(s, s_sign)), Avx(_mm256_xor_ps(c, c_sign)))
+            }
+        }
+    }
+
+    /// The kernel on eight angles within the limit in one AVX register.
+    ///
+    /// # Safety
+    ///
+    /// AVX2 must be available (the build's, or the caller's
+    /// `#[target_feature]` in the tests).
+    #[cfg(any(test, target_feature = "avx2"))]
+    #[inline(always)]
+    pub(super) unsafe fn sin_cos_f32_8(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
+        let (mut s, mut c) = ([0.0; 8], [0.0; 8]);
+        // SAFETY: by the caller; eight-element arrays hold one register each.
+        unsafe {
+            let (vs, vc) = super::kernel(Avx(_mm256_loadu_ps(x.as_ptr())));
+            _mm256_storeu_ps(s.as_mut_ptr(), vs.0);
+            _mm256_storeu_ps(c.as_mut_ptr(), vc.0);
+        }
+        (s, c)
+    }
+
+    /// [`sin_cos_f32_8`] on a CPU with AVX2 whatever the build (tests).
+    ///
+    /// # Safety
+    ///
+    /// AVX2 must be available.
+    #[cfg(test)]
+    #[target_feature(enable = "avx2")]
+    pub(super) unsafe fn sin_cos_f32_8_avx2(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
+        // SAFETY: AVX2 is enabled for this function.
+        unsafe { sin_cos_f32_8(x) }
     }
 }
 
@@ -236,6 +370,48 @@ mod tests {
                     (s.to_bits(), c.to_bits()),
                     "{x}"
                 );
+            }
+        }
+    }
+
+    /// Eight lanes give the bits of eight calls (the AVX2 kernel where the
+    /// CPU has it, whatever the build, and the public path).
+    #[test]
+    fn eight_lanes_are_eight_calls() {
+        let mut rng = crate::Rng::new(32);
+        let mut xs: Vec<f32> = (0..40_000)
+            .map(|_| rng.uniform(-30.0, 30.0) as f32)
+            .collect();
+        xs.extend([
+            0.0,
+            -0.0,
+            8192.0,
+            -8192.0,
+            8192.5,
+            f32::NAN,
+            f32::INFINITY,
+            1e-30,
+        ]);
+        xs.extend((0..64).map(|k| k as f32 * core::f32::consts::FRAC_PI_4));
+        for w in xs.chunks_exact(8) {
+            let x: [f32; 8] = core::array::from_fn(|j| w[j]);
+            let mut got = vec![super::sin_cos_f32_8(x)];
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2")
+                && x.iter().all(|a| a.abs() <= super::LIMIT)
+            {
+                // SAFETY: AVX2 is present (checked just above).
+                got.push(unsafe { super::x86::sin_cos_f32_8_avx2(x) });
+            }
+            for (s, c) in got {
+                for (j, &a) in x.iter().enumerate() {
+                    let (es, ec) = sin_cos_f32(a);
+                    assert_eq!(
+                        (s[j].to_bits(), c[j].to_bits()),
+                        (es.to_bits(), ec.to_bits()),
+                        "{a}"
+                    );
+                }
             }
         }
     }
