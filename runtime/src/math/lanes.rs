@@ -140,22 +140,7 @@ mod x86 {
     // compute on registers only.
     #[cfg(any(test, not(target_feature = "avx2")))]
     impl<const FUSED: bool> Lane for Sse2<FUSED> {
-        #[inline(always)]
-        fn splat(v: f64) -> Self {
-            Sse2(unsafe { _mm_set1_pd(v) })
-        }
-        #[inline(always)]
-        fn add(self, b: Self) -> Self {
-            Sse2(unsafe { _mm_add_pd(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn sub(self, b: Self) -> Self {
-            Sse2(unsafe { _mm_sub_pd(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn mul(self, b: Self) -> Self {
-            Sse2(unsafe { _mm_mul_pd(self.0, b.0) })
-        }
+        simd_ops!(Sse2, f64, _mm_set1_pd, _mm_add_pd, _mm_sub_pd, _mm_mul_pd);
         #[inline(always)]
         fn mul_add(self, b: Self, c: Self) -> Self {
             #[cfg(target_feature = "fma")]
@@ -204,22 +189,14 @@ mod x86 {
     // on registers only.
     #[cfg(any(test, target_feature = "avx2"))]
     impl<const FUSED: bool> Lane for Avx<FUSED> {
-        #[inline(always)]
-        fn splat(v: f64) -> Self {
-            Avx(unsafe { _mm256_set1_pd(v) })
-        }
-        #[inline(always)]
-        fn add(self, b: Self) -> Self {
-            Avx(unsafe { _mm256_add_pd(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn sub(self, b: Self) -> Self {
-            Avx(unsafe { _mm256_sub_pd(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn mul(self, b: Self) -> Self {
-            Avx(unsafe { _mm256_mul_pd(self.0, b.0) })
-        }
+        simd_ops!(
+            Avx,
+            f64,
+            _mm256_set1_pd,
+            _mm256_add_pd,
+            _mm256_sub_pd,
+            _mm256_mul_pd
+        );
         #[inline(always)]
         fn mul_add(self, b: Self, c: Self) -> Self {
             if FUSED {

@@ -177,22 +177,7 @@ mod x86 {
     // SAFETY (every method): SSE2 is part of the x86-64 baseline; the
     // intrinsics compute on registers only.
     impl Lane for Sse {
-        #[inline(always)]
-        fn splat(v: f32) -> Self {
-            Sse(unsafe { _mm_set1_ps(v) })
-        }
-        #[inline(always)]
-        fn add(self, b: Self) -> Self {
-            Sse(unsafe { _mm_add_ps(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn sub(self, b: Self) -> Self {
-            Sse(unsafe { _mm_sub_ps(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn mul(self, b: Self) -> Self {
-            Sse(unsafe { _mm_mul_ps(self.0, b.0) })
-        }
+        simd_ops!(Sse, f32, _mm_set1_ps, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
         #[inline(always)]
         fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
             unsafe {
@@ -220,22 +205,14 @@ mod x86 {
     // (the type's contract); the intrinsics compute on registers only.
     #[cfg(any(test, target_feature = "avx2"))]
     impl Lane for Avx {
-        #[inline(always)]
-        fn splat(v: f32) -> Self {
-            Avx(unsafe { _mm256_set1_ps(v) })
-        }
-        #[inline(always)]
-        fn add(self, b: Self) -> Self {
-            Avx(unsafe { _mm256_add_ps(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn sub(self, b: Self) -> Self {
-            Avx(unsafe { _mm256_sub_ps(self.0, b.0) })
-        }
-        #[inline(always)]
-        fn mul(self, b: Self) -> Self {
-            Avx(unsafe { _mm256_mul_ps(self.0, b.0) })
-        }
+        simd_ops!(
+            Avx,
+            f32,
+            _mm256_set1_ps,
+            _mm256_add_ps,
+            _mm256_sub_ps,
+            _mm256_mul_ps
+        );
         #[inline(always)]
         fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
             unsafe {
@@ -342,11 +319,10 @@ mod tests {
         }
     }
 
-    /// Four lanes give the bits of four calls, across quadrants, signs, the
-    /// limit and the values that fall back (NaN, beyond the limit).
-    #[test]
-    fn four_lanes_are_four_calls() {
-        let mut rng = crate::Rng::new(31);
+    /// 40,000 random angles, then the limit, the values that fall back
+    /// (NaN, beyond the limit), signed zeros and the octant boundaries.
+    fn angles(seed: u64) -> Vec<f32> {
+        let mut rng = crate::Rng::new(seed);
         let mut xs: Vec<f32> = (0..40_000)
             .map(|_| rng.uniform(-30.0, 30.0) as f32)
             .collect();
@@ -361,6 +337,14 @@ mod tests {
             1e-30,
         ]);
         xs.extend((0..64).map(|k| k as f32 * core::f32::consts::FRAC_PI_4));
+        xs
+    }
+
+    /// Four lanes give the bits of four calls, across quadrants, signs, the
+    /// limit and the values that fall back (NaN, beyond the limit).
+    #[test]
+    fn four_lanes_are_four_calls() {
+        let xs = angles(31);
         for w in xs.chunks_exact(4) {
             let v = sin_cos_f32_4(w[0], w[1], w[2], w[3]);
             for (j, &x) in w.iter().enumerate() {
@@ -378,21 +362,7 @@ mod tests {
     /// CPU has it, whatever the build, and the public path).
     #[test]
     fn eight_lanes_are_eight_calls() {
-        let mut rng = crate::Rng::new(32);
-        let mut xs: Vec<f32> = (0..40_000)
-            .map(|_| rng.uniform(-30.0, 30.0) as f32)
-            .collect();
-        xs.extend([
-            0.0,
-            -0.0,
-            8192.0,
-            -8192.0,
-            8192.5,
-            f32::NAN,
-            f32::INFINITY,
-            1e-30,
-        ]);
-        xs.extend((0..64).map(|k| k as f32 * core::f32::consts::FRAC_PI_4));
+        let xs = angles(32);
         for w in xs.chunks_exact(8) {
             let x: [f32; 8] = core::array::from_fn(|j| w[j]);
             let mut got = vec![super::sin_cos_f32_8(x)];
