@@ -583,13 +583,20 @@ fn main() {
             .write(&out)
             .unwrap_or_else(|e| panic!("{e}"));
         let n = model.dof();
-        // The chain's H is ill-conditioned: see `check_robot_conditioned`.
-        let check = if stem == "chain60" {
-            format!(
-                "check_robot_conditioned::<{module}::Robot, {n}>({rel:?}, &[\"forward_dynamics_derivatives\"], 1e-8);"
-            )
-        } else {
-            format!("check_robot::<{module}::Robot, {n}>({rel:?});")
+        // The chain's and the tree's H are ill-conditioned: see
+        // `check_robot_conditioned`. The tree's ∂q̈/∂q reached 1.15e-10 with
+        // `-C target-cpu=native` (FMA; 1.05e-10 with the fused sin_cos),
+        // its ∂τ and H⁻¹ within 1.9e-11 and 1.4e-12.
+        let loose = match stem.as_str() {
+            "chain60" => Some(1e-8),
+            "tree120" => Some(1e-9),
+            _ => None,
+        };
+        let check = match loose {
+            Some(tolerance) => format!(
+                "check_robot_conditioned::<{module}::Robot, {n}>({rel:?}, &[\"forward_dynamics_derivatives\"], {tolerance:e});"
+            ),
+            None => format!("check_robot::<{module}::Robot, {n}>({rel:?});"),
         };
         writeln!(
             index,

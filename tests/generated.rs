@@ -16,7 +16,10 @@ fn check_robot<R: Robot<N>, const N: usize>(name: &str) {
 /// to 1e-10 but those of the functions in `loose`, which take `tolerance`.
 /// The 60-joint chain (cond(H) ≈ 7.5e5): its `∂q̈ = −H⁻¹ ∂τ` multiplies the
 /// two engines' ∂τ, which agree to 5e-11, by an `H⁻¹` of large norm, and
-/// they differ by up to 1.6e-9 (their H⁻¹ and ∂τ each within 1e-10).
+/// they differ by up to 1.6e-9 (their H⁻¹ and ∂τ each within 1e-10). The
+/// 120-joint tree's differ by up to 1.15e-10 where the build fuses
+/// multiply–adds (`-C target-cpu=native`; its ∂τ within 1.9e-11, H⁻¹
+/// 1.4e-12): 1e-9 there.
 fn check_robot_conditioned<R: Robot<N>, const N: usize>(
     name: &str,
     loose: &[&str],
