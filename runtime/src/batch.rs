@@ -336,16 +336,16 @@ impl<const L: usize> Lanes<f64, L> {
 }
 
 impl<const L: usize> Lanes<f32, L> {
-    /// `(sin x, cos x)` lane by lane: eight lanes per AVX2 kernel where the
-    /// build enables it, four per [`crate::math::sin_cos_f32_4`] call (SSE2
-    /// on x86-64), the rest by [`crate::math::sin_cos_f32`]: the bits of
-    /// `sin_cos_f32` on each lane.
+    /// `(sin x, cos x)` lane by lane: eight lanes at a time (one AVX2 kernel
+    /// where the build enables it, else two [`crate::math::sin_cos_f32_4`]),
+    /// then four per `sin_cos_f32_4` call (SSE2 on x86-64), the rest by
+    /// [`crate::math::sin_cos_f32`]: the bits of `sin_cos_f32` on each lane.
     #[inline(always)]
     pub fn sin_cos(self) -> (Lanes<f32, L>, Lanes<f32, L>) {
         let (mut s, mut c) = ([0.0; L], [0.0; L]);
         let x = &self.0;
         let mut i = 0;
-        while cfg!(all(target_arch = "x86_64", target_feature = "avx2")) && i + 8 <= L {
+        while i + 8 <= L {
             let (es, ec) = crate::math::sin_cos_f32_8(core::array::from_fn(|k| x[i + k]));
             s[i..i + 8].copy_from_slice(&es);
             c[i..i + 8].copy_from_slice(&ec);

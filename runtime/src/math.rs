@@ -32,11 +32,29 @@
 //! assert!((s - 0.5f64.sin()).abs() < 1e-16 && (c - 0.5f64.cos()).abs() < 1e-16);
 //! ```
 
-/// The four plain operations of a lane type of `lanes` or `single` that
-/// wraps a SIMD register (`$wrap`, its float `$t`), by the intrinsics named.
-/// Used inside an `impl Lane`, whose safety comment covers the calls.
-#[cfg(target_arch = "x86_64")]
-macro_rules! simd_ops {
+/// The four plain operations of a lane type of `lanes` or `single`: of a
+/// one-number wrapper (`$wrap`, its float `$t`) by the operators, or of a
+/// SIMD register's by the intrinsics named. Used inside an `impl Lane`, whose
+/// safety comment covers the intrinsics.
+macro_rules! lane_ops {
+    ($wrap:ident, $t:ty) => {
+        #[inline(always)]
+        fn splat(v: $t) -> Self {
+            $wrap(v)
+        }
+        #[inline(always)]
+        fn add(self, b: Self) -> Self {
+            $wrap(self.0 + b.0)
+        }
+        #[inline(always)]
+        fn sub(self, b: Self) -> Self {
+            $wrap(self.0 - b.0)
+        }
+        #[inline(always)]
+        fn mul(self, b: Self) -> Self {
+            $wrap(self.0 * b.0)
+        }
+    };
     ($wrap:ident, $t:ty, $splat:ident, $add:ident, $sub:ident, $mul:ident) => {
         #[inline(always)]
         fn splat(v: $t) -> Self {

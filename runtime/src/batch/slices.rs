@@ -177,13 +177,12 @@ unsafe fn transpose_scalar<T: Copy, const L: usize>(
     stride: usize,
     dir: Direction,
 ) {
-    let base = xs;
     for i in 0..n {
         for k in 0..L {
             // SAFETY: by the caller.
             unsafe {
                 let place = p.byte_add(k * stride).add(i);
-                let lane = base.add(i).cast::<T>().add(k);
+                let lane = xs.add(i).cast::<T>().add(k);
                 match dir {
                     Direction::Scatter => *place = *lane,
                     Direction::Gather => *lane = *place,

@@ -30,7 +30,9 @@ pub(super) trait Lane: Copy {
 /// quadrant by selects.
 #[inline(always)]
 pub(super) fn sin_cos<V: Lane>(x: V) -> (V, V) {
-    use super::*;
+    use super::{
+        C1, C2, C3, C4, C5, C6, PIO2_1, PIO2_2, PIO2_3, ROUND, S1, S2, S3, S4, S5, S6, TWO_OVER_PI,
+    };
     let k_ = V::splat;
     let shifted = x.mul_add(k_(TWO_OVER_PI), k_(ROUND));
     let k = shifted.sub(k_(ROUND));
@@ -62,22 +64,7 @@ pub(super) fn sin_cos<V: Lane>(x: V) -> (V, V) {
 pub(super) struct Scalar<const FUSED: bool>(pub(super) f64);
 
 impl<const FUSED: bool> Lane for Scalar<FUSED> {
-    #[inline(always)]
-    fn splat(v: f64) -> Self {
-        Scalar(v)
-    }
-    #[inline(always)]
-    fn add(self, b: Self) -> Self {
-        Scalar(self.0 + b.0)
-    }
-    #[inline(always)]
-    fn sub(self, b: Self) -> Self {
-        Scalar(self.0 - b.0)
-    }
-    #[inline(always)]
-    fn mul(self, b: Self) -> Self {
-        Scalar(self.0 * b.0)
-    }
+    lane_ops!(Scalar, f64);
     #[inline(always)]
     fn mul_add(self, b: Self, c: Self) -> Self {
         Scalar(fma::<FUSED>(self.0, b.0, c.0))
@@ -140,22 +127,22 @@ mod x86 {
     // compute on registers only.
     #[cfg(any(test, not(target_feature = "avx2")))]
     impl<const FUSED: bool> Lane for Sse2<FUSED> {
-        simd_ops!(Sse2, f64, _mm_set1_pd, _mm_add_pd, _mm_sub_pd, _mm_mul_pd);
+        lane_ops!(Sse2, f64, _mm_set1_pd, _mm_add_pd, _mm_sub_pd, _mm_mul_pd);
         #[inline(always)]
         fn mul_add(self, b: Self, c: Self) -> Self {
-            #[cfg(target_feature = "fma")]
             if FUSED {
-                return Sse2(unsafe { _mm_fmadd_pd(self.0, b.0, c.0) });
+                Sse2(unsafe { _mm_fmadd_pd(self.0, b.0, c.0) })
+            } else {
+                self.mul(b).add(c)
             }
-            self.mul(b).add(c)
         }
         #[inline(always)]
         fn neg_mul_add(self, b: Self, c: Self) -> Self {
-            #[cfg(target_feature = "fma")]
             if FUSED {
-                return Sse2(unsafe { _mm_fnmadd_pd(self.0, b.0, c.0) });
+                Sse2(unsafe { _mm_fnmadd_pd(self.0, b.0, c.0) })
+            } else {
+                c.sub(self.mul(b))
             }
-            c.sub(self.mul(b))
         }
         #[inline(always)]
         fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
@@ -189,7 +176,7 @@ mod x86 {
     // on registers only.
     #[cfg(any(test, target_feature = "avx2"))]
     impl<const FUSED: bool> Lane for Avx<FUSED> {
-        simd_ops!(
+        lane_ops!(
             Avx,
             f64,
             _mm256_set1_pd,

@@ -136,22 +136,7 @@ fn kernel<V: Lane>(x: V) -> (V, V) {
 struct Scalar(f32);
 
 impl Lane for Scalar {
-    #[inline(always)]
-    fn splat(v: f32) -> Self {
-        Scalar(v)
-    }
-    #[inline(always)]
-    fn add(self, b: Self) -> Self {
-        Scalar(self.0 + b.0)
-    }
-    #[inline(always)]
-    fn sub(self, b: Self) -> Self {
-        Scalar(self.0 - b.0)
-    }
-    #[inline(always)]
-    fn mul(self, b: Self) -> Self {
-        Scalar(self.0 * b.0)
-    }
+    lane_ops!(Scalar, f32);
     #[inline(always)]
     fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
         let q = shifted.0.to_bits();
@@ -177,7 +162,7 @@ mod x86 {
     // SAFETY (every method): SSE2 is part of the x86-64 baseline; the
     // intrinsics compute on registers only.
     impl Lane for Sse {
-        simd_ops!(Sse, f32, _mm_set1_ps, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
+        lane_ops!(Sse, f32, _mm_set1_ps, _mm_add_ps, _mm_sub_ps, _mm_mul_ps);
         #[inline(always)]
         fn quadrant(shifted: Self, sin: Self, cos: Self) -> (Self, Self) {
             unsafe {
@@ -205,7 +190,7 @@ mod x86 {
     // (the type's contract); the intrinsics compute on registers only.
     #[cfg(any(test, target_feature = "avx2"))]
     impl Lane for Avx {
-        simd_ops!(
+        lane_ops!(
             Avx,
             f32,
             _mm256_set1_ps,
