@@ -67,10 +67,24 @@ pub fn body_poses(
     jv: &JointValues,
     needed: &[bool],
 ) -> Vec<Option<(M3, V3)>> {
+    poses_from(g, canon, jv, needed, None)
+}
+
+/// [`body_poses`] relative to body `base` (`None`: the world): poses in
+/// `base`'s frame of the flagged descendants of `base` and of their
+/// ancestors below it.
+fn poses_from(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    needed: &[bool],
+    base: Option<usize>,
+) -> Vec<Option<(M3, V3)>> {
     let n = canon.bodies.len();
+    let parent = |i: usize| canon.bodies[i].parent.filter(|&p| Some(p) != base);
     let mut wanted = needed.to_vec();
     for i in (0..n).rev() {
-        if let (true, Some(p)) = (wanted[i], canon.bodies[i].parent) {
+        if let (true, Some(p)) = (wanted[i], parent(i)) {
             wanted[p] = true;
         }
     }
@@ -87,14 +101,14 @@ pub fn body_poses(
         let body = &canon.bodies[i];
         let (r, t) = local_transform(g, body, jv.pos[i]);
         let rotational = body.kind != JointKind::Prismatic;
-        let Some((rp, pp)) = body.parent.and_then(|p| poses[p]) else {
+        let Some((rp, pp)) = parent(i).and_then(|p| poses[p]) else {
             if rotational {
                 runs[i] = Some((g.m_const_unit(body.rotation), jv.pos[i]));
             }
             poses[i] = Some((r, t));
             continue;
         };
-        let parent_run = body.parent.and_then(|p| runs[p]);
+        let parent_run = parent(i).and_then(|p| runs[p]);
         let rotation = match (rotational, z_rotation(&body.rotation), parent_run) {
             // The joint turns about the parent's joint axis: extend the run.
             (true, Some(phi), Some((base, angle))) => {
@@ -146,6 +160,47 @@ pub fn frame_pose(g: &mut Graph, frame: &FramePlacement, poses: &[Option<(M3, V3
             let tw = g.m_v(&rb, t);
             (rw, g.v_add(pb, tw))
         }
+    }
+}
+
+/// [`frame_pose`] composed in two halves that evaluate side by side: the
+/// world pose of body `k` on the frame's path (from `poses`) times the
+/// frame's pose relative to `k` ([`poses_from`]). The halves' chains of
+/// rotation products are shorter than the whole path's, and the relative
+/// half multiplies the frame's constant offsets and rotations into sparse
+/// joint rotations instead of dense world ones, which on robots with
+/// general joint origins saves operations; the join costs a 3×3 product.
+/// Callers compare it with [`frame_pose`] at every `k` of
+/// [`split_candidates`].
+pub fn frame_pose_split(
+    g: &mut Graph,
+    canon: &Canonical,
+    jv: &JointValues,
+    frame: &FramePlacement,
+    poses: &[Option<(M3, V3)>],
+    k: usize,
+) -> (M3, V3) {
+    let (Some(body), Some((rk, pk))) = (frame.body, poses[k]) else {
+        return frame_pose(g, frame, poses);
+    };
+    let mut needed = vec![false; canon.bodies.len()];
+    needed[body] = true;
+    let tail = poses_from(g, canon, jv, &needed, Some(k));
+    let (rt, pt) = frame_pose(g, frame, &tail);
+    let r = g.m_m(&rk, &rt);
+    let tw = g.m_v(&rk, pt);
+    (r, g.v_add(pk, tw))
+}
+
+/// The bodies [`frame_pose_split`] can split the frame's path at: those
+/// strictly between the first body and the frame's, on paths of at most 16
+/// bodies (longer ones would build many unused halves).
+pub fn split_candidates(canon: &Canonical, frame: &FramePlacement) -> Vec<usize> {
+    let on = path_to_root(canon, frame.body);
+    let path: Vec<usize> = (0..canon.bodies.len()).filter(|&i| on[i]).collect();
+    match path.len() {
+        3..=16 => path[1..path.len() - 1].to_vec(),
+        _ => Vec::new(),
     }
 }
 
@@ -290,4 +345,72 @@ fn point_acceleration<A: Algebra>(
     let t2 = vec3::cross(g, omega, wr);
     let s = vec3::v_add(g, a, t1);
     vec3::v_add(g, s, t2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::Var;
+    use kinodyn_model::Model;
+
+    /// Split at every candidate body, the frame's pose is the plain one (to
+    /// rounding) at random configurations: on parallel-axis runs (UR5, the
+    /// split inside a run), general joint origins (xArm7), fixed joints and
+    /// prismatic joints.
+    #[test]
+    fn split_poses_are_the_plain_pose() {
+        let root = env!("CARGO_MANIFEST_DIR");
+        let robots = [
+            ("robots/ur5.urdf", "tool0"),
+            ("robots/panda.urdf", "panda_hand_tcp"),
+            ("robots/extra/xarm7.urdf", "link_eef"),
+            (
+                "robots/extra/tiago_pro.urdf",
+                "gripper_left_fingertip_left_link",
+            ),
+            ("tests/corpus/good/prismatic-axes.urdf", "plain"),
+        ];
+        let mut rng = 0x9e37_79b9_7f4a_7c15_u64;
+        for (file, ee) in robots {
+            let model = Model::from_urdf_file(format!("{root}/../{file}")).expect("robot");
+            let canon = Canonical::new(&model);
+            let placement = canon.frame(&model, model.frame_index(ee).expect("ee"));
+            let mut g = Graph::new();
+            let q: Vec<Id> = (0..canon.dof as u16).map(|i| g.var(Var::Q(i))).collect();
+            let jv = JointValues::new(&mut g, &canon, &q, &q, &q);
+            let on = path_to_root(&canon, placement.body);
+            let poses = body_poses(&mut g, &canon, &jv, &on);
+            let flat = |(r, p): (M3, V3)| -> Vec<Id> { r.concat().into_iter().chain(p).collect() };
+            let plain = flat(frame_pose(&mut g, &placement, &poses));
+            let candidates = split_candidates(&canon, &placement);
+            assert!(candidates.len() >= 2, "{file}: {candidates:?}");
+            let mut different = 0;
+            for k in candidates {
+                let split = flat(frame_pose_split(&mut g, &canon, &jv, &placement, &poses, k));
+                different += usize::from(split != plain);
+                for _ in 0..20 {
+                    let values: Vec<f64> = (0..canon.dof)
+                        .map(|_| {
+                            rng ^= rng << 13;
+                            rng ^= rng >> 7;
+                            rng ^= rng << 17;
+                            (rng >> 11) as f64 / (1u64 << 53) as f64 * 6.0 - 3.0
+                        })
+                        .collect();
+                    let input = |v: Var| match v {
+                        Var::Q(i) => values[i as usize],
+                        _ => 0.0,
+                    };
+                    let (a, b) = (g.eval(&plain, &input), g.eval(&split, &input));
+                    for (a, b) in a.into_iter().zip(b) {
+                        assert!((a - b).abs() < 1e-13, "{file} split at {k}: {a} vs {b}");
+                    }
+                }
+            }
+            assert!(
+                different >= 1,
+                "{file}: no split differs from the plain nodes"
+            );
+        }
+    }
 }

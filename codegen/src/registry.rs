@@ -21,6 +21,7 @@ use crate::canonical::{Canonical, FramePlacement};
 use crate::dynamics;
 use crate::expr::{Graph, Id, Var};
 use crate::kinematics::{self, JointValues};
+use crate::lower::Program;
 use crate::root::{self, Root};
 use crate::solve::Ldlt;
 use crate::vec3::{M3, V3};
@@ -272,21 +273,67 @@ pub struct Context<'a> {
 }
 
 impl Context<'_> {
-    /// The end-effector pose `(R, p)`, in the world.
-    fn pose(&mut self) -> (M3, V3) {
+    /// The end effector's position and rotation (root ← ee, row-major) in
+    /// the world when `pose`, then its Jacobian when `jacobian`: the
+    /// cheapest (fewest operations as lowered, then shortest critical path)
+    /// of the plain composition ([`kinematics::frame_pose`]) and every split
+    /// one ([`kinematics::frame_pose_split`]), the Jacobian taking either
+    /// composition's position.
+    fn end_effector(&mut self, pose: bool, jacobian: bool) -> Vec<Vec<Id>> {
         let poses = kinematics::body_poses(self.graph, self.canon, self.full, self.on_path);
-        let local = kinematics::frame_pose(self.graph, self.placement, &poses);
-        match self.root {
-            None => local,
-            Some(root) => root.to_world(self.graph, local),
+        let whole = kinematics::frame_pose(self.graph, self.placement, &poses);
+        let mut best = self.pose_outputs(&poses, (whole, pose), jacobian.then_some(whole.1));
+        let mut best_cost = cost(self.graph, &best);
+        for k in kinematics::split_candidates(self.canon, self.placement) {
+            let (g, c, jv, f) = (&mut *self.graph, self.canon, self.full, self.placement);
+            let split = kinematics::frame_pose_split(g, c, jv, f, &poses, k);
+            let points = match (pose, jacobian) {
+                (true, true) => vec![Some(split.1), Some(whole.1)],
+                (false, true) => vec![Some(split.1)],
+                (_, false) => vec![None],
+            };
+            for point in points {
+                let outputs = self.pose_outputs(&poses, (split, pose), point);
+                let c = cost(self.graph, &outputs);
+                if c < best_cost {
+                    (best, best_cost) = (outputs, c);
+                }
+            }
+        }
+        return best;
+
+        /// Operations, then critical path, of `outputs` as lowered.
+        fn cost(g: &Graph, outputs: &[Vec<Id>]) -> (usize, u32) {
+            let program = Program::new(g, &outputs.concat());
+            (program.cost().total(), program.critical_path(true))
         }
     }
 
-    /// The end-effector Jacobian, row-major.
-    fn jacobian(&mut self) -> Vec<Id> {
-        let poses = kinematics::body_poses(self.graph, self.canon, self.full, self.on_path);
-        let (_, p) = kinematics::frame_pose(self.graph, self.placement, &poses);
-        let columns = kinematics::jacobian(self.graph, self.canon, &poses, p, self.placement.body);
+    /// `[p, R]` of the local pose `(r, p)` in the world when `pose`, and the
+    /// Jacobian of the frame at `point` (the frame origin, in `poses`'
+    /// coordinates).
+    fn pose_outputs(
+        &mut self,
+        poses: &[Option<(M3, V3)>],
+        (local, pose): ((M3, V3), bool),
+        point: Option<V3>,
+    ) -> Vec<Vec<Id>> {
+        let (r, p) = match self.root {
+            None => local,
+            Some(root) => root.to_world(self.graph, local),
+        };
+        let mut outputs = if pose {
+            vec![p.to_vec(), r.concat()]
+        } else {
+            Vec::new()
+        };
+        outputs.extend(point.map(|p| self.jacobian_at(poses, p)));
+        outputs
+    }
+
+    /// The Jacobian of the frame whose origin is `p`, row-major.
+    fn jacobian_at(&mut self, poses: &[Option<(M3, V3)>], p: V3) -> Vec<Id> {
+        let columns = kinematics::jacobian(self.graph, self.canon, poses, p, self.placement.body);
         if let Some(root) = self.root {
             return root::jacobian(self.graph, root, p, &columns);
         }
@@ -509,8 +556,7 @@ registry! {
         outputs: &[("position", Vector(Fixed(3))), ("rotation", Matrix(Fixed(3), Fixed(3)))],
         doc: "Pose of `{ee}` in the root frame: position and rotation (root ← ee).",
         build: |cx| {
-            let (r, p) = cx.pose();
-            vec![p.to_vec(), r.concat()]
+            cx.end_effector(true, false)
         },
     },
     /// End-effector Jacobian.
@@ -522,7 +568,7 @@ registry! {
         params: &[Q],
         outputs: &[("jacobian", Matrix(Fixed(6), Dof))],
         doc: "Geometric Jacobian of `{ee}` (6 x {n}): rows linear then angular velocity, root coordinates.",
-        build: |cx| vec![cx.jacobian()],
+        build: |cx| cx.end_effector(false, true),
     },
     /// Pose and Jacobian together.
     FkJacobian => Entry {
@@ -538,8 +584,7 @@ registry! {
         ],
         doc: "Pose and geometric Jacobian of `{ee}` together, sharing the forward kinematics.",
         build: |cx| {
-            let (r, p) = cx.pose();
-            vec![p.to_vec(), r.concat(), cx.jacobian()]
+            cx.end_effector(true, true)
         },
     },
     /// `J̇q̇`.

@@ -60,7 +60,9 @@ impl Schedule {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cost;
     use crate::expr::Var;
+    use crate::lower::{Op, Operand, Stmt, Tree, Value};
 
     /// `a·b + c·d + e`, its terms in graph order (`e` first), each product
     /// read once: `mul_add(c, d, mul_add(a, b, e))`, both products inlined.
@@ -97,5 +99,185 @@ mod tests {
             Schedule::of(&g, &[inv]).path,
             l.sin_cos + l.add + l.sqrt + l.div
         );
+    }
+
+    /// Evaluates a program's statements as written before contraction:
+    /// each `let` on its own, a sum `±|c₀|·x₀ ± |c₁|·x₁ … ± |constant|` left
+    /// to right (or `m · (±x₀ ± x₁ …) + constant`).
+    fn run_ops(p: &Program, var: &impl Fn(Var) -> f64) -> Vec<f64> {
+        let mut temps = vec![0.0; p.defs.len()];
+        let mut angles = vec![(0.0, 0.0); p.angles.len()];
+        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| {
+            let v = match o.value {
+                Value::Var(v) => var(v),
+                Value::Const(c) => c,
+                Value::Temp(t) => temps[t],
+                Value::Sin(a) => angles[a].0,
+                Value::Cos(a) => angles[a].1,
+            };
+            if o.negated { -v } else { v }
+        };
+        for s in &p.stmts {
+            match s {
+                Stmt::SinCos(range) => {
+                    for a in range.clone() {
+                        angles[a] = val(&temps, &angles, &p.angles[a].arg).sin_cos();
+                    }
+                }
+                Stmt::Let { temp, op } => {
+                    let v = |o: &Operand| val(&temps, &angles, o);
+                    temps[*temp] = match op {
+                        Op::Scale(x, c) if *c == -1.0 => -v(x),
+                        Op::Scale(x, c) => c * v(x),
+                        Op::Prod(f) => f[1..].iter().fold(v(&f[0]), |acc, x| acc * v(x)),
+                        Op::Recip(x) => 1.0 / v(x),
+                        Op::Sqrt(x) => v(x).sqrt(),
+                        Op::Max(a, b) => f64::max(v(a), v(b)),
+                        Op::Min(a, b) => f64::min(v(a), v(b)),
+                        Op::Sum { terms, constant } => {
+                            let cs: Vec<f64> = terms.iter().map(|t| t.1).collect();
+                            let common = cost::common_coefficient(&cs);
+                            let term = |(x, c): &(Operand, f64)| match common {
+                                Some(_) => v(x),
+                                None if c.abs() == 1.0 => v(x),
+                                None => c.abs() * v(x),
+                            };
+                            let mut acc = term(&terms[0]);
+                            if terms[0].1 < 0.0 {
+                                acc = -acc;
+                            }
+                            for t in &terms[1..] {
+                                acc = if t.1 < 0.0 {
+                                    acc - term(t)
+                                } else {
+                                    acc + term(t)
+                                };
+                            }
+                            if let Some(m) = common {
+                                acc *= m;
+                            }
+                            if *constant > 0.0 {
+                                acc + constant
+                            } else if *constant < 0.0 {
+                                acc - (-constant)
+                            } else {
+                                acc
+                            }
+                        }
+                    };
+                }
+            }
+        }
+        p.outputs.iter().map(|o| val(&temps, &angles, o)).collect()
+    }
+
+    /// Evaluates a program as emitted: the trees, inlined statements skipped,
+    /// `mul_add` fused or as `a * b + c`.
+    fn run_trees(p: &Program, var: &impl Fn(Var) -> f64, fused: bool) -> Vec<f64> {
+        fn eval(t: &Tree, v: &impl Fn(&Operand) -> f64, fused: bool) -> f64 {
+            match t {
+                Tree::Leaf(x) => v(x),
+                Tree::Mul(a, b) => eval(a, v, fused) * eval(b, v, fused),
+                Tree::Add(a, b, false) => eval(a, v, fused) + eval(b, v, fused),
+                Tree::Add(a, b, true) => eval(a, v, fused) - eval(b, v, fused),
+                Tree::MulAdd(a, b, c) => {
+                    let (a, b, c) = (eval(a, v, fused), eval(b, v, fused), eval(c, v, fused));
+                    if fused { a.mul_add(b, c) } else { a * b + c }
+                }
+                Tree::Recip(x) => 1.0 / v(x),
+                Tree::Sqrt(x) => v(x).sqrt(),
+                Tree::Max(a, b) => f64::max(v(a), v(b)),
+                Tree::Min(a, b) => f64::min(v(a), v(b)),
+            }
+        }
+        let mut temps = vec![f64::NAN; p.defs.len()];
+        let mut angles = vec![(0.0, 0.0); p.angles.len()];
+        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| {
+            let v = match o.value {
+                Value::Var(v) => var(v),
+                Value::Const(c) => c,
+                Value::Temp(t) => temps[t],
+                Value::Sin(a) => angles[a].0,
+                Value::Cos(a) => angles[a].1,
+            };
+            if o.negated { -v } else { v }
+        };
+        for k in 0..p.stmts.len() {
+            match &p.stmts[k] {
+                Stmt::SinCos(range) => {
+                    for a in range.clone() {
+                        angles[a] = val(&temps, &angles, &p.angles[a].arg).sin_cos();
+                    }
+                }
+                Stmt::Let { .. } if p.is_inlined(k) => {}
+                Stmt::Let { temp, .. } => {
+                    let tree = p.tree(k).unwrap();
+                    temps[*temp] = eval(&tree, &|o| val(&temps, &angles, o), fused);
+                }
+            }
+        }
+        p.outputs.iter().map(|o| val(&temps, &angles, o)).collect()
+    }
+
+    /// Contraction changes no bit without FMA: every function of the UR5
+    /// (derivatives included) evaluated as emitted, each `mul_add` as
+    /// `a * b + c`, gives the bits of its statements evaluated one by one;
+    /// fused, the results stay within 1e-12 of them. Inlined temporaries
+    /// are read once, by a sum, and never are an output; counts and
+    /// `mul_add`s agree.
+    #[test]
+    fn contraction_keeps_the_bits_without_fma() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../robots/ur5.urdf");
+        let model = kinodyn_model::Model::from_urdf_file(path).unwrap();
+        let functions =
+            crate::functions::Functions::build(&model, "tool0", &crate::functions::Kind::ALL)
+                .unwrap();
+        let mut rng = 0x2545_f491_4f6c_dd1d_u64;
+        let mut inlined = 0;
+        for f in &functions.functions {
+            let p = Program::new(&functions.graph, &f.roots());
+            inlined += p.inline.iter().filter(|&&i| i).count();
+            for o in &p.outputs {
+                if let Value::Temp(t) = o.value {
+                    assert!(!p.inline[t], "{}: an output is inlined", f.name);
+                }
+            }
+            let count: usize = (0..p.stmts.len())
+                .filter(|&k| !p.is_inlined(k))
+                .filter_map(|k| p.tree(k))
+                .map(|t| {
+                    fn ops(t: &Tree) -> usize {
+                        match t {
+                            Tree::Leaf(_) => 0,
+                            Tree::Mul(a, b) | Tree::Add(a, b, _) => 1 + ops(a) + ops(b),
+                            Tree::MulAdd(a, b, c) => 2 + ops(a) + ops(b) + ops(c),
+                            _ => 1,
+                        }
+                    }
+                    ops(&t)
+                })
+                .sum();
+            let c = p.cost();
+            assert_eq!(count, c.add + c.mul + c.div + c.sqrt, "{}", f.name);
+            assert!(p.mul_adds() <= c.add.min(c.mul), "{}", f.name);
+            for _ in 0..20 {
+                let mut values = std::collections::BTreeMap::new();
+                for v in &p.inputs {
+                    rng ^= rng << 13;
+                    rng ^= rng >> 7;
+                    rng ^= rng << 17;
+                    values.insert(*v, (rng >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0);
+                }
+                let var = |v: Var| values[&v];
+                let want = run_ops(&p, &var);
+                let got = run_trees(&p, &var, false);
+                let fused = run_trees(&p, &var, true);
+                for ((w, g), fu) in want.iter().zip(&got).zip(&fused) {
+                    assert_eq!(w.to_bits(), g.to_bits(), "{}", f.name);
+                    assert!((w - fu).abs() <= 1e-12 * w.abs().max(1.0), "{}", f.name);
+                }
+            }
+        }
+        assert!(inlined > 100, "{inlined} temporaries inlined");
     }
 }
