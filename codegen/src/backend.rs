@@ -26,9 +26,16 @@ pub trait Backend {
     fn scalar(&self) -> TokenStream;
     /// A literal of the scalar type that round-trips `x`.
     fn literal(&self, x: f64) -> TokenStream;
-    /// `let` bindings of the sines and cosines of one to four angles;
-    /// `patterns` holds `sin, cos` per angle (`_` for an unused half).
+    /// `let` bindings of the sines and cosines of one to
+    /// [`Backend::angles_per_call`] angles; `patterns` holds `sin, cos` per
+    /// angle (`_` for an unused half).
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream;
+    /// The most angles one [`Backend::sin_cos`] takes: the lowered program's
+    /// groups of four, or two consecutive groups merged (`f32`, whose eight
+    /// lanes fill one AVX register).
+    fn angles_per_call(&self) -> usize {
+        4
+    }
     /// `1 / x`.
     fn recip(&self, x: TokenStream) -> TokenStream;
     /// `√x`.
@@ -123,8 +130,10 @@ impl Backend for F64 {
 
 /// Plain `f32`: constants rounded once to the nearest `f32`,
 /// `kinodyn::math::sin_cos_f32_4` for two to four angles (four SSE2 lanes
-/// on x86-64, bit-identical to `sin_cos_f32` per angle, which one angle
-/// takes) — single precision throughout, for controllers with an `f32` FPU.
+/// on x86-64) and `sin_cos_f32_8` for five to eight (eight AVX lanes where
+/// the build has AVX2), both bit-identical to `sin_cos_f32` per angle,
+/// which one angle takes — single precision throughout, for controllers
+/// with an `f32` FPU.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct F32;
 
@@ -138,6 +147,20 @@ impl Backend for F32 {
     }
 
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
+        if angles.len() > 4 {
+            let unused = 8 - angles.len();
+            let patterns = patterns
+                .iter()
+                .cloned()
+                .chain((0..2 * unused).map(|_| quote! { _ }));
+            let angles = angles
+                .iter()
+                .cloned()
+                .chain((0..unused).map(|_| quote! { 0.0 }));
+            return quote! {
+                let [#(#patterns),*] = ::kinodyn::math::sin_cos_f32_8(#(#angles),*);
+            };
+        }
         grouped(
             patterns,
             angles,
@@ -145,6 +168,10 @@ impl Backend for F32 {
             None,
             &quote! { ::kinodyn::math::sin_cos_f32 },
         )
+    }
+
+    fn angles_per_call(&self) -> usize {
+        8
     }
 
     fn recip(&self, x: TokenStream) -> TokenStream {
@@ -448,6 +475,26 @@ mod tests {
         );
         let one = F32.sin_cos(&p[..2], &a[..1]).to_string();
         assert!(one.contains(":: sin_cos_f32 (q0)"), "{one}");
+    }
+
+    /// Five to eight angles (two of the program's groups, merged by the
+    /// emitter) take one eight-lane call, the unused lanes at `0.0`.
+    #[test]
+    fn f32_sin_cos_of_five_to_eight_angles_take_one_eight_lane_call() {
+        let names = |n: usize, f: fn(usize) -> String| -> Vec<TokenStream> {
+            (0..n).map(|k| f(k).parse().unwrap()).collect()
+        };
+        let p = names(12, |k| format!("{}{}", ["s", "c"][k % 2], k / 2));
+        let a = names(6, |k| format!("q{k}"));
+        let text = F32.sin_cos(&p, &a).to_string();
+        assert_eq!(text.matches("sin_cos_f32_8").count(), 1, "{text}");
+        assert!(text.contains("c5 , _ , _ , _ , _]"), "{text}");
+        assert!(
+            text.contains("(q0 , q1 , q2 , q3 , q4 , q5 , 0.0 , 0.0)"),
+            "{text}"
+        );
+        assert_eq!(F32.angles_per_call(), 8);
+        assert_eq!(F64.angles_per_call(), 4);
     }
 
     #[test]

@@ -421,9 +421,28 @@ impl<'b> Names<'b> {
     /// `let (t7, t9) = { let t0 = …; …; (t7, t9) };`. The arithmetic is
     /// unchanged.
     fn body(&self, program: &Program) -> Vec<TokenStream> {
-        let stmts: Vec<TokenStream> = (0..program.stmts.len())
-            .map(|k| self.stmt(k, program))
-            .collect();
+        let mut stmts: Vec<TokenStream> = Vec::with_capacity(program.stmts.len());
+        let mut k = 0;
+        while k < program.stmts.len() {
+            // Two consecutive groups of angles in one call where the backend
+            // takes more than four (and no block boundary separates them).
+            if let (Stmt::SinCos(a), Some(Stmt::SinCos(b))) =
+                (&program.stmts[k], program.stmts.get(k + 1))
+            {
+                let one_block = !program.blocks.iter().any(|bl| bl.stmts.start == k + 1);
+                if one_block
+                    && a.end == b.start
+                    && b.end - a.start <= self.backend.angles_per_call()
+                {
+                    stmts.push(self.sin_cos(a.start..b.end, program));
+                    stmts.push(TokenStream::new());
+                    k += 2;
+                    continue;
+                }
+            }
+            stmts.push(self.stmt(k, program));
+            k += 1;
+        }
         if program.blocks.is_empty() {
             return stmts;
         }
@@ -451,25 +470,28 @@ impl<'b> Names<'b> {
                 let value = self.tree(&program.tree(k).expect("a let has a tree"));
                 quote! { let #name = #value; }
             }
-            Stmt::SinCos(range) => {
-                let mut patterns = Vec::new();
-                let mut values = Vec::new();
-                for a in range.clone() {
-                    let angle = &program.angles[a];
-                    // An unused half is dead code after inlining: bind it to `_`.
-                    for (used, v) in [(angle.sin, Value::Sin(a)), (angle.cos, Value::Cos(a))] {
-                        patterns.push(if used {
-                            let name = self.ident(v);
-                            quote! { #name }
-                        } else {
-                            quote! { _ }
-                        });
-                    }
-                    values.push(self.operand(&angle.arg));
-                }
-                self.backend.sin_cos(&patterns, &values)
-            }
+            Stmt::SinCos(range) => self.sin_cos(range.clone(), program),
         }
+    }
+
+    /// The sines and cosines of the program's `angles`, in one call.
+    fn sin_cos(&self, angles: std::ops::Range<usize>, program: &Program) -> TokenStream {
+        let mut patterns = Vec::new();
+        let mut values = Vec::new();
+        for a in angles {
+            let angle = &program.angles[a];
+            // An unused half is dead code after inlining: bind it to `_`.
+            for (used, v) in [(angle.sin, Value::Sin(a)), (angle.cos, Value::Cos(a))] {
+                patterns.push(if used {
+                    let name = self.ident(v);
+                    quote! { #name }
+                } else {
+                    quote! { _ }
+                });
+            }
+            values.push(self.operand(&angle.arg));
+        }
+        self.backend.sin_cos(&patterns, &values)
     }
 
     /// An evaluation tree as an expression: left-leaning sums and products

@@ -346,7 +346,7 @@ impl<const L: usize> Lanes<f32, L> {
         let x = &self.0;
         let mut i = 0;
         while i + 8 <= L {
-            let (es, ec) = crate::math::sin_cos_f32_8(core::array::from_fn(|k| x[i + k]));
+            let (es, ec) = crate::math::sin_cos_f32_8_split(core::array::from_fn(|k| x[i + k]));
             s[i..i + 8].copy_from_slice(&es);
             c[i..i + 8].copy_from_slice(&ec);
             i += 8;

@@ -77,11 +77,28 @@ pub fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
     [sa, ca, sb, cb, sc, cc, sd, cd]
 }
 
+/// `[sin a, cos a, sin b, cos b, …, sin h, cos h]`: eight [`sin_cos_f32`]
+/// bit for bit, in one AVX register where the build enables AVX2 and every
+/// angle is within the limit (8192 rad), else as two [`sin_cos_f32_4`].
+/// Generated `f32` code takes five to eight angles this way.
+///
+/// ```
+/// let v = kinodyn::math::sin_cos_f32_8(0.5, -1.3, 2.9, 0.0, 1.0, 2.0, -3.0, 0.25);
+/// assert_eq!((v[2], v[3]), kinodyn::math::sin_cos_f32(-1.3));
+/// assert_eq!((v[14], v[15]), kinodyn::math::sin_cos_f32(0.25));
+/// ```
+#[inline]
+#[allow(clippy::too_many_arguments)]
+pub fn sin_cos_f32_8(a: f32, b: f32, c: f32, d: f32, e: f32, f: f32, g: f32, h: f32) -> [f32; 16] {
+    let (s, c) = sin_cos_f32_8_split([a, b, c, d, e, f, g, h]);
+    core::array::from_fn(|k| if k % 2 == 0 { s[k / 2] } else { c[k / 2] })
+}
+
 /// `(sin, cos)` of eight angles as two arrays, each lane the bits of
 /// [`sin_cos_f32`]: one AVX register where the build enables AVX2 and every
 /// angle is within the limit, else two [`sin_cos_f32_4`].
 #[inline]
-pub(crate) fn sin_cos_f32_8(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
+pub(crate) fn sin_cos_f32_8_split(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     {
         if x.iter().all(|a| a.abs() <= LIMIT) {
@@ -350,7 +367,12 @@ mod tests {
         let xs = angles(32);
         for w in xs.chunks_exact(8) {
             let x: [f32; 8] = core::array::from_fn(|j| w[j]);
-            let mut got = vec![super::sin_cos_f32_8(x)];
+            let v = super::sin_cos_f32_8(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
+            let interleaved = (
+                core::array::from_fn(|j| v[2 * j]),
+                core::array::from_fn(|j| v[2 * j + 1]),
+            );
+            let mut got = vec![super::sin_cos_f32_8_split(x), interleaved];
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2")
                 && x.iter().all(|a| a.abs() <= super::LIMIT)
