@@ -129,11 +129,10 @@ impl Backend for F64 {
 }
 
 /// Plain `f32`: constants rounded once to the nearest `f32`,
-/// `kinodyn::math::sin_cos_f32_4` for two to four angles (four SSE2 lanes
-/// on x86-64) and `sin_cos_f32_8` for five to eight (eight AVX lanes where
-/// the build has AVX2), both bit-identical to `sin_cos_f32` per angle,
-/// which one angle takes — single precision throughout, for controllers
-/// with an `f32` FPU.
+/// `kinodyn::math::sin_cos_f32_n` for two to eight angles (eight AVX lanes
+/// where the build has AVX2, four SSE2 lanes on x86-64, one call per angle
+/// elsewhere), bit-identical to `sin_cos_f32` per angle, which one angle
+/// takes — single precision throughout, for controllers with an `f32` FPU.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct F32;
 
@@ -147,27 +146,14 @@ impl Backend for F32 {
     }
 
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
-        if angles.len() > 4 {
-            let unused = 8 - angles.len();
-            let patterns = patterns
-                .iter()
-                .cloned()
-                .chain((0..2 * unused).map(|_| quote! { _ }));
-            let angles = angles
-                .iter()
-                .cloned()
-                .chain((0..unused).map(|_| quote! { 0.0 }));
-            return quote! {
-                let [#(#patterns),*] = ::kinodyn::math::sin_cos_f32_8(#(#angles),*);
-            };
+        if let [a] = angles {
+            return quote! { let (#(#patterns),*) = ::kinodyn::math::sin_cos_f32(#a); };
         }
-        grouped(
-            patterns,
-            angles,
-            &quote! { ::kinodyn::math::sin_cos_f32_4 },
-            None,
-            &quote! { ::kinodyn::math::sin_cos_f32 },
-        )
+        let sines = patterns.iter().step_by(2);
+        let cosines = patterns.iter().skip(1).step_by(2);
+        quote! {
+            let ([#(#sines),*], [#(#cosines),*]) = ::kinodyn::math::sin_cos_f32_n([#(#angles),*]);
+        }
     }
 
     fn angles_per_call(&self) -> usize {
@@ -460,39 +446,24 @@ mod tests {
         assert_eq!(F32.literal(1e300).to_string(), "f32 :: INFINITY");
     }
 
+    /// Two to eight angles (up to two of the program's groups, merged by
+    /// the emitter) take one `sin_cos_f32_n` of exactly those angles; one
+    /// angle takes `sin_cos_f32`.
     #[test]
-    fn f32_sin_cos_groups_take_one_four_lane_call() {
-        let p: Vec<TokenStream> = ["s0", "c0", "_", "c1"]
-            .iter()
-            .map(|v| v.parse().unwrap())
-            .collect();
-        let a: Vec<TokenStream> = ["q0", "q1"].iter().map(|v| v.parse().unwrap()).collect();
-        let text = F32.sin_cos(&p, &a).to_string();
-        assert_eq!(text.matches("sin_cos_f32_4").count(), 1, "{text}");
-        assert!(
-            text.contains("let [s0 , c0 , _ , c1 , _ , _ , _ , _]"),
-            "{text}"
-        );
-        let one = F32.sin_cos(&p[..2], &a[..1]).to_string();
-        assert!(one.contains(":: sin_cos_f32 (q0)"), "{one}");
-    }
-
-    /// Five to eight angles (two of the program's groups, merged by the
-    /// emitter) take one eight-lane call, the unused lanes at `0.0`.
-    #[test]
-    fn f32_sin_cos_of_five_to_eight_angles_take_one_eight_lane_call() {
+    fn f32_sin_cos_groups_take_one_call_of_their_angles() {
         let names = |n: usize, f: fn(usize) -> String| -> Vec<TokenStream> {
             (0..n).map(|k| f(k).parse().unwrap()).collect()
         };
-        let p = names(12, |k| format!("{}{}", ["s", "c"][k % 2], k / 2));
+        let mut p = names(12, |k| format!("{}{}", ["s", "c"][k % 2], k / 2));
+        p[3] = quote! { _ };
         let a = names(6, |k| format!("q{k}"));
-        let text = F32.sin_cos(&p, &a).to_string();
-        assert_eq!(text.matches("sin_cos_f32_8").count(), 1, "{text}");
-        assert!(text.contains("c5 , _ , _ , _ , _]"), "{text}");
-        assert!(
-            text.contains("(q0 , q1 , q2 , q3 , q4 , q5 , 0.0 , 0.0)"),
-            "{text}"
+        let text = F32.sin_cos(&p, &a).to_string().replace(' ', "");
+        assert_eq!(
+            text,
+            "let([s0,s1,s2,s3,s4,s5],[c0,_,c2,c3,c4,c5])=::kinodyn::math::sin_cos_f32_n([q0,q1,q2,q3,q4,q5]);"
         );
+        let one = F32.sin_cos(&p[..2], &a[..1]).to_string();
+        assert!(one.contains(":: sin_cos_f32 (q0)"), "{one}");
         assert_eq!(F32.angles_per_call(), 8);
         assert_eq!(F64.angles_per_call(), 4);
     }

@@ -79,7 +79,7 @@ mod lanes;
 mod single;
 
 pub(crate) use single::sin_cos_f32_8_split;
-pub use single::{sin_cos_f32, sin_cos_f32_4, sin_cos_f32_8};
+pub use single::{sin_cos_f32, sin_cos_f32_4, sin_cos_f32_n};
 
 const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
 // π/2 split in 33-bit parts: k·PIO2_1 and k·PIO2_2 are exact for |k| < 2²⁰.

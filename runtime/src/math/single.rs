@@ -77,21 +77,48 @@ pub fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
     [sa, ca, sb, cb, sc, cc, sd, cd]
 }
 
-/// `[sin a, cos a, sin b, cos b, …, sin h, cos h]`: eight [`sin_cos_f32`]
-/// bit for bit, in one AVX register where the build enables AVX2 and every
-/// angle is within the limit (8192 rad), else as two [`sin_cos_f32_4`].
-/// Generated `f32` code takes five to eight angles this way.
+/// `(sines, cosines)` of `N` angles, each the bits of [`sin_cos_f32`]: five
+/// to eight in one AVX register where the build enables AVX2, else groups of
+/// four (a rest of two or three in padded lanes, of one by itself) in SSE2
+/// lanes on x86-64, and one call per angle on other targets (a
+/// microcontroller computes no padding lane). An angle beyond 8192 rad, or
+/// NaN, sends its group through [`sin_cos_f32`]. Generated `f32` code takes
+/// its groups of two to eight angles this way.
 ///
 /// ```
-/// let v = kinodyn::math::sin_cos_f32_8(0.5, -1.3, 2.9, 0.0, 1.0, 2.0, -3.0, 0.25);
-/// assert_eq!((v[2], v[3]), kinodyn::math::sin_cos_f32(-1.3));
-/// assert_eq!((v[14], v[15]), kinodyn::math::sin_cos_f32(0.25));
+/// let (s, c) = kinodyn::math::sin_cos_f32_n([0.5, -1.3, 2.9, 0.0, 1.0]);
+/// assert_eq!((s[1], c[1]), kinodyn::math::sin_cos_f32(-1.3));
+/// assert_eq!((s[4], c[4]), kinodyn::math::sin_cos_f32(1.0));
 /// ```
 #[inline]
-#[allow(clippy::too_many_arguments)]
-pub fn sin_cos_f32_8(a: f32, b: f32, c: f32, d: f32, e: f32, f: f32, g: f32, h: f32) -> [f32; 16] {
-    let (s, c) = sin_cos_f32_8_split([a, b, c, d, e, f, g, h]);
-    core::array::from_fn(|k| if k % 2 == 0 { s[k / 2] } else { c[k / 2] })
+pub fn sin_cos_f32_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    if N > 4 && N <= 8 {
+        let (s, c) = sin_cos_f32_8_split(core::array::from_fn(|k| if k < N { x[k] } else { 0.0 }));
+        return (
+            core::array::from_fn(|k| s[k]),
+            core::array::from_fn(|k| c[k]),
+        );
+    }
+    let (mut s, mut c) = ([0.0; N], [0.0; N]);
+    #[cfg(target_arch = "x86_64")]
+    for k in (0..N).step_by(4) {
+        let rest = (N - k).min(4);
+        if rest == 1 {
+            (s[k], c[k]) = sin_cos_f32(x[k]);
+            continue;
+        }
+        let at = |j: usize| if j < rest { x[k + j] } else { 0.0 };
+        let v = sin_cos_f32_4(at(0), at(1), at(2), at(3));
+        for j in 0..rest {
+            (s[k + j], c[k + j]) = (v[2 * j], v[2 * j + 1]);
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    for ((s, c), &x) in s.iter_mut().zip(c.iter_mut()).zip(&x) {
+        (*s, *c) = sin_cos_f32(x);
+    }
+    (s, c)
 }
 
 /// `(sin, cos)` of eight angles as two arrays, each lane the bits of
@@ -367,12 +394,7 @@ mod tests {
         let xs = angles(32);
         for w in xs.chunks_exact(8) {
             let x: [f32; 8] = core::array::from_fn(|j| w[j]);
-            let v = super::sin_cos_f32_8(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7]);
-            let interleaved = (
-                core::array::from_fn(|j| v[2 * j]),
-                core::array::from_fn(|j| v[2 * j + 1]),
-            );
-            let mut got = vec![super::sin_cos_f32_8_split(x), interleaved];
+            let mut got = vec![super::sin_cos_f32_8_split(x), super::sin_cos_f32_n(x)];
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx2")
                 && x.iter().all(|a| a.abs() <= super::LIMIT)
@@ -391,6 +413,34 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Any number of angles gives the bits of one call per angle (every
+    /// split into lanes: a rest of one, two or three, more than eight).
+    #[test]
+    fn any_number_of_angles_are_as_many_calls() {
+        fn check<const N: usize>(xs: &[f32]) {
+            for w in xs.chunks_exact(N) {
+                let x: [f32; N] = core::array::from_fn(|j| w[j]);
+                let (s, c) = super::sin_cos_f32_n(x);
+                for (j, &a) in x.iter().enumerate() {
+                    let (es, ec) = sin_cos_f32(a);
+                    assert_eq!(
+                        (s[j].to_bits(), c[j].to_bits()),
+                        (es.to_bits(), ec.to_bits()),
+                        "{N}: {a}"
+                    );
+                }
+            }
+        }
+        let xs = angles(33);
+        check::<1>(&xs);
+        check::<2>(&xs);
+        check::<3>(&xs);
+        check::<5>(&xs);
+        check::<6>(&xs);
+        check::<7>(&xs);
+        check::<11>(&xs);
     }
 
     /// The bits of a few values, pinned: any change of constants or order
