@@ -101,22 +101,26 @@ mod tests {
         );
     }
 
+    /// The value of an operand, from the inputs, temporaries and angles
+    /// evaluated so far.
+    fn value(o: &Operand, var: &impl Fn(Var) -> f64, temps: &[f64], angles: &[(f64, f64)]) -> f64 {
+        let v = match o.value {
+            Value::Var(v) => var(v),
+            Value::Const(c) => c,
+            Value::Temp(t) => temps[t],
+            Value::Sin(a) => angles[a].0,
+            Value::Cos(a) => angles[a].1,
+        };
+        if o.negated { -v } else { v }
+    }
+
     /// Evaluates a program's statements as written before contraction:
     /// each `let` on its own, a sum `±|c₀|·x₀ ± |c₁|·x₁ … ± |constant|` left
     /// to right (or `m · (±x₀ ± x₁ …) + constant`).
     fn run_ops(p: &Program, var: &impl Fn(Var) -> f64) -> Vec<f64> {
         let mut temps = vec![0.0; p.defs.len()];
         let mut angles = vec![(0.0, 0.0); p.angles.len()];
-        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| {
-            let v = match o.value {
-                Value::Var(v) => var(v),
-                Value::Const(c) => c,
-                Value::Temp(t) => temps[t],
-                Value::Sin(a) => angles[a].0,
-                Value::Cos(a) => angles[a].1,
-            };
-            if o.negated { -v } else { v }
-        };
+        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| value(o, var, temps, angles);
         for s in &p.stmts {
             match s {
                 Stmt::SinCos(range) => {
@@ -192,16 +196,7 @@ mod tests {
         }
         let mut temps = vec![f64::NAN; p.defs.len()];
         let mut angles = vec![(0.0, 0.0); p.angles.len()];
-        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| {
-            let v = match o.value {
-                Value::Var(v) => var(v),
-                Value::Const(c) => c,
-                Value::Temp(t) => temps[t],
-                Value::Sin(a) => angles[a].0,
-                Value::Cos(a) => angles[a].1,
-            };
-            if o.negated { -v } else { v }
-        };
+        let val = |temps: &[f64], angles: &[(f64, f64)], o: &Operand| value(o, var, temps, angles);
         for k in 0..p.stmts.len() {
             match &p.stmts[k] {
                 Stmt::SinCos(range) => {

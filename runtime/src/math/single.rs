@@ -403,15 +403,21 @@ mod tests {
                 got.push(unsafe { super::x86::sin_cos_f32_8_avx2(x) });
             }
             for (s, c) in got {
-                for (j, &a) in x.iter().enumerate() {
-                    let (es, ec) = sin_cos_f32(a);
-                    assert_eq!(
-                        (s[j].to_bits(), c[j].to_bits()),
-                        (es.to_bits(), ec.to_bits()),
-                        "{a}"
-                    );
-                }
+                assert_per_angle(&x, &s, &c);
             }
+        }
+    }
+
+    /// `s`, `c` hold the bits of one `sin_cos_f32` per angle of `x`.
+    fn assert_per_angle(x: &[f32], s: &[f32], c: &[f32]) {
+        for (j, &a) in x.iter().enumerate() {
+            let (es, ec) = sin_cos_f32(a);
+            assert_eq!(
+                (s[j].to_bits(), c[j].to_bits()),
+                (es.to_bits(), ec.to_bits()),
+                "{} angles: {a}",
+                x.len()
+            );
         }
     }
 
@@ -423,14 +429,7 @@ mod tests {
             for w in xs.chunks_exact(N) {
                 let x: [f32; N] = core::array::from_fn(|j| w[j]);
                 let (s, c) = super::sin_cos_f32_n(x);
-                for (j, &a) in x.iter().enumerate() {
-                    let (es, ec) = sin_cos_f32(a);
-                    assert_eq!(
-                        (s[j].to_bits(), c[j].to_bits()),
-                        (es.to_bits(), ec.to_bits()),
-                        "{N}: {a}"
-                    );
-                }
+                assert_per_angle(&x, &s, &c);
             }
         }
         let xs = angles(33);
