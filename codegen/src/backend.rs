@@ -94,13 +94,14 @@ impl Backend for F64 {
     }
 
     fn sin_cos(&self, patterns: &[TokenStream], angles: &[TokenStream]) -> TokenStream {
-        grouped(
-            patterns,
-            angles,
-            &quote! { ::kinodyn::math::sin_cos_4 },
-            Some(&quote! { ::kinodyn::math::sin_cos_2 }),
-            &quote! { ::kinodyn::math::sin_cos },
-        )
+        let math = quote! { ::kinodyn::math };
+        match angles {
+            [a, b, c, d] => quote! { let [#(#patterns),*] = #math::sin_cos_4(#a, #b, #c, #d); },
+            [a, b, c] => quote! { let [#(#patterns),*, _, _] = #math::sin_cos_4(#a, #b, #c, 0.0); },
+            [a, b] => quote! { let (#(#patterns),*) = #math::sin_cos_2(#a, #b); },
+            [a] => quote! { let (#(#patterns),*) = #math::sin_cos(#a); },
+            _ => unreachable!("one to four angles per call"),
+        }
     }
 
     fn recip(&self, x: TokenStream) -> TokenStream {
@@ -334,28 +335,6 @@ impl Backend for Batch<'_> {
             OutputKind::Name => quote! { #value.0 },
             OutputKind::Negated => quote! { (#value).0 },
         }
-    }
-}
-
-/// One grouped `sin_cos` call for one to four angles, `patterns` holding
-/// `sin, cos` per angle: `four` (`[sin a, cos a, …]` of four angles) for
-/// three or four angles, an unused lane at 0; `two` (`(sin a, cos a, sin b,
-/// cos b)`) for two, or `four` with two unused lanes without it; `one`
-/// (`(sin, cos)`) for one.
-fn grouped(
-    patterns: &[TokenStream],
-    angles: &[TokenStream],
-    four: &TokenStream,
-    two: Option<&TokenStream>,
-    one: &TokenStream,
-) -> TokenStream {
-    match (angles, two) {
-        ([a, b, c, d], _) => quote! { let [#(#patterns),*] = #four(#a, #b, #c, #d); },
-        ([a, b, c], _) => quote! { let [#(#patterns),*, _, _] = #four(#a, #b, #c, 0.0); },
-        ([a, b], Some(two)) => quote! { let (#(#patterns),*) = #two(#a, #b); },
-        ([a, b], None) => quote! { let [#(#patterns),*, _, _, _, _] = #four(#a, #b, 0.0, 0.0); },
-        ([a], _) => quote! { let (#(#patterns),*) = #one(#a); },
-        _ => unreachable!("one to four angles per call"),
     }
 }
 

@@ -282,18 +282,22 @@ impl Context<'_> {
     fn end_effector(&mut self, pose: bool, jacobian: bool) -> Vec<Vec<Id>> {
         let poses = kinematics::body_poses(self.graph, self.canon, self.full, self.on_path);
         let whole = kinematics::frame_pose(self.graph, self.placement, &poses);
-        let mut best = self.pose_outputs(&poses, (whole, pose), jacobian.then_some(whole.1));
+        let mut best = self.outputs(&poses, pose.then_some(whole), jacobian.then_some(whole.1));
         let mut best_cost = cost(self.graph, &best);
         for k in kinematics::split_candidates(self.canon, self.placement) {
             let (g, c, jv, f) = (&mut *self.graph, self.canon, self.full, self.placement);
             let split = kinematics::frame_pose_split(g, c, jv, f, &poses, k);
+            if split == whole {
+                continue;
+            }
+            // With the pose, the Jacobian may take either position.
             let points = match (pose, jacobian) {
                 (true, true) => vec![Some(split.1), Some(whole.1)],
                 (false, true) => vec![Some(split.1)],
                 (_, false) => vec![None],
             };
             for point in points {
-                let outputs = self.pose_outputs(&poses, (split, pose), point);
+                let outputs = self.outputs(&poses, pose.then_some(split), point);
                 let c = cost(self.graph, &outputs);
                 if c < best_cost {
                     (best, best_cost) = (outputs, c);
@@ -309,24 +313,23 @@ impl Context<'_> {
         }
     }
 
-    /// `[p, R]` of the local pose `(r, p)` in the world when `pose`, and the
-    /// Jacobian of the frame at `point` (the frame origin, in `poses`'
-    /// coordinates).
-    fn pose_outputs(
+    /// `[p, R]` in the world of the local pose `local`, if any, then the
+    /// Jacobian of the frame at `point` (its origin in `poses`'
+    /// coordinates), if any.
+    fn outputs(
         &mut self,
         poses: &[Option<(M3, V3)>],
-        (local, pose): ((M3, V3), bool),
+        local: Option<(M3, V3)>,
         point: Option<V3>,
     ) -> Vec<Vec<Id>> {
-        let (r, p) = match self.root {
-            None => local,
-            Some(root) => root.to_world(self.graph, local),
-        };
-        let mut outputs = if pose {
-            vec![p.to_vec(), r.concat()]
-        } else {
-            Vec::new()
-        };
+        let mut outputs = Vec::new();
+        if let Some(local) = local {
+            let (r, p) = match self.root {
+                None => local,
+                Some(root) => root.to_world(self.graph, local),
+            };
+            outputs.extend([p.to_vec(), r.concat()]);
+        }
         outputs.extend(point.map(|p| self.jacobian_at(poses, p)));
         outputs
     }

@@ -336,32 +336,12 @@ impl<const L: usize> Lanes<f64, L> {
 }
 
 impl<const L: usize> Lanes<f32, L> {
-    /// `(sin x, cos x)` lane by lane: eight lanes at a time (one AVX2 kernel
-    /// where the build enables it, else two [`crate::math::sin_cos_f32_4`]),
-    /// then four per `sin_cos_f32_4` call (SSE2 on x86-64), the rest by
-    /// [`crate::math::sin_cos_f32`]: the bits of `sin_cos_f32` on each lane.
+    /// `(sin x, cos x)` lane by lane, by [`crate::math::sin_cos_f32_n`]
+    /// (eight lanes per AVX2 kernel where the build enables it, four per
+    /// SSE2 one on x86-64): the bits of `sin_cos_f32` on each lane.
     #[inline(always)]
     pub fn sin_cos(self) -> (Lanes<f32, L>, Lanes<f32, L>) {
-        let (mut s, mut c) = ([0.0; L], [0.0; L]);
-        let x = &self.0;
-        let mut i = 0;
-        while i + 8 <= L {
-            let (es, ec) = crate::math::sin_cos_f32_8_split(core::array::from_fn(|k| x[i + k]));
-            s[i..i + 8].copy_from_slice(&es);
-            c[i..i + 8].copy_from_slice(&ec);
-            i += 8;
-        }
-        while i + 4 <= L {
-            let r = crate::math::sin_cos_f32_4(x[i], x[i + 1], x[i + 2], x[i + 3]);
-            for k in 0..4 {
-                (s[i + k], c[i + k]) = (r[2 * k], r[2 * k + 1]);
-            }
-            i += 4;
-        }
-        while i < L {
-            (s[i], c[i]) = crate::math::sin_cos_f32(x[i]);
-            i += 1;
-        }
+        let (s, c) = crate::math::sin_cos_f32_n(self.0);
         (Lanes(s), Lanes(c))
     }
 }

@@ -78,7 +78,6 @@ macro_rules! lane_ops {
 mod lanes;
 mod single;
 
-pub(crate) use single::sin_cos_f32_8_split;
 pub use single::{sin_cos_f32, sin_cos_f32_4, sin_cos_f32_n};
 
 const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;

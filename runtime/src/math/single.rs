@@ -77,13 +77,14 @@ pub fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
     [sa, ca, sb, cb, sc, cc, sd, cd]
 }
 
-/// `(sines, cosines)` of `N` angles, each the bits of [`sin_cos_f32`]: five
-/// to eight in one AVX register where the build enables AVX2, else groups of
-/// four (a rest of two or three in padded lanes, of one by itself) in SSE2
-/// lanes on x86-64, and one call per angle on other targets (a
-/// microcontroller computes no padding lane). An angle beyond 8192 rad, or
-/// NaN, sends its group through [`sin_cos_f32`]. Generated `f32` code takes
-/// its groups of two to eight angles this way.
+/// `(sines, cosines)` of `N` angles, each the bits of [`sin_cos_f32`]: runs
+/// of five to eight in one AVX register where the build enables AVX2, then
+/// groups of four (a rest of two or three in padded lanes, of one by
+/// itself) in SSE2 lanes on x86-64, and one call per angle on other targets
+/// (a microcontroller computes no padding lane). An angle beyond 8192 rad,
+/// or NaN, sends its group through [`sin_cos_f32`]. Generated `f32` code
+/// takes its groups of two to eight angles this way, and
+/// [`crate::batch::Lanes`] its lanes.
 ///
 /// ```
 /// let (s, c) = kinodyn::math::sin_cos_f32_n([0.5, -1.3, 2.9, 0.0, 1.0]);
@@ -92,26 +93,32 @@ pub fn sin_cos_f32_4(a: f32, b: f32, c: f32, d: f32) -> [f32; 8] {
 /// ```
 #[inline]
 pub fn sin_cos_f32_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
-    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
-    if N > 4 && N <= 8 {
-        let (s, c) = sin_cos_f32_8_split(core::array::from_fn(|k| if k < N { x[k] } else { 0.0 }));
-        return (
-            core::array::from_fn(|k| s[k]),
-            core::array::from_fn(|k| c[k]),
-        );
-    }
     let (mut s, mut c) = ([0.0; N], [0.0; N]);
     #[cfg(target_arch = "x86_64")]
-    for k in (0..N).step_by(4) {
-        let rest = (N - k).min(4);
-        if rest == 1 {
-            (s[k], c[k]) = sin_cos_f32(x[k]);
-            continue;
+    {
+        let mut k = 0;
+        #[cfg(target_feature = "avx2")]
+        while N - k > 4 {
+            let run = (N - k).min(8);
+            let lane = |j: usize| if j < run { x[k + j] } else { 0.0 };
+            let (rs, rc) = sin_cos_f32_8_split(core::array::from_fn(lane));
+            for j in 0..run {
+                (s[k + j], c[k + j]) = (rs[j], rc[j]);
+            }
+            k += run;
         }
-        let at = |j: usize| if j < rest { x[k + j] } else { 0.0 };
-        let v = sin_cos_f32_4(at(0), at(1), at(2), at(3));
-        for j in 0..rest {
-            (s[k + j], c[k + j]) = (v[2 * j], v[2 * j + 1]);
+        while k < N {
+            let run = (N - k).min(4);
+            if run == 1 {
+                (s[k], c[k]) = sin_cos_f32(x[k]);
+                break;
+            }
+            let lane = |j: usize| if j < run { x[k + j] } else { 0.0 };
+            let v = sin_cos_f32_4(lane(0), lane(1), lane(2), lane(3));
+            for j in 0..run {
+                (s[k + j], c[k + j]) = (v[2 * j], v[2 * j + 1]);
+            }
+            k += run;
         }
     }
     #[cfg(not(target_arch = "x86_64"))]
@@ -123,9 +130,11 @@ pub fn sin_cos_f32_n<const N: usize>(x: [f32; N]) -> ([f32; N], [f32; N]) {
 
 /// `(sin, cos)` of eight angles as two arrays, each lane the bits of
 /// [`sin_cos_f32`]: one AVX register where the build enables AVX2 and every
-/// angle is within the limit, else two [`sin_cos_f32_4`].
+/// angle is within the limit, else two [`sin_cos_f32_4`]. Built for
+/// [`sin_cos_f32_n`] where the build has AVX2, and for the tests.
+#[cfg(any(test, all(target_arch = "x86_64", target_feature = "avx2")))]
 #[inline]
-pub(crate) fn sin_cos_f32_8_split(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
+fn sin_cos_f32_8_split(x: [f32; 8]) -> ([f32; 8], [f32; 8]) {
     #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
     {
         if x.iter().all(|a| a.abs() <= LIMIT) {
