@@ -157,6 +157,26 @@ fn coriolis_pair_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, b
 /// pairs of a body and an ancestor costs three dot products.
 pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> TokenStream {
     let nl = Literal::usize_unsuffixed(canon.dof);
+    let (body, fused) = coriolis_body(backend, canon);
+    let params = [quote! { q: &[f64; #nl] }, quote! { qd: &[f64; #nl] }];
+    let name = format_ident!("{}", Kind::Coriolis.name());
+    wrap(
+        backend,
+        &name,
+        canon.bodies.len(),
+        doc,
+        &params,
+        &quote! { [[f64; #nl]; #nl] },
+        &body,
+        fused,
+    )
+}
+
+/// Statements of the looped Coriolis matrix from `q`, `qd` and `bodies`,
+/// ending in the expression `cc` (`[row][column]`), and whether they fuse
+/// multiply–adds.
+pub(super) fn coriolis_body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bool) {
+    let nl = Literal::usize_unsuffixed(canon.dof);
     let kinds = [JointKind::Revolute, JointKind::Prismatic];
     let [fwd_r, fwd_p] = kinds.map(|k| coriolis_forward_step(backend, k));
     let [comp_r, comp_p] = kinds.map(|k| coriolis_composite_step(backend, k));
@@ -243,16 +263,5 @@ pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> T
         }
         cc
     };
-    let params = [quote! { q: &[f64; #nl] }, quote! { qd: &[f64; #nl] }];
-    let name = format_ident!("{}", Kind::Coriolis.name());
-    wrap(
-        backend,
-        &name,
-        canon.bodies.len(),
-        doc,
-        &params,
-        &quote! { [[f64; #nl]; #nl] },
-        &body,
-        fused,
-    )
+    (body, fused)
 }

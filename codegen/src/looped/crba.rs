@@ -376,3 +376,45 @@ pub(super) fn solve(n: usize, x: &TokenStream) -> TokenStream {
         }
     }
 }
+
+/// Statements solving `H X = B` in place on the `n × m` array `x` (holding
+/// `B`, `[row][column]`), from the factors [`factor`] left in `h`: the
+/// steps of [`solve`] on whole rows, in the same order for each column (so
+/// the same bits), with the inner loops along the columns: independent
+/// operations the compiler vectorises, where one column's substitutions are
+/// a chain of dependent ones.
+pub(super) fn solve_rows(n: usize, x: &TokenStream) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(n);
+    quote! {
+        for i in (0..#nl).rev() {
+            let (above, below) = #x.split_at_mut(i);
+            let xi = &below[0];
+            for j in 0..i {
+                let l = h[i][j];
+                if l != 0.0 {
+                    for (y, z) in above[j].iter_mut().zip(xi) {
+                        *y -= l * z;
+                    }
+                }
+            }
+        }
+        for i in 0..#nl {
+            let d = h[i][i];
+            for y in #x[i].iter_mut() {
+                *y /= d;
+            }
+        }
+        for i in 0..#nl {
+            let (above, below) = #x.split_at_mut(i);
+            let xi = &mut below[0];
+            for j in 0..i {
+                let l = h[i][j];
+                if l != 0.0 {
+                    for (y, z) in xi.iter_mut().zip(&above[j]) {
+                        *y -= l * z;
+                    }
+                }
+            }
+        }
+    }
+}

@@ -2,14 +2,16 @@
 //! `inverse_dynamics_derivatives` (∂τ/∂q, ∂τ/∂q̇), `inverse_mass_matrix`
 //! (H⁻¹) and `forward_dynamics_derivatives` (∂q̈/∂q, ∂q̈/∂q̇, ∂q̈/∂τ).
 //!
-//! The τ derivatives are tangents of the Newton–Euler pass: its traced
-//! forward and backward steps ([`super::newton_euler`]) differentiated on
-//! their graphs along the tangents of their inputs
-//! (`Graph::directional_all`), and run once per DoF and direction (q, q̇)
-//! after one plain pass. A direction moves only the subtree of the bodies
-//! its DoF drives: the forward loop skips the other bodies, and the
-//! backward loop carries the tangent force only up from the bodies it
-//! reached (`O(n·d)` steps per direction on a tree of depth `d`). H⁻¹
+//! `∂τ/∂q` is the tangents of the Newton–Euler pass: its traced forward
+//! and backward steps ([`super::newton_euler`]) differentiated on their
+//! graphs along the tangents of their inputs (`Graph::directional_all`),
+//! and run once per DoF after one plain pass. A direction moves only the
+//! subtree of the bodies its DoF drives: the forward loop skips the other
+//! bodies, and the backward loop carries the tangent force only up from
+//! the bodies it reached (`O(n·d)` steps per direction on a tree of depth
+//! `d`). `∂τ/∂q̇` is `2C` (the looped [`super::coriolis`], `O(n d)`; the
+//! identity is `registry::inverse_dynamics_partials`'), not `n` more
+//! tangent passes along `q̇`. H⁻¹
 //! solves `H x = e_j` with the factors of [`super::crba::factor`], and the
 //! forward dynamics' derivatives are Pinocchio's:
 //! `∂q̈/∂x = −H⁻¹ ∂τ/∂x` at `q̈ = FD(q, q̇, τ)`, `∂q̈/∂τ = H⁻¹`.
@@ -18,7 +20,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::aba;
-use super::crba::{crba_body, factor, solve};
+use super::coriolis::coriolis_body;
+use super::crba::{crba_body, factor, solve, solve_rows};
 use super::newton_euler::{
     Terms, backward_trace, forward_targets, forward_trace, newton_euler_body,
 };
@@ -67,9 +70,14 @@ fn backward_tangent(backend: &dyn Backend) -> (TokenStream, bool) {
 }
 
 /// Statements of the tangent passes after a plain Newton–Euler pass with
-/// `terms` (whose arrays they read): `dq` (and with the rates, `dqd`), the
+/// `terms` (whose arrays they read): `dq` (and with `rates`, `dqd`), the
 /// `n × n` derivatives of its result, `[row][column]` = ∂τ_row/∂x_column.
-fn tangent_passes(backend: &dyn Backend, canon: &Canonical, terms: Terms) -> (TokenStream, bool) {
+fn tangent_passes(
+    backend: &dyn Backend,
+    canon: &Canonical,
+    terms: Terms,
+    rates: bool,
+) -> (TokenStream, bool) {
     let n = canon.dof;
     let nl = Literal::usize_unsuffixed(n);
     let (fwd_r, f1) = forward_tangent(backend, JointKind::Revolute, terms);
@@ -79,19 +87,22 @@ fn tangent_passes(backend: &dyn Backend, canon: &Canonical, terms: Terms) -> (To
         let (t, roots, targets, _) = backward_trace("df", "dn");
         t.emit(backend, &roots, &targets)
     };
-    let directions = if terms.velocity { 2 * n } else { n };
+    let rates = rates && terms.velocity;
+    let directions = if rates { 2 * n } else { n };
     let dl = Literal::usize_unsuffixed(directions);
     let rate = if terms.velocity {
         quote! { let rate = b.multiplier * qd[b.dof]; }
     } else {
         TokenStream::new()
     };
-    let seeds = if terms.velocity {
+    let seeds = if rates {
         quote! { let (dtheta, drate) = if along_q { (seed, 0.0) } else { (0.0, seed) }; }
+    } else if terms.velocity {
+        quote! { let (dtheta, drate) = (seed, 0.0); }
     } else {
         quote! { let dtheta = seed; }
     };
-    let store = if terms.velocity {
+    let store = if rates {
         quote! {
             for r in 0..#nl {
                 if along_q {
@@ -108,12 +119,12 @@ fn tangent_passes(backend: &dyn Backend, canon: &Canonical, terms: Terms) -> (To
             }
         }
     };
-    let direction = if terms.velocity {
+    let direction = if rates {
         quote! { let (k, along_q) = if dir < #nl { (dir, true) } else { (dir - #nl, false) }; }
     } else {
         quote! { let k = dir; }
     };
-    let dqd = if terms.velocity {
+    let dqd = if rates {
         quote! { let mut dqd = [[0.0f64; #nl]; #nl]; }
     } else {
         TokenStream::new()
@@ -199,21 +210,17 @@ fn tangent_passes(backend: &dyn Backend, canon: &Canonical, terms: Terms) -> (To
     (body, f1 || f2 || f3 || f4)
 }
 
-/// Statements of `H⁻¹` into `hinv`, by `H x = e_j` per column from the
-/// factors in `h`.
+/// Statements of `H⁻¹` into `hinv`: `H X = I` solved on the factors in
+/// `h`, all columns at once.
 fn inverse(n: usize) -> TokenStream {
     let nl = Literal::usize_unsuffixed(n);
-    let solve = solve(n, &quote! { x });
+    let solve = solve_rows(n, &quote! { hinv });
     quote! {
         let mut hinv = [[0.0f64; #nl]; #nl];
         for j in 0..#nl {
-            let mut x = [0.0f64; #nl];
-            x[j] = 1.0;
-            #solve
-            for r in 0..#nl {
-                hinv[r][j] = x[r];
-            }
+            hinv[j][j] = 1.0;
         }
+        #solve
     }
 }
 
@@ -229,6 +236,17 @@ pub(super) fn function(
     let vector = quote! { &[f64; #nl] };
     let matrix = quote! { [[f64; #nl]; #nl] };
     let name = format_ident!("{}", kind.name());
+    // ∂τ/∂q̇ = 2C on a fixed base (`registry::inverse_dynamics_partials`):
+    // the looped Coriolis matrix, not n tangent passes along q̇.
+    let (coriolis, fc) = coriolis_body(backend, canon);
+    let twice = quote! {
+        let mut dqd = { #coriolis };
+        for row in dqd.iter_mut() {
+            for x in row.iter_mut() {
+                *x *= 2.0;
+            }
+        }
+    };
     let (params, ret, body, fused) = match kind {
         Kind::GravityDerivatives | Kind::InverseDynamicsDerivatives => {
             let gravity = kind == Kind::GravityDerivatives;
@@ -238,7 +256,7 @@ pub(super) fn function(
                 Kind::InverseDynamics
             });
             let (plain, f1) = newton_euler_body(backend, canon, terms);
-            let (tangents, f2) = tangent_passes(backend, canon, terms);
+            let (tangents, f2) = tangent_passes(backend, canon, terms, false);
             if gravity {
                 (
                     vec![quote! { q: #vector }],
@@ -254,8 +272,8 @@ pub(super) fn function(
                         quote! { qdd: #vector },
                     ],
                     quote! { (#matrix, #matrix) },
-                    quote! { #plain #tangents (dq, dqd) },
-                    f1 || f2,
+                    quote! { #plain #tangents #twice (dq, dqd) },
+                    f1 || f2 || fc,
                 )
             }
         }
@@ -298,10 +316,11 @@ pub(super) fn function(
             };
             let terms = Terms::of(Kind::InverseDynamics);
             let (plain, f3) = newton_euler_body(backend, canon, terms);
-            let (tangents, f4) = tangent_passes(backend, canon, terms);
+            let (tangents, f4) = tangent_passes(backend, canon, terms, false);
             let factor = factor(n);
             let inverse = inverse(n);
-            let solve_x = solve(n, &quote! { x });
+            let solve_q = solve_rows(n, &quote! { ddq });
+            let solve_qd = solve_rows(n, &quote! { ddqd });
             (
                 vec![
                     quote! { q: #vector },
@@ -313,27 +332,24 @@ pub(super) fn function(
                     let mut h = { #crba h };
                     #factor
                     #qdd
-                    // ∂τ/∂q and ∂τ/∂q̇ at q̈, then −H⁻¹ times each column.
+                    // ∂τ/∂q and ∂τ/∂q̇ at q̈, then −H⁻¹ times each.
                     let qdd = &fd;
-                    let (dq, dqd) = { #plain #tangents (dq, dqd) };
-                    let mut ddq = [[0.0f64; #nl]; #nl];
-                    let mut ddqd = [[0.0f64; #nl]; #nl];
-                    for (from, to) in [(&dq, &mut ddq), (&dqd, &mut ddqd)] {
-                        for j in 0..#nl {
-                            let mut x = [0.0f64; #nl];
-                            for r in 0..#nl {
-                                x[r] = -from[r][j];
-                            }
-                            #solve_x
-                            for r in 0..#nl {
-                                to[r][j] = x[r];
+                    let (dq, dqd) = { #plain #tangents #twice (dq, dqd) };
+                    let mut ddq = dq;
+                    let mut ddqd = dqd;
+                    for x in [&mut ddq, &mut ddqd] {
+                        for row in x.iter_mut() {
+                            for y in row.iter_mut() {
+                                *y = -*y;
                             }
                         }
                     }
+                    #solve_q
+                    #solve_qd
                     #inverse
                     (ddq, ddqd, hinv)
                 },
-                f1 || f2 || f3 || f4,
+                f1 || f2 || f3 || f4 || fc,
             )
         }
     };
