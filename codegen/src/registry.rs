@@ -499,6 +499,44 @@ fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
     }
 }
 
+/// `∂g/∂q` from its forward-mode columns `d`: on a fixed base the cheapest
+/// as lowered of `d` and its lower or upper triangle mirrored. There `g`
+/// is the gradient of the potential energy, so `∂g/∂q` is its Hessian,
+/// symmetric; column `j`'s rows above `j` cost the force tangent's carry
+/// up to the root, which the lower triangle skips. On a moving base the
+/// columns are tangent-space directions, not coordinates, and `d` stays.
+fn gravity_partials(cx: &mut Context, d: Vec<Vec<Id>>) -> Vec<Vec<Id>> {
+    if cx.root.is_some() {
+        return d;
+    }
+    let n = d.len();
+    let mirrored = |lower: bool| -> Vec<Vec<Id>> {
+        (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| if (i >= j) == lower { d[i][j] } else { d[j][i] })
+                    .collect()
+            })
+            .collect()
+    };
+    let cost = |g: &Graph, m: &[Vec<Id>]| {
+        let program = Program::new(g, &m.concat());
+        (program.cost().total(), program.critical_path(true))
+    };
+    let candidates = [mirrored(true), mirrored(false)];
+    let mut best = (cost(cx.graph, &d), None);
+    for (k, m) in candidates.iter().enumerate() {
+        let c = cost(cx.graph, m);
+        if c < best.0 {
+            best = (c, Some(k));
+        }
+    }
+    match best.1 {
+        Some(k) => candidates[k].clone(),
+        None => d,
+    }
+}
+
 /// `2C(q, q̇)` by rows (a fixed base's `∂τ/∂q̇`).
 fn twice_coriolis(cx: &mut Context) -> Vec<Vec<Id>> {
     let c = cx.coriolis();
@@ -745,11 +783,12 @@ registry! {
         group: Group::Derivatives,
         params: &[Q],
         outputs: &[("dg_dq", Matrix(Dof, Dof))],
-        doc: "Gravity derivatives `∂g/∂q` (`[row][column]` = `∂g_row/∂q_column`), by forward-mode differentiation of the unrolled Newton–Euler pass.",
+        doc: "Gravity derivatives `∂g/∂q` (`[row][column]` = `∂g_row/∂q_column`), by forward-mode differentiation of the unrolled Newton–Euler pass; on a fixed base, where that is cheaper, one triangle mirrored (`∂g/∂q` is the potential energy's Hessian).",
         build: |cx| {
             let g = cx.newton_euler(GRAVITY);
             let along_q = position_directions(cx);
-            vec![jacobian_along(cx.graph, &g, &along_q).concat()]
+            let d = jacobian_along(cx.graph, &g, &along_q);
+            vec![gravity_partials(cx, d).concat()]
         },
     },
     /// `∂τ/∂q`, `∂τ/∂q̇`.
@@ -913,11 +952,12 @@ mod tests {
         assert_eq!(grouped, Kind::ALL.len());
     }
 
-    /// On a fixed base `∂τ/∂q̇` by forward mode is `2C` (to rounding) at
-    /// random states: chains with parallel-axis runs (UR5), general joint
-    /// origins (xArm7), mimic joints, prismatic joints and a branching tree.
+    /// On a fixed base, at random states, `∂τ/∂q̇` by forward mode is `2C`
+    /// and `∂g/∂q` is symmetric (to rounding): chains with parallel-axis
+    /// runs (UR5), general joint origins (xArm7), mimic joints, prismatic
+    /// joints and a branching tree.
     #[test]
-    fn velocity_partials_are_twice_coriolis() {
+    fn fixed_base_partials_are_twice_coriolis_and_symmetric() {
         let root = env!("CARGO_MANIFEST_DIR");
         let robots = [
             "robots/ur5.urdf",
@@ -953,6 +993,10 @@ mod tests {
             let along = unit_directions(&mut g, n, Var::Qd);
             let dqd = jacobian_along(&mut g, &tau, &along).concat();
             let c = dynamics::coriolis(&mut g, &canon, &velocity, None).concat();
+            let static_ = JointValues::new(&mut g, &canon, &q, &zeros, &zeros);
+            let gravity = dynamics::inverse_dynamics(&mut g, &canon, &static_, true);
+            let along_q = unit_directions(&mut g, n, Var::Q);
+            let dg = jacobian_along(&mut g, &gravity, &along_q).concat();
             for _ in 0..10 {
                 let values: Vec<f64> = (0..3 * n).map(|_| uniform()).collect();
                 let input = |v: Var| match v {
@@ -970,6 +1014,17 @@ mod tests {
                         k / n,
                         k % n
                     );
+                }
+                let dg = g.eval(&dg, &input);
+                let scale = dg.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+                for i in 0..n {
+                    for j in 0..i {
+                        let (a, b) = (dg[i * n + j], dg[j * n + i]);
+                        assert!(
+                            (a - b).abs() < 1e-12 * scale,
+                            "{file} ∂g/∂q [{i}][{j}]: {a} vs {b}"
+                        );
+                    }
                 }
             }
         }
