@@ -472,31 +472,45 @@ fn position_directions(cx: &mut Context) -> Vec<Vec<(Var, Id)>> {
 /// `∂τ/∂q` (tangent space on a moving base) and `∂τ/∂q̇` of the
 /// Newton–Euler pass at `(q, q̇, q̈)`.
 ///
-/// On a fixed base `∂τ/∂q̇` is also `2C`: the velocity terms are
-/// `c = C(q, q̇) q̇` with Christoffel's `C_ij = Σ_k Γ_ijk q̇_k`, `Γ`
-/// symmetric in `j, k`, so `∂c_i/∂q̇_j = 2 Σ_k Γ_ijk q̇_k`. The cheaper of
-/// the two as lowered with `∂τ/∂q` is kept (the Panda's 6,341 operations
-/// become 5,055). On a moving base `v` holds the base's velocity in its own
-/// frame, not the rates of coordinates, and the identity fails.
+/// The joints' columns of `∂τ/∂q̇` are also those of `2C`: the velocity
+/// terms are `c = C(q, q̇) q̇` with the Christoffel-consistent
+/// `C_ij = Σ_k Γ_ijk q̇_k`, and `Γ` is symmetric in `j, k` where either is a
+/// joint, so `∂c_i/∂q̇_j = 2 Σ_k Γ_ijk q̇_k`. A moving base's velocity `v`
+/// is held in the base's own frame, not as rates of coordinates: `Γ` is not
+/// symmetric between two base indices, and the base's columns stay the
+/// tangents'. The cheaper of the two as lowered with `∂τ/∂q` is kept (the
+/// Panda's 6,341 operations become 5,055).
 fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
     let tau = cx.newton_euler(INVERSE_DYNAMICS);
     let along_q = position_directions(cx);
     let along_qd = unit_directions(cx.graph, cx.nv(), Var::Qd);
     let dq = jacobian_along(cx.graph, &tau, &along_q);
     let dqd = jacobian_along(cx.graph, &tau, &along_qd);
-    if cx.root.is_some() {
-        return (dq, dqd);
-    }
+    let base = cx.nv() - cx.canon.dof;
     let twice = twice_coriolis(cx);
+    let mixed: Vec<Vec<Id>> = dqd
+        .iter()
+        .zip(&twice)
+        .map(|(tangents, twice)| [&tangents[..base], &twice[base..]].concat())
+        .collect();
     let cost = |g: &Graph, dqd: &[Vec<Id>]| {
         let program = Program::new(g, &[dq.concat(), dqd.concat()].concat());
         (program.cost().total(), program.critical_path(true))
     };
-    if cost(cx.graph, &twice) < cost(cx.graph, &dqd) {
-        (dq, twice)
+    if cost(cx.graph, &mixed) < cost(cx.graph, &dqd) {
+        (dq, mixed)
     } else {
         (dq, dqd)
     }
+}
+
+/// `2C(q, q̇)` by rows (the joints' columns of `∂τ/∂q̇`).
+fn twice_coriolis(cx: &mut Context) -> Vec<Vec<Id>> {
+    let c = cx.coriolis();
+    let n = cx.nv();
+    c.chunks(n.max(1))
+        .map(|row| row.iter().map(|&x| cx.graph.scale(2.0, x)).collect())
+        .collect()
 }
 
 /// `∂g/∂q` from its forward-mode columns `d`: on a fixed base the cheapest
@@ -535,15 +549,6 @@ fn gravity_partials(cx: &mut Context, d: Vec<Vec<Id>>) -> Vec<Vec<Id>> {
         Some(k) => candidates[k].clone(),
         None => d,
     }
-}
-
-/// `2C(q, q̇)` by rows (a fixed base's `∂τ/∂q̇`).
-fn twice_coriolis(cx: &mut Context) -> Vec<Vec<Id>> {
-    let c = cx.coriolis();
-    let n = cx.nv();
-    c.chunks(n.max(1))
-        .map(|row| row.iter().map(|&x| cx.graph.scale(2.0, x)).collect())
-        .collect()
 }
 
 /// The regressor `Y(q, q̇, q̈)` at the full joint values, row-major.
@@ -799,7 +804,7 @@ registry! {
         group: Group::Derivatives,
         params: &[Q, Qd, Qdd],
         outputs: &[("dtau_dq", Matrix(Dof, Dof)), ("dtau_dqd", Matrix(Dof, Dof))],
-        doc: "Inverse-dynamics derivatives `(∂τ/∂q, ∂τ/∂q̇)` (`[row][column]` = `∂τ_row/∂x_column`; `∂τ/∂q̈` is `H`): `∂τ/∂q` by forward-mode differentiation of the Newton–Euler pass, `∂τ/∂q̇` so too or, on a fixed base where that is cheaper, as `2C(q, q̇)`.",
+        doc: "Inverse-dynamics derivatives `(∂τ/∂q, ∂τ/∂q̇)` (`[row][column]` = `∂τ_row/∂x_column`; `∂τ/∂q̈` is `H`): `∂τ/∂q` by forward-mode differentiation of the Newton–Euler pass, `∂τ/∂q̇` so too or, where that is cheaper, with the joints' columns those of `2C(q, q̇)`.",
         build: |cx| {
             let (dq, dqd) = inverse_dynamics_partials(cx);
             vec![dq.concat(), dqd.concat()]
@@ -1027,6 +1032,88 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// On a floating and a planar base, at random states, the joints'
+    /// columns of `∂τ/∂v` by forward mode are `2C`'s, and the base's are
+    /// not (so the test sees the difference it relies on).
+    #[test]
+    fn moving_base_joint_columns_are_twice_coriolis() {
+        use kinodyn_model::BaseKind;
+        let root_dir = env!("CARGO_MANIFEST_DIR");
+        let robots = [
+            ("robots/extra/base/solo12.urdf", BaseKind::Floating),
+            ("robots/ur5.urdf", BaseKind::Floating),
+            ("robots/ur5.urdf", BaseKind::Planar),
+        ];
+        let mut rng = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = move || {
+            rng ^= rng << 13;
+            rng ^= rng >> 7;
+            rng ^= rng << 17;
+            (rng >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+        };
+        for (file, kind) in robots {
+            let model = Model::from_urdf_file(format!("{root_dir}/../{file}")).expect("robot");
+            let model = model.with_base(kind).expect("base");
+            let canon = Canonical::new(&model);
+            let n = canon.dof;
+            let (nq, nv) = (model.nq(), model.nv());
+            let (bq, bv) = (kind.nq(), kind.nv());
+            let mut g = Graph::new();
+            let vars = |g: &mut Graph, len: usize, v: fn(u16) -> Var| -> Vec<Id> {
+                (0..len).map(|i| g.var(v(i as u16))).collect()
+            };
+            let (q, v, vd) = (
+                vars(&mut g, nq, Var::Q),
+                vars(&mut g, nv, Var::Qd),
+                vars(&mut g, nv, Var::Qdd),
+            );
+            let zeros = vec![g.constant(0.0); nv];
+            let accelerating =
+                Root::new(&mut g, &model, &q[..bq], &v[..bv], &vd[..bv]).expect("root");
+            let moving = Root::new(&mut g, &model, &q[..bq], &v[..bv], &zeros[..bv]).expect("root");
+            let full = JointValues::new(&mut g, &canon, &q[bq..], &v[bv..], &vd[bv..]);
+            let velocity = JointValues::new(&mut g, &canon, &q[bq..], &v[bv..], &zeros[..n]);
+            let tau =
+                root::inverse_dynamics(&mut g, &canon, &accelerating, &full, INVERSE_DYNAMICS);
+            let along = unit_directions(&mut g, nv, Var::Qd);
+            let dv = jacobian_along(&mut g, &tau, &along).concat();
+            let c = root::coriolis(&mut g, &canon, &moving, &velocity);
+            let mut base_differs = false;
+            for _ in 0..10 {
+                let mut values: Vec<f64> = (0..nq + 2 * nv).map(|_| uniform()).collect();
+                if kind == BaseKind::Floating {
+                    let norm = values[3..7].iter().map(|x| x * x).sum::<f64>().sqrt();
+                    values[3..7].iter_mut().for_each(|x| *x /= norm);
+                }
+                let input = |x: Var| match x {
+                    Var::Q(i) => values[i as usize],
+                    Var::Qd(i) => values[nq + i as usize],
+                    Var::Qdd(i) => values[nq + nv + i as usize],
+                    _ => 0.0,
+                };
+                let (a, b) = (g.eval(&dv, &input), g.eval(&c, &input));
+                let scale = a.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+                for (k, (a, b)) in a.into_iter().zip(b).enumerate() {
+                    let close = (a - 2.0 * b).abs() < 1e-12 * scale;
+                    if k % nv < bv {
+                        base_differs |= !close;
+                    } else {
+                        assert!(
+                            close,
+                            "{file} {kind:?} [{}][{}]: {a} vs 2 × {b}",
+                            k / nv,
+                            k % nv
+                        );
+                    }
+                }
+            }
+            assert!(
+                base_differs,
+                "{file} {kind:?}: the base's columns are 2C's too"
+            );
         }
     }
 

@@ -658,6 +658,14 @@ pub fn generate(model: &Model, spec: &RobotSpec, urdf: &UrdfEmbed) -> Result<Rob
         .collect();
     if let Some(canon) = &canon {
         fns.push(looped::table(canon));
+        let kinds: Vec<Kind> = functions
+            .functions
+            .iter()
+            .zip(&looped)
+            .filter(|&(_, &looped)| looped)
+            .filter_map(|(f, _)| Kind::from_name(f.name))
+            .collect();
+        fns.push(looped::shared(spec.scalar.backend(), canon, &kinds));
     }
     if let Some(lanes) = spec.batch {
         let batch = crate::backend::Batch {

@@ -5,8 +5,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::{
-    Trace, by_joint, force_input, force_roots, local_transform, matrix_places, places,
-    state_places, world_placement, wrap,
+    Trace, by_joint, delegate, force_input, force_roots, local_transform, matrix_places, places,
+    state_places, world_placement,
 };
 use crate::backend::Backend;
 use crate::canonical::Canonical;
@@ -155,27 +155,55 @@ fn coriolis_pair_step(backend: &dyn Backend, kind: JointKind) -> (TokenStream, b
 /// rows), with Pinocchio's layout: the per-body quantities moved to the
 /// world frame once (`O(n)` transforms), so that each of the `O(n d)`
 /// pairs of a body and an ancestor costs three dot products.
-pub(super) fn function(backend: &dyn Backend, canon: &Canonical, doc: &str) -> TokenStream {
+pub(super) fn function(canon: &Canonical, doc: &str) -> TokenStream {
     let nl = Literal::usize_unsuffixed(canon.dof);
-    let (body, fused) = coriolis_body(backend, canon);
     let params = [quote! { q: &[f64; #nl] }, quote! { qd: &[f64; #nl] }];
     let name = format_ident!("{}", Kind::Coriolis.name());
-    wrap(
-        backend,
+    delegate(
         &name,
         canon.bodies.len(),
         doc,
         &params,
         &quote! { [[f64; #nl]; #nl] },
-        &body,
-        fused,
+        &quote! { Self::looped_coriolis(q, qd) },
     )
+}
+
+/// Whether a looped function of `kind` calls [`shared`]'s `looped_coriolis`.
+pub(super) fn calls_shared(kind: Kind) -> bool {
+    matches!(
+        kind,
+        Kind::Coriolis | Kind::InverseDynamicsDerivatives | Kind::ForwardDynamicsDerivatives
+    )
+}
+
+/// The private `looped_coriolis(q, qd)` that the looped `coriolis` and the
+/// τ derivatives (`∂τ/∂q̇ = 2C`) call: its steps emitted once.
+pub(super) fn shared(backend: &dyn Backend, canon: &Canonical) -> TokenStream {
+    let nl = Literal::usize_unsuffixed(canon.dof);
+    let bl = Literal::usize_unsuffixed(canon.bodies.len());
+    let (body, fused) = coriolis_body(backend, canon);
+    let prelude = if fused {
+        backend.mul_add_prelude()
+    } else {
+        TokenStream::new()
+    };
+    quote! {
+        /// The Coriolis matrix, looped (shared by `coriolis` and the τ derivatives).
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp)]
+        fn looped_coriolis(q: &[f64; #nl], qd: &[f64; #nl]) -> [[f64; #nl]; #nl] {
+            #prelude
+            const B: usize = #bl;
+            let bodies = &Self::LOOPED_BODIES;
+            #body
+        }
+    }
 }
 
 /// Statements of the looped Coriolis matrix from `q`, `qd` and `bodies`,
 /// ending in the expression `cc` (`[row][column]`), and whether they fuse
 /// multiply–adds.
-pub(super) fn coriolis_body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bool) {
+fn coriolis_body(backend: &dyn Backend, canon: &Canonical) -> (TokenStream, bool) {
     let nl = Literal::usize_unsuffixed(canon.dof);
     let kinds = [JointKind::Revolute, JointKind::Prismatic];
     let [fwd_r, fwd_p] = kinds.map(|k| coriolis_forward_step(backend, k));

@@ -20,7 +20,6 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::aba;
-use super::coriolis::coriolis_body;
 use super::crba::{crba_body, factor, solve, solve_rows};
 use super::newton_euler::{
     Terms, backward_trace, forward_targets, forward_trace, newton_euler_body,
@@ -238,9 +237,8 @@ pub(super) fn function(
     let name = format_ident!("{}", kind.name());
     // ∂τ/∂q̇ = 2C on a fixed base (`registry::inverse_dynamics_partials`):
     // the looped Coriolis matrix, not n tangent passes along q̇.
-    let (coriolis, fc) = coriolis_body(backend, canon);
     let twice = quote! {
-        let mut dqd = { #coriolis };
+        let mut dqd = Self::looped_coriolis(q, qd);
         for row in dqd.iter_mut() {
             for x in row.iter_mut() {
                 *x *= 2.0;
@@ -273,7 +271,7 @@ pub(super) fn function(
                     ],
                     quote! { (#matrix, #matrix) },
                     quote! { #plain #tangents #twice (dq, dqd) },
-                    f1 || f2 || fc,
+                    f1 || f2,
                 )
             }
         }
@@ -349,7 +347,7 @@ pub(super) fn function(
                     #inverse
                     (ddq, ddqd, hinv)
                 },
-                f1 || f2 || f3 || f4 || fc,
+                f1 || f2 || f3 || f4,
             )
         }
     };

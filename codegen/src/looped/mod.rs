@@ -74,6 +74,16 @@ pub const SERVED: [Kind; 14] = [
     Kind::AdaptiveRegressor,
 ];
 
+/// The private helpers that the looped functions of `kinds` call (emitted
+/// once in the robot's `impl`, next to [`table`]).
+pub fn shared(backend: &dyn Backend, canon: &Canonical, kinds: &[Kind]) -> TokenStream {
+    if kinds.iter().any(|&k| coriolis::calls_shared(k)) {
+        coriolis::shared(backend, canon)
+    } else {
+        TokenStream::new()
+    }
+}
+
 /// Whether `kind` has a looped form.
 pub fn serves(kind: Kind) -> bool {
     SERVED.contains(&kind)
@@ -374,6 +384,25 @@ pub(super) fn wrap(
     } else {
         TokenStream::new()
     };
+    let body = quote! {
+        #prelude
+        const B: usize = #bl;
+        let bodies = &Self::LOOPED_BODIES;
+        #body
+    };
+    delegate(name, b, doc, params, ret, &body)
+}
+
+/// A looped function's signature and doc around `body`, which may call a
+/// shared helper ([`shared`]) instead of reading the table itself.
+pub(super) fn delegate(
+    name: &proc_macro2::Ident,
+    b: usize,
+    doc: &str,
+    params: &[TokenStream],
+    ret: &TokenStream,
+    body: &TokenStream,
+) -> TokenStream {
     let doc = format!(
         " {} Looped over the {b} bodies of `LOOPED_BODIES` (the per-body steps traced once and simplified; `emission = looped`).",
         crate::text::comment(doc)
@@ -385,9 +414,6 @@ pub(super) fn wrap(
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp, clippy::type_complexity)]
         #[must_use]
         pub fn #name(#(#params),*) -> #ret {
-            #prelude
-            const B: usize = #bl;
-            let bodies = &Self::LOOPED_BODIES;
             #body
         }
     }
@@ -416,7 +442,7 @@ pub fn function(
         }
         Kind::ForwardDynamics if aba::articulates(canon) => aba::function(backend, canon, doc),
         Kind::MassMatrix | Kind::ForwardDynamics => crba::function(backend, canon, kind, doc),
-        Kind::Coriolis => coriolis::function(backend, canon, doc),
+        Kind::Coriolis => coriolis::function(canon, doc),
         Kind::CentroidalMap => centroidal::function(backend, canon, doc),
         Kind::GravityDerivatives
         | Kind::InverseDynamicsDerivatives
