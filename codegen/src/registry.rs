@@ -971,12 +971,10 @@ mod tests {
             "robots/extra/order_tree.urdf",
             "tests/corpus/good/prismatic-axes.urdf",
         ];
-        let mut rng = 0x2545_f491_4f6c_dd1d_u64;
+        let mut seed = 0;
         let mut uniform = move || {
-            rng ^= rng << 13;
-            rng ^= rng >> 7;
-            rng ^= rng << 17;
-            (rng >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+            seed += 1;
+            crate::base::uniform(seed, -2.0, 2.0)
         };
         for file in robots {
             let model = Model::from_urdf_file(format!("{root}/../{file}")).expect("robot");
@@ -1047,12 +1045,10 @@ mod tests {
             ("robots/ur5.urdf", BaseKind::Floating),
             ("robots/ur5.urdf", BaseKind::Planar),
         ];
-        let mut rng = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut seed = 0;
         let mut uniform = move || {
-            rng ^= rng << 13;
-            rng ^= rng >> 7;
-            rng ^= rng << 17;
-            (rng >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+            seed += 1;
+            crate::base::uniform(seed, -2.0, 2.0)
         };
         for (file, kind) in robots {
             let model = Model::from_urdf_file(format!("{root_dir}/../{file}")).expect("robot");

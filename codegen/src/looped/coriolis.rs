@@ -5,8 +5,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::{
-    Trace, by_joint, delegate, force_input, force_roots, local_transform, matrix_places, places,
-    state_places, world_placement,
+    Trace, by_joint, delegate, force_input, force_roots, local_transform, matrix_places,
+    over_table, places, state_places, world_placement,
 };
 use crate::backend::Backend;
 use crate::canonical::Canonical;
@@ -181,20 +181,12 @@ pub(super) fn calls_shared(kind: Kind) -> bool {
 /// τ derivatives (`∂τ/∂q̇ = 2C`) call: its steps emitted once.
 pub(super) fn shared(backend: &dyn Backend, canon: &Canonical) -> TokenStream {
     let nl = Literal::usize_unsuffixed(canon.dof);
-    let bl = Literal::usize_unsuffixed(canon.bodies.len());
     let (body, fused) = coriolis_body(backend, canon);
-    let prelude = if fused {
-        backend.mul_add_prelude()
-    } else {
-        TokenStream::new()
-    };
+    let body = over_table(backend, canon.bodies.len(), &body, fused);
     quote! {
         /// The Coriolis matrix, looped (shared by `coriolis` and the τ derivatives).
         #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal, clippy::too_many_lines, clippy::needless_range_loop, clippy::many_single_char_names, clippy::float_cmp)]
         fn looped_coriolis(q: &[f64; #nl], qd: &[f64; #nl]) -> [[f64; #nl]; #nl] {
-            #prelude
-            const B: usize = #bl;
-            let bodies = &Self::LOOPED_BODIES;
             #body
         }
     }

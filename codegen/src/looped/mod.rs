@@ -378,19 +378,30 @@ pub(super) fn wrap(
     body: &TokenStream,
     fused: bool,
 ) -> TokenStream {
+    let body = over_table(backend, b, body, fused);
+    delegate(name, b, doc, params, ret, &body)
+}
+
+/// `body` with what it reads: `bodies` (the `b` entries of
+/// `LOOPED_BODIES`), their count `B`, and `mul_add` where it fuses.
+pub(super) fn over_table(
+    backend: &dyn Backend,
+    b: usize,
+    body: &TokenStream,
+    fused: bool,
+) -> TokenStream {
     let bl = Literal::usize_unsuffixed(b);
     let prelude = if fused {
         backend.mul_add_prelude()
     } else {
         TokenStream::new()
     };
-    let body = quote! {
+    quote! {
         #prelude
         const B: usize = #bl;
         let bodies = &Self::LOOPED_BODIES;
         #body
-    };
-    delegate(name, b, doc, params, ret, &body)
+    }
 }
 
 /// A looped function's signature and doc around `body`, which may call a
