@@ -283,7 +283,7 @@ impl Context<'_> {
         let poses = kinematics::body_poses(self.graph, self.canon, self.full, self.on_path);
         let whole = kinematics::frame_pose(self.graph, self.placement, &poses);
         let mut best = self.outputs(&poses, pose.then_some(whole), jacobian.then_some(whole.1));
-        let mut best_cost = cost(self.graph, &best);
+        let mut best_cost = lowered_cost(self.graph, &best);
         for k in kinematics::split_candidates(self.canon, self.placement) {
             let (g, c, jv, f) = (&mut *self.graph, self.canon, self.full, self.placement);
             let split = kinematics::frame_pose_split(g, c, jv, f, &poses, k);
@@ -298,19 +298,13 @@ impl Context<'_> {
             };
             for point in points {
                 let outputs = self.outputs(&poses, pose.then_some(split), point);
-                let c = cost(self.graph, &outputs);
+                let c = lowered_cost(self.graph, &outputs);
                 if c < best_cost {
                     (best, best_cost) = (outputs, c);
                 }
             }
         }
-        return best;
-
-        /// Operations, then critical path, of `outputs` as lowered.
-        fn cost(g: &Graph, outputs: &[Vec<Id>]) -> (usize, u32) {
-            let program = Program::new(g, &outputs.concat());
-            (program.cost().total(), program.critical_path(true))
-        }
+        best
     }
 
     /// `[p, R]` in the world of the local pose `local`, if any, then the
@@ -493,15 +487,19 @@ fn inverse_dynamics_partials(cx: &mut Context) -> (Vec<Vec<Id>>, Vec<Vec<Id>>) {
         .zip(&twice)
         .map(|(tangents, twice)| [&tangents[..base], &twice[base..]].concat())
         .collect();
-    let cost = |g: &Graph, dqd: &[Vec<Id>]| {
-        let program = Program::new(g, &[dq.concat(), dqd.concat()].concat());
-        (program.cost().total(), program.critical_path(true))
-    };
+    let cost = |g: &Graph, dqd: &[Vec<Id>]| lowered_cost(g, &[dq.concat(), dqd.concat()]);
     if cost(cx.graph, &mixed) < cost(cx.graph, &dqd) {
         (dq, mixed)
     } else {
         (dq, dqd)
     }
+}
+
+/// Operations, then critical path, of `outputs` as lowered: how the
+/// registry chooses between equal forms of a function.
+fn lowered_cost(g: &Graph, outputs: &[Vec<Id>]) -> (usize, u32) {
+    let program = Program::new(g, &outputs.concat());
+    (program.cost().total(), program.critical_path(true))
 }
 
 /// `2C(q, q̇)` by rows (the joints' columns of `∂τ/∂q̇`).
@@ -533,22 +531,12 @@ fn gravity_partials(cx: &mut Context, d: Vec<Vec<Id>>) -> Vec<Vec<Id>> {
             })
             .collect()
     };
-    let cost = |g: &Graph, m: &[Vec<Id>]| {
-        let program = Program::new(g, &m.concat());
-        (program.cost().total(), program.critical_path(true))
-    };
-    let candidates = [mirrored(true), mirrored(false)];
-    let mut best = (cost(cx.graph, &d), None);
-    for (k, m) in candidates.iter().enumerate() {
-        let c = cost(cx.graph, m);
-        if c < best.0 {
-            best = (c, Some(k));
-        }
-    }
-    match best.1 {
-        Some(k) => candidates[k].clone(),
-        None => d,
-    }
+    let (lower, upper) = (mirrored(true), mirrored(false));
+    // The first of the cheapest: `d` unless a triangle is strictly cheaper.
+    [d, lower, upper]
+        .into_iter()
+        .min_by_key(|m| lowered_cost(cx.graph, m))
+        .expect("three candidates")
 }
 
 /// The regressor `Y(q, q̇, q̈)` at the full joint values, row-major.

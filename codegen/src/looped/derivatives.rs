@@ -30,20 +30,17 @@ use crate::canonical::Canonical;
 use crate::functions::Kind;
 use kinodyn_model::JointKind;
 
-/// The tangent of the forward step of one joint kind, traced: reads the
-/// parent's state tangents (`dw`, `dal`, `da`, `du` at `p`), `dtheta` and
-/// `drate` with the plain step's inputs; writes the tangents of its outputs
-/// (`dw`, …, `drot`, `dtr` at `i`).
+/// The tangent of the forward step of one joint kind along a `q`
+/// direction, traced: reads the parent's state tangents (`dw`, `dal`, `da`,
+/// `du` at `p`) and `dtheta` with the plain step's inputs (the joint rate
+/// does not move); writes the tangents of its outputs (`dw`, …, `drot`,
+/// `dtr` at `i`).
 fn forward_tangent(backend: &dyn Backend, kind: JointKind, terms: Terms) -> (TokenStream, bool) {
     let (mut t, roots, inputs) = forward_trace(kind, terms);
     t.tangent_array(&inputs.w, &quote! { dw[p] });
     t.tangent_array(&inputs.al, &quote! { dal[p] });
     t.tangent_array(&inputs.a, &quote! { da[p] });
     t.tangent_matrix(&inputs.u, &quote! { du[p] });
-    if let Some(rate) = inputs.rate {
-        let d = t.input(quote! { drate });
-        t.set_tangent(rate, d);
-    }
     t.tangent_joint(quote! { dtheta });
     t.emit_tangent(backend, &roots, &forward_targets("d"))
 }
@@ -68,15 +65,11 @@ fn backward_tangent(backend: &dyn Backend) -> (TokenStream, bool) {
     t.emit_tangent(backend, &roots, &targets)
 }
 
-/// Statements of the tangent passes after a plain Newton–Euler pass with
-/// `terms` (whose arrays they read): `dq` (and with `rates`, `dqd`), the
-/// `n × n` derivatives of its result, `[row][column]` = ∂τ_row/∂x_column.
-fn tangent_passes(
-    backend: &dyn Backend,
-    canon: &Canonical,
-    terms: Terms,
-    rates: bool,
-) -> (TokenStream, bool) {
+/// Statements of the tangent passes along `q` after a plain Newton–Euler
+/// pass with `terms` (whose arrays they read): `dq`, the `n × n`
+/// derivatives of its result, `[row][column]` = ∂τ_row/∂q_column (∂τ/∂q̇
+/// is [`twice_coriolis`]).
+fn tangent_passes(backend: &dyn Backend, canon: &Canonical, terms: Terms) -> (TokenStream, bool) {
     let n = canon.dof;
     let nl = Literal::usize_unsuffixed(n);
     let (fwd_r, f1) = forward_tangent(backend, JointKind::Revolute, terms);
@@ -86,45 +79,8 @@ fn tangent_passes(
         let (t, roots, targets, _) = backward_trace("df", "dn");
         t.emit(backend, &roots, &targets)
     };
-    let rates = rates && terms.velocity;
-    let directions = if rates { 2 * n } else { n };
-    let dl = Literal::usize_unsuffixed(directions);
     let rate = if terms.velocity {
         quote! { let rate = b.multiplier * qd[b.dof]; }
-    } else {
-        TokenStream::new()
-    };
-    let seeds = if rates {
-        quote! { let (dtheta, drate) = if along_q { (seed, 0.0) } else { (0.0, seed) }; }
-    } else if terms.velocity {
-        quote! { let (dtheta, drate) = (seed, 0.0); }
-    } else {
-        quote! { let dtheta = seed; }
-    };
-    let store = if rates {
-        quote! {
-            for r in 0..#nl {
-                if along_q {
-                    dq[r][k] = col[r];
-                } else {
-                    dqd[r][k] = col[r];
-                }
-            }
-        }
-    } else {
-        quote! {
-            for r in 0..#nl {
-                dq[r][k] = col[r];
-            }
-        }
-    };
-    let direction = if rates {
-        quote! { let (k, along_q) = if dir < #nl { (dir, true) } else { (dir - #nl, false) }; }
-    } else {
-        quote! { let k = dir; }
-    };
-    let dqd = if rates {
-        quote! { let mut dqd = [[0.0f64; #nl]; #nl]; }
     } else {
         TokenStream::new()
     };
@@ -152,9 +108,7 @@ fn tangent_passes(
         let mut moving = [false; B + 1];
         let mut touched = [false; B + 1];
         let mut dq = [[0.0f64; #nl]; #nl];
-        #dqd
-        for dir in 0..#dl {
-            #direction
+        for k in 0..#nl {
             for i in 0..B {
                 let b = &bodies[i];
                 let p = b.parent;
@@ -170,7 +124,7 @@ fn tangent_passes(
                     da[p] = [0.0; 3];
                     du[p] = [[0.0; 3]; 3];
                 }
-                #seeds
+                let dtheta = seed;
                 let theta = b.multiplier * q[b.dof] + b.offset;
                 #rate
                 if b.prismatic {
@@ -203,10 +157,26 @@ fn tangent_passes(
                     #carry
                 }
             }
-            #store
+            for r in 0..#nl {
+                dq[r][k] = col[r];
+            }
         }
     };
     (body, f1 || f2 || f3 || f4)
+}
+
+/// Statements of `dqd` = ∂τ/∂q̇ = 2C on a fixed base
+/// (`registry::inverse_dynamics_partials`): the shared looped Coriolis
+/// matrix, not `n` tangent passes along `q̇`.
+fn twice_coriolis() -> TokenStream {
+    quote! {
+        let mut dqd = Self::looped_coriolis(q, qd);
+        for row in dqd.iter_mut() {
+            for x in row.iter_mut() {
+                *x *= 2.0;
+            }
+        }
+    }
 }
 
 /// Statements of `H⁻¹` into `hinv`: `H X = I` solved on the factors in
@@ -235,16 +205,6 @@ pub(super) fn function(
     let vector = quote! { &[f64; #nl] };
     let matrix = quote! { [[f64; #nl]; #nl] };
     let name = format_ident!("{}", kind.name());
-    // ∂τ/∂q̇ = 2C on a fixed base (`registry::inverse_dynamics_partials`):
-    // the looped Coriolis matrix, not n tangent passes along q̇.
-    let twice = quote! {
-        let mut dqd = Self::looped_coriolis(q, qd);
-        for row in dqd.iter_mut() {
-            for x in row.iter_mut() {
-                *x *= 2.0;
-            }
-        }
-    };
     let (params, ret, body, fused) = match kind {
         Kind::GravityDerivatives | Kind::InverseDynamicsDerivatives => {
             let gravity = kind == Kind::GravityDerivatives;
@@ -254,7 +214,8 @@ pub(super) fn function(
                 Kind::InverseDynamics
             });
             let (plain, f1) = newton_euler_body(backend, canon, terms);
-            let (tangents, f2) = tangent_passes(backend, canon, terms, false);
+            let (tangents, f2) = tangent_passes(backend, canon, terms);
+            let twice = twice_coriolis();
             if gravity {
                 (
                     vec![quote! { q: #vector }],
@@ -314,7 +275,8 @@ pub(super) fn function(
             };
             let terms = Terms::of(Kind::InverseDynamics);
             let (plain, f3) = newton_euler_body(backend, canon, terms);
-            let (tangents, f4) = tangent_passes(backend, canon, terms, false);
+            let (tangents, f4) = tangent_passes(backend, canon, terms);
+            let twice = twice_coriolis();
             let factor = factor(n);
             let inverse = inverse(n);
             let solve_q = solve_rows(n, &quote! { ddq });

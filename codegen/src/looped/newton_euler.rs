@@ -63,17 +63,12 @@ pub(super) fn forward_trace(kind: JointKind, terms: Terms) -> (Trace, Vec<Id>, P
         al: parent.al,
         a: parent.a,
         u: parent.u,
-        rate: None,
     };
     let local = local_transform(&mut t, kind);
     let rate = if terms.velocity {
         t.input(quote! { rate })
     } else {
         t.graph.constant(0.0)
-    };
-    let inputs = ParentInputs {
-        rate: terms.velocity.then_some(rate),
-        ..inputs
     };
     let acc = terms.accelerate.then(|| t.input(quote! { acc }));
     let mass = t.input(quote! { b.mass });
@@ -96,14 +91,13 @@ pub(super) fn forward_trace(kind: JointKind, terms: Terms) -> (Trace, Vec<Id>, P
     (t, roots, inputs)
 }
 
-/// The inputs of [`forward_trace`] that carry a tangent: the parent's state
-/// and the joint's rate.
+/// The inputs of [`forward_trace`] that carry a tangent along `q`: the
+/// parent's state.
 pub(super) struct ParentInputs {
     pub(super) w: V3,
     pub(super) al: V3,
     pub(super) a: V3,
     pub(super) u: M3,
-    pub(super) rate: Option<Id>,
 }
 
 /// The places of [`forward_trace`]'s roots at `i`, each array's name after
