@@ -244,6 +244,14 @@ unsafe fn transpose_f64<const L: usize>(
                 }
             }
         }
+        if n >= 4 && !n.is_multiple_of(4) {
+            // The rest as one more block that overlaps the last one (the
+            // same values moved twice): 256-bit moves throughout, so no load
+            // waits on narrower stores it cannot be forwarded from.
+            // SAFETY: by the caller, for rows n − 4 .. n.
+            unsafe { transpose_f64::<L>(xs.add(n - 4), 4, p.add(n - 4), stride, dir) };
+            return;
+        }
         let done = 4 * blocks;
         // SAFETY: by the caller, for the rest of the run.
         unsafe { transpose_scalar(xs.add(done), n - done, p.add(done), stride, dir) };
