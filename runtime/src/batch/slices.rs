@@ -150,7 +150,7 @@ macro_rules! float_lanes {
 }
 
 float_lanes!(f64, transpose_f64);
-float_lanes!(f32, transpose_scalar);
+float_lanes!(f32, transpose_f32);
 
 /// Which way a run of lane-layout values and their samples' places move.
 #[derive(Clone, Copy, PartialEq)]
@@ -255,6 +255,110 @@ unsafe fn transpose_f64<const L: usize>(
         let done = 4 * blocks;
         // SAFETY: by the caller, for the rest of the run.
         unsafe { transpose_scalar(xs.add(done), n - done, p.add(done), stride, dir) };
+        return;
+    }
+    // SAFETY: by the caller.
+    unsafe { transpose_scalar(xs, n, p, stride, dir) }
+}
+
+/// [`transpose_scalar`] for `f32`: with AVX enabled and `L` a multiple of
+/// eight, blocks of eight values by eight lanes through an 8 × 8
+/// transposition in registers (eight loads, 24 shuffles, eight stores
+/// instead of 64 loads and 64 stores). A rest of fewer than eight values is
+/// one more block, its missing rows masked on the samples' side (masked
+/// loads and stores touch no other memory) and left unwritten on the
+/// lanes' side; so the kernel's 256-bit loads of its lanes never wait on
+/// narrower stores. Otherwise one number at a time.
+///
+/// # Safety
+///
+/// As [`transpose_scalar`].
+#[inline(always)]
+unsafe fn transpose_f32<const L: usize>(
+    xs: *mut [f32; L],
+    n: usize,
+    p: *mut f32,
+    stride: usize,
+    dir: Direction,
+) {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+    if L.is_multiple_of(8) {
+        use core::arch::x86_64::*;
+        // `MASKS[8 - r ..][.. 8]`: all ones in the first `r` of eight lanes.
+        const MASKS: [i32; 16] = [-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0];
+        let base = xs.cast::<f32>();
+        let mut i = 0;
+        while i < n {
+            let rows = (n - i).min(8);
+            for h in 0..L / 8 {
+                // SAFETY: by the caller (AVX by the `cfg`): rows i .. i + rows
+                // of `xs`, lanes 8h .. 8h + 8, and entries i .. i + rows of
+                // those lanes' samples (the masks cover exactly those).
+                unsafe {
+                    let mask = _mm256_loadu_si256(MASKS.as_ptr().add(8 - rows).cast());
+                    let lanes = |j: usize| base.add((i + j) * L + 8 * h);
+                    let place = |k: usize| p.byte_add((8 * h + k) * stride).add(i);
+                    let load = |j: usize| match dir {
+                        Direction::Scatter if j < rows => _mm256_loadu_ps(lanes(j)),
+                        Direction::Scatter => _mm256_setzero_ps(),
+                        Direction::Gather if rows == 8 => _mm256_loadu_ps(place(j)),
+                        Direction::Gather => _mm256_maskload_ps(place(j), mask),
+                    };
+                    let r = [
+                        load(0),
+                        load(1),
+                        load(2),
+                        load(3),
+                        load(4),
+                        load(5),
+                        load(6),
+                        load(7),
+                    ];
+                    let t = [
+                        _mm256_unpacklo_ps(r[0], r[1]),
+                        _mm256_unpackhi_ps(r[0], r[1]),
+                        _mm256_unpacklo_ps(r[2], r[3]),
+                        _mm256_unpackhi_ps(r[2], r[3]),
+                        _mm256_unpacklo_ps(r[4], r[5]),
+                        _mm256_unpackhi_ps(r[4], r[5]),
+                        _mm256_unpacklo_ps(r[6], r[7]),
+                        _mm256_unpackhi_ps(r[6], r[7]),
+                    ];
+                    // u[k], k < 4: columns k and k + 4 of the first four rows
+                    // (in the two 128-bit halves); u[k + 4]: of the last four.
+                    let u = [
+                        _mm256_shuffle_ps::<0x44>(t[0], t[2]),
+                        _mm256_shuffle_ps::<0xEE>(t[0], t[2]),
+                        _mm256_shuffle_ps::<0x44>(t[1], t[3]),
+                        _mm256_shuffle_ps::<0xEE>(t[1], t[3]),
+                        _mm256_shuffle_ps::<0x44>(t[4], t[6]),
+                        _mm256_shuffle_ps::<0xEE>(t[4], t[6]),
+                        _mm256_shuffle_ps::<0x44>(t[5], t[7]),
+                        _mm256_shuffle_ps::<0xEE>(t[5], t[7]),
+                    ];
+                    // c[k]: column k, the rows of both halves.
+                    let c = [
+                        _mm256_permute2f128_ps::<0x20>(u[0], u[4]),
+                        _mm256_permute2f128_ps::<0x20>(u[1], u[5]),
+                        _mm256_permute2f128_ps::<0x20>(u[2], u[6]),
+                        _mm256_permute2f128_ps::<0x20>(u[3], u[7]),
+                        _mm256_permute2f128_ps::<0x31>(u[0], u[4]),
+                        _mm256_permute2f128_ps::<0x31>(u[1], u[5]),
+                        _mm256_permute2f128_ps::<0x31>(u[2], u[6]),
+                        _mm256_permute2f128_ps::<0x31>(u[3], u[7]),
+                    ];
+                    for (k, v) in c.into_iter().enumerate() {
+                        match dir {
+                            Direction::Scatter if rows == 8 => _mm256_storeu_ps(place(k), v),
+                            Direction::Scatter => _mm256_maskstore_ps(place(k), mask, v),
+                            Direction::Gather if k < rows => _mm256_storeu_ps(lanes(k), v),
+                            Direction::Gather => {}
+                        }
+                    }
+                }
+            }
+            i += rows;
+        }
         return;
     }
     // SAFETY: by the caller.
