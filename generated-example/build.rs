@@ -87,6 +87,24 @@ fn main() {
             std::process::exit(1);
         }
     }
+    // The same in f32 over 8 lanes (one AVX register), against the f32
+    // scalar functions of `PandaControlF32`.
+    let batch_f32 = kinodyn_codegen::Builder::new("../robots/panda.urdf")
+        .name("PandaBatch8F32")
+        .end_effector("panda_hand_tcp")
+        .functions(&[
+            Kind::MassMatrix,
+            Kind::InverseDynamics,
+            Kind::ForwardDynamics,
+        ])
+        .scalar(kinodyn_codegen::robot::Scalar::F32)
+        .batch(8)
+        .file_name("panda_batch8_f32.rs")
+        .write(&out);
+    if let Err(e) = batch_f32 {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
     for (urdf, name, ee) in robots {
         if let Err(e) = kinodyn_codegen::Builder::new(urdf)
             .name(name)

@@ -4,14 +4,17 @@
 //! 8-lane `_batch` versions (one core), and `kinodyn::batch::par_run` of
 //! the 8-lane version on rayon pools of one and two threads. Also the
 //! 8-lane function alone on inputs already in the lane layout (what packing
-//! and unpacking cost). Meant for `RUSTFLAGS="-C target-cpu=native"`
-//! (docs/performance.md).
+//! and unpacking cost). In `f32` (`<function>_f32` groups): the scalar
+//! `f32` function in a loop against `run` over its 8-lane version. Meant
+//! for `RUSTFLAGS="-C target-cpu=native"` (docs/performance.md).
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use generated_example::panda::Panda;
 use generated_example::panda_batch4::PandaBatch4 as P4;
 use generated_example::panda_batch8::PandaBatch8 as P8;
+use generated_example::panda_batch8_f32::PandaBatch8F32 as F8;
+use generated_example::panda_control_f32::PandaControlF32 as F1;
 use kinodyn::Samples;
 use kinodyn::batch::{pack, par_run, run};
 
@@ -91,6 +94,31 @@ macro_rules! group {
     }};
 }
 
+/// One `f32` group: `$scalar` (the `f32` function) per sample against `run`
+/// over `$batch8`, on the samples of the `f64` groups rounded to `f32`.
+macro_rules! group_f32 {
+    ($c:expr, $name:literal, $out:expr, [$($arg:ident),+], $scalar:path, $batch8:path) => {{
+        let count = count();
+        let s = Samples::<7>::random::<Panda>(count, 20240607);
+        let f32s = |v: &[[f64; 7]]| -> Vec<[f32; 7]> { v.iter().map(|x| x.map(|e| e as f32)).collect() };
+        $(let $arg = f32s(&s.$arg);)+
+        let mut out = vec![$out; count];
+        let mut g = $c.benchmark_group(format!("panda_batch_{count}/{}_f32", $name));
+        g.throughput(Throughput::Elements(count as u64));
+        g.bench_function("scalar", |b| {
+            b.iter(|| {
+                for (i, o) in out.iter_mut().enumerate() {
+                    *o = $scalar($(black_box(&$arg[i])),+);
+                }
+            })
+        });
+        g.bench_function("batch8", |b| {
+            b.iter(|| run($batch8, inputs!($(black_box(&$arg[..])),+), &mut out))
+        });
+        g.finish();
+    }};
+}
+
 fn benches(c: &mut Criterion) {
     group!(
         c,
@@ -127,6 +155,30 @@ fn benches(c: &mut Criterion) {
         Panda::forward_dynamics,
         P4::forward_dynamics_batch,
         P8::forward_dynamics_batch
+    );
+    group_f32!(
+        c,
+        "inverse_dynamics",
+        [0.0; 7],
+        [q, qd, qdd],
+        F1::inverse_dynamics,
+        F8::inverse_dynamics_batch
+    );
+    group_f32!(
+        c,
+        "mass_matrix",
+        [[0.0; 7]; 7],
+        [q],
+        F1::mass_matrix,
+        F8::mass_matrix_batch
+    );
+    group_f32!(
+        c,
+        "forward_dynamics",
+        [0.0; 7],
+        [q, qd, tau],
+        F1::forward_dynamics,
+        F8::forward_dynamics_batch
     );
 }
 

@@ -44,6 +44,12 @@ pub mod panda_batch8 {
     include!(concat!(env!("OUT_DIR"), "/panda_batch8.rs"));
 }
 
+/// `mass_matrix`, `inverse_dynamics` and `forward_dynamics` in `f32` over 8
+/// lanes (`scalar = f32`, `batch = 8`: one AVX register per value).
+pub mod panda_batch8_f32 {
+    include!(concat!(env!("OUT_DIR"), "/panda_batch8_f32.rs"));
+}
+
 /// The same robots through `#[kinodyn::derive_robot]` (paths relative to this file).
 pub mod macro_robots {
     /// The Franka Panda (fingers locked), end effector `panda_hand_tcp`,

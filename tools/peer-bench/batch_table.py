@@ -86,6 +86,24 @@ def main():
             f"| {cell(function, 'batch8_par2', base)} | {cores} "
             f"| {cell(function, 'batch8_lanes_only', base)} |"
         )
+    f32_rows = [f for f in FUNCTIONS if (f"{f}_f32", "scalar") in best]
+    if f32_rows:
+        lines += [
+            "",
+            "`f32` (`scalar = f32`), the same samples rounded: ns per configuration, in "
+            "parentheses the throughput against the `f32` scalar loop and against the `f64` one",
+            "",
+            "| function | `f32` scalar loop | `run`, 8 lanes of `f32` |",
+            "|---|---:|---:|",
+        ]
+        for function in f32_rows:
+            one = best[(f"{function}_f32", "scalar")]
+            eight = best.get((f"{function}_f32", "batch8"))
+            f64 = best.get((function, "scalar"))
+            cell8 = (
+                f"{ns(eight)} ({one / eight:.1f}x; {f64 / eight:.1f}x)" if eight and f64 else "—"
+            )
+            lines.append(f"| `{function}` | {ns(one)} ({f64 / one:.2f}x the `f64` loop) | {cell8} |")
     lines += [
         "",
         "Pinocchio's parallel path (`ModelPool`, `rneaInParallel`/`abaInParallel`, pin "
