@@ -57,56 +57,61 @@ pub struct Lanes<T, const L: usize>(pub [T; L]);
 /// number (a constant of the generated code), both ways; all three through
 /// [`lanewise`] (a number in every lane where one side is a number).
 macro_rules! binary {
-    ($t:ident, $tr:ident, $f:ident, $op:tt, $simd:ident) => {
+    ($t:ident, $tr:ident, $f:ident, $op:tt, $wide:ident, $narrow:ident) => {
         impl<const L: usize> $tr for Lanes<$t, L> {
             type Output = Lanes<$t, L>;
             #[inline(always)]
             fn $f(self, rhs: Lanes<$t, L>) -> Lanes<$t, L> {
-                Lanes(lanewise!($t, $simd, self.0, rhs.0, |x, y| x $op y))
+                Lanes(lanewise!($t, $wide, $narrow, self.0, rhs.0, |x, y| x $op y))
             }
         }
         impl<const L: usize> $tr<$t> for Lanes<$t, L> {
             type Output = Lanes<$t, L>;
             #[inline(always)]
             fn $f(self, rhs: $t) -> Lanes<$t, L> {
-                Lanes(lanewise!($t, $simd, self.0, [rhs; L], |x, y| x $op y))
+                Lanes(lanewise!($t, $wide, $narrow, self.0, [rhs; L], |x, y| x $op y))
             }
         }
         impl<const L: usize> $tr<Lanes<$t, L>> for $t {
             type Output = Lanes<$t, L>;
             #[inline(always)]
             fn $f(self, rhs: Lanes<$t, L>) -> Lanes<$t, L> {
-                Lanes(lanewise!($t, $simd, [self; L], rhs.0, |x, y| x $op y))
+                Lanes(lanewise!($t, $wide, $narrow, [self; L], rhs.0, |x, y| x $op y))
             }
         }
     };
 }
 
-/// `op` lane by lane: for `f64` with AVX enabled at compile time, four lanes
-/// per 256-bit instruction where `L` is 4 or 8 ([`avx`]); otherwise element
+/// `op` lane by lane, in SIMD registers on x86-64 where `L` fills one to
+/// four whole ones ([`simd`]): `f64` four lanes per 256-bit instruction
+/// with AVX enabled at compile time (`L` 4, 8, 12, 16), else two per SSE2
+/// one (`L` 2, 4, 6, 8); `f32` eight per 256-bit instruction with AVX
+/// (`L` 8, 16), else four per SSE one (`L` 4, 12, or 8 and 16 without
+/// AVX). Otherwise element
 /// by element (LLVM's SLP vectoriser groups those, but gives up on the
 /// longest generated functions, whose basic blocks exceed its scheduling
-/// budget).
+/// budget). IEEE operations either way: the bits of the scalar ones.
 macro_rules! lanewise {
-    (f64, $simd:ident, $a:expr, $b:expr, $op:expr) => {{
-        #[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
+    ($t:ident, $wide:ident, $narrow:ident, $a:expr, $b:expr, $op:expr) => {{
+        let (a, b) = ($a, $b);
+        #[cfg(target_arch = "x86_64")]
         {
-            let (a, b) = ($a, $b);
-            match L {
-                // SAFETY (both arms): AVX is enabled for the whole build (the
-                // `cfg` above); `quads` reads and writes lanes 0 .. L.
-                4 | 8 => unsafe { avx::quads(&a, &b, |x, y| core::arch::x86_64::$simd(x, y)) },
-                _ => elementwise(a, b, $op),
+            use core::arch::x86_64::*;
+            // SAFETY (every arm): the register type's instructions are
+            // enabled for the whole build (AVX by the `cfg` of `wide`, SSE
+            // and SSE2 are x86-64's baseline); `L` is a multiple of the
+            // register's lanes, at most four registers (the arms' choice).
+            match simd::width::<$t, L>() {
+                simd::Width::Wide => unsafe { simd::wide!($t, &a, &b, |x, y| $wide(x, y)) },
+                simd::Width::Narrow => unsafe { simd::narrow!($t, &a, &b, |x, y| $narrow(x, y)) },
+                simd::Width::None => elementwise(a, b, $op),
             }
         }
-        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx")))]
+        #[cfg(not(target_arch = "x86_64"))]
         {
-            elementwise($a, $b, $op)
+            elementwise(a, b, $op)
         }
     }};
-    (f32, $simd:ident, $a:expr, $b:expr, $op:expr) => {
-        elementwise($a, $b, $op)
-    };
 }
 
 /// `op` on each pair of lanes.
@@ -119,66 +124,103 @@ fn elementwise<T: Copy, const L: usize>(a: [T; L], b: [T; L], op: impl Fn(T, T) 
     out
 }
 
-#[cfg(all(target_arch = "x86_64", target_feature = "avx"))]
-mod avx {
-    use core::arch::x86_64::{__m256d, _mm256_loadu_pd, _mm256_storeu_pd};
-
-    /// `simd` on lanes 0 .. 4 and, for `L = 8`, 4 .. 8: IEEE operations, the
-    /// bits of the scalar ones. Straight-line (a loop here, inlined into
-    /// every operation of a long generated function, costs LLVM's loop
-    /// passes seconds).
-    ///
-    /// # Safety
-    ///
-    /// AVX must be available, and `L` 4 or 8.
-    #[inline(always)]
-    pub(super) unsafe fn quads<const L: usize>(
-        a: &[f64; L],
-        b: &[f64; L],
-        simd: impl Fn(__m256d, __m256d) -> __m256d,
-    ) -> [f64; L] {
-        let mut out = [0.0; L];
-        let (a, b, o) = (a.as_ptr(), b.as_ptr(), out.as_mut_ptr());
-        // SAFETY: lanes 0 .. 4, and 4 .. 8 when L = 8, are within the
-        // arrays (the caller's L); AVX by the caller.
-        unsafe {
-            _mm256_storeu_pd(o, simd(_mm256_loadu_pd(a), _mm256_loadu_pd(b)));
-            if L == 8 {
-                let (a, b, o) = (a.add(4), b.add(4), o.add(4));
-                _mm256_storeu_pd(o, simd(_mm256_loadu_pd(a), _mm256_loadu_pd(b)));
-            }
-        }
-        out
+/// Lane-wise operations in whole SIMD registers (x86-64).
+#[cfg(target_arch = "x86_64")]
+mod simd {
+    /// Which registers lanes of `T` fill.
+    #[derive(Clone, Copy, PartialEq)]
+    pub(super) enum Width {
+        /// 256-bit AVX registers (AVX enabled for the build).
+        Wide,
+        /// 128-bit SSE registers (x86-64's baseline).
+        Narrow,
+        /// Neither: element by element.
+        None,
     }
 
-    /// `a · b + c` fused, on lanes 0 .. 4 and, for `L = 8`, 4 .. 8: the bits
-    /// of the scalar `f64::mul_add`.
-    ///
-    /// # Safety
-    ///
-    /// AVX and FMA must be available, and `L` 4 or 8.
-    #[cfg(target_feature = "fma")]
+    /// The registers for `L` lanes of `T` (`f64` or `f32`): whole ones, at
+    /// most four per value (more would be longer straight-line code in
+    /// every operation of a long generated function).
     #[inline(always)]
-    pub(super) unsafe fn quads3<const L: usize>(
-        a: &[f64; L],
-        b: &[f64; L],
-        c: &[f64; L],
-    ) -> [f64; L] {
-        use core::arch::x86_64::_mm256_fmadd_pd;
-        let mut out = [0.0; L];
-        let (a, b, c, o) = (a.as_ptr(), b.as_ptr(), c.as_ptr(), out.as_mut_ptr());
-        // SAFETY: lanes 0 .. 4, and 4 .. 8 when L = 8, are within the
-        // arrays (the caller's L); AVX and FMA by the caller.
-        unsafe {
-            let load = |p: *const f64| _mm256_loadu_pd(p);
-            _mm256_storeu_pd(o, _mm256_fmadd_pd(load(a), load(b), load(c)));
-            if L == 8 {
-                let (a, b, c, o) = (a.add(4), b.add(4), c.add(4), o.add(4));
-                _mm256_storeu_pd(o, _mm256_fmadd_pd(load(a), load(b), load(c)));
-            }
+    pub(super) const fn width<T, const L: usize>() -> Width {
+        if cfg!(target_feature = "avx") && fits::<T, L>(32) {
+            Width::Wide
+        } else if fits::<T, L>(16) {
+            Width::Narrow
+        } else {
+            Width::None
         }
-        out
     }
+
+    /// Whether `L` lanes of `T` fill one to four registers of `bytes`.
+    const fn fits<T, const L: usize>(bytes: usize) -> bool {
+        let per = bytes / size_of::<T>();
+        L.is_multiple_of(per) && L <= 4 * per
+    }
+
+    /// `simd` on each register of lanes of `a` and `b` (and `c`), written
+    /// out: up to four registers, the unused ones removed as constants
+    /// (a loop here, inlined into every operation of a long generated
+    /// function, costs LLVM's loop passes seconds).
+    macro_rules! registers {
+        ($t:ty, $reg:ty, $load:ident, $store:ident, $a:expr, $b:expr, $simd:expr) => {{
+            let (a, b): (&[$t; L], &[$t; L]) = ($a, $b);
+            let per = size_of::<$reg>() / size_of::<$t>();
+            let mut out = [0.0; L];
+            let (a, b, o) = (a.as_ptr(), b.as_ptr(), out.as_mut_ptr());
+            let simd = $simd;
+            let one = |k: usize| {
+                if L >= (k + 1) * per {
+                    let (a, b, o) = (a.add(k * per), b.add(k * per), o.add(k * per));
+                    $store(o, simd($load(a), $load(b)));
+                }
+            };
+            (one(0), one(1), one(2), one(3));
+            out
+        }};
+        ($t:ty, $reg:ty, $load:ident, $store:ident, $a:expr, $b:expr, $c:expr, $simd:expr) => {{
+            let (a, b, c): (&[$t; L], &[$t; L], &[$t; L]) = ($a, $b, $c);
+            let per = size_of::<$reg>() / size_of::<$t>();
+            let mut out = [0.0; L];
+            let (a, b, c, o) = (a.as_ptr(), b.as_ptr(), c.as_ptr(), out.as_mut_ptr());
+            let simd = $simd;
+            let one = |k: usize| {
+                if L >= (k + 1) * per {
+                    let (a, b, c, o) = (
+                        a.add(k * per),
+                        b.add(k * per),
+                        c.add(k * per),
+                        o.add(k * per),
+                    );
+                    $store(o, simd($load(a), $load(b), $load(c)));
+                }
+            };
+            (one(0), one(1), one(2), one(3));
+            out
+        }};
+    }
+
+    /// [`registers`] in AVX registers of `f64` or `f32`.
+    macro_rules! wide {
+        (f64, $($args:expr),+) => {
+            simd::registers!(f64, __m256d, _mm256_loadu_pd, _mm256_storeu_pd, $($args),+)
+        };
+        (f32, $($args:expr),+) => {
+            simd::registers!(f32, __m256, _mm256_loadu_ps, _mm256_storeu_ps, $($args),+)
+        };
+    }
+
+    /// [`registers`] in SSE registers of `f64` or `f32`.
+    macro_rules! narrow {
+        (f64, $($args:expr),+) => {
+            simd::registers!(f64, __m128d, _mm_loadu_pd, _mm_storeu_pd, $($args),+)
+        };
+        (f32, $($args:expr),+) => {
+            simd::registers!(f32, __m128, _mm_loadu_ps, _mm_storeu_ps, $($args),+)
+        };
+    }
+
+    pub(super) use {narrow, registers, wide};
 }
 
 /// The square root of the float type (`kinodyn::math`: std or libm).
@@ -192,29 +234,42 @@ macro_rules! sqrt_of {
 }
 
 /// `a · b + c` lane by lane, as [`crate::math::mul_add`] (fused where the
-/// build enables FMA): for `f64` with AVX and FMA enabled at compile time,
-/// four lanes per 256-bit `vfmadd` where `L` is 4 or 8; otherwise element by
-/// element.
+/// build enables FMA, else a product then a sum: the scalar function's
+/// bits either way), in whole registers where `L` fills them (as
+/// [`lanewise`]); otherwise element by element.
 macro_rules! mul_add_lanes {
-    (f64, $a:expr, $b:expr, $c:expr) => {{
-        #[cfg(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma"))]
+    ($t:ident, $scalar:path, $a:expr, $b:expr, $c:expr, [$wmul:ident, $wadd:ident, $wfma:ident], [$nmul:ident, $nadd:ident, $nfma:ident]) => {{
+        let (a, b, c) = ($a, $b, $c);
+        #[cfg(target_arch = "x86_64")]
         {
-            let (a, b, c) = ($a, $b, $c);
-            match L {
-                // SAFETY: AVX and FMA are enabled for the whole build (the
-                // `cfg` above); `quads3` reads and writes lanes 0 .. L.
-                4 | 8 => unsafe { avx::quads3(&a, &b, &c) },
-                _ => mul_add_elementwise(a, b, c, crate::math::mul_add),
+            use core::arch::x86_64::*;
+            // SAFETY (every arm): as in `lanewise`, and FMA enabled for the
+            // build where the fused arms are taken.
+            match simd::width::<$t, L>() {
+                #[cfg(target_feature = "fma")]
+                simd::Width::Wide => unsafe {
+                    simd::wide!($t, &a, &b, &c, |x, y, z| $wfma(x, y, z))
+                },
+                #[cfg(not(target_feature = "fma"))]
+                simd::Width::Wide => unsafe {
+                    simd::wide!($t, &a, &b, &c, |x, y, z| $wadd($wmul(x, y), z))
+                },
+                #[cfg(target_feature = "fma")]
+                simd::Width::Narrow => unsafe {
+                    simd::narrow!($t, &a, &b, &c, |x, y, z| $nfma(x, y, z))
+                },
+                #[cfg(not(target_feature = "fma"))]
+                simd::Width::Narrow => unsafe {
+                    simd::narrow!($t, &a, &b, &c, |x, y, z| $nadd($nmul(x, y), z))
+                },
+                simd::Width::None => mul_add_elementwise(a, b, c, $scalar),
             }
         }
-        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx", target_feature = "fma")))]
+        #[cfg(not(target_arch = "x86_64"))]
         {
-            mul_add_elementwise($a, $b, $c, crate::math::mul_add)
+            mul_add_elementwise(a, b, c, $scalar)
         }
     }};
-    (f32, $a:expr, $b:expr, $c:expr) => {
-        mul_add_elementwise($a, $b, $c, crate::math::mul_add_f32)
-    };
 }
 
 /// `op` on each triple of lanes.
@@ -234,11 +289,11 @@ fn mul_add_elementwise<T: Copy, const L: usize>(
 
 /// Everything lanes of one float type need.
 macro_rules! lanes_of {
-    ($t:ident) => {
-        binary!($t, Add, add, +, _mm256_add_pd);
-        binary!($t, Sub, sub, -, _mm256_sub_pd);
-        binary!($t, Mul, mul, *, _mm256_mul_pd);
-        binary!($t, Div, div, /, _mm256_div_pd);
+    ($t:ident, $scalar_fma:path, [$wadd:ident, $wsub:ident, $wmul:ident, $wdiv:ident, $wfma:ident], [$nadd:ident, $nsub:ident, $nmul:ident, $ndiv:ident, $nfma:ident]) => {
+        binary!($t, Add, add, +, $wadd, $nadd);
+        binary!($t, Sub, sub, -, $wsub, $nsub);
+        binary!($t, Mul, mul, *, $wmul, $nmul);
+        binary!($t, Div, div, /, $wdiv, $ndiv);
 
         impl<const L: usize> Neg for Lanes<$t, L> {
             type Output = Lanes<$t, L>;
@@ -291,7 +346,15 @@ macro_rules! lanes_of {
                 b: impl Into<Lanes<$t, L>>,
                 c: impl Into<Lanes<$t, L>>,
             ) -> Lanes<$t, L> {
-                Lanes(mul_add_lanes!($t, a.into().0, b.into().0, c.into().0))
+                Lanes(mul_add_lanes!(
+                    $t,
+                    $scalar_fma,
+                    a.into().0,
+                    b.into().0,
+                    c.into().0,
+                    [$wmul, $wadd, $wfma],
+                    [$nmul, $nadd, $nfma]
+                ))
             }
 
             /// The lanes of a result: a number (a constant output) in every
@@ -304,8 +367,30 @@ macro_rules! lanes_of {
     };
 }
 
-lanes_of!(f64);
-lanes_of!(f32);
+lanes_of!(
+    f64,
+    crate::math::mul_add,
+    [
+        _mm256_add_pd,
+        _mm256_sub_pd,
+        _mm256_mul_pd,
+        _mm256_div_pd,
+        _mm256_fmadd_pd
+    ],
+    [_mm_add_pd, _mm_sub_pd, _mm_mul_pd, _mm_div_pd, _mm_fmadd_pd]
+);
+lanes_of!(
+    f32,
+    crate::math::mul_add_f32,
+    [
+        _mm256_add_ps,
+        _mm256_sub_ps,
+        _mm256_mul_ps,
+        _mm256_div_ps,
+        _mm256_fmadd_ps
+    ],
+    [_mm_add_ps, _mm_sub_ps, _mm_mul_ps, _mm_div_ps, _mm_fmadd_ps]
+);
 
 impl<const L: usize> Lanes<f64, L> {
     /// `(sin x, cos x)` lane by lane, four lanes per AVX2 kernel where the
@@ -425,12 +510,25 @@ mod tests {
                         assert_eq!(got.0[k].to_bits(), want.to_bits());
                     }
                 }
+                let (a, b, c) = (a.map(|v| v as f32), b.map(|v| v as f32), c as f32);
+                let (x, y) = (Lanes(a), Lanes(b));
+                let results = [x + y, x - y, x * y, x / y, x * c, c - x, x / c];
+                for (k, (&a, &b)) in a.iter().zip(&b).enumerate() {
+                    let want = [a + b, a - b, a * b, a / b, a * c, c - a, a / c];
+                    for (got, want) in results.iter().zip(want) {
+                        assert_eq!(got.0[k].to_bits(), want.to_bits());
+                    }
+                }
             }
         }
+        // Element by element, and one to four SSE or AVX registers of
+        // `f64` (2, 4, 8, 16) and `f32` (4, 8, 16).
         check::<1>();
+        check::<2>();
         check::<4>();
         check::<5>();
         check::<8>();
+        check::<16>();
     }
 
     /// `mul_add` gives the scalar `math::mul_add`'s bits in every lane (fused
@@ -463,9 +561,11 @@ mod tests {
             }
         }
         check::<1>();
+        check::<2>();
         check::<4>();
         check::<5>();
         check::<8>();
+        check::<16>();
     }
 
     /// Every lane of `sin_cos` is the scalar kernel's bits, for every width.

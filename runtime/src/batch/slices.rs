@@ -195,7 +195,10 @@ unsafe fn transpose_scalar<T: Copy, const L: usize>(
 /// [`transpose_scalar`] for `f64`: with AVX enabled and `L` a multiple of
 /// four, blocks of four values by four lanes through a 4 × 4 transposition
 /// in registers (four loads, eight shuffles, four stores instead of sixteen
-/// loads and sixteen stores); the rest one at a time.
+/// loads and sixteen stores); without AVX on x86-64 and `L` even, 2 × 2
+/// blocks in SSE2 registers. The rest of a run (at least one block long) is
+/// one more block overlapping the last, so that every move is a whole
+/// register; a run shorter than a block moves one number at a time.
 ///
 /// # Safety
 ///
@@ -255,6 +258,43 @@ unsafe fn transpose_f64<const L: usize>(
         let done = 4 * blocks;
         // SAFETY: by the caller, for the rest of the run.
         unsafe { transpose_scalar(xs.add(done), n - done, p.add(done), stride, dir) };
+        return;
+    }
+    #[cfg(all(target_arch = "x86_64", not(target_feature = "avx")))]
+    if L.is_multiple_of(2) && n >= 2 {
+        use core::arch::x86_64::*;
+        let base = xs.cast::<f64>();
+        // Blocks of two values by two lanes in SSE2 registers; an odd rest
+        // as one more block overlapping the last (as the AVX blocks).
+        let mut i = 0;
+        while i < n {
+            let i0 = i.min(n - 2);
+            for h in 0..L / 2 {
+                // SAFETY: by the caller (SSE2 is x86-64's baseline): rows i0,
+                // i0 + 1 of `xs`, lanes 2h, 2h + 1, and entries i0, i0 + 1 of
+                // those lanes' samples.
+                unsafe {
+                    let lanes = |j: usize| base.add((i0 + j) * L + 2 * h);
+                    let place = |k: usize| p.byte_add((2 * h + k) * stride).add(i0);
+                    let (r0, r1) = match dir {
+                        Direction::Scatter => (_mm_loadu_pd(lanes(0)), _mm_loadu_pd(lanes(1))),
+                        Direction::Gather => (_mm_loadu_pd(place(0)), _mm_loadu_pd(place(1))),
+                    };
+                    let (c0, c1) = (_mm_unpacklo_pd(r0, r1), _mm_unpackhi_pd(r0, r1));
+                    match dir {
+                        Direction::Scatter => {
+                            _mm_storeu_pd(place(0), c0);
+                            _mm_storeu_pd(place(1), c1);
+                        }
+                        Direction::Gather => {
+                            _mm_storeu_pd(lanes(0), c0);
+                            _mm_storeu_pd(lanes(1), c1);
+                        }
+                    }
+                }
+            }
+            i = i0 + 2;
+        }
         return;
     }
     // SAFETY: by the caller.
