@@ -98,9 +98,11 @@ macro_rules! lanewise {
         {
             use core::arch::x86_64::*;
             // SAFETY (every arm): the register type's instructions are
-            // enabled for the whole build (AVX by the `cfg` of `wide`, SSE
-            // and SSE2 are x86-64's baseline); `L` is a multiple of the
-            // register's lanes, at most four registers (the arms' choice).
+            // enabled for the whole build (`width` chooses `Wide` only where
+            // the build enables AVX; SSE and SSE2 are x86-64's baseline);
+            // `L` is a multiple of the register's lanes, at most four
+            // registers (`width`'s choice). An arm not chosen is a constant
+            // `false` branch, removed at compile time.
             match simd::width::<$t, L>() {
                 simd::Width::Wide => unsafe { simd::wide!($t, &a, &b, |x, y| $wide(x, y)) },
                 simd::Width::Narrow => unsafe { simd::narrow!($t, &a, &b, |x, y| $narrow(x, y)) },
