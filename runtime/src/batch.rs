@@ -235,6 +235,22 @@ macro_rules! sqrt_of {
     };
 }
 
+/// `x · y + z` in SIMD registers by the intrinsics named: one FMA
+/// instruction where the build enables FMA, else a product then a sum (the
+/// bits of [`crate::math::mul_add`] either way).
+#[cfg(target_feature = "fma")]
+macro_rules! fused {
+    ($fma:ident, $mul:ident, $add:ident, $x:expr, $y:expr, $z:expr) => {
+        $fma($x, $y, $z)
+    };
+}
+#[cfg(not(target_feature = "fma"))]
+macro_rules! fused {
+    ($fma:ident, $mul:ident, $add:ident, $x:expr, $y:expr, $z:expr) => {
+        $add($mul($x, $y), $z)
+    };
+}
+
 /// `a · b + c` lane by lane, as [`crate::math::mul_add`] (fused where the
 /// build enables FMA, else a product then a sum: the scalar function's
 /// bits either way), in whole registers where `L` fills them (as
@@ -246,23 +262,17 @@ macro_rules! mul_add_lanes {
         {
             use core::arch::x86_64::*;
             // SAFETY (every arm): as in `lanewise`, and FMA enabled for the
-            // build where the fused arms are taken.
+            // build where `fused` takes the FMA instruction.
             match simd::width::<$t, L>() {
-                #[cfg(target_feature = "fma")]
                 simd::Width::Wide => unsafe {
-                    simd::wide!($t, &a, &b, &c, |x, y, z| $wfma(x, y, z))
+                    simd::wide!($t, &a, &b, &c, |x, y, z| fused!(
+                        $wfma, $wmul, $wadd, x, y, z
+                    ))
                 },
-                #[cfg(not(target_feature = "fma"))]
-                simd::Width::Wide => unsafe {
-                    simd::wide!($t, &a, &b, &c, |x, y, z| $wadd($wmul(x, y), z))
-                },
-                #[cfg(target_feature = "fma")]
                 simd::Width::Narrow => unsafe {
-                    simd::narrow!($t, &a, &b, &c, |x, y, z| $nfma(x, y, z))
-                },
-                #[cfg(not(target_feature = "fma"))]
-                simd::Width::Narrow => unsafe {
-                    simd::narrow!($t, &a, &b, &c, |x, y, z| $nadd($nmul(x, y), z))
+                    simd::narrow!($t, &a, &b, &c, |x, y, z| fused!(
+                        $nfma, $nmul, $nadd, x, y, z
+                    ))
                 },
                 simd::Width::None => mul_add_elementwise(a, b, c, $scalar),
             }
